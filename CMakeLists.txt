@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.25)
+project(cropline VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Discrete-event simulator and cycle scheduler for vegetable-handling lines")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CROPLINE_WERROR "Treat compiler warnings as errors" ON)
+option(CROPLINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CROPLINE_TESTS "Build the GoogleTest suites" ON)
+option(CROPLINE_BENCH "Build the Google Benchmark programs" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings apply to every cropline target through this interface library.
+add_library(cropline_warnings INTERFACE)
+target_compile_options(cropline_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                   -Wno-sign-conversion)
+if(CROPLINE_WERROR)
+  target_compile_options(cropline_warnings INTERFACE -Werror)
+endif()
+
+if(CROPLINE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Boost 1.74 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# pcg-cpp ships headers only, with no CMake or pkg-config file.
+find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
+add_library(pcg INTERFACE)
+target_include_directories(pcg SYSTEM INTERFACE ${PCG_INCLUDE_DIR})
+
+add_subdirectory(engine)
+add_subdirectory(cli)
+
+if(CROPLINE_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(CROPLINE_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,19 @@
+add_library(cropline_engine
+  Condition.cpp
+  ConfidenceInterval.cpp
+  Container.cpp
+  Distribution.cpp
+  Event.cpp
+  FramePool.cpp
+  Process.cpp
+  RandomStream.cpp
+  Resource.cpp
+  Simulation.cpp
+  Time.cpp
+)
+add_library(cropline::engine ALIAS cropline_engine)
+target_include_directories(cropline_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cropline_engine
+  PUBLIC fmt::fmt pcg Boost::headers
+  PRIVATE cropline_warnings)
+target_compile_features(cropline_engine PUBLIC cxx_std_20)

@@ -1,0 +1,85 @@
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace cropline::engine {
+
+// Storage for raw callbacks scheduled with Simulation::schedule. Slots are 64 bytes, handed out
+// from chunks that never move and recycled through a free list, so scheduling a callback that
+// fits the inline buffer allocates nothing once the pool has warmed up.
+class CallbackPool {
+ public:
+  static constexpr std::size_t kInlineBytes = 48;
+
+  struct Slot {
+    void (*invoke)(Slot&) = nullptr;
+    void (*destroy)(Slot&) = nullptr;
+    union {
+      Slot* next_free;
+      alignas(16) std::byte storage[kInlineBytes];
+    };
+    Slot() : next_free(nullptr) {}
+  };
+  static_assert(sizeof(Slot) == 64);
+  static_assert(alignof(Slot) >= 4, "the low bits of a slot pointer carry a tag");
+
+  CallbackPool() = default;
+  CallbackPool(const CallbackPool&) = delete;
+  CallbackPool& operator=(const CallbackPool&) = delete;
+
+  template <class F>
+  Slot* make(F&& fn) {
+    using Fn = std::decay_t<F>;
+    Slot* slot = take();
+    if constexpr (sizeof(Fn) <= kInlineBytes && alignof(Fn) <= 16 &&
+                  std::is_nothrow_move_constructible_v<Fn>) {
+      ::new (static_cast<void*>(slot->storage)) Fn(std::forward<F>(fn));
+      slot->invoke = [](Slot& s) { (*std::launder(reinterpret_cast<Fn*>(s.storage)))(); };
+      slot->destroy = [](Slot& s) { std::launder(reinterpret_cast<Fn*>(s.storage))->~Fn(); };
+    } else {
+      Fn* heap = new Fn(std::forward<F>(fn));
+      ::new (static_cast<void*>(slot->storage)) Fn*(heap);
+      slot->invoke = [](Slot& s) { (**std::launder(reinterpret_cast<Fn**>(s.storage)))(); };
+      slot->destroy = [](Slot& s) { delete *std::launder(reinterpret_cast<Fn**>(s.storage)); };
+    }
+    return slot;
+  }
+
+  // Destroys the callable and returns the slot to the free list.
+  void release(Slot* slot) {
+    slot->destroy(*slot);
+    slot->next_free = free_;
+    free_ = slot;
+  }
+
+  std::size_t slots_allocated() const { return chunks_.size() * kChunkSlots; }
+
+ private:
+  static constexpr std::size_t kChunkSlots = 256;
+
+  Slot* take() {
+    if (free_ == nullptr) grow();
+    Slot* slot = free_;
+    free_ = slot->next_free;
+    return slot;
+  }
+
+  void grow() {
+    chunks_.push_back(std::make_unique<Slot[]>(kChunkSlots));
+    Slot* chunk = chunks_.back().get();
+    for (std::size_t i = kChunkSlots; i-- > 0;) {
+      chunk[i].next_free = free_;
+      free_ = &chunk[i];
+    }
+  }
+
+  std::vector<std::unique_ptr<Slot[]>> chunks_;
+  Slot* free_ = nullptr;
+};
+
+}  // namespace cropline::engine

@@ -1,0 +1,84 @@
+#include "engine/Process.hpp"
+
+#include "engine/Interrupt.hpp"
+#include "engine/Simulation.hpp"
+
+namespace cropline::engine {
+namespace detail {
+
+void ProcessPromise::FinalAwaiter::await_suspend(Handle h) noexcept {
+  ProcessPromise& p = h.promise();
+  p.sim_->finish(p);
+  p.destroy_if_unreferenced();
+}
+
+void ProcessPromise::throw_interrupt() {
+  std::any cause = std::move(interrupts_.front());
+  interrupts_.erase(interrupts_.begin());
+  throw Interrupt(std::move(cause));
+}
+
+void ProcessPromise::release_completion() {
+  if (completion_) std::exchange(completion_, nullptr)->release();
+}
+
+void ProcessPromise::destroy_if_unreferenced() {
+  if (handles_ == 0 && pending_wakes_ == 0 && state_ == ProcessState::finished) {
+    release_completion();
+    handle().destroy();
+  }
+}
+
+}  // namespace detail
+
+void Process::reset() {
+  if (p_ == nullptr) return;
+  promise_type* p = std::exchange(p_, nullptr);
+  if (--p->handles_ != 0) return;
+  if (p->state_ == detail::ProcessState::created) {
+    p->handle().destroy();  // never started: nobody else knows of it
+  } else {
+    p->destroy_if_unreferenced();
+  }
+}
+
+void Process::interrupt(std::any cause) {
+  if (p_->sim_ == nullptr) {
+    throw SimulationError("cannot interrupt a process that has not been started");
+  }
+  p_->sim_->interrupt(*p_, std::move(cause));
+}
+
+Event Process::completion() const {
+  if (p_->sim_ == nullptr) {
+    throw SimulationError("a process that has not been started has no completion event");
+  }
+  if (p_->completion_ == nullptr) {
+    p_->completion_ = new EventState(*p_->sim_);
+    p_->completion_->add_ref();
+    if (p_->state_ == detail::ProcessState::finished) p_->completion_->set_processed(p_->error_);
+  }
+  return Event(p_->completion_);
+}
+
+bool Process::JoinAwaiter::await_ready() const noexcept {
+  return child->state() == detail::ProcessState::finished;
+}
+
+bool Process::JoinAwaiter::await_suspend(promise_type::Handle h) {
+  if (child->state() == detail::ProcessState::created) {
+    h.promise().sim().start(Process(child));
+  }
+  inner.emplace(Process(child).completion());
+  return inner->await_suspend(h);
+}
+
+void Process::JoinAwaiter::await_resume() {
+  if (inner) {
+    inner->await_resume();
+  } else if (child->error_) {
+    std::rethrow_exception(child->error_);
+  }
+}
+
+}  // namespace cropline::engine

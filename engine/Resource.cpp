@@ -1,0 +1,80 @@
+#include "engine/Resource.hpp"
+
+#include "engine/Simulation.hpp"
+
+namespace cropline::engine {
+
+Resource::Resource(Simulation& sim, std::string name, std::size_t capacity,
+                   Discipline discipline)
+    : sim_(sim), name_(std::move(name)), capacity_(capacity), discipline_(discipline) {
+  if (capacity_ == 0) {
+    throw SimulationError(fmt::format("resource '{}' needs a capacity of at least 1", name_));
+  }
+}
+
+void Resource::release() {
+  if (in_use_ == 0) {
+    throw SimulationError(fmt::format("resource '{}' released more often than acquired", name_));
+  }
+  --in_use_;
+  grant();
+}
+
+void Resource::grant() {
+  while (in_use_ < capacity_ && !queue_.empty()) {
+    AcquireAwaiter* a = queue_.pop_front();
+    ++in_use_;
+    a->promise_->end_wait();
+    sim_.wake_now(*a->promise_);
+  }
+}
+
+bool Resource::AcquireAwaiter::await_ready() noexcept {
+  if (resource_.in_use_ < resource_.capacity_ && resource_.queue_.empty()) {
+    ++resource_.in_use_;
+    return true;
+  }
+  return false;
+}
+
+bool Resource::AcquireAwaiter::await_suspend(detail::ProcessPromise::Handle h) {
+  promise_ = &h.promise();
+  if (promise_->interrupt_pending()) {
+    interrupted_ = true;
+    return false;
+  }
+  AcquireAwaiter* pos = nullptr;
+  if (resource_.discipline_ == Discipline::priority) {
+    for (pos = resource_.queue_.front(); pos && pos->priority_ <= priority_;
+         pos = resource_.queue_.next(*pos)) {
+    }
+  }
+  resource_.queue_.insert_before(pos, *this);
+  promise_->begin_wait({&on_cancel, this});
+  return true;
+}
+
+Lease Resource::AcquireAwaiter::await_resume() {
+  if (interrupted_) promise_->throw_interrupt();
+  return Lease(resource_, resource_.sim_);
+}
+
+void Resource::AcquireAwaiter::on_cancel(void* self) {
+  auto* a = static_cast<AcquireAwaiter*>(self);
+  a->interrupted_ = true;
+  a->resource_.queue_.remove(*a);
+}
+
+Resource::AcquireAwaiter::~AcquireAwaiter() {
+  // Only a frame destroyed with its simulation ends while still queued; the resource may be
+  // gone by then.
+  if (linked() && !promise_->sim().tearing_down()) resource_.queue_.remove(*this);
+}
+
+void Lease::release() {
+  if (resource_ == nullptr) return;
+  Resource* r = std::exchange(resource_, nullptr);
+  if (!sim_->tearing_down()) r->release();
+}
+
+}  // namespace cropline::engine

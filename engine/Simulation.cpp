@@ -1,0 +1,205 @@
+#include "engine/Simulation.hpp"
+
+#include <fmt/format.h>
+
+namespace cropline::engine {
+
+Simulation::Simulation(std::uint64_t seed, std::uint64_t replication,
+                       std::unique_ptr<EventList> events)
+    : seed_(seed), replication_(replication), events_(std::move(events)) {
+  if (!events_) events_ = std::make_unique<DaryHeap<4>>();
+  heap_ = dynamic_cast<DaryHeap<4>*>(events_.get());
+}
+
+Simulation::~Simulation() {
+  tearing_down_ = true;
+  // Release what pending entries hold before the frames go, so no entry outlives its target.
+  while (!events_->empty()) {
+    const EventEntry e = pop();
+    switch (e.target & kTagMask) {
+      case kProcessTag: {
+        auto* p = reinterpret_cast<detail::ProcessPromise*>(e.target);
+        --p->pending_wakes_;
+        if (p->state_ == detail::ProcessState::finished) p->destroy_if_unreferenced();
+        break;
+      }
+      case kCallbackTag:
+        callbacks_.release(reinterpret_cast<CallbackPool::Slot*>(e.target & ~kTagMask));
+        break;
+      default:
+        reinterpret_cast<EventState*>(e.target & ~kTagMask)->release();
+        break;
+    }
+  }
+  while (detail::ProcessPromise* p = live_.pop_front()) {
+    p->state_ = detail::ProcessState::finished;
+    p->release_completion();
+    p->handle().destroy();
+  }
+}
+
+void Simulation::check_not_past(Time at) const {
+  if (at.ticks() < now_) {
+    throw SimulationError(fmt::format("cannot schedule an event at {}: the clock is already at {}",
+                                      at, Time::from_ticks(now_)));
+  }
+}
+
+void Simulation::check_delay(Time d) {
+  if (d < Time::zero()) throw SimulationError(fmt::format("negative delay {}", d));
+}
+
+Event Simulation::event() { return Event(new EventState(*this)); }
+
+Event Simulation::timeout(Time d, int prio) {
+  check_delay(d);
+  Event e(new EventState(*this));
+  e.state()->trigger_at(now_ + d.ticks(), prio);
+  return e;
+}
+
+void Simulation::schedule_event(EventState& e, std::int64_t at_ticks, int prio) {
+  e.add_ref();
+  push(at_ticks, prio, tag(&e, kEventTag));
+}
+
+void Simulation::start(const Process& process, std::string name) {
+  detail::ProcessPromise* p = process.promise();
+  if (p == nullptr) throw SimulationError("cannot start an empty process handle");
+  if (p->state_ != detail::ProcessState::created) {
+    throw SimulationError(fmt::format("process '{}' has already been started", p->name_));
+  }
+  p->sim_ = this;
+  if (!name.empty()) p->name_ = std::move(name);
+  p->state_ = detail::ProcessState::resuming;
+  live_.push_back(*p);
+  wake(*p, now(), priority::urgent);
+}
+
+void Simulation::run() { run_until(Time::max()); }
+
+void Simulation::run_until(Time end) {
+  const std::int64_t end_ticks = end.ticks();
+  for (;;) {
+    if (heap_) {
+      if (heap_->empty() || heap_->top().time >= end_ticks) break;
+      dispatch(heap_->pop());
+    } else {
+      if (events_->empty() || events_->top().time >= end_ticks) break;
+      dispatch(events_->pop());
+    }
+  }
+  if (!end.is_max() && now_ < end_ticks) now_ = end_ticks;
+}
+
+bool Simulation::step() {
+  if (events_->empty()) return false;
+  dispatch(pop());
+  return true;
+}
+
+void Simulation::dispatch(const EventEntry& e) {
+  now_ = e.time;
+  switch (e.target & kTagMask) {
+    case kProcessTag: {
+      auto* p = reinterpret_cast<detail::ProcessPromise*>(e.target);
+      --p->pending_wakes_;
+      if (p->wake_order_ == e.order && p->state_ != detail::ProcessState::finished) {
+        ++processed_;
+        resume(*p);
+      } else if (p->state_ == detail::ProcessState::finished) {
+        p->destroy_if_unreferenced();
+      }
+      break;
+    }
+    case kCallbackTag: {
+      auto* slot = reinterpret_cast<CallbackPool::Slot*>(e.target & ~kTagMask);
+      ++processed_;
+      struct Release {
+        CallbackPool& pool;
+        CallbackPool::Slot* slot;
+        ~Release() { pool.release(slot); }
+      } release{callbacks_, slot};
+      slot->invoke(*slot);
+      break;
+    }
+    default: {
+      auto* state = reinterpret_cast<EventState*>(e.target & ~kTagMask);
+      ++processed_;
+      struct Release {
+        EventState* s;
+        ~Release() { s->release(); }
+      } release{state};
+      state->process();
+      break;
+    }
+  }
+  if (unhandled_) [[unlikely]] {
+    std::rethrow_exception(std::exchange(unhandled_, nullptr));
+  }
+}
+
+void Simulation::resume(detail::ProcessPromise& p) {
+  detail::ProcessPromise* const outer = active_;
+  active_ = &p;
+  p.state_ = detail::ProcessState::running;
+  p.hook_ = {};
+  p.handle().resume();
+  active_ = outer;
+}
+
+void Simulation::report_unhandled(std::exception_ptr error) {
+  if (!unhandled_) unhandled_ = std::move(error);
+}
+
+void Simulation::interrupt(detail::ProcessPromise& p, std::any cause) {
+  const std::string who = p.name_.empty() ? std::string("unnamed") : "'" + p.name_ + "'";
+  switch (p.state_) {
+    case detail::ProcessState::created:
+      throw SimulationError(fmt::format("cannot interrupt process {}: it has not been started", who));
+    case detail::ProcessState::finished:
+      throw SimulationError(fmt::format("cannot interrupt process {}: it has finished", who));
+    case detail::ProcessState::running:
+      throw SimulationError(fmt::format("process {} cannot interrupt itself", who));
+    case detail::ProcessState::resuming:
+      p.interrupts_.push_back(std::move(cause));
+      break;
+    case detail::ProcessState::waiting: {
+      p.interrupts_.push_back(std::move(cause));
+      const detail::WaitHook hook = p.hook_;
+      p.end_wait();
+      if (hook.cancel) hook.cancel(hook.ctx);
+      wake(p, now(), priority::urgent);
+      break;
+    }
+  }
+}
+
+void Simulation::finish(detail::ProcessPromise& p) noexcept {
+  p.state_ = detail::ProcessState::finished;
+  live_.remove(p);
+  EventState* c = p.completion_;
+  if (c && c->status() == EventState::Status::pending) {
+    if (p.error_) {
+      c->fail(p.error_);
+    } else {
+      c->succeed();
+    }
+  } else if (p.error_) {
+    report_unhandled(p.error_);
+  }
+}
+
+}  // namespace cropline::engine
+
+namespace cropline::engine {
+
+RandomStream Simulation::random_stream(std::string_view name) {
+  if (!stream_names_.emplace(name).second) {
+    throw SimulationError(
+        fmt::format("random stream '{}' is already taken in this simulation", name));
+  }
+  return RandomStream(seed_, replication_, name);
+}
+
+}  // namespace cropline::engine

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "engine/Time.hpp"
+
+namespace cropline::engine {
+
+// Time a component spends in each of its states (busy, blocked, starved, failed, idle).
+// Durations are kept in exact ticks, so the shares of a window always add up to one.
+class StateTimer {
+ public:
+  StateTimer(std::vector<std::string> names, std::size_t initial, Time start = Time::zero())
+      : names_(std::move(names)), totals_(names_.size()), state_(initial), since_(start),
+        start_(start) {
+    check(initial);
+  }
+
+  void set(Time now, std::size_t state) {
+    check(state);
+    totals_[state_] += now - since_;
+    since_ = now;
+    state_ = state;
+  }
+
+  std::size_t current() const { return state_; }
+  const std::vector<std::string>& names() const { return names_; }
+  std::size_t state_count() const { return names_.size(); }
+
+  Time time_in(std::size_t state, Time now) const {
+    check(state);
+    return totals_[state] + (state == state_ ? now - since_ : Time::zero());
+  }
+  // Share of the window [start, now] spent in `state`; 0 for an empty window.
+  double share(std::size_t state, Time now) const {
+    const Time span = now - start_;
+    return span > Time::zero() ? time_in(state, now) / span : 0.0;
+  }
+
+  // Starts a new observation window at `now` in the current state.
+  void reset(Time now) {
+    for (Time& t : totals_) t = Time::zero();
+    since_ = start_ = now;
+  }
+
+ private:
+  void check(std::size_t state) const {
+    if (state >= names_.size()) {
+      throw std::out_of_range(
+          fmt::format("state {} out of range: the timer has {} states", state, names_.size()));
+    }
+  }
+
+  std::vector<std::string> names_;
+  std::vector<Time> totals_;
+  std::size_t state_;
+  Time since_, start_;
+};
+
+}  // namespace cropline::engine

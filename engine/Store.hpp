@@ -1,0 +1,166 @@
+#pragma once
+
+#include <cstddef>
+#include <deque>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "engine/IntrusiveList.hpp"
+#include "engine/Process.hpp"
+#include "engine/Simulation.hpp"
+
+namespace cropline::engine {
+
+// A bounded first-in, first-out buffer of items. `co_await store.put(x)` waits while the store
+// is full, which is how a machine is blocked after service; `T x = co_await store.get()` waits
+// while it is empty, which is how a machine starves. Waiting putters and getters are served
+// in the order they arrived; an item put while a getter waits goes straight to that getter.
+template <class T>
+class Store {
+ public:
+  static constexpr std::size_t unbounded = std::numeric_limits<std::size_t>::max();
+
+  Store(Simulation& sim, std::string name, std::size_t capacity = unbounded)
+      : sim_(sim), name_(std::move(name)), capacity_(capacity) {
+    if (capacity_ == 0) {
+      throw SimulationError(fmt::format("store '{}' needs a capacity of at least 1", name_));
+    }
+  }
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
+
+  class PutAwaiter;
+  class GetAwaiter;
+  PutAwaiter put(T item) { return PutAwaiter(*this, std::move(item)); }
+  GetAwaiter get() { return GetAwaiter(*this); }
+
+  const std::string& name() const { return name_; }
+  std::size_t capacity() const { return capacity_; }
+  std::size_t size() const { return items_.size(); }
+  bool empty() const { return items_.empty(); }
+  bool full() const { return items_.size() >= capacity_; }
+  std::size_t waiting_putters() const { return putters_.size(); }
+  std::size_t waiting_getters() const { return getters_.size(); }
+  const std::deque<T>& items() const { return items_; }
+
+  // Common protocol of both awaiters.
+  class WaitBase : public IntrusiveListNode {
+   protected:
+    explicit WaitBase(Store& s) : store_(s) {}
+    bool enter(detail::ProcessPromise::Handle h) {
+      promise_ = &h.promise();
+      if (promise_->interrupt_pending()) {
+        interrupted_ = true;
+        return false;
+      }
+      return true;
+    }
+    void finish_wait() {
+      if (interrupted_) promise_->throw_interrupt();
+    }
+    void hand_over() {
+      promise_->end_wait();
+      store_.sim_.wake_now(*promise_);
+    }
+    bool queued_at_teardown() const { return linked() && promise_->sim().tearing_down(); }
+
+    Store& store_;
+    detail::ProcessPromise* promise_ = nullptr;
+    bool interrupted_ = false;
+  };
+
+  class PutAwaiter : public WaitBase {
+   public:
+    PutAwaiter(Store& s, T item) : WaitBase(s), item_(std::move(item)) {}
+    PutAwaiter(const PutAwaiter&) = delete;
+    PutAwaiter& operator=(const PutAwaiter&) = delete;
+    ~PutAwaiter() {
+      if (this->linked() && !this->queued_at_teardown()) this->store_.putters_.remove(*this);
+    }
+
+    bool await_ready() {
+      Store& s = this->store_;
+      if (GetAwaiter* g = s.getters_.pop_front()) {
+        g->item_.emplace(std::move(item_));
+        g->hand_over();
+        return true;
+      }
+      if (s.items_.size() < s.capacity_) {
+        s.items_.push_back(std::move(item_));
+        return true;
+      }
+      return false;
+    }
+    bool await_suspend(detail::ProcessPromise::Handle h) {
+      if (!this->enter(h)) return false;
+      this->store_.putters_.push_back(*this);
+      this->promise_->begin_wait({&on_cancel, this});
+      return true;
+    }
+    void await_resume() { this->finish_wait(); }
+
+   private:
+    friend class Store;
+    static void on_cancel(void* self) {
+      auto* a = static_cast<PutAwaiter*>(self);
+      a->interrupted_ = true;
+      a->store_.putters_.remove(*a);
+    }
+    T item_;
+  };
+
+  class GetAwaiter : public WaitBase {
+   public:
+    explicit GetAwaiter(Store& s) : WaitBase(s) {}
+    GetAwaiter(const GetAwaiter&) = delete;
+    GetAwaiter& operator=(const GetAwaiter&) = delete;
+    ~GetAwaiter() {
+      if (this->linked() && !this->queued_at_teardown()) this->store_.getters_.remove(*this);
+    }
+
+    bool await_ready() {
+      Store& s = this->store_;
+      if (s.items_.empty()) return false;
+      item_.emplace(std::move(s.items_.front()));
+      s.items_.pop_front();
+      if (PutAwaiter* p = s.putters_.pop_front()) {
+        s.items_.push_back(std::move(p->item_));
+        p->hand_over();
+      }
+      return true;
+    }
+    bool await_suspend(detail::ProcessPromise::Handle h) {
+      if (!this->enter(h)) return false;
+      this->store_.getters_.push_back(*this);
+      this->promise_->begin_wait({&on_cancel, this});
+      return true;
+    }
+    T await_resume() {
+      this->finish_wait();
+      return std::move(*item_);
+    }
+
+   private:
+    friend class Store;
+    static void on_cancel(void* self) {
+      auto* a = static_cast<GetAwaiter*>(self);
+      a->interrupted_ = true;
+      a->store_.getters_.remove(*a);
+    }
+    std::optional<T> item_;
+  };
+
+ private:
+  Simulation& sim_;
+  std::string name_;
+  std::size_t capacity_;
+  std::deque<T> items_;
+  IntrusiveList<PutAwaiter> putters_;
+  IntrusiveList<GetAwaiter> getters_;
+};
+
+}  // namespace cropline::engine

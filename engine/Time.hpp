@@ -1,0 +1,126 @@
+#pragma once
+
+#include <cmath>
+#include <compare>
+#include <concepts>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+
+namespace cropline::engine {
+
+// Simulated time, as a point or a duration, held as a whole number of nanoseconds.
+// Integer ticks make every sum exact and associative, so a run does not depend on the
+// order in which durations happen to be added; 2^63 ns is about 292 years of horizon.
+class Time {
+ public:
+  using rep = std::int64_t;
+  static constexpr rep kTicksPerSecond = 1'000'000'000;
+
+  constexpr Time() = default;
+
+  static constexpr Time from_ticks(rep ticks) { return Time(ticks); }
+
+  // Rounds to the nearest nanosecond. Throws std::domain_error for NaN and for values outside
+  // the representable range, so that a bad draw never becomes a silently wrapped time.
+  static Time seconds(double s) {
+    const double ticks = s * static_cast<double>(kTicksPerSecond);
+    if (std::isnan(ticks) || std::abs(ticks) >= 9.2e18) {
+      throw std::domain_error(fmt::format("time of {} s is not representable", s));
+    }
+    return Time(static_cast<rep>(std::llround(ticks)));
+  }
+  static Time minutes(double m) { return seconds(m * 60.0); }
+  static Time hours(double h) { return seconds(h * 3600.0); }
+
+  static constexpr Time zero() { return Time(0); }
+  static constexpr Time max() { return Time(std::numeric_limits<rep>::max()); }
+
+  constexpr rep ticks() const { return ticks_; }
+  constexpr double to_seconds() const {
+    return static_cast<double>(ticks_) / static_cast<double>(kTicksPerSecond);
+  }
+  constexpr bool is_max() const { return ticks_ == std::numeric_limits<rep>::max(); }
+
+  constexpr auto operator<=>(const Time&) const = default;
+
+  constexpr Time operator+(Time o) const { return Time(ticks_ + o.ticks_); }
+  constexpr Time operator-(Time o) const { return Time(ticks_ - o.ticks_); }
+  constexpr Time operator-() const { return Time(-ticks_); }
+  constexpr Time& operator+=(Time o) {
+    ticks_ += o.ticks_;
+    return *this;
+  }
+  constexpr Time& operator-=(Time o) {
+    ticks_ -= o.ticks_;
+    return *this;
+  }
+  template <std::integral I>
+  constexpr Time operator*(I k) const {
+    return Time(ticks_ * static_cast<rep>(k));
+  }
+  template <std::floating_point F>
+  Time operator*(F k) const {
+    return seconds(to_seconds() * static_cast<double>(k));
+  }
+  // Ratio of two durations, e.g. busy time over elapsed time.
+  constexpr double operator/(Time o) const {
+    return static_cast<double>(ticks_) / static_cast<double>(o.ticks_);
+  }
+
+  // "2.5 s", "1 s", "0.000000001 s": exact, with trailing zeros dropped.
+  std::string to_string() const;
+
+ private:
+  constexpr explicit Time(rep ticks) : ticks_(ticks) {}
+  rep ticks_ = 0;
+};
+
+namespace literals {
+namespace detail {
+constexpr Time::rep round_ticks(long double v, long double scale) {
+  const long double t = v * scale;
+  return static_cast<Time::rep>(t >= 0 ? t + 0.5L : t - 0.5L);
+}
+}  // namespace detail
+
+constexpr Time operator""_ns(unsigned long long v) {
+  return Time::from_ticks(static_cast<Time::rep>(v));
+}
+constexpr Time operator""_ms(unsigned long long v) {
+  return Time::from_ticks(static_cast<Time::rep>(v) * 1'000'000);
+}
+constexpr Time operator""_ms(long double v) {
+  return Time::from_ticks(detail::round_ticks(v, 1e6L));
+}
+constexpr Time operator""_s(unsigned long long v) {
+  return Time::from_ticks(static_cast<Time::rep>(v) * Time::kTicksPerSecond);
+}
+constexpr Time operator""_s(long double v) {
+  return Time::from_ticks(detail::round_ticks(v, 1e9L));
+}
+constexpr Time operator""_min(unsigned long long v) {
+  return Time::from_ticks(static_cast<Time::rep>(v) * 60 * Time::kTicksPerSecond);
+}
+constexpr Time operator""_min(long double v) {
+  return Time::from_ticks(detail::round_ticks(v, 60e9L));
+}
+constexpr Time operator""_h(unsigned long long v) {
+  return Time::from_ticks(static_cast<Time::rep>(v) * 3600 * Time::kTicksPerSecond);
+}
+constexpr Time operator""_h(long double v) {
+  return Time::from_ticks(detail::round_ticks(v, 3600e9L));
+}
+}  // namespace literals
+
+}  // namespace cropline::engine
+
+template <>
+struct fmt::formatter<cropline::engine::Time> : fmt::formatter<std::string> {
+  auto format(const cropline::engine::Time& t, format_context& ctx) const {
+    return fmt::formatter<std::string>::format(t.to_string(), ctx);
+  }
+};

@@ -1,0 +1,59 @@
+#include "engine/ConfidenceInterval.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/RandomStream.hpp"
+
+namespace cropline::engine {
+namespace {
+
+TEST(ConfidenceInterval, TQuantilesMatchTables) {
+  EXPECT_NEAR(ConfidenceInterval::t_quantile(0.95, 9), 2.262157, 1e-6);
+  EXPECT_NEAR(ConfidenceInterval::t_quantile(0.95, 1), 12.706205, 1e-6);
+  EXPECT_NEAR(ConfidenceInterval::t_quantile(0.99, 19), 2.860935, 1e-6);
+  EXPECT_THROW(ConfidenceInterval::t_quantile(1.5, 3), std::invalid_argument);
+}
+
+TEST(ConfidenceInterval, HalfWidthOfASmallSample) {
+  const std::vector<double> v = {15.11, 13.91, 12.90, 11.51, 11.37};
+  const auto ci = ConfidenceInterval::student_t(v);
+  EXPECT_NEAR(ci.mean, 12.96, 1e-12);
+  // s = 1.593675 (two-pass, by hand), t(0.975, 4) = 2.776445 from tables
+  EXPECT_NEAR(ci.stddev, 1.593675, 1e-6);
+  EXPECT_NEAR(ci.half_width, 2.776445 * 1.593675 / std::sqrt(5.0), 1e-5);
+  EXPECT_TRUE(ci.contains(12.96));
+}
+
+TEST(ConfidenceInterval, OneValueHasNoInterval) {
+  const std::vector<double> v = {3.0};
+  const auto ci = ConfidenceInterval::student_t(v);
+  EXPECT_EQ(ci.mean, 3.0);
+  EXPECT_TRUE(std::isnan(ci.half_width));
+}
+
+TEST(ConfidenceInterval, CoversTheTrueMeanAtTheNominalRate) {
+  // 2000 intervals of 10 normal draws: coverage is binomial(2000, 0.95), sd 0.49 %;
+  // four sd either side is 93.05 % .. 96.95 %.
+  RandomStream rng(99, 0, "coverage");
+  int covered = 0;
+  const int trials = 2000;
+  for (int k = 0; k < trials; ++k) {
+    std::vector<double> v;
+    for (int i = 0; i < 10; ++i) {
+      // Sum of 12 uniforms minus 6 is close enough to normal for this check.
+      double s = -6;
+      for (int j = 0; j < 12; ++j) s += rng.uniform01();
+      v.push_back(s);
+    }
+    if (ConfidenceInterval::student_t(v).contains(0.0)) ++covered;
+  }
+  const double rate = static_cast<double>(covered) / trials;
+  const double sd = std::sqrt(0.95 * 0.05 / trials);
+  EXPECT_NEAR(rate, 0.95, 4 * sd);
+}
+
+}  // namespace
+}  // namespace cropline::engine

@@ -1,0 +1,106 @@
+#include "engine/Distribution.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/Tally.hpp"
+
+namespace cropline::engine {
+namespace {
+
+// Draws n values and checks the sample mean and variance against the exact moments.
+// The mean of n draws has standard error sqrt(var / n); the sample variance has standard error
+// about sqrt((m4 - var^2) / n), bounded here by var * sqrt(k / n) with k = 10 for these
+// light-tailed kinds. Five standard errors keep a false alarm below 1e-6 per check.
+void check_moments(const Distribution& d, const char* label) {
+  RandomStream rng(2024, 0, label);
+  const int n = 200000;
+  Tally t;
+  for (int i = 0; i < n; ++i) {
+    const double x = d.sample(rng);
+    ASSERT_GE(x, d.min()) << label;
+    ASSERT_LE(x, d.max()) << label;
+    t.add(x);
+  }
+  const double var = d.variance();
+  EXPECT_NEAR(t.mean(), d.mean(), 5 * std::sqrt(var / n) + 1e-12) << label;
+  EXPECT_NEAR(t.variance(), var, 5 * var * std::sqrt(10.0 / n) + 1e-12) << label;
+}
+
+TEST(Distribution, MomentsMatchTheory) {
+  check_moments(Distribution::uniform(2, 5), "uniform");
+  check_moments(Distribution::exponential(1.5), "exponential");
+  check_moments(Distribution::normal(10, 2), "normal");
+  check_moments(Distribution::normal(11.06, 2.25, 7.20, 16.60), "truncated normal");
+  check_moments(Distribution::lognormal(0.0, 0.5), "lognormal");
+  check_moments(Distribution::lognormal_from_moments(65.7, 12.22, 39.3, 93.8), "trunc lognormal");
+  check_moments(Distribution::triangular(1, 2, 4), "triangular");
+  check_moments(Distribution::weibull(1.5, 300), "weibull");
+  check_moments(Distribution::empirical({1, 2, 5}, {1, 2, 1}), "empirical");
+  check_moments(Distribution::bernoulli(0.84), "bernoulli");
+}
+
+TEST(Distribution, ClosedFormMoments) {
+  EXPECT_DOUBLE_EQ(Distribution::constant(2.5).mean(), 2.5);
+  EXPECT_DOUBLE_EQ(Distribution::constant(2.5).variance(), 0.0);
+  EXPECT_DOUBLE_EQ(Distribution::triangular(1, 2, 4).mean(), 7.0 / 3);
+  EXPECT_DOUBLE_EQ(Distribution::empirical({1, 2, 5}, {1, 2, 1}).mean(), 2.5);
+  EXPECT_NEAR(Distribution::weibull(1.0, 3.0).mean(), 3.0, 1e-12);  // shape 1 is exponential
+  // A normal truncated symmetrically keeps its mean.
+  EXPECT_NEAR(Distribution::normal(5, 1, 3, 7).mean(), 5.0, 1e-12);
+  const double s2 = 0.25;
+  EXPECT_NEAR(Distribution::lognormal(0.0, 0.5).mean(), std::exp(s2 / 2), 1e-12);
+  EXPECT_NEAR(Distribution::lognormal_from_moments(65.7, 12.22).mean(), 65.7, 1e-9);
+  EXPECT_NEAR(std::sqrt(Distribution::lognormal_from_moments(65.7, 12.22).variance()), 12.22, 1e-9);
+}
+
+TEST(Distribution, EveryKindUsesExactlyOneUniformPerDraw) {
+  const std::vector<Distribution> kinds = {
+      Distribution::constant(1),          Distribution::uniform(0, 1),
+      Distribution::exponential(1),       Distribution::normal(0, 1, -1, 1),
+      Distribution::lognormal(0, 1),      Distribution::triangular(0, 1, 2),
+      Distribution::weibull(2, 1),        Distribution::empirical({1, 2}, {1, 1}),
+      Distribution::bernoulli(0.5)};
+  for (const Distribution& d : kinds) {
+    RandomStream a(5, 0, "s"), b(5, 0, "s");
+    for (int i = 0; i < 10; ++i) (void)d.sample(a);
+    for (int i = 0; i < 10; ++i) (void)b.uniform01();
+    EXPECT_EQ(a.next_u64(), b.next_u64()) << d.describe();
+  }
+}
+
+TEST(Distribution, BadParametersAreRefusedWithTheValue) {
+  auto message = [](auto make) {
+    try {
+      make();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message([] { Distribution::exponential(-1); }),
+            "exponential mean must be positive, got -1");
+  EXPECT_EQ(message([] { Distribution::normal(0, 1, 2, 1); }),
+            "normal truncation needs lo < hi, got [2, 1]");
+  EXPECT_EQ(message([] { Distribution::triangular(3, 1, 2); }),
+            "triangular needs lo <= mode <= hi and lo < hi, got (3, 1, 2)");
+  EXPECT_EQ(message([] { Distribution::bernoulli(1.5); }),
+            "bernoulli probability must lie in [0, 1], got 1.5");
+  EXPECT_EQ(message([] { Distribution::empirical({1, 2}, {1}); }),
+            "empirical needs as many weights as values, got 2 values and 1 weights");
+  EXPECT_EQ(message([] { Distribution::weibull(0, 1); }),
+            "weibull needs a positive shape and scale, got shape 0 scale 1");
+}
+
+TEST(Distribution, DescribesItself) {
+  EXPECT_EQ(Distribution::exponential(2).describe(), "exponential(mean 2)");
+  EXPECT_EQ(Distribution::normal(11.06, 2.25, 7.2, 16.6).describe(),
+            "normal(11.06, 2.25) on [7.2, 16.6]");
+}
+
+}  // namespace
+}  // namespace cropline::engine

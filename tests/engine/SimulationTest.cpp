@@ -1,0 +1,146 @@
+#include "engine/Simulation.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/engine/SortedVectorList.hpp"
+
+namespace cropline::engine {
+namespace {
+
+using namespace literals;
+
+TEST(Simulation, CallbacksRunInTimeOrder) {
+  Simulation sim;
+  std::vector<int> seen;
+  sim.schedule(3_s, [&] { seen.push_back(3); });
+  sim.schedule(1_s, [&] { seen.push_back(1); });
+  sim.schedule(2_s, [&] { seen.push_back(2); });
+  sim.run();
+  EXPECT_EQ(seen, (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(sim.now(), 3_s);
+  EXPECT_EQ(sim.events_processed(), 3u);
+}
+
+TEST(Simulation, SameTimeAndPriorityRunFirstInFirstOut) {
+  Simulation sim;
+  std::vector<int> seen;
+  for (int i = 0; i < 100; ++i) sim.schedule(5_s, [&, i] { seen.push_back(i); });
+  sim.run();
+  ASSERT_EQ(seen.size(), 100u);
+  for (int i = 0; i < 100; ++i) EXPECT_EQ(seen[i], i);
+}
+
+TEST(Simulation, PriorityBreaksTiesBeforeSequence) {
+  Simulation sim;
+  std::string seen;
+  sim.schedule(1_s, [&] { seen += 'n'; });
+  sim.schedule(1_s, [&] { seen += 'l'; }, priority::late);
+  sim.schedule(1_s, [&] { seen += 'u'; }, priority::urgent);
+  sim.schedule(0.5_s, [&] { seen += 'e'; }, priority::late);
+  sim.run();
+  EXPECT_EQ(seen, "eunl");
+}
+
+TEST(Simulation, SchedulingIntoThePastNamesBothTimes) {
+  Simulation sim;
+  sim.schedule(2_s, [&] {
+    try {
+      sim.schedule(1.5_s, [] {});
+      FAIL() << "expected an error";
+    } catch (const SimulationError& e) {
+      EXPECT_STREQ(e.what(), "cannot schedule an event at 1.5 s: the clock is already at 2 s");
+    }
+  });
+  sim.run();
+  EXPECT_THROW(sim.schedule_in(-1_s, [] {}), SimulationError);
+  try {
+    (void)sim.delay(-1_s);
+  } catch (const SimulationError& e) {
+    EXPECT_STREQ(e.what(), "negative delay -1 s");
+  }
+}
+
+TEST(Simulation, RunUntilStopsBeforeTheEndTimeAndSetsTheClock) {
+  Simulation sim;
+  int fired = 0;
+  sim.schedule(1_s, [&] { ++fired; });
+  sim.schedule(2_s, [&] { ++fired; });
+  sim.schedule(3_s, [&] { ++fired; });
+  sim.run_until(2_s);
+  EXPECT_EQ(fired, 1);
+  EXPECT_EQ(sim.now(), 2_s);
+  sim.run();
+  EXPECT_EQ(fired, 3);
+}
+
+TEST(Simulation, CallbacksMayScheduleMoreAndLargeCapturesWork) {
+  Simulation sim;
+  std::vector<double> big(100, 1.0);
+  double total = 0;
+  int count = 0;
+  std::function<void()> tick = [&] {
+    if (++count < 10) sim.schedule_in(1_s, tick);
+  };
+  sim.schedule(0_s, tick);
+  sim.schedule(1_s, [big, &total] {
+    for (double v : big) total += v;
+  });
+  sim.run();
+  EXPECT_EQ(count, 10);
+  EXPECT_EQ(total, 100.0);
+  EXPECT_EQ(sim.now(), 9_s);
+}
+
+TEST(Simulation, ExceptionFromCallbackReachesTheCaller) {
+  Simulation sim;
+  sim.schedule(1_s, [] { throw std::runtime_error("sensor fault"); });
+  sim.schedule(2_s, [] {});
+  EXPECT_THROW(
+      {
+        try {
+          sim.run();
+        } catch (const std::runtime_error& e) {
+          EXPECT_STREQ(e.what(), "sensor fault");
+          throw;
+        }
+      },
+      std::runtime_error);
+  EXPECT_EQ(sim.pending_events(), 1u);  // the rest is still there, and can be run
+  sim.run();
+  EXPECT_EQ(sim.now(), 2_s);
+}
+
+TEST(Simulation, AnyEventListGivesTheSameOrder) {
+  auto order_with = [](std::unique_ptr<EventList> list) {
+    Simulation sim(1, 0, std::move(list));
+    std::vector<int> seen;
+    for (int i = 0; i < 50; ++i) {
+      sim.schedule(Time::seconds((i * 7) % 5), [&, i] { seen.push_back(i); }, (i % 3) - 1);
+    }
+    sim.run();
+    return seen;
+  };
+  EXPECT_EQ(order_with(nullptr), order_with(std::make_unique<SortedVectorList>()));
+  EXPECT_EQ(order_with(nullptr), order_with(std::make_unique<DaryHeap<2>>()));
+}
+
+TEST(Simulation, StreamNamesAreTakenOnce) {
+  Simulation sim(42, 3);
+  RandomStream a = sim.random_stream("arm");
+  try {
+    (void)sim.random_stream("arm");
+    FAIL();
+  } catch (const SimulationError& e) {
+    EXPECT_STREQ(e.what(), "random stream 'arm' is already taken in this simulation");
+  }
+  RandomStream same(42, 3, "arm");
+  EXPECT_EQ(a.next_u64(), same.next_u64());
+}
+
+}  // namespace
+}  // namespace cropline::engine

@@ -1,0 +1,128 @@
+#include "engine/Store.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/Interrupt.hpp"
+
+namespace cropline::engine {
+namespace {
+
+using namespace literals;
+
+TEST(Store, PutWaitsWhileFullGetWaitsWhileEmpty) {
+  Simulation sim;
+  Store<int> buffer(sim, "buffer", 2);
+  std::vector<std::string> log;
+  auto producer = [&]() -> Process {
+    for (int i = 0; i < 4; ++i) {
+      co_await buffer.put(i);
+      log.push_back("put " + std::to_string(i) + " @" + sim.now().to_string());
+    }
+  };
+  auto consumer = [&]() -> Process {
+    co_await sim.delay(5_s);
+    for (int i = 0; i < 4; ++i) {
+      const int v = co_await buffer.get();
+      log.push_back("got " + std::to_string(v) + " @" + sim.now().to_string());
+      co_await sim.delay(1_s);
+    }
+  };
+  sim.start(producer());
+  sim.start(consumer());
+  sim.run();
+  EXPECT_EQ(log, (std::vector<std::string>{"put 0 @0 s", "put 1 @0 s", "got 0 @5 s", "put 2 @5 s",
+                                           "got 1 @6 s", "put 3 @6 s", "got 2 @7 s",
+                                           "got 3 @8 s"}));
+}
+
+TEST(Store, ItemsGoStraightToAWaitingGetter) {
+  Simulation sim;
+  Store<std::unique_ptr<std::string>> belt(sim, "belt", 1);
+  std::string got;
+  Time at = Time::max();
+  auto consumer = [&]() -> Process {
+    auto item = co_await belt.get();
+    got = *item;
+    at = sim.now();
+  };
+  auto producer = [&]() -> Process {
+    co_await sim.delay(3_s);
+    co_await belt.put(std::make_unique<std::string>("kale 17"));
+    EXPECT_TRUE(belt.empty());  // handed over, never stored
+  };
+  sim.start(consumer());
+  sim.start(producer());
+  sim.run();
+  EXPECT_EQ(got, "kale 17");
+  EXPECT_EQ(at, 3_s);
+}
+
+TEST(Store, InterruptedPutterLeavesTheQueueAndKeepsOrder) {
+  Simulation sim;
+  Store<int> s(sim, "s", 1);
+  std::vector<int> got;
+  auto filler = [&]() -> Process { co_await s.put(0); };
+  auto blocked_body = [&]() -> Process {
+    try {
+      co_await s.put(1);
+    } catch (const Interrupt&) {
+    }
+  };
+  Process blocked = blocked_body();
+  auto late = [&]() -> Process { co_await s.put(2); };
+  auto consumer = [&]() -> Process {
+    co_await sim.delay(5_s);
+    for (int i = 0; i < 2; ++i) got.push_back(co_await s.get());
+  };
+  sim.start(filler());
+  sim.start(blocked);
+  sim.start(late());
+  sim.start(consumer());
+  sim.schedule(1_s, [&] {
+    EXPECT_EQ(s.waiting_putters(), 2u);
+    blocked.interrupt();
+  });
+  sim.run();
+  EXPECT_EQ(got, (std::vector<int>{0, 2}));
+}
+
+TEST(Store, UnboundedByDefaultAndZeroCapacityRefused) {
+  Simulation sim;
+  Store<int> s(sim, "sink");
+  auto producer = [&]() -> Process {
+    for (int i = 0; i < 1000; ++i) co_await s.put(i);
+  };
+  sim.start(producer());
+  sim.run();
+  EXPECT_EQ(s.size(), 1000u);
+  EXPECT_EQ(sim.now(), 0_s);
+  try {
+    Store<int> z(sim, "zero", 0);
+    FAIL();
+  } catch (const SimulationError& e) {
+    EXPECT_STREQ(e.what(), "store 'zero' needs a capacity of at least 1");
+  }
+}
+
+TEST(Store, DestroyingTheSimulationWithBlockedPuttersAndGetters) {
+  auto sim = std::make_unique<Simulation>();
+  auto full = std::make_unique<Store<std::string>>(*sim, "full", 1);
+  auto empty = std::make_unique<Store<std::string>>(*sim, "empty", 1);
+  auto putter = [&]() -> Process {
+    for (;;) co_await full->put(std::string(100, 'x'));
+  };
+  auto getter = [&]() -> Process { (void)co_await empty->get(); };
+  sim->start(putter());
+  sim->start(getter());
+  sim->run();
+  full.reset();  // the stores go first: teardown must not touch them
+  empty.reset();
+  sim.reset();
+}
+
+}  // namespace
+}  // namespace cropline::engine
