@@ -25,7 +25,10 @@ if(CROPLINE_WERROR)
 endif()
 
 if(CROPLINE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # GCC 12's flow analysis reports maybe-uninitialized inside std::variant and std::vector
+  # moves once sanitizer instrumentation is on; the release build keeps the warning.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -32,8 +32,8 @@ engine::Process customer(engine::Simulation& sim, engine::Resource& server, Time
   in_system.add(sim.now(), -1);
 }
 
-engine::Process source(engine::Simulation& sim, engine::Resource& server, double lambda,
-                       double mu, engine::Tally& waits, engine::TimeWeighted& in_system) {
+engine::Process source(engine::Simulation& sim, engine::Resource& server, double lambda, double mu,
+                       engine::Tally& waits, engine::TimeWeighted& in_system) {
   engine::RandomStream arrivals = sim.random_stream("arrivals");
   engine::RandomStream services = sim.random_stream("services");
   const auto gap = engine::Distribution::exponential(1 / lambda);

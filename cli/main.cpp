@@ -7,7 +7,8 @@
 #include "cli/QueueDemo.hpp"
 
 int main(int argc, char** argv) {
-  CLI::App app{"cropline: discrete-event simulation and cycle scheduling of vegetable-handling lines"};
+  CLI::App app{
+      "cropline: discrete-event simulation and cycle scheduling of vegetable-handling lines"};
   app.require_subcommand(1);
 
   cropline::cli::QueueDemoOptions demo;

@@ -23,7 +23,9 @@ Condition::Condition(Simulation& sim, Mode mode, std::vector<Event> children)
   }
 }
 
-Condition::~Condition() { detach(); }
+Condition::~Condition() {
+  detach();
+}
 
 void Condition::detach() {
   for (std::size_t i = 0; i < children_.size(); ++i) {
@@ -59,7 +61,11 @@ Event make(Condition::Mode mode, std::vector<Event> events) {
 }
 }  // namespace
 
-Event any_of(std::vector<Event> events) { return make(Condition::Mode::any, std::move(events)); }
-Event all_of(std::vector<Event> events) { return make(Condition::Mode::all, std::move(events)); }
+Event any_of(std::vector<Event> events) {
+  return make(Condition::Mode::any, std::move(events));
+}
+Event all_of(std::vector<Event> events) {
+  return make(Condition::Mode::all, std::move(events));
+}
 
 }  // namespace cropline::engine

@@ -1,8 +1,8 @@
 #pragma once
 
 #include <cstddef>
-#include <type_traits>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include "engine/Event.hpp"
@@ -46,13 +46,13 @@ Event any_of(std::vector<Event> events);
 Event all_of(std::vector<Event> events);
 
 template <class... Events>
-  requires(sizeof...(Events) > 0 && (std::is_convertible_v<Events, Event> && ...))
-Event any_of(const Events&... events) {
+requires(sizeof...(Events) > 0 && (std::is_convertible_v<Events, Event> && ...)) Event
+    any_of(const Events&... events) {
   return any_of(std::vector<Event>{Event(events)...});
 }
 template <class... Events>
-  requires(sizeof...(Events) > 0 && (std::is_convertible_v<Events, Event> && ...))
-Event all_of(const Events&... events) {
+requires(sizeof...(Events) > 0 && (std::is_convertible_v<Events, Event> && ...)) Event
+    all_of(const Events&... events) {
   return all_of(std::vector<Event>{Event(events)...});
 }
 

@@ -10,8 +10,8 @@ Container::Container(Simulation& sim, std::string name, double capacity, double 
     throw SimulationError(fmt::format("container '{}' needs a positive capacity", name_));
   }
   if (initial < 0 || initial > capacity_) {
-    throw SimulationError(fmt::format("container '{}': initial level {} outside [0, {}]", name_,
-                                      initial, capacity_));
+    throw SimulationError(
+        fmt::format("container '{}': initial level {} outside [0, {}]", name_, initial, capacity_));
   }
 }
 

@@ -62,7 +62,7 @@ class DaryHeap final : public EventList {
   std::size_t capacity() const { return heap_.capacity(); }
 
  private:
-  static constexpr std::string_view kName = D == 2 ? "binary heap"
+  static constexpr std::string_view kName = D == 2   ? "binary heap"
                                             : D == 4 ? "4-ary heap"
                                                      : "d-ary heap";
   std::vector<EventEntry> heap_;

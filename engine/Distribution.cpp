@@ -14,15 +14,21 @@ namespace {
 
 const boost::math::normal_distribution<double> kStd(0.0, 1.0);
 
-double phi(double z) { return std::isinf(z) ? 0.0 : boost::math::pdf(kStd, z); }
+double phi(double z) {
+  return std::isinf(z) ? 0.0 : boost::math::pdf(kStd, z);
+}
 double cdf(double z) {
   if (z == -Distribution::inf) return 0.0;
   if (z == Distribution::inf) return 1.0;
   return boost::math::cdf(kStd, z);
 }
-double z_phi(double z) { return std::isinf(z) ? 0.0 : z * phi(z); }
+double z_phi(double z) {
+  return std::isinf(z) ? 0.0 : z * phi(z);
+}
 
-[[noreturn]] void bad(const std::string& what) { throw std::invalid_argument(what); }
+[[noreturn]] void bad(const std::string& what) {
+  throw std::invalid_argument(what);
+}
 
 void check_bounds(const char* kind, double lo, double hi) {
   if (std::isnan(lo) || std::isnan(hi) || !(lo < hi)) {
@@ -169,109 +175,106 @@ double Distribution::sample(RandomStream& rng) const {
 }
 
 double Distribution::mean() const {
-  return std::visit(
-      Overload{
-          [](const Constant& d) { return d.v; },
-          [](const Uniform& d) { return 0.5 * (d.lo + d.hi); },
-          [](const Exponential& d) { return d.mean; },
-          [](const Normal& d) {
-            const double a = (d.lo - d.mean) / d.sd, b = (d.hi - d.mean) / d.sd;
-            return d.mean + d.sd * (phi(a) - phi(b)) / (d.p_hi - d.p_lo);
-          },
-          [](const LogNormal& d) {
-            const double a = d.lo == 0 ? -inf : (std::log(d.lo) - d.mu) / d.sigma;
-            const double b = d.hi == inf ? inf : (std::log(d.hi) - d.mu) / d.sigma;
-            return std::exp(d.mu + 0.5 * d.sigma * d.sigma) *
-                   (cdf(b - d.sigma) - cdf(a - d.sigma)) / (d.p_hi - d.p_lo);
-          },
-          [](const Triangular& d) { return (d.lo + d.mode + d.hi) / 3.0; },
-          [](const Weibull& d) { return d.scale * std::tgamma(1.0 + 1.0 / d.shape); },
-          [](const Empirical& d) {
-            double m = 0, prev = 0;
-            for (std::size_t i = 0; i < d.values.size(); ++i) {
-              m += d.values[i] * (d.cumulative[i] - prev);
-              prev = d.cumulative[i];
-            }
-            return m;
-          },
-          [](const Bernoulli& d) { return d.p; },
-      },
-      kind_);
+  return std::visit(Overload{
+                        [](const Constant& d) { return d.v; },
+                        [](const Uniform& d) { return 0.5 * (d.lo + d.hi); },
+                        [](const Exponential& d) { return d.mean; },
+                        [](const Normal& d) {
+                          const double a = (d.lo - d.mean) / d.sd, b = (d.hi - d.mean) / d.sd;
+                          return d.mean + d.sd * (phi(a) - phi(b)) / (d.p_hi - d.p_lo);
+                        },
+                        [](const LogNormal& d) {
+                          const double a = d.lo == 0 ? -inf : (std::log(d.lo) - d.mu) / d.sigma;
+                          const double b = d.hi == inf ? inf : (std::log(d.hi) - d.mu) / d.sigma;
+                          return std::exp(d.mu + 0.5 * d.sigma * d.sigma) *
+                                 (cdf(b - d.sigma) - cdf(a - d.sigma)) / (d.p_hi - d.p_lo);
+                        },
+                        [](const Triangular& d) { return (d.lo + d.mode + d.hi) / 3.0; },
+                        [](const Weibull& d) { return d.scale * std::tgamma(1.0 + 1.0 / d.shape); },
+                        [](const Empirical& d) {
+                          double m = 0, prev = 0;
+                          for (std::size_t i = 0; i < d.values.size(); ++i) {
+                            m += d.values[i] * (d.cumulative[i] - prev);
+                            prev = d.cumulative[i];
+                          }
+                          return m;
+                        },
+                        [](const Bernoulli& d) { return d.p; },
+                    },
+                    kind_);
 }
 
 double Distribution::variance() const {
+  return std::visit(Overload{
+                        [](const Constant&) { return 0.0; },
+                        [](const Uniform& d) { return (d.hi - d.lo) * (d.hi - d.lo) / 12.0; },
+                        [](const Exponential& d) { return d.mean * d.mean; },
+                        [](const Normal& d) {
+                          const double a = (d.lo - d.mean) / d.sd, b = (d.hi - d.mean) / d.sd;
+                          const double z = d.p_hi - d.p_lo, r = (phi(a) - phi(b)) / z;
+                          return d.sd * d.sd * (1.0 + (z_phi(a) - z_phi(b)) / z - r * r);
+                        },
+                        [this](const LogNormal& d) {
+                          const double a = d.lo == 0 ? -inf : (std::log(d.lo) - d.mu) / d.sigma;
+                          const double b = d.hi == inf ? inf : (std::log(d.hi) - d.mu) / d.sigma;
+                          const double m2 = std::exp(2 * d.mu + 2 * d.sigma * d.sigma) *
+                                            (cdf(b - 2 * d.sigma) - cdf(a - 2 * d.sigma)) /
+                                            (d.p_hi - d.p_lo);
+                          const double m = mean();
+                          return m2 - m * m;
+                        },
+                        [](const Triangular& d) {
+                          const double a = d.lo, b = d.hi, c = d.mode;
+                          return (a * a + b * b + c * c - a * b - a * c - b * c) / 18.0;
+                        },
+                        [](const Weibull& d) {
+                          const double g1 = std::tgamma(1.0 + 1.0 / d.shape);
+                          return d.scale * d.scale * (std::tgamma(1.0 + 2.0 / d.shape) - g1 * g1);
+                        },
+                        [this](const Empirical& d) {
+                          double m2 = 0, prev = 0;
+                          for (std::size_t i = 0; i < d.values.size(); ++i) {
+                            m2 += d.values[i] * d.values[i] * (d.cumulative[i] - prev);
+                            prev = d.cumulative[i];
+                          }
+                          const double m = mean();
+                          return m2 - m * m;
+                        },
+                        [](const Bernoulli& d) { return d.p * (1 - d.p); },
+                    },
+                    kind_);
+}
+
+double Distribution::min() const {
   return std::visit(
       Overload{
-          [](const Constant&) { return 0.0; },
-          [](const Uniform& d) { return (d.hi - d.lo) * (d.hi - d.lo) / 12.0; },
-          [](const Exponential& d) { return d.mean * d.mean; },
-          [](const Normal& d) {
-            const double a = (d.lo - d.mean) / d.sd, b = (d.hi - d.mean) / d.sd;
-            const double z = d.p_hi - d.p_lo, r = (phi(a) - phi(b)) / z;
-            return d.sd * d.sd * (1.0 + (z_phi(a) - z_phi(b)) / z - r * r);
-          },
-          [this](const LogNormal& d) {
-            const double a = d.lo == 0 ? -inf : (std::log(d.lo) - d.mu) / d.sigma;
-            const double b = d.hi == inf ? inf : (std::log(d.hi) - d.mu) / d.sigma;
-            const double m2 = std::exp(2 * d.mu + 2 * d.sigma * d.sigma) *
-                              (cdf(b - 2 * d.sigma) - cdf(a - 2 * d.sigma)) / (d.p_hi - d.p_lo);
-            const double m = mean();
-            return m2 - m * m;
-          },
-          [](const Triangular& d) {
-            const double a = d.lo, b = d.hi, c = d.mode;
-            return (a * a + b * b + c * c - a * b - a * c - b * c) / 18.0;
-          },
-          [](const Weibull& d) {
-            const double g1 = std::tgamma(1.0 + 1.0 / d.shape);
-            return d.scale * d.scale * (std::tgamma(1.0 + 2.0 / d.shape) - g1 * g1);
-          },
-          [this](const Empirical& d) {
-            double m2 = 0, prev = 0;
-            for (std::size_t i = 0; i < d.values.size(); ++i) {
-              m2 += d.values[i] * d.values[i] * (d.cumulative[i] - prev);
-              prev = d.cumulative[i];
-            }
-            const double m = mean();
-            return m2 - m * m;
-          },
-          [](const Bernoulli& d) { return d.p * (1 - d.p); },
+          [](const Constant& d) { return d.v; },
+          [](const Uniform& d) { return d.lo; },
+          [](const Exponential&) { return 0.0; },
+          [](const Normal& d) { return d.lo; },
+          [](const LogNormal& d) { return d.lo; },
+          [](const Triangular& d) { return d.lo; },
+          [](const Weibull&) { return 0.0; },
+          [](const Empirical& d) { return *std::min_element(d.values.begin(), d.values.end()); },
+          [](const Bernoulli&) { return 0.0; },
       },
       kind_);
 }
 
-double Distribution::min() const {
-  return std::visit(Overload{
-                        [](const Constant& d) { return d.v; },
-                        [](const Uniform& d) { return d.lo; },
-                        [](const Exponential&) { return 0.0; },
-                        [](const Normal& d) { return d.lo; },
-                        [](const LogNormal& d) { return d.lo; },
-                        [](const Triangular& d) { return d.lo; },
-                        [](const Weibull&) { return 0.0; },
-                        [](const Empirical& d) {
-                          return *std::min_element(d.values.begin(), d.values.end());
-                        },
-                        [](const Bernoulli&) { return 0.0; },
-                    },
-                    kind_);
-}
-
 double Distribution::max() const {
-  return std::visit(Overload{
-                        [](const Constant& d) { return d.v; },
-                        [](const Uniform& d) { return d.hi; },
-                        [](const Exponential&) { return inf; },
-                        [](const Normal& d) { return d.hi; },
-                        [](const LogNormal& d) { return d.hi; },
-                        [](const Triangular& d) { return d.hi; },
-                        [](const Weibull&) { return inf; },
-                        [](const Empirical& d) {
-                          return *std::max_element(d.values.begin(), d.values.end());
-                        },
-                        [](const Bernoulli&) { return 1.0; },
-                    },
-                    kind_);
+  return std::visit(
+      Overload{
+          [](const Constant& d) { return d.v; },
+          [](const Uniform& d) { return d.hi; },
+          [](const Exponential&) { return inf; },
+          [](const Normal& d) { return d.hi; },
+          [](const LogNormal& d) { return d.hi; },
+          [](const Triangular& d) { return d.hi; },
+          [](const Weibull&) { return inf; },
+          [](const Empirical& d) { return *std::max_element(d.values.begin(), d.values.end()); },
+          [](const Bernoulli&) { return 1.0; },
+      },
+      kind_);
 }
 
 std::string Distribution::describe() const {

@@ -6,7 +6,8 @@ namespace cropline::engine {
 
 void EventState::ensure_pending(const char* action) const {
   if (status_ != Status::pending) {
-    throw SimulationError(fmt::format("cannot {} an event that has already been triggered", action));
+    throw SimulationError(
+        fmt::format("cannot {} an event that has already been triggered", action));
   }
 }
 

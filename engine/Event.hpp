@@ -76,6 +76,8 @@ class Event::Awaiter : public EventWaiter {
   bool interrupted_ = false;
 };
 
-inline Event::Awaiter Event::operator co_await() const { return Awaiter(*this); }
+inline Event::Awaiter Event::operator co_await() const {
+  return Awaiter(*this);
+}
 
 }  // namespace cropline::engine

@@ -39,7 +39,9 @@ Lists& lists() {
   return instance;
 }
 
-std::size_t size_class(std::size_t bytes) { return (bytes + kGranule - 1) / kGranule - 1; }
+std::size_t size_class(std::size_t bytes) {
+  return (bytes + kGranule - 1) / kGranule - 1;
+}
 
 }  // namespace
 

@@ -152,6 +152,8 @@ class [[nodiscard]] Process {
   promise_type* p_ = nullptr;
 };
 
-inline Process detail::ProcessPromise::get_return_object() noexcept { return Process(this); }
+inline Process detail::ProcessPromise::get_return_object() noexcept {
+  return Process(this);
+}
 
 }  // namespace cropline::engine

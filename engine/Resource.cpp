@@ -4,8 +4,7 @@
 
 namespace cropline::engine {
 
-Resource::Resource(Simulation& sim, std::string name, std::size_t capacity,
-                   Discipline discipline)
+Resource::Resource(Simulation& sim, std::string name, std::size_t capacity, Discipline discipline)
     : sim_(sim), name_(std::move(name)), capacity_(capacity), discipline_(discipline) {
   if (capacity_ == 0) {
     throw SimulationError(fmt::format("resource '{}' needs a capacity of at least 1", name_));

@@ -49,7 +49,9 @@ void Simulation::check_delay(Time d) {
   if (d < Time::zero()) throw SimulationError(fmt::format("negative delay {}", d));
 }
 
-Event Simulation::event() { return Event(new EventState(*this)); }
+Event Simulation::event() {
+  return Event(new EventState(*this));
+}
 
 Event Simulation::timeout(Time d, int prio) {
   check_delay(d);
@@ -76,7 +78,9 @@ void Simulation::start(const Process& process, std::string name) {
   wake(*p, now(), priority::urgent);
 }
 
-void Simulation::run() { run_until(Time::max()); }
+void Simulation::run() {
+  run_until(Time::max());
+}
 
 void Simulation::run_until(Time end) {
   const std::int64_t end_ticks = end.ticks();
@@ -156,7 +160,8 @@ void Simulation::interrupt(detail::ProcessPromise& p, std::any cause) {
   const std::string who = p.name_.empty() ? std::string("unnamed") : "'" + p.name_ + "'";
   switch (p.state_) {
     case detail::ProcessState::created:
-      throw SimulationError(fmt::format("cannot interrupt process {}: it has not been started", who));
+      throw SimulationError(
+          fmt::format("cannot interrupt process {}: it has not been started", who));
     case detail::ProcessState::finished:
       throw SimulationError(fmt::format("cannot interrupt process {}: it has finished", who));
     case detail::ProcessState::running:

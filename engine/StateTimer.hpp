@@ -17,7 +17,10 @@ namespace cropline::engine {
 class StateTimer {
  public:
   StateTimer(std::vector<std::string> names, std::size_t initial, Time start = Time::zero())
-      : names_(std::move(names)), totals_(names_.size()), state_(initial), since_(start),
+      : names_(std::move(names)),
+        totals_(names_.size()),
+        state_(initial),
+        since_(start),
         start_(start) {
     check(initial);
   }

@@ -19,17 +19,15 @@ namespace cropline::engine {
 // is full, which is how a machine is blocked after service; `T x = co_await store.get()` waits
 // while it is empty, which is how a machine starves. Waiting putters and getters are served
 // in the order they arrived; an item put while a getter waits goes straight to that getter.
+// Capacity 0 is a rendezvous: a put completes only when a getter takes the item, which is a
+// machine handing its part straight to the next one, with no buffer between them.
 template <class T>
 class Store {
  public:
   static constexpr std::size_t unbounded = std::numeric_limits<std::size_t>::max();
 
   Store(Simulation& sim, std::string name, std::size_t capacity = unbounded)
-      : sim_(sim), name_(std::move(name)), capacity_(capacity) {
-    if (capacity_ == 0) {
-      throw SimulationError(fmt::format("store '{}' needs a capacity of at least 1", name_));
-    }
-  }
+      : sim_(sim), name_(std::move(name)), capacity_(capacity) {}
   Store(const Store&) = delete;
   Store& operator=(const Store&) = delete;
 
@@ -124,7 +122,13 @@ class Store {
 
     bool await_ready() {
       Store& s = this->store_;
-      if (s.items_.empty()) return false;
+      if (s.items_.empty()) {
+        PutAwaiter* p = s.capacity_ == 0 ? s.putters_.pop_front() : nullptr;
+        if (p == nullptr) return false;
+        item_.emplace(std::move(p->item_));
+        p->hand_over();
+        return true;
+      }
       item_.emplace(std::move(s.items_.front()));
       s.items_.pop_front();
       if (PutAwaiter* p = s.putters_.pop_front()) {

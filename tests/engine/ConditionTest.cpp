@@ -1,10 +1,9 @@
-#include "engine/Condition.hpp"
-
 #include <stdexcept>
 #include <string>
 
 #include <gtest/gtest.h>
 
+#include "engine/Condition.hpp"
 #include "engine/Simulation.hpp"
 
 namespace cropline::engine {

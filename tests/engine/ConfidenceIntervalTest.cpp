@@ -1,10 +1,9 @@
-#include "engine/ConfidenceInterval.hpp"
-
 #include <cmath>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "engine/ConfidenceInterval.hpp"
 #include "engine/RandomStream.hpp"
 
 namespace cropline::engine {

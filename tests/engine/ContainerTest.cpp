@@ -1,9 +1,8 @@
-#include "engine/Container.hpp"
-
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "engine/Container.hpp"
 #include "engine/Simulation.hpp"
 
 namespace cropline::engine {

@@ -1,5 +1,3 @@
-#include "engine/Distribution.hpp"
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -7,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/Distribution.hpp"
 #include "engine/Tally.hpp"
 
 namespace cropline::engine {
@@ -60,10 +59,10 @@ TEST(Distribution, ClosedFormMoments) {
 
 TEST(Distribution, EveryKindUsesExactlyOneUniformPerDraw) {
   const std::vector<Distribution> kinds = {
-      Distribution::constant(1),          Distribution::uniform(0, 1),
-      Distribution::exponential(1),       Distribution::normal(0, 1, -1, 1),
-      Distribution::lognormal(0, 1),      Distribution::triangular(0, 1, 2),
-      Distribution::weibull(2, 1),        Distribution::empirical({1, 2}, {1, 1}),
+      Distribution::constant(1),     Distribution::uniform(0, 1),
+      Distribution::exponential(1),  Distribution::normal(0, 1, -1, 1),
+      Distribution::lognormal(0, 1), Distribution::triangular(0, 1, 2),
+      Distribution::weibull(2, 1),   Distribution::empirical({1, 2}, {1, 1}),
       Distribution::bernoulli(0.5)};
   for (const Distribution& d : kinds) {
     RandomStream a(5, 0, "s"), b(5, 0, "s");
@@ -90,7 +89,9 @@ TEST(Distribution, BadParametersAreRefusedWithTheValue) {
             "triangular needs lo <= mode <= hi and lo < hi, got (3, 1, 2)");
   EXPECT_EQ(message([] { Distribution::bernoulli(1.5); }),
             "bernoulli probability must lie in [0, 1], got 1.5");
-  EXPECT_EQ(message([] { Distribution::empirical({1, 2}, {1}); }),
+  EXPECT_EQ(message([] {
+              Distribution::empirical({1, 2}, {1});
+            }),
             "empirical needs as many weights as values, got 2 values and 1 weights");
   EXPECT_EQ(message([] { Distribution::weibull(0, 1); }),
             "weibull needs a positive shape and scale, got shape 0 scale 1");

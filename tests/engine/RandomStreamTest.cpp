@@ -1,10 +1,10 @@
-#include "engine/RandomStream.hpp"
-
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "engine/RandomStream.hpp"
 
 namespace cropline::engine {
 namespace {

@@ -1,10 +1,9 @@
-#include "engine/Resource.hpp"
-
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "engine/Resource.hpp"
 #include "engine/Simulation.hpp"
 
 namespace cropline::engine {

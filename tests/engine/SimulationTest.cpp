@@ -1,13 +1,12 @@
-#include "engine/Simulation.hpp"
-
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "tests/engine/SortedVectorList.hpp"
 #include <gtest/gtest.h>
 
-#include "tests/engine/SortedVectorList.hpp"
+#include "engine/Simulation.hpp"
 
 namespace cropline::engine {
 namespace {
@@ -39,9 +38,12 @@ TEST(Simulation, PriorityBreaksTiesBeforeSequence) {
   Simulation sim;
   std::string seen;
   sim.schedule(1_s, [&] { seen += 'n'; });
-  sim.schedule(1_s, [&] { seen += 'l'; }, priority::late);
-  sim.schedule(1_s, [&] { seen += 'u'; }, priority::urgent);
-  sim.schedule(0.5_s, [&] { seen += 'e'; }, priority::late);
+  sim.schedule(
+      1_s, [&] { seen += 'l'; }, priority::late);
+  sim.schedule(
+      1_s, [&] { seen += 'u'; }, priority::urgent);
+  sim.schedule(
+      0.5_s, [&] { seen += 'e'; }, priority::late);
   sim.run();
   EXPECT_EQ(seen, "eunl");
 }
@@ -120,7 +122,8 @@ TEST(Simulation, AnyEventListGivesTheSameOrder) {
     Simulation sim(1, 0, std::move(list));
     std::vector<int> seen;
     for (int i = 0; i < 50; ++i) {
-      sim.schedule(Time::seconds((i * 7) % 5), [&, i] { seen.push_back(i); }, (i % 3) - 1);
+      sim.schedule(
+          Time::seconds((i * 7) % 5), [&, i] { seen.push_back(i); }, (i % 3) - 1);
     }
     sim.run();
     return seen;

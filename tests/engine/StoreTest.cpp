@@ -1,5 +1,3 @@
-#include "engine/Store.hpp"
-
 #include <memory>
 #include <string>
 #include <vector>
@@ -7,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/Interrupt.hpp"
+#include "engine/Store.hpp"
 
 namespace cropline::engine {
 namespace {
@@ -34,9 +33,9 @@ TEST(Store, PutWaitsWhileFullGetWaitsWhileEmpty) {
   sim.start(producer());
   sim.start(consumer());
   sim.run();
-  EXPECT_EQ(log, (std::vector<std::string>{"put 0 @0 s", "put 1 @0 s", "got 0 @5 s", "put 2 @5 s",
-                                           "got 1 @6 s", "put 3 @6 s", "got 2 @7 s",
-                                           "got 3 @8 s"}));
+  EXPECT_EQ(log,
+            (std::vector<std::string>{"put 0 @0 s", "put 1 @0 s", "got 0 @5 s", "put 2 @5 s",
+                                      "got 1 @6 s", "put 3 @6 s", "got 2 @7 s", "got 3 @8 s"}));
 }
 
 TEST(Store, ItemsGoStraightToAWaitingGetter) {
@@ -90,7 +89,7 @@ TEST(Store, InterruptedPutterLeavesTheQueueAndKeepsOrder) {
   EXPECT_EQ(got, (std::vector<int>{0, 2}));
 }
 
-TEST(Store, UnboundedByDefaultAndZeroCapacityRefused) {
+TEST(Store, UnboundedByDefault) {
   Simulation sim;
   Store<int> s(sim, "sink");
   auto producer = [&]() -> Process {
@@ -100,12 +99,31 @@ TEST(Store, UnboundedByDefaultAndZeroCapacityRefused) {
   sim.run();
   EXPECT_EQ(s.size(), 1000u);
   EXPECT_EQ(sim.now(), 0_s);
-  try {
-    Store<int> z(sim, "zero", 0);
-    FAIL();
-  } catch (const SimulationError& e) {
-    EXPECT_STREQ(e.what(), "store 'zero' needs a capacity of at least 1");
-  }
+}
+
+TEST(Store, CapacityZeroHandsOverDirectly) {
+  Simulation sim;
+  Store<int> handover(sim, "handover", 0);
+  std::vector<std::string> log;
+  auto giver = [&]() -> Process {
+    for (int i = 0; i < 2; ++i) {
+      co_await handover.put(i);
+      log.push_back("given " + std::to_string(i) + " @" + sim.now().to_string());
+    }
+  };
+  auto taker = [&]() -> Process {
+    for (int i = 0; i < 2; ++i) {
+      co_await sim.delay(3_s);
+      const int v = co_await handover.get();
+      log.push_back("taken " + std::to_string(v) + " @" + sim.now().to_string());
+    }
+  };
+  sim.start(giver());
+  sim.start(taker());
+  sim.run();
+  EXPECT_EQ(log, (std::vector<std::string>{"taken 0 @3 s", "given 0 @3 s", "taken 1 @6 s",
+                                           "given 1 @6 s"}));
+  EXPECT_EQ(handover.size(), 0u);
 }
 
 TEST(Store, DestroyingTheSimulationWithBlockedPuttersAndGetters) {

@@ -1,6 +1,6 @@
-#include "engine/Time.hpp"
-
 #include <gtest/gtest.h>
+
+#include "engine/Time.hpp"
 
 namespace cropline::engine {
 namespace {

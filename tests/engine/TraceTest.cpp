@@ -1,8 +1,7 @@
-#include "engine/Trace.hpp"
-
 #include <gtest/gtest.h>
 
 #include "engine/Simulation.hpp"
+#include "engine/Trace.hpp"
 
 namespace cropline::engine {
 namespace {
