@@ -44,6 +44,7 @@ add_library(pcg INTERFACE)
 target_include_directories(pcg SYSTEM INTERFACE ${PCG_INCLUDE_DIR})
 
 add_subdirectory(engine)
+add_subdirectory(models)
 add_subdirectory(cli)
 
 if(CROPLINE_TESTS)

@@ -1,0 +1,125 @@
+#include "models/analysis/MarkovLine.hpp"
+
+#include <map>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+#include <fmt/format.h>
+
+namespace cropline::models {
+namespace {
+
+enum Status : std::size_t { kStarved = 0, kBusy = 1, kBlocked = 2 };
+
+struct State {
+  std::vector<std::size_t> status;  // per station
+  std::vector<std::size_t> level;   // per buffer
+  bool operator<(const State& o) const {
+    return status < o.status || (status == o.status && level < o.level);
+  }
+};
+
+// Moves parts as far as they go at one instant: a blocked station hands its part to an idle
+// successor or into a buffer with room; a starved station takes from its buffer, or straight
+// from a blocked predecessor when there is no buffer between them.
+void settle(State& s, const std::vector<std::size_t>& cap) {
+  const std::size_t n = s.status.size();
+  for (bool moved = true; moved;) {
+    moved = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (s.status[i] == kBlocked && i + 1 < n) {
+        if (s.status[i + 1] == kStarved && s.level[i] == 0) {
+          s.status[i + 1] = kBusy;
+          s.status[i] = kStarved;
+          moved = true;
+        } else if (s.level[i] < cap[i]) {
+          ++s.level[i];
+          s.status[i] = kStarved;
+          moved = true;
+        }
+      }
+      if (s.status[i] == kStarved) {
+        if (i == 0) {
+          s.status[i] = kBusy;
+          moved = true;
+        } else if (s.level[i - 1] > 0) {
+          --s.level[i - 1];
+          s.status[i] = kBusy;
+          moved = true;
+        } else if (s.status[i - 1] == kBlocked) {
+          s.status[i - 1] = kStarved;
+          s.status[i] = kBusy;
+          moved = true;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+MarkovLine::MarkovLine(std::vector<double> rates, std::vector<std::size_t> buffers)
+    : rates_(std::move(rates)), buffers_(std::move(buffers)) {
+  const std::size_t n = rates_.size();
+  if (n == 0) throw std::invalid_argument("a line needs at least one station");
+  if (buffers_.size() + 1 != n) {
+    throw std::invalid_argument(
+        fmt::format("{} stations need {} buffers between them, got {}", n, n - 1, buffers_.size()));
+  }
+  for (const double r : rates_) {
+    if (!(r > 0))
+      throw std::invalid_argument(fmt::format("station rate must be positive, got {}", r));
+  }
+
+  std::map<State, std::size_t> index;
+  std::vector<State> states;
+  std::vector<std::tuple<std::size_t, std::size_t, double>> arcs;
+  State start{std::vector<std::size_t>(n, kStarved), std::vector<std::size_t>(n - 1, 0)};
+  settle(start, buffers_);
+  index.emplace(start, 0);
+  states.push_back(start);
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (states[k].status[i] != kBusy) continue;
+      State next = states[k];
+      next.status[i] = i + 1 == n ? kStarved : kBlocked;
+      settle(next, buffers_);
+      auto [it, fresh] = index.emplace(next, states.size());
+      if (fresh) states.push_back(next);
+      arcs.emplace_back(k, it->second, rates_[i]);
+    }
+  }
+  states_ = states.size();
+  const auto m = static_cast<Eigen::Index>(states_);
+  if (states_ > 20000) {
+    throw std::invalid_argument(
+        fmt::format("the line has {} states, too many for an exact solution", states_));
+  }
+
+  // Balance: Q^T pi = 0 with the last equation replaced by sum(pi) = 1.
+  Eigen::MatrixXd qt = Eigen::MatrixXd::Zero(m, m);
+  for (const auto& [from, to, rate] : arcs) {
+    const auto f = static_cast<Eigen::Index>(from), t = static_cast<Eigen::Index>(to);
+    qt(t, f) += rate;
+    qt(f, f) -= rate;
+  }
+  qt.row(m - 1).setOnes();
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m);
+  rhs(m - 1) = 1.0;
+  const Eigen::VectorXd pi = qt.fullPivLu().solve(rhs);
+
+  busy_.assign(n, 0);
+  blocked_.assign(n, 0);
+  starved_.assign(n, 0);
+  for (std::size_t k = 0; k < states_; ++k) {
+    const double p = pi(static_cast<Eigen::Index>(k));
+    for (std::size_t i = 0; i < n; ++i) {
+      (states[k].status[i] == kBusy      ? busy_
+       : states[k].status[i] == kBlocked ? blocked_
+                                         : starved_)[i] += p;
+    }
+  }
+  throughput_ = rates_.back() * busy_.back();
+}
+
+}  // namespace cropline::models

@@ -1,0 +1,22 @@
+#pragma once
+
+#include "engine/Distribution.hpp"
+
+namespace cropline::models {
+
+// Failures of one machine. Time to failure counts working time (operation-dependent: the
+// failure clock runs only while the machine is busy) or calendar time (time-dependent: it runs
+// always, and a failure interrupts whatever the machine is doing). The next time to failure
+// counts from the end of the repair. A part interrupted by a failure resumes where it was,
+// restarts from the beginning, or is scrapped.
+struct BreakdownSpec {
+  enum class Clock { working, calendar };
+  enum class AfterRepair { resume, restart, scrap };
+
+  engine::Distribution time_to_failure;
+  engine::Distribution time_to_repair;
+  Clock clock = Clock::working;
+  AfterRepair after_repair = AfterRepair::resume;
+};
+
+}  // namespace cropline::models

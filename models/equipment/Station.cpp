@@ -1,0 +1,174 @@
+#include "models/equipment/Station.hpp"
+
+#include <fmt/format.h>
+
+#include "engine/Interrupt.hpp"
+#include "models/equipment/MachineState.hpp"
+
+namespace cropline::models {
+namespace {
+
+using engine::Time;
+
+// What a calendar-time breakdown tells the server it interrupts.
+struct Breakdown {
+  Time repair;
+};
+
+}  // namespace
+
+Station::Station(engine::Simulation& sim, Spec spec, FlowStats& flow)
+    : sim_(sim), spec_(std::move(spec)), flow_(flow) {
+  if (spec_.servers == 0) {
+    throw std::invalid_argument(fmt::format("station '{}' needs at least one server", spec_.name));
+  }
+  servers_.reserve(spec_.servers);
+  for (std::size_t k = 0; k < spec_.servers; ++k) {
+    const std::string tag = spec_.servers == 1 ? spec_.name : fmt::format("{}#{}", spec_.name, k);
+    servers_.push_back(
+        Server{engine::StateTimer(machine_state_names(), MachineState::starved, sim.now()),
+               sim.random_stream(tag),
+               sim.random_stream(tag + "/failures"),
+               0.0,
+               {},
+               {}});
+  }
+}
+
+void Station::start() {
+  for (Server& s : servers_) {
+    if (spec_.breakdowns && spec_.breakdowns->clock == BreakdownSpec::Clock::working) {
+      s.working_to_failure = spec_.breakdowns->time_to_failure.sample(s.failure_rng);
+    }
+    s.process = serve(s);
+    sim_.start(s.process, spec_.name);
+    if (spec_.breakdowns && spec_.breakdowns->clock == BreakdownSpec::Clock::calendar) {
+      s.breakdowns = calendar_failures(s);
+      sim_.start(s.breakdowns, spec_.name + "/breakdowns");
+    }
+  }
+}
+
+std::vector<double> Station::state_shares(Time now) const {
+  std::vector<double> shares(kMachineStateNames.size(), 0.0);
+  for (const Server& s : servers_) {
+    for (std::size_t i = 0; i < shares.size(); ++i) shares[i] += s.states.share(i, now);
+  }
+  for (double& x : shares) x /= static_cast<double>(servers_.size());
+  return shares;
+}
+
+void Station::reset(Time now) {
+  for (Server& s : servers_) s.states.reset(now);
+  completed_.reset();
+  failures_.reset();
+}
+
+engine::Process Station::calendar_failures(Server& s) {
+  const BreakdownSpec& b = *spec_.breakdowns;
+  for (;;) {
+    co_await sim_.delay(b.time_to_failure.sample_time(s.failure_rng));
+    const Time repair_time = b.time_to_repair.sample_time(s.failure_rng);
+    s.process.interrupt(Breakdown{repair_time});
+    co_await sim_.delay(repair_time);  // the next time to failure counts from the repair's end
+  }
+}
+
+engine::Process Station::repair(Server& s, Time duration) {
+  failures_.add();
+  s.states.set(sim_.now(), MachineState::failed);
+  co_await sim_.delay(duration);
+}
+
+engine::Process Station::work_with_failures(Server& s, Time work, bool& scrapped) {
+  const BreakdownSpec& b = *spec_.breakdowns;
+  const Time full = work;
+  while (work > Time::zero()) {
+    const Time to_failure = Time::seconds(s.working_to_failure);
+    if (to_failure >= work) {
+      co_await sim_.delay(work);
+      s.working_to_failure -= work.to_seconds();
+      break;
+    }
+    co_await sim_.delay(to_failure);
+    work -= to_failure;
+    co_await repair(s, b.time_to_repair.sample_time(s.failure_rng));
+    s.working_to_failure = b.time_to_failure.sample(s.failure_rng);
+    if (b.after_repair == BreakdownSpec::AfterRepair::scrap) {
+      scrapped = true;
+      co_return;
+    }
+    if (b.after_repair == BreakdownSpec::AfterRepair::restart) work = full;
+    s.states.set(sim_.now(), MachineState::busy);
+  }
+}
+
+engine::Process Station::serve(Server& s) {
+  const bool calendar =
+      spec_.breakdowns && spec_.breakdowns->clock == BreakdownSpec::Clock::calendar;
+  for (;;) {
+    // Starved until a part comes; a breakdown meanwhile is repaired, then the wait goes on.
+    std::optional<Item> item;
+    while (!item) {
+      s.states.set(sim_.now(), MachineState::starved);
+      std::optional<Time> repair_for;
+      try {
+        item = co_await in_->get();
+      } catch (const engine::Interrupt& i) {
+        repair_for = i.cause_as<Breakdown>()->repair;
+      }
+      if (repair_for) co_await repair(s, *repair_for);
+    }
+
+    s.states.set(sim_.now(), MachineState::busy);
+    const Time full = spec_.process_time.sample_time(s.work_rng);
+    bool scrapped = false;
+    if (calendar) {
+      Time left = full;
+      while (left > Time::zero() && !scrapped) {
+        const Time began = sim_.now();
+        std::optional<Time> repair_for;
+        try {
+          co_await sim_.delay(left);
+          left = Time::zero();
+        } catch (const engine::Interrupt& i) {
+          repair_for = i.cause_as<Breakdown>()->repair;
+          left -= sim_.now() - began;
+        }
+        if (repair_for) {
+          co_await repair(s, *repair_for);
+          const auto after = spec_.breakdowns->after_repair;
+          if (after == BreakdownSpec::AfterRepair::scrap) scrapped = true;
+          if (after == BreakdownSpec::AfterRepair::restart) left = full;
+          s.states.set(sim_.now(), MachineState::busy);
+        }
+      }
+    } else if (spec_.breakdowns) {
+      co_await work_with_failures(s, full, scrapped);
+    } else {
+      co_await sim_.delay(full);
+    }
+
+    if (scrapped) {
+      flow_.scrapped.add();
+      flow_.wip.add(sim_.now(), -1);
+      continue;
+    }
+    completed_.add();
+
+    // Blocked until the output takes the part; a breakdown meanwhile is repaired first.
+    for (bool placed = false; !placed;) {
+      s.states.set(sim_.now(), MachineState::blocked);
+      std::optional<Time> repair_for;
+      try {
+        co_await out_->put(*item);
+        placed = true;
+      } catch (const engine::Interrupt& i) {
+        repair_for = i.cause_as<Breakdown>()->repair;
+      }
+      if (repair_for) co_await repair(s, *repair_for);
+    }
+  }
+}
+
+}  // namespace cropline::models

@@ -1,0 +1,73 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/Counter.hpp"
+#include "engine/Distribution.hpp"
+#include "engine/Simulation.hpp"
+#include "engine/StateTimer.hpp"
+#include "engine/Store.hpp"
+#include "models/equipment/BreakdownSpec.hpp"
+#include "models/equipment/FlowStats.hpp"
+#include "models/equipment/Item.hpp"
+
+namespace cropline::models {
+
+// A machine with `servers` identical parallel servers, each taking one part at a time from the
+// input, processing it for a time drawn from its distribution, and then waiting until the
+// output has room (blocking after service). Breakdowns, when given, hit each server apart.
+class Station {
+ public:
+  struct Spec {
+    std::string name;
+    engine::Distribution process_time = engine::Distribution::constant(1.0);
+    std::size_t servers = 1;
+    std::optional<BreakdownSpec> breakdowns;
+  };
+
+  Station(engine::Simulation& sim, Spec spec, FlowStats& flow);
+
+  void connect(engine::Store<Item>& in, engine::Store<Item>& out) {
+    in_ = &in;
+    out_ = &out;
+  }
+  void start();
+
+  const std::string& name() const { return spec_.name; }
+  const Spec& spec() const { return spec_; }
+  // Share of server time in each MachineState over the current window.
+  std::vector<double> state_shares(engine::Time now) const;
+  std::uint64_t completed() const { return completed_.value(); }
+  std::uint64_t failures() const { return failures_.value(); }
+  void reset(engine::Time now);
+
+ private:
+  struct Server {
+    engine::StateTimer states;
+    engine::RandomStream work_rng;
+    engine::RandomStream failure_rng;
+    double working_to_failure = 0;  // seconds of work left before the next failure
+    engine::Process process;
+    engine::Process breakdowns;
+  };
+
+  engine::Process serve(Server& s);
+  engine::Process calendar_failures(Server& s);
+  // Processes `work` seconds with failures counted in working time; false if scrapped.
+  engine::Process work_with_failures(Server& s, engine::Time work, bool& scrapped);
+  engine::Process repair(Server& s, engine::Time duration);
+
+  engine::Simulation& sim_;
+  Spec spec_;
+  FlowStats& flow_;
+  std::vector<Server> servers_;
+  engine::Store<Item>* in_ = nullptr;
+  engine::Store<Item>* out_ = nullptr;
+  engine::Counter completed_;
+  engine::Counter failures_;
+};
+
+}  // namespace cropline::models

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "engine/Simulation.hpp"
+#include "models/equipment/FlowStats.hpp"
+#include "models/line/LineGraph.hpp"
+#include "models/line/LineResult.hpp"
+#include "models/line/LineSpec.hpp"
+
+namespace cropline::models {
+
+// A line built from its spec inside one simulation: components created, wired along the
+// transfers and started. A buffer is a store; machines connected without a buffer between
+// them hand parts over directly (blocking after service, no room to wait).
+class Line {
+ public:
+  struct RunControl {
+    engine::Time warmup;
+    std::optional<engine::Time> horizon;  // length of the window after the warm-up
+    std::optional<std::uint64_t> items;   // or: items out after the warm-up
+  };
+
+  Line(engine::Simulation& sim, const LineSpec& spec);
+  ~Line();
+
+  LineResult run(const RunControl& control);
+
+ private:
+  struct Parts;
+  engine::Simulation& sim_;
+  LineGraph graph_;
+  FlowStats flow_;
+  std::unique_ptr<Parts> parts_;
+};
+
+}  // namespace cropline::models

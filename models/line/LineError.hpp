@@ -1,0 +1,26 @@
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace cropline::models {
+
+// A line that cannot run. Names the component or transfer at fault by its index in the
+// LineSpec, so that a scenario loader can point at the line of the file that declared it.
+class LineError : public std::invalid_argument {
+ public:
+  LineError(const std::string& what, std::optional<std::size_t> component,
+            std::optional<std::size_t> transfer)
+      : std::invalid_argument(what), component_(component), transfer_(transfer) {}
+
+  std::optional<std::size_t> component() const { return component_; }
+  std::optional<std::size_t> transfer() const { return transfer_; }
+
+ private:
+  std::optional<std::size_t> component_;
+  std::optional<std::size_t> transfer_;
+};
+
+}  // namespace cropline::models

@@ -1,0 +1,176 @@
+#include "models/line/LineGraph.hpp"
+
+#include <map>
+
+#include <boost/graph/breadth_first_search.hpp>
+#include <boost/graph/reverse_graph.hpp>
+#include <boost/graph/topological_sort.hpp>
+#include <fmt/format.h>
+
+#include "models/line/LineError.hpp"
+
+namespace cropline::models {
+namespace {
+
+enum Kind : std::size_t { source, buffer, station, sink };
+
+template <class G>
+std::vector<bool> reachable_from(const G& g, const std::vector<std::size_t>& starts) {
+  std::vector<bool> seen(boost::num_vertices(g), false);
+  std::vector<std::size_t> stack(starts);
+  for (const std::size_t s : starts) seen[s] = true;
+  while (!stack.empty()) {
+    const std::size_t v = stack.back();
+    stack.pop_back();
+    for (auto [it, end] = boost::adjacent_vertices(v, g); it != end; ++it) {
+      if (!seen[*it]) {
+        seen[*it] = true;
+        stack.push_back(*it);
+      }
+    }
+  }
+  return seen;
+}
+
+}  // namespace
+
+LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components.size()) {
+  const auto& comps = spec.components;
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < comps.size(); ++i) {
+    const std::string& name = LineSpec::name_of(comps[i]);
+    if (name.empty()) throw LineError(fmt::format("component {} has no name", i + 1), i, {});
+    if (!index.emplace(name, i).second) {
+      throw LineError(fmt::format("component '{}' is declared twice", name), i, {});
+    }
+  }
+  if (comps.empty()) throw LineError("the line has no components", {}, {});
+
+  for (std::size_t t = 0; t < spec.transfers.size(); ++t) {
+    const auto& tr = spec.transfers[t];
+    const auto from = index.find(tr.from), to = index.find(tr.to);
+    if (from == index.end()) {
+      throw LineError(fmt::format("transfer from unknown component '{}'", tr.from), {}, t);
+    }
+    if (to == index.end()) {
+      throw LineError(fmt::format("transfer to unknown component '{}'", tr.to), {}, t);
+    }
+    if (from->second == to->second) {
+      throw LineError(fmt::format("component '{}' transfers to itself", tr.from), {}, t);
+    }
+    const auto kind_from = comps[from->second].index(), kind_to = comps[to->second].index();
+    if (kind_from == sink) {
+      throw LineError(fmt::format("sink '{}' cannot pass items on", tr.from), {}, t);
+    }
+    if (kind_to == source) {
+      throw LineError(fmt::format("source '{}' cannot receive items", tr.to), {}, t);
+    }
+    if (kind_from == buffer && kind_to == buffer) {
+      throw LineError(
+          fmt::format("buffer '{}' feeds buffer '{}': put a machine between them", tr.from, tr.to),
+          {}, t);
+    }
+    if (kind_from == buffer && kind_to == sink) {
+      throw LineError(
+          fmt::format("buffer '{}' feeds sink '{}' directly: nothing would take items off it",
+                      tr.from, tr.to),
+          {}, t);
+    }
+    boost::add_edge(from->second, to->second, t, graph_);
+  }
+
+  std::vector<std::size_t> sources, sinks;
+  for (std::size_t i = 0; i < comps.size(); ++i) {
+    const std::string& name = LineSpec::name_of(comps[i]);
+    const auto outs = boost::out_degree(i, graph_), ins = boost::in_degree(i, graph_);
+    const Kind k = static_cast<Kind>(comps[i].index());
+    if (k == source) sources.push_back(i);
+    if (k == sink) sinks.push_back(i);
+    if (k != sink && outs == 0) {
+      throw LineError(
+          fmt::format("{} '{}' sends its items nowhere", LineSpec::kind_of(comps[i]), name), i, {});
+    }
+    if (k != sink && outs > 1) {
+      throw LineError(fmt::format("{} '{}' has {} transfers out; a component sends its items to "
+                                  "one place",
+                                  LineSpec::kind_of(comps[i]), name, outs),
+                      i, {});
+    }
+    if (k != source && ins == 0) {
+      throw LineError(fmt::format("{} '{}' receives no items", LineSpec::kind_of(comps[i]), name),
+                      i, {});
+    }
+    if (k == source) {
+      const auto& s = std::get<Source::Spec>(comps[i]);
+      const std::size_t next = boost::target(*boost::out_edges(i, graph_).first, graph_);
+      if (s.mode == Source::Mode::saturated && !s.limit && comps[next].index() == buffer &&
+          std::get<Buffer::Spec>(comps[next]).capacity == Buffer::unbounded) {
+        throw LineError(fmt::format("saturated source '{}' feeds unbounded buffer '{}', which "
+                                    "would fill without end",
+                                    name, LineSpec::name_of(comps[next])),
+                        i, {});
+      }
+    }
+  }
+  for (std::size_t i = 0; i < comps.size(); ++i) {
+    if (boost::in_degree(i, graph_) < 2) continue;
+    for (auto [it, end] = boost::in_edges(i, graph_); it != end; ++it) {
+      const std::size_t from = boost::source(*it, graph_);
+      if (comps[from].index() == buffer && comps[i].index() != buffer) {
+        throw LineError(fmt::format("{} '{}' is fed by buffer '{}' and by other components: "
+                                    "route them all through the buffer",
+                                    LineSpec::kind_of(comps[i]), LineSpec::name_of(comps[i]),
+                                    LineSpec::name_of(comps[from])),
+                        i, {});
+      }
+    }
+  }
+  if (sources.empty()) throw LineError("the line has no source", {}, {});
+  if (sinks.empty()) throw LineError("the line has no sink", {}, {});
+
+  const std::vector<bool> fed = reachable_from(graph_, sources);
+  const std::vector<bool> drains = reachable_from(boost::make_reverse_graph(graph_), sinks);
+  for (std::size_t i = 0; i < comps.size(); ++i) {
+    if (!fed[i]) {
+      throw LineError(fmt::format("{} '{}' is not reachable from any source",
+                                  LineSpec::kind_of(comps[i]), LineSpec::name_of(comps[i])),
+                      i, {});
+    }
+    if (!drains[i]) {
+      throw LineError(fmt::format("{} '{}' does not lead to any sink", LineSpec::kind_of(comps[i]),
+                                  LineSpec::name_of(comps[i])),
+                      i, {});
+    }
+  }
+
+  try {
+    std::vector<std::size_t> reversed;
+    boost::topological_sort(graph_, std::back_inserter(reversed));
+    order_.assign(reversed.rbegin(), reversed.rend());
+  } catch (const boost::not_a_dag&) {
+    order_.clear();  // loops are allowed (a recirculating conveyor); no flow order then
+  }
+}
+
+std::size_t LineGraph::index_of(const std::string& name) const {
+  for (std::size_t i = 0; i < spec_.components.size(); ++i) {
+    if (LineSpec::name_of(spec_.components[i]) == name) return i;
+  }
+  throw std::out_of_range(fmt::format("no component named '{}'", name));
+}
+
+std::optional<std::size_t> LineGraph::downstream(std::size_t component) const {
+  const auto [it, end] = boost::out_edges(component, graph_);
+  if (it == end) return std::nullopt;
+  return boost::target(*it, graph_);
+}
+
+std::vector<std::size_t> LineGraph::upstream(std::size_t component) const {
+  std::vector<std::size_t> out;
+  for (auto [it, end] = boost::in_edges(component, graph_); it != end; ++it) {
+    out.push_back(boost::source(*it, graph_));
+  }
+  return out;
+}
+
+}  // namespace cropline::models

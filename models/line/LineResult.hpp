@@ -1,0 +1,25 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cropline::models {
+
+// What one run of a line measured over its observation window (after the warm-up).
+struct LineResult {
+  struct Machine {
+    std::string name;
+    std::vector<double> shares;  // by MachineState
+  };
+  double window_s = 0;
+  double throughput_per_h = 0;
+  double wip = 0;
+  double time_in_system_s = 0;
+  std::uint64_t completed = 0;
+  std::uint64_t scrapped = 0;
+  std::uint64_t events = 0;
+  std::vector<Machine> machines;
+};
+
+}  // namespace cropline::models

@@ -1,0 +1,9 @@
+add_executable(models_tests
+  analysis/MarkovLineTest.cpp
+  equipment/MotionProfileTest.cpp
+  line/LineGraphTest.cpp
+  line/LineTest.cpp
+)
+target_link_libraries(models_tests PRIVATE cropline::models GTest::gtest_main cropline_warnings)
+include(GoogleTest)
+gtest_discover_tests(models_tests DISCOVERY_TIMEOUT 60)

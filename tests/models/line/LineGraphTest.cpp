@@ -1,0 +1,112 @@
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "models/line/LineError.hpp"
+#include "models/line/LineGraph.hpp"
+
+namespace cropline::models {
+namespace {
+
+using engine::Distribution;
+
+LineSpec serial() {
+  LineSpec s;
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+                  Station::Spec{"m1", Distribution::exponential(1.0), 1, {}}, Buffer::Spec{"b1", 2},
+                  Station::Spec{"m2", Distribution::exponential(1.0), 1, {}}, Sink::Spec{"out"}};
+  s.transfers = {{"feed", "m1"}, {"m1", "b1"}, {"b1", "m2"}, {"m2", "out"}};
+  return s;
+}
+
+std::string error_of(const LineSpec& s) {
+  try {
+    LineGraph g(s);
+  } catch (const LineError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(LineGraph, SerialLineInFlowOrder) {
+  const LineSpec s = serial();
+  const LineGraph g(s);
+  EXPECT_EQ(g.topological_order(), (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(g.downstream(2), std::optional<std::size_t>(3));
+  EXPECT_EQ(g.upstream(3), (std::vector<std::size_t>{2}));
+  EXPECT_EQ(g.index_of("b1"), 2u);
+}
+
+TEST(LineGraph, ProblemsAreNamed) {
+  LineSpec s = serial();
+  s.transfers[3].to = "outt";
+  EXPECT_EQ(error_of(s), "transfer to unknown component 'outt'");
+
+  s = serial();
+  s.components.push_back(Sink::Spec{"m1"});
+  EXPECT_EQ(error_of(s), "component 'm1' is declared twice");
+
+  s = serial();
+  s.transfers.pop_back();
+  EXPECT_EQ(error_of(s), "station 'm2' sends its items nowhere");
+
+  s = serial();
+  s.transfers.push_back({"m2", "b1"});
+  EXPECT_EQ(error_of(s),
+            "station 'm2' has 2 transfers out; a component sends its items to one place");
+
+  s = serial();
+  s.components.push_back(Station::Spec{"m3", Distribution::constant(1), 1, {}});
+  s.transfers.push_back({"m3", "out"});
+  EXPECT_EQ(error_of(s), "station 'm3' receives no items");
+
+  s = serial();
+  s.transfers[1] = {"m1", "m1"};
+  EXPECT_EQ(error_of(s), "component 'm1' transfers to itself");
+
+  s = serial();
+  s.transfers[0] = {"feed", "b1"};
+  s.transfers[1] = {"m1", "out"};
+  EXPECT_EQ(error_of(s), "station 'm1' receives no items");
+
+  s = serial();
+  s.components[2] = Buffer::Spec{"b1", Buffer::unbounded};
+  s.components.erase(s.components.begin() + 1);
+  s.transfers = {{"feed", "b1"}, {"b1", "m2"}, {"m2", "out"}};
+  EXPECT_EQ(error_of(s),
+            "saturated source 'feed' feeds unbounded buffer 'b1', which would fill without end");
+
+  s = serial();
+  s.transfers.push_back({"out", "m1"});
+  EXPECT_EQ(error_of(s), "sink 'out' cannot pass items on");
+
+  s = serial();
+  s.transfers[2] = {"b1", "out"};
+  EXPECT_EQ(error_of(s), "buffer 'b1' feeds sink 'out' directly: nothing would take items off it");
+
+  LineSpec empty;
+  EXPECT_EQ(error_of(empty), "the line has no components");
+}
+
+TEST(LineGraph, ErrorsPointAtTheComponentOrTransfer) {
+  LineSpec s = serial();
+  s.transfers[2].from = "b2";
+  try {
+    LineGraph g(s);
+    FAIL();
+  } catch (const LineError& e) {
+    EXPECT_EQ(e.transfer(), std::optional<std::size_t>(2));
+    EXPECT_FALSE(e.component().has_value());
+  }
+}
+
+TEST(LineGraph, LoopsHaveNoFlowOrder) {
+  LineSpec s = serial();
+  // m2 sends back to b1 and only a second path reaches the sink: a rework loop.
+  s.components.push_back(Station::Spec{"check", Distribution::constant(1), 1, {}});
+  s.transfers = {{"feed", "m1"}, {"m1", "b1"}, {"b1", "m2"}, {"m2", "check"}, {"check", "out"}};
+  EXPECT_TRUE(LineGraph(s).acyclic());
+}
+
+}  // namespace
+}  // namespace cropline::models

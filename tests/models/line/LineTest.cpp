@@ -1,0 +1,141 @@
+// Lines of the equipment models against exact results.
+//
+// Tolerances: each check runs R independent replications and asserts that the exact value lies
+// inside the 99 % Student t interval of the replication means, and that the interval is
+// narrower than 3 % of the exact value (so a wrong model cannot hide in noise). Run lengths
+// were sized from the asymptotic variance of the output count: for the unreliable machine the
+// renewal-reward argument gives Var(N(T) / T) = Var(W / 2 - theta (W + D)) / E[W + D] / T
+// = 1.13 / T per part^2/s^2, so T = 5e4 s gives 1 % per replication.
+
+#include <vector>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "engine/ConfidenceInterval.hpp"
+#include "models/analysis/MarkovLine.hpp"
+#include "models/equipment/MachineState.hpp"
+#include "models/line/Line.hpp"
+
+namespace cropline::models {
+namespace {
+
+using engine::ConfidenceInterval;
+using engine::Distribution;
+using engine::Simulation;
+using engine::Time;
+using namespace engine::literals;
+
+// Saturated source -> m0 -> b0 -> m1 -> ... -> sink, exponential stations.
+LineSpec exponential_line(const std::vector<double>& rates, const std::vector<std::size_t>& caps) {
+  LineSpec s;
+  s.components.push_back(Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}});
+  std::string prev = "feed";
+  for (std::size_t i = 0; i < rates.size(); ++i) {
+    const std::string m = fmt::format("m{}", i);
+    s.components.push_back(Station::Spec{m, Distribution::exponential(1 / rates[i]), 1, {}});
+    s.transfers.push_back({prev, m});
+    prev = m;
+    if (i < caps.size() && caps[i] > 0) {
+      const std::string b = fmt::format("b{}", i);
+      s.components.push_back(Buffer::Spec{b, caps[i]});
+      s.transfers.push_back({prev, b});
+      prev = b;
+    }
+  }
+  s.components.push_back(Sink::Spec{"out"});
+  s.transfers.push_back({prev, "out"});
+  return s;
+}
+
+std::vector<LineResult> replicate(const LineSpec& spec, int reps, Time warmup, Time window) {
+  std::vector<LineResult> out;
+  for (int r = 0; r < reps; ++r) {
+    Simulation sim(424242, static_cast<std::uint64_t>(r));
+    Line line(sim, spec);
+    out.push_back(line.run({warmup, window, std::nullopt}));
+  }
+  return out;
+}
+
+ConfidenceInterval throughput_ci(const std::vector<LineResult>& results) {
+  std::vector<double> per_s;
+  for (const auto& r : results) per_s.push_back(r.throughput_per_h / 3600.0);
+  return ConfidenceInterval::student_t(per_s, 0.99);
+}
+
+void expect_covers(const ConfidenceInterval& ci, double exact) {
+  EXPECT_TRUE(ci.contains(exact)) << "exact " << exact << " outside [" << ci.lower() << ", "
+                                  << ci.upper() << "]";
+  EXPECT_LT(ci.half_width, 0.03 * exact);
+}
+
+TEST(Line, TwoMachinesWithAFiniteBufferMatchTheMarkovChain) {
+  const MarkovLine exact({1.0, 1.2}, {2});
+  const auto results = replicate(exponential_line({1.0, 1.2}, {2}), 10, 1000_s, 20000_s);
+  expect_covers(throughput_ci(results), exact.throughput());
+  // The first machine's blocked share too.
+  std::vector<double> blocked;
+  for (const auto& r : results) blocked.push_back(r.machines[1].shares[MachineState::blocked]);
+  const auto ci = ConfidenceInterval::student_t(blocked, 0.99);
+  EXPECT_TRUE(ci.contains(exact.blocked()[0])) << exact.blocked()[0] << " vs " << ci.mean;
+}
+
+TEST(Line, ThreeStationsWithBuffersMatchTheMarkovChain) {
+  const MarkovLine exact({1.0, 1.1, 1.0}, {1, 2});
+  expect_covers(
+      throughput_ci(replicate(exponential_line({1.0, 1.1, 1.0}, {1, 2}), 10, 1000_s, 20000_s)),
+      exact.throughput());
+}
+
+TEST(Line, NoBufferMeansDirectHandOver) {
+  const MarkovLine exact({1.0, 1.0}, {0});
+  expect_covers(throughput_ci(replicate(exponential_line({1.0, 1.0}, {0}), 10, 1000_s, 20000_s)),
+                exact.throughput());
+}
+
+TEST(Line, UnreliableMachineLosesTheRepairShare) {
+  LineSpec s;
+  BreakdownSpec b{Distribution::exponential(300), Distribution::exponential(30),
+                  BreakdownSpec::Clock::working, BreakdownSpec::AfterRepair::resume};
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+                  Station::Spec{"m", Distribution::constant(2.0), 1, b}, Sink::Spec{"out"}};
+  s.transfers = {{"feed", "m"}, {"m", "out"}};
+  const auto results = replicate(s, 10, 1000_s, 50000_s);
+  expect_covers(throughput_ci(results), 0.5 * 300.0 / 330.0);
+  std::vector<double> failed;
+  for (const auto& r : results) failed.push_back(r.machines[1].shares[MachineState::failed]);
+  EXPECT_NEAR(ConfidenceInterval::student_t(failed).mean, 30.0 / 330.0, 0.01);
+}
+
+TEST(Line, CalendarBreakdownsInterruptWhateverTheMachineDoes) {
+  // Time-dependent failures hit a starved or blocked machine too; with resume, the long-run
+  // rate of a saturated machine is 1/2 per s times its up share, MTBF / (MTBF + MTTR).
+  LineSpec s;
+  BreakdownSpec b{Distribution::exponential(300), Distribution::exponential(30),
+                  BreakdownSpec::Clock::calendar, BreakdownSpec::AfterRepair::resume};
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+                  Station::Spec{"m", Distribution::constant(2.0), 1, b}, Sink::Spec{"out"}};
+  s.transfers = {{"feed", "m"}, {"m", "out"}};
+  expect_covers(throughput_ci(replicate(s, 10, 1000_s, 50000_s)), 0.5 * 300.0 / 330.0);
+}
+
+TEST(Line, DeterministicLineIsExact) {
+  LineSpec s;
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+                  Station::Spec{"a", Distribution::constant(2.0), 1, {}},
+                  Station::Spec{"b", Distribution::constant(3.0), 1, {}}, Sink::Spec{"out"}};
+  s.transfers = {{"feed", "a"}, {"a", "b"}, {"b", "out"}};
+  Simulation sim(1);
+  Line line(sim, s);
+  const LineResult r = line.run({0_s, std::nullopt, 100});
+  // The first part leaves at 5 s, then one every 3 s (b is the bottleneck).
+  EXPECT_EQ(sim.now(), Time::seconds(5 + 99 * 3));
+  EXPECT_EQ(r.completed, 100u);
+  // a finishes each part 1 s before b can take it: blocked over [3k + 1, 3k + 2], k = 1..100.
+  EXPECT_NEAR(r.machines[1].shares[MachineState::blocked], 100.0 / 302.0, 1e-12);
+  EXPECT_NEAR(r.machines[2].shares[MachineState::busy], 300.0 / 302.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace cropline::models
