@@ -41,6 +41,8 @@ class Store {
   std::size_t size() const { return items_.size(); }
   bool empty() const { return items_.empty(); }
   bool full() const { return items_.size() >= capacity_; }
+  // Whether a put now would complete without waiting.
+  bool accepts_now() const { return !getters_.empty() || items_.size() < capacity_; }
   std::size_t waiting_putters() const { return putters_.size(); }
   std::size_t waiting_getters() const { return getters_.size(); }
   const std::deque<T>& items() const { return items_; }

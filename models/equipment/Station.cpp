@@ -74,10 +74,10 @@ engine::Process Station::calendar_failures(Server& s) {
   }
 }
 
-engine::Process Station::repair(Server& s, Time duration) {
+engine::Simulation::DelayAwaiter Station::begin_repair(Server& s, Time duration) {
   failures_.add();
   s.states.set(sim_.now(), MachineState::failed);
-  co_await sim_.delay(duration);
+  return sim_.delay(duration);
 }
 
 engine::Process Station::work_with_failures(Server& s, Time work, bool& scrapped) {
@@ -92,7 +92,7 @@ engine::Process Station::work_with_failures(Server& s, Time work, bool& scrapped
     }
     co_await sim_.delay(to_failure);
     work -= to_failure;
-    co_await repair(s, b.time_to_repair.sample_time(s.failure_rng));
+    co_await begin_repair(s, b.time_to_repair.sample_time(s.failure_rng));
     s.working_to_failure = b.time_to_failure.sample(s.failure_rng);
     if (b.after_repair == BreakdownSpec::AfterRepair::scrap) {
       scrapped = true;
@@ -117,7 +117,19 @@ engine::Process Station::serve(Server& s) {
       } catch (const engine::Interrupt& i) {
         repair_for = i.cause_as<Breakdown>()->repair;
       }
-      if (repair_for) co_await repair(s, *repair_for);
+      if (repair_for) co_await begin_repair(s, *repair_for);
+    }
+
+    // Outside working hours the part waits on the machine until the next shift starts.
+    while (spec_.shifts && !spec_.shifts->working(sim_.now())) {
+      s.states.set(sim_.now(), MachineState::idle);
+      std::optional<Time> repair_for;
+      try {
+        co_await sim_.delay(spec_.shifts->next_start(sim_.now()) - sim_.now());
+      } catch (const engine::Interrupt& i) {
+        repair_for = i.cause_as<Breakdown>()->repair;
+      }
+      if (repair_for) co_await begin_repair(s, *repair_for);
     }
 
     s.states.set(sim_.now(), MachineState::busy);
@@ -136,7 +148,7 @@ engine::Process Station::serve(Server& s) {
           left -= sim_.now() - began;
         }
         if (repair_for) {
-          co_await repair(s, *repair_for);
+          co_await begin_repair(s, *repair_for);
           const auto after = spec_.breakdowns->after_repair;
           if (after == BreakdownSpec::AfterRepair::scrap) scrapped = true;
           if (after == BreakdownSpec::AfterRepair::restart) left = full;
@@ -166,7 +178,7 @@ engine::Process Station::serve(Server& s) {
       } catch (const engine::Interrupt& i) {
         repair_for = i.cause_as<Breakdown>()->repair;
       }
-      if (repair_for) co_await repair(s, *repair_for);
+      if (repair_for) co_await begin_repair(s, *repair_for);
     }
   }
 }

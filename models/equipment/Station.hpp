@@ -13,6 +13,7 @@
 #include "models/equipment/BreakdownSpec.hpp"
 #include "models/equipment/FlowStats.hpp"
 #include "models/equipment/Item.hpp"
+#include "models/equipment/ShiftCalendar.hpp"
 
 namespace cropline::models {
 
@@ -26,6 +27,7 @@ class Station {
     engine::Distribution process_time = engine::Distribution::constant(1.0);
     std::size_t servers = 1;
     std::optional<BreakdownSpec> breakdowns;
+    std::optional<ShiftCalendar> shifts;  // none: always working
   };
 
   Station(engine::Simulation& sim, Spec spec, FlowStats& flow);
@@ -58,7 +60,7 @@ class Station {
   engine::Process calendar_failures(Server& s);
   // Processes `work` seconds with failures counted in working time; false if scrapped.
   engine::Process work_with_failures(Server& s, engine::Time work, bool& scrapped);
-  engine::Process repair(Server& s, engine::Time duration);
+  engine::Simulation::DelayAwaiter begin_repair(Server& s, engine::Time duration);
 
   engine::Simulation& sim_;
   Spec spec_;

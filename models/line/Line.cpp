@@ -11,6 +11,7 @@ struct Line::Parts {
   std::vector<std::unique_ptr<Buffer>> buffers;
   std::vector<std::unique_ptr<Station>> stations;
   std::vector<std::unique_ptr<Sink>> sinks;
+  std::vector<std::unique_ptr<Conveyor>> conveyors;
   std::vector<std::unique_ptr<engine::Store<Item>>> handovers;
   std::vector<engine::Store<Item>*> input;  // by component index: where items for it go
 };
@@ -22,6 +23,7 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec)
   p.input.assign(n, nullptr);
   std::vector<Source*> source_at(n, nullptr);
   std::vector<Station*> station_at(n, nullptr);
+  std::vector<Conveyor*> conveyor_at(n, nullptr);
 
   for (std::size_t i = 0; i < n; ++i) {
     const auto& c = spec.components[i];
@@ -32,19 +34,28 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec)
       p.buffers.push_back(std::make_unique<Buffer>(sim, *b));
       p.input[i] = &p.buffers.back()->store();
     } else if (const auto* m = std::get_if<Station::Spec>(&c)) {
-      p.stations.push_back(std::make_unique<Station>(sim, *m, flow_));
+      Station::Spec with_shifts = *m;
+      if (!with_shifts.shifts) with_shifts.shifts = spec.shifts;
+      p.stations.push_back(std::make_unique<Station>(sim, std::move(with_shifts), flow_));
       station_at[i] = p.stations.back().get();
-    } else {
-      p.sinks.push_back(std::make_unique<Sink>(sim, std::get<Sink::Spec>(c), flow_));
+    } else if (const auto* k = std::get_if<Sink::Spec>(&c)) {
+      p.sinks.push_back(std::make_unique<Sink>(sim, *k, flow_));
       p.input[i] = &p.sinks.back()->input();
+    } else {
+      p.conveyors.push_back(std::make_unique<Conveyor>(sim, std::get<Conveyor::Spec>(c)));
+      conveyor_at[i] = p.conveyors.back().get();
     }
   }
   // A station reads from its buffer when one feeds it, else from a hand-over position that
   // every upstream machine puts into.
   for (std::size_t i = 0; i < n; ++i) {
-    if (!station_at[i]) continue;
+    if (!station_at[i] && !conveyor_at[i]) continue;
     const std::vector<std::size_t> up = graph_.upstream(i);
-    if (up.size() == 1 && spec.components[up[0]].index() == 1) {
+    const bool from_buffer = up.size() == 1 && spec.components[up[0]].index() == 1;
+    if (conveyor_at[i]) {
+      if (from_buffer) conveyor_at[i]->feed_from(*p.input[up[0]]);
+      p.input[i] = &conveyor_at[i]->input();
+    } else if (from_buffer) {
       p.input[i] = p.input[up[0]];
     } else {
       p.handovers.push_back(std::make_unique<engine::Store<Item>>(
@@ -58,7 +69,9 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec)
     engine::Store<Item>& out = *p.input[*next];
     if (source_at[i]) source_at[i]->connect(out);
     if (station_at[i]) station_at[i]->connect(*p.input[i], out);
+    if (conveyor_at[i]) conveyor_at[i]->connect(out);
   }
+  for (auto& c : p.conveyors) c->start();
   for (auto& s : p.sinks) s->start();
   for (auto& s : p.stations) s->start();
   for (auto& s : p.sources) s->start();

@@ -12,7 +12,7 @@
 namespace cropline::models {
 namespace {
 
-enum Kind : std::size_t { source, buffer, station, sink };
+enum Kind : std::size_t { source, buffer, station, sink, conveyor };
 
 template <class G>
 std::vector<bool> reachable_from(const G& g, const std::vector<std::size_t>& starts) {

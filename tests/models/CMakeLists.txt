@@ -1,6 +1,10 @@
 add_executable(models_tests
   analysis/MarkovLineTest.cpp
+  equipment/ArmModelTest.cpp
+  equipment/ConveyorTest.cpp
+  equipment/GripperHeadTest.cpp
   equipment/MotionProfileTest.cpp
+  equipment/ShiftCalendarTest.cpp
   line/LineGraphTest.cpp
   line/LineTest.cpp
 )

@@ -33,7 +33,7 @@ LineSpec exponential_line(const std::vector<double>& rates, const std::vector<st
   std::string prev = "feed";
   for (std::size_t i = 0; i < rates.size(); ++i) {
     const std::string m = fmt::format("m{}", i);
-    s.components.push_back(Station::Spec{m, Distribution::exponential(1 / rates[i]), 1, {}});
+    s.components.push_back(Station::Spec{m, Distribution::exponential(1 / rates[i]), 1, {}, {}});
     s.transfers.push_back({prev, m});
     prev = m;
     if (i < caps.size() && caps[i] > 0) {
@@ -99,7 +99,7 @@ TEST(Line, UnreliableMachineLosesTheRepairShare) {
   BreakdownSpec b{Distribution::exponential(300), Distribution::exponential(30),
                   BreakdownSpec::Clock::working, BreakdownSpec::AfterRepair::resume};
   s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
-                  Station::Spec{"m", Distribution::constant(2.0), 1, b}, Sink::Spec{"out"}};
+                  Station::Spec{"m", Distribution::constant(2.0), 1, b, {}}, Sink::Spec{"out"}};
   s.transfers = {{"feed", "m"}, {"m", "out"}};
   const auto results = replicate(s, 10, 1000_s, 50000_s);
   expect_covers(throughput_ci(results), 0.5 * 300.0 / 330.0);
@@ -115,7 +115,7 @@ TEST(Line, CalendarBreakdownsInterruptWhateverTheMachineDoes) {
   BreakdownSpec b{Distribution::exponential(300), Distribution::exponential(30),
                   BreakdownSpec::Clock::calendar, BreakdownSpec::AfterRepair::resume};
   s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
-                  Station::Spec{"m", Distribution::constant(2.0), 1, b}, Sink::Spec{"out"}};
+                  Station::Spec{"m", Distribution::constant(2.0), 1, b, {}}, Sink::Spec{"out"}};
   s.transfers = {{"feed", "m"}, {"m", "out"}};
   expect_covers(throughput_ci(replicate(s, 10, 1000_s, 50000_s)), 0.5 * 300.0 / 330.0);
 }
@@ -123,8 +123,8 @@ TEST(Line, CalendarBreakdownsInterruptWhateverTheMachineDoes) {
 TEST(Line, DeterministicLineIsExact) {
   LineSpec s;
   s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
-                  Station::Spec{"a", Distribution::constant(2.0), 1, {}},
-                  Station::Spec{"b", Distribution::constant(3.0), 1, {}}, Sink::Spec{"out"}};
+                  Station::Spec{"a", Distribution::constant(2.0), 1, {}, {}},
+                  Station::Spec{"b", Distribution::constant(3.0), 1, {}, {}}, Sink::Spec{"out"}};
   s.transfers = {{"feed", "a"}, {"a", "b"}, {"b", "out"}};
   Simulation sim(1);
   Line line(sim, s);

@@ -1,0 +1,146 @@
+#include "models/equipment/Conveyor.hpp"
+
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include <fmt/format.h>
+
+namespace cropline::models {
+
+using engine::Time;
+
+std::size_t Conveyor::capacity_of(const Spec& s) {
+  if (!(s.length_m > 0) || !(s.pitch_m > 0)) {
+    throw std::invalid_argument(
+        fmt::format("conveyor '{}' needs a positive length and pitch", s.name));
+  }
+  // A hair of tolerance so that 1.0 m at 0.1 m holds 10, not 9, after rounding.
+  return static_cast<std::size_t>(std::floor(s.length_m / s.pitch_m + 1e-9));
+}
+
+Conveyor::Conveyor(engine::Simulation& sim, Spec spec)
+    : sim_(sim),
+      spec_(std::move(spec)),
+      capacity_(capacity_of(spec_)),
+      entry_(sim, spec_.name + "/entry", 0),
+      carried_(sim, spec_.name + "/belt"),
+      free_(sim, spec_.name + "/room", static_cast<double>(std::max<std::size_t>(capacity_, 1)),
+            static_cast<double>(capacity_)) {
+  if (capacity_ == 0) {
+    throw std::invalid_argument(
+        fmt::format("conveyor '{}' holds no item: length {} m is shorter than the pitch {} m",
+                    spec_.name, spec_.length_m, spec_.pitch_m));
+  }
+  if (spec_.kind != Kind::indexing && !(spec_.speed_m_s > 0)) {
+    throw std::invalid_argument(fmt::format("conveyor '{}' needs a positive speed", spec_.name));
+  }
+  if (spec_.kind == Kind::indexing && !(spec_.index_time > Time::zero())) {
+    throw std::invalid_argument(
+        fmt::format("indexing conveyor '{}' needs a positive index time", spec_.name));
+  }
+  changed_at_ = sim.now();
+  restarted_ = sim.event();
+}
+
+Time Conveyor::transit_time() const {
+  if (spec_.kind == Kind::indexing) return spec_.index_time * static_cast<std::int64_t>(capacity_);
+  return Time::seconds(spec_.length_m / spec_.speed_m_s);
+}
+
+void Conveyor::start() {
+  if (spec_.kind == Kind::indexing) {
+    loader_ = run_chain();
+    sim_.start(loader_, spec_.name);
+    return;
+  }
+  loader_ = load_belt();
+  unloader_ = unload_belt();
+  sim_.start(loader_, spec_.name + "/load");
+  sim_.start(unloader_, spec_.name + "/unload");
+}
+
+double Conveyor::belt_position() const {
+  return position_at_change_ +
+         (running_ ? spec_.speed_m_s * (sim_.now() - changed_at_).to_seconds() : 0.0);
+}
+
+void Conveyor::set_running(bool running) {
+  position_at_change_ = belt_position();
+  changed_at_ = sim_.now();
+  running_ = running;
+  if (running) {
+    restarted_.succeed();
+    restarted_ = sim_.event();
+  }
+}
+
+engine::Process Conveyor::wait_for_belt(double position) {
+  for (;;) {
+    if (!running_) {
+      const engine::Event restart = restarted_;
+      co_await restart;
+      continue;
+    }
+    const double left = position - belt_position();
+    if (left <= 1e-12) co_return;
+    co_await sim_.delay(Time::seconds(left / spec_.speed_m_s));
+  }
+}
+
+engine::Process Conveyor::load_belt() {
+  for (;;) {
+    co_await free_.get(1.0);  // room on the belt
+    // One pitch behind the previous item, measured on the belt.
+    co_await wait_for_belt(last_entry_ + spec_.pitch_m);
+    Item item = co_await in_->get();
+    const double at = belt_position();
+    last_entry_ = at;
+    co_await carried_.put(Carried{item, at + spec_.length_m});
+  }
+}
+
+engine::Process Conveyor::unload_belt() {
+  const Time headway = Time::seconds(spec_.pitch_m / spec_.speed_m_s);
+  for (;;) {
+    Carried c = co_await carried_.get();
+    co_await wait_for_belt(c.exit_at);
+    if (spec_.kind == Kind::accumulating && sim_.now() < last_exit_ + headway) {
+      co_await sim_.delay(last_exit_ + headway - sim_.now());  // queued items leave a pitch apart
+    }
+    if (spec_.kind == Kind::non_accumulating && !out_->accepts_now()) {
+      set_running(false);
+      co_await out_->put(c.item);
+      set_running(true);
+    } else {
+      co_await out_->put(c.item);
+    }
+    last_exit_ = sim_.now();
+    co_await free_.put(1.0);
+  }
+}
+
+engine::Process Conveyor::run_chain() {
+  std::vector<std::optional<Item>> slots(capacity_);
+  std::size_t aboard = 0;
+  for (;;) {
+    // Load the entry position when it is free: wait for an item only if the chain is empty,
+    // otherwise take one only if it is already offered.
+    if (!slots.front() && (aboard == 0 || in_->waiting_putters() > 0 || !in_->empty())) {
+      slots.front() = co_await in_->get();
+      ++aboard;
+    }
+    // One index: every item moves a pitch; the one in the last position is pushed off, which
+    // waits until the next component takes it.
+    co_await sim_.delay(spec_.index_time);
+    if (slots.back()) {
+      co_await out_->put(*slots.back());
+      --aboard;
+    }
+    for (std::size_t i = slots.size() - 1; i > 0; --i) slots[i] = slots[i - 1];
+    slots.front().reset();
+  }
+}
+
+}  // namespace cropline::models

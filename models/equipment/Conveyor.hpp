@@ -1,0 +1,79 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "engine/Container.hpp"
+#include "engine/Simulation.hpp"
+#include "engine/Store.hpp"
+#include "models/equipment/Item.hpp"
+
+namespace cropline::models {
+
+// A conveyor of a given length, speed and pitch (the least spacing of items on it); it holds
+// floor(length / pitch) items.
+// - accumulating belt: items travel length / speed; one that cannot leave waits at the end
+//   while the belt runs on under it, and those behind close up to one pitch;
+// - non-accumulating belt: the belt stops while the item at the end cannot leave, and with it
+//   every item on it, and no item can be placed;
+// - indexing chain with pushers: moves every item one pitch per index, each index taking
+//   index_time; it indexes whenever it holds an item, and an index pushes the item in the
+//   last position off the end, waiting until the next component takes it.
+class Conveyor {
+ public:
+  enum class Kind { accumulating, non_accumulating, indexing };
+  struct Spec {
+    std::string name;
+    Kind kind = Kind::accumulating;
+    double length_m = 1.0;
+    double speed_m_s = 0.1;
+    double pitch_m = 0.1;
+    engine::Time index_time;  // indexing chains only
+  };
+
+  Conveyor(engine::Simulation& sim, Spec spec);
+
+  static std::size_t capacity_of(const Spec& spec);
+  std::size_t capacity() const { return capacity_; }
+  // Time an item needs from entry to exit on a free conveyor.
+  engine::Time transit_time() const;
+
+  // Where items for the conveyor go: its own loading position, unless a buffer feeds it.
+  engine::Store<Item>& input() { return *in_; }
+  void feed_from(engine::Store<Item>& buffer) { in_ = &buffer; }
+  void connect(engine::Store<Item>& out) { out_ = &out; }
+  void start();
+  const std::string& name() const { return spec_.name; }
+
+ private:
+  struct Carried {
+    Item item;
+    double exit_at;  // belt position (m) or index count at which the item reaches the end
+  };
+
+  engine::Process load_belt();
+  engine::Process unload_belt();
+  engine::Process run_chain();
+  // Belt position in metres: it advances only while the belt runs.
+  double belt_position() const;
+  void set_running(bool running);
+  engine::Process wait_for_belt(double position);
+
+  engine::Simulation& sim_;
+  Spec spec_;
+  std::size_t capacity_;
+  engine::Store<Item> entry_;
+  engine::Store<Item>* in_ = &entry_;
+  engine::Store<Carried> carried_;
+  engine::Container free_;
+  engine::Store<Item>* out_ = nullptr;
+  bool running_ = true;
+  double position_at_change_ = 0;
+  engine::Time changed_at_;
+  double last_entry_ = -1e300;
+  engine::Time last_exit_ = engine::Time::seconds(-1e9);
+  engine::Event restarted_;
+  engine::Process loader_, unloader_;
+};
+
+}  // namespace cropline::models

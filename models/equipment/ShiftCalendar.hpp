@@ -1,0 +1,33 @@
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "engine/Time.hpp"
+
+namespace cropline::models {
+
+// Working hours that repeat every period (a day or a week): windows [start, end) measured
+// from the start of the period. Outside them machines are idle: a machine starts an operation
+// only inside a window, and finishes the one it is doing when a window closes.
+class ShiftCalendar {
+ public:
+  using Window = std::pair<engine::Time, engine::Time>;
+
+  // Throws std::invalid_argument for empty, overlapping or out-of-period windows.
+  ShiftCalendar(engine::Time period, std::vector<Window> windows);
+
+  bool working(engine::Time t) const;
+  // The earliest time >= t inside a window.
+  engine::Time next_start(engine::Time t) const;
+  // Share of the period inside windows.
+  double working_share() const;
+  engine::Time period() const { return period_; }
+  const std::vector<Window>& windows() const { return windows_; }
+
+ private:
+  engine::Time period_;
+  std::vector<Window> windows_;
+};
+
+}  // namespace cropline::models

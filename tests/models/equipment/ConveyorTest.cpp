@@ -1,0 +1,96 @@
+#include <stdexcept>
+
+#include <gtest/gtest.h>
+
+#include "models/equipment/Conveyor.hpp"
+#include "models/line/Line.hpp"
+
+namespace cropline::models {
+namespace {
+
+using engine::Distribution;
+using engine::Simulation;
+using engine::Time;
+using namespace engine::literals;
+
+// Scheduled items -> conveyor -> station (constant time) -> sink; returns the end time.
+Time run_through(const Conveyor::Spec& belt, std::vector<Time> arrivals, double station_s,
+                 std::uint64_t items) {
+  LineSpec s;
+  s.components = {Source::Spec{"feed", Source::Mode::schedule, {}, std::move(arrivals), {}}, belt,
+                  Station::Spec{"m", Distribution::constant(station_s), 1, {}, {}},
+                  Sink::Spec{"out"}};
+  s.transfers = {{"feed", belt.name}, {belt.name, "m"}, {"m", "out"}};
+  Simulation sim(1);
+  Line line(sim, s);
+  (void)line.run({0_s, std::nullopt, items});
+  return sim.now();
+}
+
+Conveyor::Spec belt(Conveyor::Kind kind) {
+  return {"belt", kind, 1.0, 0.5, 0.25, Time::zero()};  // 2 s transit, 4 places
+}
+
+TEST(Conveyor, CapacityFollowsFromLengthAndPitch) {
+  EXPECT_EQ(Conveyor::capacity_of({"c", Conveyor::Kind::accumulating, 1.0, 0.1, 0.1, {}}), 10u);
+  EXPECT_EQ(Conveyor::capacity_of({"c", Conveyor::Kind::accumulating, 0.95, 0.1, 0.1, {}}), 9u);
+  Simulation sim;
+  try {
+    Conveyor c(sim, {"short", Conveyor::Kind::accumulating, 0.05, 0.1, 0.1, {}});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "conveyor 'short' holds no item: length 0.05 m is shorter than the pitch 0.1 m");
+  }
+}
+
+TEST(Conveyor, TransitTimeIsLengthOverSpeed) {
+  // One item: 2 s on the belt, 1 s on the station.
+  EXPECT_EQ(run_through(belt(Conveyor::Kind::accumulating), {0_s}, 1.0, 1), 3_s);
+  Simulation sim;
+  EXPECT_EQ(Conveyor(sim, belt(Conveyor::Kind::accumulating)).transit_time(), 2_s);
+}
+
+TEST(Conveyor, AccumulatingBeltQueuesAtTheEnd) {
+  // Items at 0, 0.5 and 2.4 s; the station takes 1.5 s. Item 1 waits at the end from 2.5 s to
+  // 3.5 s while the belt runs on: item 2 reaches the end at 4.4 s and starts at 5 s.
+  EXPECT_EQ(run_through(belt(Conveyor::Kind::accumulating), {0_s, 0.5_s, 2.4_s}, 1.5, 3), 6.5_s);
+}
+
+TEST(Conveyor, NonAccumulatingBeltStopsWithItsHead) {
+  // Same items: the belt stops from 2.5 s to 3.5 s while item 1 waits, so item 2, then 0.95 m
+  // from the end, arrives at 5.4 s instead of 4.4 s.
+  EXPECT_EQ(run_through(belt(Conveyor::Kind::non_accumulating), {0_s, 0.5_s, 2.4_s}, 1.5, 3),
+            6.9_s);
+}
+
+TEST(Conveyor, EntrySpacingLimitsTheRateToSpeedOverPitch) {
+  // Saturated feed, fast station: one item per pitch / speed = 0.5 s after the first transit.
+  LineSpec s;
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+                  belt(Conveyor::Kind::accumulating),
+                  Station::Spec{"m", Distribution::constant(0.1), 1, {}, {}}, Sink::Spec{"out"}};
+  s.transfers = {{"feed", "belt"}, {"belt", "m"}, {"m", "out"}};
+  Simulation sim(1);
+  Line line(sim, s);
+  (void)line.run({0_s, std::nullopt, 50});
+  EXPECT_EQ(sim.now(), 2_s + 0.1_s + 0.5_s * 49);
+}
+
+TEST(Conveyor, IndexingChainMovesOnePitchPerIndex) {
+  // Four positions, 1.5 s per index: the first item leaves after 6 s, then one per index.
+  const Conveyor::Spec chain{"chain", Conveyor::Kind::indexing, 0.4, 0.0, 0.1, 1.5_s};
+  LineSpec s;
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, chain,
+                  Sink::Spec{"out"}};
+  s.transfers = {{"feed", "chain"}, {"chain", "out"}};
+  Simulation sim(1);
+  Line line(sim, s);
+  (void)line.run({0_s, std::nullopt, 20});
+  EXPECT_EQ(sim.now(), 6_s + 1.5_s * 19);
+  Simulation other;
+  EXPECT_EQ(Conveyor(other, chain).transit_time(), 6_s);
+}
+
+}  // namespace
+}  // namespace cropline::models
