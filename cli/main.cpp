@@ -1,38 +1,129 @@
+// The cropline command. It parses arguments and prints; everything it reports is computed by
+// the libraries, so that tests can call the same code.
+
 #include <cstdio>
 #include <exception>
+#include <optional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "cli/QueueDemo.hpp"
+#include "models/analysis/MarkovLine.hpp"
+#include "scenarios/Quantity.hpp"
+#include "scenarios/ScenarioError.hpp"
+#include "scenarios/ScenarioLoader.hpp"
+#include "scenarios/ScenarioRunner.hpp"
+
+namespace {
+
+using namespace cropline;
+
+constexpr int kBadInput = 2;
+constexpr int kInternal = 1;
+
+struct RunOptions {
+  std::string file;
+  bool json = false;
+  std::optional<std::uint64_t> replications;
+  std::optional<std::uint64_t> seed;
+  std::optional<std::string> horizon;
+};
+
+scenarios::Scenario load(const RunOptions& o) {
+  scenarios::Scenario s = scenarios::ScenarioLoader::load_file(o.file);
+  if (o.replications) s.run.replications = *o.replications;
+  if (o.seed) s.run.seed = *o.seed;
+  if (o.horizon) {
+    std::string problem;
+    const auto h = scenarios::Quantity::parse(*o.horizon, scenarios::Dimension::time, problem);
+    if (!h || *h <= 0) {
+      throw std::invalid_argument(
+          fmt::format("--horizon: {}", problem.empty() ? "must be positive" : problem));
+    }
+    s.run.horizon = engine::Time::seconds(*h);
+    s.run.items.reset();
+  }
+  return s;
+}
+
+int cmd_validate(const RunOptions& o) {
+  const scenarios::Scenario s = load(o);
+  fmt::print("{}: valid: scenario '{}', {} components, {} transfers\n", o.file, s.name,
+             s.line.components.size(), s.line.transfers.size());
+  return 0;
+}
+
+int cmd_run(const RunOptions& o) {
+  const scenarios::Scenario s = load(o);
+  const scenarios::RunSummary summary = scenarios::ScenarioRunner::run(s);
+  if (o.json) {
+    fmt::print("{}\n", summary.to_json().dump(2));
+  } else {
+    fmt::print("{}", summary.to_table());
+  }
+  return 0;
+}
+
+int cmd_analyze(const RunOptions& o) {
+  const scenarios::Scenario s = load(o);
+  const models::MarkovLine m = models::MarkovLine::of_line(s.line);
+  fmt::print("{}: exact steady state of {} states\n  throughput_per_h {:.6f}\n", s.name,
+             m.state_count(), 3600 * m.throughput());
+  for (std::size_t i = 0; i < m.busy().size(); ++i) {
+    fmt::print("  station {}: busy {:.4f} blocked {:.4f} starved {:.4f}\n", i + 1, m.busy()[i],
+               m.blocked()[i], m.starved()[i]);
+  }
+  return 0;
+}
+
+void add_scenario_options(CLI::App* cmd, RunOptions& o, bool run_options) {
+  cmd->add_option("scenario", o.file, "scenario file (TOML)")->required();
+  if (!run_options) return;
+  cmd->add_flag("--json", o.json, "print the results as one JSON object");
+  cmd->add_option("--replications", o.replications, "override [run] replications")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o.seed, "override [run] seed");
+  cmd->add_option("--horizon", o.horizon, "override [run] with a horizon, e.g. \"8 h\"");
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "cropline: discrete-event simulation and cycle scheduling of vegetable-handling lines"};
+      "cropline: discrete-event simulation and cycle scheduling of vegetable-handling "
+      "lines"};
   app.require_subcommand(1);
-
-  cropline::cli::QueueDemoOptions demo;
-  CLI::App* mm1 = app.add_subcommand("mm1", "Run the kernel's M/M/1 check against exact theory");
-  mm1->add_option("--lambda", demo.lambda, "arrival rate per second")->capture_default_str();
-  mm1->add_option("--mu", demo.mu, "service rate per second")->capture_default_str();
-  mm1->add_option("--replications", demo.replications, "independent replications")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  mm1->add_option("--seed", demo.seed, "master seed")->capture_default_str();
+  RunOptions validate, run, analyze;
+  CLI::App* c_validate =
+      app.add_subcommand("validate", "Check a scenario file and report every problem");
+  add_scenario_options(c_validate, validate, false);
+  CLI::App* c_run =
+      app.add_subcommand("run", "Run a scenario and print its KPIs with 95 % intervals");
+  add_scenario_options(c_run, run, true);
+  CLI::App* c_analyze = app.add_subcommand(
+      "analyze", "Exact throughput of a line of exponential stations (Markov chain)");
+  add_scenario_options(c_analyze, analyze, false);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kBadInput;
   }
   try {
-    if (mm1->parsed()) fmt::print("{}", cropline::cli::run_queue_demo(demo));
+    if (c_validate->parsed()) return cmd_validate(validate);
+    if (c_run->parsed()) return cmd_run(run);
+    if (c_analyze->parsed()) return cmd_analyze(analyze);
+  } catch (const scenarios::ScenarioError& e) {
+    fmt::print(stderr, "{}\n", e.what());
+    return kBadInput;
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "cropline: {}\n", e.what());
-    return 2;
+    return kBadInput;
   } catch (const std::exception& e) {
     fmt::print(stderr, "cropline: internal error: {}\n", e.what());
-    return 1;
+    return kInternal;
   }
   return 0;
 }

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -34,6 +35,9 @@ class Store {
   class PutAwaiter;
   class GetAwaiter;
   PutAwaiter put(T item) { return PutAwaiter(*this, std::move(item)); }
+  // Puts an item made by `make` at the moment the store accepts it, so that what the item
+  // records (its entry time, its serial number) is the time it really went in.
+  PutAwaiter put_made(std::function<T()> make) { return PutAwaiter(*this, std::move(make)); }
   GetAwaiter get() { return GetAwaiter(*this); }
 
   const std::string& name() const { return name_; }
@@ -76,6 +80,7 @@ class Store {
   class PutAwaiter : public WaitBase {
    public:
     PutAwaiter(Store& s, T item) : WaitBase(s), item_(std::move(item)) {}
+    PutAwaiter(Store& s, std::function<T()> make) : WaitBase(s), make_(std::move(make)) {}
     PutAwaiter(const PutAwaiter&) = delete;
     PutAwaiter& operator=(const PutAwaiter&) = delete;
     ~PutAwaiter() {
@@ -85,12 +90,12 @@ class Store {
     bool await_ready() {
       Store& s = this->store_;
       if (GetAwaiter* g = s.getters_.pop_front()) {
-        g->item_.emplace(std::move(item_));
+        g->item_.emplace(take());
         g->hand_over();
         return true;
       }
       if (s.items_.size() < s.capacity_) {
-        s.items_.push_back(std::move(item_));
+        s.items_.push_back(take());
         return true;
       }
       return false;
@@ -110,7 +115,10 @@ class Store {
       a->interrupted_ = true;
       a->store_.putters_.remove(*a);
     }
-    T item_;
+    T take() { return make_ ? make_() : std::move(*item_); }
+
+    std::optional<T> item_;
+    std::function<T()> make_;
   };
 
   class GetAwaiter : public WaitBase {
@@ -127,14 +135,14 @@ class Store {
       if (s.items_.empty()) {
         PutAwaiter* p = s.capacity_ == 0 ? s.putters_.pop_front() : nullptr;
         if (p == nullptr) return false;
-        item_.emplace(std::move(p->item_));
+        item_.emplace(p->take());
         p->hand_over();
         return true;
       }
       item_.emplace(std::move(s.items_.front()));
       s.items_.pop_front();
       if (PutAwaiter* p = s.putters_.pop_front()) {
-        s.items_.push_back(std::move(p->item_));
+        s.items_.push_back(p->take());
         p->hand_over();
       }
       return true;

@@ -3,4 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh release
-./build/release/cli/cropline mm1
+for scenario in scenarios/examples/*.toml; do
+  ./build/release/cli/cropline run "$scenario"
+  echo
+done

@@ -3,6 +3,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "models/line/LineSpec.hpp"
+
 namespace cropline::models {
 
 // Exact steady state of a serial line of single-server exponential stations as a continuous-
@@ -17,6 +19,11 @@ namespace cropline::models {
 class MarkovLine {
  public:
   MarkovLine(std::vector<double> rates, std::vector<std::size_t> buffers);
+
+  // The chain of a line built as: saturated source -> station -> [buffer] -> station ... ->
+  // sink, every station single-server, exponential and reliable. Throws std::invalid_argument
+  // saying which part of the line does not fit.
+  static MarkovLine of_line(const LineSpec& line);
 
   double throughput() const { return throughput_; }  // parts per time unit of the rates
   // Long-run share of time each station is busy, blocked, starved.

@@ -27,10 +27,13 @@ engine::Process Source::run() {
       const engine::Time at = spec_.schedule[next_scheduled++];
       if (at > sim_.now()) co_await sim_.delay(at - sim_.now());
     }
-    Item item{flow_.next_id++, sim_.now()};
-    flow_.wip.add(sim_.now(), 1);
+    // An item enters the line when the next component takes it: a saturated source's waiting
+    // part, or an arrival held back by a full buffer, is not yet work in process.
     states_.set(sim_.now(), MachineState::blocked);
-    co_await out_->put(item);
+    co_await out_->put_made([this] {
+      flow_.wip.add(sim_.now(), 1);
+      return Item{flow_.next_id++, sim_.now()};
+    });
   }
   states_.set(sim_.now(), MachineState::idle);
 }

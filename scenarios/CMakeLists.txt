@@ -1,0 +1,12 @@
+add_library(cropline_scenarios
+  Quantity.cpp
+  ScenarioLoader.cpp
+  RunSummary.cpp
+  ScenarioRunner.cpp
+  Suggestion.cpp
+  TableReader.cpp
+)
+add_library(cropline::scenarios ALIAS cropline_scenarios)
+target_link_libraries(cropline_scenarios
+  PUBLIC cropline::models tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+  PRIVATE cropline_warnings)

@@ -1,0 +1,25 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "scenarios/Dimension.hpp"
+
+namespace cropline::scenarios {
+
+// A number with a unit, as written in a scenario ("100 mm", "3.4 m/s", "40 deg/s", "15 /min"),
+// converted once to SI.
+class Quantity {
+ public:
+  // Parses `text` as a quantity of dimension `expected`. On failure returns nullopt and sets
+  // `error` to a sentence saying what was expected and what was found.
+  static std::optional<double> parse(std::string_view text, Dimension expected, std::string& error);
+
+  // The dimension of a unit symbol, if it is one cropline knows.
+  static std::optional<Dimension> dimension_of_unit(std::string_view unit);
+  // The units accepted for a dimension, for error messages: "m, mm, cm, km".
+  static std::string units_for(Dimension d);
+};
+
+}  // namespace cropline::scenarios

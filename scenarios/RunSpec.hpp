@@ -1,0 +1,20 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "engine/Time.hpp"
+
+namespace cropline::scenarios {
+
+// How a scenario is run: an observation window of a horizon or an item count after a
+// warm-up, repeated over independent replications of one master seed.
+struct RunSpec {
+  std::optional<engine::Time> horizon;
+  std::optional<std::uint64_t> items;
+  engine::Time warmup;
+  std::uint64_t replications = 10;
+  std::uint64_t seed = 1;
+};
+
+}  // namespace cropline::scenarios

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/ConfidenceInterval.hpp"
+
+namespace cropline::scenarios {
+
+// A scenario's KPIs over its replications, each as a mean with a 95 % confidence interval.
+struct RunSummary {
+  struct Kpi {
+    std::string name;
+    engine::ConfidenceInterval ci;
+  };
+  struct Machine {
+    std::string name;
+    std::vector<Kpi> states;  // busy, blocked, starved, failed, idle shares
+  };
+
+  std::string scenario;
+  std::uint64_t replications = 0;
+  std::uint64_t seed = 0;
+  std::uint64_t events = 0;
+  std::vector<Kpi> kpis;
+  std::vector<Machine> machines;
+
+  const engine::ConfidenceInterval& kpi(const std::string& name) const;
+  // {"scenario", "replications", "kpis": {name: {"mean", "ci95": [lo, hi], "half_width"}},
+  //  "machines": {name: {state: {...}}}}; an undefined interval is null.
+  nlohmann::json to_json() const;
+  std::string to_table() const;
+};
+
+}  // namespace cropline::scenarios

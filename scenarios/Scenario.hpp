@@ -1,0 +1,24 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "models/line/LineSpec.hpp"
+#include "scenarios/RunSpec.hpp"
+
+namespace cropline::scenarios {
+
+// A validated scenario: the line, how to run it, what to report, and the text it came from
+// (kept whole, so that results can always be traced back to it).
+struct Scenario {
+  std::string name;
+  std::string description;
+  std::string path;
+  std::string text;
+  models::LineSpec line;
+  RunSpec run;
+  std::vector<std::string> kpis;  // which KPIs to report; all when empty
+  bool trace = false;
+};
+
+}  // namespace cropline::scenarios

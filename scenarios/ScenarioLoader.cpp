@@ -1,0 +1,350 @@
+#include "scenarios/ScenarioLoader.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "models/line/LineError.hpp"
+#include "models/line/LineGraph.hpp"
+#include "scenarios/Quantity.hpp"
+#include "scenarios/ScenarioError.hpp"
+#include "scenarios/Suggestion.hpp"
+#include "scenarios/TableReader.hpp"
+
+namespace cropline::scenarios {
+namespace {
+
+using engine::Time;
+using models::LineSpec;
+using Need = TableReader::Need;
+
+const std::vector<std::string> kKpis = {"throughput_per_h", "wip", "time_in_system_s", "completed",
+                                        "scrapped"};
+
+class Loader {
+ public:
+  Loader(std::string path, std::vector<Diagnostic>& out) : path_(std::move(path)), out_(out) {}
+
+  void load(const toml::table& root, Scenario& s) {
+    TableReader top(root, "the scenario", out_, path_);
+    if (const toml::table* t = top.table("scenario", Need::required)) {
+      TableReader r(*t, "[scenario]", out_, path_);
+      s.name = r.string("name", Need::required).value_or("");
+      s.description = r.string("description", Need::optional).value_or("");
+      r.finish();
+    }
+    if (const toml::table* t = top.table("run", Need::required)) read_run(*t, s.run);
+    if (const toml::node* n = top.node("component")) {
+      if (!n->is_array_of_tables()) {
+        top.error_at(*n, "'component' must be an array of tables, written [[component]]");
+      } else {
+        for (const toml::node& c : *n->as_array()) read_component(*c.as_table(), s.line);
+      }
+    } else {
+      top.error_here(
+          "the scenario has no [[component]] tables: a line needs at least a "
+          "source, a machine and a sink");
+    }
+    if (const toml::node* n = top.node("transfer")) {
+      if (!n->is_array_of_tables()) {
+        top.error_at(*n, "'transfer' must be an array of tables, written [[transfer]]");
+      } else {
+        for (const toml::node& t : *n->as_array()) read_transfer(*t.as_table(), s.line);
+      }
+    }
+    if (const toml::table* t = top.table("shifts", Need::optional)) read_shifts(*t, s.line);
+    if (const toml::table* t = top.table("output", Need::optional)) read_output(*t, s);
+    top.finish();
+    if (out_.empty()) check_graph(s.line);
+  }
+
+ private:
+  void read_run(const toml::table& t, RunSpec& run) {
+    TableReader r(t, "[run]", out_, path_);
+    const auto horizon = r.quantity("horizon", Dimension::time, Need::optional);
+    const auto items = r.integer("items", Need::optional, 1);
+    if (r.node("horizon") && r.node("items")) {
+      r.error_at(*r.node("items"), "[run] takes either 'horizon' or 'items', not both");
+    } else if (!r.node("horizon") && !r.node("items")) {
+      r.error_here("[run] needs 'horizon' (a time such as \"8 h\") or 'items' (a count)");
+    }
+    if (horizon) run.horizon = Time::seconds(*horizon);
+    if (items) run.items = static_cast<std::uint64_t>(*items);
+    if (auto w = r.quantity("warmup", Dimension::time, Need::optional, false)) {
+      run.warmup = Time::seconds(*w);
+    }
+    if (auto n = r.integer("replications", Need::optional, 1)) run.replications = std::uint64_t(*n);
+    if (auto n = r.integer("seed", Need::optional, 0)) run.seed = static_cast<std::uint64_t>(*n);
+    r.finish();
+  }
+
+  void read_component(const toml::table& t, LineSpec& line) {
+    const std::size_t index = line.components.size() + 1;
+    TableReader probe(t, fmt::format("component {}", index), out_, path_);
+    const auto name = probe.string("name", Need::required);
+    const auto type =
+        probe.choice("type", {"source", "buffer", "station", "conveyor", "sink"}, Need::required);
+    if (!name || !type) return;  // other keys cannot be judged without the type
+    TableReader r(t, fmt::format("{} '{}'", *type, *name), out_, path_);
+    (void)r.node("name");
+    (void)r.node("type");
+    if (const auto seen = component_at_.find(*name); seen != component_at_.end()) {
+      r.error_at(*t.get("name"), fmt::format("component '{}' is declared twice (first at line {})",
+                                             *name, seen->second.begin.line));
+    }
+    component_at_.emplace(*name, t.source());
+    names_.push_back(*name);
+    component_sources_.push_back(t.source());
+
+    if (*type == "source") {
+      models::Source::Spec s{*name, models::Source::Mode::saturated, {}, {}, {}};
+      const bool has_ia = r.node("interarrival") != nullptr;
+      const bool has_schedule = r.node("schedule") != nullptr;
+      const bool saturated = r.boolean("saturated", Need::optional).value_or(false);
+      if (int(has_ia) + int(has_schedule) + int(saturated) != 1) {
+        r.error_here(
+            fmt::format("{} needs exactly one of 'interarrival', 'schedule' or "
+                        "'saturated = true'",
+                        r.context()));
+      }
+      if (has_ia) {
+        s.mode = models::Source::Mode::interarrival;
+        s.interarrival = r.distribution("interarrival", Dimension::time, Need::required);
+      }
+      if (has_schedule) {
+        s.mode = models::Source::Mode::schedule;
+        if (const toml::array* a = r.array("schedule", Need::required)) {
+          Time last = Time::zero();
+          for (const toml::node& n : *a) {
+            std::string problem;
+            const auto v = n.is_string()
+                               ? Quantity::parse(n.as_string()->get(), Dimension::time, problem)
+                               : std::nullopt;
+            if (!v) {
+              r.error_at(n, fmt::format("'schedule' of {} holds times such as \"2.5 s\"{}",
+                                        r.context(), problem.empty() ? "" : ": " + problem));
+              continue;
+            }
+            const Time at = Time::seconds(*v);
+            if (at < last) {
+              r.error_at(n,
+                         fmt::format("'schedule' of {} must be in ascending order", r.context()));
+            }
+            last = at;
+            s.schedule.push_back(at);
+          }
+        }
+      }
+      if (auto lim = r.integer("limit", Need::optional, 1)) s.limit = std::uint64_t(*lim);
+      line.components.emplace_back(std::move(s));
+    } else if (*type == "buffer") {
+      models::Buffer::Spec b{*name, models::Buffer::unbounded};
+      const toml::node* cap = r.node("capacity");
+      if (cap == nullptr) {
+        r.error_here(
+            fmt::format("{} is missing 'capacity' (a whole number of parts, or "
+                        "\"unbounded\")",
+                        r.context()));
+      } else if (cap->is_string() && cap->as_string()->get() == "unbounded") {
+      } else if (auto c = r.integer("capacity", Need::required, 1)) {
+        b.capacity = static_cast<std::size_t>(*c);
+      }
+      line.components.emplace_back(std::move(b));
+    } else if (*type == "station") {
+      models::Station::Spec m{*name, engine::Distribution::constant(1.0), 1, {}, {}};
+      if (auto d = r.distribution("process_time", Dimension::time, Need::required)) {
+        m.process_time = *d;
+      }
+      if (auto n = r.integer("servers", Need::optional, 1)) m.servers = std::size_t(*n);
+      if (const toml::table* b = r.table("breakdowns", Need::optional)) {
+        m.breakdowns = read_breakdowns(*b, r.context());
+      }
+      line.components.emplace_back(std::move(m));
+    } else if (*type == "conveyor") {
+      models::Conveyor::Spec c{*name, models::Conveyor::Kind::accumulating, 1, 1, 1, {}};
+      const auto kind =
+          r.choice("kind", {"accumulating", "non_accumulating", "indexing"}, Need::required);
+      c.kind = kind == "indexing"           ? models::Conveyor::Kind::indexing
+               : kind == "non_accumulating" ? models::Conveyor::Kind::non_accumulating
+                                            : models::Conveyor::Kind::accumulating;
+      const auto length = r.quantity("length", Dimension::length, Need::required);
+      const auto pitch = r.quantity("pitch", Dimension::length, Need::required);
+      if (length) c.length_m = *length;
+      if (pitch) c.pitch_m = *pitch;
+      if (length && pitch && *length + 1e-12 < *pitch) {
+        r.error_at(*r.node("length"),
+                   fmt::format("{} is shorter than its pitch: it could hold no item", r.context()));
+      }
+      if (kind == "indexing") {
+        if (auto it = r.quantity("index_time", Dimension::time, Need::required)) {
+          c.index_time = Time::seconds(*it);
+        }
+      } else if (auto v = r.quantity("speed", Dimension::speed, Need::required)) {
+        c.speed_m_s = *v;
+      }
+      line.components.emplace_back(std::move(c));
+    } else {
+      line.components.emplace_back(models::Sink::Spec{*name});
+    }
+    r.finish();
+  }
+
+  std::optional<models::BreakdownSpec> read_breakdowns(const toml::table& t,
+                                                       const std::string& owner) {
+    TableReader r(t, fmt::format("'breakdowns' of {}", owner), out_, path_);
+    const auto ttf = r.distribution("time_to_failure", Dimension::time, Need::required);
+    const auto ttr = r.distribution("time_to_repair", Dimension::time, Need::required);
+    const auto clock = r.choice("clock", {"working", "calendar"}, Need::optional);
+    const auto after = r.choice("after_repair", {"resume", "restart", "scrap"}, Need::optional);
+    r.finish();
+    if (!ttf || !ttr) return std::nullopt;
+    models::BreakdownSpec b{*ttf, *ttr, models::BreakdownSpec::Clock::working,
+                            models::BreakdownSpec::AfterRepair::resume};
+    if (clock == "calendar") b.clock = models::BreakdownSpec::Clock::calendar;
+    if (after == "restart") b.after_repair = models::BreakdownSpec::AfterRepair::restart;
+    if (after == "scrap") b.after_repair = models::BreakdownSpec::AfterRepair::scrap;
+    return b;
+  }
+
+  void read_transfer(const toml::table& t, LineSpec& line) {
+    TableReader r(t, fmt::format("transfer {}", line.transfers.size() + 1), out_, path_);
+    const auto from = r.string("from", Need::required);
+    const auto to = r.string("to", Need::required);
+    r.finish();
+    transfer_sources_.push_back(t.source());
+    for (const auto& [key, value] : {std::pair{"from", from}, std::pair{"to", to}}) {
+      if (value && !component_at_.contains(*value)) {
+        const auto guess = Suggestion::closest(*value, names_);
+        r.error_at(*t.get(key),
+                   fmt::format("{} names unknown component '{}'{}", r.context(), *value,
+                               guess ? fmt::format("; did you mean '{}'?", *guess) : ""));
+      }
+    }
+    line.transfers.push_back({from.value_or(""), to.value_or("")});
+  }
+
+  void read_shifts(const toml::table& t, LineSpec& line) {
+    TableReader r(t, "[shifts]", out_, path_);
+    const auto period = r.quantity("period", Dimension::time, Need::required);
+    const toml::array* windows = r.array("windows", Need::required);
+    r.finish();
+    if (!period || !windows) return;
+    std::vector<models::ShiftCalendar::Window> ws;
+    for (const toml::node& w : *windows) {
+      const toml::array* pair = w.as_array();
+      std::string p1, p2;
+      std::optional<double> a, b;
+      if (pair && pair->size() == 2 && (*pair)[0].is_string() && (*pair)[1].is_string()) {
+        a = Quantity::parse((*pair)[0].as_string()->get(), Dimension::time, p1);
+        b = Quantity::parse((*pair)[1].as_string()->get(), Dimension::time, p2);
+      }
+      if (!a || !b) {
+        r.error_at(w,
+                   "each shift window is a pair of times from the start of the period, such "
+                   "as [\"6 h\", \"14 h\"]");
+        continue;
+      }
+      ws.emplace_back(Time::seconds(*a), Time::seconds(*b));
+    }
+    if (ws.size() != windows->size()) return;
+    try {
+      line.shifts = models::ShiftCalendar(Time::seconds(*period), ws);
+    } catch (const std::invalid_argument& e) {
+      r.error_at(*windows, fmt::format("[shifts]: {}", e.what()));
+    }
+  }
+
+  void read_output(const toml::table& t, Scenario& s) {
+    TableReader r(t, "[output]", out_, path_);
+    if (const toml::array* k = r.array("kpis", Need::optional)) {
+      for (const toml::node& n : *k) {
+        const std::string v = n.is_string() ? n.as_string()->get() : "";
+        if (std::find(kKpis.begin(), kKpis.end(), v) == kKpis.end()) {
+          const auto guess = Suggestion::closest(v, kKpis);
+          r.error_at(n, fmt::format("unknown KPI '{}' in [output]{}", v,
+                                    guess ? fmt::format("; did you mean '{}'?", *guess) : ""));
+        } else {
+          s.kpis.push_back(v);
+        }
+      }
+    }
+    s.trace = r.boolean("trace", Need::optional).value_or(false);
+    r.finish();
+  }
+
+  void check_graph(const LineSpec& line) {
+    try {
+      const models::LineGraph graph(line);
+    } catch (const models::LineError& e) {
+      toml::source_region where;
+      if (e.component() && *e.component() < component_sources_.size()) {
+        where = component_sources_[*e.component()];
+      } else if (e.transfer() && *e.transfer() < transfer_sources_.size()) {
+        where = transfer_sources_[*e.transfer()];
+      } else {
+        where.begin = {1, 1};
+      }
+      out_.push_back({path_, where.begin.line, where.begin.column, e.what()});
+    }
+  }
+
+  std::string path_;
+  std::vector<Diagnostic>& out_;
+  std::map<std::string, toml::source_region> component_at_;
+  std::vector<std::string> names_;
+  std::vector<toml::source_region> component_sources_;
+  std::vector<toml::source_region> transfer_sources_;
+};
+
+}  // namespace
+
+Scenario ScenarioLoader::load_string(std::string_view text, const std::string& path) {
+  std::vector<Diagnostic> out;
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
+    out.push_back({path, 1, 1,
+                   "the scenario is empty: expected [scenario], [run], [[component]] and "
+                   "[[transfer]] tables"});
+    throw ScenarioError(std::move(out));
+  }
+  if (text.find('\0') != std::string_view::npos) {
+    const auto at = text.find('\0');
+    const std::string_view before = text.substr(0, at);
+    const auto line =
+        static_cast<std::uint32_t>(std::count(before.begin(), before.end(), '\n') + 1);
+    const auto nl = before.rfind('\n');
+    const auto col =
+        static_cast<std::uint32_t>(at - (nl == std::string_view::npos ? 0 : nl + 1) + 1);
+    out.push_back({path, line, col, "this is not a text file: it holds a NUL byte"});
+    throw ScenarioError(std::move(out));
+  }
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    out.push_back({path, e.source().begin.line, e.source().begin.column,
+                   fmt::format("TOML syntax: {}", e.description())});
+    throw ScenarioError(std::move(out));
+  }
+  Scenario s;
+  s.path = path;
+  s.text = std::string(text);
+  Loader(path, out).load(root, s);
+  if (!out.empty()) throw ScenarioError(std::move(out));
+  return s;
+}
+
+Scenario ScenarioLoader::load_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw ScenarioError({Diagnostic{path, 1, 1, "cannot open the file"}});
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  return load_string(buffer.str(), path);
+}
+
+}  // namespace cropline::scenarios

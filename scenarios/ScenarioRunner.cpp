@@ -1,0 +1,56 @@
+#include "scenarios/ScenarioRunner.hpp"
+
+#include <algorithm>
+
+#include "engine/Simulation.hpp"
+#include "models/equipment/MachineState.hpp"
+#include "models/line/Line.hpp"
+
+namespace cropline::scenarios {
+
+models::LineResult ScenarioRunner::run_replication(const Scenario& s, std::uint64_t replication) {
+  engine::Simulation sim(s.run.seed, replication);
+  models::Line line(sim, s.line);
+  return line.run({s.run.warmup, s.run.horizon, s.run.items});
+}
+
+RunSummary ScenarioRunner::summarize(const Scenario& s,
+                                     const std::vector<models::LineResult>& results) {
+  RunSummary out;
+  out.scenario = s.name;
+  out.replications = results.size();
+  out.seed = s.run.seed;
+  auto kpi = [&](const char* name, auto get) {
+    if (!s.kpis.empty() && std::find(s.kpis.begin(), s.kpis.end(), name) == s.kpis.end()) return;
+    std::vector<double> v;
+    for (const auto& r : results) v.push_back(get(r));
+    out.kpis.push_back({name, engine::ConfidenceInterval::student_t(v)});
+  };
+  kpi("throughput_per_h", [](const models::LineResult& r) { return r.throughput_per_h; });
+  kpi("wip", [](const models::LineResult& r) { return r.wip; });
+  kpi("time_in_system_s", [](const models::LineResult& r) { return r.time_in_system_s; });
+  kpi("completed", [](const models::LineResult& r) { return double(r.completed); });
+  kpi("scrapped", [](const models::LineResult& r) { return double(r.scrapped); });
+  for (const auto& r : results) out.events += r.events;
+  if (!results.empty()) {
+    for (std::size_t m = 0; m < results.front().machines.size(); ++m) {
+      RunSummary::Machine machine{results.front().machines[m].name, {}};
+      for (std::size_t k = 0; k < models::kMachineStateNames.size(); ++k) {
+        std::vector<double> v;
+        for (const auto& r : results) v.push_back(r.machines[m].shares[k]);
+        machine.states.push_back(
+            {models::kMachineStateNames[k], engine::ConfidenceInterval::student_t(v)});
+      }
+      out.machines.push_back(std::move(machine));
+    }
+  }
+  return out;
+}
+
+RunSummary ScenarioRunner::run(const Scenario& s) {
+  std::vector<models::LineResult> results;
+  for (std::uint64_t r = 0; r < s.run.replications; ++r) results.push_back(run_replication(s, r));
+  return summarize(s, results);
+}
+
+}  // namespace cropline::scenarios
