@@ -88,7 +88,14 @@ class Loader {
     const auto name = probe.string("name", Need::required);
     const auto type =
         probe.choice("type", {"source", "buffer", "station", "conveyor", "sink"}, Need::required);
-    if (!name || !type) return;  // other keys cannot be judged without the type
+    if (!name || !type) {
+      // Keep the name, so that transfers to it do not report a second, misleading error.
+      if (name) {
+        names_.push_back(*name);
+        component_at_.emplace(*name, t.source());
+      }
+      return;  // other keys cannot be judged without the type
+    }
     TableReader r(t, fmt::format("{} '{}'", *type, *name), out_, path_);
     (void)r.node("name");
     (void)r.node("type");

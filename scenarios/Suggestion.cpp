@@ -27,6 +27,18 @@ std::size_t Suggestion::edit_distance(std::string_view a, std::string_view b) {
 std::optional<std::string> Suggestion::closest(std::string_view word,
                                                const std::vector<std::string>& known) {
   const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
+  // A word that is the start of exactly one known word ("throughput") suggests it.
+  if (word.size() >= 4) {
+    std::optional<std::string> prefix_of;
+    int count = 0;
+    for (const std::string& k : known) {
+      if (k.size() > word.size() && k.compare(0, word.size(), word) == 0) {
+        prefix_of = k;
+        ++count;
+      }
+    }
+    if (count == 1) return prefix_of;
+  }
   std::optional<std::string> best;
   std::size_t best_distance = limit + 1;
   for (const std::string& k : known) {

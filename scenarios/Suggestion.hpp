@@ -8,7 +8,8 @@
 namespace cropline::scenarios {
 
 // "Did you mean": the known word closest to a misspelt one by edit distance, if it is close
-// enough to be a plausible typo (at most a third of the word's length, and at least 2).
+// enough to be a plausible typo (at most a third of the word's length, and at least 2), or
+// the one known word that it begins.
 class Suggestion {
  public:
   static std::optional<std::string> closest(std::string_view word,

@@ -1,2 +1,4 @@
 add_subdirectory(engine)
 add_subdirectory(models)
+add_subdirectory(scenarios)
+add_subdirectory(cli)

@@ -1,0 +1,12 @@
+add_executable(scenarios_tests
+  QuantityTest.cpp
+  ScenarioLoaderTest.cpp
+  ScenarioRunnerTest.cpp
+  SuggestionTest.cpp
+)
+target_link_libraries(scenarios_tests PRIVATE cropline::scenarios GTest::gtest_main cropline_warnings)
+target_compile_definitions(scenarios_tests PRIVATE
+  CROPLINE_MALFORMED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/malformed"
+  CROPLINE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/scenarios/examples")
+include(GoogleTest)
+gtest_discover_tests(scenarios_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,53 @@
+#include <numbers>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "scenarios/Quantity.hpp"
+
+namespace cropline::scenarios {
+namespace {
+
+double si(const char* text, Dimension d) {
+  std::string error;
+  const auto v = Quantity::parse(text, d, error);
+  EXPECT_TRUE(v.has_value()) << text << ": " << error;
+  return v.value_or(-1);
+}
+
+std::string problem(const char* text, Dimension d) {
+  std::string error;
+  EXPECT_FALSE(Quantity::parse(text, d, error).has_value()) << text;
+  return error;
+}
+
+TEST(Quantity, ConvertsToSI) {
+  EXPECT_DOUBLE_EQ(si("100 mm", Dimension::length), 0.1);
+  EXPECT_DOUBLE_EQ(si("0.4 m", Dimension::length), 0.4);
+  EXPECT_DOUBLE_EQ(si("3.4 m/s", Dimension::speed), 3.4);
+  EXPECT_DOUBLE_EQ(si("2 m/s^2", Dimension::acceleration), 2.0);
+  EXPECT_DOUBLE_EQ(si("40 deg/s", Dimension::angular_speed), 40 * std::numbers::pi / 180);
+  EXPECT_DOUBLE_EQ(si("2.5 s", Dimension::time), 2.5);
+  EXPECT_DOUBLE_EQ(si("8 h", Dimension::time), 28800);
+  EXPECT_DOUBLE_EQ(si("15 /min", Dimension::frequency), 0.25);
+  EXPECT_DOUBLE_EQ(si("60 r/min", Dimension::angular_speed), 2 * std::numbers::pi);
+  EXPECT_DOUBLE_EQ(si("1.2 N", Dimension::force), 1.2);
+  EXPECT_DOUBLE_EQ(si("95 %", Dimension::ratio), 0.95);
+  EXPECT_DOUBLE_EQ(si("0.95", Dimension::ratio), 0.95);
+  EXPECT_DOUBLE_EQ(si("  7e-3 m ", Dimension::length), 0.007);
+}
+
+TEST(Quantity, SaysWhatWasExpectedAndFound) {
+  EXPECT_EQ(problem("8", Dimension::time),
+            "expected a time with a unit, such as \"2.5 s\", found the bare number \"8\"");
+  EXPECT_EQ(problem("3.4 m", Dimension::speed),
+            "expected a speed such as \"0.5 m/s\", found \"3.4 m\", which is a length");
+  EXPECT_EQ(problem("3 mps", Dimension::speed),
+            "unknown unit 'mps' in \"3 mps\"; units for a speed: m/s, mm/s, m/min, km/h");
+  EXPECT_EQ(problem("fast", Dimension::speed),
+            "expected a speed such as \"0.5 m/s\", found \"fast\"");
+  EXPECT_EQ(problem("inf s", Dimension::time), "expected a finite number in \"inf s\"");
+}
+
+}  // namespace
+}  // namespace cropline::scenarios

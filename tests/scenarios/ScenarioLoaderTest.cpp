@@ -1,0 +1,86 @@
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "scenarios/ScenarioError.hpp"
+#include "scenarios/ScenarioLoader.hpp"
+
+namespace cropline::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Every file in the corpus is malformed in one way; its .expected file holds the exact
+// messages (file, line, column, what was expected, what was found).
+TEST(ScenarioLoader, EveryMalformedFileGivesItsExactError) {
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(CROPLINE_MALFORMED_DIR)) {
+    if (entry.path().extension() != ".toml") continue;
+    ++files;
+    const std::string name = entry.path().filename().string();
+    fs::path expected_path = entry.path();
+    expected_path.replace_extension(".expected");
+    const std::string expected = read(expected_path);
+    try {
+      (void)ScenarioLoader::load_string(read(entry.path()), name);
+      ADD_FAILURE() << name << " was accepted";
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(std::string(e.what()) + "\n", expected) << name;
+      for (const Diagnostic& d : e.diagnostics()) {
+        EXPECT_EQ(d.file, name);
+        EXPECT_GE(d.line, 1u);
+        EXPECT_GE(d.column, 1u);
+      }
+    }
+  }
+  EXPECT_GE(files, 30);
+}
+
+TEST(ScenarioLoader, ExamplesLoad) {
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(CROPLINE_EXAMPLES_DIR)) {
+    if (entry.path().extension() != ".toml") continue;
+    ++files;
+    EXPECT_NO_THROW((void)ScenarioLoader::load_file(entry.path().string())) << entry.path();
+  }
+  EXPECT_GE(files, 3);
+}
+
+TEST(ScenarioLoader, ReadsEveryPartOfALine) {
+  const Scenario s =
+      ScenarioLoader::load_file(std::string(CROPLINE_EXAMPLES_DIR) + "/unreliable_machine.toml");
+  EXPECT_EQ(s.name, "unreliable machine");
+  EXPECT_EQ(s.run.horizon, engine::Time::seconds(50000));
+  EXPECT_EQ(s.run.warmup, engine::Time::seconds(1000));
+  EXPECT_EQ(s.run.replications, 10u);
+  EXPECT_EQ(s.run.seed, 3u);
+  ASSERT_EQ(s.line.components.size(), 3u);
+  const auto& press = std::get<models::Station::Spec>(s.line.components[1]);
+  EXPECT_DOUBLE_EQ(press.process_time.mean(), 2.0);
+  ASSERT_TRUE(press.breakdowns.has_value());
+  EXPECT_DOUBLE_EQ(press.breakdowns->time_to_failure.mean(), 300.0);
+  EXPECT_EQ(press.breakdowns->clock, models::BreakdownSpec::Clock::working);
+  EXPECT_EQ(s.line.transfers.size(), 2u);
+  EXPECT_NE(s.text.find("[[component]]"), std::string::npos);
+}
+
+TEST(ScenarioLoader, MissingFileIsReported) {
+  try {
+    (void)ScenarioLoader::load_file("/nonexistent/line.toml");
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/line.toml:1:1: error: cannot open the file");
+  }
+}
+
+}  // namespace
+}  // namespace cropline::scenarios
