@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "models/analysis/MarkovLine.hpp"
+#include "models/calibration/CalibrationReport.hpp"
 #include "scenarios/Quantity.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
@@ -105,6 +106,11 @@ int main(int argc, char** argv) {
       "analyze", "Exact throughput of a line of exponential stations (Markov chain)");
   add_scenario_options(c_analyze, analyze, false);
 
+  bool calibrate_json = false;
+  CLI::App* c_calibrate =
+      app.add_subcommand("calibrate", "Print every calibrated model beside the papers' numbers");
+  c_calibrate->add_flag("--json", calibrate_json, "print the calibration as one JSON object");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -115,6 +121,14 @@ int main(int argc, char** argv) {
     if (c_validate->parsed()) return cmd_validate(validate);
     if (c_run->parsed()) return cmd_run(run);
     if (c_analyze->parsed()) return cmd_analyze(analyze);
+    if (c_calibrate->parsed()) {
+      if (calibrate_json) {
+        fmt::print("{}\n", models::CalibrationReport::json().dump(2));
+      } else {
+        fmt::print("{}", models::CalibrationReport::text());
+      }
+      return 0;
+    }
   } catch (const scenarios::ScenarioError& e) {
     fmt::print(stderr, "{}\n", e.what());
     return kBadInput;

@@ -137,6 +137,36 @@ Distribution Distribution::bernoulli(double p) {
   return Distribution(Bernoulli{p});
 }
 
+Distribution Distribution::scaled(double k) const {
+  if (!(k > 0) || !std::isfinite(k)) bad(fmt::format("a scale factor must be positive, got {}", k));
+  return std::visit(
+      Overload{
+          [&](const Constant& d) { return constant(d.v * k); },
+          [&](const Uniform& d) { return uniform(d.lo * k, d.hi * k); },
+          [&](const Exponential& d) { return exponential(d.mean * k); },
+          [&](const Normal& d) { return normal(d.mean * k, d.sd * k, d.lo * k, d.hi * k); },
+          [&](const LogNormal& d) {
+            return lognormal(d.mu + std::log(k), d.sigma, d.lo * k, d.hi * k);
+          },
+          [&](const Triangular& d) { return triangular(d.lo * k, d.mode * k, d.hi * k); },
+          [&](const Weibull& d) { return weibull(d.shape, d.scale * k); },
+          [&](const Empirical& d) {
+            std::vector<double> v = d.values, w(d.cumulative.size());
+            for (double& x : v) x *= k;
+            double prev = 0;
+            for (std::size_t i = 0; i < w.size(); ++i) {
+              w[i] = d.cumulative[i] - prev;
+              prev = d.cumulative[i];
+            }
+            return empirical(std::move(v), std::move(w));
+          },
+          [&](const Bernoulli&) -> Distribution {
+            bad("a Bernoulli distribution cannot be scaled");
+          },
+      },
+      kind_);
+}
+
 double Distribution::sample(RandomStream& rng) const {
   return std::visit(
       Overload{

@@ -33,6 +33,9 @@ class Distribution {
   static Distribution empirical(std::vector<double> values, std::vector<double> weights);
   static Distribution bernoulli(double p);
 
+  // The distribution of k X (k > 0): a change of unit.
+  Distribution scaled(double k) const;
+
   double sample(RandomStream& rng) const;
   Time sample_time(RandomStream& rng) const { return Time::seconds(sample(rng)); }
 

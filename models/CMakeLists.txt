@@ -1,5 +1,29 @@
+# The papers' tables are compiled in (see calibration/EmbeddedData.hpp).
+file(GLOB CROPLINE_DATA_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/*.csv)
+set(CROPLINE_EMBEDDED_FILES "")
+foreach(data_file ${CROPLINE_DATA_FILES})
+  file(READ ${data_file} data_text)
+  get_filename_component(data_name ${data_file} NAME)
+  string(APPEND CROPLINE_EMBEDDED_FILES "    {\"${data_name}\", R\"cropline_csv(${data_text})cropline_csv\"},\n")
+endforeach()
+configure_file(calibration/EmbeddedData.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedData.cpp @ONLY)
+
 add_library(cropline_models
+  ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedData.cpp
+  calibration/BinomialInterval.cpp
+  calibration/BroccoliCalibration.cpp
+  calibration/CalibrationReport.cpp
+  calibration/CsvTable.cpp
+  calibration/KaleCalibration.cpp
+  calibration/SeedlingCalibration.cpp
   analysis/MarkovLine.cpp
+  cells/BroccoliPicker.cpp
+  cells/CropCell.cpp
+  cells/KaleHarvester.cpp
+  cells/SeedlingTransplanter.cpp
+  crops/BroccoliCrop.cpp
+  crops/KaleCrop.cpp
+  crops/SeedlingCrop.cpp
   equipment/Conveyor.cpp
   equipment/EmpiricalArm.cpp
   equipment/Gantry.cpp
@@ -16,5 +40,5 @@ add_library(cropline_models
 )
 add_library(cropline::models ALIAS cropline_models)
 target_link_libraries(cropline_models
-  PUBLIC cropline::engine Eigen3::Eigen
+  PUBLIC cropline::engine Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE cropline_warnings)

@@ -15,6 +15,9 @@ struct RunSpec {
   engine::Time warmup;
   std::uint64_t replications = 10;
   std::uint64_t seed = 1;
+  // Draw each replication's calibrated parameters from their posterior, so that intervals
+  // include how little data the rates rest on.
+  bool parameter_uncertainty = false;
 };
 
 }  // namespace cropline::scenarios

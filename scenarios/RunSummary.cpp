@@ -43,7 +43,15 @@ nlohmann::json RunSummary::to_json() const {
   j["seed"] = seed;
   j["events"] = events;
   j["kpis"] = nlohmann::json::object();
-  for (const Kpi& k : kpis) j["kpis"][k.name] = interval(k.ci);
+  for (const Kpi& k : kpis) {
+    const auto dot = k.name.find('.');
+    if (dot == std::string::npos) {
+      j["kpis"][k.name] = interval(k.ci);
+    } else {
+      j["kpis"][k.name.substr(0, dot)][k.name.substr(dot + 1)] = interval(k.ci);
+    }
+  }
+  j["warnings"] = warnings;
   j["machines"] = nlohmann::json::object();
   for (const Machine& m : machines) {
     nlohmann::json& mj = j["machines"][m.name];
@@ -55,7 +63,8 @@ nlohmann::json RunSummary::to_json() const {
 std::string RunSummary::to_table() const {
   std::string out = fmt::format("{}: {} replications, seed {}, 95 % confidence intervals\n\n",
                                 scenario, replications, seed);
-  for (const Kpi& k : kpis) out += fmt::format("  {:<20} {:>24}\n", k.name, cell(k.ci, 3));
+  for (const std::string& w : warnings) out += "  WARNING: " + w + "\n";
+  for (const Kpi& k : kpis) out += fmt::format("  {:<34} {:>24}\n", k.name, cell(k.ci, 4));
   if (!machines.empty()) {
     out += fmt::format("\n  {:<14}", "machine");
     for (const Kpi& s : machines.front().states) out += fmt::format(" {:>17}", s.name);

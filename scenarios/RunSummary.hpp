@@ -27,10 +27,12 @@ struct RunSummary {
   std::uint64_t events = 0;
   std::vector<Kpi> kpis;
   std::vector<Machine> machines;
+  std::vector<std::string> warnings;
 
   const engine::ConfidenceInterval& kpi(const std::string& name) const;
   // {"scenario", "replications", "kpis": {name: {"mean", "ci95": [lo, hi], "half_width"}},
-  //  "machines": {name: {state: {...}}}}; an undefined interval is null.
+  //  "machines": {name: {state: {...}}}, "warnings": [...]}; an undefined interval is null.
+  // A KPI named "group.name" (failures.not_picked) nests as kpis.group.name.
   nlohmann::json to_json() const;
   std::string to_table() const;
 };

@@ -19,6 +19,8 @@ struct Scenario {
   RunSpec run;
   std::vector<std::string> kpis;  // which KPIs to report; all when empty
   bool trace = false;
+  // Things the results must carry with them, such as a model used outside its data.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace cropline::scenarios

@@ -1,13 +1,18 @@
 #include "scenarios/ScenarioLoader.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "engine/Simulation.hpp"
+#include "models/calibration/BroccoliCalibration.hpp"
+#include "models/calibration/KaleCalibration.hpp"
 #include "models/line/LineError.hpp"
 #include "models/line/LineGraph.hpp"
 #include "scenarios/Quantity.hpp"
@@ -22,8 +27,10 @@ using engine::Time;
 using models::LineSpec;
 using Need = TableReader::Need;
 
-const std::vector<std::string> kKpis = {"throughput_per_h", "wip", "time_in_system_s", "completed",
-                                        "scrapped"};
+const std::vector<std::string> kKpis = {"throughput_per_h", "wip",          "time_in_system_s",
+                                        "completed",        "scrapped",     "attempts_per_h",
+                                        "good_per_h",       "success_rate", "cycle_time_s",
+                                        "failures",         "quality"};
 
 class Loader {
  public:
@@ -79,6 +86,7 @@ class Loader {
     }
     if (auto n = r.integer("replications", Need::optional, 1)) run.replications = std::uint64_t(*n);
     if (auto n = r.integer("seed", Need::optional, 0)) run.seed = static_cast<std::uint64_t>(*n);
+    run.parameter_uncertainty = r.boolean("parameter_uncertainty", Need::optional).value_or(false);
     r.finish();
   }
 
@@ -86,8 +94,10 @@ class Loader {
     const std::size_t index = line.components.size() + 1;
     TableReader probe(t, fmt::format("component {}", index), out_, path_);
     const auto name = probe.string("name", Need::required);
-    const auto type =
-        probe.choice("type", {"source", "buffer", "station", "conveyor", "sink"}, Need::required);
+    const auto type = probe.choice("type",
+                                   {"source", "buffer", "station", "conveyor", "sink",
+                                    "kale_harvester", "broccoli_picker", "seedling_transplanter"},
+                                   Need::required);
     if (!name || !type) {
       // Keep the name, so that transfers to it do not report a second, misleading error.
       if (name) {
@@ -194,10 +204,167 @@ class Loader {
         c.speed_m_s = *v;
       }
       line.components.emplace_back(std::move(c));
+    } else if (*type == "kale_harvester") {
+      line.components.emplace_back(read_kale(r, *name));
+    } else if (*type == "broccoli_picker") {
+      line.components.emplace_back(read_broccoli(r, *name));
+    } else if (*type == "seedling_transplanter") {
+      line.components.emplace_back(read_seedling(r, *name));
     } else {
       line.components.emplace_back(models::Sink::Spec{*name});
     }
     r.finish();
+  }
+
+  // A problem that only a model can see (a speed outside its data) is reported at the
+  // component's table.
+  template <class F>
+  void guarded(TableReader& r, const std::string& name, F check) {
+    try {
+      check();
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      // Models name their component themselves; add the context only where they do not.
+      r.error_here(what.find("'" + name + "'") != std::string::npos
+                       ? what
+                       : fmt::format("{}: {}", r.context(), what));
+    }
+  }
+
+  // Angles come in radians; the models speak degrees. Rounded, so that "120 deg/s" stays 120.
+  static double degrees(double radians) {
+    return std::round(radians * 180 / std::numbers::pi * 1e9) / 1e9;
+  }
+
+  models::KaleHarvester::Spec read_kale(TableReader& r, const std::string& name) {
+    models::KaleHarvester::Spec k;
+    k.name = name;
+    k.crop = models::KaleCrop::mature_greenhouse();
+    if (auto n = r.integer("grippers", Need::optional, 1)) k.grippers = std::size_t(*n);
+    if (auto w = r.quantity("finger_speed", Dimension::angular_speed, Need::required)) {
+      k.crop.finger_speed_deg_s = degrees(*w);
+    }
+    if (auto a = r.quantity("finger_rotation", Dimension::angle, Need::optional)) {
+      k.finger_rotation_deg = degrees(*a);
+    }
+    if (const toml::node* s = r.node("arm_speed")) {
+      if (!(s->is_string() && s->as_string()->get() == "calibrated")) {
+        if (auto f = r.quantity("arm_speed", Dimension::ratio, Need::required)) {
+          if (*f > 1) {
+            r.error_at(*s, fmt::format("'arm_speed' of {} is a share of the arm's 300 deg/s "
+                                       "and cannot exceed 100 %",
+                                       r.context()));
+          }
+          k.speed_override = *f;
+        }
+      }
+    }
+    const auto policy = r.choice("failure_policy", {"skip", "retry"}, Need::optional);
+    if (policy == "retry") k.policy = models::GripperHead::FailurePolicy::retry;
+    if (auto n = r.integer("max_retries", Need::optional, 0)) k.max_retries = std::size_t(*n);
+    if (const toml::array* w = r.array("inclination_weights", Need::optional)) {
+      if (w->size() != 4) {
+        r.error_at(*w, fmt::format("'inclination_weights' of {} needs 4 weights (30-45, 45-60, "
+                                   "60-75, 75-90 deg), found {}",
+                                   r.context(), w->size()));
+      } else {
+        for (std::size_t i = 0; i < 4; ++i) {
+          const toml::node& x = (*w)[i];
+          if (!(x.is_integer() || x.is_floating_point()) || x.value<double>().value_or(-1) < 0) {
+            r.error_at(x, fmt::format("'inclination_weights' of {} must be non-negative numbers",
+                                      r.context()));
+          } else {
+            k.crop.inclination_weights[i] = *x.value<double>();
+          }
+        }
+      }
+    }
+    if (auto d = r.distribution("stalk_diameter", Dimension::length, Need::optional)) {
+      k.crop.stalk_diameter_mm = d->scaled(1000);
+    }
+    if (auto m = r.distribution("mass", Dimension::mass, Need::optional))
+      k.crop.mass_g = m->scaled(1000);
+    k.crop.allow_extrapolation = r.boolean("allow_extrapolation", Need::optional).value_or(false);
+    guarded(r, name, [&] { (void)models::KaleCrop(k.crop, models::KaleCalibration::fit()); });
+    if (k.crop.allow_extrapolation &&
+        (k.crop.finger_speed_deg_s < 20 || k.crop.finger_speed_deg_s > 100)) {
+      warnings_.push_back(
+          fmt::format("kale_harvester '{}': finger speed {} deg/s is outside the "
+                      "measured 20..100 deg/s (extrapolated)",
+                      name, k.crop.finger_speed_deg_s));
+    }
+    return k;
+  }
+
+  models::BroccoliPicker::Spec read_broccoli(TableReader& r, const std::string& name) {
+    models::BroccoliPicker::Spec b;
+    b.name = name;
+    if (auto v = r.quantity("arm_speed", Dimension::speed, Need::required)) b.arm_speed_m_s = *v;
+    if (r.choice("time_model", {"table", "fit"}, Need::optional) == "fit") {
+      b.time_model = models::BroccoliCalibration::TimeModel::fit;
+    }
+    b.allow_extrapolation = r.boolean("allow_extrapolation", Need::optional).value_or(false);
+    if (auto d = r.distribution("ball_diameter", Dimension::length, Need::optional)) {
+      b.diameter_mm = d->scaled(1000);
+    }
+    guarded(r, name, [&] {
+      const auto cal = models::BroccoliCalibration::fit();
+      (void)cal.cycle_time(b.arm_speed_m_s, b.time_model, b.allow_extrapolation);
+      (void)models::BroccoliCrop(b.diameter_mm, cal);
+      if (b.arm_speed_m_s < cal.min_speed() - 1e-12 || b.arm_speed_m_s > cal.max_speed() + 1e-12) {
+        warnings_.push_back(
+            fmt::format("broccoli_picker '{}': arm speed {} m/s is outside the "
+                        "measured {}..{} m/s (extrapolated with the a + b/v fit)",
+                        name, b.arm_speed_m_s, cal.min_speed(), cal.max_speed()));
+      }
+    });
+    return b;
+  }
+
+  models::SeedlingTransplanter::Spec read_seedling(TableReader& r, const std::string& name) {
+    models::SeedlingTransplanter::Spec s;
+    s.name = name;
+    if (const toml::node* n = r.node("tray_cells")) {
+      if (auto c = r.integer("tray_cells", Need::required, 1)) {
+        if (*c != 128 && *c != 72) {
+          r.error_at(
+              *n, fmt::format("'tray_cells' of {} must be 128 or 72, found {}", r.context(), *c));
+        }
+        s.crop.tray_cells = static_cast<int>(*c);
+      }
+    }
+    if (auto c = r.choice("crop", {"tomato", "cucumber", "pepper"}, Need::required))
+      s.crop.crop = *c;
+    if (auto f = r.quantity("frequency", Dimension::frequency, Need::required)) {
+      s.crop.frequency_per_min = *f * 60;
+    }
+    if (auto f = r.quantity("spring_force", Dimension::force, Need::optional))
+      s.crop.spring_force_n = *f;
+    if (auto d = r.quantity("penetration_depth", Dimension::length, Need::optional)) {
+      s.crop.depth_mm = *d * 1000;
+    }
+    if (auto t = r.quantity("tray_index_time", Dimension::time, Need::optional, false))
+      s.tray_index_s = *t;
+    if (auto t = r.quantity("pot_index_time", Dimension::time, Need::optional, false))
+      s.pot_index_s = *t;
+    if (auto n = r.integer("destination_per_row", Need::optional, 1))
+      s.destination_per_row = int(*n);
+    s.crop.allow_extrapolation = r.boolean("allow_extrapolation", Need::optional).value_or(false);
+    if (auto v = r.quantity("gantry_speed", Dimension::speed, Need::optional))
+      s.x.max_speed = s.y.max_speed = *v;
+    if (auto a = r.quantity("gantry_acceleration", Dimension::acceleration, Need::optional)) {
+      s.x.max_acceleration = s.y.max_acceleration = *a;
+    }
+    if (auto j = r.quantity("gantry_jerk", Dimension::jerk, Need::optional))
+      s.x.max_jerk = s.y.max_jerk = *j;
+    if (out_.empty()) {
+      guarded(r, name, [&] {
+        engine::Simulation probe;
+        models::FlowStats flow;
+        (void)models::SeedlingTransplanter(probe, s, flow);
+      });
+    }
+    return s;
   }
 
   std::optional<models::BreakdownSpec> read_breakdowns(const toml::table& t,
@@ -301,6 +468,11 @@ class Loader {
 
   std::string path_;
   std::vector<Diagnostic>& out_;
+
+ public:
+  std::vector<std::string> warnings_;
+
+ private:
   std::map<std::string, toml::source_region> component_at_;
   std::vector<std::string> names_;
   std::vector<toml::source_region> component_sources_;
@@ -339,7 +511,19 @@ Scenario ScenarioLoader::load_string(std::string_view text, const std::string& p
   Scenario s;
   s.path = path;
   s.text = std::string(text);
-  Loader(path, out).load(root, s);
+  Loader loader(path, out);
+  loader.load(root, s);
+  s.warnings = loader.warnings_;
+  // The run-wide switch reaches every crop cell.
+  for (auto& c : s.line.components) {
+    std::visit(
+        [&](auto& spec) {
+          if constexpr (requires { spec.parameter_uncertainty; }) {
+            spec.parameter_uncertainty = s.run.parameter_uncertainty;
+          }
+        },
+        c);
+  }
   if (!out.empty()) throw ScenarioError(std::move(out));
   return s;
 }

@@ -31,6 +31,39 @@ RunSummary ScenarioRunner::summarize(const Scenario& s,
   kpi("time_in_system_s", [](const models::LineResult& r) { return r.time_in_system_s; });
   kpi("completed", [](const models::LineResult& r) { return double(r.completed); });
   kpi("scrapped", [](const models::LineResult& r) { return double(r.scrapped); });
+  if (!results.empty() && results.front().attempts + results.front().failures.size() > 0) {
+    auto per_h = [](const models::LineResult& r, double n) {
+      return r.window_s > 0 ? 3600.0 * n / r.window_s : 0.0;
+    };
+    kpi("attempts_per_h",
+        [&](const models::LineResult& r) { return per_h(r, double(r.attempts)); });
+    kpi("good_per_h", [&](const models::LineResult& r) { return per_h(r, double(r.good)); });
+    kpi("success_rate", [](const models::LineResult& r) {
+      return r.attempts ? double(r.good) / double(r.attempts) : 0.0;
+    });
+    kpi("cycle_time_s", [](const models::LineResult& r) {
+      return r.attempts ? r.window_s / double(r.attempts) : 0.0;
+    });
+    const bool failures =
+        s.kpis.empty() || std::find(s.kpis.begin(), s.kpis.end(), "failures") != s.kpis.end();
+    const bool quality =
+        s.kpis.empty() || std::find(s.kpis.begin(), s.kpis.end(), "quality") != s.kpis.end();
+    for (const auto& [kind, count] : results.front().failures) {
+      if (!failures) break;
+      std::vector<double> v;
+      for (const auto& r : results) {
+        v.push_back(r.attempts ? double(r.failures.at(kind)) / double(r.attempts) : 0.0);
+      }
+      out.kpis.push_back({"failures." + kind, engine::ConfidenceInterval::student_t(v)});
+    }
+    for (const auto& [name, mean] : results.front().quality) {
+      if (!quality) break;
+      std::vector<double> v;
+      for (const auto& r : results) v.push_back(r.quality.at(name));
+      out.kpis.push_back({"quality." + name, engine::ConfidenceInterval::student_t(v)});
+    }
+  }
+  out.warnings = s.warnings;
   for (const auto& r : results) out.events += r.events;
   if (!results.empty()) {
     for (std::size_t m = 0; m < results.front().machines.size(); ++m) {

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <string>
 
 #include "engine/Counter.hpp"
 #include "engine/Tally.hpp"
@@ -17,12 +19,21 @@ struct FlowStats {
   engine::Tally time_in_system;
   engine::Counter completed;
   engine::Counter scrapped;
+  // Cells that handle crops: attempts, good items, failures by kind, quality outcomes.
+  engine::Counter attempts;
+  engine::Counter good;
+  std::map<std::string, engine::Counter> failures;
+  std::map<std::string, engine::Tally> quality;
 
   void reset(engine::Time now) {
     wip.reset(now);
     time_in_system.reset();
     completed.reset();
     scrapped.reset();
+    attempts.reset();
+    good.reset();
+    for (auto& [k, c] : failures) c.reset();
+    for (auto& [k, t] : quality) t.reset();
   }
 };
 

@@ -12,6 +12,7 @@ struct Line::Parts {
   std::vector<std::unique_ptr<Station>> stations;
   std::vector<std::unique_ptr<Sink>> sinks;
   std::vector<std::unique_ptr<Conveyor>> conveyors;
+  std::vector<std::unique_ptr<CropCell>> cells;
   std::vector<std::unique_ptr<engine::Store<Item>>> handovers;
   std::vector<engine::Store<Item>*> input;  // by component index: where items for it go
 };
@@ -24,6 +25,7 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec)
   std::vector<Source*> source_at(n, nullptr);
   std::vector<Station*> station_at(n, nullptr);
   std::vector<Conveyor*> conveyor_at(n, nullptr);
+  std::vector<CropCell*> cell_at(n, nullptr);
 
   for (std::size_t i = 0; i < n; ++i) {
     const auto& c = spec.components[i];
@@ -41,15 +43,25 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec)
     } else if (const auto* k = std::get_if<Sink::Spec>(&c)) {
       p.sinks.push_back(std::make_unique<Sink>(sim, *k, flow_));
       p.input[i] = &p.sinks.back()->input();
-    } else {
-      p.conveyors.push_back(std::make_unique<Conveyor>(sim, std::get<Conveyor::Spec>(c)));
+    } else if (const auto* v = std::get_if<Conveyor::Spec>(&c)) {
+      p.conveyors.push_back(std::make_unique<Conveyor>(sim, *v));
       conveyor_at[i] = p.conveyors.back().get();
+    } else if (const auto* kh = std::get_if<KaleHarvester::Spec>(&c)) {
+      p.cells.push_back(std::make_unique<KaleHarvester>(sim, *kh, flow_));
+      cell_at[i] = p.cells.back().get();
+    } else if (const auto* bp = std::get_if<BroccoliPicker::Spec>(&c)) {
+      p.cells.push_back(std::make_unique<BroccoliPicker>(sim, *bp, flow_));
+      cell_at[i] = p.cells.back().get();
+    } else {
+      p.cells.push_back(std::make_unique<SeedlingTransplanter>(
+          sim, std::get<SeedlingTransplanter::Spec>(c), flow_));
+      cell_at[i] = p.cells.back().get();
     }
   }
   // A station reads from its buffer when one feeds it, else from a hand-over position that
   // every upstream machine puts into.
   for (std::size_t i = 0; i < n; ++i) {
-    if (!station_at[i] && !conveyor_at[i]) continue;
+    if (!station_at[i] && !conveyor_at[i] && !cell_at[i]) continue;
     const std::vector<std::size_t> up = graph_.upstream(i);
     const bool from_buffer = up.size() == 1 && spec.components[up[0]].index() == 1;
     if (conveyor_at[i]) {
@@ -70,7 +82,9 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec)
     if (source_at[i]) source_at[i]->connect(out);
     if (station_at[i]) station_at[i]->connect(*p.input[i], out);
     if (conveyor_at[i]) conveyor_at[i]->connect(out);
+    if (cell_at[i]) cell_at[i]->connect(*p.input[i], out);
   }
+  for (auto& c : p.cells) c->start();
   for (auto& c : p.conveyors) c->start();
   for (auto& s : p.sinks) s->start();
   for (auto& s : p.stations) s->start();
@@ -90,6 +104,7 @@ LineResult Line::run(const RunControl& control) {
     const engine::Time now = sim_.now();
     flow_.reset(now);
     for (auto& s : p.stations) s->reset(now);
+    for (auto& c : p.cells) c->reset(now);
     for (auto& s : p.sources) s->states().reset(now);
     warm = true;
   };
@@ -130,6 +145,11 @@ LineResult Line::run(const RunControl& control) {
     r.machines.push_back({s->name(), shares});
   }
   for (auto& s : p.stations) r.machines.push_back({s->name(), s->state_shares(now)});
+  for (auto& c : p.cells) r.machines.push_back({c->name(), c->state_shares(now)});
+  r.attempts = flow_.attempts.value();
+  r.good = flow_.good.value();
+  for (const auto& [kind, count] : flow_.failures) r.failures[kind] = count.value();
+  for (const auto& [name, tally] : flow_.quality) r.quality[name] = tally.mean();
   return r;
 }
 

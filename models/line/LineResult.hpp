@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,11 @@ struct LineResult {
   std::uint64_t scrapped = 0;
   std::uint64_t events = 0;
   std::vector<Machine> machines;
+  // Crop cells only (attempts == 0 elsewhere).
+  std::uint64_t attempts = 0;
+  std::uint64_t good = 0;
+  std::map<std::string, std::uint64_t> failures;
+  std::map<std::string, double> quality;  // mean of each quality outcome
 };
 
 }  // namespace cropline::models

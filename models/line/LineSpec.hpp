@@ -5,6 +5,9 @@
 #include <variant>
 #include <vector>
 
+#include "models/cells/BroccoliPicker.hpp"
+#include "models/cells/KaleHarvester.hpp"
+#include "models/cells/SeedlingTransplanter.hpp"
 #include "models/equipment/Buffer.hpp"
 #include "models/equipment/Conveyor.hpp"
 #include "models/equipment/Sink.hpp"
@@ -16,7 +19,8 @@ namespace cropline::models {
 // A line as data: its components and the transfers between them, in the order given.
 struct LineSpec {
   using Component =
-      std::variant<Source::Spec, Buffer::Spec, Station::Spec, Sink::Spec, Conveyor::Spec>;
+      std::variant<Source::Spec, Buffer::Spec, Station::Spec, Sink::Spec, Conveyor::Spec,
+                   KaleHarvester::Spec, BroccoliPicker::Spec, SeedlingTransplanter::Spec>;
   struct Transfer {
     std::string from;
     std::string to;
@@ -31,7 +35,9 @@ struct LineSpec {
     return std::visit([](const auto& s) -> const std::string& { return s.name; }, c);
   }
   static const char* kind_of(const Component& c) {
-    static constexpr const char* kinds[] = {"source", "buffer", "station", "sink", "conveyor"};
+    static constexpr const char* kinds[] = {
+        "source",   "buffer",         "station",         "sink",
+        "conveyor", "kale_harvester", "broccoli_picker", "seedling_transplanter"};
     return kinds[c.index()];
   }
 };

@@ -1,5 +1,9 @@
 add_executable(models_tests
   analysis/MarkovLineTest.cpp
+  calibration/CalibrationTest.cpp
+  cells/BroccoliPickerTest.cpp
+  cells/KaleHarvesterTest.cpp
+  cells/SeedlingTransplanterTest.cpp
   equipment/ArmModelTest.cpp
   equipment/ConveyorTest.cpp
   equipment/GripperHeadTest.cpp

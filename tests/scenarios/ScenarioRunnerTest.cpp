@@ -44,5 +44,57 @@ TEST(ScenarioRunner, OneReplicationHasNoInterval) {
   EXPECT_TRUE(j["kpis"]["wip"]["ci95"].is_null());
 }
 
+Scenario reference(const char* name) {
+  return ScenarioLoader::load_file(std::string(CROPLINE_SCENARIOS_DIR) + "/" + name);
+}
+
+TEST(ScenarioRunner, ReferenceLinesReportCropKpis) {
+  for (const char* file : {"kale_pipeline.toml", "kale_pipeline_k2.toml", "kale_pipeline_k4.toml",
+                           "broccoli_row.toml", "seedling_transplanter.toml"}) {
+    Scenario s = reference(file);
+    s.run.replications = 3;
+    s.run.horizon = engine::Time::seconds(1800);
+    const nlohmann::json j = ScenarioRunner::run(s).to_json();
+    for (const char* k : {"attempts_per_h", "good_per_h", "success_rate", "cycle_time_s"}) {
+      EXPECT_TRUE(j["kpis"][k]["ci95"].is_array()) << file << " " << k;
+    }
+    EXPECT_TRUE(j["kpis"]["failures"].is_object()) << file;
+    EXPECT_LE(j["kpis"]["good_per_h"]["mean"].get<double>(),
+              j["kpis"]["attempts_per_h"]["mean"].get<double>());
+  }
+  Scenario b = reference("broccoli_row.toml");
+  b.run.replications = 3;
+  const nlohmann::json j = ScenarioRunner::run(b).to_json();
+  EXPECT_TRUE(j["kpis"]["failures"]["not_picked"]["mean"].is_number());
+  EXPECT_NEAR(j["kpis"]["cycle_time_s"]["mean"].get<double>(), 11.37, 0.02);
+}
+
+TEST(ScenarioRunner, ExtrapolationIsFlaggedInTheResults) {
+  std::string text = reference("broccoli_row.toml").text;
+  const std::string from = "arm_speed = \"3.4 m/s\"";
+  text.replace(text.find(from), from.size(), "arm_speed = \"3.6 m/s\"\nallow_extrapolation = true");
+  text.replace(text.find("time_model = \"table\""), 20, "time_model = \"fit\"");
+  Scenario s = ScenarioLoader::load_string(text, "fast.toml");
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_EQ(s.warnings[0],
+            "broccoli_picker 'picker': arm speed 3.6 m/s is outside the measured 2.2..3.4 m/s "
+            "(extrapolated with the a + b/v fit)");
+  s.run.replications = 2;
+  const nlohmann::json j = ScenarioRunner::run(s).to_json();
+  EXPECT_EQ(j["warnings"][0], s.warnings[0]);
+}
+
+TEST(ScenarioRunner, ParameterUncertaintyReachesTheCells) {
+  std::string text = reference("broccoli_row.toml").text;
+  text.replace(text.find("seed = 2024"), 11, "seed = 2024\nparameter_uncertainty = true");
+  Scenario on = ScenarioLoader::load_string(text, "uncertain.toml");
+  EXPECT_TRUE(on.run.parameter_uncertainty);
+  EXPECT_TRUE(std::get<models::BroccoliPicker::Spec>(on.line.components[1]).parameter_uncertainty);
+  Scenario off = reference("broccoli_row.toml");
+  on.run.replications = off.run.replications = 20;
+  EXPECT_GT(ScenarioRunner::run(on).kpi("success_rate").half_width,
+            2 * ScenarioRunner::run(off).kpi("success_rate").half_width);
+}
+
 }  // namespace
 }  // namespace cropline::scenarios

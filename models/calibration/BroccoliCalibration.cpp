@@ -1,0 +1,140 @@
+#include "models/calibration/BroccoliCalibration.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Dense>
+#include <boost/math/distributions/beta.hpp>
+#include <fmt/format.h>
+
+#include "models/calibration/CsvTable.hpp"
+#include "models/calibration/EmbeddedData.hpp"
+
+namespace cropline::models {
+namespace {
+
+BroccoliCalibration::Line least_squares(const std::vector<double>& v, const std::vector<double>& t,
+                                        std::size_t skip) {
+  const std::size_t n = v.size() - (skip < v.size() ? 1 : 0);
+  Eigen::MatrixXd a(static_cast<Eigen::Index>(n), 2);
+  Eigen::VectorXd y(static_cast<Eigen::Index>(n));
+  Eigen::Index r = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i == skip) continue;
+    a(r, 0) = 1;
+    a(r, 1) = 1 / v[i];
+    y[r] = t[i];
+    ++r;
+  }
+  const Eigen::Vector2d c = a.colPivHouseholderQr().solve(y);
+  return {c[0], c[1]};
+}
+
+}  // namespace
+
+BroccoliCalibration BroccoliCalibration::fit() {
+  const CsvTable groups(EmbeddedData::file("broccoli_success_by_diameter.csv"), "diameter");
+  const CsvTable times(EmbeddedData::file("broccoli_cycle_time_by_arm_speed.csv"), "speed");
+  BroccoliCalibration b;
+  for (std::size_t r = 0; r < groups.rows(); ++r) {
+    b.groups_.push_back({groups.number(r, "diameter_min_mm"), groups.number(r, "diameter_max_mm"),
+                         groups.number(r, "picks"), groups.number(r, "successes"),
+                         groups.number(r, "height_over_12cm")});
+  }
+  const std::vector<double> v = times.numbers("arm_speed_m_s");
+  const std::vector<double> reach = times.numbers("reach_s");
+  const std::vector<double> release = times.numbers("release_to_basket_s");
+  const std::vector<double> pick = times.numbers("pick_s");
+  const std::vector<double> total = times.numbers("total_s");
+  b.reach_ = least_squares(v, reach, v.size());
+  b.release_ = least_squares(v, release, v.size());
+  double pick_sum = 0;
+  for (double p : pick) pick_sum += p;
+  b.pick_ = pick_sum / static_cast<double>(pick.size());
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Line r = least_squares(v, reach, i), l = least_squares(v, release, i);
+    b.rows_.push_back({v[i], reach[i], pick[i], release[i], total[i],
+                       b.reach_.at(v[i]) + b.pick_ + b.release_.at(v[i]),
+                       r.at(v[i]) + b.pick_ + l.at(v[i])});
+  }
+  return b;
+}
+
+std::size_t BroccoliCalibration::group_of(double d) const {
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    const bool last = g + 1 == groups_.size();
+    if (d >= groups_[g].diameter_min_mm &&
+        (d < groups_[g].diameter_max_mm || (last && d <= groups_[g].diameter_max_mm))) {
+      return g;
+    }
+  }
+  return groups_.size();
+}
+
+double BroccoliCalibration::success(double d) const {
+  if (d > kOpeningMm) return 0.0;  // cannot be enveloped at all
+  const std::size_t g = group_of(d);
+  if (g == groups_.size()) {
+    throw std::invalid_argument(
+        fmt::format("flower ball of {} mm is outside the measured 135..185 mm groups", d));
+  }
+  return groups_[g].rate();
+}
+
+double BroccoliCalibration::height_over_12cm(double d) const {
+  const std::size_t g = group_of(d);
+  if (g == groups_.size()) return 0.0;
+  return groups_[g].height_over_12cm / groups_[g].picks;
+}
+
+void BroccoliCalibration::check_speed(double v, TimeModel m, bool allow) const {
+  if (!(v > 0))
+    throw std::invalid_argument(fmt::format("arm speed must be positive, got {} m/s", v));
+  const bool outside = v < min_speed() - 1e-12 || v > max_speed() + 1e-12;
+  if (outside && !allow) {
+    throw std::invalid_argument(fmt::format(
+        "arm speed {} m/s is outside the measured {}..{} m/s (above 3.4 m/s the test stand "
+        "shook); allow extrapolation to use it",
+        v, min_speed(), max_speed()));
+  }
+  if (outside && m == TimeModel::table) {
+    throw std::invalid_argument(fmt::format(
+        "arm speed {} m/s is outside the table; only the fitted time model extrapolates", v));
+  }
+}
+
+double BroccoliCalibration::interpolate(double v, double Row::*column) const {
+  for (std::size_t i = 0; i + 1 < rows_.size(); ++i) {
+    if (v <= rows_[i + 1].speed + 1e-12) {
+      const double x0 = 1 / rows_[i].speed, x1 = 1 / rows_[i + 1].speed, x = 1 / v;
+      const double t = (x - x0) / (x1 - x0);
+      return rows_[i].*column + t * (rows_[i + 1].*column - rows_[i].*column);
+    }
+  }
+  return rows_.back().*column;
+}
+
+double BroccoliCalibration::reach_time(double v, TimeModel m, bool allow) const {
+  check_speed(v, m, allow);
+  return m == TimeModel::fit ? reach_.at(v) : interpolate(v, &Row::reach);
+}
+
+double BroccoliCalibration::release_time(double v, TimeModel m, bool allow) const {
+  check_speed(v, m, allow);
+  return m == TimeModel::fit ? release_.at(v) : interpolate(v, &Row::release);
+}
+
+double BroccoliCalibration::cycle_time(double v, TimeModel m, bool allow) const {
+  return reach_time(v, m, allow) + pick_ + release_time(v, m, allow);
+}
+
+BroccoliCalibration BroccoliCalibration::draw(engine::RandomStream& rng) const {
+  BroccoliCalibration b = *this;
+  for (Group& g : b.groups_) {
+    const boost::math::beta_distribution<> post(g.successes + 0.5, g.picks - g.successes + 0.5);
+    g.successes = g.picks * boost::math::quantile(post, rng.uniform_open01());
+  }
+  return b;
+}
+
+}  // namespace cropline::models

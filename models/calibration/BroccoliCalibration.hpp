@@ -1,0 +1,79 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "engine/RandomStream.hpp"
+
+namespace cropline::models {
+
+// The broccoli picker (broccoli paper, Tables 3 and 4).
+//
+// Success by flower-ball diameter group (135..185 mm in five 10 mm groups, 10 picks each, at
+// 2.8 m/s): the group's rate, with a Beta(s + 1/2, n - s + 1/2) posterior for parameter
+// uncertainty; a ball wider than the 210 mm opening is refused. Harvest height above 12 cm is
+// a quality outcome by group (46 of 50).
+//
+// Timing by arm speed v (10 plants a speed): reach and release each as t = a + b / v fitted by
+// least squares; the pick itself (2.02 s) does not depend on v. The fit is reported with its
+// residual and leave-one-out error per row. Table 4's release time falls by 1.37 s from 2.8 to
+// 3.1 m/s and by only 0.10 s from 3.1 to 3.4 m/s, which no a + b / v follows (the fit is 3.3 %
+// high at 3.1 m/s), so the cell uses by default the table itself, interpolated linearly in
+// 1 / v between measured speeds; the fit is the smooth alternative.
+// Speeds outside 2.2..3.4 m/s are outside the data (above 3.4 the stand shook): refused unless
+// extrapolation is allowed, and then only the fit can answer.
+class BroccoliCalibration {
+ public:
+  enum class TimeModel { table, fit };
+
+  struct Group {
+    double diameter_min_mm, diameter_max_mm;
+    double picks, successes, height_over_12cm;
+    double rate() const { return successes / picks; }
+  };
+  struct Line {
+    double a = 0, b = 0;
+    double at(double v) const { return a + b / v; }
+  };
+  struct Row {
+    double speed, reach, pick, release, total;
+    double fit_total, loo_total;  // fitted total, and its prediction with the row left out
+  };
+
+  static BroccoliCalibration fit();
+
+  const std::vector<Group>& groups() const { return groups_; }
+  // The group of a diameter; nullopt-like index groups().size() when outside 135..185 mm.
+  std::size_t group_of(double diameter_mm) const;
+  double success(double diameter_mm) const;
+  double height_over_12cm(double diameter_mm) const;
+
+  // Reach + pick + release time at arm speed v (m/s).
+  double reach_time(double v, TimeModel m, bool allow_extrapolation = false) const;
+  double release_time(double v, TimeModel m, bool allow_extrapolation = false) const;
+  double pick_time() const { return pick_; }
+  double cycle_time(double v, TimeModel m, bool allow_extrapolation = false) const;
+
+  const Line& reach_fit() const { return reach_; }
+  const Line& release_fit() const { return release_; }
+  const std::vector<Row>& rows() const { return rows_; }
+  double min_speed() const { return rows_.front().speed; }
+  double max_speed() const { return rows_.back().speed; }
+  static constexpr double kOpeningMm = 210;
+
+  // Group rates drawn from their Beta posteriors.
+  BroccoliCalibration draw(engine::RandomStream& rng) const;
+
+ private:
+  void check_speed(double v, TimeModel m, bool allow) const;
+  double interpolate(double v, double Row::*column) const;
+
+  std::vector<Group> groups_;
+  std::vector<Row> rows_;
+  Line reach_, release_;
+  double pick_ = 0;
+};
+
+}  // namespace cropline::models

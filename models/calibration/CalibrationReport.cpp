@@ -1,0 +1,155 @@
+#include "models/calibration/CalibrationReport.hpp"
+
+#include <fmt/format.h>
+
+#include "models/calibration/BinomialInterval.hpp"
+#include "models/calibration/BroccoliCalibration.hpp"
+#include "models/calibration/KaleCalibration.hpp"
+#include "models/calibration/SeedlingCalibration.hpp"
+
+namespace cropline::models {
+
+nlohmann::json CalibrationReport::json() {
+  nlohmann::json j;
+  const KaleCalibration kale = KaleCalibration::fit();
+  auto& k = j["kale"];
+  k["model"] = "logit p = mu + a[position] + b[inclination] + c[finger speed]";
+  k["reconciliation"] = KaleCalibration::reconciliation();
+  k["speed_logit_shift"] = kale.speed_shift();
+  k["iterations"] = kale.iterations();
+  k["coefficients"] = std::vector<double>(kale.coefficients().begin(), kale.coefficients().end());
+  for (const auto& m : kale.marginals()) {
+    const auto ci = BinomialInterval::clopper_pearson(m.published_rate * m.trials, m.trials);
+    k["marginals"].push_back({{"factor", m.factor},
+                              {"level", m.level},
+                              {"trials", m.trials},
+                              {"published", m.published_rate},
+                              {"calibrated_to", m.calibrated_rate},
+                              {"fitted", m.fitted_rate},
+                              {"residual", m.residual()},
+                              {"binomial_ci95", {ci.lower, ci.upper}}});
+  }
+  k["failure_kinds"] =
+      "excess failure over the best cell split by logit deficit: inclination -> "
+      "only_leaves, position -> stalk_stuck, speed and the rest -> not_grasped";
+
+  const BroccoliCalibration b = BroccoliCalibration::fit();
+  auto& bj = j["broccoli"];
+  bj["reach_fit"] = {{"a", b.reach_fit().a}, {"b", b.reach_fit().b}};
+  bj["release_fit"] = {{"a", b.release_fit().a}, {"b", b.release_fit().b}};
+  bj["pick_s"] = b.pick_time();
+  bj["default_time_model"] =
+      "table (interpolated in 1/v); the a + b/v fit is 3.3 % high at 3.1 m/s";
+  for (const auto& r : b.rows()) {
+    bj["timing"].push_back({{"speed_m_s", r.speed},
+                            {"published_total_s", r.total},
+                            {"fitted_total_s", r.fit_total},
+                            {"residual_s", r.fit_total - r.total},
+                            {"leave_one_out_s", r.loo_total},
+                            {"leave_one_out_error_s", r.loo_total - r.total}});
+  }
+  for (const auto& g : b.groups()) {
+    bj["groups"].push_back({{"diameter_mm", {g.diameter_min_mm, g.diameter_max_mm}},
+                            {"picks", g.picks},
+                            {"successes", g.successes},
+                            {"rate", g.rate()},
+                            {"height_over_12cm", g.height_over_12cm / g.picks}});
+  }
+
+  const SeedlingCalibration s = SeedlingCalibration::fit();
+  auto& sj = j["seedling"];
+  sj["assumption"] =
+      "each failure probability scales with (100 - integrity) relative to 15 "
+      "plants/min, 1.2 N, 35 mm";
+  sj["integrity_grand_mean_pct"] = s.grand_mean();
+  for (const auto& f : s.factors()) {
+    sj["integrity_main_effects"].push_back(
+        {{"factor", f.name}, {"levels", f.levels}, {"means", f.means}});
+  }
+  for (double f : {15.0, 20.0, 25.0}) {
+    sj["damage_factor"].push_back({{"frequency_per_min", f},
+                                   {"factor", s.damage_factor(f, 1.2, 35)},
+                                   {"integrity_pct", s.integrity(f, 1.2, 35)}});
+  }
+  for (const auto& p : s.table()) {
+    const auto probs = s.failure_probabilities(p.tray_cells, p.crop, 15, 1.2, 35);
+    double fail = 0;
+    for (double x : probs) fail += x;
+    sj["performance"].push_back({{"tray_cells", p.tray_cells},
+                                 {"crop", p.crop},
+                                 {"fed", p.fed},
+                                 {"published_success_pct", p.published_success_pct},
+                                 {"model_success_pct", 100 * (1 - fail)},
+                                 {"failure_probabilities", probs}});
+  }
+  return j;
+}
+
+std::string CalibrationReport::text() {
+  const nlohmann::json j = json();
+  std::string out;
+  out += "Kale: " + j["kale"]["model"].get<std::string>() + "\n";
+  out += "  reconciliation: " + j["kale"]["reconciliation"].get<std::string>() + "\n";
+  out +=
+      fmt::format("  speed logit shift {:.4f}, Fisher scoring converged in {} iterations\n",
+                  j["kale"]["speed_logit_shift"].get<double>(), j["kale"]["iterations"].get<int>());
+  out += fmt::format("  {:<13}{:<12}{:>8}{:>11}{:>10}{:>10}{:>10}   {}\n", "factor", "level",
+                     "trials", "published", "given", "fitted", "residual", "binomial 95 %");
+  for (const auto& m : j["kale"]["marginals"]) {
+    out += fmt::format(
+        "  {:<13}{:<12}{:>8.0f}{:>10.2f}%{:>9.2f}%{:>9.2f}%{:>+9.2f}%   {:.1f}..{:.1f} %\n",
+        m["factor"].get<std::string>(), m["level"].get<std::string>(), m["trials"].get<double>(),
+        100 * m["published"].get<double>(), 100 * m["calibrated_to"].get<double>(),
+        100 * m["fitted"].get<double>(), 100 * m["residual"].get<double>(),
+        100 * m["binomial_ci95"][0].get<double>(), 100 * m["binomial_ci95"][1].get<double>());
+  }
+  out += "  failure kinds: " + j["kale"]["failure_kinds"].get<std::string>() + "\n\n";
+
+  const auto& b = j["broccoli"];
+  out += fmt::format(
+      "Broccoli: reach = {:.4f} + {:.4f} / v s, release = {:.4f} + {:.4f} / v s, pick {:.2f} s\n",
+      b["reach_fit"]["a"].get<double>(), b["reach_fit"]["b"].get<double>(),
+      b["release_fit"]["a"].get<double>(), b["release_fit"]["b"].get<double>(),
+      b["pick_s"].get<double>());
+  out += "  time model used by default: " + b["default_time_model"].get<std::string>() + "\n";
+  out += fmt::format("  {:>8}{:>12}{:>10}{:>10}{:>16}\n", "v (m/s)", "published", "fitted",
+                     "residual", "leave-one-out");
+  for (const auto& r : b["timing"]) {
+    out += fmt::format("  {:>8.1f}{:>11.2f}s{:>9.2f}s{:>+9.2f}s{:>15.2f}s\n",
+                       r["speed_m_s"].get<double>(), r["published_total_s"].get<double>(),
+                       r["fitted_total_s"].get<double>(), r["residual_s"].get<double>(),
+                       r["leave_one_out_s"].get<double>());
+  }
+  for (const auto& g : b["groups"]) {
+    out += fmt::format(
+        "  {:.0f}..{:.0f} mm: {:.0f} of {:.0f} picked ({:.0f} %), {:.0f} % cut above 12 cm\n",
+        g["diameter_mm"][0].get<double>(), g["diameter_mm"][1].get<double>(),
+        g["successes"].get<double>(), g["picks"].get<double>(), 100 * g["rate"].get<double>(),
+        100 * g["height_over_12cm"].get<double>());
+  }
+  out += "\n";
+  const auto& s = j["seedling"];
+  out += "Seedlings: integrity main effects (Table 4), grand mean " +
+         fmt::format("{:.2f} %\n", s["integrity_grand_mean_pct"].get<double>());
+  for (const auto& f : s["integrity_main_effects"]) {
+    out +=
+        fmt::format("  {:<38} levels {} -> {:.2f} / {:.2f} / {:.2f} %\n",
+                    f["factor"].get<std::string>(), f["levels"].dump(), f["means"][0].get<double>(),
+                    f["means"][1].get<double>(), f["means"][2].get<double>());
+  }
+  out += "  assumption: " + s["assumption"].get<std::string>() + "\n";
+  for (const auto& d : s["damage_factor"]) {
+    out += fmt::format("  {:.0f} plants/min: integrity {:.2f} %, failure factor {:.3f}\n",
+                       d["frequency_per_min"].get<double>(), d["integrity_pct"].get<double>(),
+                       d["factor"].get<double>());
+  }
+  for (const auto& p : s["performance"]) {
+    out +=
+        fmt::format("  {:>3}-cell {:<9} success {:.2f} % (published {:.2f} %)\n",
+                    p["tray_cells"].get<int>(), p["crop"].get<std::string>(),
+                    p["model_success_pct"].get<double>(), p["published_success_pct"].get<double>());
+  }
+  return out;
+}
+
+}  // namespace cropline::models

@@ -1,0 +1,238 @@
+#include "models/calibration/KaleCalibration.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+#include <boost/math/distributions/normal.hpp>
+#include <fmt/format.h>
+
+#include "models/calibration/CsvTable.hpp"
+#include "models/calibration/EmbeddedData.hpp"
+
+namespace cropline::models {
+namespace {
+
+constexpr std::size_t P = KaleCalibration::kPositions, I = KaleCalibration::kInclinations,
+                      S = KaleCalibration::kSpeeds;
+constexpr Eigen::Index kParams = 1 + (P - 1) + (I - 1) + (S - 1);
+
+double logistic(double x) {
+  return 1.0 / (1.0 + std::exp(-x));
+}
+double logit(double p) {
+  return std::log(p / (1 - p));
+}
+
+Eigen::VectorXd cell_row(std::size_t pos, std::size_t inc, std::size_t spd) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(kParams);
+  x[0] = 1;
+  if (pos > 0) x[static_cast<Eigen::Index>(pos)] = 1;
+  if (inc > 0) x[static_cast<Eigen::Index>(P - 1 + inc)] = 1;
+  if (spd > 0) x[static_cast<Eigen::Index>(P - 1 + I - 1 + spd)] = 1;
+  return x;
+}
+
+struct Observation {
+  int factor;  // 0 position, 1 inclination, 2 speed
+  std::size_t level;
+  double successes, trials;
+};
+
+bool in_level(int factor, std::size_t level, std::size_t p, std::size_t i, std::size_t s) {
+  return (factor == 0 && p == level) || (factor == 1 && i == level) || (factor == 2 && s == level);
+}
+
+}  // namespace
+
+std::string KaleCalibration::reconciliation() {
+  return "the speed figure (insignificant, p = 0.54) keeps its relative effects only: its rates "
+         "are shifted by one logit amount until they imply 427.5 of 480 successes, the mean of "
+         "the position (429) and inclination (426) totals; every marginal is binomial data with "
+         "half a success and half a failure added (Jeffreys)";
+}
+
+KaleCalibration KaleCalibration::fit() {
+  const CsvTable pos(EmbeddedData::file("kale_grab_success_by_position.csv"), "position");
+  const CsvTable inc(EmbeddedData::file("kale_grab_success_by_inclination.csv"), "inclination");
+  const CsvTable spd(EmbeddedData::file("kale_grab_success_by_finger_speed.csv"), "speed");
+  if (pos.rows() != P || inc.rows() != I || spd.rows() != S) {
+    throw std::invalid_argument("kale tables do not have 8 positions, 4 inclinations, 5 speeds");
+  }
+  KaleCalibration k;
+  std::vector<Observation> obs;
+  double pos_total = 0, inc_total = 0;
+  for (std::size_t r = 0; r < P; ++r) {
+    const double s = pos.number(r, "successes_if_60");
+    pos_total += s;
+    obs.push_back({0, r, s, 60});
+    k.marginals_.push_back({"position", pos.text(r, "position"), 60,
+                            pos.number(r, "success_rate_pct") / 100, s / 60, 0});
+  }
+  for (std::size_t r = 0; r < I; ++r) {
+    const double s = inc.number(r, "successes_if_120");
+    inc_total += s;
+    obs.push_back({1, r, s, 120});
+    k.marginals_.push_back({"inclination",
+                            fmt::format("{}-{} deg", inc.text(r, "inclination_min_deg"),
+                                        inc.text(r, "inclination_max_deg")),
+                            120, inc.number(r, "success_rate_pct") / 100, s / 120, 0});
+  }
+  // Reconcile the speed marginal: one logit shift so that it implies the mean total.
+  const double target = 0.5 * (pos_total + inc_total);
+  std::vector<double> speed_logits;
+  for (std::size_t r = 0; r < S; ++r) {
+    const double s = spd.number(r, "successes"), n = spd.number(r, "trials");
+    speed_logits.push_back(logit((s + 0.5) / (n + 1)));
+  }
+  auto implied = [&](double shift) {
+    double total = 0;
+    for (std::size_t r = 0; r < S; ++r) {
+      total += spd.number(r, "trials") * logistic(speed_logits[r] + shift);
+    }
+    return total;
+  };
+  double lo = -10, hi = 10;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (implied(mid) > target ? hi : lo) = mid;
+  }
+  k.speed_shift_ = 0.5 * (lo + hi);
+  for (std::size_t r = 0; r < S; ++r) {
+    const double n = spd.number(r, "trials");
+    const double s = n * logistic(speed_logits[r] + k.speed_shift_);
+    obs.push_back({2, r, s, n});
+    k.marginals_.push_back({"finger_speed",
+                            fmt::format("{} deg/s", spd.text(r, "finger_speed_deg_s")), n,
+                            spd.number(r, "success_rate_pct") / 100, s / n, 0});
+  }
+
+  // Fisher scoring on the marginal likelihood.
+  const auto m = static_cast<Eigen::Index>(obs.size());
+  Eigen::VectorXd y(m), n(m);
+  for (Eigen::Index o = 0; o < m; ++o) {
+    const auto& ob = obs[static_cast<std::size_t>(o)];
+    n[o] = ob.trials + 1;
+    y[o] = (ob.successes + 0.5) / n[o];
+  }
+  Eigen::VectorXd beta = Eigen::VectorXd::Zero(kParams);
+  beta[0] = logit(y.mean());
+  Eigen::MatrixXd info;
+  auto evaluate = [&](Eigen::VectorXd& pbar, Eigen::MatrixXd& jac) {
+    pbar = Eigen::VectorXd::Zero(m);
+    jac = Eigen::MatrixXd::Zero(m, kParams);
+    Eigen::VectorXd count = Eigen::VectorXd::Zero(m);
+    for (std::size_t p = 0; p < P; ++p) {
+      for (std::size_t i = 0; i < I; ++i) {
+        for (std::size_t s = 0; s < S; ++s) {
+          const Eigen::VectorXd x = cell_row(p, i, s);
+          const double pr = logistic(x.dot(beta));
+          for (Eigen::Index o = 0; o < m; ++o) {
+            const auto& ob = obs[static_cast<std::size_t>(o)];
+            if (!in_level(ob.factor, ob.level, p, i, s)) continue;
+            pbar[o] += pr;
+            jac.row(o) += pr * (1 - pr) * x.transpose();
+            count[o] += 1;
+          }
+        }
+      }
+    }
+    for (Eigen::Index o = 0; o < m; ++o) {
+      pbar[o] /= count[o];
+      jac.row(o) /= count[o];
+    }
+  };
+  Eigen::VectorXd pbar;
+  Eigen::MatrixXd jac;
+  for (k.iterations_ = 1; k.iterations_ <= 100; ++k.iterations_) {
+    evaluate(pbar, jac);
+    const Eigen::VectorXd w = n.array() / (pbar.array() * (1 - pbar.array()));
+    info = jac.transpose() * w.asDiagonal() * jac;
+    const Eigen::VectorXd step = info.ldlt().solve(jac.transpose() * (w.asDiagonal() * (y - pbar)));
+    beta += step;
+    if (step.lpNorm<Eigen::Infinity>() < 1e-12) break;
+  }
+  evaluate(pbar, jac);
+  const Eigen::VectorXd w = n.array() / (pbar.array() * (1 - pbar.array()));
+  info = jac.transpose() * w.asDiagonal() * jac;
+  k.beta_ = beta;
+  k.covariance_ = info.inverse();
+  for (Eigen::Index o = 0; o < m; ++o)
+    k.marginals_[static_cast<std::size_t>(o)].fitted_rate = pbar[o];
+  return k;
+}
+
+double KaleCalibration::speed_term(double speed, bool allow) const {
+  const auto& lv = kSpeedLevels;
+  if (!(speed >= lv.front() && speed <= lv.back()) && !allow) {
+    throw std::invalid_argument(fmt::format(
+        "finger speed {} deg/s is outside the measured 20..100 deg/s; allow extrapolation to "
+        "use it",
+        speed));
+  }
+  auto c = [&](std::size_t s) {
+    return s == 0 ? 0.0 : beta_[static_cast<Eigen::Index>(P - 1 + I - 1 + s)];
+  };
+  std::size_t hi = 1;
+  while (hi + 1 < S && speed > lv[hi]) ++hi;
+  const double t = (speed - lv[hi - 1]) / (lv[hi] - lv[hi - 1]);
+  return c(hi - 1) + t * (c(hi) - c(hi - 1));
+}
+
+double KaleCalibration::eta(std::size_t p, std::size_t i, double speed_logit) const {
+  if (p >= P || i >= I) {
+    throw std::out_of_range(
+        fmt::format("kale position {} or inclination class {} out of range", p, i));
+  }
+  double e = beta_[0] + speed_logit;
+  if (p > 0) e += beta_[static_cast<Eigen::Index>(p)];
+  if (i > 0) e += beta_[static_cast<Eigen::Index>(P - 1 + i)];
+  return e;
+}
+
+double KaleCalibration::success(std::size_t p, std::size_t i, double speed, bool allow) const {
+  return logistic(eta(p, i, speed_term(speed, allow)));
+}
+
+std::array<double, 3> KaleCalibration::failures(std::size_t p, std::size_t i, double speed,
+                                                bool allow) const {
+  auto coef = [&](std::size_t offset, std::size_t level) {
+    return level == 0 ? 0.0 : beta_[static_cast<Eigen::Index>(offset + level)];
+  };
+  double best_pos = 0, best_inc = 0, best_spd = 0;
+  for (std::size_t l = 0; l < P; ++l) best_pos = std::max(best_pos, coef(0, l));
+  for (std::size_t l = 0; l < I; ++l) best_inc = std::max(best_inc, coef(P - 1, l));
+  for (std::size_t l = 0; l < S; ++l) best_spd = std::max(best_spd, coef(P - 1 + I - 1, l));
+  const double d_pos = best_pos - coef(0, p);
+  const double d_inc = best_inc - coef(P - 1, i);
+  const double d_spd = best_spd - speed_term(speed, allow);
+  const double fail = 1 - success(p, i, speed, allow);
+  const double best_fail = 1 - logistic(beta_[0] + best_pos + best_inc + best_spd);
+  const double excess = std::max(0.0, fail - best_fail);
+  const double total = d_pos + d_inc + std::max(0.0, d_spd);
+  std::array<double, 3> out{};
+  if (total <= 0) {
+    out[0] = fail;
+    return out;
+  }
+  out[0] = fail - excess + excess * std::max(0.0, d_spd) / total;
+  out[1] = excess * d_pos / total;
+  out[2] = excess * d_inc / total;
+  return out;
+}
+
+KaleCalibration KaleCalibration::draw(engine::RandomStream& rng) const {
+  KaleCalibration k = *this;
+  const Eigen::MatrixXd l = covariance_.llt().matrixL();
+  Eigen::VectorXd z(beta_.size());
+  const boost::math::normal_distribution<double> std_normal;
+  for (Eigen::Index j = 0; j < z.size(); ++j)
+    z[j] = boost::math::quantile(std_normal, rng.uniform_open01());
+  k.beta_ = beta_ + l * z;
+  return k;
+}
+
+}  // namespace cropline::models

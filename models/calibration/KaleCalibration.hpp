@@ -1,0 +1,87 @@
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/RandomStream.hpp"
+
+namespace cropline::models {
+
+// Grab success of the kale harvester's double-finger gripper (kale paper, Figs. 17-19), as a
+// logistic main-effects model in stalk position (P1..P8), initial inclination class (30-45,
+// 45-60, 60-75, 75-90 deg) and finger deflection speed (20..100 deg/s):
+//   logit p = mu + a[position] + b[inclination] + c[speed]   (P1, 30-45, 20 deg/s as reference).
+//
+// The paper prints only the three one-way marginals of its 480-grab experiment (8 x 4 x 5 x 3
+// repeats), and they disagree: the position and inclination figures imply 429 and 426
+// successes, the speed figure 460. Reconciliation used here: the speed figure (whose effect the
+// paper finds insignificant, p = 0.54) is kept for its relative effects only; its rates are
+// shifted by one common amount on the logit scale until they imply the mean of the other two
+// totals, 427.5 of 480. Every marginal then counts as binomial data (position 60 grabs a
+// level, inclination 120, speed 96), with half a success and half a failure added to each
+// (Jeffreys), which keeps the 100 % at 75-90 deg finite. The model's marginal rate of a level
+// is the mean of its cells over the balanced design, and the coefficients maximise the
+// binomial likelihood of all 17 marginals, by Fisher scoring (iteratively reweighted least
+// squares on the Jacobian of the marginal rates).
+//
+// Failure kinds (the paper names three, without counts) are a stated assumption: the excess
+// failure probability of a cell over the best cell is split between the factors in proportion
+// to their logit deficits against their best levels: inclination -> "only leaves grasped"
+// (low kale lays its leaves on the pipe, Fig. 18 discussion), position -> "stalk stuck in the
+// finger" (front positions meet the finger front, Fig. 17 discussion), speed and the best
+// cell's own failures -> "not grasped".
+class KaleCalibration {
+ public:
+  static constexpr std::size_t kPositions = 8, kInclinations = 4, kSpeeds = 5;
+  static constexpr std::array<double, kSpeeds> kSpeedLevels = {20, 40, 60, 80, 100};
+  static constexpr std::array<const char*, 3> kFailureKinds = {"not_grasped", "stalk_stuck",
+                                                               "only_leaves"};
+
+  struct Marginal {
+    std::string factor;  // position, inclination, finger_speed
+    std::string level;
+    double trials;
+    double published_rate;   // as printed
+    double calibrated_rate;  // the rate the fit was given (speed: reconciled)
+    double fitted_rate;      // the model's marginal
+    double residual() const { return fitted_rate - published_rate; }
+  };
+
+  // Fits the model to the embedded tables.
+  static KaleCalibration fit();
+
+  // Success probability; finger speed interpolated on the logit scale between measured levels.
+  // Throws std::invalid_argument outside 20..100 deg/s unless `allow_extrapolation`.
+  double success(std::size_t position, std::size_t inclination, double speed_deg_s,
+                 bool allow_extrapolation = false) const;
+  // Probabilities of each failure kind (they sum to 1 - success).
+  std::array<double, 3> failures(std::size_t position, std::size_t inclination, double speed_deg_s,
+                                 bool allow_extrapolation = false) const;
+
+  // A draw of the coefficients from their approximate posterior, normal with the inverse
+  // Fisher information as covariance.
+  KaleCalibration draw(engine::RandomStream& rng) const;
+
+  const Eigen::VectorXd& coefficients() const { return beta_; }
+  const Eigen::MatrixXd& covariance() const { return covariance_; }
+  const std::vector<Marginal>& marginals() const { return marginals_; }
+  double speed_shift() const { return speed_shift_; }
+  int iterations() const { return iterations_; }
+  static std::string reconciliation();
+
+ private:
+  double eta(std::size_t position, std::size_t inclination, double speed_logit_term) const;
+  double speed_term(double speed_deg_s, bool allow) const;
+
+  Eigen::VectorXd beta_;
+  Eigen::MatrixXd covariance_;
+  std::vector<Marginal> marginals_;
+  double speed_shift_ = 0;
+  int iterations_ = 0;
+};
+
+}  // namespace cropline::models

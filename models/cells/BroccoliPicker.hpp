@@ -1,0 +1,42 @@
+#pragma once
+
+#include <string>
+
+#include "models/calibration/BroccoliCalibration.hpp"
+#include "models/cells/CropCell.hpp"
+#include "models/crops/BroccoliCrop.hpp"
+
+namespace cropline::models {
+
+// The broccoli picker: a six-axis arm hung over a ridge with plants every 400 mm, carrying the
+// clamp-and-cut manipulator. A cycle per plant: reach the plant, envelop, clamp and cut
+// (2.02 s), carry to a basket and release. Reach and release times depend on the arm speed
+// through the calibrated time model; every attempt takes the full cycle, as in Table 4's
+// averages over ten plants.
+class BroccoliPicker final : public CropCell {
+ public:
+  struct Spec {
+    std::string name;
+    double arm_speed_m_s = 3.4;
+    BroccoliCalibration::TimeModel time_model = BroccoliCalibration::TimeModel::table;
+    bool allow_extrapolation = false;
+    engine::Distribution diameter_mm = BroccoliCrop::paper_diameters();
+    bool parameter_uncertainty = false;
+  };
+
+  BroccoliPicker(engine::Simulation& sim, Spec spec, FlowStats& flow);
+
+  double cycle_time() const { return reach_ + pick_ + release_; }
+  bool extrapolated() const;
+
+ private:
+  engine::Process run() override;
+
+  Spec spec_;
+  BroccoliCalibration calibration_;
+  BroccoliCrop crop_;
+  double reach_, pick_, release_;
+  engine::RandomStream plants_, picks_;
+};
+
+}  // namespace cropline::models

@@ -1,0 +1,44 @@
+#include "models/cells/CropCell.hpp"
+
+#include "engine/Trace.hpp"
+#include "models/equipment/MachineState.hpp"
+
+namespace cropline::models {
+
+CropCell::CropCell(engine::Simulation& sim, std::string name, FlowStats& flow)
+    : sim_(sim),
+      name_(std::move(name)),
+      flow_(flow),
+      states_(machine_state_names(), MachineState::starved, sim.now()) {}
+
+void CropCell::start() {
+  process_ = run();
+  sim_.start(process_, name_);
+}
+
+std::vector<double> CropCell::state_shares(engine::Time now) const {
+  std::vector<double> shares;
+  for (std::size_t k = 0; k < kMachineStateNames.size(); ++k)
+    shares.push_back(states_.share(k, now));
+  return shares;
+}
+
+engine::Store<Item>::GetAwaiter CropCell::take() {
+  set_state(MachineState::starved);
+  return in_->get();
+}
+
+void CropCell::count_failure(const std::string& kind) {
+  flow_.failures[kind].add();
+  flow_.wip.add(sim_.now(), -1);
+}
+
+void CropCell::declare_failures(const std::vector<std::string>& kinds) {
+  for (const std::string& k : kinds) (void)flow_.failures[k];
+}
+
+void CropCell::trace(engine::Time start, const char* activity, std::uint64_t item) {
+  if (engine::Trace* t = sim_.trace()) t->record(start, sim_.now(), name_, activity, item);
+}
+
+}  // namespace cropline::models

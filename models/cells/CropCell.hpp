@@ -1,0 +1,60 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/Simulation.hpp"
+#include "engine/StateTimer.hpp"
+#include "engine/Store.hpp"
+#include "models/equipment/FlowStats.hpp"
+#include "models/equipment/Item.hpp"
+
+namespace cropline::models {
+
+// What the three harvesting and transplanting cells share: a place in a line (an input of
+// plants, an output of good items), a state timer, and the bookkeeping of attempts, good
+// items, failures by kind and quality outcomes. Each cell writes its own work cycle.
+class CropCell {
+ public:
+  CropCell(engine::Simulation& sim, std::string name, FlowStats& flow);
+  virtual ~CropCell() = default;
+  CropCell(const CropCell&) = delete;
+  CropCell& operator=(const CropCell&) = delete;
+
+  void connect(engine::Store<Item>& in, engine::Store<Item>& out) {
+    in_ = &in;
+    out_ = &out;
+  }
+  void start();
+  const std::string& name() const { return name_; }
+  std::vector<double> state_shares(engine::Time now) const;
+  void reset(engine::Time now) { states_.reset(now); }
+
+ protected:
+  virtual engine::Process run() = 0;
+
+  // A plant taken from the input (starved meanwhile).
+  engine::Store<Item>::GetAwaiter take();
+  void set_state(std::size_t state) { states_.set(sim_.now(), state); }
+  // Outcome bookkeeping: a failed attempt leaves the flow; a good one is to be delivered.
+  void count_attempt() { flow_.attempts.add(); }
+  void count_failure(const std::string& kind);
+  void count_good() { flow_.good.add(); }
+  void record_quality(const std::string& name, double value) { flow_.quality[name].add(value); }
+  // Declares the failure kinds up front, so that a kind that never occurs still reports 0.
+  void declare_failures(const std::vector<std::string>& kinds);
+  void declare_quality(const std::string& name) { (void)flow_.quality[name]; }
+  void trace(engine::Time start, const char* activity, std::uint64_t item);
+
+  engine::Simulation& sim_;
+  std::string name_;
+  FlowStats& flow_;
+  engine::StateTimer states_;
+  engine::Store<Item>* in_ = nullptr;
+  engine::Store<Item>* out_ = nullptr;
+
+ private:
+  engine::Process process_;
+};
+
+}  // namespace cropline::models

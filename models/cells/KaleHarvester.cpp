@@ -1,0 +1,140 @@
+#include "models/cells/KaleHarvester.hpp"
+
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "models/equipment/MachineState.hpp"
+
+namespace cropline::models {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+constexpr double kJointLimitDegS = 300;  // the kale paper's arm
+constexpr double kPaperTime = 3.0, kPaperFingerSpeed = 50;
+
+const KaleCalibration& fitted() {
+  static const KaleCalibration k = KaleCalibration::fit();
+  return k;
+}
+
+KaleCalibration calibration_for(engine::Simulation& sim, bool uncertain) {
+  if (!uncertain) return fitted();
+  engine::RandomStream rng(sim.seed(), sim.replication(), "parameters/kale");
+  return fitted().draw(rng);
+}
+
+}  // namespace
+
+JointArm KaleHarvester::arm_for(const Spec& s, double override) {
+  const AxisLimits joint{override * kJointLimitDegS * kDeg, 5 * kJointLimitDegS * kDeg};
+  const AxisLimits z{override * 0.5, 2.0};
+  return JointArm(s.link1, s.link2, {joint, joint, z});
+}
+
+KaleHarvester::Segments KaleHarvester::segments_at(double override, double finger_speed) const {
+  const JointArm arm = arm_for(spec_, override);
+  const Eigen::Vector3d grasp = spec_.grasp_point;
+  const Eigen::Vector3d beside = grasp - Eigen::Vector3d(0, spec_.approach, 0);
+  const Eigen::Vector3d lifted = grasp + Eigen::Vector3d(0, 0, spec_.draw_out);
+  const double fingers = spec_.finger_rotation_deg / finger_speed;
+  return {arm.move_time(beside, grasp),
+          fingers,
+          arm.move_time(grasp, lifted),
+          arm.move_time(lifted, spec_.belt_point),
+          fingers,
+          arm.move_time(spec_.belt_point, beside)};
+}
+
+double KaleHarvester::calibrate_override(const Spec& spec) {
+  // Bisection: the three segments shrink monotonically as the arm gets faster.
+  KaleHarvester::Spec s = spec;
+  auto time_at = [&](double override) {
+    const JointArm arm = arm_for(s, override);
+    const Eigen::Vector3d grasp = s.grasp_point;
+    const Eigen::Vector3d beside = grasp - Eigen::Vector3d(0, s.approach, 0);
+    const Eigen::Vector3d lifted = grasp + Eigen::Vector3d(0, 0, s.draw_out);
+    return arm.move_time(beside, grasp) + s.finger_rotation_deg / kPaperFingerSpeed +
+           arm.move_time(grasp, lifted);
+  };
+  if (time_at(1.0) > kPaperTime) {
+    throw std::invalid_argument(fmt::format(
+        "kale harvester '{}': even at full speed reach-in, grasp and draw-out take {:.2f} s, "
+        "more than the paper's 3 s",
+        spec.name, time_at(1.0)));
+  }
+  double lo = 1e-3, hi = 1.0;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (time_at(mid) > kPaperTime ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+KaleHarvester::KaleHarvester(engine::Simulation& sim, Spec spec, FlowStats& flow)
+    : CropCell(sim, spec.name, flow),
+      spec_(std::move(spec)),
+      override_(spec_.speed_override ? *spec_.speed_override : calibrate_override(spec_)),
+      crop_(spec_.crop, calibration_for(sim, spec_.parameter_uncertainty)),
+      head_({spec_.name, spec_.grippers, KaleCrop::kHolePitchM,
+             engine::Time::seconds(spec_.finger_rotation_deg / spec_.crop.finger_speed_deg_s),
+             engine::Time::seconds(spec_.finger_rotation_deg / spec_.crop.finger_speed_deg_s),
+             spec_.policy, spec_.max_retries, engine::Time::zero()}),
+      plants_(sim.random_stream(spec_.name + "/plants")),
+      grabs_(sim.random_stream(spec_.name + "/grabs")) {
+  if (!(override_ > 0 && override_ <= 1)) {
+    throw std::invalid_argument(
+        fmt::format("kale harvester '{}': arm speed must be in (0, 100 %]", spec_.name));
+  }
+  std::vector<std::string> kinds;
+  for (const char* k : KaleCalibration::kFailureKinds) kinds.emplace_back(k);
+  declare_failures(kinds);
+}
+
+engine::Process KaleHarvester::run() {
+  const Segments seg = segments();
+  using engine::Time;
+  for (;;) {
+    // K neighbouring holes come under the head together.
+    std::vector<Item> batch;
+    for (std::size_t k = 0; k < spec_.grippers; ++k) batch.push_back(co_await take());
+    std::vector<KaleCrop::Plant> plants;
+    for (std::size_t k = 0; k < batch.size(); ++k) plants.push_back(crop_.draw(plants_));
+
+    set_state(MachineState::busy);
+    Time t0 = sim_.now();
+    co_await sim_.delay(Time::seconds(seg.reach_in));
+    trace(t0, "reach in", batch.front().id);
+    t0 = sim_.now();
+    const GripperHead::Grasp g = head_.grasp(
+        batch.size(),
+        [&](std::size_t k, std::size_t, engine::RandomStream& rng) {
+          return crop_.grab(plants[k], rng);
+        },
+        grabs_);
+    co_await sim_.delay(g.duration);
+    trace(t0, "grasp", batch.front().id);
+    co_await sim_.delay(Time::seconds(seg.draw_out));
+    co_await sim_.delay(Time::seconds(seg.swing));
+    t0 = sim_.now();
+    co_await sim_.delay(Time::seconds(seg.release));
+    trace(t0, "release", batch.front().id);
+
+    // Good kale drop onto the belt; the arm waits while the belt has no room.
+    set_state(MachineState::blocked);
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      count_attempt();
+      if (g.outcome[k] == 0) {
+        count_good();
+        co_await out_->put(batch[k]);
+      } else {
+        count_failure(KaleCalibration::kFailureKinds[g.outcome[k] - 1]);
+      }
+    }
+    set_state(MachineState::busy);
+    co_await sim_.delay(Time::seconds(seg.back));
+  }
+}
+
+}  // namespace cropline::models

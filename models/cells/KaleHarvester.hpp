@@ -1,0 +1,66 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "models/cells/CropCell.hpp"
+#include "models/crops/KaleCrop.hpp"
+#include "models/equipment/GripperHead.hpp"
+#include "models/equipment/JointArm.hpp"
+
+namespace cropline::models {
+
+// The kale harvester: a three-axis arm with K double-finger grabbing mechanisms at the 100 mm
+// hole pitch over a cultivation pipeline that indexes K holes a cycle. A cycle: reach in from
+// beside the pipe, close the fingers through 30 deg at the finger speed, draw the kale out
+// upwards, swing to the belt conveyor, open the fingers, return beside the next holes.
+//
+// The arm's programmed speed (a fraction of its 300 deg/s joint limit) is not in the paper.
+// Unless the scenario gives it, it is calibrated here from the paper's one timing statement:
+// reach-in + grasp + draw-out take about 3 s at 40..60 deg/s, taken as exactly 3 s at 50 deg/s.
+class KaleHarvester final : public CropCell {
+ public:
+  struct Spec {
+    std::string name;
+    std::size_t grippers = 1;
+    double finger_rotation_deg = 30;
+    KaleCrop::Spec crop;
+    GripperHead::FailurePolicy policy = GripperHead::FailurePolicy::skip;
+    std::size_t max_retries = 0;
+    std::optional<double> speed_override;  // 0..1 of the joint limits; none: calibrated
+    bool parameter_uncertainty = false;
+    // Geometry in the arm's base frame (m).
+    double link1 = 0.5, link2 = 0.5;
+    Eigen::Vector3d grasp_point{0.55, 0.35, -0.10};  // stalk of the middle hole
+    double approach = 0.10;                          // reach in from this far beside the pipe
+    double draw_out = 0.15;                          // lift
+    Eigen::Vector3d belt_point{0.0, 0.6, 0.05};      // release over the belt
+  };
+
+  KaleHarvester(engine::Simulation& sim, Spec spec, FlowStats& flow);
+
+  // Times of one cycle's segments at the cell's arm speed and finger speed.
+  struct Segments {
+    double reach_in, grasp, draw_out, swing, release, back;
+    double total() const { return reach_in + grasp + draw_out + swing + release + back; }
+  };
+  Segments segments() const { return segments_at(override_, spec_.crop.finger_speed_deg_s); }
+  double speed_override() const { return override_; }
+  // The override giving reach-in + grasp + draw-out = 3 s at 50 deg/s.
+  static double calibrate_override(const Spec& spec);
+
+ private:
+  engine::Process run() override;
+  Segments segments_at(double override, double finger_speed) const;
+  static JointArm arm_for(const Spec& spec, double override);
+
+  Spec spec_;
+  double override_;
+  KaleCrop crop_;
+  GripperHead head_;
+  engine::RandomStream plants_, grabs_;
+};
+
+}  // namespace cropline::models

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <string>
+
+#include "models/cells/CropCell.hpp"
+#include "models/crops/SeedlingCrop.hpp"
+#include "models/equipment/Gantry.hpp"
+
+namespace cropline::models {
+
+// The seedling transplanting workcell: an X-Y gantry of belt actuators with the four-pin
+// gripper, a chain conveyor that brings plug trays row by row and one that brings the
+// destination trays (50-cell, 10 x 5) row by row. A cycle per seedling: approach and grasp
+// (down into the cell, pins in, up), transfer, plant (down, release, up), return over the next
+// cell. The controller paces cycles at 60 / frequency s; the gantry must fit its moves into
+// that (a frequency it cannot reach is refused). After the last cell of a tray row has been
+// grasped the tray conveyor indexes, and after the last pot of a destination row has been
+// planted the pot conveyor indexes; each overlaps the gantry's other moves and delays the
+// next approach or plant only if it is not done in time.
+class SeedlingTransplanter final : public CropCell {
+ public:
+  struct Spec {
+    std::string name;
+    SeedlingCrop::Spec crop;
+    AxisLimits x{3.0, 30.0, 500.0}, y{3.0, 30.0, 500.0};  // assumed servo belt axes
+    double hover_m = 0.20;       // clearance over tray and pots (seedlings up to 200 mm)
+    double cell_depth_m = 0.05;  // down into the plug cell
+    double pot_depth_m = 0.05;   // down into the destination cell
+    double pin_time_s = 0.15;    // pins in / out
+    double transfer_m = 0.40;    // tray to destination row, horizontally
+    int destination_per_row = 5;
+    double tray_index_s = 1.0, pot_index_s = 1.0;
+    bool parameter_uncertainty = false;
+  };
+
+  SeedlingTransplanter(engine::Simulation& sim, Spec spec, FlowStats& flow);
+
+  double period() const { return 60.0 / spec_.crop.frequency_per_min; }
+  struct Segments {
+    double approach_grasp, transfer, plant, back;
+    double total() const { return approach_grasp + transfer + plant + back; }
+  };
+  // Segment times for the seedling in column `col` of its row.
+  Segments segments(int col) const;
+  const SeedlingCrop& crop() const { return crop_; }
+
+ private:
+  engine::Process run() override;
+
+  Spec spec_;
+  SeedlingCrop crop_;
+  Gantry gantry_;
+  engine::RandomStream outcomes_;
+};
+
+}  // namespace cropline::models

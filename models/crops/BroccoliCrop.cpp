@@ -1,0 +1,35 @@
+#include "models/crops/BroccoliCrop.hpp"
+
+#include <fmt/format.h>
+
+namespace cropline::models {
+
+BroccoliCrop::BroccoliCrop(engine::Distribution diameter_mm, BroccoliCalibration calibration,
+                           double damage_probability)
+    : diameter_(std::move(diameter_mm)),
+      calibration_(std::move(calibration)),
+      damage_(damage_probability) {
+  const double lo = diameter_.min(), hi = diameter_.max();
+  if (lo < calibration_.groups().front().diameter_min_mm ||
+      (hi > calibration_.groups().back().diameter_max_mm &&
+       hi <= BroccoliCalibration::kOpeningMm)) {
+    throw std::invalid_argument(fmt::format(
+        "flower-ball diameters {}..{} mm reach outside the measured 135..185 mm (and are not "
+        "wider than the 210 mm opening)",
+        lo, hi));
+  }
+}
+
+BroccoliCrop::Pick BroccoliCrop::pick(const Plant& p, engine::RandomStream& rng) const {
+  // Three uniforms a head whatever happens, so that streams stay in step across scenarios.
+  const double u_pick = rng.uniform01(), u_height = rng.uniform01(), u_damage = rng.uniform01();
+  if (p.diameter_mm > BroccoliCalibration::kOpeningMm) return {refused_too_wide, false, false};
+  if (p.diameter_mm > calibration_.groups().back().diameter_max_mm) {
+    throw std::invalid_argument(
+        fmt::format("flower ball of {} mm is outside the measured groups", p.diameter_mm));
+  }
+  if (u_pick >= calibration_.success(p.diameter_mm)) return {not_picked, false, false};
+  return {picked, u_height < calibration_.height_over_12cm(p.diameter_mm), u_damage < damage_};
+}
+
+}  // namespace cropline::models

@@ -1,0 +1,44 @@
+#pragma once
+
+#include "engine/Distribution.hpp"
+#include "engine/RandomStream.hpp"
+#include "models/calibration/BroccoliCalibration.hpp"
+
+namespace cropline::models {
+
+// Broccoli on a ridge, a plant every 400 mm, flower-ball diameter drawn from the scenario's
+// distribution (by default uniform over the paper's 135..185 mm). A ball wider than the
+// manipulator's 210 mm opening is refused; otherwise the pick succeeds with its diameter
+// group's rate, and a picked head is cut above 12 cm with the group's share. No head was
+// damaged in the paper's 100 (100 % lossless): damage has probability 0, or a draw from
+// Beta(1/2, 100 + 1/2) under parameter uncertainty.
+class BroccoliCrop {
+ public:
+  enum Outcome : std::size_t { picked = 0, not_picked = 1, refused_too_wide = 2 };
+  static constexpr double kPlantSpacingM = 0.400;
+  static constexpr double kLosslessTrials = 100;
+
+  struct Plant {
+    double diameter_mm;
+  };
+  struct Pick {
+    Outcome outcome;
+    bool height_over_12cm;
+    bool damaged;
+  };
+
+  BroccoliCrop(engine::Distribution diameter_mm, BroccoliCalibration calibration,
+               double damage_probability = 0.0);
+
+  static engine::Distribution paper_diameters() { return engine::Distribution::uniform(135, 185); }
+
+  Plant draw(engine::RandomStream& rng) const { return {diameter_.sample(rng)}; }
+  Pick pick(const Plant& p, engine::RandomStream& rng) const;
+
+ private:
+  engine::Distribution diameter_;
+  BroccoliCalibration calibration_;
+  double damage_;
+};
+
+}  // namespace cropline::models

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "engine/RandomStream.hpp"
+#include "models/calibration/SeedlingCalibration.hpp"
+
+namespace cropline::models {
+
+// Plug-tray seedlings (tomato, cucumber or pepper in 128-cell 16 x 8 or 72-cell 12 x 6 trays)
+// at an operating point (transplanting frequency, spring force, pin depth): each seedling's
+// outcome is success or one of Table 6's four failure modes, with the probabilities of the
+// calibration; root-lump integrity is the calibrated main-effects value at the operating point.
+class SeedlingCrop {
+ public:
+  struct Spec {
+    int tray_cells = 128;
+    std::string crop = "tomato";
+    double frequency_per_min = 15;
+    double spring_force_n = 1.2;
+    double depth_mm = 35;
+    bool allow_extrapolation = false;
+  };
+
+  SeedlingCrop(Spec spec, const SeedlingCalibration& calibration);
+
+  // 0 success, else 1 + index into SeedlingCalibration::kFailureModes.
+  std::size_t transplant(engine::RandomStream& rng) const;
+  double integrity_pct() const { return integrity_; }
+  const std::array<double, 4>& failure_probabilities() const { return p_; }
+  int rows() const { return spec_.tray_cells == 128 ? 16 : 12; }
+  int cells_per_row() const { return spec_.tray_cells == 128 ? 8 : 6; }
+  const Spec& spec() const { return spec_; }
+
+ private:
+  Spec spec_;
+  std::array<double, 4> p_;
+  double integrity_;
+};
+
+}  // namespace cropline::models

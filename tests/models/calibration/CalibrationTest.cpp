@@ -1,0 +1,175 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "engine/RandomStream.hpp"
+#include "engine/Tally.hpp"
+#include "models/calibration/BinomialInterval.hpp"
+#include "models/calibration/BroccoliCalibration.hpp"
+#include "models/calibration/CalibrationReport.hpp"
+#include "models/calibration/CsvTable.hpp"
+#include "models/calibration/EmbeddedData.hpp"
+#include "models/calibration/KaleCalibration.hpp"
+#include "models/calibration/SeedlingCalibration.hpp"
+
+namespace cropline::models {
+namespace {
+
+TEST(CsvTable, ReadsCommentsHeaderAndNumbers) {
+  const CsvTable t("# source\na,b\n1,x\n2.5,y\n", "t");
+  EXPECT_EQ(t.rows(), 2u);
+  EXPECT_EQ(t.comments().front(), " source");
+  EXPECT_DOUBLE_EQ(t.number(1, "a"), 2.5);
+  EXPECT_EQ(t.text(0, "b"), "x");
+  try {
+    (void)t.number(0, "b");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "t:3: column 'b' holds 'x', not a number");
+  }
+  EXPECT_THROW(CsvTable("a,b\n1\n", "bad"), std::invalid_argument);
+}
+
+TEST(EmbeddedData, HoldsEveryTable) {
+  EXPECT_EQ(EmbeddedData::names().size(), 11u);
+  EXPECT_NE(EmbeddedData::file("broccoli_cycle_time_by_arm_speed.csv").find("11.37"),
+            std::string_view::npos);
+  EXPECT_THROW((void)EmbeddedData::file("nope.csv"), std::out_of_range);
+}
+
+TEST(BinomialInterval, ClopperPearsonKnownValues) {
+  // 42 of 50: 0.7089..0.9283 (exact interval).
+  const auto ci = BinomialInterval::clopper_pearson(42, 50);
+  EXPECT_NEAR(ci.lower, 0.70889, 1e-4);
+  EXPECT_NEAR(ci.upper, 0.92829, 1e-4);
+  EXPECT_DOUBLE_EQ(BinomialInterval::clopper_pearson(10, 10).upper, 1.0);
+}
+
+TEST(KaleCalibration, FitsEveryCalibratedMarginalInsideItsBinomialInterval) {
+  const KaleCalibration k = KaleCalibration::fit();
+  ASSERT_EQ(k.marginals().size(), 17u);
+  for (const auto& m : k.marginals()) {
+    const auto ci = BinomialInterval::clopper_pearson(m.calibrated_rate * m.trials, m.trials);
+    EXPECT_TRUE(ci.contains(m.fitted_rate)) << m.factor << " " << m.level;
+    // Position and inclination are fitted to the printed rates within one point.
+    if (m.factor != "finger_speed") {
+      EXPECT_NEAR(m.fitted_rate, m.published_rate, 0.01) << m.level;
+    }
+  }
+  // The reconciliation: the speed figure shifted to 427.5 of 480 in total.
+  double total = 0;
+  for (const auto& m : k.marginals()) {
+    if (m.factor == "finger_speed") total += m.calibrated_rate * m.trials;
+  }
+  EXPECT_NEAR(total, 427.5, 1e-6);
+  EXPECT_LT(k.speed_shift(), 0);
+  EXPECT_LT(k.iterations(), 50);
+}
+
+TEST(KaleCalibration, FailureKindsAddUpAndFollowTheirFactors) {
+  const KaleCalibration k = KaleCalibration::fit();
+  for (std::size_t p = 0; p < 8; ++p) {
+    for (std::size_t i = 0; i < 4; ++i) {
+      const auto f = k.failures(p, i, 40);
+      EXPECT_NEAR(f[0] + f[1] + f[2], 1 - k.success(p, i, 40), 1e-12);
+    }
+  }
+  // Low kale fails mostly by its leaves; a front position by the stalk.
+  const auto low = k.failures(3, 0, 40);
+  EXPECT_GT(low[2], low[0] + low[1]);
+  const auto front = k.failures(0, 3, 40);
+  EXPECT_GT(front[1], front[2]);
+  EXPECT_THROW((void)k.success(0, 0, 120), std::invalid_argument);
+  EXPECT_NO_THROW((void)k.success(0, 0, 120, true));
+}
+
+TEST(KaleCalibration, PosteriorDrawsScatterAroundTheFit) {
+  const KaleCalibration k = KaleCalibration::fit();
+  engine::RandomStream rng(1, 0, "posterior");
+  engine::Tally p;
+  for (int i = 0; i < 2000; ++i) p.add(k.draw(rng).success(0, 0, 40));
+  // Mean of the draws near the fitted value (the logistic is nearly linear over the spread),
+  // and a spread that reflects 60 to 120 grabs a level.
+  EXPECT_NEAR(p.mean(), k.success(0, 0, 40), 0.02);
+  EXPECT_GT(p.stddev(), 0.02);
+  EXPECT_LT(p.stddev(), 0.15);
+}
+
+TEST(BroccoliCalibration, LeastSquaresFitAndLeaveOneOut) {
+  const BroccoliCalibration b = BroccoliCalibration::fit();
+  // Closed-form simple regression on 1/v, computed independently: slope = Sxy / Sxx.
+  const double v[] = {2.2, 2.5, 2.8, 3.1, 3.4}, reach[] = {2.86, 2.57, 2.33, 2.31, 2.27};
+  double mx = 0, my = 0;
+  for (int i = 0; i < 5; ++i) {
+    mx += 1 / v[i] / 5;
+    my += reach[i] / 5;
+  }
+  double sxy = 0, sxx = 0;
+  for (int i = 0; i < 5; ++i) {
+    sxy += (1 / v[i] - mx) * (reach[i] - my);
+    sxx += (1 / v[i] - mx) * (1 / v[i] - mx);
+  }
+  EXPECT_NEAR(b.reach_fit().b, sxy / sxx, 1e-9);
+  EXPECT_NEAR(b.reach_fit().a, my - sxy / sxx * mx, 1e-9);
+  EXPECT_DOUBLE_EQ(b.pick_time(), 2.02);
+  ASSERT_EQ(b.rows().size(), 5u);
+  // The fit is within 2 % at four speeds and 3.3 % high at 3.1 m/s, where Table 4 bends.
+  for (const auto& r : b.rows()) {
+    const double err = std::abs(r.fit_total - r.total) / r.total;
+    if (r.speed == 3.1) {
+      EXPECT_NEAR(err, 0.033, 0.001);
+    } else {
+      EXPECT_LT(err, 0.02) << r.speed;
+    }
+    // Leaving a row out can only predict it worse than fitting it.
+    EXPECT_GE(std::abs(r.loo_total - r.total), std::abs(r.fit_total - r.total) - 1e-12);
+  }
+  // The table model reproduces every row, and refuses speeds outside it.
+  for (const auto& r : b.rows()) {
+    EXPECT_NEAR(b.cycle_time(r.speed, BroccoliCalibration::TimeModel::table), r.total, 1e-9);
+  }
+  EXPECT_THROW((void)b.cycle_time(3.8, BroccoliCalibration::TimeModel::fit), std::invalid_argument);
+  EXPECT_THROW((void)b.cycle_time(3.8, BroccoliCalibration::TimeModel::table, true),
+               std::invalid_argument);
+  EXPECT_NO_THROW((void)b.cycle_time(3.8, BroccoliCalibration::TimeModel::fit, true));
+  EXPECT_DOUBLE_EQ(b.success(150), 0.9);
+  EXPECT_DOUBLE_EQ(b.success(215), 0.0);  // wider than the opening
+}
+
+TEST(SeedlingCalibration, MainEffectsReproduceThePublishedLevelMeans) {
+  const SeedlingCalibration s = SeedlingCalibration::fit();
+  // The paper prints the K means: A 92.18/89.72/88.81, B 90.04/90.78/89.89, C 89.20/91.14/90.37.
+  const double published[3][3] = {
+      {92.18, 89.72, 88.81}, {90.04, 90.78, 89.89}, {89.20, 91.14, 90.37}};
+  for (std::size_t f = 0; f < 3; ++f) {
+    for (std::size_t l = 0; l < 3; ++l)
+      EXPECT_NEAR(s.factors()[f].means[l], published[f][l], 0.006);
+  }
+  // Integrity falls with frequency by exactly the main effect.
+  EXPECT_NEAR(s.integrity(15, 1.2, 35) - s.integrity(20, 1.2, 35), 92.18 - 89.72, 0.01);
+  EXPECT_NEAR(s.integrity(20, 1.2, 35) - s.integrity(25, 1.2, 35), 89.72 - 88.81, 0.01);
+  EXPECT_DOUBLE_EQ(s.damage_factor(15, 1.2, 35), 1.0);
+  EXPECT_GT(s.damage_factor(25, 1.2, 35), s.damage_factor(20, 1.2, 35));
+  EXPECT_THROW((void)s.integrity(30, 1.2, 35), std::invalid_argument);
+  // At the Table 6 point the model is the table.
+  for (const auto& p : s.table()) {
+    const auto probs = s.failure_probabilities(p.tray_cells, p.crop, 15, 1.2, 35);
+    double fail = 0;
+    for (double x : probs) fail += x;
+    EXPECT_NEAR(100 * (1 - fail), p.published_success_pct, 0.01) << p.tray_cells << p.crop;
+  }
+  EXPECT_THROW((void)s.performance(50, "tomato"), std::invalid_argument);
+}
+
+TEST(CalibrationReport, TextAndJsonCarryEveryModel) {
+  const auto j = CalibrationReport::json();
+  EXPECT_EQ(j["kale"]["marginals"].size(), 17u);
+  EXPECT_EQ(j["broccoli"]["timing"].size(), 5u);
+  EXPECT_EQ(j["seedling"]["performance"].size(), 6u);
+  const std::string t = CalibrationReport::text();
+  EXPECT_NE(t.find("reconciliation"), std::string::npos);
+  EXPECT_NE(t.find("assumption"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cropline::models

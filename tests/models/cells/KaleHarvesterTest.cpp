@@ -1,0 +1,144 @@
+// Kale harvester predictions against the kale paper.
+
+#include <cmath>
+
+#include "tests/models/cells/CellTestSupport.hpp"
+#include <gtest/gtest.h>
+
+#include "engine/ConfidenceInterval.hpp"
+#include "models/calibration/BinomialInterval.hpp"
+#include "models/cells/KaleHarvester.hpp"
+
+namespace cropline::models {
+namespace {
+
+using namespace engine::literals;
+
+KaleHarvester::Spec spec(double finger_speed, std::size_t k = 1) {
+  KaleHarvester::Spec s;
+  s.name = "harvester";
+  s.grippers = k;
+  s.crop = KaleCrop::mature_greenhouse();
+  s.crop.finger_speed_deg_s = finger_speed;
+  return s;
+}
+
+double reach_grasp_draw(double finger_speed) {
+  engine::Simulation sim;
+  FlowStats flow;
+  const KaleHarvester h(sim, spec(finger_speed), flow);
+  const auto s = h.segments();
+  return s.reach_in + s.grasp + s.draw_out;
+}
+
+TEST(KaleHarvester, ReachGraspAndDrawOutTakeAboutThreeSeconds) {
+  // Calibrated to 3 s at 50 deg/s; the fingers' 30 deg then take 0.75 s at 40 and 0.5 s at 60.
+  EXPECT_NEAR(reach_grasp_draw(50), 3.0, 1e-6);
+  EXPECT_NEAR(reach_grasp_draw(40), 3.0 + 30.0 / 40 - 30.0 / 50, 1e-6);
+  EXPECT_NEAR(reach_grasp_draw(60), 3.0 + 30.0 / 60 - 30.0 / 50, 1e-6);
+  const double override = KaleHarvester::calibrate_override(spec(40));
+  EXPECT_GT(override, 0.0);
+  EXPECT_LT(override, 1.0);
+}
+
+TEST(KaleHarvester, RepeatOfThePapersExperimentReproducesItsRates) {
+  // 8 positions x 4 inclinations x 5 speeds x 3 repeats, repeated 100 times (48000 grabs),
+  // with the stalk diameter at its Table 1 mean. Each simulated marginal must (a) agree with
+  // the model's exact marginal within 4 standard errors of the simulation, and (b) lie inside
+  // the exact binomial 95 % interval of the rate it was calibrated to, at the paper's sample
+  // size (60 grabs a position, 120 an inclination class, 96 a speed).
+  const KaleCalibration cal = KaleCalibration::fit();
+  engine::RandomStream rng(17, 0, "experiment");
+  std::array<double, 8> pos{};
+  std::array<double, 4> inc{};
+  std::array<double, 5> spd{};
+  const int repeats = 3 * 100;
+  for (std::size_t s = 0; s < 5; ++s) {
+    KaleCrop::Spec cs;
+    cs.finger_speed_deg_s = KaleCalibration::kSpeedLevels[s];
+    const KaleCrop crop(cs, cal);
+    for (std::size_t p = 0; p < 8; ++p) {
+      for (std::size_t i = 0; i < 4; ++i) {
+        for (int r = 0; r < repeats; ++r) {
+          const bool ok = crop.grab({p, i, 11.06, 65.7}, rng) == 0;
+          pos[p] += ok;
+          inc[i] += ok;
+          spd[s] += ok;
+        }
+      }
+    }
+  }
+  for (const auto& m : cal.marginals()) {
+    double sim = 0, n = 0;
+    if (m.factor == "position") {
+      const std::size_t l = static_cast<std::size_t>(m.level[1] - '1');
+      sim = pos[l];
+      n = 4.0 * 5 * repeats;
+    } else if (m.factor == "inclination") {
+      std::size_t l = 0;
+      while (cal.marginals()[8 + l].level != m.level) ++l;
+      sim = inc[l];
+      n = 8.0 * 5 * repeats;
+    } else {
+      std::size_t l = 0;
+      while (cal.marginals()[12 + l].level != m.level) ++l;
+      sim = spd[l];
+      n = 8.0 * 4 * repeats;
+    }
+    const double rate = sim / n;
+    const double se = std::sqrt(m.fitted_rate * (1 - m.fitted_rate) / n);
+    EXPECT_NEAR(rate, m.fitted_rate, 4 * se + 1e-9) << m.factor << " " << m.level;
+    const auto ci = BinomialInterval::clopper_pearson(m.calibrated_rate * m.trials, m.trials);
+    EXPECT_TRUE(ci.contains(rate)) << m.factor << " " << m.level << ": " << rate;
+  }
+}
+
+TEST(KaleHarvester, MatureKaleAtFortyToSixtyDegreesPerSecondSucceedsAboveNinetyFivePercent) {
+  // Mature kale: inclination 60..90 deg only. 10 replications of 2 h (about 950 grabs each):
+  // the 95 % interval of the success rate must lie above 95 %.
+  for (const double speed : {40.0, 60.0}) {
+    KaleHarvester::Spec s = spec(speed);
+    s.crop.inclination_weights = {0, 0, 0.5, 0.5};
+    const auto results = testing::run_cell(s, 10, 2_min, 2_h);
+    std::vector<double> rates;
+    for (const auto& r : results) rates.push_back(double(r.good) / double(r.attempts));
+    const auto ci = engine::ConfidenceInterval::student_t(rates);
+    EXPECT_GT(ci.lower(), 0.95) << speed << " deg/s: " << ci.mean;
+  }
+}
+
+TEST(KaleHarvester, StalksOutsideTheFingersRangeAreNotGrasped) {
+  KaleHarvester::Spec s = spec(40);
+  s.crop.stalk_diameter_mm = engine::Distribution::constant(20.0);  // radius 10 mm > 8.30 mm
+  const auto results = testing::run_cell(s, 1, 0_s, 10_min);
+  EXPECT_EQ(results[0].good, 0u);
+  EXPECT_EQ(results[0].failures.at("not_grasped"), results[0].attempts);
+}
+
+TEST(KaleHarvester, SeveralGrippersShareOneArmCycle) {
+  // K grippers grab K neighbouring holes in one cycle: the cycle is the same arm motion, so
+  // attempts per hour scale by K when nothing downstream limits them.
+  const auto one = testing::run_cell(spec(40, 1), 1, 0_s, 1_h);
+  const auto two = testing::run_cell(spec(40, 2), 1, 0_s, 1_h);
+  engine::Simulation sim;
+  FlowStats flow;
+  const double cycle = KaleHarvester(sim, spec(40), flow).segments().total();
+  EXPECT_NEAR(static_cast<double>(one[0].attempts), std::floor(3600 / cycle), 1);
+  EXPECT_NEAR(static_cast<double>(two[0].attempts), 2 * std::floor(3600 / cycle), 2);
+}
+
+TEST(KaleHarvester, UnmeasuredFingerSpeedIsRefused) {
+  engine::Simulation sim;
+  FlowStats flow;
+  try {
+    KaleHarvester h(sim, spec(120), flow);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "finger speed 120 deg/s is outside the measured 20..100 deg/s; allow "
+                 "extrapolation to use it");
+  }
+}
+
+}  // namespace
+}  // namespace cropline::models
