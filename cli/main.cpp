@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <optional>
 #include <string>
 
@@ -29,6 +30,7 @@ struct RunOptions {
   std::optional<std::uint64_t> replications;
   std::optional<std::uint64_t> seed;
   std::optional<std::string> horizon;
+  std::optional<std::string> trace;
 };
 
 scenarios::Scenario load(const RunOptions& o) {
@@ -58,6 +60,12 @@ int cmd_validate(const RunOptions& o) {
 int cmd_run(const RunOptions& o) {
   const scenarios::Scenario s = load(o);
   const scenarios::RunSummary summary = scenarios::ScenarioRunner::run(s);
+  if (o.trace || s.trace) {
+    const std::string path = o.trace.value_or(o.file + ".trace.csv");
+    std::ofstream out(path);
+    out << scenarios::ScenarioRunner::trace_csv(s);
+    if (!out) throw std::runtime_error("cannot write the trace to " + path);
+  }
   if (o.json) {
     fmt::print("{}\n", summary.to_json().dump(2));
   } else {
@@ -86,6 +94,7 @@ void add_scenario_options(CLI::App* cmd, RunOptions& o, bool run_options) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", o.seed, "override [run] seed");
   cmd->add_option("--horizon", o.horizon, "override [run] with a horizon, e.g. \"8 h\"");
+  cmd->add_option("--trace", o.trace, "write replication 0's activity trace to this CSV file");
 }
 
 }  // namespace

@@ -2,14 +2,18 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "engine/Simulation.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "models/line/Line.hpp"
 
 namespace cropline::scenarios {
 
-models::LineResult ScenarioRunner::run_replication(const Scenario& s, std::uint64_t replication) {
+models::LineResult ScenarioRunner::run_replication(const Scenario& s, std::uint64_t replication,
+                                                   engine::Trace* trace) {
   engine::Simulation sim(s.run.seed, replication);
+  sim.set_trace(trace);
   models::Line line(sim, s.line);
   return line.run({s.run.warmup, s.run.horizon, s.run.items});
 }
@@ -76,6 +80,17 @@ RunSummary ScenarioRunner::summarize(const Scenario& s,
       }
       out.machines.push_back(std::move(machine));
     }
+  }
+  return out;
+}
+
+std::string ScenarioRunner::trace_csv(const Scenario& s) {
+  engine::Trace trace;
+  (void)run_replication(s, 0, &trace);
+  std::string out = "start_s,end_s,resource,activity,item\n";
+  for (const auto& r : trace.records()) {
+    out += fmt::format("{:.9f},{:.9f},{},{},{}\n", r.start.to_seconds(), r.end.to_seconds(),
+                       r.resource, r.activity, r.item);
   }
   return out;
 }

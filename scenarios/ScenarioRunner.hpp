@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
+#include "engine/Trace.hpp"
 #include "models/line/LineResult.hpp"
 #include "scenarios/RunSummary.hpp"
 #include "scenarios/Scenario.hpp"
@@ -12,7 +14,12 @@ namespace cropline::scenarios {
 // replication of two scenarios shares its random numbers.
 class ScenarioRunner {
  public:
-  static models::LineResult run_replication(const Scenario& s, std::uint64_t replication);
+  // `trace`, when given, records every activity of the replication.
+  static models::LineResult run_replication(const Scenario& s, std::uint64_t replication,
+                                            engine::Trace* trace = nullptr);
+  // Replication 0 of a scenario with its activity trace, as CSV: start_s,end_s,resource,
+  // activity,item.
+  static std::string trace_csv(const Scenario& s);
   static RunSummary summarize(const Scenario& s, const std::vector<models::LineResult>& results);
   static RunSummary run(const Scenario& s);
 };

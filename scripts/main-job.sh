@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the main job.
+# Sets up, builds and runs the main job: the reference lines and the examples, each as a KPI
+# table with 95 % confidence intervals, and the calibration against the papers.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh release
-for scenario in scenarios/examples/*.toml; do
-  ./build/release/cli/cropline run "$scenario"
+cropline=./build/release/cli/cropline
+$cropline calibrate
+for scenario in scenarios/*.toml scenarios/examples/*.toml; do
   echo
+  $cropline run "$scenario"
 done

@@ -120,6 +120,33 @@ TEST(Line, CalendarBreakdownsInterruptWhateverTheMachineDoes) {
   expect_covers(throughput_ci(replicate(s, 10, 1000_s, 50000_s)), 0.5 * 300.0 / 330.0);
 }
 
+TEST(Line, AfterRepairPartsResumeRestartOrAreScrapped) {
+  // Working-time failures every 300 s on average, 30 s repairs, 20 s parts: a failure hits a
+  // part one time in 16 or so. Scrap: every failure costs exactly one part. Restart: the work
+  // already done on the part is lost, so fewer parts come out than with resume.
+  auto run = [](BreakdownSpec::AfterRepair after) {
+    LineSpec s;
+    BreakdownSpec b{Distribution::exponential(300), Distribution::exponential(30),
+                    BreakdownSpec::Clock::working, after};
+    s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+                    Station::Spec{"m", Distribution::constant(20.0), 1, b, {}}, Sink::Spec{"out"}};
+    s.transfers = {{"feed", "m"}, {"m", "out"}};
+    Simulation sim(5);
+    Line line(sim, s);
+    return line.run({0_s, 200000_s, std::nullopt});
+  };
+  const LineResult resume = run(BreakdownSpec::AfterRepair::resume);
+  const LineResult restart = run(BreakdownSpec::AfterRepair::restart);
+  const LineResult scrap = run(BreakdownSpec::AfterRepair::scrap);
+  EXPECT_EQ(resume.scrapped, 0u);
+  EXPECT_GT(scrap.scrapped, 100u);
+  EXPECT_LT(restart.completed, resume.completed);
+  // Resume loses only the repair time: 200000 s x 300 / 330 / 20 s a part, within 2 % (the
+  // count's relative sd over this window is about 0.7 %).
+  EXPECT_NEAR(static_cast<double>(resume.completed), 200000.0 * 300 / 330 / 20,
+              0.02 * 200000.0 * 300 / 330 / 20);
+}
+
 TEST(Line, DeterministicLineIsExact) {
   LineSpec s;
   s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
