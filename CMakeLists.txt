@@ -39,6 +39,7 @@ find_package(PkgConfig REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(SQLiteCpp REQUIRED)
 
 # pcg-cpp ships headers only, with no CMake or pkg-config file.
 find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)
@@ -48,6 +49,7 @@ target_include_directories(pcg SYSTEM INTERFACE ${PCG_INCLUDE_DIR})
 add_subdirectory(engine)
 add_subdirectory(models)
 add_subdirectory(scenarios)
+add_subdirectory(reports)
 add_subdirectory(cli)
 
 if(CROPLINE_TESTS)

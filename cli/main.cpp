@@ -1,21 +1,29 @@
 // The cropline command. It parses arguments and prints; everything it reports is computed by
 // the libraries, so that tests can call the same code.
 
+#include <chrono>
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include "models/analysis/MarkovLine.hpp"
 #include "models/calibration/CalibrationReport.hpp"
+#include "reports/ResultStore.hpp"
+#include "scenarios/BatchRunner.hpp"
 #include "scenarios/Quantity.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
+#include "scenarios/Sweep.hpp"
 
 namespace {
 
@@ -86,6 +94,62 @@ int cmd_analyze(const RunOptions& o) {
   return 0;
 }
 
+struct BatchOptions {
+  std::string sweep;
+  std::string db;
+  unsigned jobs = 0;
+  std::string shard = "1/1";
+};
+
+scenarios::BatchRunner::Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    if (slash != std::string::npos) {
+      const auto k = std::stoull(text.substr(0, slash)), n = std::stoull(text.substr(slash + 1));
+      if (k >= 1 && k <= n) return {k - 1, n};
+    }
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument(fmt::format("--shard takes K/N with 1 <= K <= N, got '{}'", text));
+}
+
+// Progress on stderr: a bar redrawn in place on a terminal, a line every tenth otherwise.
+std::function<void(std::uint64_t, std::uint64_t)> progress_printer() {
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto last_tenth = std::make_shared<std::uint64_t>(0);
+  return [tty, start, last_tenth](std::uint64_t done, std::uint64_t total) {
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double rate = s > 0 ? static_cast<double>(done) / s : 0;
+    const double left = rate > 0 ? static_cast<double>(total - done) / rate : 0;
+    if (tty) {
+      const int width = 30;
+      const int fill = total ? static_cast<int>(width * done / total) : width;
+      fmt::print(stderr, "\r[{:=<{}}{:<{}}] {}/{} runs, {:.1f} runs/s, {:.0f} s left ", "", fill,
+                 "", width - fill, done, total, rate, left);
+      if (done == total) fmt::print(stderr, "\n");
+    } else if (total && (done * 10 / total > *last_tenth || done == total)) {
+      *last_tenth = done * 10 / total;
+      fmt::print(stderr, "batch: {}/{} runs, {:.1f} runs/s, {:.0f} s left\n", done, total, rate,
+                 left);
+    }
+  };
+}
+
+int cmd_batch(const BatchOptions& o) {
+  const scenarios::Sweep sweep = scenarios::Sweep::load_file(o.sweep);
+  const auto shard = parse_shard(o.shard);
+  reports::ResultStore store(o.db);
+  store.begin_batch(sweep);
+  scenarios::BatchRunner runner(sweep, store, {o.jobs, shard, progress_printer()});
+  const auto stats = runner.run();
+  store.finish_batch();
+  fmt::print("{}: {} points, {} runs done, {} already in {}\n", sweep.name, sweep.points.size(),
+             stats.ran, stats.skipped, o.db);
+  return 0;
+}
+
 void add_scenario_options(CLI::App* cmd, RunOptions& o, bool run_options) {
   cmd->add_option("scenario", o.file, "scenario file (TOML)")->required();
   if (!run_options) return;
@@ -115,6 +179,20 @@ int main(int argc, char** argv) {
       "analyze", "Exact throughput of a line of exponential stations (Markov chain)");
   add_scenario_options(c_analyze, analyze, false);
 
+  BatchOptions batch;
+  CLI::App* c_batch = app.add_subcommand(
+      "batch", "Run every point of a sweep into a SQLite results store (resumes if stopped)");
+  c_batch->add_option("sweep", batch.sweep, "sweep file (TOML)")->required();
+  c_batch->add_option("--db", batch.db, "results store (SQLite)")->required();
+  c_batch->add_option("--jobs", batch.jobs, "threads (default: all cores)");
+  c_batch->add_option("--shard", batch.shard, "run only shard K of N (K/N), for job arrays");
+  std::string merge_out;
+  std::vector<std::string> merge_in;
+  CLI::App* c_merge =
+      app.add_subcommand("merge", "Merge results stores (shards) into one, value for value");
+  c_merge->add_option("out", merge_out, "store to merge into (created if missing)")->required();
+  c_merge->add_option("in", merge_in, "stores to merge from")->required()->check(CLI::ExistingFile);
+
   bool calibrate_json = false;
   CLI::App* c_calibrate =
       app.add_subcommand("calibrate", "Print every calibrated model beside the papers' numbers");
@@ -130,6 +208,13 @@ int main(int argc, char** argv) {
     if (c_validate->parsed()) return cmd_validate(validate);
     if (c_run->parsed()) return cmd_run(run);
     if (c_analyze->parsed()) return cmd_analyze(analyze);
+    if (c_batch->parsed()) return cmd_batch(batch);
+    if (c_merge->parsed()) {
+      reports::ResultStore store(merge_out);
+      for (const std::string& in : merge_in) store.merge_from(in);
+      fmt::print("merged {} stores into {}\n", merge_in.size(), merge_out);
+      return 0;
+    }
     if (c_calibrate->parsed()) {
       if (calibrate_json) {
         fmt::print("{}\n", models::CalibrationReport::json().dump(2));

@@ -1,9 +1,11 @@
 add_library(cropline_scenarios
+  BatchRunner.cpp
   Quantity.cpp
   ScenarioLoader.cpp
   RunSummary.cpp
   ScenarioRunner.cpp
   Suggestion.cpp
+  Sweep.cpp
   TableReader.cpp
 )
 add_library(cropline::scenarios ALIAS cropline_scenarios)

@@ -18,68 +18,62 @@ models::LineResult ScenarioRunner::run_replication(const Scenario& s, std::uint6
   return line.run({s.run.warmup, s.run.horizon, s.run.items});
 }
 
+std::vector<std::pair<std::string, double>> ScenarioRunner::kpi_values(
+    const Scenario& s, const models::LineResult& r) {
+  std::vector<std::pair<std::string, double>> out;
+  auto wanted = [&](const std::string& name) {
+    const std::string group = name.substr(0, name.find('.'));
+    return s.kpis.empty() || std::find(s.kpis.begin(), s.kpis.end(), group) != s.kpis.end();
+  };
+  auto add = [&](const std::string& name, double v) {
+    if (wanted(name)) out.emplace_back(name, v);
+  };
+  const double hours = r.window_s / 3600.0;
+  auto per_h = [&](double n) { return hours > 0 ? n / hours : 0.0; };
+  add("throughput_per_h", r.throughput_per_h);
+  add("wip", r.wip);
+  add("time_in_system_s", r.time_in_system_s);
+  add("completed", double(r.completed));
+  add("scrapped", double(r.scrapped));
+  if (r.attempts + r.failures.size() > 0) {
+    const double attempts = double(r.attempts);
+    add("attempts_per_h", per_h(attempts));
+    add("good_per_h", per_h(double(r.good)));
+    add("success_rate", attempts > 0 ? double(r.good) / attempts : 0.0);
+    add("cycle_time_s", attempts > 0 ? r.window_s / attempts : 0.0);
+    for (const auto& [kind, count] : r.failures) {
+      add("failures." + kind, attempts > 0 ? double(count) / attempts : 0.0);
+    }
+    for (const auto& [name, mean] : r.quality) add("quality." + name, mean);
+  }
+  return out;
+}
+
 RunSummary ScenarioRunner::summarize(const Scenario& s,
                                      const std::vector<models::LineResult>& results) {
   RunSummary out;
   out.scenario = s.name;
   out.replications = results.size();
   out.seed = s.run.seed;
-  auto kpi = [&](const char* name, auto get) {
-    if (!s.kpis.empty() && std::find(s.kpis.begin(), s.kpis.end(), name) == s.kpis.end()) return;
-    std::vector<double> v;
-    for (const auto& r : results) v.push_back(get(r));
-    out.kpis.push_back({name, engine::ConfidenceInterval::student_t(v)});
-  };
-  kpi("throughput_per_h", [](const models::LineResult& r) { return r.throughput_per_h; });
-  kpi("wip", [](const models::LineResult& r) { return r.wip; });
-  kpi("time_in_system_s", [](const models::LineResult& r) { return r.time_in_system_s; });
-  kpi("completed", [](const models::LineResult& r) { return double(r.completed); });
-  kpi("scrapped", [](const models::LineResult& r) { return double(r.scrapped); });
-  if (!results.empty() && results.front().attempts + results.front().failures.size() > 0) {
-    auto per_h = [](const models::LineResult& r, double n) {
-      return r.window_s > 0 ? 3600.0 * n / r.window_s : 0.0;
-    };
-    kpi("attempts_per_h",
-        [&](const models::LineResult& r) { return per_h(r, double(r.attempts)); });
-    kpi("good_per_h", [&](const models::LineResult& r) { return per_h(r, double(r.good)); });
-    kpi("success_rate", [](const models::LineResult& r) {
-      return r.attempts ? double(r.good) / double(r.attempts) : 0.0;
-    });
-    kpi("cycle_time_s", [](const models::LineResult& r) {
-      return r.attempts ? r.window_s / double(r.attempts) : 0.0;
-    });
-    const bool failures =
-        s.kpis.empty() || std::find(s.kpis.begin(), s.kpis.end(), "failures") != s.kpis.end();
-    const bool quality =
-        s.kpis.empty() || std::find(s.kpis.begin(), s.kpis.end(), "quality") != s.kpis.end();
-    for (const auto& [kind, count] : results.front().failures) {
-      if (!failures) break;
-      std::vector<double> v;
-      for (const auto& r : results) {
-        v.push_back(r.attempts ? double(r.failures.at(kind)) / double(r.attempts) : 0.0);
-      }
-      out.kpis.push_back({"failures." + kind, engine::ConfidenceInterval::student_t(v)});
-    }
-    for (const auto& [name, mean] : results.front().quality) {
-      if (!quality) break;
-      std::vector<double> v;
-      for (const auto& r : results) v.push_back(r.quality.at(name));
-      out.kpis.push_back({"quality." + name, engine::ConfidenceInterval::student_t(v)});
-    }
-  }
   out.warnings = s.warnings;
+  if (results.empty()) return out;
+  std::vector<std::vector<std::pair<std::string, double>>> values;
+  for (const auto& r : results) values.push_back(kpi_values(s, r));
+  for (std::size_t k = 0; k < values.front().size(); ++k) {
+    std::vector<double> v;
+    for (const auto& row : values) v.push_back(row[k].second);
+    out.kpis.push_back({values.front()[k].first, engine::ConfidenceInterval::student_t(v)});
+  }
   for (const auto& r : results) out.events += r.events;
-  if (!results.empty()) {
-    for (std::size_t m = 0; m < results.front().machines.size(); ++m) {
-      RunSummary::Machine machine{results.front().machines[m].name, {}};
-      for (std::size_t k = 0; k < models::kMachineStateNames.size(); ++k) {
-        std::vector<double> v;
-        for (const auto& r : results) v.push_back(r.machines[m].shares[k]);
-        machine.states.push_back(
-            {models::kMachineStateNames[k], engine::ConfidenceInterval::student_t(v)});
-      }
-      out.machines.push_back(std::move(machine));
+  for (std::size_t m = 0; m < results.front().machines.size(); ++m) {
+    RunSummary::Machine machine{results.front().machines[m].name, {}};
+    for (std::size_t k = 0; k < models::kMachineStateNames.size(); ++k) {
+      std::vector<double> v;
+      for (const auto& r : results) v.push_back(r.machines[m].shares[k]);
+      machine.states.push_back(
+          {models::kMachineStateNames[k], engine::ConfidenceInterval::student_t(v)});
     }
+    out.machines.push_back(std::move(machine));
   }
   return out;
 }

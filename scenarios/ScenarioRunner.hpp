@@ -2,6 +2,8 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/Trace.hpp"
 #include "models/line/LineResult.hpp"
@@ -20,6 +22,9 @@ class ScenarioRunner {
   // Replication 0 of a scenario with its activity trace, as CSV: start_s,end_s,resource,
   // activity,item.
   static std::string trace_csv(const Scenario& s);
+  // The KPIs of one run, by name, in a fixed order (those the scenario asks for).
+  static std::vector<std::pair<std::string, double>> kpi_values(const Scenario& s,
+                                                                const models::LineResult& r);
   static RunSummary summarize(const Scenario& s, const std::vector<models::LineResult>& results);
   static RunSummary run(const Scenario& s);
 };

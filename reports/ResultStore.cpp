@@ -1,0 +1,330 @@
+#include "reports/ResultStore.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include <SQLiteCpp/Statement.h>
+#include <SQLiteCpp/Transaction.h>
+#include <fmt/chrono.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <sqlite3.h>
+
+#include "engine/ConfidenceInterval.hpp"
+
+namespace cropline::reports {
+namespace {
+
+// Each step takes the schema from version i to i + 1.
+const char* const kMigrations[] = {
+    R"sql(
+CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE batches(
+  id INTEGER PRIMARY KEY, name TEXT NOT NULL, sweep_text TEXT NOT NULL, sweep_hash TEXT NOT NULL,
+  seed INTEGER NOT NULL, replications INTEGER NOT NULL, started TEXT NOT NULL, finished TEXT,
+  software_version TEXT NOT NULL);
+CREATE TABLE scenarios(
+  id INTEGER PRIMARY KEY, hash TEXT NOT NULL UNIQUE, name TEXT NOT NULL, study TEXT NOT NULL,
+  text TEXT NOT NULL, swept_values TEXT NOT NULL);
+CREATE TABLE batch_scenarios(
+  batch_id INTEGER NOT NULL REFERENCES batches(id) ON DELETE CASCADE,
+  scenario_id INTEGER NOT NULL REFERENCES scenarios(id) ON DELETE CASCADE,
+  PRIMARY KEY(batch_id, scenario_id));
+CREATE TABLE runs(
+  id INTEGER PRIMARY KEY, scenario_id INTEGER NOT NULL REFERENCES scenarios(id) ON DELETE CASCADE,
+  replication INTEGER NOT NULL, seed INTEGER NOT NULL, status TEXT NOT NULL,
+  wall_time_s REAL NOT NULL, events INTEGER NOT NULL, finished TEXT NOT NULL,
+  batch_id INTEGER REFERENCES batches(id) ON DELETE SET NULL,
+  UNIQUE(scenario_id, replication));
+CREATE TABLE kpis(
+  run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE, name TEXT NOT NULL,
+  value REAL NOT NULL, PRIMARY KEY(run_id, name));
+CREATE TABLE machine_states(
+  run_id INTEGER NOT NULL REFERENCES runs(id) ON DELETE CASCADE, machine TEXT NOT NULL,
+  state TEXT NOT NULL, share REAL NOT NULL, PRIMARY KEY(run_id, machine, state));
+CREATE TABLE point_kpis(
+  scenario_id INTEGER NOT NULL REFERENCES scenarios(id) ON DELETE CASCADE, name TEXT NOT NULL,
+  n INTEGER NOT NULL, mean REAL NOT NULL, stddev REAL, half_width REAL, ci_low REAL, ci_high REAL,
+  PRIMARY KEY(scenario_id, name));
+CREATE INDEX runs_by_batch ON runs(batch_id);
+CREATE VIEW run_kpis AS
+  SELECT s.hash, s.name AS scenario, s.study, s.swept_values, r.replication, r.seed, k.name, k.value
+  FROM kpis k JOIN runs r ON r.id = k.run_id JOIN scenarios s ON s.id = r.scenario_id
+  WHERE r.status = 'finished';
+)sql",
+};
+
+std::string now_utc() {
+  return fmt::format(
+      "{:%Y-%m-%dT%H:%M:%SZ}",
+      fmt::gmtime(std::chrono::system_clock::to_time_t(std::chrono::system_clock::now())));
+}
+
+}  // namespace
+
+std::string ResultStore::software_version() {
+  return CROPLINE_VERSION;
+}
+
+ResultStore::ResultStore(const std::string& path)
+    : db_(std::make_unique<SQLite::Database>(path, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE)) {
+  db_->setBusyTimeout(60000);
+  db_->exec("PRAGMA journal_mode = WAL");
+  db_->exec("PRAGMA foreign_keys = ON");
+  db_->exec("PRAGMA synchronous = NORMAL");
+  write([&] {
+    int version = db_->execAndGet("PRAGMA user_version").getInt();
+    if (version > kSchemaVersion) {
+      throw std::runtime_error(
+          fmt::format("{} has schema version {}, newer than this cropline's {}", path, version,
+                      kSchemaVersion));
+    }
+    for (; version < kSchemaVersion; ++version) db_->exec(kMigrations[version]);
+    db_->exec(fmt::format("PRAGMA user_version = {}", kSchemaVersion));
+    SQLite::Statement meta(*db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?, ?)");
+    meta.bind(1, "schema_version");
+    meta.bind(2, std::to_string(kSchemaVersion));
+    meta.exec();
+    meta.reset();
+    meta.bind(1, "software_version");
+    meta.bind(2, software_version());
+    meta.exec();
+  });
+}
+
+ResultStore::~ResultStore() = default;
+
+template <class F>
+void ResultStore::write(F&& body) {
+  for (int attempt = 0;; ++attempt) {
+    try {
+      SQLite::Transaction t(*db_, SQLite::TransactionBehavior::IMMEDIATE);
+      body();
+      t.commit();
+      return;
+    } catch (const SQLite::Exception& e) {
+      const int code = e.getErrorCode();
+      if ((code != SQLITE_BUSY && code != SQLITE_LOCKED) || attempt >= 20) throw;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50 * (attempt + 1)));
+    }
+  }
+}
+
+std::int64_t ResultStore::begin_batch(const scenarios::Sweep& sweep) {
+  write([&] {
+    SQLite::Statement s(*db_,
+                        "INSERT INTO batches(name, sweep_text, sweep_hash, seed, replications, "
+                        "started, software_version) VALUES (?, ?, ?, ?, ?, ?, ?)");
+    s.bind(1, sweep.name);
+    s.bind(2, sweep.text);
+    s.bind(3, scenarios::Sweep::hash_text(sweep.text));
+    s.bind(4, static_cast<std::int64_t>(sweep.seed));
+    s.bind(5, static_cast<std::int64_t>(sweep.replications));
+    s.bind(6, now_utc());
+    s.bind(7, software_version());
+    s.exec();
+    batch_ = db_->getLastInsertRowid();
+    for (const auto& p : sweep.points) {
+      SQLite::Statement link(
+          *db_, "INSERT OR IGNORE INTO batch_scenarios(batch_id, scenario_id) VALUES (?, ?)");
+      link.bind(1, batch_);
+      link.bind(2, scenario_id(p));
+      link.exec();
+    }
+  });
+  return batch_;
+}
+
+void ResultStore::finish_batch() {
+  write([&] {
+    SQLite::Statement s(*db_, "UPDATE batches SET finished = ? WHERE id = ?");
+    s.bind(1, now_utc());
+    s.bind(2, batch_);
+    s.exec();
+  });
+}
+
+std::int64_t ResultStore::scenario_id(const scenarios::SweepPoint& p) {
+  if (const auto it = scenario_ids_.find(p.hash); it != scenario_ids_.end()) return it->second;
+  SQLite::Statement ins(*db_,
+                        "INSERT OR IGNORE INTO scenarios(hash, name, study, text, swept_values) "
+                        "VALUES (?, ?, ?, ?, ?)");
+  ins.bind(1, p.hash);
+  ins.bind(2, p.scenario.name);
+  ins.bind(3, p.study_name);
+  ins.bind(4, p.resolved_text);
+  ins.bind(5, nlohmann::json(p.values).dump());
+  ins.exec();
+  SQLite::Statement get(*db_, "SELECT id FROM scenarios WHERE hash = ?");
+  get.bind(1, p.hash);
+  get.executeStep();
+  const std::int64_t id = get.getColumn(0).getInt64();
+  scenario_ids_[p.hash] = id;
+  return id;
+}
+
+bool ResultStore::has_run(const scenarios::SweepPoint& p, std::uint64_t replication) {
+  auto it = done_.find(p.hash);
+  if (it == done_.end()) {
+    std::set<std::uint64_t> reps;
+    SQLite::Statement q(*db_,
+                        "SELECT r.replication FROM runs r JOIN scenarios s ON s.id = r.scenario_id "
+                        "WHERE s.hash = ? AND r.status = 'finished'");
+    q.bind(1, p.hash);
+    while (q.executeStep()) reps.insert(static_cast<std::uint64_t>(q.getColumn(0).getInt64()));
+    it = done_.emplace(p.hash, std::move(reps)).first;
+  }
+  return it->second.contains(replication);
+}
+
+void ResultStore::record(const scenarios::RunOutcome& o) {
+  write([&] {
+    const std::int64_t sid = scenario_id(*o.point);
+    SQLite::Statement run(*db_,
+                          "INSERT OR IGNORE INTO runs(scenario_id, replication, seed, status, "
+                          "wall_time_s, events, finished, batch_id) "
+                          "VALUES (?, ?, ?, 'finished', ?, ?, ?, ?)");
+    run.bind(1, sid);
+    run.bind(2, static_cast<std::int64_t>(o.replication));
+    run.bind(3, static_cast<std::int64_t>(o.seed));
+    run.bind(4, o.wall_time_s);
+    run.bind(5, static_cast<std::int64_t>(o.events));
+    run.bind(6, now_utc());
+    if (batch_ != 0) {
+      run.bind(7, batch_);
+    } else {
+      run.bind(7);
+    }
+    if (run.exec() == 0) return;  // another batch stored this run already
+    const std::int64_t run_id = db_->getLastInsertRowid();
+    SQLite::Statement kpi(*db_, "INSERT INTO kpis(run_id, name, value) VALUES (?, ?, ?)");
+    for (const auto& [name, value] : o.kpis) {
+      kpi.bind(1, run_id);
+      kpi.bind(2, name);
+      kpi.bind(3, value);
+      kpi.exec();
+      kpi.reset();
+    }
+    SQLite::Statement st(
+        *db_, "INSERT INTO machine_states(run_id, machine, state, share) VALUES (?, ?, ?, ?)");
+    for (const auto& [machine, state, share] : o.machine_states) {
+      st.bind(1, run_id);
+      st.bind(2, machine);
+      st.bind(3, state);
+      st.bind(4, share);
+      st.exec();
+      st.reset();
+    }
+  });
+  done_[o.point->hash].insert(o.replication);
+}
+
+std::vector<double> ResultStore::values(const scenarios::SweepPoint& p, const std::string& kpi) {
+  SQLite::Statement q(*db_,
+                      "SELECT k.value FROM kpis k JOIN runs r ON r.id = k.run_id "
+                      "JOIN scenarios s ON s.id = r.scenario_id WHERE s.hash = ? AND k.name = ? "
+                      "ORDER BY r.replication");
+  q.bind(1, p.hash);
+  q.bind(2, kpi);
+  std::vector<double> out;
+  while (q.executeStep()) out.push_back(q.getColumn(0).getDouble());
+  return out;
+}
+
+void ResultStore::summarize(std::int64_t sid) {
+  std::map<std::string, std::vector<double>> by_name;
+  SQLite::Statement q(*db_,
+                      "SELECT k.name, k.value FROM kpis k JOIN runs r ON r.id = k.run_id "
+                      "WHERE r.scenario_id = ? AND r.status = 'finished' ORDER BY r.replication");
+  q.bind(1, sid);
+  while (q.executeStep()) by_name[q.getColumn(0).getString()].push_back(q.getColumn(1).getDouble());
+  SQLite::Statement del(*db_, "DELETE FROM point_kpis WHERE scenario_id = ?");
+  del.bind(1, sid);
+  del.exec();
+  SQLite::Statement ins(*db_,
+                        "INSERT INTO point_kpis(scenario_id, name, n, mean, stddev, half_width, "
+                        "ci_low, ci_high) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+  for (const auto& [name, v] : by_name) {
+    const auto ci = engine::ConfidenceInterval::student_t(v);
+    ins.bind(1, sid);
+    ins.bind(2, name);
+    ins.bind(3, static_cast<std::int64_t>(ci.n));
+    ins.bind(4, ci.mean);
+    auto nullable = [&](int col, double x) {
+      if (std::isnan(x)) {
+        ins.bind(col);
+      } else {
+        ins.bind(col, x);
+      }
+    };
+    nullable(5, ci.stddev);
+    nullable(6, ci.half_width);
+    nullable(7, ci.lower());
+    nullable(8, ci.upper());
+    ins.exec();
+    ins.reset();
+  }
+}
+
+void ResultStore::point_done(const scenarios::SweepPoint& p) {
+  write([&] { summarize(scenario_id(p)); });
+}
+
+void ResultStore::refresh_summaries() {
+  write([&] {
+    std::vector<std::int64_t> ids;
+    SQLite::Statement q(*db_, "SELECT id FROM scenarios");
+    while (q.executeStep()) ids.push_back(q.getColumn(0).getInt64());
+    for (const std::int64_t id : ids) summarize(id);
+  });
+}
+
+void ResultStore::merge_from(const std::string& other) {
+  {
+    SQLite::Statement attach(*db_, "ATTACH DATABASE ? AS src");
+    attach.bind(1, other);
+    attach.exec();
+  }
+  try {
+    write([&] {
+      db_->exec(R"sql(
+INSERT OR IGNORE INTO scenarios(hash, name, study, text, swept_values)
+  SELECT hash, name, study, text, swept_values FROM src.scenarios;
+CREATE TEMP TABLE batch_map(src_id INTEGER PRIMARY KEY, dst_id INTEGER);
+INSERT INTO batches(name, sweep_text, sweep_hash, seed, replications, started, finished, software_version)
+  SELECT b.name, b.sweep_text, b.sweep_hash, b.seed, b.replications, b.started, b.finished, b.software_version
+  FROM src.batches b WHERE NOT EXISTS (
+    SELECT 1 FROM main.batches m WHERE m.sweep_hash = b.sweep_hash AND m.started = b.started AND m.name = b.name);
+INSERT INTO batch_map(src_id, dst_id)
+  SELECT b.id, m.id FROM src.batches b JOIN main.batches m
+  ON m.sweep_hash = b.sweep_hash AND m.started = b.started AND m.name = b.name;
+INSERT OR IGNORE INTO batch_scenarios(batch_id, scenario_id)
+  SELECT bm.dst_id, ms.id FROM src.batch_scenarios bs JOIN batch_map bm ON bm.src_id = bs.batch_id
+  JOIN src.scenarios s ON s.id = bs.scenario_id JOIN main.scenarios ms ON ms.hash = s.hash;
+INSERT OR IGNORE INTO runs(scenario_id, replication, seed, status, wall_time_s, events, finished, batch_id)
+  SELECT ms.id, r.replication, r.seed, r.status, r.wall_time_s, r.events, r.finished, bm.dst_id
+  FROM src.runs r JOIN src.scenarios s ON s.id = r.scenario_id JOIN main.scenarios ms ON ms.hash = s.hash
+  LEFT JOIN batch_map bm ON bm.src_id = r.batch_id;
+INSERT OR IGNORE INTO kpis(run_id, name, value)
+  SELECT mr.id, k.name, k.value FROM src.kpis k JOIN src.runs r ON r.id = k.run_id
+  JOIN src.scenarios s ON s.id = r.scenario_id JOIN main.scenarios ms ON ms.hash = s.hash
+  JOIN main.runs mr ON mr.scenario_id = ms.id AND mr.replication = r.replication;
+INSERT OR IGNORE INTO machine_states(run_id, machine, state, share)
+  SELECT mr.id, m.machine, m.state, m.share FROM src.machine_states m JOIN src.runs r ON r.id = m.run_id
+  JOIN src.scenarios s ON s.id = r.scenario_id JOIN main.scenarios ms ON ms.hash = s.hash
+  JOIN main.runs mr ON mr.scenario_id = ms.id AND mr.replication = r.replication;
+DROP TABLE batch_map;
+)sql");
+    });
+  } catch (...) {
+    db_->exec("DETACH DATABASE src");
+    throw;
+  }
+  db_->exec("DETACH DATABASE src");
+  refresh_summaries();
+  scenario_ids_.clear();
+  done_.clear();
+}
+
+}  // namespace cropline::reports

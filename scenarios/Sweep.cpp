@@ -1,0 +1,306 @@
+#include "scenarios/Sweep.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "engine/RandomStream.hpp"
+#include "scenarios/Quantity.hpp"
+#include "scenarios/ScenarioError.hpp"
+#include "scenarios/ScenarioLoader.hpp"
+#include "scenarios/Suggestion.hpp"
+#include "scenarios/TableReader.hpp"
+
+namespace cropline::scenarios {
+namespace {
+
+using Need = TableReader::Need;
+namespace fs = std::filesystem;
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ScenarioError({Diagnostic{path, 1, 1, "cannot open the file"}});
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Parameter {
+  std::string path;
+  toml::array values;  // as written, to be copied into the scenario
+  std::vector<std::string> shown;
+  toml::source_region where;
+};
+
+// Replaces the node at a dotted path ("run.horizon", "component.harvester.finger_speed").
+// Returns an error sentence, empty on success.
+std::string assign(toml::table& root, const std::string& path, const toml::node& value) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot - start));
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  toml::table* t = &root;
+  std::size_t i = 0;
+  if (parts.size() >= 3 && parts[0] == "component") {
+    toml::array* comps = root["component"].as_array();
+    toml::table* found = nullptr;
+    std::vector<std::string> names;
+    if (comps) {
+      for (toml::node& c : *comps) {
+        toml::table* ct = c.as_table();
+        if (!ct) continue;
+        const auto n = (*ct)["name"].value<std::string>();
+        if (n) names.push_back(*n);
+        if (n == parts[1]) found = ct;
+      }
+    }
+    if (!found) {
+      const auto guess = Suggestion::closest(parts[1], names);
+      return fmt::format("the base scenario has no component '{}'{}", parts[1],
+                         guess ? fmt::format("; did you mean '{}'?", *guess) : "");
+    }
+    t = found;
+    i = 2;
+  }
+  for (; i + 1 < parts.size(); ++i) {
+    toml::table* next = (*t)[parts[i]].as_table();
+    if (!next)
+      return fmt::format("'{}' in '{}' is not a table of the base scenario", parts[i], path);
+    t = next;
+  }
+  if (!t->contains(parts.back()) && parts.back() != "seed" && parts.back() != "replications") {
+    // Setting a key the base does not have is allowed (an optional key); the scenario loader
+    // then judges it like any other.
+  }
+  value.visit([&](const auto& v) { t->insert_or_assign(parts.back(), v); });
+  return {};
+}
+
+std::string shown_of(const toml::node& v) {
+  if (v.is_string()) return v.as_string()->get();
+  if (v.is_integer()) return std::to_string(v.as_integer()->get());
+  if (v.is_floating_point()) return fmt::format("{}", v.as_floating_point()->get());
+  if (v.is_boolean()) return v.as_boolean()->get() ? "true" : "false";
+  std::ostringstream s;
+  s << toml::toml_formatter(v);
+  return s.str();
+}
+
+}  // namespace
+
+std::string Sweep::hash_text(const std::string& text) {
+  return fmt::format("{:016x}", engine::RandomStream::hash_name(text));
+}
+
+Sweep Sweep::load_file(const std::string& path) {
+  return load_string(read_file(path), path, fs::path(path).parent_path().string());
+}
+
+Sweep Sweep::load_string(const std::string& text, const std::string& path,
+                         const std::string& base_dir) {
+  std::vector<Diagnostic> out;
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError({Diagnostic{path, e.source().begin.line, e.source().begin.column,
+                                    fmt::format("TOML syntax: {}", e.description())}});
+  }
+  Sweep sweep;
+  sweep.path = path;
+  sweep.text = text;
+  TableReader top(root, "the sweep", out, path);
+  if (const toml::table* t = top.table("sweep", Need::required)) {
+    TableReader r(*t, "[sweep]", out, path);
+    sweep.name = r.string("name", Need::required).value_or("");
+    if (auto s = r.integer("seed", Need::optional, 0)) sweep.seed = std::uint64_t(*s);
+    if (auto n = r.integer("replications", Need::optional, 1))
+      sweep.replications = std::uint64_t(*n);
+    if (const toml::table* st = r.table("stop", Need::optional)) {
+      TableReader sr(*st, "'stop' of [sweep]", out, path);
+      StoppingRule rule;
+      rule.kpi = sr.string("kpi", Need::required).value_or("");
+      rule.half_width = sr.number("half_width", Need::required).value_or(0);
+      rule.max_replications =
+          std::uint64_t(sr.integer("max_replications", Need::required, 2).value_or(2));
+      if (!(rule.half_width > 0)) sr.error_here("'half_width' of 'stop' must be positive");
+      sr.finish();
+      sweep.stop = rule;
+    }
+    r.finish();
+  }
+  const toml::node* studies = top.node("study");
+  if (!studies || !studies->is_array_of_tables()) {
+    top.error_here("the sweep needs [[study]] tables, each naming a base scenario");
+  }
+  top.finish();
+  if (!out.empty()) throw ScenarioError(std::move(out));
+
+  std::size_t study_index = 0;
+  for (const toml::node& sn : *studies->as_array()) {
+    const toml::table& st = *sn.as_table();
+    TableReader r(st, fmt::format("study {}", study_index + 1), out, path);
+    const auto base = r.string("base", Need::required);
+    const std::string study_name = r.string("name", Need::optional).value_or(base.value_or(""));
+    std::vector<Parameter> params;
+    if (const toml::node* pn = r.node("parameter")) {
+      if (!pn->is_array_of_tables()) {
+        r.error_at(*pn, "'parameter' must be an array of tables, written [[study.parameter]]");
+      } else {
+        for (const toml::node& p : *pn->as_array()) {
+          TableReader pr(*p.as_table(), fmt::format("a parameter of study {}", study_index + 1),
+                         out, path);
+          Parameter param;
+          param.path = pr.string("path", Need::required).value_or("");
+          param.where = p.source();
+          const toml::array* values = pr.array("values", Need::optional);
+          const toml::table* range = pr.table("range", Need::optional);
+          if (bool(values) == bool(range)) {
+            pr.error_here("a parameter needs either 'values' (a list) or 'range' (from, to, step)");
+          } else if (values) {
+            param.values = *values;
+            for (const toml::node& v : *values) param.shown.push_back(shown_of(v));
+            if (values->empty()) pr.error_at(*values, "'values' of a parameter must not be empty");
+          } else {
+            TableReader rr(*range, "'range' of a parameter", out, path);
+            const toml::node* from = rr.node("from");
+            const toml::node* to = rr.node("to");
+            const toml::node* step = rr.node("step");
+            rr.finish();
+            if (!from || !to || !step) {
+              rr.error_here("'range' needs 'from', 'to' and 'step'");
+            } else if (from->is_string()) {
+              // Quantities: the unit of 'from' for all three.
+              const std::string f = from->as_string()->get();
+              const auto space = f.find(' ');
+              const std::string unit = space == std::string::npos ? "" : f.substr(space + 1);
+              auto number_of = [&](const toml::node& n) -> std::optional<double> {
+                if (!n.is_string()) return std::nullopt;
+                const std::string s = n.as_string()->get();
+                if (s.size() < unit.size() ||
+                    s.compare(s.size() - unit.size(), unit.size(), unit) != 0) {
+                  return std::nullopt;
+                }
+                try {
+                  return std::stod(s.substr(0, s.size() - unit.size()));
+                } catch (...) {
+                  return std::nullopt;
+                }
+              };
+              const auto a = number_of(*from), b = number_of(*to), c = number_of(*step);
+              if (!a || !b || !c || !(*c > 0) || *b < *a) {
+                rr.error_here(
+                    fmt::format("'range' needs from <= to and a positive step, all in "
+                                "the unit of 'from' ('{}')",
+                                unit));
+              } else {
+                for (double x = *a; x <= *b + 1e-9 * std::abs(*c); x += *c) {
+                  const std::string v = fmt::format("{} {}", std::round(x * 1e9) / 1e9, unit);
+                  param.values.push_back(v);
+                  param.shown.push_back(v);
+                }
+              }
+            } else {
+              const auto a = from->value<double>(), b = to->value<double>(),
+                         c = step->value<double>();
+              const bool ints = from->is_integer() && to->is_integer() && step->is_integer();
+              if (!a || !b || !c || !(*c > 0) || *b < *a) {
+                rr.error_here("'range' needs numbers with from <= to and a positive step");
+              } else {
+                for (double x = *a; x <= *b + 1e-9 * std::abs(*c); x += *c) {
+                  if (ints) {
+                    param.values.push_back(static_cast<std::int64_t>(std::llround(x)));
+                    param.shown.push_back(std::to_string(std::llround(x)));
+                  } else {
+                    param.values.push_back(x);
+                    param.shown.push_back(fmt::format("{}", x));
+                  }
+                }
+              }
+            }
+          }
+          pr.finish();
+          params.push_back(std::move(param));
+        }
+      }
+    }
+    r.finish();
+    if (!base || !out.empty()) {
+      ++study_index;
+      continue;
+    }
+    const std::string base_path = (fs::path(base_dir) / *base).string();
+    toml::table base_table;
+    std::string base_text;
+    try {
+      base_text = read_file(base_path);
+      (void)ScenarioLoader::load_string(base_text, base_path);  // the base itself must be valid
+      base_table = toml::parse(base_text, base_path);
+    } catch (const ScenarioError& e) {
+      for (const Diagnostic& d : e.diagnostics()) out.push_back(d);
+      ++study_index;
+      continue;
+    }
+    // Cartesian product, the last parameter varying fastest.
+    std::vector<std::size_t> at(params.size(), 0);
+    for (bool more = true; more;) {
+      toml::table t = base_table;
+      SweepPoint point;
+      point.study = study_index;
+      point.study_name = study_name;
+      bool ok = true;
+      for (std::size_t k = 0; k < params.size(); ++k) {
+        const std::string problem = assign(t, params[k].path, params[k].values[at[k]]);
+        if (!problem.empty()) {
+          out.push_back({path, params[k].where.begin.line, params[k].where.begin.column,
+                         fmt::format("parameter '{}': {}", params[k].path, problem)});
+          ok = false;
+          break;
+        }
+        point.values[params[k].path] = params[k].shown[at[k]];
+      }
+      if (!ok) break;
+      toml::table& run = *t["run"].as_table();
+      run.insert_or_assign("seed", static_cast<std::int64_t>(sweep.seed));
+      run.insert_or_assign("replications", static_cast<std::int64_t>(sweep.replications));
+      std::ostringstream text_out;
+      text_out << toml::toml_formatter(t);
+      point.resolved_text = text_out.str();
+      point.hash = hash_text(point.resolved_text);
+      std::string label = study_name;
+      for (const auto& [k, v] : point.values) label += fmt::format(" {}={}", k, v);
+      try {
+        point.scenario = ScenarioLoader::load_string(point.resolved_text, label);
+      } catch (const ScenarioError& e) {
+        for (const Diagnostic& d : e.diagnostics()) {
+          out.push_back({path, params.empty() ? 1 : params.front().where.begin.line, 1,
+                         fmt::format("point '{}': {}", label, d.message)});
+        }
+        break;
+      }
+      sweep.points.push_back(std::move(point));
+      // Next combination.
+      more = false;
+      for (std::size_t k = params.size(); k-- > 0;) {
+        if (++at[k] < params[k].values.size()) {
+          more = true;
+          break;
+        }
+        at[k] = 0;
+      }
+    }
+    ++study_index;
+  }
+  if (!out.empty()) throw ScenarioError(std::move(out));
+  return sweep;
+}
+
+}  // namespace cropline::scenarios
