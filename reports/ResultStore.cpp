@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include "engine/ConfidenceInterval.hpp"
 
@@ -21,7 +22,7 @@ const char* const kMigrations[] = {
     R"sql(
 CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE batches(
-  id INTEGER PRIMARY KEY, name TEXT NOT NULL, sweep_text TEXT NOT NULL, sweep_hash TEXT NOT NULL,
+  id INTEGER PRIMARY KEY, uid TEXT NOT NULL UNIQUE, name TEXT NOT NULL, sweep_text TEXT NOT NULL, sweep_hash TEXT NOT NULL,
   seed INTEGER NOT NULL, replications INTEGER NOT NULL, started TEXT NOT NULL, finished TEXT,
   software_version TEXT NOT NULL);
 CREATE TABLE scenarios(
@@ -113,16 +114,21 @@ void ResultStore::write(F&& body) {
 
 std::int64_t ResultStore::begin_batch(const scenarios::Sweep& sweep) {
   write([&] {
-    SQLite::Statement s(*db_,
-                        "INSERT INTO batches(name, sweep_text, sweep_hash, seed, replications, "
-                        "started, software_version) VALUES (?, ?, ?, ?, ?, ?, ?)");
-    s.bind(1, sweep.name);
-    s.bind(2, sweep.text);
-    s.bind(3, scenarios::Sweep::hash_text(sweep.text));
-    s.bind(4, static_cast<std::int64_t>(sweep.seed));
-    s.bind(5, static_cast<std::int64_t>(sweep.replications));
-    s.bind(6, now_utc());
-    s.bind(7, software_version());
+    SQLite::Statement s(
+        *db_,
+        "INSERT INTO batches(uid, name, sweep_text, sweep_hash, seed, replications, "
+        "started, software_version) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+    // Unique across machines and processes, so that merged shards keep their batches apart.
+    const auto ns = std::chrono::system_clock::now().time_since_epoch().count();
+    s.bind(1, scenarios::Sweep::hash_text(fmt::format("{}/{}/{}/{}", sweep.text, ::getpid(), ns,
+                                                      reinterpret_cast<std::uintptr_t>(this))));
+    s.bind(2, sweep.name);
+    s.bind(3, sweep.text);
+    s.bind(4, scenarios::Sweep::hash_text(sweep.text));
+    s.bind(5, static_cast<std::int64_t>(sweep.seed));
+    s.bind(6, static_cast<std::int64_t>(sweep.replications));
+    s.bind(7, now_utc());
+    s.bind(8, software_version());
     s.exec();
     batch_ = db_->getLastInsertRowid();
     for (const auto& p : sweep.points) {
@@ -292,13 +298,11 @@ void ResultStore::merge_from(const std::string& other) {
 INSERT OR IGNORE INTO scenarios(hash, name, study, text, swept_values)
   SELECT hash, name, study, text, swept_values FROM src.scenarios;
 CREATE TEMP TABLE batch_map(src_id INTEGER PRIMARY KEY, dst_id INTEGER);
-INSERT INTO batches(name, sweep_text, sweep_hash, seed, replications, started, finished, software_version)
-  SELECT b.name, b.sweep_text, b.sweep_hash, b.seed, b.replications, b.started, b.finished, b.software_version
-  FROM src.batches b WHERE NOT EXISTS (
-    SELECT 1 FROM main.batches m WHERE m.sweep_hash = b.sweep_hash AND m.started = b.started AND m.name = b.name);
+INSERT OR IGNORE INTO batches(uid, name, sweep_text, sweep_hash, seed, replications, started, finished, software_version)
+  SELECT uid, name, sweep_text, sweep_hash, seed, replications, started, finished, software_version
+  FROM src.batches;
 INSERT INTO batch_map(src_id, dst_id)
-  SELECT b.id, m.id FROM src.batches b JOIN main.batches m
-  ON m.sweep_hash = b.sweep_hash AND m.started = b.started AND m.name = b.name;
+  SELECT b.id, m.id FROM src.batches b JOIN main.batches m ON m.uid = b.uid;
 INSERT OR IGNORE INTO batch_scenarios(batch_id, scenario_id)
   SELECT bm.dst_id, ms.id FROM src.batch_scenarios bs JOIN batch_map bm ON bm.src_id = bs.batch_id
   JOIN src.scenarios s ON s.id = bs.scenario_id JOIN main.scenarios ms ON ms.hash = s.hash;

@@ -16,7 +16,7 @@ namespace cropline::reports {
 
 // The results store: one SQLite file in WAL mode. Users query it with their own SQL, so these
 // names are stable (see docs/results-store.md):
-//   batches(id, name, sweep_text, sweep_hash, seed, replications, started, finished,
+//   batches(id, uid, name, sweep_text, sweep_hash, seed, replications, started, finished,
 //           software_version)
 //   scenarios(id, hash, name, study, text, swept_values)      -- swept_values is JSON
 //   batch_scenarios(batch_id, scenario_id)

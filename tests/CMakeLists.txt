@@ -1,4 +1,5 @@
 add_subdirectory(engine)
 add_subdirectory(models)
 add_subdirectory(scenarios)
+add_subdirectory(reports)
 add_subdirectory(cli)

@@ -24,3 +24,8 @@ set_tests_properties(cli.run_reference_json PROPERTIES PASS_REGULAR_EXPRESSION "
 add_test(NAME cli.run_trace COMMAND ${CROPLINE_BIN} run ${PROJECT_SOURCE_DIR}/scenarios/seedling_transplanter.toml --replications 2 --horizon "2 min" --trace ${CMAKE_CURRENT_BINARY_DIR}/seedling.trace.csv)
 add_test(NAME cli.run_trace_written COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/seedling.trace.csv)
 set_tests_properties(cli.run_trace_written PROPERTIES DEPENDS cli.run_trace PASS_REGULAR_EXPRESSION "workcell,approach and grasp,")
+add_test(NAME cli.batch_killed_and_resumed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_and_resume.sh ${CROPLINE_BIN})
+set_tests_properties(cli.batch_killed_and_resumed PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 300)
+add_test(NAME cli.concurrent_batches COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_batches.sh ${CROPLINE_BIN})
+set_tests_properties(cli.concurrent_batches PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 300)
+add_test(NAME cli.batch_bad_shard_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=batch;${PROJECT_SOURCE_DIR}/scenarios/sweeps/examples.toml;--db;${CMAKE_CURRENT_BINARY_DIR}/bad_shard.db;--shard;3/2 -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

@@ -3,6 +3,7 @@ add_executable(scenarios_tests
   ScenarioLoaderTest.cpp
   ScenarioRunnerTest.cpp
   SuggestionTest.cpp
+  SweepTest.cpp
 )
 target_link_libraries(scenarios_tests PRIVATE cropline::scenarios GTest::gtest_main cropline_warnings)
 target_compile_definitions(scenarios_tests PRIVATE

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Two batches writing to one store at once both finish, and nothing is lost or doubled.
+set -euo pipefail
+cropline="$1"
+here="$(cd "$(dirname "$0")" && pwd)"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+db="$work/results.db"
+
+"$cropline" batch "$here/data/slow_sweep.toml" --db "$db" --jobs 1 2>/dev/null &
+a=$!
+"$cropline" batch "$here/../../scenarios/sweeps/examples.toml" --db "$db" --jobs 1 2>/dev/null &
+b=$!
+# The same sweep twice at once: the second stores only what the first has not.
+"$cropline" batch "$here/../../scenarios/sweeps/examples.toml" --db "$db" --jobs 1 2>/dev/null &
+c=$!
+wait "$a"
+wait "$b"
+wait "$c"
+runs=$(sqlite3 "$db" "SELECT COUNT(*) FROM runs")
+distinct=$(sqlite3 "$db" "SELECT COUNT(*) FROM (SELECT scenario_id, replication FROM runs GROUP BY 1, 2)")
+finished=$(sqlite3 "$db" "SELECT COUNT(*) FROM batches WHERE finished IS NOT NULL")
+echo "runs $runs, distinct $distinct, finished batches $finished"
+[[ "$runs" == 144 && "$distinct" == 144 && "$finished" == 3 ]] || { echo "FAIL"; exit 1; }
+[[ "$(sqlite3 "$db" "PRAGMA integrity_check")" == "ok" ]] || { echo "FAIL: integrity"; exit 1; }
+echo "PASS"

@@ -1,0 +1,140 @@
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <SQLiteCpp/Statement.h>
+#include <gtest/gtest.h>
+
+#include "reports/ResultStore.hpp"
+#include "scenarios/BatchRunner.hpp"
+#include "scenarios/Sweep.hpp"
+
+namespace cropline::reports {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string fresh(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("cropline_" + name + ".db");
+  for (const char* ext : {"", "-wal", "-shm"}) fs::remove(p.string() + ext);
+  return p.string();
+}
+
+const scenarios::Sweep& sweep() {
+  static const scenarios::Sweep s =
+      scenarios::Sweep::load_file(CROPLINE_SCENARIOS_DIR "/sweeps/examples.toml");
+  return s;
+}
+
+scenarios::BatchRunner::Stats batch(const std::string& db, unsigned jobs,
+                                    scenarios::BatchRunner::Shard shard = {}) {
+  ResultStore store(db);
+  store.begin_batch(sweep());
+  scenarios::BatchRunner runner(sweep(), store, {jobs, shard, {}});
+  const auto stats = runner.run();
+  store.finish_batch();
+  return stats;
+}
+
+// Every KPI of every run, by scenario hash and replication: what "identical results" means.
+std::vector<std::string> kpi_rows(const std::string& db) {
+  SQLite::Database d(db, SQLite::OPEN_READONLY);
+  SQLite::Statement q(d,
+                      "SELECT hash, replication, name, printf('%.17g', value) FROM run_kpis "
+                      "ORDER BY hash, replication, name");
+  std::vector<std::string> rows;
+  while (q.executeStep()) {
+    rows.push_back(q.getColumn(0).getString() + " " + q.getColumn(1).getString() + " " +
+                   q.getColumn(2).getString() + " " + q.getColumn(3).getString());
+  }
+  return rows;
+}
+
+std::int64_t count(const std::string& db, const char* sql) {
+  SQLite::Database d(db, SQLite::OPEN_READONLY);
+  return d.execAndGet(sql).getInt64();
+}
+
+TEST(ResultStore, OneAndTwoThreadsStoreTheSameValues) {
+  const std::string a = fresh("jobs1"), b = fresh("jobs2");
+  EXPECT_EQ(batch(a, 1).ran, 24u);
+  EXPECT_EQ(batch(b, 2).ran, 24u);
+  const auto rows = kpi_rows(a);
+  EXPECT_EQ(rows.size(), 24u * 5 + 0);  // five line KPIs a run for these generic lines
+  EXPECT_EQ(rows, kpi_rows(b));
+  // Five states for each machine: 4 in the three-station line (feed and three stations), 2 for
+  // the unreliable machine (feed and press), 12 runs each.
+  EXPECT_EQ(count(a, "SELECT COUNT(*) FROM machine_states"), (4 + 2) * 5 * 12);
+}
+
+TEST(ResultStore, ResumeAddsEachMissingRunOnce) {
+  const std::string db = fresh("resume");
+  batch(db, 2);
+  {
+    SQLite::Database d(db, SQLite::OPEN_READWRITE);
+    d.exec("PRAGMA foreign_keys = ON");
+    d.exec("DELETE FROM runs WHERE replication IN (1, 3)");
+  }
+  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM runs"), 12);
+  const auto stats = batch(db, 2);
+  EXPECT_EQ(stats.ran, 12u);
+  EXPECT_EQ(stats.skipped, 12u);
+  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM runs"), 24);
+  EXPECT_EQ(
+      count(db, "SELECT COUNT(*) FROM (SELECT scenario_id, replication FROM runs GROUP BY 1, 2)"),
+      24);
+  EXPECT_EQ(kpi_rows(db), kpi_rows([] {
+              const std::string full = fresh("resume_full");
+              batch(full, 1);
+              return full;
+            }()));
+  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM batches WHERE finished IS NOT NULL"), 2);
+}
+
+TEST(ResultStore, ShardsMergeToTheSameValues) {
+  const std::string whole = fresh("whole"), s1 = fresh("shard1"), s2 = fresh("shard2"),
+                    merged = fresh("merged");
+  batch(whole, 2);
+  const auto a = batch(s1, 2, {0, 2});
+  const auto b = batch(s2, 2, {1, 2});
+  EXPECT_EQ(a.ran + b.ran, 24u);
+  EXPECT_GT(a.ran, 0u);
+  EXPECT_GT(b.ran, 0u);
+  {
+    ResultStore m(merged);
+    m.merge_from(s1);
+    m.merge_from(s2);
+    m.merge_from(s2);  // merging twice adds nothing
+  }
+  EXPECT_EQ(kpi_rows(merged), kpi_rows(whole));
+  EXPECT_EQ(count(merged, "SELECT COUNT(*) FROM batches"), 2);
+  EXPECT_EQ(count(merged, "SELECT COUNT(*) FROM point_kpis WHERE name = 'throughput_per_h'"), 6);
+}
+
+TEST(ResultStore, SchemaVersionIntegrityAndSummaries) {
+  const std::string db = fresh("schema");
+  batch(db, 2);
+  EXPECT_EQ(count(db, "PRAGMA user_version"), ResultStore::kSchemaVersion);
+  SQLite::Database d(db, SQLite::OPEN_READONLY);
+  EXPECT_EQ(d.execAndGet("PRAGMA integrity_check").getString(), "ok");
+  EXPECT_EQ(d.execAndGet("PRAGMA journal_mode").getString(), "wal");
+  EXPECT_EQ(d.execAndGet("SELECT value FROM meta WHERE key = 'schema_version'").getString(), "1");
+  // point_kpis agrees with the runs it summarises.
+  SQLite::Statement q(
+      d,
+      "SELECT p.mean, (SELECT AVG(k.value) FROM kpis k JOIN runs r ON r.id = k.run_id "
+      "WHERE r.scenario_id = p.scenario_id AND k.name = p.name), p.n, p.ci_low, "
+      "p.ci_high FROM point_kpis p");
+  int rows = 0;
+  while (q.executeStep()) {
+    ++rows;
+    EXPECT_NEAR(q.getColumn(0).getDouble(), q.getColumn(1).getDouble(), 1e-9);
+    EXPECT_EQ(q.getColumn(2).getInt(), 4);
+    EXPECT_LE(q.getColumn(3).getDouble(), q.getColumn(0).getDouble());
+    EXPECT_GE(q.getColumn(4).getDouble(), q.getColumn(0).getDouble());
+  }
+  EXPECT_EQ(rows, 6 * 5);
+}
+
+}  // namespace
+}  // namespace cropline::reports
