@@ -19,6 +19,9 @@
 #include "models/calibration/CalibrationReport.hpp"
 #include "reports/ResultStore.hpp"
 #include "scenarios/BatchRunner.hpp"
+#ifdef CROPLINE_WITH_MPI
+#include "scenarios/MpiBatch.hpp"
+#endif
 #include "scenarios/Quantity.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
@@ -99,6 +102,7 @@ struct BatchOptions {
   std::string db;
   unsigned jobs = 0;
   std::string shard = "1/1";
+  bool mpi = false;
 };
 
 scenarios::BatchRunner::Shard parse_shard(const std::string& text) {
@@ -137,14 +141,33 @@ std::function<void(std::uint64_t, std::uint64_t)> progress_printer() {
   };
 }
 
-int cmd_batch(const BatchOptions& o) {
+int cmd_batch(const BatchOptions& o, int& argc, char**& argv) {
   const scenarios::Sweep sweep = scenarios::Sweep::load_file(o.sweep);
   const auto shard = parse_shard(o.shard);
+  scenarios::BatchRunner::Executor executor;
+#ifdef CROPLINE_WITH_MPI
+  std::optional<scenarios::MpiBatch> mpi;
+  if (o.mpi) {
+    mpi.emplace(argc, argv);
+    if (mpi->rank() != 0) {
+      mpi->serve(sweep);
+      return 0;
+    }
+    executor = mpi->executor(sweep);
+  }
+#else
+  (void)argc;
+  (void)argv;
+  if (o.mpi) throw std::invalid_argument("this cropline was built without MPI (CROPLINE_MPI)");
+#endif
   reports::ResultStore store(o.db);
   store.begin_batch(sweep);
-  scenarios::BatchRunner runner(sweep, store, {o.jobs, shard, progress_printer()});
+  scenarios::BatchRunner runner(sweep, store, {o.jobs, shard, progress_printer(), executor});
   const auto stats = runner.run();
   store.finish_batch();
+#ifdef CROPLINE_WITH_MPI
+  if (mpi) mpi->stop_workers();
+#endif
   fmt::print("{}: {} points, {} runs done, {} already in {}\n", sweep.name, sweep.points.size(),
              stats.ran, stats.skipped, o.db);
   return 0;
@@ -186,6 +209,8 @@ int main(int argc, char** argv) {
   c_batch->add_option("--db", batch.db, "results store (SQLite)")->required();
   c_batch->add_option("--jobs", batch.jobs, "threads (default: all cores)");
   c_batch->add_option("--shard", batch.shard, "run only shard K of N (K/N), for job arrays");
+  c_batch->add_flag("--mpi", batch.mpi,
+                    "spread the runs over the ranks of an MPI job (rank 0 writes)");
   std::string merge_out;
   std::vector<std::string> merge_in;
   CLI::App* c_merge =
@@ -208,7 +233,7 @@ int main(int argc, char** argv) {
     if (c_validate->parsed()) return cmd_validate(validate);
     if (c_run->parsed()) return cmd_run(run);
     if (c_analyze->parsed()) return cmd_analyze(analyze);
-    if (c_batch->parsed()) return cmd_batch(batch);
+    if (c_batch->parsed()) return cmd_batch(batch, argc, argv);
     if (c_merge->parsed()) {
       reports::ResultStore store(merge_out);
       for (const std::string& in : merge_in) store.merge_from(in);

@@ -49,6 +49,21 @@ RunOutcome BatchRunner::execute(const SweepPoint& p, std::uint64_t replication) 
 }
 
 void BatchRunner::run_tasks(const std::vector<Task>& tasks, Stats& stats) {
+  auto deliver = [&](RunOutcome&& o) {
+    sink_.record(o);
+    ++stats.ran;
+    ++done_;
+    if (options_.progress) options_.progress(done_, total_);
+  };
+  if (options_.executor) {
+    options_.executor(tasks, deliver);
+  } else {
+    run_on_threads(tasks, deliver);
+  }
+}
+
+void BatchRunner::run_on_threads(const std::vector<Task>& tasks,
+                                 const std::function<void(RunOutcome&&)>& deliver) {
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
   std::condition_variable ready;
@@ -85,11 +100,8 @@ void BatchRunner::run_tasks(const std::vector<Task>& tasks, Stats& stats) {
     RunOutcome o = std::move(finished.front());
     finished.pop_front();
     lock.unlock();
-    sink_.record(o);
+    deliver(std::move(o));
     --outstanding;
-    ++stats.ran;
-    ++done_;
-    if (options_.progress) options_.progress(done_, total_);
   }
   pool.clear();  // joins
   if (failure) std::rethrow_exception(failure);

@@ -25,11 +25,20 @@ class BatchRunner {
     std::uint64_t index = 0;  // 0-based
     std::uint64_t count = 1;
   };
+  struct Task {
+    std::size_t point;
+    std::uint64_t replication;
+  };
+  // Runs a round of tasks and hands each outcome to `deliver`, on the calling thread. The
+  // default runs them on a pool of `jobs` threads; an MPI executor sends them to other ranks.
+  using Executor = std::function<void(const std::vector<Task>& tasks,
+                                      const std::function<void(RunOutcome&&)>& deliver)>;
   struct Options {
     unsigned jobs = 0;  // 0: all cores
     Shard shard;
     // Called after every run: (runs done, runs to do).
     std::function<void(std::uint64_t, std::uint64_t)> progress;
+    Executor executor;
   };
   struct Stats {
     std::uint64_t ran = 0;
@@ -45,11 +54,9 @@ class BatchRunner {
   static RunOutcome execute(const SweepPoint& p, std::uint64_t replication);
 
  private:
-  struct Task {
-    std::size_t point;
-    std::uint64_t replication;
-  };
   void run_tasks(const std::vector<Task>& tasks, Stats& stats);
+  void run_on_threads(const std::vector<Task>& tasks,
+                      const std::function<void(RunOutcome&&)>& deliver);
 
   const Sweep& sweep_;
   RunSink& sink_;

@@ -30,7 +30,7 @@ scenarios::BatchRunner::Stats batch(const std::string& db, unsigned jobs,
                                     scenarios::BatchRunner::Shard shard = {}) {
   ResultStore store(db);
   store.begin_batch(sweep());
-  scenarios::BatchRunner runner(sweep(), store, {jobs, shard, {}});
+  scenarios::BatchRunner runner(sweep(), store, {jobs, shard, {}, {}});
   const auto stats = runner.run();
   store.finish_batch();
   return stats;
