@@ -1,2 +1,5 @@
 add_executable(engine_bench EngineBench.cpp AllocationCounter.cpp)
 target_link_libraries(engine_bench PRIVATE cropline::engine benchmark::benchmark cropline_warnings)
+add_executable(batch_bench BatchBench.cpp)
+target_link_libraries(batch_bench PRIVATE cropline::reports benchmark::benchmark cropline_warnings)
+target_compile_definitions(batch_bench PRIVATE CROPLINE_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

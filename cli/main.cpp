@@ -17,6 +17,7 @@
 
 #include "models/analysis/MarkovLine.hpp"
 #include "models/calibration/CalibrationReport.hpp"
+#include "reports/Export.hpp"
 #include "reports/ResultStore.hpp"
 #include "scenarios/BatchRunner.hpp"
 #ifdef CROPLINE_WITH_MPI
@@ -218,6 +219,17 @@ int main(int argc, char** argv) {
   c_merge->add_option("out", merge_out, "store to merge into (created if missing)")->required();
   c_merge->add_option("in", merge_in, "stores to merge from")->required()->check(CLI::ExistingFile);
 
+  std::string export_db, export_format = "csv", export_table = "points";
+  CLI::App* c_export =
+      app.add_subcommand("export", "Print a results store's tables as CSV or JSON");
+  c_export->add_option("db", export_db, "results store")->required()->check(CLI::ExistingFile);
+  c_export->add_option("--format", export_format, "csv or json")
+      ->check(CLI::IsMember({"csv", "json"}))
+      ->capture_default_str();
+  c_export->add_option("--table", export_table, "points (means and intervals) or runs")
+      ->check(CLI::IsMember({"points", "runs"}))
+      ->capture_default_str();
+
   bool calibrate_json = false;
   CLI::App* c_calibrate =
       app.add_subcommand("calibrate", "Print every calibrated model beside the papers' numbers");
@@ -234,6 +246,15 @@ int main(int argc, char** argv) {
     if (c_run->parsed()) return cmd_run(run);
     if (c_analyze->parsed()) return cmd_analyze(analyze);
     if (c_batch->parsed()) return cmd_batch(batch, argc, argv);
+    if (c_export->parsed()) {
+      fmt::print("{}",
+                 reports::Export::write(export_db,
+                                        export_table == "runs" ? reports::Export::Table::runs
+                                                               : reports::Export::Table::points,
+                                        export_format == "json" ? reports::Export::Format::json
+                                                                : reports::Export::Format::csv));
+      return 0;
+    }
     if (c_merge->parsed()) {
       reports::ResultStore store(merge_out);
       for (const std::string& in : merge_in) store.merge_from(in);

@@ -1,4 +1,4 @@
-add_library(cropline_reports ResultStore.cpp)
+add_library(cropline_reports Export.cpp ResultStore.cpp)
 add_library(cropline::reports ALIAS cropline_reports)
 target_link_libraries(cropline_reports
   PUBLIC cropline::scenarios SQLiteCpp

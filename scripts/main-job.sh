@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs the main job: the reference lines and the examples, each as a KPI
-# table with 95 % confidence intervals, and the calibration against the papers.
+# Sets up, builds and runs the main job: the nightly batch of the reference lines into
+# results/nightly.db (resuming if it was interrupted), exported as CSV and JSON.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh release
 cropline=./build/release/cli/cropline
-$cropline calibrate
-for scenario in scenarios/*.toml scenarios/examples/*.toml; do
-  echo
-  $cropline run "$scenario"
-done
+mkdir -p results
+$cropline batch scenarios/nightly.toml --db results/nightly.db
+$cropline export results/nightly.db --format csv > results/nightly.csv
+$cropline export results/nightly.db --format json > results/nightly.json
+$cropline export results/nightly.db --format csv --table runs > results/nightly-runs.csv
+echo
+echo "results: $(pwd)/results/nightly.db (SQLite; see docs/results-store.md)"
+echo "         $(pwd)/results/nightly.csv, nightly.json (per point: mean and 95 % interval of every KPI)"
+echo "         $(pwd)/results/nightly-runs.csv (every KPI of every run)"

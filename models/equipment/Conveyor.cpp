@@ -83,9 +83,12 @@ engine::Process Conveyor::wait_for_belt(double position) {
       co_await restart;
       continue;
     }
+    // Within a nanometre counts as there; otherwise wait at least one tick, so that rounding
+    // at large belt positions can never stall the belt in zero-length waits.
     const double left = position - belt_position();
-    if (left <= 1e-12) co_return;
-    co_await sim_.delay(Time::seconds(left / spec_.speed_m_s));
+    if (left <= 1e-9) co_return;
+    const auto ticks = static_cast<Time::rep>(std::llround(left / spec_.speed_m_s * 1e9));
+    co_await sim_.delay(Time::from_ticks(std::max<Time::rep>(ticks, 1)));
   }
 }
 

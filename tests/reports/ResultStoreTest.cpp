@@ -5,6 +5,7 @@
 #include <SQLiteCpp/Statement.h>
 #include <gtest/gtest.h>
 
+#include "engine/ConfidenceInterval.hpp"
 #include "reports/ResultStore.hpp"
 #include "scenarios/BatchRunner.hpp"
 #include "scenarios/Sweep.hpp"
@@ -134,6 +135,56 @@ TEST(ResultStore, SchemaVersionIntegrityAndSummaries) {
     EXPECT_GE(q.getColumn(4).getDouble(), q.getColumn(0).getDouble());
   }
   EXPECT_EQ(rows, 6 * 5);
+}
+
+TEST(ResultStore, SequentialStoppingReplicatesUntilTheIntervalIsNarrowEnough) {
+  // Rounds of 4 replications, up to 16, until the 95 % half-width of throughput is under
+  // 40 parts/h. The expected count for each point follows from its own first 16 values.
+  const std::string text = R"(
+[sweep]
+name = "stopping"
+seed = 3
+replications = 4
+stop = { kpi = "throughput_per_h", half_width = 40, max_replications = 16 }
+
+[[study]]
+base = "../examples/three_station_line.toml"
+[[study.parameter]]
+path = "component.b1.capacity"
+values = [1, 4]
+[[study.parameter]]
+path = "run.horizon"
+values = ["5000 s"]
+)";
+  const auto sw =
+      scenarios::Sweep::load_string(text, "stopping.toml", CROPLINE_SCENARIOS_DIR "/sweeps");
+  auto stored = [&](unsigned jobs) {
+    const std::string db = fresh("stopping" + std::to_string(jobs));
+    ResultStore store(db);
+    store.begin_batch(sw);
+    scenarios::BatchRunner(sw, store, {jobs, {}, {}, {}}).run();
+    std::vector<std::size_t> counts;
+    for (const auto& p : sw.points) counts.push_back(store.values(p, "throughput_per_h").size());
+    return counts;
+  };
+  const auto counts = stored(2);
+  EXPECT_EQ(counts, stored(1));
+  for (std::size_t i = 0; i < sw.points.size(); ++i) {
+    std::vector<double> all;
+    for (std::uint64_t r = 0; r < 16; ++r) {
+      const auto o = scenarios::BatchRunner::execute(sw.points[i], r);
+      all.push_back(o.kpis.front().second);
+    }
+    std::size_t expected = 16;
+    for (std::size_t k = 4; k < 16; k += 4) {
+      const std::vector<double> head(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k));
+      if (engine::ConfidenceInterval::student_t(head).half_width <= 40) {
+        expected = k;
+        break;
+      }
+    }
+    EXPECT_EQ(counts[i], expected) << "point " << i;
+  }
 }
 
 }  // namespace

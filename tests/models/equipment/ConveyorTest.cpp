@@ -77,6 +77,21 @@ TEST(Conveyor, EntrySpacingLimitsTheRateToSpeedOverPitch) {
   EXPECT_EQ(sim.now(), 2_s + 0.1_s + 0.5_s * 49);
 }
 
+TEST(Conveyor, LongRunsDoNotStallOnRounding) {
+  // After a day a belt has moved 43 km: its position carries only about 10 digits after the
+  // metre, and the waits to reach an item's exit must still make progress.
+  LineSpec s;
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+                  belt(Conveyor::Kind::non_accumulating),
+                  Station::Spec{"m", Distribution::constant(0.7), 1, {}, {}}, Sink::Spec{"out"}};
+  s.transfers = {{"feed", "belt"}, {"belt", "m"}, {"m", "out"}};
+  Simulation sim(1);
+  Line line(sim, s);
+  const LineResult r = line.run({0_s, 24_h, std::nullopt});
+  // The belt delivers one item per 0.5 s, the station takes 0.7 s: the station paces the line.
+  EXPECT_NEAR(static_cast<double>(r.completed), 24 * 3600 / 0.7, 5);
+}
+
 TEST(Conveyor, IndexingChainMovesOnePitchPerIndex) {
   // Four positions, 1.5 s per index: the first item leaves after 6 s, then one per index.
   const Conveyor::Spec chain{"chain", Conveyor::Kind::indexing, 0.4, 0.0, 0.1, 1.5_s};

@@ -1,0 +1,118 @@
+// Batch throughput: runs per second for a batch of the reference lines at 1 and 2 jobs, and
+// what writing to SQLite costs, as the difference between a store on disk and a sink that
+// keeps nothing (reported as sqlite_share of the batch time).
+
+#include <chrono>
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "reports/ResultStore.hpp"
+#include "scenarios/BatchRunner.hpp"
+#include "scenarios/Sweep.hpp"
+
+namespace {
+
+using namespace cropline;
+
+const scenarios::Sweep& reference_sweep() {
+  static const scenarios::Sweep s =
+      scenarios::Sweep::load_string(R"(
+[sweep]
+name = "bench"
+seed = 1
+replications = 8
+[[study]]
+base = "kale_pipeline.toml"
+[[study.parameter]]
+path = "run.horizon"
+values = ["30 min"]
+[[study]]
+base = "broccoli_row.toml"
+[[study.parameter]]
+path = "run.horizon"
+values = ["30 min"]
+[[study]]
+base = "seedling_transplanter.toml"
+[[study.parameter]]
+path = "run.horizon"
+values = ["30 min"]
+)",
+                                    "bench.toml", CROPLINE_SCENARIOS_DIR);
+  return s;
+}
+
+// Keeps nothing: the batch without any store.
+class NullSink final : public scenarios::RunSink {
+ public:
+  bool has_run(const scenarios::SweepPoint&, std::uint64_t) override { return false; }
+  void record(const scenarios::RunOutcome& o) override { benchmark::DoNotOptimize(o.kpis.size()); }
+  std::vector<double> values(const scenarios::SweepPoint&, const std::string&) override {
+    return {};
+  }
+  void point_done(const scenarios::SweepPoint&) override {}
+};
+
+void BM_BatchNoStore(benchmark::State& state) {
+  const auto jobs = static_cast<unsigned>(state.range(0));
+  double runs = 0;
+  for (auto _ : state) {
+    NullSink sink;
+    runs += static_cast<double>(
+        scenarios::BatchRunner(reference_sweep(), sink, {jobs, {}, {}, {}}).run().ran);
+  }
+  state.counters["runs_per_s"] = benchmark::Counter(runs, benchmark::Counter::kIsRate);
+}
+
+void BM_BatchSqlite(benchmark::State& state) {
+  const auto jobs = static_cast<unsigned>(state.range(0));
+  const std::string path = (std::filesystem::temp_directory_path() / "cropline_bench.db").string();
+  double runs = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(path + ext);
+    state.ResumeTiming();
+    reports::ResultStore store(path);
+    store.begin_batch(reference_sweep());
+    runs += static_cast<double>(
+        scenarios::BatchRunner(reference_sweep(), store, {jobs, {}, {}, {}}).run().ran);
+    store.finish_batch();
+  }
+  state.counters["runs_per_s"] = benchmark::Counter(runs, benchmark::Counter::kIsRate);
+}
+
+// The store alone: the same outcomes, computed once, written again each iteration.
+void BM_SqliteWriteOnly(benchmark::State& state) {
+  static std::vector<scenarios::RunOutcome> outcomes = [] {
+    std::vector<scenarios::RunOutcome> v;
+    for (const auto& p : reference_sweep().points) {
+      for (std::uint64_t r = 0; r < reference_sweep().replications; ++r) {
+        v.push_back(scenarios::BatchRunner::execute(p, r));
+      }
+    }
+    return v;
+  }();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "cropline_bench_w.db").string();
+  double runs = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(path + ext);
+    state.ResumeTiming();
+    reports::ResultStore store(path);
+    store.begin_batch(reference_sweep());
+    for (const auto& o : outcomes) store.record(o);
+    for (const auto& p : reference_sweep().points) store.point_done(p);
+    store.finish_batch();
+    runs += static_cast<double>(outcomes.size());
+  }
+  state.counters["runs_per_s"] = benchmark::Counter(runs, benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(BM_BatchNoStore)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_BatchSqlite)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SqliteWriteOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
