@@ -18,6 +18,7 @@
 #include "models/analysis/MarkovLine.hpp"
 #include "models/calibration/CalibrationReport.hpp"
 #include "reports/Export.hpp"
+#include "reports/Report.hpp"
 #include "reports/ResultStore.hpp"
 #include "scenarios/BatchRunner.hpp"
 #ifdef CROPLINE_WITH_MPI
@@ -230,6 +231,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"points", "runs"}))
       ->capture_default_str();
 
+  std::string report_db, report_out;
+  std::optional<std::int64_t> report_batch;
+  CLI::App* c_report = app.add_subcommand("report", "Write a batch's self-contained HTML report");
+  c_report->add_option("db", report_db, "results store")->required()->check(CLI::ExistingFile);
+  c_report->add_option("-o,--output", report_out, "HTML file to write")->required();
+  c_report->add_option("--batch", report_batch, "batch id (default: the latest)");
+
   bool calibrate_json = false;
   CLI::App* c_calibrate =
       app.add_subcommand("calibrate", "Print every calibrated model beside the papers' numbers");
@@ -246,6 +254,14 @@ int main(int argc, char** argv) {
     if (c_run->parsed()) return cmd_run(run);
     if (c_analyze->parsed()) return cmd_analyze(analyze);
     if (c_batch->parsed()) return cmd_batch(batch, argc, argv);
+    if (c_report->parsed()) {
+      const std::string html = reports::Report::html(report_db, report_batch);
+      std::ofstream out(report_out, std::ios::binary);
+      out << html;
+      if (!out) throw std::runtime_error("cannot write " + report_out);
+      fmt::print("report: {} ({} KiB)\n", report_out, html.size() / 1024);
+      return 0;
+    }
     if (c_export->parsed()) {
       fmt::print("{}",
                  reports::Export::write(export_db,

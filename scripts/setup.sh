@@ -13,6 +13,10 @@ packages=(
   libopenmpi-dev openmpi-bin
   clang-format
 )
+# The report's charting libraries come from the npm registry; Node.js from Debian if absent.
+if ! command -v npm >/dev/null 2>&1; then
+  packages+=(nodejs npm)
+fi
 # The report test renders the HTML report in a real browser.
 if [[ "${CROPLINE_WITH_BROWSER:-1}" == 1 ]]; then
   packages+=(chromium)
@@ -25,14 +29,23 @@ for p in "${packages[@]}"; do
   fi
 done
 
-if ((${#missing[@]} == 0)); then
-  echo "setup: all ${#packages[@]} packages present"
-  exit 0
-fi
-
 SUDO=""
 if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
-echo "setup: installing ${missing[*]}"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update -q
-$SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+if ((${#missing[@]} == 0)); then
+  echo "setup: all ${#packages[@]} packages present"
+else
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update -q
+  $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# Vega, Vega-Lite and vega-embed at the versions of the committed lock file, installed again
+# only when the lock file changed.
+web="$(cd "$(dirname "$0")/.." && pwd)/reports/web"
+stamp="$web/node_modules/.cropline-lock"
+if ! cmp -s "$web/package-lock.json" "$stamp" 2>/dev/null; then
+  echo "setup: installing the report's charting libraries (npm ci)"
+  (cd "$web" && npm ci --no-audit --no-fund --loglevel=error)
+  cp "$web/package-lock.json" "$stamp"
+fi

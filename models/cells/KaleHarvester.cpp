@@ -115,8 +115,12 @@ engine::Process KaleHarvester::run() {
         grabs_);
     co_await sim_.delay(g.duration);
     trace(t0, "grasp", batch.front().id);
+    t0 = sim_.now();
     co_await sim_.delay(Time::seconds(seg.draw_out));
+    trace(t0, "draw out", batch.front().id);
+    t0 = sim_.now();
     co_await sim_.delay(Time::seconds(seg.swing));
+    trace(t0, "swing to belt", batch.front().id);
     t0 = sim_.now();
     co_await sim_.delay(Time::seconds(seg.release));
     trace(t0, "release", batch.front().id);
@@ -133,7 +137,9 @@ engine::Process KaleHarvester::run() {
       }
     }
     set_state(MachineState::busy);
+    t0 = sim_.now();
     co_await sim_.delay(Time::seconds(seg.back));
+    trace(t0, "return", batch.front().id);
   }
 }
 

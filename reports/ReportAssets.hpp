@@ -1,0 +1,18 @@
+#pragma once
+
+#include <string_view>
+
+namespace cropline::reports {
+
+// The charting libraries (Vega, Vega-Lite, vega-embed, installed from the npm registry into
+// reports/web by scripts/setup.sh) compiled into the program, so that every report inlines
+// them and opens offline.
+class ReportAssets {
+ public:
+  static std::string_view vega();
+  static std::string_view vega_lite();
+  static std::string_view vega_embed();
+  static std::string_view versions();  // "vega 6.2.0, vega-lite 6.4.1, vega-embed 7.1.0"
+};
+
+}  // namespace cropline::reports
