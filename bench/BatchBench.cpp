@@ -26,17 +26,17 @@ replications = 8
 base = "kale_pipeline.toml"
 [[study.parameter]]
 path = "run.horizon"
-values = ["30 min"]
+values = ["8 h"]
 [[study]]
 base = "broccoli_row.toml"
 [[study.parameter]]
 path = "run.horizon"
-values = ["30 min"]
+values = ["8 h"]
 [[study]]
 base = "seedling_transplanter.toml"
 [[study.parameter]]
 path = "run.horizon"
-values = ["30 min"]
+values = ["8 h"]
 )",
                                     "bench.toml", CROPLINE_SCENARIOS_DIR);
   return s;
