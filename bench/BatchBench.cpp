@@ -42,6 +42,13 @@ values = ["8 h"]
   return s;
 }
 
+// A store file that does not exist yet (the WAL files of an earlier one removed too).
+std::string fresh_store(const char* name) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(path + ext);
+  return path;
+}
+
 // Keeps nothing: the batch without any store.
 class NullSink final : public scenarios::RunSink {
  public:
@@ -66,11 +73,10 @@ void BM_BatchNoStore(benchmark::State& state) {
 
 void BM_BatchSqlite(benchmark::State& state) {
   const auto jobs = static_cast<unsigned>(state.range(0));
-  const std::string path = (std::filesystem::temp_directory_path() / "cropline_bench.db").string();
   double runs = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(path + ext);
+    const std::string path = fresh_store("cropline_bench.db");
     state.ResumeTiming();
     reports::ResultStore store(path);
     store.begin_batch(reference_sweep());

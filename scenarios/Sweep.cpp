@@ -76,10 +76,7 @@ std::string assign(toml::table& root, const std::string& path, const toml::node&
       return fmt::format("'{}' in '{}' is not a table of the base scenario", parts[i], path);
     t = next;
   }
-  if (!t->contains(parts.back()) && parts.back() != "seed" && parts.back() != "replications") {
-    // Setting a key the base does not have is allowed (an optional key); the scenario loader
-    // then judges it like any other.
-  }
+  // A key the base does not have is allowed (an optional key): the scenario loader judges it.
   value.visit([&](const auto& v) { t->insert_or_assign(parts.back(), v); });
   return {};
 }

@@ -12,12 +12,7 @@ const BroccoliCalibration& fitted() {
   return b;
 }
 
-struct Drawn {
-  BroccoliCalibration calibration;
-  double damage;
-};
-
-Drawn parameters(engine::Simulation& sim, bool uncertain) {
+BroccoliPicker::Parameters parameters(engine::Simulation& sim, bool uncertain) {
   if (!uncertain) return {fitted(), 0.0};
   engine::RandomStream rng(sim.seed(), sim.replication(), "parameters/broccoli");
   BroccoliCalibration c = fitted().draw(rng);
@@ -28,10 +23,14 @@ Drawn parameters(engine::Simulation& sim, bool uncertain) {
 }  // namespace
 
 BroccoliPicker::BroccoliPicker(engine::Simulation& sim, Spec spec, FlowStats& flow)
+    : BroccoliPicker(sim, spec, flow, parameters(sim, spec.parameter_uncertainty)) {}
+
+BroccoliPicker::BroccoliPicker(engine::Simulation& sim, Spec spec, FlowStats& flow,
+                               Parameters drawn)
     : CropCell(sim, spec.name, flow),
       spec_(std::move(spec)),
-      calibration_(parameters(sim, spec_.parameter_uncertainty).calibration),
-      crop_(spec_.diameter_mm, calibration_, parameters(sim, spec_.parameter_uncertainty).damage),
+      calibration_(std::move(drawn.calibration)),
+      crop_(spec_.diameter_mm, calibration_, drawn.damage),
       reach_(calibration_.reach_time(spec_.arm_speed_m_s, spec_.time_model,
                                      spec_.allow_extrapolation)),
       pick_(calibration_.pick_time()),

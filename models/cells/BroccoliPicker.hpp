@@ -29,7 +29,14 @@ class BroccoliPicker final : public CropCell {
   double cycle_time() const { return reach_ + pick_ + release_; }
   bool extrapolated() const;
 
+  // The calibration and damage probability of one replication (drawn once, when uncertain).
+  struct Parameters {
+    BroccoliCalibration calibration;
+    double damage;
+  };
+
  private:
+  BroccoliPicker(engine::Simulation& sim, Spec spec, FlowStats& flow, Parameters drawn);
   engine::Process run() override;
 
   Spec spec_;

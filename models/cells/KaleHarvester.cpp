@@ -33,30 +33,22 @@ JointArm KaleHarvester::arm_for(const Spec& s, double override) {
   return JointArm(s.link1, s.link2, {joint, joint, z});
 }
 
-KaleHarvester::Segments KaleHarvester::segments_at(double override, double finger_speed) const {
-  const JointArm arm = arm_for(spec_, override);
-  const Eigen::Vector3d grasp = spec_.grasp_point;
-  const Eigen::Vector3d beside = grasp - Eigen::Vector3d(0, spec_.approach, 0);
-  const Eigen::Vector3d lifted = grasp + Eigen::Vector3d(0, 0, spec_.draw_out);
-  const double fingers = spec_.finger_rotation_deg / finger_speed;
-  return {arm.move_time(beside, grasp),
-          fingers,
-          arm.move_time(grasp, lifted),
-          arm.move_time(lifted, spec_.belt_point),
-          fingers,
-          arm.move_time(spec_.belt_point, beside)};
+KaleHarvester::Segments KaleHarvester::segments_at(const Spec& spec, double override,
+                                                   double finger_speed) {
+  const JointArm arm = arm_for(spec, override);
+  const Eigen::Vector3d grasp = spec.grasp_point;
+  const Eigen::Vector3d beside = grasp - Eigen::Vector3d(0, spec.approach, 0);
+  const Eigen::Vector3d lifted = grasp + Eigen::Vector3d(0, 0, spec.draw_out);
+  const double fingers = spec.finger_rotation_deg / finger_speed;
+  return {arm.move_time(beside, grasp),           fingers, arm.move_time(grasp, lifted),
+          arm.move_time(lifted, spec.belt_point), fingers, arm.move_time(spec.belt_point, beside)};
 }
 
 double KaleHarvester::calibrate_override(const Spec& spec) {
   // Bisection: the three segments shrink monotonically as the arm gets faster.
-  KaleHarvester::Spec s = spec;
   auto time_at = [&](double override) {
-    const JointArm arm = arm_for(s, override);
-    const Eigen::Vector3d grasp = s.grasp_point;
-    const Eigen::Vector3d beside = grasp - Eigen::Vector3d(0, s.approach, 0);
-    const Eigen::Vector3d lifted = grasp + Eigen::Vector3d(0, 0, s.draw_out);
-    return arm.move_time(beside, grasp) + s.finger_rotation_deg / kPaperFingerSpeed +
-           arm.move_time(grasp, lifted);
+    const Segments seg = segments_at(spec, override, kPaperFingerSpeed);
+    return seg.reach_in + seg.grasp + seg.draw_out;
   };
   if (time_at(1.0) > kPaperTime) {
     throw std::invalid_argument(fmt::format(

@@ -46,14 +46,14 @@ class KaleHarvester final : public CropCell {
     double reach_in, grasp, draw_out, swing, release, back;
     double total() const { return reach_in + grasp + draw_out + swing + release + back; }
   };
-  Segments segments() const { return segments_at(override_, spec_.crop.finger_speed_deg_s); }
+  Segments segments() const { return segments_at(spec_, override_, spec_.crop.finger_speed_deg_s); }
   double speed_override() const { return override_; }
   // The override giving reach-in + grasp + draw-out = 3 s at 50 deg/s.
   static double calibrate_override(const Spec& spec);
 
  private:
   engine::Process run() override;
-  Segments segments_at(double override, double finger_speed) const;
+  static Segments segments_at(const Spec& spec, double override, double finger_speed);
   static JointArm arm_for(const Spec& spec, double override);
 
   Spec spec_;

@@ -29,6 +29,16 @@ TEST(Sweep, ExpandsEachStudyToItsCartesianProduct) {
   EXPECT_NE(s.points[0].hash, s.points[1].hash);
 }
 
+// The messages a sweep fails with; "accepted" if it loads.
+std::string load_error(const std::string& text) {
+  try {
+    (void)Sweep::load_string(text, "bad.toml", kDir);
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "accepted";
+}
+
 TEST(Sweep, BadPathsAreNamedWithTheirPlace) {
   const std::string text = R"(
 [sweep]
@@ -40,14 +50,9 @@ base = "../examples/three_station_line.toml"
 path = "component.b3.capacity"
 values = [1]
 )";
-  try {
-    (void)Sweep::load_string(text, "bad.toml", kDir);
-    FAIL();
-  } catch (const ScenarioError& e) {
-    EXPECT_STREQ(e.what(),
-                 "bad.toml:7:1: error: parameter 'component.b3.capacity': the base scenario has no "
-                 "component 'b3'; did you mean 'b1'?");
-  }
+  EXPECT_EQ(load_error(text),
+            "bad.toml:7:1: error: parameter 'component.b3.capacity': the base scenario has no "
+            "component 'b3'; did you mean 'b1'?");
 }
 
 TEST(Sweep, AValueTheScenarioRefusesIsReportedForItsPoint) {
@@ -61,14 +66,9 @@ base = "../examples/three_station_line.toml"
 path = "component.b1.capacity"
 values = [0]
 )";
-  try {
-    (void)Sweep::load_string(text, "bad.toml", kDir);
-    FAIL();
-  } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("'capacity' of buffer 'b1' must be at least 1, found 0"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string error = load_error(text);
+  EXPECT_NE(error.find("'capacity' of buffer 'b1' must be at least 1, found 0"), std::string::npos)
+      << error;
 }
 
 }  // namespace
