@@ -48,6 +48,7 @@ target_include_directories(pcg SYSTEM INTERFACE ${PCG_INCLUDE_DIR})
 
 add_subdirectory(engine)
 add_subdirectory(models)
+add_subdirectory(scheduling)
 add_subdirectory(scenarios)
 add_subdirectory(reports)
 add_subdirectory(cli)

@@ -1,2 +1,2 @@
 add_executable(cropline main.cpp)
-target_link_libraries(cropline PRIVATE cropline::reports CLI11::CLI11 cropline_warnings)
+target_link_libraries(cropline PRIVATE cropline::reports cropline::scheduling CLI11::CLI11 cropline_warnings)

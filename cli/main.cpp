@@ -13,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include "models/analysis/MarkovLine.hpp"
@@ -24,6 +25,11 @@
 #ifdef CROPLINE_WITH_MPI
 #include "scenarios/MpiBatch.hpp"
 #endif
+#include "scheduling/GanttSvg.hpp"
+#include "scheduling/PickingOrders.hpp"
+#include "scheduling/ScheduleBuilder.hpp"
+#include "scheduling/SchedulingError.hpp"
+
 #include "scenarios/Quantity.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
@@ -44,6 +50,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;
   std::optional<std::string> horizon;
   std::optional<std::string> trace;
+  bool deterministic = false;
 };
 
 scenarios::Scenario load(const RunOptions& o) {
@@ -60,6 +67,7 @@ scenarios::Scenario load(const RunOptions& o) {
     s.run.horizon = engine::Time::seconds(*h);
     s.run.items.reset();
   }
+  if (o.deterministic) s.make_deterministic();
   return s;
 }
 
@@ -95,6 +103,42 @@ int cmd_analyze(const RunOptions& o) {
   for (std::size_t i = 0; i < m.busy().size(); ++i) {
     fmt::print("  station {}: busy {:.4f} blocked {:.4f} starved {:.4f}\n", i + 1, m.busy()[i],
                m.blocked()[i], m.starved()[i]);
+  }
+  return 0;
+}
+
+struct ScheduleOptions {
+  std::string file;
+  bool json = false;
+  std::optional<std::string> gantt;
+};
+
+int cmd_schedule(const ScheduleOptions& o) {
+  const scenarios::Scenario s = scenarios::ScenarioLoader::load_file(o.file);
+  const std::vector<scheduling::CellSchedule> cells = scheduling::ScheduleBuilder::build(s.line);
+  if (o.gantt) {
+    std::ofstream out(*o.gantt, std::ios::binary);
+    out << scheduling::GanttSvg::render(cells);
+    if (!out) throw std::runtime_error("cannot write the Gantt chart to " + *o.gantt);
+  }
+  nlohmann::json json = nlohmann::json::array();
+  std::string text = fmt::format("{}: cyclic schedule\n", s.name);
+  for (const scheduling::CellSchedule& c : cells) {
+    nlohmann::json j = c.json();
+    text += c.text();
+    for (const auto& comp : s.line.components) {
+      const auto* seedling = std::get_if<models::SeedlingTransplanter::Spec>(&comp);
+      if (!seedling || seedling->name != c.cell()) continue;
+      const auto orders = scheduling::PickingOrders::compare(*seedling);
+      text += scheduling::PickingOrders::text(orders);
+      j["picking_orders"] = scheduling::PickingOrders::json(orders);
+    }
+    json.push_back(std::move(j));
+  }
+  if (o.json) {
+    fmt::print("{}\n", nlohmann::json{{"scenario", s.name}, {"cells", json}}.dump(2));
+  } else {
+    fmt::print("{}", text);
   }
   return 0;
 }
@@ -184,6 +228,8 @@ void add_scenario_options(CLI::App* cmd, RunOptions& o, bool run_options) {
   cmd->add_option("--seed", o.seed, "override [run] seed");
   cmd->add_option("--horizon", o.horizon, "override [run] with a horizon, e.g. \"8 h\"");
   cmd->add_option("--trace", o.trace, "write replication 0's activity trace to this CSV file");
+  cmd->add_flag("--deterministic", o.deterministic,
+                "every crop cell succeeds at every attempt and nothing breaks down");
 }
 
 }  // namespace
@@ -203,6 +249,13 @@ int main(int argc, char** argv) {
   CLI::App* c_analyze = app.add_subcommand(
       "analyze", "Exact throughput of a line of exponential stations (Markov chain)");
   add_scenario_options(c_analyze, analyze, false);
+
+  ScheduleOptions schedule;
+  CLI::App* c_schedule = app.add_subcommand(
+      "schedule", "Cycle time, bottleneck and periodic schedule of each crop cell (event graph)");
+  c_schedule->add_option("scenario", schedule.file, "scenario file (TOML)")->required();
+  c_schedule->add_flag("--json", schedule.json, "print the schedules as one JSON object");
+  c_schedule->add_option("--gantt", schedule.gantt, "write the periodic Gantt chart to this SVG");
 
   BatchOptions batch;
   CLI::App* c_batch = app.add_subcommand(
@@ -253,6 +306,7 @@ int main(int argc, char** argv) {
     if (c_validate->parsed()) return cmd_validate(validate);
     if (c_run->parsed()) return cmd_run(run);
     if (c_analyze->parsed()) return cmd_analyze(analyze);
+    if (c_schedule->parsed()) return cmd_schedule(schedule);
     if (c_batch->parsed()) return cmd_batch(batch, argc, argv);
     if (c_report->parsed()) {
       const std::string html = reports::Report::html(report_db, report_batch);
@@ -287,6 +341,9 @@ int main(int argc, char** argv) {
     }
   } catch (const scenarios::ScenarioError& e) {
     fmt::print(stderr, "{}\n", e.what());
+    return kBadInput;
+  } catch (const scheduling::SchedulingError& e) {
+    fmt::print(stderr, "cropline: {}\n", e.what());
     return kBadInput;
   } catch (const std::invalid_argument& e) {
     fmt::print(stderr, "cropline: {}\n", e.what());

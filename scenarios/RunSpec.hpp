@@ -18,6 +18,9 @@ struct RunSpec {
   // Draw each replication's calibrated parameters from their posterior, so that intervals
   // include how little data the rates rest on.
   bool parameter_uncertainty = false;
+  // Every crop cell succeeds at every attempt and no machine breaks down, so that a cell's
+  // run can be checked against its analytic cycle (see scheduling/).
+  bool deterministic = false;
 };
 
 }  // namespace cropline::scenarios

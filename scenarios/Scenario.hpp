@@ -21,6 +21,20 @@ struct Scenario {
   bool trace = false;
   // Things the results must carry with them, such as a model used outside its data.
   std::vector<std::string> warnings;
+
+  // Turns every crop cell ideal and drops every breakdown: what `[run] deterministic = true`
+  // does. Random process times and arrivals stay as they are.
+  void make_deterministic() {
+    run.deterministic = true;
+    for (auto& c : line.components) {
+      std::visit(
+          [](auto& spec) {
+            if constexpr (requires { spec.ideal; }) spec.ideal = true;
+            if constexpr (requires { spec.breakdowns; }) spec.breakdowns.reset();
+          },
+          c);
+    }
+  }
 };
 
 }  // namespace cropline::scenarios

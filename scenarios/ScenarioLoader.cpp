@@ -87,6 +87,7 @@ class Loader {
     if (auto n = r.integer("replications", Need::optional, 1)) run.replications = std::uint64_t(*n);
     if (auto n = r.integer("seed", Need::optional, 0)) run.seed = static_cast<std::uint64_t>(*n);
     run.parameter_uncertainty = r.boolean("parameter_uncertainty", Need::optional).value_or(false);
+    run.deterministic = r.boolean("deterministic", Need::optional).value_or(false);
     r.finish();
   }
 
@@ -241,6 +242,9 @@ class Loader {
     k.name = name;
     k.crop = models::KaleCrop::mature_greenhouse();
     if (auto n = r.integer("grippers", Need::optional, 1)) k.grippers = std::size_t(*n);
+    if (auto n = r.integer("arms", Need::optional, 1)) k.arms = std::size_t(*n);
+    if (auto t = r.quantity("pipeline_index_time", Dimension::time, Need::optional, false))
+      k.pipeline_index_s = *t;
     if (auto w = r.quantity("finger_speed", Dimension::angular_speed, Need::required)) {
       k.crop.finger_speed_deg_s = degrees(*w);
     }
@@ -349,6 +353,14 @@ class Loader {
       s.pot_index_s = *t;
     if (auto n = r.integer("destination_per_row", Need::optional, 1))
       s.destination_per_row = int(*n);
+    if (auto p = r.quantity("pot_pitch", Dimension::length, Need::optional, false))
+      s.pot_pitch_m = *p;
+    const auto order =
+        r.choice("picking_order", {"row_major", "serpentine", "optimized"}, Need::optional);
+    if (order == "serpentine")
+      s.picking_order = models::SeedlingTransplanter::PickingOrder::serpentine;
+    if (order == "optimized")
+      s.picking_order = models::SeedlingTransplanter::PickingOrder::optimized;
     s.crop.allow_extrapolation = r.boolean("allow_extrapolation", Need::optional).value_or(false);
     if (auto v = r.quantity("gantry_speed", Dimension::speed, Need::optional))
       s.x.max_speed = s.y.max_speed = *v;
@@ -524,6 +536,7 @@ Scenario ScenarioLoader::load_string(std::string_view text, const std::string& p
         },
         c);
   }
+  if (s.run.deterministic) s.make_deterministic();
   if (!out.empty()) throw ScenarioError(std::move(out));
   return s;
 }

@@ -1,5 +1,6 @@
 add_subdirectory(engine)
 add_subdirectory(models)
+add_subdirectory(scheduling)
 add_subdirectory(scenarios)
 add_subdirectory(reports)
 add_subdirectory(cli)

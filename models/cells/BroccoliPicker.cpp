@@ -43,6 +43,13 @@ BroccoliPicker::BroccoliPicker(engine::Simulation& sim, Spec spec, FlowStats& fl
   declare_quality("lossless");
 }
 
+BroccoliPicker::Segments BroccoliPicker::segments_of(const Spec& spec) {
+  const BroccoliCalibration& c = fitted();
+  return {c.reach_time(spec.arm_speed_m_s, spec.time_model, spec.allow_extrapolation),
+          c.pick_time(),
+          c.release_time(spec.arm_speed_m_s, spec.time_model, spec.allow_extrapolation)};
+}
+
 bool BroccoliPicker::extrapolated() const {
   return spec_.arm_speed_m_s < calibration_.min_speed() - 1e-12 ||
          spec_.arm_speed_m_s > calibration_.max_speed() + 1e-12;
@@ -58,7 +65,8 @@ engine::Process BroccoliPicker::run() {
     co_await sim_.delay(Time::seconds(reach_));
     trace(t0, "reach", item.id);
     t0 = sim_.now();
-    const BroccoliCrop::Pick p = crop_.pick(plant, picks_);
+    BroccoliCrop::Pick p = crop_.pick(plant, picks_);
+    if (spec_.ideal) p = {BroccoliCrop::picked, p.height_over_12cm, false};
     co_await sim_.delay(Time::seconds(pick_));
     trace(t0, "clamp and cut", item.id);
     t0 = sim_.now();

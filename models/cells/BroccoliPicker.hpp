@@ -22,11 +22,17 @@ class BroccoliPicker final : public CropCell {
     bool allow_extrapolation = false;
     engine::Distribution diameter_mm = BroccoliCrop::paper_diameters();
     bool parameter_uncertainty = false;
+    bool ideal = false;  // every plant is picked, undamaged (deterministic runs)
   };
 
   BroccoliPicker(engine::Simulation& sim, Spec spec, FlowStats& flow);
 
   double cycle_time() const { return reach_ + pick_ + release_; }
+  // Reach, clamp-and-cut and release times of a specification, from the fitted calibration.
+  struct Segments {
+    double reach, pick, release;
+  };
+  static Segments segments_of(const Spec& spec);
   bool extrapolated() const;
 
   // The calibration and damage probability of one replication (drawn once, when uncertain).

@@ -37,8 +37,9 @@ void CropCell::declare_failures(const std::vector<std::string>& kinds) {
   for (const std::string& k : kinds) (void)flow_.failures[k];
 }
 
-void CropCell::trace(engine::Time start, const char* activity, std::uint64_t item) {
-  if (engine::Trace* t = sim_.trace()) t->record(start, sim_.now(), name_, activity, item);
+void CropCell::trace(const std::string& resource, engine::Time start, const char* activity,
+                     std::uint64_t item) {
+  if (engine::Trace* t = sim_.trace()) t->record(start, sim_.now(), resource, activity, item);
 }
 
 }  // namespace cropline::models

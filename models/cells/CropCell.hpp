@@ -44,7 +44,11 @@ class CropCell {
   // Declares the failure kinds up front, so that a kind that never occurs still reports 0.
   void declare_failures(const std::vector<std::string>& kinds);
   void declare_quality(const std::string& name) { (void)flow_.quality[name]; }
-  void trace(engine::Time start, const char* activity, std::uint64_t item);
+  void trace(engine::Time start, const char* activity, std::uint64_t item) {
+    trace(name_, start, activity, item);
+  }
+  void trace(const std::string& resource, engine::Time start, const char* activity,
+             std::uint64_t item);
 
   engine::Simulation& sim_;
   std::string name_;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -12,10 +13,13 @@
 
 namespace cropline::models {
 
-// The kale harvester: a three-axis arm with K double-finger grabbing mechanisms at the 100 mm
-// hole pitch over a cultivation pipeline that indexes K holes a cycle. A cycle: reach in from
-// beside the pipe, close the fingers through 30 deg at the finger speed, draw the kale out
-// upwards, swing to the belt conveyor, open the fingers, return beside the next holes.
+// The kale harvester: one or more three-axis arms, each with K double-finger grabbing
+// mechanisms at the 100 mm hole pitch, over one cultivation pipeline. A cycle of an arm: reach
+// in from beside the pipe, close the fingers through 30 deg at the finger speed, draw the kale
+// out upwards, swing to the belt conveyor, open the fingers, hand the kale to the belt, return
+// beside the next holes. The pipeline indexes arms x K holes once every arm has drawn its kale
+// out, and the arms wait for it before reaching in again. Arms hand over to the shared belt in
+// turn, arm 1 first, so the order on the belt is fixed.
 //
 // The arm's programmed speed (a fraction of its 300 deg/s joint limit) is not in the paper.
 // Unless the scenario gives it, it is calibrated here from the paper's one timing statement:
@@ -31,6 +35,9 @@ class KaleHarvester final : public CropCell {
     std::size_t max_retries = 0;
     std::optional<double> speed_override;  // 0..1 of the joint limits; none: calibrated
     bool parameter_uncertainty = false;
+    std::size_t arms = 1;
+    double pipeline_index_s = 0;  // the pipeline advancing arms x K holes
+    bool ideal = false;           // every grab succeeds (deterministic runs)
     // Geometry in the arm's base frame (m).
     double link1 = 0.5, link2 = 0.5;
     Eigen::Vector3d grasp_point{0.55, 0.35, -0.10};  // stalk of the middle hole
@@ -47,12 +54,17 @@ class KaleHarvester final : public CropCell {
     double total() const { return reach_in + grasp + draw_out + swing + release + back; }
   };
   Segments segments() const { return segments_at(spec_, override_, spec_.crop.finger_speed_deg_s); }
+  // The same, from a specification alone (calibrating the arm speed when the spec has none).
+  static Segments segments_of(const Spec& spec);
+  // The name under which arm `arm` (from 0) records its activities.
+  static std::string arm_name(const Spec& spec, std::size_t arm);
   double speed_override() const { return override_; }
   // The override giving reach-in + grasp + draw-out = 3 s at 50 deg/s.
   static double calibrate_override(const Spec& spec);
 
  private:
-  engine::Process run() override;
+  engine::Process run() override;  // the pipeline
+  engine::Process arm(std::size_t index);
   static Segments segments_at(const Spec& spec, double override, double finger_speed);
   static JointArm arm_for(const Spec& spec, double override);
 
@@ -61,6 +73,9 @@ class KaleHarvester final : public CropCell {
   KaleCrop crop_;
   GripperHead head_;
   engine::RandomStream plants_, grabs_;
+  engine::Store<int> drawn_;  // one token per arm that has drawn its kale out
+  std::vector<std::unique_ptr<engine::Store<int>>> indexed_, turn_;  // per arm
+  std::vector<engine::Process> arms_;
 };
 
 }  // namespace cropline::models

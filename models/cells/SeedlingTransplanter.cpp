@@ -1,5 +1,7 @@
 #include "models/cells/SeedlingTransplanter.hpp"
 
+#include <algorithm>
+#include <numeric>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -34,14 +36,14 @@ SeedlingTransplanter::SeedlingTransplanter(engine::Simulation& sim, Spec spec, F
     : CropCell(sim, spec.name, flow),
       spec_(std::move(spec)),
       crop_(spec_.crop, calibration_for(sim, spec_.parameter_uncertainty)),
-      gantry_(spec_.name, {spec_.x, spec_.y}),
+      plan_(picking_plan(spec_)),
       outcomes_(sim.random_stream(spec_.name + "/seedlings")) {
   if (!(spec_.crop.frequency_per_min > 0)) {
     throw std::invalid_argument(
         fmt::format("seedling transplanter '{}': frequency must be positive", spec_.name));
   }
   double slowest = 0;
-  for (int c = 0; c < crop_.cells_per_row(); ++c) slowest = std::max(slowest, segments(c).total());
+  for (std::size_t i = 0; i < plan_.size(); ++i) slowest = std::max(slowest, segments(i).total());
   if (slowest > period() + 1e-9) {
     throw std::invalid_argument(fmt::format(
         "seedling transplanter '{}': {} plants/min needs a cycle of {:.3f} s, but the gantry "
@@ -54,21 +56,88 @@ SeedlingTransplanter::SeedlingTransplanter(engine::Simulation& sim, Spec spec, F
   declare_quality("integrity_pct");
 }
 
-SeedlingTransplanter::Segments SeedlingTransplanter::segments(int col) const {
-  const int n = crop_.cells_per_row();
-  const double pitch = kTrayWidthM / n;
-  const double x = (col + 0.5) * pitch;
-  const double x_next = ((col + 1) % n + 0.5) * pitch;
-  const double x_pot = kTrayWidthM + spec_.transfer_m;
-  const double h = spec_.hover_m;
+const char* SeedlingTransplanter::order_name(PickingOrder order) {
+  switch (order) {
+    case PickingOrder::row_major:
+      return "row_major";
+    case PickingOrder::serpentine:
+      return "serpentine";
+    case PickingOrder::optimized:
+      return "optimized";
+  }
+  return "?";
+}
+
+SeedlingTransplanter::Segments SeedlingTransplanter::segments_of(const Spec& spec,
+                                                                 const std::vector<int>& plan,
+                                                                 std::uint64_t i) {
+  const Gantry gantry(spec.name, {spec.x, spec.y});
+  const std::uint64_t n = plan.size();
+  const int cells = cells_per_row(spec);
+  const double pitch = kTrayWidthM / cells;
+  const double x = (plan[i % n] + 0.5) * pitch;
+  const double x_next = (plan[(i + 1) % n] + 0.5) * pitch;
+  const auto pot = static_cast<double>(i % static_cast<std::uint64_t>(spec.destination_per_row));
+  const double x_pot = kTrayWidthM + spec.transfer_m + pot * spec.pot_pitch_m;
+  const double h = spec.hover_m;
   Segments s{};
-  s.approach_grasp = gantry_.move_time(at(x, h), at(x, -spec_.cell_depth_m)) + spec_.pin_time_s +
-                     gantry_.move_time(at(x, -spec_.cell_depth_m), at(x, h));
-  s.transfer = gantry_.move_time(at(x, h), at(x_pot, h));
-  s.plant = gantry_.move_time(at(x_pot, h), at(x_pot, -spec_.pot_depth_m)) + spec_.pin_time_s +
-            gantry_.move_time(at(x_pot, -spec_.pot_depth_m), at(x_pot, h));
-  s.back = gantry_.move_time(at(x_pot, h), at(x_next, h));
+  s.approach_grasp = gantry.move_time(at(x, h), at(x, -spec.cell_depth_m)) + spec.pin_time_s +
+                     gantry.move_time(at(x, -spec.cell_depth_m), at(x, h));
+  s.transfer = gantry.move_time(at(x, h), at(x_pot, h));
+  s.plant = gantry.move_time(at(x_pot, h), at(x_pot, -spec.pot_depth_m)) + spec.pin_time_s +
+            gantry.move_time(at(x_pot, -spec.pot_depth_m), at(x_pot, h));
+  s.back = gantry.move_time(at(x_pot, h), at(x_next, h));
   return s;
+}
+
+std::vector<int> SeedlingTransplanter::picking_plan(const Spec& spec) {
+  if (spec.destination_per_row < 1) {
+    throw std::invalid_argument(fmt::format(
+        "seedling transplanter '{}': destination_per_row must be at least 1", spec.name));
+  }
+  const int cells = cells_per_row(spec);
+  // Whole tray rows and whole destination rows; serpentine also needs an even row count.
+  int rows = std::lcm(cells, spec.destination_per_row) / cells;
+  if (spec.picking_order == PickingOrder::serpentine) rows = std::lcm(rows, 2);
+  std::vector<int> plan;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cells; ++c) {
+      const bool reversed = spec.picking_order == PickingOrder::serpentine && r % 2 == 1;
+      plan.push_back(reversed ? cells - 1 - c : c);
+    }
+  }
+  if (spec.picking_order != PickingOrder::optimized) return plan;
+
+  // 2-opt within each tray row over the gantry's real move times: reversing a stretch of a row
+  // changes which cell goes to which pot. The moves that depend on the order are the transfer
+  // from each cell to its pot and the return from that pot to the next cell.
+  auto moving = [&](const std::vector<int>& p) {
+    double t = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Segments s = segments_of(spec, p, i);
+      t += s.transfer + s.back;
+    }
+    return t;
+  };
+  double best = moving(plan);
+  for (bool improved = true; improved;) {
+    improved = false;
+    for (int r = 0; r < rows; ++r) {
+      for (int a = 0; a < cells - 1; ++a) {
+        for (int b = a + 1; b < cells; ++b) {
+          std::vector<int> trial = plan;
+          std::reverse(trial.begin() + r * cells + a, trial.begin() + r * cells + b + 1);
+          // Strictly better by more than rounding, so that the search ends.
+          if (const double t = moving(trial); t < best - 1e-12) {
+            best = t;
+            plan = std::move(trial);
+            improved = true;
+          }
+        }
+      }
+    }
+  }
+  return plan;
 }
 
 engine::Process SeedlingTransplanter::run() {
@@ -79,8 +148,7 @@ engine::Process SeedlingTransplanter::run() {
   for (;;) {
     const Item item = co_await take();
     const Time cycle_start = sim_.now();
-    const int col = static_cast<int>(grasped % static_cast<std::uint64_t>(crop_.cells_per_row()));
-    const Segments seg = segments(col);
+    const Segments seg = segments(grasped);
     set_state(MachineState::busy);
     if (sim_.now() < tray_ready) co_await sim_.delay(tray_ready - sim_.now());
     Time t0 = sim_.now();
@@ -99,7 +167,7 @@ engine::Process SeedlingTransplanter::run() {
     if (++planted % static_cast<std::uint64_t>(spec_.destination_per_row) == 0) {
       pots_ready = sim_.now() + Time::seconds(spec_.pot_index_s);
     }
-    const std::size_t outcome = crop_.transplant(outcomes_);
+    const std::size_t outcome = spec_.ideal ? 0 : crop_.transplant(outcomes_);
     count_attempt();
     record_quality("integrity_pct", crop_.integrity_pct());
     if (outcome == 0) {

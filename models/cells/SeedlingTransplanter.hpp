@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "models/cells/CropCell.hpp"
 #include "models/crops/SeedlingCrop.hpp"
@@ -17,8 +18,13 @@ namespace cropline::models {
 // grasped the tray conveyor indexes, and after the last pot of a destination row has been
 // planted the pot conveyor indexes; each overlaps the gantry's other moves and delays the
 // next approach or plant only if it is not done in time.
+//
+// The cells of a tray row are picked in a picking order; pots of a destination row sit one
+// pot pitch apart along the transfer direction and are planted in turn. Which cell goes to
+// which pot therefore depends on the order, and so do the gantry's moves.
 class SeedlingTransplanter final : public CropCell {
  public:
+  enum class PickingOrder { row_major, serpentine, optimized };
   struct Spec {
     std::string name;
     SeedlingCrop::Spec crop;
@@ -31,6 +37,9 @@ class SeedlingTransplanter final : public CropCell {
     int destination_per_row = 5;
     double tray_index_s = 1.0, pot_index_s = 1.0;
     bool parameter_uncertainty = false;
+    PickingOrder picking_order = PickingOrder::row_major;
+    double pot_pitch_m = 0.056;  // 50-cell destination tray, 280 mm across 5 pots
+    bool ideal = false;          // every seedling is transplanted (deterministic runs)
   };
 
   SeedlingTransplanter(engine::Simulation& sim, Spec spec, FlowStats& flow);
@@ -40,16 +49,24 @@ class SeedlingTransplanter final : public CropCell {
     double approach_grasp, transfer, plant, back;
     double total() const { return approach_grasp + transfer + plant + back; }
   };
-  // Segment times for the seedling in column `col` of its row.
-  Segments segments(int col) const;
+  // Segment times of the i-th seedling (i counts from 0 over the whole run).
+  Segments segments(std::uint64_t i) const { return segments_of(spec_, plan_, i); }
   const SeedlingCrop& crop() const { return crop_; }
+
+  // The picking plan: the tray column of each seedling over whole rows, repeating after
+  // plan.size() seedlings, a whole number of tray rows and of destination rows.
+  static std::vector<int> picking_plan(const Spec& spec);
+  static Segments segments_of(const Spec& spec, const std::vector<int>& plan, std::uint64_t i);
+  static int cells_per_row(const Spec& spec) { return spec.crop.tray_cells == 128 ? 8 : 6; }
+  const std::vector<int>& plan() const { return plan_; }
+  static const char* order_name(PickingOrder order);
 
  private:
   engine::Process run() override;
 
   Spec spec_;
   SeedlingCrop crop_;
-  Gantry gantry_;
+  std::vector<int> plan_;
   engine::RandomStream outcomes_;
 };
 

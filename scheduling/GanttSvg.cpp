@@ -1,0 +1,133 @@
+#include "scheduling/GanttSvg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+
+namespace cropline::scheduling {
+namespace {
+
+constexpr double kLeft = 230, kWidth = 900, kRow = 22, kTitle = 44, kAxis = 30, kGap = 24;
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// A round step for about eight ticks over `span` seconds.
+double tick_step(double span) {
+  const double raw = span / 8;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double m : {1.0, 2.0, 5.0}) {
+    if (m * p >= raw) return m * p;
+  }
+  return 10 * p;
+}
+
+std::vector<std::string> resources_of(const EventGraph& g) {
+  std::vector<std::string> rows;
+  for (const auto& op : g.operations()) {
+    if (op.duration > 0 && std::find(rows.begin(), rows.end(), op.resource) == rows.end()) {
+      rows.push_back(op.resource);
+    }
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::string GanttSvg::render(const std::vector<CellSchedule>& cells) {
+  double height = 0;
+  for (const CellSchedule& c : cells) {
+    height += kTitle + kRow * static_cast<double>(resources_of(c.graph()).size()) + kAxis + kGap;
+  }
+  std::string body;
+  double y0 = 0;
+  for (const CellSchedule& c : cells) {
+    const auto& ops = c.graph().operations();
+    const std::vector<std::string> rows = resources_of(c.graph());
+    const double lambda = c.cycle_time();
+    const double scale = kWidth / lambda;
+    std::string who;
+    for (const std::string& r : c.bottleneck()) who += (who.empty() ? "" : ", ") + r;
+    body += fmt::format(
+        "<text x=\"10\" y=\"{:.1f}\" font-weight=\"bold\">{} ({}): cycle {:.6f} s for {} {}, "
+        "{:.6f} s per {}</text>\n",
+        y0 + 18, escape(c.cell()), c.kind(), lambda, c.items_per_cycle(), c.item(),
+        c.time_per_item(), c.item());
+    body += fmt::format(
+        "<text x=\"10\" y=\"{:.1f}\" fill=\"#b2182b\">bottleneck: {} (critical operations in "
+        "red)</text>\n",
+        y0 + 36, escape(who));
+    const double top = y0 + kTitle;
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const double y = top + kRow * static_cast<double>(r);
+      body += fmt::format(
+          "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\"/>\n"
+          "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{}</text>\n",
+          kLeft, y, kWidth, kRow, r % 2 ? "#f7f7f7" : "#eeeeee", kLeft - 6, y + 15,
+          escape(rows[r]));
+    }
+    const std::set<std::size_t> critical(c.critical().operations.begin(),
+                                         c.critical().operations.end());
+    for (std::size_t v = 0; v < ops.size(); ++v) {
+      if (ops[v].duration <= 0) continue;
+      const auto r =
+          static_cast<double>(std::find(rows.begin(), rows.end(), ops[v].resource) - rows.begin());
+      // Wrap the operation into [0, cycle): it may start in one cycle and end in the next.
+      const double start = std::fmod(c.offsets()[v], lambda);
+      for (const double shift : {0.0, -lambda}) {
+        const double a = std::max(0.0, start + shift),
+                     b = std::min(lambda, start + shift + ops[v].duration);
+        if (b - a <= 1e-9) continue;  // ends where the cycle begins
+        body += fmt::format(
+            "<rect x=\"{:.2f}\" y=\"{:.1f}\" width=\"{:.2f}\" height=\"{:.1f}\" fill=\"{}\" "
+            "stroke=\"#ffffff\" stroke-width=\"0.5\"><title>{}{}: {:.6f} s from {:.6f} s{}"
+            "</title></rect>\n",
+            kLeft + a * scale, top + kRow * r + 3, std::max(0.5, (b - a) * scale), kRow - 6,
+            critical.contains(v) ? "#b2182b" : "#4393c3", escape(ops[v].name),
+            ops[v].detail.empty() ? "" : " (" + escape(ops[v].detail) + ")", ops[v].duration,
+            c.offsets()[v], critical.contains(v) ? ", critical" : "");
+      }
+    }
+    const double axis = top + kRow * static_cast<double>(rows.size());
+    const double step = tick_step(lambda);
+    for (double t = 0; t <= lambda + 1e-9; t += step) {
+      const double x = kLeft + t * scale;
+      body += fmt::format(
+          "<line x1=\"{0:.2f}\" y1=\"{1:.1f}\" x2=\"{0:.2f}\" y2=\"{2:.1f}\" stroke=\"#999999\" "
+          "stroke-width=\"0.5\"/>\n<text x=\"{0:.2f}\" y=\"{3:.1f}\" "
+          "text-anchor=\"middle\">{4:g}</text>\n",
+          x, top, axis + 4, axis + 16, t);
+    }
+    body += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">s</text>\n",
+                        kLeft + kWidth + 20, axis + 16);
+    y0 += kTitle + kRow * static_cast<double>(rows.size()) + kAxis + kGap;
+  }
+  return fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" "
+      "font-family=\"sans-serif\" font-size=\"12\">\n{}</svg>\n",
+      kLeft + kWidth + 40, height, body);
+}
+
+}  // namespace cropline::scheduling

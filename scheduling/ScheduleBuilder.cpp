@@ -1,0 +1,280 @@
+#include "scheduling/ScheduleBuilder.hpp"
+
+#include <algorithm>
+
+#include "scheduling/SchedulingError.hpp"
+#include <fmt/format.h>
+
+#include "engine/Time.hpp"
+#include "models/line/LineGraph.hpp"
+
+namespace cropline::scheduling {
+namespace {
+
+using models::LineSpec;
+
+EventGraph::Operation op(std::string name, std::string resource, double duration,
+                         bool traced = true, std::string detail = {}) {
+  return {std::move(name), std::move(resource), duration, traced, std::move(detail)};
+}
+
+// A duration as the simulator waits it: rounded to whole nanoseconds.
+double tick(double seconds) {
+  return engine::Time::seconds(seconds).to_seconds();
+}
+
+// The hand-over of an item to what follows the cell: instant for a sink; on a belt, the next
+// item can follow only a headway later. Appends to `handovers` the operation the cell waits on.
+class Delivery {
+ public:
+  Delivery(EventGraph& g, const std::optional<ScheduleBuilder::Belt>& belt) : g_(g), belt_(belt) {}
+
+  // One item handed over by `who`; returns the operation after which `who` may go on.
+  std::size_t hand_over(const std::string& who, const std::string& detail) {
+    const std::size_t h = g_.add(op("hand over", who, 0.0, false, detail));
+    if (!handovers_.empty()) g_.arc(handovers_.back(), h);  // in turn, in order
+    if (belt_) {
+      const std::size_t w =
+          g_.add(op("headway", belt_->name, tick(belt_->headway_s), false, detail));
+      g_.arc(h, w);
+      if (!headways_.empty()) g_.arc(headways_.back(), h);
+      headways_.push_back(w);
+    }
+    handovers_.push_back(h);
+    return h;
+  }
+  // Closes the cycle: the first hand-over of the next cycle follows the last of this one.
+  void close() {
+    g_.arc(handovers_.back(), handovers_.front(), 1);
+    if (belt_) g_.arc(headways_.back(), handovers_.front(), 1);
+  }
+
+ private:
+  EventGraph& g_;
+  const std::optional<ScheduleBuilder::Belt>& belt_;
+  std::vector<std::size_t> handovers_, headways_;
+};
+
+std::optional<ScheduleBuilder::Belt> belt_after(const LineSpec& line,
+                                                const models::LineGraph& graph, std::size_t cell) {
+  const std::string& name = LineSpec::name_of(line.components[cell]);
+  const std::size_t next = *graph.downstream(cell);
+  const auto& c = line.components[next];
+  const std::string& next_name = LineSpec::name_of(c);
+  if (std::holds_alternative<models::Sink::Spec>(c)) return std::nullopt;
+  const auto* belt = std::get_if<models::Conveyor::Spec>(&c);
+  if (!belt || belt->kind == models::Conveyor::Kind::indexing) {
+    throw SchedulingError(fmt::format(
+        "cell '{}' delivers to {} '{}': the scheduler models a cell delivering to a sink, "
+        "directly or over one belt conveyor",
+        name, belt ? "indexing conveyor" : LineSpec::kind_of(c), next_name));
+  }
+  if (graph.upstream(next).size() != 1) {
+    throw SchedulingError(fmt::format(
+        "belt '{}' is fed by {} components: the order in which they would take turns on it is "
+        "not fixed, so the line has no fixed cycle (give one kale_harvester several arms "
+        "instead, which hand over in turn)",
+        next_name, graph.upstream(next).size()));
+  }
+  const std::size_t after = *graph.downstream(next);
+  if (!std::holds_alternative<models::Sink::Spec>(line.components[after])) {
+    throw SchedulingError(fmt::format(
+        "belt '{}' delivers to {} '{}': the scheduler needs it to end at a sink", next_name,
+        LineSpec::kind_of(line.components[after]), LineSpec::name_of(line.components[after])));
+  }
+  return ScheduleBuilder::Belt{next_name, belt->pitch_m / belt->speed_m_s,
+                               models::Conveyor::capacity_of(*belt),
+                               belt->length_m / belt->speed_m_s};
+}
+
+}  // namespace
+
+EventGraph ScheduleBuilder::kale(const models::KaleHarvester::Spec& spec,
+                                 const std::optional<Belt>& belt) {
+  using models::KaleHarvester;
+  const KaleHarvester::Segments seg = KaleHarvester::segments_of(spec);
+  EventGraph g;
+  Delivery delivery(g, belt);
+  const std::size_t index =
+      g.add(op("index", spec.name + "/pipeline", tick(spec.pipeline_index_s), true,
+               fmt::format("{} hole{}", spec.arms * spec.grippers,
+                           spec.arms * spec.grippers == 1 ? "" : "s")));
+  for (std::size_t a = 0; a < spec.arms; ++a) {
+    const std::string who = KaleHarvester::arm_name(spec, a);
+    const std::size_t reach = g.add(op("reach in", who, tick(seg.reach_in)));
+    const std::size_t grasp = g.add(op("grasp", who, tick(seg.grasp)));
+    const std::size_t draw = g.add(op("draw out", who, tick(seg.draw_out)));
+    const std::size_t swing = g.add(op("swing to belt", who, tick(seg.swing)));
+    const std::size_t release = g.add(op("release", who, tick(seg.release)));
+    g.arc(reach, grasp);
+    g.arc(grasp, draw);
+    g.arc(draw, swing);
+    g.arc(swing, release);
+    // The pipeline indexes once every arm has drawn its kale out; the arms wait for it.
+    g.arc(draw, index);
+    g.arc(index, reach, 1);
+    std::size_t last = release;
+    for (std::size_t k = 0; k < spec.grippers; ++k) {
+      const std::size_t h = delivery.hand_over(who, fmt::format("kale {}", k + 1));
+      g.arc(last, h);
+      last = h;
+    }
+    const std::size_t back = g.add(op("return", who, tick(seg.back)));
+    g.arc(last, back);
+    g.arc(back, reach, 1);
+  }
+  delivery.close();
+  return g;
+}
+
+EventGraph ScheduleBuilder::broccoli(const models::BroccoliPicker::Spec& spec,
+                                     const std::optional<Belt>& belt) {
+  const auto seg = models::BroccoliPicker::segments_of(spec);
+  EventGraph g;
+  Delivery delivery(g, belt);
+  const std::size_t reach = g.add(op("reach", spec.name, tick(seg.reach)));
+  const std::size_t cut = g.add(op("clamp and cut", spec.name, tick(seg.pick)));
+  const std::size_t release = g.add(op("release to basket", spec.name, tick(seg.release)));
+  g.arc(reach, cut);
+  g.arc(cut, release);
+  const std::size_t h = delivery.hand_over(spec.name, "head");
+  g.arc(release, h);
+  g.arc(h, reach, 1);
+  delivery.close();
+  return g;
+}
+
+EventGraph ScheduleBuilder::seedling(const models::SeedlingTransplanter::Spec& spec,
+                                     const std::optional<Belt>& belt, bool paced) {
+  using models::SeedlingTransplanter;
+  const std::vector<int> plan = SeedlingTransplanter::picking_plan(spec);
+  const std::size_t n = plan.size();
+  const auto cells = static_cast<std::size_t>(SeedlingTransplanter::cells_per_row(spec));
+  const auto pots = static_cast<std::size_t>(spec.destination_per_row);
+  const double period = tick(60.0 / spec.crop.frequency_per_min);
+  EventGraph g;
+  Delivery delivery(g, belt);
+  struct Seedling {
+    std::size_t pace, approach, transfer, plant, back;
+  };
+  std::vector<Seedling> s(n);
+  std::vector<std::size_t> tray, pot;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto seg = SeedlingTransplanter::segments_of(spec, plan, i);
+    const std::string at =
+        fmt::format("seedling {}, column {}, pot {}", i + 1, plan[i] + 1, i % pots + 1);
+    if (paced) {
+      s[i].pace = g.add(op("pace", spec.name + "/controller", period, false, at));
+    }
+    s[i].approach = g.add(op("approach and grasp", spec.name, tick(seg.approach_grasp), true, at));
+    s[i].transfer = g.add(op("transfer", spec.name, tick(seg.transfer), true, at));
+    s[i].plant = g.add(op("plant", spec.name, tick(seg.plant), true, at));
+    g.arc(s[i].approach, s[i].transfer);
+    g.arc(s[i].transfer, s[i].plant);
+    const std::size_t h = delivery.hand_over(spec.name, at);
+    g.arc(s[i].plant, h);
+    s[i].back = g.add(op("return", spec.name, tick(seg.back), true, at));
+    g.arc(h, s[i].back);
+    // The tray indexes after the last cell of a row is grasped; the pots after the last pot of
+    // a destination row is planted.
+    if ((i + 1) % cells == 0) {
+      tray.push_back(g.add(op("index", spec.name + "/tray conveyor", tick(spec.tray_index_s), false,
+                              fmt::format("after tray row {}", (i + 1) / cells))));
+      g.arc(s[i].approach, tray.back());
+    }
+    if ((i + 1) % pots == 0) {
+      pot.push_back(g.add(op("index", spec.name + "/pot conveyor", tick(spec.pot_index_s), false,
+                             fmt::format("after destination row {}", (i + 1) / pots))));
+      g.arc(s[i].plant, pot.back());
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    // The next seedling starts when the gantry is back and, paced, one period after this one.
+    const std::size_t next = (i + 1) % n;
+    const int wrap = next == 0 ? 1 : 0;
+    g.arc(s[i].back, s[next].approach, wrap);
+    if (paced) {
+      g.arc(s[i].back, s[next].pace, wrap);
+      g.arc(s[i].pace, s[next].pace, wrap);
+      g.arc(s[i].pace, s[next].approach, wrap);
+    }
+    if ((i + 1) % cells == 0) g.arc(tray[i / cells], s[next].approach, wrap);
+    if ((i + 1) % pots == 0) g.arc(pot[i / pots], s[next].plant, wrap);
+  }
+  delivery.close();
+  return g;
+}
+
+void ScheduleBuilder::check_belt(const CellSchedule& schedule, const Belt& belt) {
+  const auto& ops = schedule.graph().operations();
+  const auto x = schedule.graph().earliest_starts(schedule.cycles_examined());
+  std::vector<double> entries;
+  for (const auto& cycle : x) {
+    for (std::size_t v = 0; v < ops.size(); ++v) {
+      if (ops[v].name == "headway" && ops[v].resource == belt.name) {
+        entries.push_back(cycle[v].to_seconds());
+      }
+    }
+  }
+  std::sort(entries.begin(), entries.end());
+  // An item that entered at t is still aboard until t + transit (counted inclusively, as a
+  // tie is decided by the order of events).
+  std::size_t first = 0;
+  for (std::size_t last = 0; last < entries.size(); ++last) {
+    while (entries[first] + belt.transit_s + 1e-9 < entries[last]) ++first;
+    if (last - first + 1 > belt.capacity) {
+      throw SchedulingError(fmt::format(
+          "belt '{}' would hold {} items at {:.3f} s but has room for {}: the scheduler does not "
+          "model a full belt; make it longer or faster",
+          belt.name, last - first + 1, entries[last], belt.capacity));
+    }
+  }
+}
+
+std::vector<CellSchedule> ScheduleBuilder::build(const LineSpec& line) {
+  const models::LineGraph graph(line);
+  std::vector<CellSchedule> out;
+  for (std::size_t i = 0; i < line.components.size(); ++i) {
+    const auto& c = line.components[i];
+    const bool cell = std::holds_alternative<models::KaleHarvester::Spec>(c) ||
+                      std::holds_alternative<models::BroccoliPicker::Spec>(c) ||
+                      std::holds_alternative<models::SeedlingTransplanter::Spec>(c);
+    if (!cell) {
+      if (std::holds_alternative<models::Station::Spec>(c) ||
+          std::holds_alternative<models::Buffer::Spec>(c)) {
+        throw SchedulingError(fmt::format(
+            "{} '{}' is not a crop cell: the scheduler computes the cycles of kale_harvester, "
+            "broccoli_picker and seedling_transplanter cells",
+            LineSpec::kind_of(c), LineSpec::name_of(c)));
+      }
+      continue;
+    }
+    const std::string& name = LineSpec::name_of(c);
+    for (const std::size_t u : graph.upstream(i)) {
+      const auto* src = std::get_if<models::Source::Spec>(&line.components[u]);
+      if (!src || src->mode != models::Source::Mode::saturated || src->limit) {
+        throw SchedulingError(fmt::format(
+            "cell '{}' is fed by {} '{}': the scheduler needs a saturated source without a limit "
+            "in front of each cell, so that a plant is always there",
+            name, LineSpec::kind_of(line.components[u]), LineSpec::name_of(line.components[u])));
+      }
+    }
+    const std::optional<Belt> belt = belt_after(line, graph, i);
+    if (const auto* k = std::get_if<models::KaleHarvester::Spec>(&c)) {
+      out.emplace_back(name, "kale_harvester", "kale", kale(*k, belt), k->arms * k->grippers);
+    } else if (const auto* b = std::get_if<models::BroccoliPicker::Spec>(&c)) {
+      out.emplace_back(name, "broccoli_picker", "head", broccoli(*b, belt), 1);
+    } else {
+      const auto& s = std::get<models::SeedlingTransplanter::Spec>(c);
+      out.emplace_back(name, "seedling_transplanter", "seedling", seedling(s, belt),
+                       models::SeedlingTransplanter::picking_plan(s).size());
+    }
+    if (belt) check_belt(out.back(), *belt);
+  }
+  if (out.empty()) {
+    throw SchedulingError("the line has no crop cell: nothing in it repeats a fixed cycle");
+  }
+  return out;
+}
+
+}  // namespace cropline::scheduling

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scheduling/CellSchedule.hpp"
+#include "scheduling/EventGraph.hpp"
+
+#include "models/line/LineSpec.hpp"
+
+namespace cropline::scheduling {
+
+// Builds the timed event graph of every crop cell of a line from its specification, with the
+// same durations the simulator uses (rounded to its nanosecond tick), so that a deterministic
+// run of the line follows the graph's earliest firing exactly.
+//
+// Each cell must be fed by a saturated source and deliver to a sink, directly or over one
+// belt conveyor that it alone feeds; the belt then spaces the items it takes by pitch / speed.
+// Other shapes (stations, buffers, shared belts whose order is not fixed) have no fixed cycle
+// and are refused with a SchedulingError that names the component.
+class ScheduleBuilder {
+ public:
+  // A belt after the cell: the least time between two items it takes, how many it holds,
+  // how long one rides on it.
+  struct Belt {
+    std::string name;
+    double headway_s;
+    std::size_t capacity;
+    double transit_s;
+  };
+
+  static std::vector<CellSchedule> build(const models::LineSpec& line);
+
+  static EventGraph kale(const models::KaleHarvester::Spec& spec, const std::optional<Belt>& belt);
+  static EventGraph broccoli(const models::BroccoliPicker::Spec& spec,
+                             const std::optional<Belt>& belt);
+  // With `paced` false the controller's pacing is left out: the cycle the gantry and the
+  // conveyors could reach, which sets the fastest feasible frequency.
+  static EventGraph seedling(const models::SeedlingTransplanter::Spec& spec,
+                             const std::optional<Belt>& belt, bool paced = true);
+
+  // Whether, on the graph's earliest firing, a belt ever holds more items than it can.
+  static void check_belt(const CellSchedule& schedule, const Belt& belt);
+};
+
+}  // namespace cropline::scheduling

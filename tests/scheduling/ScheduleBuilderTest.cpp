@@ -1,0 +1,212 @@
+// The scheduler against the simulator: run deterministic, every cell's traced operations
+// start and end exactly where the event graph's earliest firing puts them, from the first
+// cycle to the periodic regime. Also the shapes the scheduler refuses.
+
+#include <map>
+
+#include "scheduling/ScheduleBuilder.hpp"
+#include "scheduling/SchedulingError.hpp"
+#include <gtest/gtest.h>
+
+#include "engine/Trace.hpp"
+#include "scenarios/ScenarioLoader.hpp"
+#include "scenarios/ScenarioRunner.hpp"
+
+namespace cropline::scheduling {
+namespace {
+
+using engine::Time;
+
+scenarios::Scenario reference(const std::string& file) {
+  return scenarios::ScenarioLoader::load_file(std::string(CROPLINE_SCENARIOS_DIR) + "/" + file);
+}
+
+template <class Spec>
+Spec& cell_of(scenarios::Scenario& s) {
+  for (auto& c : s.line.components) {
+    if (auto* spec = std::get_if<Spec>(&c)) return *spec;
+  }
+  throw std::logic_error("no such cell");
+}
+
+struct Agreement {
+  std::size_t compared = 0;  // traced operation runs compared
+  double cycle_time = 0;     // of the graph
+  double sim_steady = 0;     // the simulator's time between the last two compared cycles
+  std::size_t transient = 0;
+};
+
+// Runs the scenario deterministic for `cycles` cycles of its one cell's graph and compares
+// every traced operation run that ended within the horizon.
+Agreement agree(scenarios::Scenario s, std::size_t cycles) {
+  s.make_deterministic();
+  const std::vector<CellSchedule> cells = ScheduleBuilder::build(s.line);
+  EXPECT_EQ(cells.size(), 1u);
+  const CellSchedule& cell = cells.front();
+  const auto& ops = cell.graph().operations();
+  s.run.warmup = Time::zero();
+  s.run.items.reset();
+  s.run.horizon = Time::seconds(cell.cycle_time() * static_cast<double>(cycles));
+  engine::Trace trace;
+  (void)scenarios::ScenarioRunner::run_replication(s, 0, &trace);
+
+  std::map<std::pair<std::string, std::string>, std::vector<const engine::TraceRecord*>> runs;
+  for (const engine::TraceRecord& r : trace.records()) runs[{r.resource, r.activity}].push_back(&r);
+  std::map<std::pair<std::string, std::string>, std::size_t> seen;
+  const auto x = cell.graph().earliest_starts(cycles);
+  Agreement out{0, cell.cycle_time(), 0, cell.regime().transient};
+  const std::size_t c = cell.regime().cyclicity;
+  std::size_t first = 0;  // the first traced operation, and how many runs of its kind a cycle has
+  while (!ops[first].traced) ++first;
+  std::size_t per_cycle = 0;
+  for (const auto& op : ops) {
+    per_cycle += op.resource == ops[first].resource && op.name == ops[first].name ? 1 : 0;
+  }
+  for (std::size_t k = 0; k < cycles; ++k) {
+    for (std::size_t v = 0; v < ops.size(); ++v) {
+      if (!ops[v].traced) continue;
+      const Time start = x[k][v], end = start + Time::seconds(ops[v].duration);
+      const auto key = std::pair{ops[v].resource, ops[v].name};
+      const std::size_t j = seen[key]++;
+      if (end >= *s.run.horizon) continue;  // the run stops at the horizon
+      const auto& list = runs[key];
+      if (j >= list.size()) {
+        ADD_FAILURE() << ops[v].resource << " " << ops[v].name << " run " << j
+                      << " missing from the trace";
+        return out;
+      }
+      EXPECT_NEAR(list[j]->start.to_seconds(), start.to_seconds(), 1e-9)
+          << ops[v].resource << " " << ops[v].name << " [" << ops[v].detail << "] cycle " << k;
+      EXPECT_NEAR(list[j]->end.to_seconds(), end.to_seconds(), 1e-9)
+          << ops[v].resource << " " << ops[v].name << " [" << ops[v].detail << "] cycle " << k;
+      ++out.compared;
+      // The steady state, measured on the simulator's own records of the first operation.
+      if (v == first && k >= c) {
+        out.sim_steady =
+            (list[j]->start - list[j - c * per_cycle]->start).to_seconds() / static_cast<double>(c);
+      }
+    }
+  }
+  return out;
+}
+
+TEST(ScheduleBuilder, KaleReferenceCellFollowsItsGraph) {
+  const Agreement a = agree(reference("kale_pipeline.toml"), 40);
+  EXPECT_GT(a.compared, 40u * 6 - 7);
+  // The arm alone: reach, grasp, draw out, swing, release, return.
+  scenarios::Scenario s = reference("kale_pipeline.toml");
+  const auto seg = models::KaleHarvester::segments_of(cell_of<models::KaleHarvester::Spec>(s));
+  EXPECT_NEAR(a.cycle_time, seg.total(), 6e-9);
+  EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
+}
+
+TEST(ScheduleBuilder, KaleWithOneToEightGrippers) {
+  for (const std::size_t k : {1u, 2u, 4u, 8u}) {
+    scenarios::Scenario s = reference("kale_pipeline.toml");
+    auto& spec = cell_of<models::KaleHarvester::Spec>(s);
+    spec.grippers = k;
+    spec.pipeline_index_s = 0.3 * static_cast<double>(k);  // K holes at 0.33 m/s
+    const Agreement a = agree(s, 30);
+    SCOPED_TRACE(k);
+    EXPECT_GT(a.compared, 30u * 7 - 8);
+    EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
+    // The belt takes a kale every 0.2 s: with 8 kale to hand over, the arm waits 7 x 0.2 s on
+    // it before returning, and the pipeline's 2.4 s index exceeds swing, release, hand-over
+    // and return only when it is longer than them.
+    const auto seg = models::KaleHarvester::segments_of(spec);
+    const double arm = seg.total() + 0.2 * static_cast<double>(k - 1);
+    const double pipe = seg.reach_in + seg.grasp + seg.draw_out + spec.pipeline_index_s;
+    EXPECT_NEAR(a.cycle_time, std::max(arm, pipe), 1e-8);
+  }
+}
+
+TEST(ScheduleBuilder, TwoArmsShareThePipelineAndTheBelt) {
+  const scenarios::Scenario s = reference("kale_pipeline_two_arms.toml");
+  const Agreement a = agree(s, 40);
+  EXPECT_GE(a.compared, 40u * 13 - 2);  // index and 2 x 6 arm operations a cycle
+  EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
+  const CellSchedule cell = ScheduleBuilder::build(s.line).front();
+  EXPECT_EQ(cell.items_per_cycle(), 4u);
+}
+
+TEST(ScheduleBuilder, SlowPipelineBecomesTheBottleneck) {
+  scenarios::Scenario s = reference("kale_pipeline_two_arms.toml");
+  cell_of<models::KaleHarvester::Spec>(s).pipeline_index_s = 6.0;
+  const CellSchedule cell = ScheduleBuilder::build(s.line).front();
+  const auto seg = models::KaleHarvester::segments_of(cell_of<models::KaleHarvester::Spec>(s));
+  // Index, then reach in, grasp and draw out again: nothing of the arms' way back matters.
+  EXPECT_NEAR(cell.cycle_time(), 6.0 + seg.reach_in + seg.grasp + seg.draw_out, 1e-8);
+  const auto b = cell.bottleneck();
+  EXPECT_NE(std::find(b.begin(), b.end(), "harvester/pipeline"), b.end());
+  const Agreement a = agree(s, 30);
+  EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
+}
+
+TEST(ScheduleBuilder, BroccoliReferenceCell) {
+  const Agreement a = agree(reference("broccoli_row.toml"), 50);
+  EXPECT_NEAR(a.cycle_time, 11.37, 1e-9);  // Table 4 at 3.4 m/s
+  EXPECT_EQ(a.compared, 50u * 3 - 1);      // the last release ends at the horizon
+  EXPECT_NEAR(a.sim_steady, 11.37, 1e-9);
+}
+
+TEST(ScheduleBuilder, SeedlingCellPacedAtFifteenPerMinute) {
+  const Agreement a = agree(reference("seedling_transplanter.toml"), 4);
+  EXPECT_NEAR(a.cycle_time, 40 * 4.0, 1e-9);  // 40 seedlings, 5 tray rows of 8, 8 pot rows
+  EXPECT_GT(a.compared, 3u * 40 * 4);
+}
+
+TEST(ScheduleBuilder, SeedlingCellWhereTheConveyorsBind) {
+  // At 25 plants/min (2.4 s) the gantry still fits a seedling, but a 3 s tray index after each
+  // row of 8 and a 2.5 s pot index after each row of 5 no longer hide behind its moves.
+  using Order = models::SeedlingTransplanter::PickingOrder;
+  for (const Order order : {Order::row_major, Order::serpentine, Order::optimized}) {
+    scenarios::Scenario s = reference("seedling_transplanter.toml");
+    auto& spec = cell_of<models::SeedlingTransplanter::Spec>(s);
+    spec.crop.frequency_per_min = 25;
+    spec.crop.allow_extrapolation = true;
+    spec.tray_index_s = 3.0;
+    spec.pot_index_s = 2.5;
+    spec.picking_order = order;
+    SCOPED_TRACE(models::SeedlingTransplanter::order_name(order));
+    const Agreement a = agree(s, 5);
+    const auto plan = models::SeedlingTransplanter::picking_plan(spec);
+    EXPECT_GT(a.cycle_time, 2.4 * static_cast<double>(plan.size()) + 0.1);
+    EXPECT_GT(a.compared, 4u * 4 * plan.size());
+    EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
+  }
+}
+
+TEST(ScheduleBuilder, RefusesLinesWithoutAFixedCycle) {
+  const auto message = [](const std::string& file) {
+    try {
+      (void)ScheduleBuilder::build(
+          scenarios::ScenarioLoader::load_file(std::string(CROPLINE_SCENARIOS_DIR) + file).line);
+    } catch (const SchedulingError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("/examples/three_station_line.toml"),
+            "station 'cut' is not a crop cell: the scheduler computes the cycles of "
+            "kale_harvester, broccoli_picker and seedling_transplanter cells");
+}
+
+TEST(ScheduleBuilder, RefusesABeltThatWouldFill) {
+  scenarios::Scenario s = reference("kale_pipeline.toml");
+  auto& spec = cell_of<models::KaleHarvester::Spec>(s);
+  spec.grippers = 8;
+  for (auto& c : s.line.components) {
+    if (auto* belt = std::get_if<models::Conveyor::Spec>(&c)) belt->length_m = 0.5;  // 5 kale
+  }
+  try {
+    (void)ScheduleBuilder::build(s.line);
+    FAIL() << "a full belt went unnoticed";
+  } catch (const SchedulingError& e) {
+    EXPECT_STREQ(e.what(),
+                 "belt 'belt' would hold 6 items at 6.222 s but has room for 5: the scheduler "
+                 "does not model a full belt; make it longer or faster");
+  }
+}
+
+}  // namespace
+}  // namespace cropline::scheduling
