@@ -30,6 +30,7 @@
 #include "scheduling/ScheduleBuilder.hpp"
 #include "scheduling/SchedulingError.hpp"
 
+#include "scenarios/Optimizer.hpp"
 #include "scenarios/Quantity.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
@@ -139,6 +140,28 @@ int cmd_schedule(const ScheduleOptions& o) {
     fmt::print("{}\n", nlohmann::json{{"scenario", s.name}, {"cells", json}}.dump(2));
   } else {
     fmt::print("{}", text);
+  }
+  return 0;
+}
+
+struct OptimizeOptions {
+  scenarios::Optimizer::Spec spec;
+  std::vector<std::string> vary, constraints;
+  bool json = false;
+};
+
+int cmd_optimize(OptimizeOptions o) {
+  for (const std::string& v : o.vary) {
+    o.spec.variables.push_back(scenarios::Optimizer::parse_variable(v));
+  }
+  for (const std::string& c : o.constraints) {
+    o.spec.constraints.push_back(scenarios::Optimizer::parse_constraint(c));
+  }
+  const scenarios::Optimizer::Result r = scenarios::Optimizer::run(o.spec);
+  if (o.json) {
+    fmt::print("{}\n", scenarios::Optimizer::json(r).dump(2));
+  } else {
+    fmt::print("{}", scenarios::Optimizer::text(r));
   }
   return 0;
 }
@@ -257,6 +280,38 @@ int main(int argc, char** argv) {
   c_schedule->add_flag("--json", schedule.json, "print the schedules as one JSON object");
   c_schedule->add_option("--gantt", schedule.gantt, "write the periodic Gantt chart to this SVG");
 
+  OptimizeOptions optimize;
+  CLI::App* c_optimize = app.add_subcommand(
+      "optimize",
+      "Choose decision variables that maximise good items per hour under constraints, by "
+      "simulation with common random numbers");
+  c_optimize->add_option("scenario", optimize.spec.scenario_path, "scenario file (TOML)")
+      ->required();
+  c_optimize
+      ->add_option(
+          "--vary", optimize.vary,
+          "PATH=VALUES: a decision variable and its candidate values, as in a sweep: "
+          "component.harvester.grippers=1,2,4,8 or "
+          "'component.workcell.frequency={from=\"10 /min\",to=\"25 /min\",step=\"5 /min\"}'")
+      ->required();
+  c_optimize->add_option("--constraint", optimize.constraints,
+                         "KPI>=X or KPI<=X, e.g. success_rate>=0.95 (the first is the quality "
+                         "axis of the trade-off curve)");
+  c_optimize->add_option("--objective", optimize.spec.objective, "KPI to maximise")
+      ->capture_default_str();
+  c_optimize
+      ->add_option("--screening", optimize.spec.screening_replications,
+                   "replications of every candidate")
+      ->capture_default_str();
+  c_optimize
+      ->add_option("--replications", optimize.spec.final_replications,
+                   "replications of the candidates confirmed")
+      ->capture_default_str();
+  c_optimize->add_option("--keep", optimize.spec.keep, "how many candidates to confirm")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  c_optimize->add_flag("--json", optimize.json, "print the result as one JSON object");
+
   BatchOptions batch;
   CLI::App* c_batch = app.add_subcommand(
       "batch", "Run every point of a sweep into a SQLite results store (resumes if stopped)");
@@ -307,6 +362,7 @@ int main(int argc, char** argv) {
     if (c_run->parsed()) return cmd_run(run);
     if (c_analyze->parsed()) return cmd_analyze(analyze);
     if (c_schedule->parsed()) return cmd_schedule(schedule);
+    if (c_optimize->parsed()) return cmd_optimize(optimize);
     if (c_batch->parsed()) return cmd_batch(batch, argc, argv);
     if (c_report->parsed()) {
       const std::string html = reports::Report::html(report_db, report_batch);

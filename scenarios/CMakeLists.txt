@@ -5,6 +5,7 @@ add_library(cropline_scenarios
   RunSummary.cpp
   ScenarioRunner.cpp
   Suggestion.cpp
+  Optimizer.cpp
   Sweep.cpp
   TableReader.cpp
 )

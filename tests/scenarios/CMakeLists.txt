@@ -1,6 +1,7 @@
 add_executable(scenarios_tests
   QuantityTest.cpp
   ScenarioLoaderTest.cpp
+  OptimizerTest.cpp
   ScenarioRunnerTest.cpp
   SuggestionTest.cpp
   SweepTest.cpp

@@ -1,0 +1,230 @@
+#include "scenarios/Optimizer.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "scenarios/ScenarioLoader.hpp"
+#include "scenarios/ScenarioRunner.hpp"
+
+namespace cropline::scenarios {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Replications 0..n-1 of a candidate: every KPI's values, one per replication.
+std::map<std::string, std::vector<double>> replicate(const Scenario& s, std::uint64_t n) {
+  std::map<std::string, std::vector<double>> out;
+  for (std::uint64_t r = 0; r < n; ++r) {
+    const models::LineResult result = ScenarioRunner::run_replication(s, r);
+    for (const auto& [name, v] : ScenarioRunner::kpi_values(s, result)) out[name].push_back(v);
+  }
+  return out;
+}
+
+bool meets(const Optimizer::Constraint& c, double v) {
+  return c.at_least ? v >= c.bound : v <= c.bound;
+}
+
+std::string values_of(const Optimizer::Candidate& c) {
+  std::string out;
+  for (const auto& [path, v] : c.values)
+    out += fmt::format("{}{}={}", out.empty() ? "" : " ", path, v);
+  return out;
+}
+
+}  // namespace
+
+Optimizer::Constraint Optimizer::parse_constraint(const std::string& text) {
+  for (const auto& [op, at_least] : {std::pair{">=", true}, std::pair{"<=", false}}) {
+    const auto at = text.find(op);
+    if (at == std::string::npos || at == 0) continue;
+    try {
+      std::size_t used = 0;
+      const std::string number = text.substr(at + 2);
+      const double bound = std::stod(number, &used);
+      if (used == number.size()) return {text.substr(0, at), at_least, bound};
+    } catch (const std::exception&) {
+    }
+  }
+  throw std::invalid_argument(fmt::format(
+      "--constraint takes KPI>=NUMBER or KPI<=NUMBER, such as success_rate>=0.95; got '{}'", text));
+}
+
+Optimizer::Variable Optimizer::parse_variable(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size()) {
+    throw std::invalid_argument(fmt::format(
+        "--vary takes PATH=VALUES, such as component.harvester.grippers=1,2,4,8; got '{}'", text));
+  }
+  return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+Optimizer::Result Optimizer::run(const Spec& spec) {
+  if (spec.variables.empty()) {
+    throw std::invalid_argument("optimize needs at least one decision variable (--vary)");
+  }
+  if (spec.screening_replications < 2 || spec.final_replications < spec.screening_replications) {
+    throw std::invalid_argument(
+        "optimize needs at least 2 screening replications and no fewer confirming ones");
+  }
+  // The candidates are a sweep of the scenario over the variables, written out and loaded as
+  // one, so that paths, values and every point are checked like a sweep's.
+  const Scenario base = ScenarioLoader::load_file(spec.scenario_path);
+  std::string text = fmt::format(
+      "[sweep]\nname = \"optimize\"\nseed = {}\nreplications = {}\n\n[[study]]\nname = "
+      "\"candidates\"\nbase = {}\n",
+      base.run.seed, spec.screening_replications,
+      nlohmann::json(fs::path(spec.scenario_path).filename().string()).dump());
+  for (const Variable& v : spec.variables) {
+    text += fmt::format("[[study.parameter]]\npath = {}\n", nlohmann::json(v.path).dump());
+    text += v.values.front() == '{' ? fmt::format("range = {}\n", v.values)
+                                    : fmt::format("values = [{}]\n", v.values);
+  }
+  const std::string dir = fs::path(spec.scenario_path).parent_path().string();
+  const Sweep sweep = Sweep::load_string(text, "--vary", dir.empty() ? "." : dir);
+
+  Result out;
+  out.objective = spec.objective;
+  out.constraints = spec.constraints;
+  if (!spec.constraints.empty()) out.quality = spec.constraints.front().kpi;
+  auto evaluate = [&](const SweepPoint& p, Candidate& c, std::uint64_t n) {
+    c.replications = n;
+    c.kpis.clear();
+    for (const auto& [name, v] : replicate(p.scenario, n)) {
+      c.kpis[name] = engine::ConfidenceInterval::student_t(v);
+    }
+    for (const std::string& k : [&] {
+           std::vector<std::string> names{spec.objective};
+           for (const Constraint& con : spec.constraints) names.push_back(con.kpi);
+           return names;
+         }()) {
+      if (!c.kpis.contains(k)) {
+        throw std::invalid_argument(
+            fmt::format("the scenario reports no KPI '{}'; it has {}", k, [&] {
+              std::string all;
+              for (const auto& [name, ci] : c.kpis) all += (all.empty() ? "" : ", ") + name;
+              return all;
+            }()));
+      }
+    }
+    c.feasible =
+        std::all_of(spec.constraints.begin(), spec.constraints.end(),
+                    [&](const Constraint& con) { return meets(con, c.kpis[con.kpi].mean); });
+  };
+  for (const SweepPoint& p : sweep.points) {
+    Candidate c;
+    c.values = p.values;
+    evaluate(p, c, spec.screening_replications);
+    out.candidates.push_back(std::move(c));
+  }
+  // Confirm the most promising feasible candidates with more replications.
+  std::vector<std::size_t> order(out.candidates.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto objective = [&](std::size_t i) { return out.candidates[i].kpis.at(spec.objective).mean; };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return objective(a) > objective(b); });
+  std::vector<std::size_t> confirmed;
+  for (const std::size_t i : order) {
+    if (confirmed.size() == spec.keep) break;
+    if (!out.candidates[i].feasible) continue;
+    evaluate(sweep.points[i], out.candidates[i], spec.final_replications);
+    out.candidates[i].confirmed = true;
+    confirmed.push_back(i);
+  }
+  std::stable_sort(confirmed.begin(), confirmed.end(),
+                   [&](std::size_t a, std::size_t b) { return objective(a) > objective(b); });
+  std::erase_if(confirmed, [&](std::size_t i) { return !out.candidates[i].feasible; });
+  if (!confirmed.empty()) out.best = confirmed[0];
+  if (confirmed.size() > 1) {
+    out.runner_up = confirmed[1];
+    // Paired differences: replication r of both candidates used the same random numbers.
+    const auto a = replicate(sweep.points[confirmed[0]].scenario, spec.final_replications);
+    const auto b = replicate(sweep.points[confirmed[1]].scenario, spec.final_replications);
+    std::vector<double> d;
+    for (std::size_t r = 0; r < spec.final_replications; ++r) {
+      d.push_back(a.at(spec.objective)[r] - b.at(spec.objective)[r]);
+    }
+    out.best_minus_runner_up = engine::ConfidenceInterval::student_t(d);
+  }
+  // The trade-off curve: candidates no other beats in both the objective and the quality.
+  if (!out.quality.empty()) {
+    const bool up = spec.constraints.front().at_least;
+    for (Candidate& c : out.candidates) {
+      const double o = c.kpis.at(out.objective).mean, q = c.kpis.at(out.quality).mean;
+      c.pareto =
+          std::none_of(out.candidates.begin(), out.candidates.end(), [&](const Candidate& d) {
+            const double od = d.kpis.at(out.objective).mean, qd = d.kpis.at(out.quality).mean;
+            const bool q_better = up ? qd > q : qd < q, q_as_good = up ? qd >= q : qd <= q;
+            return (od > o && q_as_good) || (od >= o && q_better);
+          });
+    }
+  }
+  return out;
+}
+
+std::string Optimizer::text(const Result& r) {
+  std::string out;
+  if (r.best) {
+    const Candidate& b = r.candidates[*r.best];
+    const auto& ci = b.kpis.at(r.objective);
+    out += fmt::format("best: {}\n  {} {:.4g} +- {:.3g} (95 %, {} replications)\n", values_of(b),
+                       r.objective, ci.mean, ci.half_width, b.replications);
+    for (const Constraint& c : r.constraints) {
+      const auto& k = b.kpis.at(c.kpi);
+      out += fmt::format("  {} {:.4g} +- {:.3g} (needs {} {:g})\n", c.kpi, k.mean, k.half_width,
+                         c.at_least ? ">=" : "<=", c.bound);
+    }
+    if (r.best_minus_runner_up) {
+      out += fmt::format("  ahead of {} by {:.4g} +- {:.3g} {} (paired, common random numbers)\n",
+                         values_of(r.candidates[*r.runner_up]), r.best_minus_runner_up->mean,
+                         r.best_minus_runner_up->half_width, r.objective);
+    }
+  } else {
+    out += "no candidate meets the constraints\n";
+  }
+  out += fmt::format("\ncandidates ({} = objective{}):\n", r.objective,
+                     r.quality.empty() ? "" : fmt::format(", {} = quality", r.quality));
+  out += fmt::format("  {:>12} {:>10} {:>12} {:>10}  {:<14} {}\n", r.objective, "+-",
+                     r.quality.empty() ? "-" : r.quality, "+-", "status", "values");
+  for (const Candidate& c : r.candidates) {
+    const auto& o = c.kpis.at(r.objective);
+    const double q = r.quality.empty() ? 0 : c.kpis.at(r.quality).mean;
+    const double qh = r.quality.empty() ? 0 : c.kpis.at(r.quality).half_width;
+    std::string status = c.feasible ? "ok" : "violates";
+    if (c.pareto) status += " front";
+    out += fmt::format("  {:>12.4g} {:>10.3g} {:>12.4g} {:>10.3g}  {:<14} {}{}\n", o.mean,
+                       o.half_width, q, qh, status, values_of(c),
+                       c.confirmed ? fmt::format("  ({} replications)", c.replications) : "");
+  }
+  return out;
+}
+
+nlohmann::json Optimizer::json(const Result& r) {
+  nlohmann::json cs = nlohmann::json::array();
+  for (const Candidate& c : r.candidates) {
+    nlohmann::json kpis = nlohmann::json::object();
+    for (const auto& [name, ci] : c.kpis) {
+      kpis[name] = {{"mean", ci.mean}, {"half_width", ci.half_width}};
+    }
+    cs.push_back({{"values", c.values},
+                  {"replications", c.replications},
+                  {"feasible", c.feasible},
+                  {"confirmed", c.confirmed},
+                  {"pareto", c.pareto},
+                  {"kpis", kpis}});
+  }
+  nlohmann::json out = {{"objective", r.objective}, {"quality", r.quality}, {"candidates", cs}};
+  out["best"] = r.best ? nlohmann::json(*r.best) : nlohmann::json();
+  out["runner_up"] = r.runner_up ? nlohmann::json(*r.runner_up) : nlohmann::json();
+  if (r.best_minus_runner_up) {
+    out["best_minus_runner_up"] = {{"mean", r.best_minus_runner_up->mean},
+                                   {"half_width", r.best_minus_runner_up->half_width}};
+  }
+  return out;
+}
+
+}  // namespace cropline::scenarios

@@ -1,0 +1,70 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "engine/ConfidenceInterval.hpp"
+#include "scenarios/Sweep.hpp"
+
+namespace cropline::scenarios {
+
+// What-if optimisation by simulation: the decision variables' values are expanded like a
+// sweep's parameters into candidates, every candidate runs with the same seed (common random
+// numbers), and the objective (good items per hour by default) is maximised under
+// constraints on other KPIs, in two stages:
+// - screening: every candidate with a few replications;
+// - confirmation: the best `keep` candidates that meet the constraints with many more, and the
+//   winner compared with the runner-up replication by replication (a paired interval, narrow
+//   because both saw the same random numbers).
+class Optimizer {
+ public:
+  struct Constraint {
+    std::string kpi;
+    bool at_least = true;  // kpi >= bound, else kpi <= bound
+    double bound = 0;
+  };
+  struct Variable {
+    std::string path;    // dotted path, as in a sweep: component.harvester.grippers
+    std::string values;  // TOML array contents "1, 2, 4" or a range table "{ from = ... }"
+  };
+  struct Spec {
+    std::string scenario_path;
+    std::vector<Variable> variables;
+    std::vector<Constraint> constraints;
+    std::string objective = "good_per_h";
+    std::uint64_t screening_replications = 5;
+    std::uint64_t final_replications = 20;
+    std::size_t keep = 3;
+  };
+  struct Candidate {
+    std::map<std::string, std::string> values;  // path -> value as written
+    std::uint64_t replications = 0;
+    std::map<std::string, engine::ConfidenceInterval> kpis;
+    bool feasible = false;
+    bool confirmed = false;  // ran the confirmation stage
+    bool pareto = false;     // no other candidate is better in the objective and the quality
+  };
+  struct Result {
+    std::string objective, quality;  // quality: the first constraint's KPI, if any
+    std::vector<Constraint> constraints;
+    std::vector<Candidate> candidates;
+    std::optional<std::size_t> best, runner_up;
+    std::optional<engine::ConfidenceInterval> best_minus_runner_up;
+  };
+
+  // Parses "KPI>=X" or "KPI<=X"; throws std::invalid_argument otherwise.
+  static Constraint parse_constraint(const std::string& text);
+  // Parses "PATH=VALUES"; throws std::invalid_argument otherwise.
+  static Variable parse_variable(const std::string& text);
+
+  static Result run(const Spec& spec);
+  static std::string text(const Result& r);
+  static nlohmann::json json(const Result& r);
+};
+
+}  // namespace cropline::scenarios

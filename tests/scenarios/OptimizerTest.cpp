@@ -1,0 +1,82 @@
+// The what-if optimiser: candidates, constraints, confirmation and the paired comparison.
+
+#include <gtest/gtest.h>
+
+#include "scenarios/Optimizer.hpp"
+
+namespace cropline::scenarios {
+namespace {
+
+std::string scenario(const char* file) {
+  return std::string(CROPLINE_SCENARIOS_DIR) + "/" + file;
+}
+
+TEST(Optimizer, ParsesVariablesAndConstraints) {
+  const auto c = Optimizer::parse_constraint("success_rate>=0.95");
+  EXPECT_EQ(c.kpi, "success_rate");
+  EXPECT_TRUE(c.at_least);
+  EXPECT_DOUBLE_EQ(c.bound, 0.95);
+  EXPECT_FALSE(Optimizer::parse_constraint("wip<=3").at_least);
+  const auto v = Optimizer::parse_variable("component.harvester.grippers=1,2");
+  EXPECT_EQ(v.path, "component.harvester.grippers");
+  EXPECT_EQ(v.values, "1,2");
+  try {
+    (void)Optimizer::parse_constraint("success_rate>0.95");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "--constraint takes KPI>=NUMBER or KPI<=NUMBER, such as success_rate>=0.95; got "
+                 "'success_rate>0.95'");
+  }
+  EXPECT_THROW((void)Optimizer::parse_variable("grippers"), std::invalid_argument);
+}
+
+TEST(Optimizer, MoreGrippersWinAndCommonRandomNumbersSharpenTheComparison) {
+  Optimizer::Spec spec;
+  spec.scenario_path = scenario("kale_pipeline.toml");
+  spec.variables = {{"component.harvester.grippers", "1, 2, 4"}};
+  spec.constraints = {{"success_rate", true, 0.9}};
+  spec.screening_replications = 4;
+  spec.final_replications = 10;
+  spec.keep = 2;
+  const Optimizer::Result r = Optimizer::run(spec);
+  ASSERT_EQ(r.candidates.size(), 3u);
+  ASSERT_TRUE(r.best && r.runner_up);
+  EXPECT_EQ(r.candidates[*r.best].values.at("component.harvester.grippers"), "4");
+  EXPECT_EQ(r.candidates[*r.runner_up].values.at("component.harvester.grippers"), "2");
+  EXPECT_EQ(r.candidates[*r.best].replications, 10u);
+  EXPECT_EQ(r.candidates[0].replications, 4u);  // K = 1 was screened out
+  EXPECT_FALSE(r.candidates[0].confirmed);
+  // With the same random numbers the difference is known far better than either mean: the
+  // paired interval is narrower than the two intervals' half-widths added.
+  const auto& best = r.candidates[*r.best].kpis.at("good_per_h");
+  const auto& second = r.candidates[*r.runner_up].kpis.at("good_per_h");
+  ASSERT_TRUE(r.best_minus_runner_up);
+  EXPECT_NEAR(r.best_minus_runner_up->mean, best.mean - second.mean, 1e-9);
+  EXPECT_GT(r.best_minus_runner_up->lower(), 0.0);
+  EXPECT_LT(r.best_minus_runner_up->half_width, best.half_width + second.half_width);
+}
+
+TEST(Optimizer, ConstraintsDecide) {
+  Optimizer::Spec spec;
+  spec.scenario_path = scenario("seedling_transplanter.toml");
+  spec.variables = {{"component.workcell.frequency", "\"15 /min\", \"20 /min\", \"25 /min\""}};
+  spec.constraints = {{"quality.integrity_pct", true, 90}, {"success_rate", true, 0.95}};
+  spec.screening_replications = 4;
+  spec.final_replications = 8;
+  const Optimizer::Result r = Optimizer::run(spec);
+  // Faster planting gives more seedlings an hour but breaks more root lumps: only 15 /min
+  // keeps 95 % of the transplants good (Table 6 scaled by integrity).
+  ASSERT_TRUE(r.best);
+  EXPECT_EQ(r.candidates[*r.best].values.at("component.workcell.frequency"), "15 /min");
+  EXPECT_FALSE(r.runner_up);
+  EXPECT_FALSE(r.candidates[2].feasible);
+  EXPECT_GT(r.candidates[2].kpis.at("good_per_h").mean, r.candidates[0].kpis.at("good_per_h").mean);
+  // The trade-off curve: each frequency is on it (more throughput, less integrity).
+  for (const auto& c : r.candidates) EXPECT_TRUE(c.pareto);
+  const std::string text = Optimizer::text(r);
+  EXPECT_EQ(text.rfind("best: component.workcell.frequency=15 /min\n", 0), 0u);
+}
+
+}  // namespace
+}  // namespace cropline::scenarios
