@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "scheduling/ScheduleBuilder.hpp"
+#include "scheduling/SchedulingError.hpp"
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Statement.h>
 #include <fmt/format.h>
@@ -474,6 +476,41 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
   }
   table += "</tbody></table>\n";
 
+  // The ideal cycle of each point's cells (event graph, every attempt succeeding) beside what
+  // the simulation made of it: the gap is what failures, retries and blocking cost.
+  std::string ideal =
+      "<table><thead><tr><th>study</th><th>point</th><th>ideal per h</th><th>bottleneck</th>"
+      "<th>attempts per h</th><th>good per h</th><th>lost to retries and waits</th>"
+      "<th>lost to failures</th></tr></thead><tbody>\n";
+  std::size_t ideal_rows = 0;
+  for (const Point& p : points) {
+    if (!p.kpis.contains("good_per_h") || !p.kpis.contains("attempts_per_h")) continue;
+    std::vector<scheduling::CellSchedule> cells;
+    try {
+      cells = scheduling::ScheduleBuilder::build(
+          scenarios::ScenarioLoader::load_string(p.text, p.study).line);
+    } catch (const scheduling::SchedulingError&) {
+      continue;  // no fixed cycle to compare with
+    }
+    double per_h = 0;
+    std::string who;
+    for (const auto& c : cells) {
+      per_h += c.items_per_hour();
+      for (const std::string& r : c.bottleneck()) who += (who.empty() ? "" : ", ") + r;
+    }
+    const double attempts = p.kpis.at("attempts_per_h")["mean"].get<double>();
+    const double good = p.kpis.at("good_per_h")["mean"].get<double>();
+    std::set<std::string> params(varying[p.study].begin(), varying[p.study].end());
+    ideal += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td>{:.1f}</td><td>{}</td><td>{:.1f}</td><td>{:.1f} &plusmn; "
+        "{:.1f}</td><td>{:.1f} ({:.1f} %)</td><td>{:.1f} ({:.1f} %)</td></tr>\n",
+        escape(p.study), escape(label_of(p, params)), per_h, escape(who), attempts, good,
+        p.kpis.at("good_per_h")["hw"].get<double>(), per_h - attempts,
+        100 * (per_h - attempts) / per_h, attempts - good, 100 * (attempts - good) / per_h);
+    ++ideal_rows;
+  }
+  ideal += "</tbody></table>\n";
+
   std::string out;
   out += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n";
   out += fmt::format("<title>cropline report: {}</title>\n", escape(batch_name));
@@ -496,6 +533,14 @@ td:first-child, td:nth-child(2), th:first-child, th:nth-child(2) { text-align: l
   out += "<details><summary>The sweep</summary><pre>" + escape(sweep_text) + "</pre></details>\n";
   out += "<div id=\"errors\"></div>\n";
   out += "<h2>KPIs per point (mean &plusmn; 95 % half-width)</h2>\n" + table;
+  if (ideal_rows > 0) {
+    out +=
+        "<h2>The ideal cycle against the simulation</h2>\n<p>Ideal: the cells' event graphs "
+        "with every attempt succeeding (<code>cropline schedule</code>). Time lost to retries "
+        "and waits is the ideal rate less the attempts made; failures are attempts that gave "
+        "no good item. Shares are of the ideal rate.</p>\n" +
+        ideal;
+  }
   out += sections;
   out += "<script>" + std::string(ReportAssets::vega()) + "</script>\n";
   out += "<script>" + std::string(ReportAssets::vega_lite()) + "</script>\n";
