@@ -3,3 +3,6 @@ target_link_libraries(engine_bench PRIVATE cropline::engine benchmark::benchmark
 add_executable(batch_bench BatchBench.cpp)
 target_link_libraries(batch_bench PRIVATE cropline::reports benchmark::benchmark cropline_warnings)
 target_compile_definitions(batch_bench PRIVATE CROPLINE_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
+add_executable(schedule_bench ScheduleBench.cpp)
+target_link_libraries(schedule_bench PRIVATE cropline::scheduling benchmark::benchmark
+                      cropline_warnings)
