@@ -81,8 +81,8 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
       nlohmann::json(fs::path(spec.scenario_path).filename().string()).dump());
   for (const Variable& v : spec.variables) {
     text += fmt::format("[[study.parameter]]\npath = {}\n", nlohmann::json(v.path).dump());
-    text += v.values.front() == '{' ? fmt::format("range = {}\n", v.values)
-                                    : fmt::format("values = [{}]\n", v.values);
+    text += !v.values.empty() && v.values.front() == '{' ? fmt::format("range = {}\n", v.values)
+                                                         : fmt::format("values = [{}]\n", v.values);
   }
   const std::string dir = fs::path(spec.scenario_path).parent_path().string();
   const Sweep sweep = Sweep::load_string(text, "--vary", dir.empty() ? "." : dir);
