@@ -13,9 +13,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "bench/AllocationCounter.hpp"
 #include <benchmark/benchmark.h>
 
+#include "bench/AllocationCounter.hpp"
 #include "engine/Resource.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/Store.hpp"

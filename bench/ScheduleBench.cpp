@@ -2,9 +2,10 @@
 // cycle ratio, the earliest firing to its periodic regime, the periodic schedule), and the
 // 2-opt picking order.
 
+#include <benchmark/benchmark.h>
+
 #include "scheduling/CellSchedule.hpp"
 #include "scheduling/ScheduleBuilder.hpp"
-#include <benchmark/benchmark.h>
 
 namespace {
 

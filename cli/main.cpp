@@ -25,17 +25,16 @@
 #ifdef CROPLINE_WITH_MPI
 #include "scenarios/MpiBatch.hpp"
 #endif
-#include "scheduling/GanttSvg.hpp"
-#include "scheduling/PickingOrders.hpp"
-#include "scheduling/ScheduleBuilder.hpp"
-#include "scheduling/SchedulingError.hpp"
-
 #include "scenarios/Optimizer.hpp"
 #include "scenarios/Quantity.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 #include "scenarios/Sweep.hpp"
+#include "scheduling/GanttSvg.hpp"
+#include "scheduling/PickingOrders.hpp"
+#include "scheduling/ScheduleBuilder.hpp"
+#include "scheduling/SchedulingError.hpp"
 
 namespace {
 

@@ -6,8 +6,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include "scheduling/ScheduleBuilder.hpp"
-#include "scheduling/SchedulingError.hpp"
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Statement.h>
 #include <fmt/format.h>
@@ -18,6 +16,8 @@
 #include "reports/ReportAssets.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
+#include "scheduling/ScheduleBuilder.hpp"
+#include "scheduling/SchedulingError.hpp"
 
 namespace cropline::reports {
 namespace {

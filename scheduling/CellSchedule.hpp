@@ -4,8 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "scheduling/EventGraph.hpp"
 #include <nlohmann/json_fwd.hpp>
+
+#include "scheduling/EventGraph.hpp"
 
 namespace cropline::scheduling {
 

@@ -4,11 +4,12 @@
 #include <cmath>
 #include <limits>
 
-#include "scheduling/SchedulingError.hpp"
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/howard_cycle_ratio.hpp>
 #include <boost/graph/topological_sort.hpp>
 #include <fmt/format.h>
+
+#include "scheduling/SchedulingError.hpp"
 
 namespace cropline::scheduling {
 namespace {

@@ -1,9 +1,10 @@
 #include "scheduling/PickingOrders.hpp"
 
-#include "scheduling/CellSchedule.hpp"
-#include "scheduling/ScheduleBuilder.hpp"
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+
+#include "scheduling/CellSchedule.hpp"
+#include "scheduling/ScheduleBuilder.hpp"
 
 namespace cropline::scheduling {
 

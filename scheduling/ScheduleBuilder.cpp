@@ -2,11 +2,11 @@
 
 #include <algorithm>
 
-#include "scheduling/SchedulingError.hpp"
 #include <fmt/format.h>
 
 #include "engine/Time.hpp"
 #include "models/line/LineGraph.hpp"
+#include "scheduling/SchedulingError.hpp"
 
 namespace cropline::scheduling {
 namespace {

@@ -4,10 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "models/line/LineSpec.hpp"
 #include "scheduling/CellSchedule.hpp"
 #include "scheduling/EventGraph.hpp"
-
-#include "models/line/LineSpec.hpp"
 
 namespace cropline::scheduling {
 

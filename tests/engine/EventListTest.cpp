@@ -3,11 +3,11 @@
 #include <random>
 #include <vector>
 
-#include "tests/engine/SortedVectorList.hpp"
 #include <gtest/gtest.h>
 
 #include "engine/DaryHeap.hpp"
 #include "engine/EventList.hpp"
+#include "tests/engine/SortedVectorList.hpp"
 
 namespace cropline::engine {
 namespace {

@@ -3,10 +3,10 @@
 #include <string>
 #include <vector>
 
-#include "tests/engine/SortedVectorList.hpp"
 #include <gtest/gtest.h>
 
 #include "engine/Simulation.hpp"
+#include "tests/engine/SortedVectorList.hpp"
 
 namespace cropline::engine {
 namespace {

@@ -1,9 +1,10 @@
 // What a cell's schedule says, as text and JSON, for the broccoli picker of Table 4.
 
-#include "scheduling/CellSchedule.hpp"
-#include "scheduling/ScheduleBuilder.hpp"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "scheduling/CellSchedule.hpp"
+#include "scheduling/ScheduleBuilder.hpp"
 
 namespace cropline::scheduling {
 namespace {

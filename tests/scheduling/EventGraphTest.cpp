@@ -1,8 +1,9 @@
 // The timed event graph against hand-computed cycle ratios, firings and schedules.
 
+#include <gtest/gtest.h>
+
 #include "scheduling/EventGraph.hpp"
 #include "scheduling/SchedulingError.hpp"
-#include <gtest/gtest.h>
 
 namespace cropline::scheduling {
 namespace {

@@ -1,8 +1,9 @@
 // The Gantt chart: one bar per operation with a duration, critical ones in their colour.
 
+#include <gtest/gtest.h>
+
 #include "scheduling/GanttSvg.hpp"
 #include "scheduling/ScheduleBuilder.hpp"
-#include <gtest/gtest.h>
 
 namespace cropline::scheduling {
 namespace {

@@ -4,13 +4,13 @@
 
 #include <map>
 
-#include "scheduling/ScheduleBuilder.hpp"
-#include "scheduling/SchedulingError.hpp"
 #include <gtest/gtest.h>
 
 #include "engine/Trace.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
+#include "scheduling/ScheduleBuilder.hpp"
+#include "scheduling/SchedulingError.hpp"
 
 namespace cropline::scheduling {
 namespace {

@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "tests/models/cells/CellTestSupport.hpp"
 #include <gtest/gtest.h>
 
 #include "engine/Tally.hpp"
 #include "models/calibration/BinomialInterval.hpp"
 #include "models/cells/BroccoliPicker.hpp"
+#include "tests/models/cells/CellTestSupport.hpp"
 
 namespace cropline::models {
 namespace {

@@ -2,12 +2,12 @@
 
 #include <cmath>
 
-#include "tests/models/cells/CellTestSupport.hpp"
 #include <gtest/gtest.h>
 
 #include "engine/ConfidenceInterval.hpp"
 #include "models/calibration/BinomialInterval.hpp"
 #include "models/cells/KaleHarvester.hpp"
+#include "tests/models/cells/CellTestSupport.hpp"
 
 namespace cropline::models {
 namespace {

@@ -2,11 +2,11 @@
 
 #include <cmath>
 
-#include "tests/models/cells/CellTestSupport.hpp"
 #include <gtest/gtest.h>
 
 #include "models/calibration/BinomialInterval.hpp"
 #include "models/cells/SeedlingTransplanter.hpp"
+#include "tests/models/cells/CellTestSupport.hpp"
 
 namespace cropline::models {
 namespace {
