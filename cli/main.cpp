@@ -19,6 +19,7 @@
 #include "models/analysis/MarkovLine.hpp"
 #include "models/calibration/CalibrationReport.hpp"
 #include "reports/Export.hpp"
+#include "reports/GanttSvg.hpp"
 #include "reports/Report.hpp"
 #include "reports/ResultStore.hpp"
 #include "scenarios/BatchRunner.hpp"
@@ -31,7 +32,6 @@
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 #include "scenarios/Sweep.hpp"
-#include "scheduling/GanttSvg.hpp"
 #include "scheduling/PickingOrders.hpp"
 #include "scheduling/ScheduleBuilder.hpp"
 #include "scheduling/SchedulingError.hpp"
@@ -118,7 +118,7 @@ int cmd_schedule(const ScheduleOptions& o) {
   const std::vector<scheduling::CellSchedule> cells = scheduling::ScheduleBuilder::build(s.line);
   if (o.gantt) {
     std::ofstream out(*o.gantt, std::ios::binary);
-    out << scheduling::GanttSvg::render(cells);
+    out << reports::GanttSvg::render(cells);
     if (!out) throw std::runtime_error("cannot write the Gantt chart to " + *o.gantt);
   }
   nlohmann::json json = nlohmann::json::array();

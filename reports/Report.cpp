@@ -13,6 +13,7 @@
 
 #include "engine/Trace.hpp"
 #include "models/calibration/CalibrationReport.hpp"
+#include "reports/Markup.hpp"
 #include "reports/ReportAssets.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
@@ -23,29 +24,6 @@ namespace cropline::reports {
 namespace {
 
 using nlohmann::json;
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 // JSON inside <script>: no "</" may close the element early.
 std::string script_json(const json& j) {
@@ -455,7 +433,8 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
   for (const Point& p : points) {
     std::set<std::string> params(varying[p.study].begin(), varying[p.study].end());
     table += fmt::format(
-        "<tr><td>{}</td><td>{}</td><td>{}</td>", escape(p.study), escape(label_of(p, params)),
+        "<tr><td>{}</td><td>{}</td><td>{}</td>", escape_markup(p.study),
+        escape_markup(label_of(p, params)),
         p.kpis.contains("throughput_per_h") ? p.kpis.at("throughput_per_h")["n"].get<int>() : 0);
     for (const auto& c : columns) {
       // Where a cell counts attempts, its good items are the throughput: show them once.
@@ -493,10 +472,10 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
       continue;  // no fixed cycle to compare with
     }
     double per_h = 0;
-    std::string who;
+    std::vector<std::string> who;
     for (const auto& c : cells) {
       per_h += c.items_per_hour();
-      for (const std::string& r : c.bottleneck()) who += (who.empty() ? "" : ", ") + r;
+      for (const std::string& r : c.bottleneck()) who.push_back(r);
     }
     const double attempts = p.kpis.at("attempts_per_h")["mean"].get<double>();
     const double good = p.kpis.at("good_per_h")["mean"].get<double>();
@@ -504,7 +483,8 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
     ideal += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{:.1f}</td><td>{}</td><td>{:.1f}</td><td>{:.1f} &plusmn; "
         "{:.1f}</td><td>{:.1f} ({:.1f} %)</td><td>{:.1f} ({:.1f} %)</td></tr>\n",
-        escape(p.study), escape(label_of(p, params)), per_h, escape(who), attempts, good,
+        escape_markup(p.study), escape_markup(label_of(p, params)), per_h,
+        escape_markup(fmt::format("{}", fmt::join(who, ", "))), attempts, good,
         p.kpis.at("good_per_h")["hw"].get<double>(), per_h - attempts,
         100 * (per_h - attempts) / per_h, attempts - good, 100 * (attempts - good) / per_h);
     ++ideal_rows;
@@ -513,7 +493,7 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
 
   std::string out;
   out += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n";
-  out += fmt::format("<title>cropline report: {}</title>\n", escape(batch_name));
+  out += fmt::format("<title>cropline report: {}</title>\n", escape_markup(batch_name));
   out += R"css(<style>
 body { font-family: system-ui, sans-serif; margin: 2em auto; max-width: 1200px; color: #222; }
 h1 { font-size: 1.6em; } h2 { font-size: 1.2em; margin-top: 2em; border-bottom: 1px solid #ccc; }
@@ -524,21 +504,23 @@ td:first-child, td:nth-child(2), th:first-child, th:nth-child(2) { text-align: l
 </style>
 )css";
   out += "</head><body>\n";
-  out += fmt::format("<h1>cropline report: {}</h1>\n", escape(batch_name));
+  out += fmt::format("<h1>cropline report: {}</h1>\n", escape_markup(batch_name));
   out += fmt::format(
       "<p>Batch {} of <code>{}</code>: {} points, {} replications each, master seed {}. "
       "Started {}, finished {}. cropline {}; charts by {}.</p>\n",
-      *batch_id, escape(db_path), points.size(), reps, seed, escape(started), escape(finished),
-      escape(version), ReportAssets::versions());
-  out += "<details><summary>The sweep</summary><pre>" + escape(sweep_text) + "</pre></details>\n";
+      *batch_id, escape_markup(db_path), points.size(), reps, seed, escape_markup(started),
+      escape_markup(finished), escape_markup(version), ReportAssets::versions());
+  out += "<details><summary>The sweep</summary><pre>" + escape_markup(sweep_text) +
+         "</pre></details>\n";
   out += "<div id=\"errors\"></div>\n";
   out += "<h2>KPIs per point (mean &plusmn; 95 % half-width)</h2>\n" + table;
   if (ideal_rows > 0) {
     out +=
         "<h2>The ideal cycle against the simulation</h2>\n<p>Ideal: the cells' event graphs "
         "with every attempt succeeding (<code>cropline schedule</code>). Time lost to retries "
-        "and waits is the ideal rate less the attempts made; failures are attempts that gave "
-        "no good item. Shares are of the ideal rate.</p>\n" +
+        "and waits is the ideal rate less the attempts made (negative where failed grabs spare "
+        "an arm its wait for the belt); failures are attempts that gave no good item. Shares "
+        "are of the ideal rate.</p>\n" +
         ideal;
   }
   out += sections;

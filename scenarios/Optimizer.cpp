@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <ranges>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -15,14 +16,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Replications 0..n-1 of a candidate: every KPI's values, one per replication.
-std::map<std::string, std::vector<double>> replicate(const Scenario& s, std::uint64_t n) {
-  std::map<std::string, std::vector<double>> out;
-  for (std::uint64_t r = 0; r < n; ++r) {
+// Appends replications from..to-1 of a candidate to every KPI's values.
+void replicate(const Scenario& s, std::uint64_t from, std::uint64_t to,
+               std::map<std::string, std::vector<double>>& samples) {
+  for (std::uint64_t r = from; r < to; ++r) {
     const models::LineResult result = ScenarioRunner::run_replication(s, r);
-    for (const auto& [name, v] : ScenarioRunner::kpi_values(s, result)) out[name].push_back(v);
+    for (const auto& [name, v] : ScenarioRunner::kpi_values(s, result)) samples[name].push_back(v);
   }
-  return out;
 }
 
 bool meets(const Optimizer::Constraint& c, double v) {
@@ -91,26 +91,21 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
   out.objective = spec.objective;
   out.constraints = spec.constraints;
   if (!spec.constraints.empty()) out.quality = spec.constraints.front().kpi;
+  // Runs a candidate up to n replications; those it already has are not run again, as
+  // replication r is the same run whenever it is made (common random numbers).
   auto evaluate = [&](const SweepPoint& p, Candidate& c, std::uint64_t n) {
+    replicate(p.scenario, c.replications, n, c.samples);
     c.replications = n;
     c.kpis.clear();
-    for (const auto& [name, v] : replicate(p.scenario, n)) {
-      c.kpis[name] = engine::ConfidenceInterval::student_t(v);
-    }
-    for (const std::string& k : [&] {
-           std::vector<std::string> names{spec.objective};
-           for (const Constraint& con : spec.constraints) names.push_back(con.kpi);
-           return names;
-         }()) {
+    for (const auto& [name, v] : c.samples) c.kpis[name] = engine::ConfidenceInterval::student_t(v);
+    auto require = [&](const std::string& k) {
       if (!c.kpis.contains(k)) {
-        throw std::invalid_argument(
-            fmt::format("the scenario reports no KPI '{}'; it has {}", k, [&] {
-              std::string all;
-              for (const auto& [name, ci] : c.kpis) all += (all.empty() ? "" : ", ") + name;
-              return all;
-            }()));
+        throw std::invalid_argument(fmt::format("the scenario reports no KPI '{}'; it has {}", k,
+                                                fmt::join(std::views::keys(c.kpis), ", ")));
       }
-    }
+    };
+    require(spec.objective);
+    for (const Constraint& con : spec.constraints) require(con.kpi);
     c.feasible =
         std::all_of(spec.constraints.begin(), spec.constraints.end(),
                     [&](const Constraint& con) { return meets(con, c.kpis[con.kpi].mean); });
@@ -142,12 +137,10 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
   if (confirmed.size() > 1) {
     out.runner_up = confirmed[1];
     // Paired differences: replication r of both candidates used the same random numbers.
-    const auto a = replicate(sweep.points[confirmed[0]].scenario, spec.final_replications);
-    const auto b = replicate(sweep.points[confirmed[1]].scenario, spec.final_replications);
+    const auto& a = out.candidates[confirmed[0]].samples.at(spec.objective);
+    const auto& b = out.candidates[confirmed[1]].samples.at(spec.objective);
     std::vector<double> d;
-    for (std::size_t r = 0; r < spec.final_replications; ++r) {
-      d.push_back(a.at(spec.objective)[r] - b.at(spec.objective)[r]);
-    }
+    for (std::size_t r = 0; r < a.size(); ++r) d.push_back(a[r] - b[r]);
     out.best_minus_runner_up = engine::ConfidenceInterval::student_t(d);
   }
   // The trade-off curve: candidates no other beats in both the objective and the quality.

@@ -45,6 +45,7 @@ class Optimizer {
     std::map<std::string, std::string> values;  // path -> value as written
     std::uint64_t replications = 0;
     std::map<std::string, engine::ConfidenceInterval> kpis;
+    std::map<std::string, std::vector<double>> samples;  // every KPI, one value a replication
     bool feasible = false;
     bool confirmed = false;  // ran the confirmation stage
     bool pareto = false;     // no other candidate is better in the objective and the quality

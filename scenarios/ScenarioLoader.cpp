@@ -355,12 +355,14 @@ class Loader {
       s.destination_per_row = int(*n);
     if (auto p = r.quantity("pot_pitch", Dimension::length, Need::optional, false))
       s.pot_pitch_m = *p;
-    const auto order =
-        r.choice("picking_order", {"row_major", "serpentine", "optimized"}, Need::optional);
-    if (order == "serpentine")
-      s.picking_order = models::SeedlingTransplanter::PickingOrder::serpentine;
-    if (order == "optimized")
-      s.picking_order = models::SeedlingTransplanter::PickingOrder::optimized;
+    std::vector<std::string> orders;
+    for (const auto o : models::SeedlingTransplanter::kPickingOrders)
+      orders.emplace_back(models::SeedlingTransplanter::order_name(o));
+    if (const auto order = r.choice("picking_order", orders, Need::optional)) {
+      for (const auto o : models::SeedlingTransplanter::kPickingOrders) {
+        if (*order == models::SeedlingTransplanter::order_name(o)) s.picking_order = o;
+      }
+    }
     s.crop.allow_extrapolation = r.boolean("allow_extrapolation", Need::optional).value_or(false);
     if (auto v = r.quantity("gantry_speed", Dimension::speed, Need::optional))
       s.x.max_speed = s.y.max_speed = *v;

@@ -1,7 +1,6 @@
 add_library(cropline_scheduling
   CellSchedule.cpp
   EventGraph.cpp
-  GanttSvg.cpp
   PickingOrders.cpp
   ScheduleBuilder.cpp)
 add_library(cropline::scheduling ALIAS cropline_scheduling)

@@ -24,11 +24,11 @@ CellSchedule::CellSchedule(std::string cell, std::string kind, std::string item,
       items_per_cycle_(items_per_cycle),
       critical_(graph_.critical_cycle()),
       // Enough cycles for the transient of a graph this size to die out several times over.
-      examined_(std::max<std::size_t>(64, 4 * graph_.operations().size())) {
-  regime_ = graph_.regime(critical_.cycle_time, examined_);
+      firing_(graph_.earliest_starts(std::max<std::size_t>(64, 4 * graph_.operations().size()))),
+      regime_(EventGraph::regime_of(firing_, critical_.cycle_time)) {
   if (regime_.cyclicity == 1) {
     // The schedule the line settles into: the earliest firing's first periodic cycle.
-    const auto x = graph_.earliest_starts(regime_.transient + 1).back();
+    const auto& x = firing_[regime_.transient];
     const engine::Time first = *std::min_element(x.begin(), x.end());
     for (const engine::Time t : x) offsets_.push_back((t - first).to_seconds());
   } else {
@@ -51,9 +51,7 @@ std::string CellSchedule::text() const {
                                 kind_, items_per_cycle_, item_, items_per_cycle_ == 1 ? "" : "s");
   out += fmt::format("  cycle time      {:.9f} s  ({:.9f} s per {}, {:.2f} per hour)\n",
                      cycle_time(), time_per_item(), item_, items_per_hour());
-  std::string who;
-  for (const std::string& r : bottleneck()) who += (who.empty() ? "" : ", ") + r;
-  out += fmt::format("  bottleneck      {}\n", who);
+  out += fmt::format("  bottleneck      {}\n", fmt::join(bottleneck(), ", "));
   out += fmt::format("  critical circuit ({} operations, {:.9f} s over {} token{}):\n",
                      critical_.operations.size(), critical_.duration, critical_.tokens,
                      critical_.tokens == 1 ? "" : "s");

@@ -33,8 +33,8 @@ class CellSchedule {
   const std::vector<double>& offsets() const { return offsets_; }
   // The resources on the critical circuit, in the order they first appear on it.
   std::vector<std::string> bottleneck() const;
-  // How many cycles of the graph the analysis looked at to find the regime.
-  std::size_t cycles_examined() const { return examined_; }
+  // The earliest firing the analysis looked at to find the regime: [cycle][operation].
+  const std::vector<std::vector<engine::Time>>& firing() const { return firing_; }
 
   std::string text() const;
   nlohmann::json json() const;
@@ -44,8 +44,8 @@ class CellSchedule {
   EventGraph graph_;
   std::size_t items_per_cycle_;
   EventGraph::Cycle critical_;
+  std::vector<std::vector<engine::Time>> firing_;
   EventGraph::Regime regime_;
-  std::size_t examined_;
   std::vector<double> offsets_;
 };
 

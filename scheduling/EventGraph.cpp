@@ -151,14 +151,16 @@ std::vector<std::vector<engine::Time>> EventGraph::earliest_starts(std::size_t c
   return x;
 }
 
-EventGraph::Regime EventGraph::regime(double cycle_time, std::size_t cycles) const {
-  const auto x = earliest_starts(cycles);
+EventGraph::Regime EventGraph::regime_of(const std::vector<std::vector<engine::Time>>& x,
+                                         double cycle_time) {
+  const std::size_t cycles = x.size();
+  const std::size_t ops = cycles == 0 ? 0 : x.front().size();
   for (std::size_t c = 1; c <= cycles / 2; ++c) {
     // The last cycle k from which x(k + c) = x(k) + c lambda fails, scanning backwards.
     std::size_t from = cycles - c;
     while (from > 0) {
       bool periodic = true;
-      for (std::size_t v = 0; v < ops_.size() && periodic; ++v) {
+      for (std::size_t v = 0; v < ops && periodic; ++v) {
         const double step = static_cast<double>(c) * cycle_time;
         periodic = std::abs((x[from - 1 + c][v] - x[from - 1][v]).to_seconds() - step) <= kSame;
       }

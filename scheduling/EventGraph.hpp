@@ -59,7 +59,11 @@ class EventGraph {
   std::vector<std::vector<engine::Time>> earliest_starts(std::size_t cycles) const;
 
   // Where the earliest firing becomes periodic, looking at `cycles` cycles (to 1e-9 s).
-  Regime regime(double cycle_time, std::size_t cycles) const;
+  Regime regime(double cycle_time, std::size_t cycles) const {
+    return regime_of(earliest_starts(cycles), cycle_time);
+  }
+  // The same, of a firing already computed.
+  static Regime regime_of(const std::vector<std::vector<engine::Time>>& firing, double cycle_time);
 
   // The earliest periodic schedule at `cycle_time`: offsets t_v >= 0, the smallest of them 0,
   // with t_v >= t_u + d_u - cycle_time x m for every arc.

@@ -10,9 +10,8 @@ namespace cropline::scheduling {
 
 std::vector<PickingOrders::Entry> PickingOrders::compare(
     const models::SeedlingTransplanter::Spec& spec) {
-  using Order = models::SeedlingTransplanter::PickingOrder;
   std::vector<Entry> out;
-  for (const Order order : {Order::row_major, Order::serpentine, Order::optimized}) {
+  for (const auto order : models::SeedlingTransplanter::kPickingOrders) {
     models::SeedlingTransplanter::Spec s = spec;
     s.picking_order = order;
     const std::vector<int> plan = models::SeedlingTransplanter::picking_plan(s);
@@ -29,10 +28,8 @@ std::string PickingOrders::text(const std::vector<Entry>& entries) {
       "  picking orders, unpaced (the gantry and the conveyors alone):\n"
       "    order        s per seedling  max plants/min  bottleneck\n";
   for (const Entry& e : entries) {
-    std::string who;
-    for (const std::string& r : e.bottleneck) who += (who.empty() ? "" : ", ") + r;
     out += fmt::format("    {:<12} {:>14.6f}  {:>14.3f}  {}\n", e.order, e.time_per_seedling_s,
-                       e.max_per_min, who);
+                       e.max_per_min, fmt::join(e.bottleneck, ", "));
   }
   return out;
 }

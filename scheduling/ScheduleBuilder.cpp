@@ -23,8 +23,8 @@ double tick(double seconds) {
   return engine::Time::seconds(seconds).to_seconds();
 }
 
-// The hand-over of an item to what follows the cell: instant for a sink; on a belt, the next
-// item can follow only a headway later. Appends to `handovers` the operation the cell waits on.
+// The hand-overs of a cycle's items to what follows the cell, in a fixed order: instant for a
+// sink; on a belt, the next item can follow only a headway later.
 class Delivery {
  public:
   Delivery(EventGraph& g, const std::optional<ScheduleBuilder::Belt>& belt) : g_(g), belt_(belt) {}
@@ -148,6 +148,8 @@ EventGraph ScheduleBuilder::seedling(const models::SeedlingTransplanter::Spec& s
                                      const std::optional<Belt>& belt, bool paced) {
   using models::SeedlingTransplanter;
   const std::vector<int> plan = SeedlingTransplanter::picking_plan(spec);
+  const std::vector<SeedlingTransplanter::Segments> segments =
+      SeedlingTransplanter::plan_segments(spec, plan);
   const std::size_t n = plan.size();
   const auto cells = static_cast<std::size_t>(SeedlingTransplanter::cells_per_row(spec));
   const auto pots = static_cast<std::size_t>(spec.destination_per_row);
@@ -160,7 +162,7 @@ EventGraph ScheduleBuilder::seedling(const models::SeedlingTransplanter::Spec& s
   std::vector<Seedling> s(n);
   std::vector<std::size_t> tray, pot;
   for (std::size_t i = 0; i < n; ++i) {
-    const auto seg = SeedlingTransplanter::segments_of(spec, plan, i);
+    const auto& seg = segments[i];
     const std::string at =
         fmt::format("seedling {}, column {}, pot {}", i + 1, plan[i] + 1, i % pots + 1);
     if (paced) {
@@ -207,9 +209,8 @@ EventGraph ScheduleBuilder::seedling(const models::SeedlingTransplanter::Spec& s
 
 void ScheduleBuilder::check_belt(const CellSchedule& schedule, const Belt& belt) {
   const auto& ops = schedule.graph().operations();
-  const auto x = schedule.graph().earliest_starts(schedule.cycles_examined());
   std::vector<double> entries;
-  for (const auto& cycle : x) {
+  for (const auto& cycle : schedule.firing()) {
     for (std::size_t v = 0; v < ops.size(); ++v) {
       if (ops[v].name == "headway" && ops[v].resource == belt.name) {
         entries.push_back(cycle[v].to_seconds());

@@ -37,13 +37,14 @@ SeedlingTransplanter::SeedlingTransplanter(engine::Simulation& sim, Spec spec, F
       spec_(std::move(spec)),
       crop_(spec_.crop, calibration_for(sim, spec_.parameter_uncertainty)),
       plan_(picking_plan(spec_)),
+      segments_(plan_segments(spec_, plan_)),
       outcomes_(sim.random_stream(spec_.name + "/seedlings")) {
   if (!(spec_.crop.frequency_per_min > 0)) {
     throw std::invalid_argument(
         fmt::format("seedling transplanter '{}': frequency must be positive", spec_.name));
   }
   double slowest = 0;
-  for (std::size_t i = 0; i < plan_.size(); ++i) slowest = std::max(slowest, segments(i).total());
+  for (const Segments& s : segments_) slowest = std::max(slowest, s.total());
   if (slowest > period() + 1e-9) {
     throw std::invalid_argument(fmt::format(
         "seedling transplanter '{}': {} plants/min needs a cycle of {:.3f} s, but the gantry "
@@ -68,26 +69,28 @@ const char* SeedlingTransplanter::order_name(PickingOrder order) {
   return "?";
 }
 
-SeedlingTransplanter::Segments SeedlingTransplanter::segments_of(const Spec& spec,
-                                                                 const std::vector<int>& plan,
-                                                                 std::uint64_t i) {
+std::vector<SeedlingTransplanter::Segments> SeedlingTransplanter::plan_segments(
+    const Spec& spec, const std::vector<int>& plan) {
   const Gantry gantry(spec.name, {spec.x, spec.y});
-  const std::uint64_t n = plan.size();
-  const int cells = cells_per_row(spec);
-  const double pitch = kTrayWidthM / cells;
-  const double x = (plan[i % n] + 0.5) * pitch;
-  const double x_next = (plan[(i + 1) % n] + 0.5) * pitch;
-  const auto pot = static_cast<double>(i % static_cast<std::uint64_t>(spec.destination_per_row));
-  const double x_pot = kTrayWidthM + spec.transfer_m + pot * spec.pot_pitch_m;
+  const std::size_t n = plan.size();
+  const double pitch = kTrayWidthM / cells_per_row(spec);
   const double h = spec.hover_m;
-  Segments s{};
-  s.approach_grasp = gantry.move_time(at(x, h), at(x, -spec.cell_depth_m)) + spec.pin_time_s +
-                     gantry.move_time(at(x, -spec.cell_depth_m), at(x, h));
-  s.transfer = gantry.move_time(at(x, h), at(x_pot, h));
-  s.plant = gantry.move_time(at(x_pot, h), at(x_pot, -spec.pot_depth_m)) + spec.pin_time_s +
-            gantry.move_time(at(x_pot, -spec.pot_depth_m), at(x_pot, h));
-  s.back = gantry.move_time(at(x_pot, h), at(x_next, h));
-  return s;
+  std::vector<Segments> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = (plan[i] + 0.5) * pitch;
+    const double x_next = (plan[(i + 1) % n] + 0.5) * pitch;
+    const auto pot = static_cast<double>(i % static_cast<std::size_t>(spec.destination_per_row));
+    const double x_pot = kTrayWidthM + spec.transfer_m + pot * spec.pot_pitch_m;
+    Segments s{};
+    s.approach_grasp = gantry.move_time(at(x, h), at(x, -spec.cell_depth_m)) + spec.pin_time_s +
+                       gantry.move_time(at(x, -spec.cell_depth_m), at(x, h));
+    s.transfer = gantry.move_time(at(x, h), at(x_pot, h));
+    s.plant = gantry.move_time(at(x_pot, h), at(x_pot, -spec.pot_depth_m)) + spec.pin_time_s +
+              gantry.move_time(at(x_pot, -spec.pot_depth_m), at(x_pot, h));
+    s.back = gantry.move_time(at(x_pot, h), at(x_next, h));
+    out.push_back(s);
+  }
+  return out;
 }
 
 std::vector<int> SeedlingTransplanter::picking_plan(const Spec& spec) {
@@ -113,10 +116,7 @@ std::vector<int> SeedlingTransplanter::picking_plan(const Spec& spec) {
   // from each cell to its pot and the return from that pot to the next cell.
   auto moving = [&](const std::vector<int>& p) {
     double t = 0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const Segments s = segments_of(spec, p, i);
-      t += s.transfer + s.back;
-    }
+    for (const Segments& s : plan_segments(spec, p)) t += s.transfer + s.back;
     return t;
   };
   double best = moving(plan);
@@ -148,13 +148,13 @@ engine::Process SeedlingTransplanter::run() {
   for (;;) {
     const Item item = co_await take();
     const Time cycle_start = sim_.now();
-    const Segments seg = segments(grasped);
+    const Segments& seg = segments(grasped);
     set_state(MachineState::busy);
     if (sim_.now() < tray_ready) co_await sim_.delay(tray_ready - sim_.now());
     Time t0 = sim_.now();
     co_await sim_.delay(Time::seconds(seg.approach_grasp));
     trace(t0, "approach and grasp", item.id);
-    if (++grasped % static_cast<std::uint64_t>(crop_.cells_per_row()) == 0) {
+    if (++grasped % static_cast<std::uint64_t>(cells_per_row(spec_)) == 0) {
       tray_ready = sim_.now() + Time::seconds(spec_.tray_index_s);
     }
     t0 = sim_.now();

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,8 @@ namespace cropline::models {
 class SeedlingTransplanter final : public CropCell {
  public:
   enum class PickingOrder { row_major, serpentine, optimized };
+  static constexpr std::array kPickingOrders = {PickingOrder::row_major, PickingOrder::serpentine,
+                                                PickingOrder::optimized};
   struct Spec {
     std::string name;
     SeedlingCrop::Spec crop;
@@ -50,14 +53,18 @@ class SeedlingTransplanter final : public CropCell {
     double total() const { return approach_grasp + transfer + plant + back; }
   };
   // Segment times of the i-th seedling (i counts from 0 over the whole run).
-  Segments segments(std::uint64_t i) const { return segments_of(spec_, plan_, i); }
+  const Segments& segments(std::uint64_t i) const { return segments_[i % segments_.size()]; }
   const SeedlingCrop& crop() const { return crop_; }
 
   // The picking plan: the tray column of each seedling over whole rows, repeating after
   // plan.size() seedlings, a whole number of tray rows and of destination rows.
   static std::vector<int> picking_plan(const Spec& spec);
-  static Segments segments_of(const Spec& spec, const std::vector<int>& plan, std::uint64_t i);
-  static int cells_per_row(const Spec& spec) { return spec.crop.tray_cells == 128 ? 8 : 6; }
+  // Segment times of every seedling of a plan: seedling i picks column plan[i] and plants into
+  // pot i mod destination_per_row (the plan holds whole destination rows).
+  static std::vector<Segments> plan_segments(const Spec& spec, const std::vector<int>& plan);
+  static int cells_per_row(const Spec& spec) {
+    return SeedlingCrop::cells_per_row(spec.crop.tray_cells);
+  }
   const std::vector<int>& plan() const { return plan_; }
   static const char* order_name(PickingOrder order);
 
@@ -67,6 +74,7 @@ class SeedlingTransplanter final : public CropCell {
   Spec spec_;
   SeedlingCrop crop_;
   std::vector<int> plan_;
+  std::vector<Segments> segments_;  // of each seedling of the plan
   engine::RandomStream outcomes_;
 };
 

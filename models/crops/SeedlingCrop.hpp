@@ -30,7 +30,9 @@ class SeedlingCrop {
   double integrity_pct() const { return integrity_; }
   const std::array<double, 4>& failure_probabilities() const { return p_; }
   int rows() const { return spec_.tray_cells == 128 ? 16 : 12; }
-  int cells_per_row() const { return spec_.tray_cells == 128 ? 8 : 6; }
+  int cells_per_row() const { return cells_per_row(spec_.tray_cells); }
+  // A 128-cell tray is 16 rows of 8, a 72-cell tray 12 rows of 6.
+  static int cells_per_row(int tray_cells) { return tray_cells == 128 ? 8 : 6; }
   const Spec& spec() const { return spec_; }
 
  private:

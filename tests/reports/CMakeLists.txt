@@ -1,4 +1,4 @@
-add_executable(reports_tests ResultStoreTest.cpp)
+add_executable(reports_tests GanttSvgTest.cpp ResultStoreTest.cpp)
 target_link_libraries(reports_tests PRIVATE cropline::reports GTest::gtest_main cropline_warnings)
 target_compile_definitions(reports_tests PRIVATE
   CROPLINE_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -1,7 +1,6 @@
 add_executable(scheduling_tests
   CellScheduleTest.cpp
   EventGraphTest.cpp
-  GanttSvgTest.cpp
   ScheduleBuilderTest.cpp)
 target_link_libraries(scheduling_tests PRIVATE cropline::scheduling cropline::scenarios
                       GTest::gtest_main cropline_warnings)

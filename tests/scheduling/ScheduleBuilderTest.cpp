@@ -110,9 +110,9 @@ TEST(ScheduleBuilder, KaleWithOneToEightGrippers) {
     SCOPED_TRACE(k);
     EXPECT_GT(a.compared, 30u * 7 - 8);
     EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
-    // The belt takes a kale every 0.2 s: with 8 kale to hand over, the arm waits 7 x 0.2 s on
-    // it before returning, and the pipeline's 2.4 s index exceeds swing, release, hand-over
-    // and return only when it is longer than them.
+    // The belt takes a kale every 0.2 s, so with K kale to hand over the arm waits
+    // (K - 1) x 0.2 s on it before returning. The pipeline's index follows the draw-out and
+    // binds where it is longer than the arm's swing, release, hand-overs and return.
     const auto seg = models::KaleHarvester::segments_of(spec);
     const double arm = seg.total() + 0.2 * static_cast<double>(k - 1);
     const double pipe = seg.reach_in + seg.grasp + seg.draw_out + spec.pipeline_index_s;

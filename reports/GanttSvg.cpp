@@ -1,4 +1,4 @@
-#include "scheduling/GanttSvg.hpp"
+#include "reports/GanttSvg.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,33 +6,12 @@
 
 #include <fmt/format.h>
 
-namespace cropline::scheduling {
+#include "reports/Markup.hpp"
+
+namespace cropline::reports {
 namespace {
 
 constexpr double kLeft = 230, kWidth = 900, kRow = 22, kTitle = 44, kAxis = 30, kGap = 24;
-
-std::string escape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 // A round step for about eight ticks over `span` seconds.
 double tick_step(double span) {
@@ -44,7 +23,7 @@ double tick_step(double span) {
   return 10 * p;
 }
 
-std::vector<std::string> resources_of(const EventGraph& g) {
+std::vector<std::string> resources_of(const scheduling::EventGraph& g) {
   std::vector<std::string> rows;
   for (const auto& op : g.operations()) {
     if (op.duration > 0 && std::find(rows.begin(), rows.end(), op.resource) == rows.end()) {
@@ -56,29 +35,27 @@ std::vector<std::string> resources_of(const EventGraph& g) {
 
 }  // namespace
 
-std::string GanttSvg::render(const std::vector<CellSchedule>& cells) {
+std::string GanttSvg::render(const std::vector<scheduling::CellSchedule>& cells) {
   double height = 0;
-  for (const CellSchedule& c : cells) {
+  for (const scheduling::CellSchedule& c : cells) {
     height += kTitle + kRow * static_cast<double>(resources_of(c.graph()).size()) + kAxis + kGap;
   }
   std::string body;
   double y0 = 0;
-  for (const CellSchedule& c : cells) {
+  for (const scheduling::CellSchedule& c : cells) {
     const auto& ops = c.graph().operations();
     const std::vector<std::string> rows = resources_of(c.graph());
     const double lambda = c.cycle_time();
     const double scale = kWidth / lambda;
-    std::string who;
-    for (const std::string& r : c.bottleneck()) who += (who.empty() ? "" : ", ") + r;
     body += fmt::format(
         "<text x=\"10\" y=\"{:.1f}\" font-weight=\"bold\">{} ({}): cycle {:.6f} s for {} {}, "
         "{:.6f} s per {}</text>\n",
-        y0 + 18, escape(c.cell()), c.kind(), lambda, c.items_per_cycle(), c.item(),
+        y0 + 18, escape_markup(c.cell()), c.kind(), lambda, c.items_per_cycle(), c.item(),
         c.time_per_item(), c.item());
     body += fmt::format(
         "<text x=\"10\" y=\"{:.1f}\" fill=\"#b2182b\">bottleneck: {} (critical operations in "
         "red)</text>\n",
-        y0 + 36, escape(who));
+        y0 + 36, escape_markup(fmt::format("{}", fmt::join(c.bottleneck(), ", "))));
     const double top = y0 + kTitle;
     for (std::size_t r = 0; r < rows.size(); ++r) {
       const double y = top + kRow * static_cast<double>(r);
@@ -86,7 +63,7 @@ std::string GanttSvg::render(const std::vector<CellSchedule>& cells) {
           "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"{}\"/>\n"
           "<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{}</text>\n",
           kLeft, y, kWidth, kRow, r % 2 ? "#f7f7f7" : "#eeeeee", kLeft - 6, y + 15,
-          escape(rows[r]));
+          escape_markup(rows[r]));
     }
     const std::set<std::size_t> critical(c.critical().operations.begin(),
                                          c.critical().operations.end());
@@ -105,8 +82,8 @@ std::string GanttSvg::render(const std::vector<CellSchedule>& cells) {
             "stroke=\"#ffffff\" stroke-width=\"0.5\"><title>{}{}: {:.6f} s from {:.6f} s{}"
             "</title></rect>\n",
             kLeft + a * scale, top + kRow * r + 3, std::max(0.5, (b - a) * scale), kRow - 6,
-            critical.contains(v) ? "#b2182b" : "#4393c3", escape(ops[v].name),
-            ops[v].detail.empty() ? "" : " (" + escape(ops[v].detail) + ")", ops[v].duration,
+            critical.contains(v) ? "#b2182b" : "#4393c3", escape_markup(ops[v].name),
+            ops[v].detail.empty() ? "" : " (" + escape_markup(ops[v].detail) + ")", ops[v].duration,
             c.offsets()[v], critical.contains(v) ? ", critical" : "");
       }
     }
@@ -130,4 +107,4 @@ std::string GanttSvg::render(const std::vector<CellSchedule>& cells) {
       kLeft + kWidth + 40, height, body);
 }
 
-}  // namespace cropline::scheduling
+}  // namespace cropline::reports

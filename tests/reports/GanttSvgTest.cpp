@@ -2,10 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include "scheduling/GanttSvg.hpp"
+#include "reports/GanttSvg.hpp"
 #include "scheduling/ScheduleBuilder.hpp"
 
-namespace cropline::scheduling {
+namespace cropline::reports {
+using scheduling::CellSchedule;
+using scheduling::ScheduleBuilder;
 namespace {
 
 std::size_t count(const std::string& text, const std::string& what) {
@@ -35,4 +37,4 @@ TEST(GanttSvg, OneBarPerTimedOperationCriticalInRed) {
 }
 
 }  // namespace
-}  // namespace cropline::scheduling
+}  // namespace cropline::reports
