@@ -12,6 +12,7 @@
 
 #include "engine/Simulation.hpp"
 #include "models/calibration/BroccoliCalibration.hpp"
+#include "models/calibration/Fitted.hpp"
 #include "models/calibration/KaleCalibration.hpp"
 #include "models/line/LineError.hpp"
 #include "models/line/LineGraph.hpp"
@@ -289,7 +290,8 @@ class Loader {
     if (auto m = r.distribution("mass", Dimension::mass, Need::optional))
       k.crop.mass_g = m->scaled(1000);
     k.crop.allow_extrapolation = r.boolean("allow_extrapolation", Need::optional).value_or(false);
-    guarded(r, name, [&] { (void)models::KaleCrop(k.crop, models::KaleCalibration::fit()); });
+    guarded(r, name,
+            [&] { (void)models::KaleCrop(k.crop, models::fitted<models::KaleCalibration>()); });
     if (k.crop.allow_extrapolation &&
         (k.crop.finger_speed_deg_s < 20 || k.crop.finger_speed_deg_s > 100)) {
       warnings_.push_back(
@@ -312,7 +314,7 @@ class Loader {
       b.diameter_mm = d->scaled(1000);
     }
     guarded(r, name, [&] {
-      const auto cal = models::BroccoliCalibration::fit();
+      const auto& cal = models::fitted<models::BroccoliCalibration>();
       (void)cal.cycle_time(b.arm_speed_m_s, b.time_model, b.allow_extrapolation);
       (void)models::BroccoliCrop(b.diameter_mm, cal);
       if (b.arm_speed_m_s < cal.min_speed() - 1e-12 || b.arm_speed_m_s > cal.max_speed() + 1e-12) {

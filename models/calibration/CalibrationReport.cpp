@@ -4,6 +4,7 @@
 
 #include "models/calibration/BinomialInterval.hpp"
 #include "models/calibration/BroccoliCalibration.hpp"
+#include "models/calibration/Fitted.hpp"
 #include "models/calibration/KaleCalibration.hpp"
 #include "models/calibration/SeedlingCalibration.hpp"
 
@@ -11,7 +12,7 @@ namespace cropline::models {
 
 nlohmann::json CalibrationReport::json() {
   nlohmann::json j;
-  const KaleCalibration kale = KaleCalibration::fit();
+  const KaleCalibration& kale = fitted<KaleCalibration>();
   auto& k = j["kale"];
   k["model"] = "logit p = mu + a[position] + b[inclination] + c[finger speed]";
   k["reconciliation"] = KaleCalibration::reconciliation();
@@ -33,7 +34,7 @@ nlohmann::json CalibrationReport::json() {
       "excess failure over the best cell split by logit deficit: inclination -> "
       "only_leaves, position -> stalk_stuck, speed and the rest -> not_grasped";
 
-  const BroccoliCalibration b = BroccoliCalibration::fit();
+  const BroccoliCalibration& b = fitted<BroccoliCalibration>();
   auto& bj = j["broccoli"];
   bj["reach_fit"] = {{"a", b.reach_fit().a}, {"b", b.reach_fit().b}};
   bj["release_fit"] = {{"a", b.release_fit().a}, {"b", b.release_fit().b}};
@@ -56,7 +57,7 @@ nlohmann::json CalibrationReport::json() {
                             {"height_over_12cm", g.height_over_12cm / g.picks}});
   }
 
-  const SeedlingCalibration s = SeedlingCalibration::fit();
+  const SeedlingCalibration& s = fitted<SeedlingCalibration>();
   auto& sj = j["seedling"];
   sj["assumption"] =
       "each failure probability scales with (100 - integrity) relative to 15 "

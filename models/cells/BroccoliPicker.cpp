@@ -2,20 +2,16 @@
 
 #include <boost/math/distributions/beta.hpp>
 
+#include "models/calibration/Fitted.hpp"
 #include "models/equipment/MachineState.hpp"
 
 namespace cropline::models {
 namespace {
 
-const BroccoliCalibration& fitted() {
-  static const BroccoliCalibration b = BroccoliCalibration::fit();
-  return b;
-}
-
 BroccoliPicker::Parameters parameters(engine::Simulation& sim, bool uncertain) {
-  if (!uncertain) return {fitted(), 0.0};
+  if (!uncertain) return {fitted<BroccoliCalibration>(), 0.0};
   engine::RandomStream rng(sim.seed(), sim.replication(), "parameters/broccoli");
-  BroccoliCalibration c = fitted().draw(rng);
+  BroccoliCalibration c = fitted<BroccoliCalibration>().draw(rng);
   const boost::math::beta_distribution<> damage(0.5, BroccoliCrop::kLosslessTrials + 0.5);
   return {std::move(c), boost::math::quantile(damage, rng.uniform_open01())};
 }
@@ -44,7 +40,7 @@ BroccoliPicker::BroccoliPicker(engine::Simulation& sim, Spec spec, FlowStats& fl
 }
 
 BroccoliPicker::Segments BroccoliPicker::segments_of(const Spec& spec) {
-  const BroccoliCalibration& c = fitted();
+  const BroccoliCalibration& c = fitted<BroccoliCalibration>();
   return {c.reach_time(spec.arm_speed_m_s, spec.time_model, spec.allow_extrapolation),
           c.pick_time(),
           c.release_time(spec.arm_speed_m_s, spec.time_model, spec.allow_extrapolation)};

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "models/calibration/Fitted.hpp"
 #include "models/equipment/MachineState.hpp"
 
 namespace cropline::models {
@@ -13,17 +14,6 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 constexpr double kJointLimitDegS = 300;  // the kale paper's arm
 constexpr double kPaperTime = 3.0, kPaperFingerSpeed = 50;
-
-const KaleCalibration& fitted() {
-  static const KaleCalibration k = KaleCalibration::fit();
-  return k;
-}
-
-KaleCalibration calibration_for(engine::Simulation& sim, bool uncertain) {
-  if (!uncertain) return fitted();
-  engine::RandomStream rng(sim.seed(), sim.replication(), "parameters/kale");
-  return fitted().draw(rng);
-}
 
 }  // namespace
 
@@ -77,7 +67,7 @@ KaleHarvester::KaleHarvester(engine::Simulation& sim, Spec spec, FlowStats& flow
     : CropCell(sim, spec.name, flow),
       spec_(std::move(spec)),
       override_(spec_.speed_override ? *spec_.speed_override : calibrate_override(spec_)),
-      crop_(spec_.crop, calibration_for(sim, spec_.parameter_uncertainty)),
+      crop_(spec_.crop, calibration_for<KaleCalibration>(sim, spec_.parameter_uncertainty, "kale")),
       head_({spec_.name, spec_.grippers, KaleCrop::kHolePitchM,
              engine::Time::seconds(spec_.finger_rotation_deg / spec_.crop.finger_speed_deg_s),
              engine::Time::seconds(spec_.finger_rotation_deg / spec_.crop.finger_speed_deg_s),

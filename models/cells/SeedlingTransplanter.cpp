@@ -6,21 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "models/calibration/Fitted.hpp"
 #include "models/equipment/MachineState.hpp"
 
 namespace cropline::models {
 namespace {
-
-const SeedlingCalibration& fitted() {
-  static const SeedlingCalibration c = SeedlingCalibration::fit();
-  return c;
-}
-
-SeedlingCalibration calibration_for(engine::Simulation& sim, bool uncertain) {
-  if (!uncertain) return fitted();
-  engine::RandomStream rng(sim.seed(), sim.replication(), "parameters/seedling");
-  return fitted().draw(rng);
-}
 
 constexpr double kTrayWidthM = 0.280;
 
@@ -35,7 +25,8 @@ Eigen::VectorXd at(double x, double y) {
 SeedlingTransplanter::SeedlingTransplanter(engine::Simulation& sim, Spec spec, FlowStats& flow)
     : CropCell(sim, spec.name, flow),
       spec_(std::move(spec)),
-      crop_(spec_.crop, calibration_for(sim, spec_.parameter_uncertainty)),
+      crop_(spec_.crop,
+            calibration_for<SeedlingCalibration>(sim, spec_.parameter_uncertainty, "seedling")),
       plan_(picking_plan(spec_)),
       segments_(plan_segments(spec_, plan_)),
       outcomes_(sim.random_stream(spec_.name + "/seedlings")) {
