@@ -90,39 +90,42 @@ json error_bar_chart(const std::string& title, const json& rows, const std::stri
   return spec;
 }
 
-}  // namespace
-
-std::string Report::html(const std::string& db_path, std::optional<std::int64_t> batch_id) {
-  SQLite::Database db(db_path, SQLite::OPEN_READONLY);
-  if (!batch_id) {
-    SQLite::Statement q(db, "SELECT MAX(id) FROM batches");
-    if (!q.executeStep() || q.getColumn(0).isNull()) {
-      throw std::invalid_argument(fmt::format("{} holds no batch", db_path));
-    }
-    batch_id = q.getColumn(0).getInt64();
-  }
-  SQLite::Statement bq(db,
-                       "SELECT name, sweep_text, seed, replications, started, finished, "
-                       "software_version FROM batches WHERE id = ?");
-  bq.bind(1, *batch_id);
-  if (!bq.executeStep())
-    throw std::invalid_argument(fmt::format("{} has no batch {}", db_path, *batch_id));
-  const std::string batch_name = bq.getColumn(0).getString();
-  const std::string sweep_text = bq.getColumn(1).getString();
-  const std::int64_t seed = bq.getColumn(2).getInt64();
-  const std::int64_t reps = bq.getColumn(3).getInt64();
-  const std::string started = bq.getColumn(4).getString();
-  const std::string finished =
-      bq.getColumn(5).isNull() ? "not finished" : bq.getColumn(5).getString();
-  const std::string version = bq.getColumn(6).getString();
-
+// A batch as the report sees it: points in order, grouped by study, with the parameters each
+// study varies (those that take more than one value), in sweep order.
+struct Batch {
   std::vector<Point> points;
+  std::vector<std::string> studies;
+  std::map<std::string, std::vector<const Point*>> by_study;
+  std::map<std::string, std::vector<std::string>> varying;
+
+  const std::vector<std::string>& varying_of(const std::string& study) const {
+    static const std::vector<std::string> none;
+    const auto it = varying.find(study);
+    return it == varying.end() ? none : it->second;
+  }
+};
+
+// The page's charts: each spec by id, and the placeholder the page puts where it goes.
+struct Charts {
+  json specs = json::object();
+
+  std::string add(const json& spec) {
+    const std::string id = fmt::format("chart{}", specs.size());
+    specs[id] = spec;
+    return fmt::format("<div class=\"chart\" id=\"{}\"></div>\n", id);
+  }
+};
+
+// The batch's points with their KPIs, grouped by study, with the parameters each study varies.
+Batch load_batch(SQLite::Database& db, std::int64_t batch_id) {
+  Batch batch;
+  std::vector<Point>& points = batch.points;
   {
     SQLite::Statement q(
         db,
         "SELECT s.id, s.study, s.hash, s.name, s.swept_values, s.text FROM scenarios s "
         "JOIN batch_scenarios b ON b.scenario_id = s.id WHERE b.batch_id = ? ORDER BY s.id");
-    q.bind(1, *batch_id);
+    q.bind(1, batch_id);
     while (q.executeStep()) {
       points.push_back({q.getColumn(0).getInt64(),
                         q.getColumn(1).getString(),
@@ -151,14 +154,14 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
     }
   }
 
+  std::vector<std::string>& studies = batch.studies;
+  auto& by_study = batch.by_study;
+  auto& varying = batch.varying;
   // Studies in order of appearance, with the parameters that take more than one value.
-  std::vector<std::string> studies;
-  std::map<std::string, std::vector<const Point*>> by_study;
   for (const Point& p : points) {
     if (!by_study.contains(p.study)) studies.push_back(p.study);
     by_study[p.study].push_back(&p);
   }
-  std::map<std::string, std::vector<std::string>> varying;  // study -> parameters, in sweep order
   for (const auto& s : studies) {
     const auto& ps = by_study[s];
     for (auto it = ps.front()->swept.begin(); it != ps.front()->swept.end(); ++it) {
@@ -169,23 +172,19 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
     }
   }
 
-  json specs = json::object();
-  std::string sections;
-  int chart = 0;
-  auto add_chart = [&](const json& spec) {
-    const std::string id = fmt::format("chart{}", chart++);
-    specs[id] = spec;
-    return fmt::format("<div class=\"chart\" id=\"{}\"></div>\n", id);
-  };
+  return batch;
+}
 
-  // KPIs against each swept parameter.
-  sections += "<h2>Throughput and good items per hour against each swept parameter</h2>\n";
-  for (const auto& s : studies) {
-    const auto& params = varying[s];
+// KPIs against each swept parameter.
+std::string sweep_section(const Batch& b, Charts& charts) {
+  std::string out;
+  out += "<h2>Throughput and good items per hour against each swept parameter</h2>\n";
+  for (const auto& s : b.studies) {
+    const auto& params = b.varying_of(s);
     for (const std::string& param : params) {
       json rows = json::array();
       std::set<std::string> others_seen;
-      for (const Point* p : by_study[s]) {
+      for (const Point* p : b.by_study.at(s)) {
         std::set<std::string> other(params.begin(), params.end());
         other.erase(param);
         const std::string others = label_of(*p, other);
@@ -203,15 +202,20 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
         }
       }
       const std::string short_param = param.substr(param.rfind('.') + 1);
-      sections += add_chart(error_bar_chart(fmt::format("{}: against {}", s, short_param), rows,
-                                            short_param, others_seen.size() > 1));
+      out += charts.add(error_bar_chart(fmt::format("{}: against {}", s, short_param), rows,
+                                        short_param, others_seen.size() > 1));
     }
   }
+  return out;
+}
 
-  // Gantt of one cycle of each crop cell.
-  sections += "<h2>One cycle of each cell</h2>\n";
-  for (const auto& s : studies) {
-    scenarios::Scenario sc = scenarios::ScenarioLoader::load_string(by_study[s].front()->text, s);
+// A Gantt chart of one cycle of each study's first point, from a traced run.
+std::string cycle_section(const Batch& b, Charts& charts) {
+  std::string out;
+  out += "<h2>One cycle of each cell</h2>\n";
+  for (const auto& s : b.studies) {
+    scenarios::Scenario sc =
+        scenarios::ScenarioLoader::load_string(b.by_study.at(s).front()->text, s);
     sc.run.horizon = engine::Time::seconds(120);
     sc.run.items.reset();
     sc.run.warmup = engine::Time::zero();
@@ -227,12 +231,12 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
     if (starts.size() < 3) continue;
     json rows = json::array();
     for (const auto& r : trace.records()) {
-      const double a = r.start.to_seconds(), b = r.end.to_seconds();
-      if (a + 1e-9 < starts[1] || a >= starts[2] - 1e-9) continue;
+      const double from = r.start.to_seconds(), to = r.end.to_seconds();
+      if (from + 1e-9 < starts[1] || from >= starts[2] - 1e-9) continue;
       rows.push_back({{"activity", r.activity},
-                      {"start", a - starts[1]},
-                      {"end", b - starts[1]},
-                      {"duration", b - a},
+                      {"start", from - starts[1]},
+                      {"end", to - starts[1]},
+                      {"duration", to - from},
                       {"item", r.item}});
     }
     json spec = {
@@ -250,19 +254,23 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
                                    {{"field", "start"}, {"format", ".3f"}},
                                    {{"field", "duration"}, {"format", ".3f"}},
                                    {{"field", "item"}}})}}}};
-    sections += add_chart(spec);
+    out += charts.add(spec);
   }
+  return out;
+}
 
-  // Machine states.
-  sections += "<h2>Machine states</h2>\n";
+// Machine state shares per point, over its runs.
+std::string machine_section(SQLite::Database& db, const Batch& b, Charts& charts) {
+  std::string out;
+  out += "<h2>Machine states</h2>\n";
   {
     SQLite::Statement q(db,
                         "SELECT m.machine, m.state, AVG(m.share) FROM machine_states m JOIN runs r "
                         "ON r.id = m.run_id WHERE r.scenario_id = ? GROUP BY m.machine, m.state");
-    for (const auto& s : studies) {
-      std::set<std::string> params(varying[s].begin(), varying[s].end());
+    for (const auto& s : b.studies) {
+      std::set<std::string> params(b.varying_of(s).begin(), b.varying_of(s).end());
       json rows = json::array();
-      for (const Point* p : by_study[s]) {
+      for (const Point* p : b.by_study.at(s)) {
         q.bind(1, p->id);
         while (q.executeStep()) {
           rows.push_back({{"point", label_of(*p, params)},
@@ -295,18 +303,22 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
               {"tooltip", json::array({{{"field", "point"}},
                                        {{"field", "state"}},
                                        {{"field", "share"}, {"format", ".1%"}}})}}}}}};
-      sections += add_chart(spec);
+      out += charts.add(spec);
     }
   }
+  return out;
+}
 
-  // Failure Pareto per study, over its points.
-  sections += "<h2>Failures</h2>\n";
-  for (const auto& s : studies) {
+// Failure Pareto per study, over its points.
+std::string failure_section(const Batch& b, Charts& charts) {
+  std::string out;
+  out += "<h2>Failures</h2>\n";
+  for (const auto& s : b.studies) {
     std::map<std::string, double> share;
-    for (const Point* p : by_study[s]) {
+    for (const Point* p : b.by_study.at(s)) {
       for (const auto& [name, k] : p->kpis) {
         if (name.rfind("failures.", 0) == 0)
-          share[name.substr(9)] += k["mean"].get<double>() / double(by_study[s].size());
+          share[name.substr(9)] += k["mean"].get<double>() / double(b.by_study.at(s).size());
       }
     }
     if (share.empty()) continue;
@@ -323,11 +335,15 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
           {"y", {{"field", "share"}, {"type", "quantitative"}, {"axis", {{"format", ".1%"}}}}},
           {"tooltip",
            json::array({{{"field", "kind"}}, {{"field", "share"}, {"format", ".2%"}}})}}}};
-    sections += add_chart(spec);
+    out += charts.add(spec);
   }
+  return out;
+}
 
-  // Calibration against the papers.
-  sections += "<h2>Calibration against the papers</h2>\n";
+// The calibrations against the papers' data.
+std::string calibration_section(Charts& charts) {
+  std::string out;
+  out += "<h2>Calibration against the papers</h2>\n";
   const json cal = models::CalibrationReport::json();
   {
     json rows = json::array();
@@ -342,7 +358,7 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
                         {"high", m["binomial_ci95"][1]}});
       }
     }
-    sections += add_chart(
+    out += charts.add(
         {{"$schema", "https://vega.github.io/schema/vega-lite/v6.json"},
          {"title", "Kale: grab success by factor level, paper and model"},
          {"data", {{"values", rows}}},
@@ -379,23 +395,23 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
                       {"series", "leave one out"},
                       {"total", r["leave_one_out_s"]}});
     }
-    sections += add_chart({{"$schema", "https://vega.github.io/schema/vega-lite/v6.json"},
-                           {"title", "Broccoli: time per head by arm speed"},
-                           {"data", {{"values", rows}}},
-                           {"width", 360},
-                           {"mark", {{"type", "line"}, {"point", true}, {"tooltip", true}}},
-                           {"encoding",
-                            {{"x",
-                              {{"field", "speed"},
-                               {"type", "quantitative"},
-                               {"title", "arm speed (m/s)"},
-                               {"scale", {{"zero", false}}}}},
-                             {"y",
-                              {{"field", "total"},
-                               {"type", "quantitative"},
-                               {"title", "s per head"},
-                               {"scale", {{"zero", false}}}}},
-                             {"color", {{"field", "series"}, {"type", "nominal"}}}}}});
+    out += charts.add({{"$schema", "https://vega.github.io/schema/vega-lite/v6.json"},
+                       {"title", "Broccoli: time per head by arm speed"},
+                       {"data", {{"values", rows}}},
+                       {"width", 360},
+                       {"mark", {{"type", "line"}, {"point", true}, {"tooltip", true}}},
+                       {"encoding",
+                        {{"x",
+                          {{"field", "speed"},
+                           {"type", "quantitative"},
+                           {"title", "arm speed (m/s)"},
+                           {"scale", {{"zero", false}}}}},
+                         {"y",
+                          {{"field", "total"},
+                           {"type", "quantitative"},
+                           {"title", "s per head"},
+                           {"scale", {{"zero", false}}}}},
+                         {"color", {{"field", "series"}, {"type", "nominal"}}}}}});
   }
   {
     json rows = json::array();
@@ -407,7 +423,7 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
       rows.push_back(
           {{"tray", tc}, {"series", "model at 15 /min"}, {"success", p["model_success_pct"]}});
     }
-    sections += add_chart(
+    out += charts.add(
         {{"$schema", "https://vega.github.io/schema/vega-lite/v6.json"},
          {"title", "Seedlings: transplanting success by tray and crop"},
          {"data", {{"values", rows}}},
@@ -423,15 +439,18 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
              {"scale", {{"domain", {85, 100}}}}}},
            {"color", {{"field", "series"}, {"type", "nominal"}}}}}});
   }
+  return out;
+}
 
-  // The KPI table.
+// The KPI table: every point's KPIs with their 95 % half-widths.
+std::string kpi_table(const Batch& b) {
   std::string table = "<table><thead><tr><th>study</th><th>point</th><th>runs</th>";
   const std::vector<std::string> columns = {"throughput_per_h", "attempts_per_h", "good_per_h",
                                             "success_rate", "cycle_time_s"};
   for (const auto& c : columns) table += "<th>" + c + "</th>";
   table += "</tr></thead><tbody>\n";
-  for (const Point& p : points) {
-    std::set<std::string> params(varying[p.study].begin(), varying[p.study].end());
+  for (const Point& p : b.points) {
+    std::set<std::string> params(b.varying_of(p.study).begin(), b.varying_of(p.study).end());
     table += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{}</td>", escape_markup(p.study),
         escape_markup(label_of(p, params)),
@@ -455,14 +474,19 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
   }
   table += "</tbody></table>\n";
 
-  // The ideal cycle of each point's cells (event graph, every attempt succeeding) beside what
-  // the simulation made of it: the gap is what failures, retries and blocking cost.
+  return table;
+}
+
+// The ideal cycle of each point's cells (event graph, every attempt succeeding) beside what
+// the simulation made of it: the gap is what failures, retries and blocking cost. Empty when
+// no point has a fixed cycle.
+std::string ideal_section(const Batch& b) {
   std::string ideal =
       "<table><thead><tr><th>study</th><th>point</th><th>ideal per h</th><th>bottleneck</th>"
       "<th>attempts per h</th><th>good per h</th><th>lost to retries and waits</th>"
       "<th>lost to failures</th></tr></thead><tbody>\n";
   std::size_t ideal_rows = 0;
-  for (const Point& p : points) {
+  for (const Point& p : b.points) {
     if (!p.kpis.contains("good_per_h") || !p.kpis.contains("attempts_per_h")) continue;
     std::vector<scheduling::CellSchedule> cells;
     try {
@@ -479,7 +503,7 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
     }
     const double attempts = p.kpis.at("attempts_per_h")["mean"].get<double>();
     const double good = p.kpis.at("good_per_h")["mean"].get<double>();
-    std::set<std::string> params(varying[p.study].begin(), varying[p.study].end());
+    std::set<std::string> params(b.varying_of(p.study).begin(), b.varying_of(p.study).end());
     ideal += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{:.1f}</td><td>{}</td><td>{:.1f}</td><td>{:.1f} &plusmn; "
         "{:.1f}</td><td>{:.1f} ({:.1f} %)</td><td>{:.1f} ({:.1f} %)</td></tr>\n",
@@ -490,6 +514,49 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
     ++ideal_rows;
   }
   ideal += "</tbody></table>\n";
+
+  if (ideal_rows == 0) return "";
+  return "<h2>The ideal cycle against the simulation</h2>\n<p>Ideal: the cells' event graphs "
+         "with every attempt succeeding (<code>cropline schedule</code>). Time lost to retries "
+         "and waits is the ideal rate less the attempts made (negative where failed grabs spare "
+         "an arm its wait for the belt); failures are attempts that gave no good item. Shares "
+         "are of the ideal rate.</p>\n" +
+         ideal;
+}
+
+}  // namespace
+
+std::string Report::html(const std::string& db_path, std::optional<std::int64_t> batch_id) {
+  SQLite::Database db(db_path, SQLite::OPEN_READONLY);
+  if (!batch_id) {
+    SQLite::Statement q(db, "SELECT MAX(id) FROM batches");
+    if (!q.executeStep() || q.getColumn(0).isNull()) {
+      throw std::invalid_argument(fmt::format("{} holds no batch", db_path));
+    }
+    batch_id = q.getColumn(0).getInt64();
+  }
+  SQLite::Statement bq(db,
+                       "SELECT name, sweep_text, seed, replications, started, finished, "
+                       "software_version FROM batches WHERE id = ?");
+  bq.bind(1, *batch_id);
+  if (!bq.executeStep())
+    throw std::invalid_argument(fmt::format("{} has no batch {}", db_path, *batch_id));
+  const std::string batch_name = bq.getColumn(0).getString();
+  const std::string sweep_text = bq.getColumn(1).getString();
+  const std::int64_t seed = bq.getColumn(2).getInt64();
+  const std::int64_t reps = bq.getColumn(3).getInt64();
+  const std::string started = bq.getColumn(4).getString();
+  const std::string finished =
+      bq.getColumn(5).isNull() ? "not finished" : bq.getColumn(5).getString();
+  const std::string version = bq.getColumn(6).getString();
+
+  const Batch b = load_batch(db, *batch_id);
+  Charts charts;
+  std::string sections = sweep_section(b, charts);
+  sections += cycle_section(b, charts);
+  sections += machine_section(db, b, charts);
+  sections += failure_section(b, charts);
+  sections += calibration_section(charts);
 
   std::string out;
   out += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n";
@@ -508,26 +575,18 @@ td:first-child, td:nth-child(2), th:first-child, th:nth-child(2) { text-align: l
   out += fmt::format(
       "<p>Batch {} of <code>{}</code>: {} points, {} replications each, master seed {}. "
       "Started {}, finished {}. cropline {}; charts by {}.</p>\n",
-      *batch_id, escape_markup(db_path), points.size(), reps, seed, escape_markup(started),
+      *batch_id, escape_markup(db_path), b.points.size(), reps, seed, escape_markup(started),
       escape_markup(finished), escape_markup(version), ReportAssets::versions());
   out += "<details><summary>The sweep</summary><pre>" + escape_markup(sweep_text) +
          "</pre></details>\n";
   out += "<div id=\"errors\"></div>\n";
-  out += "<h2>KPIs per point (mean &plusmn; 95 % half-width)</h2>\n" + table;
-  if (ideal_rows > 0) {
-    out +=
-        "<h2>The ideal cycle against the simulation</h2>\n<p>Ideal: the cells' event graphs "
-        "with every attempt succeeding (<code>cropline schedule</code>). Time lost to retries "
-        "and waits is the ideal rate less the attempts made (negative where failed grabs spare "
-        "an arm its wait for the belt); failures are attempts that gave no good item. Shares "
-        "are of the ideal rate.</p>\n" +
-        ideal;
-  }
+  out += "<h2>KPIs per point (mean &plusmn; 95 % half-width)</h2>\n" + kpi_table(b);
+  out += ideal_section(b);
   out += sections;
   out += "<script>" + std::string(ReportAssets::vega()) + "</script>\n";
   out += "<script>" + std::string(ReportAssets::vega_lite()) + "</script>\n";
   out += "<script>" + std::string(ReportAssets::vega_embed()) + "</script>\n";
-  out += "<script>\nconst specs = " + script_json(specs) + ";\n";
+  out += "<script>\nconst specs = " + script_json(charts.specs) + ";\n";
   out += R"js(const errors = [];
 function report(e) { errors.push(String(e)); document.body.dataset.errors = errors.length;
   document.getElementById('errors').textContent = errors.join('\n'); }
