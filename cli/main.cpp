@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "engine/Trace.hpp"
 #include "models/analysis/MarkovLine.hpp"
 #include "models/calibration/CalibrationReport.hpp"
 #include "reports/Export.hpp"
@@ -80,11 +81,14 @@ int cmd_validate(const RunOptions& o) {
 
 int cmd_run(const RunOptions& o) {
   const scenarios::Scenario s = load(o);
-  const scenarios::RunSummary summary = scenarios::ScenarioRunner::run(s);
-  if (o.trace || s.trace) {
+  const bool traced = o.trace || s.trace;
+  engine::Trace trace;
+  const scenarios::RunSummary summary =
+      scenarios::ScenarioRunner::run(s, traced ? &trace : nullptr);
+  if (traced) {
     const std::string path = o.trace.value_or(o.file + ".trace.csv");
     std::ofstream out(path);
-    out << scenarios::ScenarioRunner::trace_csv(s);
+    out << scenarios::ScenarioRunner::trace_csv(trace);
     if (!out) throw std::runtime_error("cannot write the trace to " + path);
   }
   if (o.json) {

@@ -78,9 +78,7 @@ RunSummary ScenarioRunner::summarize(const Scenario& s,
   return out;
 }
 
-std::string ScenarioRunner::trace_csv(const Scenario& s) {
-  engine::Trace trace;
-  (void)run_replication(s, 0, &trace);
+std::string ScenarioRunner::trace_csv(const engine::Trace& trace) {
   std::string out = "start_s,end_s,resource,activity,item\n";
   for (const auto& r : trace.records()) {
     out += fmt::format("{:.9f},{:.9f},{},{},{}\n", r.start.to_seconds(), r.end.to_seconds(),
@@ -89,9 +87,11 @@ std::string ScenarioRunner::trace_csv(const Scenario& s) {
   return out;
 }
 
-RunSummary ScenarioRunner::run(const Scenario& s) {
+RunSummary ScenarioRunner::run(const Scenario& s, engine::Trace* trace0) {
   std::vector<models::LineResult> results;
-  for (std::uint64_t r = 0; r < s.run.replications; ++r) results.push_back(run_replication(s, r));
+  for (std::uint64_t r = 0; r < s.run.replications; ++r) {
+    results.push_back(run_replication(s, r, r == 0 ? trace0 : nullptr));
+  }
   return summarize(s, results);
 }
 

@@ -19,14 +19,14 @@ class ScenarioRunner {
   // `trace`, when given, records every activity of the replication.
   static models::LineResult run_replication(const Scenario& s, std::uint64_t replication,
                                             engine::Trace* trace = nullptr);
-  // Replication 0 of a scenario with its activity trace, as CSV: start_s,end_s,resource,
-  // activity,item.
-  static std::string trace_csv(const Scenario& s);
+  // An activity trace as CSV: start_s,end_s,resource,activity,item.
+  static std::string trace_csv(const engine::Trace& trace);
   // The KPIs of one run, by name, in a fixed order (those the scenario asks for).
   static std::vector<std::pair<std::string, double>> kpi_values(const Scenario& s,
                                                                 const models::LineResult& r);
   static RunSummary summarize(const Scenario& s, const std::vector<models::LineResult>& results);
-  static RunSummary run(const Scenario& s);
+  // Every replication; `trace0`, when given, records replication 0's activities.
+  static RunSummary run(const Scenario& s, engine::Trace* trace0 = nullptr);
 };
 
 }  // namespace cropline::scenarios
