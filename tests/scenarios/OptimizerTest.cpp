@@ -1,5 +1,6 @@
 // The what-if optimiser: candidates, constraints, confirmation and the paired comparison.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "scenarios/Optimizer.hpp"
@@ -8,7 +9,7 @@ namespace cropline::scenarios {
 namespace {
 
 std::string scenario(const char* file) {
-  return std::string(CROPLINE_SCENARIOS_DIR) + "/" + file;
+  return fmt::format("{}/{}", CROPLINE_SCENARIOS_DIR, file);
 }
 
 TEST(Optimizer, ParsesVariablesAndConstraints) {

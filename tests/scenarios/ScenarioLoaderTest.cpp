@@ -2,6 +2,7 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "scenarios/ScenarioError.hpp"
@@ -57,7 +58,7 @@ TEST(ScenarioLoader, ExamplesLoad) {
 
 TEST(ScenarioLoader, ReadsEveryPartOfALine) {
   const Scenario s =
-      ScenarioLoader::load_file(std::string(CROPLINE_EXAMPLES_DIR) + "/unreliable_machine.toml");
+      ScenarioLoader::load_file(fmt::format("{}/unreliable_machine.toml", CROPLINE_EXAMPLES_DIR));
   EXPECT_EQ(s.name, "unreliable machine");
   EXPECT_EQ(s.run.horizon, engine::Time::seconds(50000));
   EXPECT_EQ(s.run.warmup, engine::Time::seconds(1000));

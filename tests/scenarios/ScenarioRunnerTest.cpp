@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "scenarios/ScenarioLoader.hpp"
@@ -7,7 +8,7 @@ namespace cropline::scenarios {
 namespace {
 
 Scenario example(const char* name) {
-  return ScenarioLoader::load_file(std::string(CROPLINE_EXAMPLES_DIR) + "/" + name);
+  return ScenarioLoader::load_file(fmt::format("{}/{}", CROPLINE_EXAMPLES_DIR, name));
 }
 
 TEST(ScenarioRunner, JsonCarriesMeansAndIntervals) {
@@ -45,7 +46,7 @@ TEST(ScenarioRunner, OneReplicationHasNoInterval) {
 }
 
 Scenario reference(const char* name) {
-  return ScenarioLoader::load_file(std::string(CROPLINE_SCENARIOS_DIR) + "/" + name);
+  return ScenarioLoader::load_file(fmt::format("{}/{}", CROPLINE_SCENARIOS_DIR, name));
 }
 
 TEST(ScenarioRunner, ReferenceLinesReportCropKpis) {

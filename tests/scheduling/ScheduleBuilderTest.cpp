@@ -4,6 +4,7 @@
 
 #include <map>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "engine/Trace.hpp"
@@ -18,7 +19,7 @@ namespace {
 using engine::Time;
 
 scenarios::Scenario reference(const std::string& file) {
-  return scenarios::ScenarioLoader::load_file(std::string(CROPLINE_SCENARIOS_DIR) + "/" + file);
+  return scenarios::ScenarioLoader::load_file(fmt::format("{}/{}", CROPLINE_SCENARIOS_DIR, file));
 }
 
 template <class Spec>
@@ -180,7 +181,8 @@ TEST(ScheduleBuilder, RefusesLinesWithoutAFixedCycle) {
   const auto message = [](const std::string& file) {
     try {
       (void)ScheduleBuilder::build(
-          scenarios::ScenarioLoader::load_file(std::string(CROPLINE_SCENARIOS_DIR) + file).line);
+          scenarios::ScenarioLoader::load_file(fmt::format("{}{}", CROPLINE_SCENARIOS_DIR, file))
+              .line);
     } catch (const SchedulingError& e) {
       return std::string(e.what());
     }
