@@ -25,6 +25,8 @@ if(CROPLINE_WERROR)
 endif()
 
 if(CROPLINE_SANITIZE)
+  # The asan preset compiles at -O1 with line tables only (-g1): reports keep file and line,
+  # and GCC takes half the time it takes at -O2 -g.
   # GCC 12's flow analysis reports maybe-uninitialized inside std::variant and std::vector
   # moves once sanitizer instrumentation is on; the release build keeps the warning.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all

@@ -41,11 +41,3 @@ target_link_libraries(cropline_reports
   PUBLIC cropline::scenarios cropline::scheduling SQLiteCpp
   PRIVATE cropline_warnings)
 target_compile_definitions(cropline_reports PRIVATE CROPLINE_VERSION="${PROJECT_VERSION}")
-
-if(CROPLINE_SANITIZE)
-  # The report's chart specifications are long functions of JSON temporaries; GCC 12 takes
-  # about six times longer on them with use-after-scope checks on top of ASan and UBSan
-  # (over 8 minutes for this one file), which alone would break the CI budget.
-  set_source_files_properties(Report.cpp PROPERTIES COMPILE_OPTIONS
-                              -fno-sanitize-address-use-after-scope)
-endif()
