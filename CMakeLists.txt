@@ -7,10 +7,18 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(CROPLINE_WERROR "Treat compiler warnings as errors" ON)
+option(CROPLINE_WERROR "Treat compiler warnings as errors (on in the presets CI uses)" OFF)
 option(CROPLINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CROPLINE_TESTS "Build the GoogleTest suites" ON)
 option(CROPLINE_BENCH "Build the Google Benchmark programs" ON)
+option(CROPLINE_DEBUG_CHECKS "Check the kernel's preconditions and invariants (debug and asan presets)"
+       OFF)
+
+# ccache, when setup installed it, keeps rebuilds after a checkout switch short.
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -57,7 +65,20 @@ add_subdirectory(cli)
 
 if(CROPLINE_TESTS)
   find_package(GTest REQUIRED)
+  include(GoogleTest)
   enable_testing()
+  # One GoogleTest executable of a tests/ folder: its sources, the libraries it tests, and the
+  # folders of scenarios it reads, as compile definitions.
+  function(add_cropline_test name)
+    cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE ${T_LIBRARIES} GTest::gtest_main cropline_warnings)
+    target_compile_definitions(${name} PRIVATE
+      CROPLINE_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+      CROPLINE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/scenarios/examples"
+      CROPLINE_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endfunction()
   add_subdirectory(tests)
 endif()
 

@@ -17,3 +17,6 @@ target_link_libraries(cropline_engine
   PUBLIC fmt::fmt pcg Boost::headers
   PRIVATE cropline_warnings)
 target_compile_features(cropline_engine PUBLIC cxx_std_20)
+if(CROPLINE_DEBUG_CHECKS)
+  target_compile_definitions(cropline_engine PUBLIC CROPLINE_DEBUG_CHECKS=1)
+endif()
