@@ -4,7 +4,7 @@ add_library(cropline_engine
   Container.cpp
   Distribution.cpp
   Event.cpp
-  FramePool.cpp
+  detail/FramePool.cpp
   Process.cpp
   RandomStream.cpp
   Resource.cpp

@@ -35,12 +35,11 @@ Container::Awaiter Container::get(double amount) {
 void Container::settle() {
   for (bool moved = true; moved;) {
     moved = false;
-    for (IntrusiveList<Awaiter>* q : {&getters_, &putters_}) {
+    for (detail::IntrusiveList<Awaiter>* q : {&getters_, &putters_}) {
       Awaiter* head = q->front();
       if (head && head->try_now()) {
         q->remove(*head);
-        head->promise_->end_wait();
-        sim_.wake_now(*head->promise_);
+        head->grant();
         moved = true;
       }
     }
@@ -65,30 +64,21 @@ bool Container::Awaiter::await_ready() {
 }
 
 bool Container::Awaiter::await_suspend(detail::ProcessPromise::Handle h) {
-  promise_ = &h.promise();
-  if (promise_->interrupt_pending()) {
-    interrupted_ = true;
-    return false;
-  }
-  queue().push_back(*this);
-  promise_->begin_wait({&on_cancel, this});
-  return true;
+  return suspend(h, this, [&] { queue().push_back(*this); });
 }
 
 void Container::Awaiter::await_resume() {
-  if (interrupted_) promise_->throw_interrupt();
+  finish();
 }
 
-void Container::Awaiter::on_cancel(void* self) {
-  auto* a = static_cast<Awaiter*>(self);
-  a->interrupted_ = true;
-  a->queue().remove(*a);
+void Container::Awaiter::leave() {
+  queue().remove(*this);
   // The head may have been holding back the requests behind it.
-  a->c_.settle();
+  c_.settle();
 }
 
 Container::Awaiter::~Awaiter() {
-  if (linked() && !promise_->sim().tearing_down()) queue().remove(*this);
+  if (linked() && !tearing_down()) queue().remove(*this);
 }
 
 }  // namespace cropline::engine

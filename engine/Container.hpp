@@ -2,8 +2,9 @@
 
 #include <string>
 
-#include "engine/IntrusiveList.hpp"
 #include "engine/Process.hpp"
+#include "engine/detail/IntrusiveList.hpp"
+#include "engine/detail/WaitBase.hpp"
 
 namespace cropline::engine {
 
@@ -33,11 +34,11 @@ class Container {
   std::string name_;
   double capacity_;
   double level_;
-  IntrusiveList<Awaiter> putters_;
-  IntrusiveList<Awaiter> getters_;
+  detail::IntrusiveList<Awaiter> putters_;
+  detail::IntrusiveList<Awaiter> getters_;
 };
 
-class Container::Awaiter : public IntrusiveListNode {
+class Container::Awaiter : public detail::IntrusiveListNode, detail::WaitBase {
  public:
   Awaiter(Container& c, double amount, bool is_put) : c_(c), amount_(amount), put_(is_put) {}
   Awaiter(const Awaiter&) = delete;
@@ -50,15 +51,14 @@ class Container::Awaiter : public IntrusiveListNode {
 
  private:
   friend class Container;
+  friend class detail::WaitBase;
   bool try_now();
-  IntrusiveList<Awaiter>& queue() { return put_ ? c_.putters_ : c_.getters_; }
-  static void on_cancel(void* self);
+  detail::IntrusiveList<Awaiter>& queue() { return put_ ? c_.putters_ : c_.getters_; }
+  void leave();
 
   Container& c_;
   double amount_;
   bool put_;
-  detail::ProcessPromise* promise_ = nullptr;
-  bool interrupted_ = false;
 };
 
 }  // namespace cropline::engine

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "engine/EventState.hpp"
+#include "engine/detail/WaitBase.hpp"
 
 namespace cropline::engine {
 
@@ -56,7 +57,7 @@ class Event {
 namespace cropline::engine {
 
 // Waits until the event is processed; rethrows the event's error if it failed.
-class Event::Awaiter : public EventWaiter {
+class Event::Awaiter : public EventWaiter, detail::WaitBase {
  public:
   explicit Awaiter(Event event) : EventWaiter(&on_notify), event_(std::move(event)) {}
   Awaiter(const Awaiter&) = delete;
@@ -68,12 +69,11 @@ class Event::Awaiter : public EventWaiter {
   void await_resume();
 
  private:
+  friend class detail::WaitBase;
   static void on_notify(EventWaiter& waiter, EventState& state);
-  static void on_cancel(void* self);
+  void leave();
 
   Event event_;
-  detail::ProcessPromise* promise_ = nullptr;
-  bool interrupted_ = false;
 };
 
 inline Event::Awaiter Event::operator co_await() const {

@@ -3,7 +3,8 @@
 #include <cstdint>
 #include <exception>
 
-#include "engine/IntrusiveList.hpp"
+#include "engine/detail/Assert.hpp"
+#include "engine/detail/IntrusiveList.hpp"
 
 namespace cropline::engine {
 
@@ -11,7 +12,7 @@ class Simulation;
 class EventState;
 
 // Something that waits for an event to be processed: a process's awaiter or a condition.
-struct EventWaiter : IntrusiveListNode {
+struct EventWaiter : detail::IntrusiveListNode {
   using Notify = void (*)(EventWaiter&, EventState&);
   explicit EventWaiter(Notify fn) : notify(fn) {}
   Notify notify;
@@ -32,6 +33,7 @@ class EventState {
 
   void add_ref() { ++refs_; }
   void release() {
+    CROPLINE_ASSERT(refs_ > 0, "an event released more often than referenced");
     if (--refs_ == 0) delete this;
   }
 
@@ -67,7 +69,7 @@ class EventState {
   std::uint32_t refs_ = 0;
   Status status_ = Status::pending;
   std::exception_ptr error_;
-  IntrusiveList<EventWaiter> waiters_;
+  detail::IntrusiveList<EventWaiter> waiters_;
 };
 
 }  // namespace cropline::engine

@@ -2,13 +2,14 @@
 
 #include "engine/Interrupt.hpp"
 #include "engine/Simulation.hpp"
+#include "engine/detail/Kernel.hpp"
 
 namespace cropline::engine {
 namespace detail {
 
 void ProcessPromise::FinalAwaiter::await_suspend(Handle h) noexcept {
   ProcessPromise& p = h.promise();
-  p.sim_->finish(p);
+  Kernel::finish(*p.sim_, p);
   p.destroy_if_unreferenced();
 }
 
@@ -34,6 +35,7 @@ void ProcessPromise::destroy_if_unreferenced() {
 void Process::reset() {
   if (p_ == nullptr) return;
   promise_type* p = std::exchange(p_, nullptr);
+  CROPLINE_ASSERT(p->handles_ > 0, "a process handle released twice");
   if (--p->handles_ != 0) return;
   if (p->state_ == detail::ProcessState::created) {
     p->handle().destroy();  // never started: nobody else knows of it
@@ -46,7 +48,7 @@ void Process::interrupt(std::any cause) {
   if (p_->sim_ == nullptr) {
     throw SimulationError("cannot interrupt a process that has not been started");
   }
-  p_->sim_->interrupt(*p_, std::move(cause));
+  detail::Kernel::interrupt(*p_->sim_, *p_, std::move(cause));
 }
 
 Event Process::completion() const {

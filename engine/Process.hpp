@@ -9,95 +9,12 @@
 #include <vector>
 
 #include "engine/Event.hpp"
-#include "engine/FramePool.hpp"
-#include "engine/IntrusiveList.hpp"
+#include "engine/detail/ProcessPromise.hpp"
 
 namespace cropline::engine {
 
 class Simulation;
 class Process;
-
-namespace detail {
-
-enum class ProcessState : std::uint8_t {
-  created,   // constructed, not started
-  resuming,  // a wake-up is scheduled whose outcome is decided (start, grant, hand-over)
-  running,   // executing now
-  waiting,   // suspended in a wait that an interrupt cancels
-  finished,
-};
-
-// How an interrupt cancels the wait a process is in (leaves a queue, stops waiting for an
-// event). Set by the awaiter when it suspends.
-struct WaitHook {
-  void (*cancel)(void*) = nullptr;
-  void* ctx = nullptr;
-};
-
-// Promise of a cropline process. The frame lives while the process runs, while a Process
-// handle refers to it, and while an entry in the event list still points at it.
-class ProcessPromise : public IntrusiveListNode {
- public:
-  using Handle = std::coroutine_handle<ProcessPromise>;
-
-  Process get_return_object() noexcept;
-  std::suspend_always initial_suspend() noexcept { return {}; }
-  struct FinalAwaiter {
-    bool await_ready() noexcept { return false; }
-    void await_suspend(Handle h) noexcept;
-    void await_resume() noexcept {}
-  };
-  FinalAwaiter final_suspend() noexcept { return {}; }
-  void return_void() noexcept {}
-  void unhandled_exception() noexcept { error_ = std::current_exception(); }
-
-  static void* operator new(std::size_t bytes) { return FramePool::allocate(bytes); }
-  static void operator delete(void* frame, std::size_t bytes) noexcept {
-    FramePool::deallocate(frame, bytes);
-  }
-
-  Handle handle() { return Handle::from_promise(*this); }
-
-  // Awaiter protocol. An awaiter that is about to suspend first asks whether an interrupt is
-  // queued (then it does not suspend and throws it from await_resume); otherwise it declares
-  // the wait with the hook that cancels it.
-  bool interrupt_pending() const { return !interrupts_.empty(); }
-  void begin_wait(WaitHook hook) {
-    state_ = ProcessState::waiting;
-    hook_ = hook;
-  }
-  [[noreturn]] void throw_interrupt();
-  // The wait is over and its outcome decided; the process resumes at a wake-up already
-  // scheduled. An interrupt arriving now is kept for the next wait.
-  void end_wait() {
-    state_ = ProcessState::resuming;
-    hook_ = {};
-  }
-
-  Simulation& sim() const { return *sim_; }
-  const std::string& name() const { return name_; }
-  ProcessState state() const { return state_; }
-
- private:
-  friend class cropline::engine::Simulation;
-  friend class cropline::engine::Process;
-
-  void destroy_if_unreferenced();
-  void release_completion();
-
-  Simulation* sim_ = nullptr;
-  std::uint64_t wake_order_ = 0;
-  std::uint32_t handles_ = 0;
-  std::uint32_t pending_wakes_ = 0;
-  ProcessState state_ = ProcessState::created;
-  WaitHook hook_;
-  std::vector<std::any> interrupts_;
-  std::exception_ptr error_;
-  EventState* completion_ = nullptr;
-  std::string name_;
-};
-
-}  // namespace detail
 
 // A process: a C++20 coroutine returning Process, started with Simulation::start. Like a SimPy
 // process it is also an event: `co_await other` waits until `other` finishes (starting it

@@ -13,6 +13,11 @@ namespace cropline::engine {
 class RandomStream {
  public:
   RandomStream(std::uint64_t seed, std::uint64_t replication, std::string_view name);
+  // Move-only: a copy would repeat the same numbers, two components in lockstep.
+  RandomStream(RandomStream&&) noexcept = default;
+  RandomStream& operator=(RandomStream&&) noexcept = default;
+  RandomStream(const RandomStream&) = delete;
+  RandomStream& operator=(const RandomStream&) = delete;
 
   std::uint64_t next_u64() { return engine_(); }
   // Uniform on [0, 1) with 53 random bits.

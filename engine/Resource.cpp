@@ -1,6 +1,7 @@
 #include "engine/Resource.hpp"
 
 #include "engine/Simulation.hpp"
+#include "engine/detail/Kernel.hpp"
 
 namespace cropline::engine {
 
@@ -23,8 +24,7 @@ void Resource::grant() {
   while (in_use_ < capacity_ && !queue_.empty()) {
     AcquireAwaiter* a = queue_.pop_front();
     ++in_use_;
-    a->promise_->end_wait();
-    sim_.wake_now(*a->promise_);
+    a->grant();
   }
 }
 
@@ -37,43 +37,30 @@ bool Resource::AcquireAwaiter::await_ready() noexcept {
 }
 
 bool Resource::AcquireAwaiter::await_suspend(detail::ProcessPromise::Handle h) {
-  promise_ = &h.promise();
-  if (promise_->interrupt_pending()) {
-    interrupted_ = true;
-    return false;
-  }
-  AcquireAwaiter* pos = nullptr;
-  if (resource_.discipline_ == Discipline::priority) {
-    for (pos = resource_.queue_.front(); pos && pos->priority_ <= priority_;
-         pos = resource_.queue_.next(*pos)) {
+  return suspend(h, this, [&] {
+    AcquireAwaiter* pos = nullptr;
+    if (resource_.discipline_ == Discipline::priority) {
+      for (pos = resource_.queue_.front(); pos && pos->priority_ <= priority_;
+           pos = resource_.queue_.next(*pos)) {
+      }
     }
-  }
-  resource_.queue_.insert_before(pos, *this);
-  promise_->begin_wait({&on_cancel, this});
-  return true;
+    resource_.queue_.insert_before(pos, *this);
+  });
 }
 
 Lease Resource::AcquireAwaiter::await_resume() {
-  if (interrupted_) promise_->throw_interrupt();
+  finish();
   return Lease(resource_, resource_.sim_);
 }
 
-void Resource::AcquireAwaiter::on_cancel(void* self) {
-  auto* a = static_cast<AcquireAwaiter*>(self);
-  a->interrupted_ = true;
-  a->resource_.queue_.remove(*a);
-}
-
 Resource::AcquireAwaiter::~AcquireAwaiter() {
-  // Only a frame destroyed with its simulation ends while still queued; the resource may be
-  // gone by then.
-  if (linked() && !promise_->sim().tearing_down()) resource_.queue_.remove(*this);
+  if (linked() && !tearing_down()) resource_.queue_.remove(*this);
 }
 
 void Lease::release() {
   if (resource_ == nullptr) return;
   Resource* r = std::exchange(resource_, nullptr);
-  if (!sim_->tearing_down()) r->release();
+  if (!detail::Kernel::tearing_down(*sim_)) r->release();
 }
 
 }  // namespace cropline::engine

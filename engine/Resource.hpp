@@ -4,9 +4,10 @@
 #include <cstdint>
 #include <string>
 
-#include "engine/IntrusiveList.hpp"
 #include "engine/Lease.hpp"
 #include "engine/Process.hpp"
+#include "engine/detail/IntrusiveList.hpp"
+#include "engine/detail/WaitBase.hpp"
 
 namespace cropline::engine {
 
@@ -44,10 +45,10 @@ class Resource {
   std::size_t capacity_;
   Discipline discipline_;
   std::size_t in_use_ = 0;
-  IntrusiveList<AcquireAwaiter> queue_;
+  detail::IntrusiveList<AcquireAwaiter> queue_;
 };
 
-class Resource::AcquireAwaiter : public IntrusiveListNode {
+class Resource::AcquireAwaiter : public detail::IntrusiveListNode, detail::WaitBase {
  public:
   AcquireAwaiter(Resource& r, int priority) : resource_(r), priority_(priority) {}
   AcquireAwaiter(const AcquireAwaiter&) = delete;
@@ -60,12 +61,11 @@ class Resource::AcquireAwaiter : public IntrusiveListNode {
 
  private:
   friend class Resource;
-  static void on_cancel(void* self);
+  friend class detail::WaitBase;
+  void leave() { resource_.queue_.remove(*this); }
 
   Resource& resource_;
   int priority_;
-  detail::ProcessPromise* promise_ = nullptr;
-  bool interrupted_ = false;
 };
 
 inline Resource::AcquireAwaiter Resource::acquire(int priority) {

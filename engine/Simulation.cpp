@@ -4,27 +4,24 @@
 
 namespace cropline::engine {
 
-Simulation::Simulation(std::uint64_t seed, std::uint64_t replication,
-                       std::unique_ptr<EventList> events)
-    : seed_(seed), replication_(replication), events_(std::move(events)) {
-  if (!events_) events_ = std::make_unique<DaryHeap<4>>();
-  heap_ = dynamic_cast<DaryHeap<4>*>(events_.get());
-}
+Simulation::Simulation(std::uint64_t seed, std::uint64_t replication)
+    : seed_(seed), replication_(replication) {}
 
 Simulation::~Simulation() {
   tearing_down_ = true;
   // Release what pending entries hold before the frames go, so no entry outlives its target.
-  while (!events_->empty()) {
-    const EventEntry e = pop();
+  while (!events_.empty()) {
+    const detail::EventEntry e = events_.pop();
     switch (e.target & kTagMask) {
       case kProcessTag: {
         auto* p = reinterpret_cast<detail::ProcessPromise*>(e.target);
+        CROPLINE_ASSERT(p->pending_wakes_ > 0, "a wake-up nobody counted");
         --p->pending_wakes_;
         if (p->state_ == detail::ProcessState::finished) p->destroy_if_unreferenced();
         break;
       }
       case kCallbackTag:
-        callbacks_.release(reinterpret_cast<CallbackPool::Slot*>(e.target & ~kTagMask));
+        callbacks_.release(reinterpret_cast<detail::CallbackPool::Slot*>(e.target & ~kTagMask));
         break;
       default:
         reinterpret_cast<EventState*>(e.target & ~kTagMask)->release();
@@ -84,29 +81,23 @@ void Simulation::run() {
 
 void Simulation::run_until(Time end) {
   const std::int64_t end_ticks = end.ticks();
-  for (;;) {
-    if (heap_) {
-      if (heap_->empty() || heap_->top().time >= end_ticks) break;
-      dispatch(heap_->pop());
-    } else {
-      if (events_->empty() || events_->top().time >= end_ticks) break;
-      dispatch(events_->pop());
-    }
-  }
+  while (!events_.empty() && events_.top().time < end_ticks) dispatch(events_.pop());
   if (!end.is_max() && now_ < end_ticks) now_ = end_ticks;
 }
 
 bool Simulation::step() {
-  if (events_->empty()) return false;
-  dispatch(pop());
+  if (events_.empty()) return false;
+  dispatch(events_.pop());
   return true;
 }
 
-void Simulation::dispatch(const EventEntry& e) {
+void Simulation::dispatch(const detail::EventEntry& e) {
+  CROPLINE_ASSERT(e.time >= now_, "the clock would run backwards");
   now_ = e.time;
   switch (e.target & kTagMask) {
     case kProcessTag: {
       auto* p = reinterpret_cast<detail::ProcessPromise*>(e.target);
+      CROPLINE_ASSERT(p->pending_wakes_ > 0, "a wake-up nobody counted");
       --p->pending_wakes_;
       if (p->wake_order_ == e.order && p->state_ != detail::ProcessState::finished) {
         ++processed_;
@@ -117,11 +108,11 @@ void Simulation::dispatch(const EventEntry& e) {
       break;
     }
     case kCallbackTag: {
-      auto* slot = reinterpret_cast<CallbackPool::Slot*>(e.target & ~kTagMask);
+      auto* slot = reinterpret_cast<detail::CallbackPool::Slot*>(e.target & ~kTagMask);
       ++processed_;
       struct Release {
-        CallbackPool& pool;
-        CallbackPool::Slot* slot;
+        detail::CallbackPool& pool;
+        detail::CallbackPool::Slot* slot;
         ~Release() { pool.release(slot); }
       } release{callbacks_, slot};
       slot->invoke(*slot);
@@ -144,12 +135,9 @@ void Simulation::dispatch(const EventEntry& e) {
 }
 
 void Simulation::resume(detail::ProcessPromise& p) {
-  detail::ProcessPromise* const outer = active_;
-  active_ = &p;
   p.state_ = detail::ProcessState::running;
   p.hook_ = {};
   p.handle().resume();
-  active_ = outer;
 }
 
 void Simulation::report_unhandled(std::exception_ptr error) {

@@ -1,42 +1,40 @@
 #pragma once
 
+#include <any>
 #include <cstdint>
 #include <exception>
-#include <memory>
 #include <set>
 #include <string>
 #include <string_view>
 #include <utility>
 
-#include "engine/CallbackPool.hpp"
-#include "engine/DaryHeap.hpp"
 #include "engine/Event.hpp"
-#include "engine/EventList.hpp"
+#include "engine/Priority.hpp"
 #include "engine/Process.hpp"
 #include "engine/RandomStream.hpp"
 #include "engine/SimulationError.hpp"
 #include "engine/Time.hpp"
+#include "engine/detail/Assert.hpp"
+#include "engine/detail/CallbackPool.hpp"
+#include "engine/detail/DaryHeap.hpp"
+#include "engine/detail/WaitBase.hpp"
 
 namespace cropline::engine {
 
 class Trace;
-
-// Event priorities: at equal times lower values run first, then first scheduled first.
-namespace priority {
-inline constexpr int urgent = -64;  // interrupts and process starts, as in SimPy
-inline constexpr int normal = 0;
-inline constexpr int late = 64;  // statistics resets, end-of-window bookkeeping
-}  // namespace priority
+namespace detail {
+class Kernel;
+}
 
 // One simulation run: the clock, the pending events, the processes and the random streams.
 // There is no global state, so independent replications can run on separate threads.
 //
 // Events run in (time, priority, insertion sequence) order; a run is a pure function of its
-// inputs and (seed, replication).
+// inputs and (seed, replication). This is the interface a model uses; what awaiters and
+// resources need besides lives in detail::Kernel.
 class Simulation {
  public:
-  explicit Simulation(std::uint64_t seed = 0, std::uint64_t replication = 0,
-                      std::unique_ptr<EventList> events = nullptr);
+  explicit Simulation(std::uint64_t seed = 0, std::uint64_t replication = 0);
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
   ~Simulation();
@@ -79,9 +77,8 @@ class Simulation {
   bool step();
 
   std::uint64_t events_processed() const { return processed_; }
-  std::size_t pending_events() const { return events_->size(); }
+  std::size_t pending_events() const { return events_.size(); }
   std::size_t live_processes() const { return live_.size(); }
-  const EventList& event_list() const { return *events_; }
 
   // The random stream named `name` for this (seed, replication). Each name may be taken once
   // per simulation, so that two components never share a stream by accident.
@@ -91,22 +88,11 @@ class Simulation {
   void set_trace(Trace* trace) { trace_ = trace; }
   Trace* trace() const { return trace_; }
 
-  // True while the destructor tears down unfinished processes: RAII guards in process frames
-  // (leases, queue positions) must then not touch resources, which may be gone already.
-  bool tearing_down() const { return tearing_down_; }
-
-  // Kernel interface for awaiters and resources.
-  void wake(detail::ProcessPromise& p, Time at, int prio = priority::normal);
-  void wake_now(detail::ProcessPromise& p, int prio = priority::normal) {
-    wake(p, Time::from_ticks(now_), prio);
-  }
-  void schedule_event(EventState& e, std::int64_t at_ticks, int prio);
-  void report_unhandled(std::exception_ptr error);
-  void interrupt(detail::ProcessPromise& p, std::any cause);
-  void finish(detail::ProcessPromise& p) noexcept;
-  detail::ProcessPromise* active_process() const { return active_; }
-
  private:
+  friend class detail::Kernel;
+  friend class detail::ProcessPromise;
+  friend class detail::WaitBase;
+
   static constexpr std::uintptr_t kProcessTag = 0;
   static constexpr std::uintptr_t kCallbackTag = 1;
   static constexpr std::uintptr_t kEventTag = 2;
@@ -118,18 +104,22 @@ class Simulation {
   }
 
   std::uint64_t push(std::int64_t at, int prio, std::uintptr_t target) {
+    CROPLINE_ASSERT(at >= now_, "an entry before the clock");
     const std::uint64_t order = (static_cast<std::uint64_t>(prio + 128) << 56) | seq_++;
-    const EventEntry e{at, order, target};
-    if (heap_) {
-      heap_->push(e);
-    } else {
-      events_->push(e);
-    }
+    events_.push(detail::EventEntry{at, order, target});
     return order;
   }
-  EventEntry pop() { return heap_ ? heap_->pop() : events_->pop(); }
 
-  void dispatch(const EventEntry& e);
+  void wake(detail::ProcessPromise& p, Time at, int prio) {
+    p.wake_order_ = push(at.ticks(), prio, tag(&p, kProcessTag));
+    ++p.pending_wakes_;
+  }
+  void schedule_event(EventState& e, std::int64_t at_ticks, int prio);
+  void report_unhandled(std::exception_ptr error);
+  void interrupt(detail::ProcessPromise& p, std::any cause);
+  void finish(detail::ProcessPromise& p) noexcept;
+
+  void dispatch(const detail::EventEntry& e);
   void resume(detail::ProcessPromise& p);
   void check_not_past(Time at) const;
   static void check_delay(Time d);
@@ -139,44 +129,32 @@ class Simulation {
   std::uint64_t processed_ = 0;
   std::uint64_t seed_;
   std::uint64_t replication_;
-  std::unique_ptr<EventList> events_;
-  DaryHeap<4>* heap_ = nullptr;  // events_ when it is the default heap: calls devirtualised
-  CallbackPool callbacks_;
-  IntrusiveList<detail::ProcessPromise> live_;
-  detail::ProcessPromise* active_ = nullptr;
+  detail::DaryHeap<4> events_;
+  detail::CallbackPool callbacks_;
+  detail::IntrusiveList<detail::ProcessPromise> live_;
   std::exception_ptr unhandled_;
   Trace* trace_ = nullptr;
   std::set<std::string, std::less<>> stream_names_;
   bool tearing_down_ = false;
 };
 
-class Simulation::DelayAwaiter {
+class Simulation::DelayAwaiter : public detail::WaitBase {
  public:
   DelayAwaiter(Simulation& sim, Time d, int prio) : sim_(sim), d_(d), prio_(prio) {}
   bool await_ready() const noexcept { return false; }
   bool await_suspend(detail::ProcessPromise::Handle h) {
-    promise_ = &h.promise();
-    if (promise_->interrupt_pending()) {
-      interrupted_ = true;
-      return false;
-    }
-    sim_.wake(*promise_, Time::from_ticks(sim_.now_) + d_, prio_);
-    promise_->begin_wait({&on_cancel, this});
-    return true;
+    return suspend(h, this, [&] { sim_.wake(*promise_, Time::from_ticks(sim_.now_) + d_, prio_); });
   }
-  void await_resume() {
-    if (interrupted_) promise_->throw_interrupt();
-  }
+  void await_resume() const { finish(); }
 
  private:
+  friend class detail::WaitBase;
   // The scheduled wake-up stays in the list and is recognised as stale when it comes due.
-  static void on_cancel(void* self) { static_cast<DelayAwaiter*>(self)->interrupted_ = true; }
+  void leave() {}
 
   Simulation& sim_;
   Time d_;
   int prio_;
-  detail::ProcessPromise* promise_ = nullptr;
-  bool interrupted_ = false;
 };
 
 inline Simulation::DelayAwaiter Simulation::delay(Time d, int prio) {
@@ -184,9 +162,13 @@ inline Simulation::DelayAwaiter Simulation::delay(Time d, int prio) {
   return DelayAwaiter(*this, d, prio);
 }
 
-inline void Simulation::wake(detail::ProcessPromise& p, Time at, int prio) {
-  p.wake_order_ = push(at.ticks(), prio, tag(&p, kProcessTag));
-  ++p.pending_wakes_;
+inline void detail::WaitBase::grant(int prio) {
+  promise_->end_wait();
+  promise_->sim().wake(*promise_, promise_->sim().now(), prio);
+}
+
+inline bool detail::WaitBase::tearing_down() const {
+  return promise_->sim().tearing_down_;
 }
 
 }  // namespace cropline::engine

@@ -10,9 +10,9 @@
 
 #include <fmt/format.h>
 
-#include "engine/IntrusiveList.hpp"
 #include "engine/Process.hpp"
 #include "engine/Simulation.hpp"
+#include "engine/detail/IntrusiveList.hpp"
 
 namespace cropline::engine {
 
@@ -41,6 +41,7 @@ class Store {
   GetAwaiter get() { return GetAwaiter(*this); }
 
   const std::string& name() const { return name_; }
+  Simulation& sim() const { return sim_; }
   std::size_t capacity() const { return capacity_; }
   std::size_t size() const { return items_.size(); }
   bool empty() const { return items_.empty(); }
@@ -51,47 +52,19 @@ class Store {
   std::size_t waiting_getters() const { return getters_.size(); }
   const std::deque<T>& items() const { return items_; }
 
-  // Common protocol of both awaiters.
-  class WaitBase : public IntrusiveListNode {
-   protected:
-    explicit WaitBase(Store& s) : store_(s) {}
-    bool enter(detail::ProcessPromise::Handle h) {
-      promise_ = &h.promise();
-      if (promise_->interrupt_pending()) {
-        interrupted_ = true;
-        return false;
-      }
-      return true;
-    }
-    void finish_wait() {
-      if (interrupted_) promise_->throw_interrupt();
-    }
-    void hand_over() {
-      promise_->end_wait();
-      store_.sim_.wake_now(*promise_);
-    }
-    bool queued_at_teardown() const { return linked() && promise_->sim().tearing_down(); }
-
-    Store& store_;
-    detail::ProcessPromise* promise_ = nullptr;
-    bool interrupted_ = false;
-  };
-
-  class PutAwaiter : public WaitBase {
+  class PutAwaiter : public detail::IntrusiveListNode, detail::WaitBase {
    public:
-    PutAwaiter(Store& s, T item) : WaitBase(s), item_(std::move(item)) {}
-    PutAwaiter(Store& s, std::function<T()> make) : WaitBase(s), make_(std::move(make)) {}
-    PutAwaiter(const PutAwaiter&) = delete;
-    PutAwaiter& operator=(const PutAwaiter&) = delete;
+    PutAwaiter(Store& s, T item) : store_(s), item_(std::move(item)) {}
+    PutAwaiter(Store& s, std::function<T()> make) : store_(s), make_(std::move(make)) {}
     ~PutAwaiter() {
-      if (this->linked() && !this->queued_at_teardown()) this->store_.putters_.remove(*this);
+      if (linked() && !tearing_down()) store_.putters_.remove(*this);
     }
 
     bool await_ready() {
-      Store& s = this->store_;
+      Store& s = store_;
       if (GetAwaiter* g = s.getters_.pop_front()) {
         g->item_.emplace(take());
-        g->hand_over();
+        g->grant();
         return true;
       }
       if (s.items_.size() < s.capacity_) {
@@ -101,70 +74,59 @@ class Store {
       return false;
     }
     bool await_suspend(detail::ProcessPromise::Handle h) {
-      if (!this->enter(h)) return false;
-      this->store_.putters_.push_back(*this);
-      this->promise_->begin_wait({&on_cancel, this});
-      return true;
+      return suspend(h, this, [&] { store_.putters_.push_back(*this); });
     }
-    void await_resume() { this->finish_wait(); }
+    void await_resume() const { finish(); }
 
    private:
     friend class Store;
-    static void on_cancel(void* self) {
-      auto* a = static_cast<PutAwaiter*>(self);
-      a->interrupted_ = true;
-      a->store_.putters_.remove(*a);
-    }
+    friend class detail::WaitBase;
+    void leave() { store_.putters_.remove(*this); }
     T take() { return make_ ? make_() : std::move(*item_); }
 
+    Store& store_;
     std::optional<T> item_;
     std::function<T()> make_;
   };
 
-  class GetAwaiter : public WaitBase {
+  class GetAwaiter : public detail::IntrusiveListNode, detail::WaitBase {
    public:
-    explicit GetAwaiter(Store& s) : WaitBase(s) {}
-    GetAwaiter(const GetAwaiter&) = delete;
-    GetAwaiter& operator=(const GetAwaiter&) = delete;
+    explicit GetAwaiter(Store& s) : store_(s) {}
     ~GetAwaiter() {
-      if (this->linked() && !this->queued_at_teardown()) this->store_.getters_.remove(*this);
+      if (linked() && !tearing_down()) store_.getters_.remove(*this);
     }
 
     bool await_ready() {
-      Store& s = this->store_;
+      Store& s = store_;
       if (s.items_.empty()) {
         PutAwaiter* p = s.capacity_ == 0 ? s.putters_.pop_front() : nullptr;
         if (p == nullptr) return false;
         item_.emplace(p->take());
-        p->hand_over();
+        p->grant();
         return true;
       }
       item_.emplace(std::move(s.items_.front()));
       s.items_.pop_front();
       if (PutAwaiter* p = s.putters_.pop_front()) {
         s.items_.push_back(p->take());
-        p->hand_over();
+        p->grant();
       }
       return true;
     }
     bool await_suspend(detail::ProcessPromise::Handle h) {
-      if (!this->enter(h)) return false;
-      this->store_.getters_.push_back(*this);
-      this->promise_->begin_wait({&on_cancel, this});
-      return true;
+      return suspend(h, this, [&] { store_.getters_.push_back(*this); });
     }
     T await_resume() {
-      this->finish_wait();
+      finish();
       return std::move(*item_);
     }
 
    private:
     friend class Store;
-    static void on_cancel(void* self) {
-      auto* a = static_cast<GetAwaiter*>(self);
-      a->interrupted_ = true;
-      a->store_.getters_.remove(*a);
-    }
+    friend class detail::WaitBase;
+    void leave() { store_.getters_.remove(*this); }
+
+    Store& store_;
     std::optional<T> item_;
   };
 
@@ -173,8 +135,8 @@ class Store {
   std::string name_;
   std::size_t capacity_;
   std::deque<T> items_;
-  IntrusiveList<PutAwaiter> putters_;
-  IntrusiveList<GetAwaiter> getters_;
+  detail::IntrusiveList<PutAwaiter> putters_;
+  detail::IntrusiveList<GetAwaiter> getters_;
 };
 
 }  // namespace cropline::engine

@@ -5,12 +5,14 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/DaryHeap.hpp"
-#include "engine/EventList.hpp"
+#include "engine/detail/DaryHeap.hpp"
 #include "tests/engine/SortedVectorList.hpp"
 
 namespace cropline::engine {
 namespace {
+
+using detail::DaryHeap;
+using detail::EventEntry;
 
 template <class List>
 class EventListTest : public ::testing::Test {

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include "engine/Simulation.hpp"
-#include "tests/engine/SortedVectorList.hpp"
 
 namespace cropline::engine {
 namespace {
@@ -115,21 +114,6 @@ TEST(Simulation, ExceptionFromCallbackReachesTheCaller) {
   EXPECT_EQ(sim.pending_events(), 1u);  // the rest is still there, and can be run
   sim.run();
   EXPECT_EQ(sim.now(), 2_s);
-}
-
-TEST(Simulation, AnyEventListGivesTheSameOrder) {
-  auto order_with = [](std::unique_ptr<EventList> list) {
-    Simulation sim(1, 0, std::move(list));
-    std::vector<int> seen;
-    for (int i = 0; i < 50; ++i) {
-      sim.schedule(
-          Time::seconds((i * 7) % 5), [&, i] { seen.push_back(i); }, (i % 3) - 1);
-    }
-    sim.run();
-    return seen;
-  };
-  EXPECT_EQ(order_with(nullptr), order_with(std::make_unique<SortedVectorList>()));
-  EXPECT_EQ(order_with(nullptr), order_with(std::make_unique<DaryHeap<2>>()));
 }
 
 TEST(Simulation, StreamNamesAreTakenOnce) {

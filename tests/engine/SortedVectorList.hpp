@@ -3,25 +3,26 @@
 #include <algorithm>
 #include <vector>
 
-#include "engine/EventList.hpp"
+#include "engine/detail/EventEntry.hpp"
 
 namespace cropline::engine {
 
 // The trivially correct reference: a vector kept sorted by (time, order).
-class SortedVectorList final : public EventList {
+class SortedVectorList {
  public:
-  void push(const EventEntry& e) override {
+  using EventEntry = detail::EventEntry;
+  void push(const EventEntry& e) {
     entries_.insert(std::upper_bound(entries_.begin(), entries_.end(), e), e);
   }
-  EventEntry pop() override {
+  EventEntry pop() {
     const EventEntry e = entries_.front();
     entries_.erase(entries_.begin());
     return e;
   }
-  const EventEntry& top() const override { return entries_.front(); }
-  bool empty() const override { return entries_.empty(); }
-  std::size_t size() const override { return entries_.size(); }
-  std::string_view name() const override { return "sorted vector"; }
+  const EventEntry& top() const { return entries_.front(); }
+  bool empty() const { return entries_.empty(); }
+  std::size_t size() const { return entries_.size(); }
+  static constexpr std::string_view name() { return "sorted vector"; }
 
  private:
   std::vector<EventEntry> entries_;

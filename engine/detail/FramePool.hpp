@@ -2,7 +2,7 @@
 
 #include <cstddef>
 
-namespace cropline::engine {
+namespace cropline::engine::detail {
 
 // Recycles coroutine frames by size class (multiples of 64 bytes up to 2 KiB) on each thread,
 // so that a model which starts a short process per part (a customer, a kale) does not pay for
@@ -14,4 +14,4 @@ class FramePool {
   static void deallocate(void* frame, std::size_t bytes) noexcept;
 };
 
-}  // namespace cropline::engine
+}  // namespace cropline::engine::detail

@@ -2,7 +2,7 @@
 
 #include <cstdint>
 
-namespace cropline::engine {
+namespace cropline::engine::detail {
 
 // One pending event: 24 bytes, trivially copyable, so that the event list moves plain words.
 // `order` packs the priority (high 8 bits, biased so that lower priorities sort first) above
@@ -20,4 +20,4 @@ struct EventEntry {
 
 static_assert(sizeof(EventEntry) == 24);
 
-}  // namespace cropline::engine
+}  // namespace cropline::engine::detail

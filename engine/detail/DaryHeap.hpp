@@ -4,23 +4,30 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/EventList.hpp"
+#include "engine/detail/Assert.hpp"
+#include "engine/detail/EventEntry.hpp"
 
-namespace cropline::engine {
+namespace cropline::engine::detail {
 
-// Implicit D-ary min-heap in one contiguous vector of 24-byte entries.
+// The pending-event set: an implicit D-ary min-heap in one contiguous vector of 24-byte
+// entries, ordered by (time, order) and nothing else, so that the order in which events run
+// never depends on the heap's layout. Cancellation is lazy (the simulation recognises stale
+// entries when they surface), so there is no remove.
+//
 // push and pop are O(log_D n); memory is one entry per pending event plus the vector's slack.
 // D = 4 keeps a node's children in about one and a half cache lines and halves the depth of a
-// binary heap; sifting moves a hole instead of swapping, one store per level.
+// binary heap; sifting moves a hole instead of swapping, one store per level. The simulation
+// holds the heap by value, not behind a virtual interface, so that push and pop inline into
+// the event loop; tests/engine/EventListTest.cpp checks every arity against a sorted vector.
 template <std::size_t D>
-class DaryHeap final : public EventList {
+class DaryHeap {
   static_assert(D >= 2);
 
  public:
   DaryHeap() = default;
   explicit DaryHeap(std::size_t reserve) { heap_.reserve(reserve); }
 
-  void push(const EventEntry& entry) override {
+  void push(const EventEntry& entry) {
     std::size_t hole = heap_.size();
     heap_.push_back(entry);
     while (hole > 0) {
@@ -32,7 +39,9 @@ class DaryHeap final : public EventList {
     heap_[hole] = entry;
   }
 
-  EventEntry pop() override {
+  // Removes and returns the earliest entry. Precondition: !empty().
+  EventEntry pop() {
+    CROPLINE_ASSERT(!heap_.empty(), "pop from an empty event list");
     const EventEntry result = heap_.front();
     const EventEntry last = heap_.back();
     heap_.pop_back();
@@ -52,14 +61,16 @@ class DaryHeap final : public EventList {
       hole = best;
     }
     heap_[hole] = last;
+    CROPLINE_ASSERT(!(heap_.front() < result), "event list out of order");
     return result;
   }
 
-  const EventEntry& top() const override { return heap_.front(); }
-  bool empty() const override { return heap_.empty(); }
-  std::size_t size() const override { return heap_.size(); }
-  std::string_view name() const override { return kName; }
+  // The earliest entry. Precondition: !empty().
+  const EventEntry& top() const { return heap_.front(); }
+  bool empty() const { return heap_.empty(); }
+  std::size_t size() const { return heap_.size(); }
   std::size_t capacity() const { return heap_.capacity(); }
+  static constexpr std::string_view name() { return kName; }
 
  private:
   static constexpr std::string_view kName = D == 2   ? "binary heap"
@@ -68,4 +79,4 @@ class DaryHeap final : public EventList {
   std::vector<EventEntry> heap_;
 };
 
-}  // namespace cropline::engine
+}  // namespace cropline::engine::detail

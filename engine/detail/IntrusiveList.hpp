@@ -2,7 +2,7 @@
 
 #include <cstddef>
 
-namespace cropline::engine {
+namespace cropline::engine::detail {
 
 // A node that can sit in one IntrusiveList at a time. Wait queues link the awaiters that live
 // in suspended coroutine frames, so that waiting needs no allocation and leaving a queue on an
@@ -79,4 +79,4 @@ class IntrusiveList {
   std::size_t size_ = 0;
 };
 
-}  // namespace cropline::engine
+}  // namespace cropline::engine::detail

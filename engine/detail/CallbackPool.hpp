@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-namespace cropline::engine {
+namespace cropline::engine::detail {
 
 // Storage for raw callbacks scheduled with Simulation::schedule. Slots are 64 bytes, handed out
 // from chunks that never move and recycled through a free list, so scheduling a callback that
@@ -82,4 +82,4 @@ class CallbackPool {
   Slot* free_ = nullptr;
 };
 
-}  // namespace cropline::engine
+}  // namespace cropline::engine::detail

@@ -1,9 +1,9 @@
-#include "engine/FramePool.hpp"
+#include "engine/detail/FramePool.hpp"
 
 #include <array>
 #include <new>
 
-namespace cropline::engine {
+namespace cropline::engine::detail {
 namespace {
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -67,4 +67,4 @@ void FramePool::deallocate(void* frame, std::size_t bytes) noexcept {
   head = ::new (frame) FreeFrame{head};
 }
 
-}  // namespace cropline::engine
+}  // namespace cropline::engine::detail
