@@ -60,6 +60,7 @@ add_subdirectory(engine)
 add_subdirectory(models)
 add_subdirectory(scheduling)
 add_subdirectory(scenarios)
+add_subdirectory(experiments)
 add_subdirectory(reports)
 add_subdirectory(cli)
 
@@ -76,6 +77,7 @@ if(CROPLINE_TESTS)
     target_compile_definitions(${name} PRIVATE
       CROPLINE_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
       CROPLINE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/scenarios/examples"
+      CROPLINE_SWEEPS_DIR="${PROJECT_SOURCE_DIR}/experiments/sweeps"
       CROPLINE_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endfunction()

@@ -8,16 +8,16 @@
 #include <benchmark/benchmark.h>
 
 #include "reports/ResultStore.hpp"
-#include "scenarios/BatchRunner.hpp"
-#include "scenarios/Sweep.hpp"
+#include "experiments/BatchRunner.hpp"
+#include "experiments/Sweep.hpp"
 
 namespace {
 
 using namespace cropline;
 
-const scenarios::Sweep& reference_sweep() {
-  static const scenarios::Sweep s =
-      scenarios::Sweep::load_string(R"(
+const experiments::Sweep& reference_sweep() {
+  static const experiments::Sweep s =
+      experiments::Sweep::load_string(R"(
 [sweep]
 name = "bench"
 seed = 1
@@ -50,14 +50,14 @@ std::string fresh_store(const char* name) {
 }
 
 // Keeps nothing: the batch without any store.
-class NullSink final : public scenarios::RunSink {
+class NullSink final : public experiments::RunSink {
  public:
-  bool has_run(const scenarios::SweepPoint&, std::uint64_t) override { return false; }
-  void record(const scenarios::RunOutcome& o) override { benchmark::DoNotOptimize(o.kpis.size()); }
-  std::vector<double> values(const scenarios::SweepPoint&, const std::string&) override {
+  bool has_run(const experiments::SweepPoint&, std::uint64_t) override { return false; }
+  void record(const experiments::RunOutcome& o) override { benchmark::DoNotOptimize(o.kpis.size()); }
+  std::vector<double> values(const experiments::SweepPoint&, const std::string&) override {
     return {};
   }
-  void point_done(const scenarios::SweepPoint&) override {}
+  void point_done(const experiments::SweepPoint&) override {}
 };
 
 void BM_BatchNoStore(benchmark::State& state) {
@@ -66,7 +66,7 @@ void BM_BatchNoStore(benchmark::State& state) {
   for (auto _ : state) {
     NullSink sink;
     runs += static_cast<double>(
-        scenarios::BatchRunner(reference_sweep(), sink, {jobs, {}, {}, {}}).run().ran);
+        experiments::BatchRunner(reference_sweep(), sink, {jobs, {}, {}, {}}).run().ran);
   }
   state.counters["runs_per_s"] = benchmark::Counter(runs, benchmark::Counter::kIsRate);
 }
@@ -81,7 +81,7 @@ void BM_BatchSqlite(benchmark::State& state) {
     reports::ResultStore store(path);
     store.begin_batch(reference_sweep());
     runs += static_cast<double>(
-        scenarios::BatchRunner(reference_sweep(), store, {jobs, {}, {}, {}}).run().ran);
+        experiments::BatchRunner(reference_sweep(), store, {jobs, {}, {}, {}}).run().ran);
     store.finish_batch();
   }
   state.counters["runs_per_s"] = benchmark::Counter(runs, benchmark::Counter::kIsRate);
@@ -89,11 +89,11 @@ void BM_BatchSqlite(benchmark::State& state) {
 
 // The store alone: the same outcomes, computed once, written again each iteration.
 void BM_SqliteWriteOnly(benchmark::State& state) {
-  static std::vector<scenarios::RunOutcome> outcomes = [] {
-    std::vector<scenarios::RunOutcome> v;
+  static std::vector<experiments::RunOutcome> outcomes = [] {
+    std::vector<experiments::RunOutcome> v;
     for (const auto& p : reference_sweep().points) {
       for (std::uint64_t r = 0; r < reference_sweep().replications; ++r) {
-        v.push_back(scenarios::BatchRunner::execute(p, r));
+        v.push_back(experiments::BatchRunner::execute(p, r));
       }
     }
     return v;

@@ -112,7 +112,7 @@ void ResultStore::write(F&& body) {
   }
 }
 
-std::int64_t ResultStore::begin_batch(const scenarios::Sweep& sweep) {
+std::int64_t ResultStore::begin_batch(const experiments::Sweep& sweep) {
   write([&] {
     SQLite::Statement s(
         *db_,
@@ -120,11 +120,11 @@ std::int64_t ResultStore::begin_batch(const scenarios::Sweep& sweep) {
         "started, software_version) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
     // Unique across machines and processes, so that merged shards keep their batches apart.
     const auto ns = std::chrono::system_clock::now().time_since_epoch().count();
-    s.bind(1, scenarios::Sweep::hash_text(fmt::format("{}/{}/{}/{}", sweep.text, ::getpid(), ns,
+    s.bind(1, experiments::Sweep::hash_text(fmt::format("{}/{}/{}/{}", sweep.text, ::getpid(), ns,
                                                       reinterpret_cast<std::uintptr_t>(this))));
     s.bind(2, sweep.name);
     s.bind(3, sweep.text);
-    s.bind(4, scenarios::Sweep::hash_text(sweep.text));
+    s.bind(4, experiments::Sweep::hash_text(sweep.text));
     s.bind(5, static_cast<std::int64_t>(sweep.seed));
     s.bind(6, static_cast<std::int64_t>(sweep.replications));
     s.bind(7, now_utc());
@@ -151,7 +151,7 @@ void ResultStore::finish_batch() {
   });
 }
 
-std::int64_t ResultStore::scenario_id(const scenarios::SweepPoint& p) {
+std::int64_t ResultStore::scenario_id(const experiments::SweepPoint& p) {
   if (const auto it = scenario_ids_.find(p.hash); it != scenario_ids_.end()) return it->second;
   SQLite::Statement ins(*db_,
                         "INSERT OR IGNORE INTO scenarios(hash, name, study, text, swept_values) "
@@ -170,7 +170,7 @@ std::int64_t ResultStore::scenario_id(const scenarios::SweepPoint& p) {
   return id;
 }
 
-bool ResultStore::has_run(const scenarios::SweepPoint& p, std::uint64_t replication) {
+bool ResultStore::has_run(const experiments::SweepPoint& p, std::uint64_t replication) {
   auto it = done_.find(p.hash);
   if (it == done_.end()) {
     std::set<std::uint64_t> reps;
@@ -184,7 +184,7 @@ bool ResultStore::has_run(const scenarios::SweepPoint& p, std::uint64_t replicat
   return it->second.contains(replication);
 }
 
-void ResultStore::record(const scenarios::RunOutcome& o) {
+void ResultStore::record(const experiments::RunOutcome& o) {
   write([&] {
     const std::int64_t sid = scenario_id(*o.point);
     SQLite::Statement run(*db_,
@@ -226,7 +226,7 @@ void ResultStore::record(const scenarios::RunOutcome& o) {
   done_[o.point->hash].insert(o.replication);
 }
 
-std::vector<double> ResultStore::values(const scenarios::SweepPoint& p, const std::string& kpi) {
+std::vector<double> ResultStore::values(const experiments::SweepPoint& p, const std::string& kpi) {
   SQLite::Statement q(*db_,
                       "SELECT k.value FROM kpis k JOIN runs r ON r.id = k.run_id "
                       "JOIN scenarios s ON s.id = r.scenario_id WHERE s.hash = ? AND k.name = ? "
@@ -273,7 +273,7 @@ void ResultStore::summarize(std::int64_t sid) {
   }
 }
 
-void ResultStore::point_done(const scenarios::SweepPoint& p) {
+void ResultStore::point_done(const experiments::SweepPoint& p) {
   write([&] { summarize(scenario_id(p)); });
 }
 

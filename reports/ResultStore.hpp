@@ -9,8 +9,8 @@
 
 #include <SQLiteCpp/Database.h>
 
-#include "scenarios/RunSink.hpp"
-#include "scenarios/Sweep.hpp"
+#include "experiments/RunSink.hpp"
+#include "experiments/Sweep.hpp"
 
 namespace cropline::reports {
 
@@ -29,20 +29,20 @@ namespace cropline::reports {
 // with its KPIs and machine states in one transaction, so a killed batch keeps every finished
 // run and a resumed one adds each missing run exactly once. Every statement is prepared: names
 // from a scenario are data, never SQL.
-class ResultStore final : public scenarios::RunSink {
+class ResultStore final : public experiments::RunSink {
  public:
   static constexpr int kSchemaVersion = 1;
 
   explicit ResultStore(const std::string& path);
   ~ResultStore() override;
 
-  std::int64_t begin_batch(const scenarios::Sweep& sweep);
+  std::int64_t begin_batch(const experiments::Sweep& sweep);
   void finish_batch();
 
-  bool has_run(const scenarios::SweepPoint& point, std::uint64_t replication) override;
-  void record(const scenarios::RunOutcome& outcome) override;
-  std::vector<double> values(const scenarios::SweepPoint& point, const std::string& kpi) override;
-  void point_done(const scenarios::SweepPoint& point) override;
+  bool has_run(const experiments::SweepPoint& point, std::uint64_t replication) override;
+  void record(const experiments::RunOutcome& outcome) override;
+  std::vector<double> values(const experiments::SweepPoint& point, const std::string& kpi) override;
+  void point_done(const experiments::SweepPoint& point) override;
 
   // Copies every scenario, batch and run of another store that this one lacks, value for value.
   void merge_from(const std::string& other_path);
@@ -53,7 +53,7 @@ class ResultStore final : public scenarios::RunSink {
   static std::string software_version();
 
  private:
-  std::int64_t scenario_id(const scenarios::SweepPoint& point);
+  std::int64_t scenario_id(const experiments::SweepPoint& point);
   void summarize(std::int64_t scenario_id);
   template <class F>
   void write(F&& body);  // one IMMEDIATE transaction, retried while the file is busy

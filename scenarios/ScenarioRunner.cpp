@@ -7,6 +7,7 @@
 #include "engine/Simulation.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "models/line/Line.hpp"
+#include "scenarios/ReplicationPool.hpp"
 
 namespace cropline::scenarios {
 
@@ -87,11 +88,12 @@ std::string ScenarioRunner::trace_csv(const engine::Trace& trace) {
   return out;
 }
 
-RunSummary ScenarioRunner::run(const Scenario& s, engine::Trace* trace0) {
-  std::vector<models::LineResult> results;
-  for (std::uint64_t r = 0; r < s.run.replications; ++r) {
-    results.push_back(run_replication(s, r, r == 0 ? trace0 : nullptr));
-  }
+RunSummary ScenarioRunner::run(const Scenario& s, engine::Trace* trace0, unsigned jobs) {
+  std::vector<models::LineResult> results(s.run.replications);
+  ReplicationPool(jobs).run<models::LineResult>(
+      results.size(),
+      [&](std::size_t r) { return run_replication(s, r, r == 0 ? trace0 : nullptr); },
+      [&](std::size_t r, models::LineResult&& result) { results[r] = std::move(result); });
   return summarize(s, results);
 }
 

@@ -25,8 +25,9 @@ class ScenarioRunner {
   static std::vector<std::pair<std::string, double>> kpi_values(const Scenario& s,
                                                                 const models::LineResult& r);
   static RunSummary summarize(const Scenario& s, const std::vector<models::LineResult>& results);
-  // Every replication; `trace0`, when given, records replication 0's activities.
-  static RunSummary run(const Scenario& s, engine::Trace* trace0 = nullptr);
+  // Every replication, on `jobs` threads (0: all cores; the numbers are the same for any);
+  // `trace0`, when given, records replication 0's activities.
+  static RunSummary run(const Scenario& s, engine::Trace* trace0 = nullptr, unsigned jobs = 0);
 };
 
 }  // namespace cropline::scenarios

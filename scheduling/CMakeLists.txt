@@ -1,6 +1,7 @@
 add_library(cropline_scheduling
   CellSchedule.cpp
   EventGraph.cpp
+  LineSchedule.cpp
   PickingOrders.cpp
   ScheduleBuilder.cpp)
 add_library(cropline::scheduling ALIAS cropline_scheduling)

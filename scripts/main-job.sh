@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh release
 cropline=./build/release/cli/cropline
 mkdir -p results
-$cropline batch scenarios/nightly.toml --db results/nightly.db
+$cropline batch experiments/sweeps/nightly.toml --db results/nightly.db
 $cropline report results/nightly.db -o results/nightly.html
 $cropline export results/nightly.db --format csv > results/nightly.csv
 $cropline export results/nightly.db --format json > results/nightly.json

@@ -35,7 +35,7 @@ add_test(NAME cli.batch_killed_and_resumed COMMAND bash ${CMAKE_CURRENT_SOURCE_D
 set_tests_properties(cli.batch_killed_and_resumed PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 300 COST 1000)
 add_test(NAME cli.concurrent_batches COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_batches.sh ${CROPLINE_BIN})
 set_tests_properties(cli.concurrent_batches PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 300 COST 1000)
-add_test(NAME cli.batch_bad_shard_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=batch;${PROJECT_SOURCE_DIR}/scenarios/sweeps/examples.toml;--db;${CMAKE_CURRENT_BINARY_DIR}/bad_shard.db;--shard;3/2 -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.batch_bad_shard_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=batch;${PROJECT_SOURCE_DIR}/experiments/sweeps/examples.toml;--db;${CMAKE_CURRENT_BINARY_DIR}/bad_shard.db;--shard;3/2 -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 if(NOT DEFINED CROPLINE_MPI)
   set(CROPLINE_MPI OFF)
 endif()

@@ -9,10 +9,10 @@ db="$work/results.db"
 
 "$cropline" batch "$here/data/slow_sweep.toml" --db "$db" --jobs 1 2>/dev/null &
 a=$!
-"$cropline" batch "$here/../../scenarios/sweeps/examples.toml" --db "$db" --jobs 1 2>/dev/null &
+"$cropline" batch "$here/../../experiments/sweeps/examples.toml" --db "$db" --jobs 1 2>/dev/null &
 b=$!
 # The same sweep twice at once: the second stores only what the first has not.
-"$cropline" batch "$here/../../scenarios/sweeps/examples.toml" --db "$db" --jobs 1 2>/dev/null &
+"$cropline" batch "$here/../../experiments/sweeps/examples.toml" --db "$db" --jobs 1 2>/dev/null &
 c=$!
 wait "$a"
 wait "$b"

@@ -5,7 +5,7 @@ set -euo pipefail
 cropline="$1"
 mpi="${2:-OFF}"
 here="$(cd "$(dirname "$0")" && pwd)"
-sweep="$here/../../scenarios/sweeps/examples.toml"
+sweep="$here/../../experiments/sweeps/examples.toml"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 rows() {

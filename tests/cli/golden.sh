@@ -27,7 +27,7 @@ for s in "${cells[@]}"; do
     > "$work/run/$(basename "$s").deterministic.json"
   "$cropline" schedule "$root/scenarios/$s.toml" --json > "$work/schedule/$(basename "$s").json"
 done
-"$cropline" batch "$root/scenarios/nightly.toml" --db "$work/nightly.db" 2>/dev/null >/dev/null
+"$cropline" batch "$root/experiments/sweeps/nightly.toml" --db "$work/nightly.db" 2>/dev/null >/dev/null
 "$cropline" export "$work/nightly.db" --format csv > "$work/nightly.csv"
 
 if [[ "$update" == --update ]]; then

@@ -7,8 +7,8 @@
 
 #include "engine/ConfidenceInterval.hpp"
 #include "reports/ResultStore.hpp"
-#include "scenarios/BatchRunner.hpp"
-#include "scenarios/Sweep.hpp"
+#include "experiments/BatchRunner.hpp"
+#include "experiments/Sweep.hpp"
 
 namespace cropline::reports {
 namespace {
@@ -21,17 +21,17 @@ std::string fresh(const std::string& name) {
   return p.string();
 }
 
-const scenarios::Sweep& sweep() {
-  static const scenarios::Sweep s =
-      scenarios::Sweep::load_file(CROPLINE_SCENARIOS_DIR "/sweeps/examples.toml");
+const experiments::Sweep& sweep() {
+  static const experiments::Sweep s =
+      experiments::Sweep::load_file(CROPLINE_SWEEPS_DIR "/examples.toml");
   return s;
 }
 
-scenarios::BatchRunner::Stats batch(const std::string& db, unsigned jobs,
-                                    scenarios::BatchRunner::Shard shard = {}) {
+experiments::BatchRunner::Stats batch(const std::string& db, unsigned jobs,
+                                    experiments::BatchRunner::Shard shard = {}) {
   ResultStore store(db);
   store.begin_batch(sweep());
-  scenarios::BatchRunner runner(sweep(), store, {jobs, shard, {}, {}});
+  experiments::BatchRunner runner(sweep(), store, {jobs, shard, {}, {}});
   const auto stats = runner.run();
   store.finish_batch();
   return stats;
@@ -148,7 +148,7 @@ replications = 4
 stop = { kpi = "throughput_per_h", half_width = 40, max_replications = 16 }
 
 [[study]]
-base = "../examples/three_station_line.toml"
+base = "../../scenarios/examples/three_station_line.toml"
 [[study.parameter]]
 path = "component.b1.capacity"
 values = [1, 4]
@@ -157,12 +157,12 @@ path = "run.horizon"
 values = ["5000 s"]
 )";
   const auto sw =
-      scenarios::Sweep::load_string(text, "stopping.toml", CROPLINE_SCENARIOS_DIR "/sweeps");
+      experiments::Sweep::load_string(text, "stopping.toml", CROPLINE_SWEEPS_DIR);
   auto stored = [&](unsigned jobs) {
     const std::string db = fresh("stopping" + std::to_string(jobs));
     ResultStore store(db);
     store.begin_batch(sw);
-    scenarios::BatchRunner(sw, store, {jobs, {}, {}, {}}).run();
+    experiments::BatchRunner(sw, store, {jobs, {}, {}, {}}).run();
     std::vector<std::size_t> counts;
     for (const auto& p : sw.points) counts.push_back(store.values(p, "throughput_per_h").size());
     return counts;
@@ -172,7 +172,7 @@ values = ["5000 s"]
   for (std::size_t i = 0; i < sw.points.size(); ++i) {
     std::vector<double> all;
     for (std::uint64_t r = 0; r < 16; ++r) {
-      const auto o = scenarios::BatchRunner::execute(sw.points[i], r);
+      const auto o = experiments::BatchRunner::execute(sw.points[i], r);
       all.push_back(o.kpis.front().second);
     }
     std::size_t expected = 16;

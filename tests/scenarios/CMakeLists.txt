@@ -2,10 +2,8 @@ add_cropline_test(scenarios_tests
   SOURCES
     QuantityTest.cpp
     ScenarioLoaderTest.cpp
-    OptimizerTest.cpp
     ScenarioRunnerTest.cpp
     SuggestionTest.cpp
-    SweepTest.cpp
   LIBRARIES cropline::scenarios)
 target_compile_definitions(scenarios_tests PRIVATE
   CROPLINE_MALFORMED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/malformed")

@@ -28,6 +28,15 @@ TEST(ScenarioRunner, JsonCarriesMeansAndIntervals) {
   EXPECT_EQ(j["replications"], 10);
 }
 
+TEST(ScenarioRunner, AnyNumberOfThreadsGivesTheSameNumbers) {
+  Scenario s = ScenarioLoader::load_file(
+      fmt::format("{}/{}", CROPLINE_SCENARIOS_DIR, "kale_pipeline_two_arms.toml"));
+  s.run.replications = 5;
+  const std::string one = ScenarioRunner::run(s, nullptr, 1).to_json().dump();
+  EXPECT_EQ(one, ScenarioRunner::run(s, nullptr, 2).to_json().dump());
+  EXPECT_EQ(one, ScenarioRunner::run(s, nullptr, 3).to_json().dump());
+}
+
 TEST(ScenarioRunner, SameSeedSameNumbers) {
   Scenario s = example("three_station_line.toml");
   s.run.replications = 3;

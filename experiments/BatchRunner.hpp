@@ -5,10 +5,10 @@
 #include <optional>
 #include <vector>
 
-#include "scenarios/RunSink.hpp"
-#include "scenarios/Sweep.hpp"
+#include "experiments/RunSink.hpp"
+#include "experiments/Sweep.hpp"
 
-namespace cropline::scenarios {
+namespace cropline::experiments {
 
 // Runs every (point, replication) of a sweep on a pool of threads and hands each finished run
 // to the sink from the calling thread, so that the sink needs no locking. Runs already in the
@@ -65,4 +65,4 @@ class BatchRunner {
   std::uint64_t done_ = 0;
 };
 
-}  // namespace cropline::scenarios
+}  // namespace cropline::experiments

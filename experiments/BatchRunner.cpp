@@ -1,23 +1,19 @@
-#include "scenarios/BatchRunner.hpp"
+#include "experiments/BatchRunner.hpp"
 
-#include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <deque>
-#include <exception>
-#include <mutex>
-#include <thread>
 
 #include "engine/ConfidenceInterval.hpp"
 #include "engine/RandomStream.hpp"
 #include "models/equipment/MachineState.hpp"
+#include "scenarios/ReplicationPool.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 
-namespace cropline::scenarios {
+namespace cropline::experiments {
+
+using scenarios::ScenarioRunner;
 
 BatchRunner::BatchRunner(const Sweep& sweep, RunSink& sink, Options options)
     : sweep_(sweep), sink_(sink), options_(std::move(options)) {
-  if (options_.jobs == 0) options_.jobs = std::max(1u, std::thread::hardware_concurrency());
   if (options_.shard.count == 0 || options_.shard.index >= options_.shard.count) {
     throw std::invalid_argument("a shard is K/N with 1 <= K <= N");
   }
@@ -64,47 +60,13 @@ void BatchRunner::run_tasks(const std::vector<Task>& tasks, Stats& stats) {
 
 void BatchRunner::run_on_threads(const std::vector<Task>& tasks,
                                  const std::function<void(RunOutcome&&)>& deliver) {
-  std::atomic<std::size_t> next{0};
-  std::mutex mutex;
-  std::condition_variable ready;
-  std::deque<RunOutcome> finished;
-  std::exception_ptr failure;
-  std::size_t outstanding = tasks.size();
-
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= tasks.size()) return;
-      try {
-        RunOutcome o = execute(sweep_.points[tasks[i].point], tasks[i].replication);
-        std::lock_guard lock(mutex);
-        finished.push_back(std::move(o));
-      } catch (...) {
-        std::lock_guard lock(mutex);
-        if (!failure) failure = std::current_exception();
-        next.store(tasks.size());
-      }
-      ready.notify_one();
-    }
-  };
-  std::vector<std::jthread> pool;
-  const auto n = static_cast<unsigned>(
-      std::min<std::size_t>(options_.jobs, std::max<std::size_t>(tasks.size(), 1)));
-  for (unsigned t = 0; t < n; ++t) pool.emplace_back(worker);
-
-  // The calling thread is the only writer.
-  while (outstanding > 0) {
-    std::unique_lock lock(mutex);
-    ready.wait(lock, [&] { return !finished.empty() || failure; });
-    if (failure && finished.empty()) break;
-    RunOutcome o = std::move(finished.front());
-    finished.pop_front();
-    lock.unlock();
-    deliver(std::move(o));
-    --outstanding;
-  }
-  pool.clear();  // joins
-  if (failure) std::rethrow_exception(failure);
+  scenarios::ReplicationPool(options_.jobs)
+      .run<RunOutcome>(
+          tasks.size(),
+          [&](std::size_t i) {
+            return execute(sweep_.points[tasks[i].point], tasks[i].replication);
+          },
+          [&](std::size_t, RunOutcome&& o) { deliver(std::move(o)); });
 }
 
 BatchRunner::Stats BatchRunner::run() {
@@ -147,4 +109,4 @@ BatchRunner::Stats BatchRunner::run() {
   return stats;
 }
 
-}  // namespace cropline::scenarios
+}  // namespace cropline::experiments

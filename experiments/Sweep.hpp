@@ -8,7 +8,7 @@
 
 #include "scenarios/Scenario.hpp"
 
-namespace cropline::scenarios {
+namespace cropline::experiments {
 
 // A sweep: one or more studies, each a base scenario and the parameters to vary, expanded to
 // the cartesian product of their values. Every point runs the same replications with the same
@@ -32,7 +32,7 @@ namespace cropline::scenarios {
 struct SweepPoint {
   std::size_t study = 0;
   std::string study_name;
-  Scenario scenario;
+  scenarios::Scenario scenario;
   std::string resolved_text;
   std::string hash;                           // 16 hex digits of FNV-1a over the text
   std::map<std::string, std::string> values;  // path -> value as written
@@ -60,4 +60,4 @@ struct Sweep {
   static std::string hash_text(const std::string& text);
 };
 
-}  // namespace cropline::scenarios
+}  // namespace cropline::experiments

@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "scenarios/Sweep.hpp"
+#include "experiments/Sweep.hpp"
 
-namespace cropline::scenarios {
+namespace cropline::experiments {
 
 // One finished run of a batch, as it is stored.
 struct RunOutcome {
@@ -36,4 +36,4 @@ class RunSink {
   virtual void point_done(const SweepPoint& point) = 0;
 };
 
-}  // namespace cropline::scenarios
+}  // namespace cropline::experiments

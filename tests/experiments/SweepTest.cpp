@@ -1,12 +1,12 @@
+#include "experiments/Sweep.hpp"
 #include <gtest/gtest.h>
 
 #include "scenarios/ScenarioError.hpp"
-#include "scenarios/Sweep.hpp"
 
-namespace cropline::scenarios {
+namespace cropline::experiments {
 namespace {
 
-const std::string kDir = CROPLINE_SCENARIOS_DIR "/sweeps";
+const std::string kDir = CROPLINE_SWEEPS_DIR;
 
 TEST(Sweep, ExpandsEachStudyToItsCartesianProduct) {
   const Sweep s = Sweep::load_file(kDir + "/examples.toml");
@@ -33,7 +33,7 @@ TEST(Sweep, ExpandsEachStudyToItsCartesianProduct) {
 std::string load_error(const std::string& text) {
   try {
     (void)Sweep::load_string(text, "bad.toml", kDir);
-  } catch (const ScenarioError& e) {
+  } catch (const scenarios::ScenarioError& e) {
     return e.what();
   }
   return "accepted";
@@ -45,7 +45,7 @@ TEST(Sweep, BadPathsAreNamedWithTheirPlace) {
 name = "bad"
 
 [[study]]
-base = "../examples/three_station_line.toml"
+base = "../../scenarios/examples/three_station_line.toml"
 [[study.parameter]]
 path = "component.b3.capacity"
 values = [1]
@@ -61,7 +61,7 @@ TEST(Sweep, AValueTheScenarioRefusesIsReportedForItsPoint) {
 name = "bad"
 
 [[study]]
-base = "../examples/three_station_line.toml"
+base = "../../scenarios/examples/three_station_line.toml"
 [[study.parameter]]
 path = "component.b1.capacity"
 values = [0]
@@ -72,4 +72,4 @@ values = [0]
 }
 
 }  // namespace
-}  // namespace cropline::scenarios
+}  // namespace cropline::experiments

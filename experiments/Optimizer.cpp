@@ -1,4 +1,4 @@
-#include "scenarios/Optimizer.hpp"
+#include "experiments/Optimizer.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -8,22 +8,18 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "scenarios/ReplicationPool.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 
-namespace cropline::scenarios {
+namespace cropline::experiments {
 namespace {
 
-namespace fs = std::filesystem;
+using scenarios::Scenario;
+using scenarios::ScenarioLoader;
+using scenarios::ScenarioRunner;
 
-// Appends replications from..to-1 of a candidate to every KPI's values.
-void replicate(const Scenario& s, std::uint64_t from, std::uint64_t to,
-               std::map<std::string, std::vector<double>>& samples) {
-  for (std::uint64_t r = from; r < to; ++r) {
-    const models::LineResult result = ScenarioRunner::run_replication(s, r);
-    for (const auto& [name, v] : ScenarioRunner::kpi_values(s, result)) samples[name].push_back(v);
-  }
-}
+namespace fs = std::filesystem;
 
 bool meets(const Optimizer::Constraint& c, double v) {
   return c.at_least ? v >= c.bound : v <= c.bound;
@@ -91,31 +87,56 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
   out.objective = spec.objective;
   out.constraints = spec.constraints;
   if (!spec.constraints.empty()) out.quality = spec.constraints.front().kpi;
-  // Runs a candidate up to n replications; those it already has are not run again, as
-  // replication r is the same run whenever it is made (common random numbers).
-  auto evaluate = [&](const SweepPoint& p, Candidate& c, std::uint64_t n) {
-    replicate(p.scenario, c.replications, n, c.samples);
-    c.replications = n;
-    c.kpis.clear();
-    for (const auto& [name, v] : c.samples) c.kpis[name] = engine::ConfidenceInterval::student_t(v);
-    auto require = [&](const std::string& k) {
-      if (!c.kpis.contains(k)) {
-        throw std::invalid_argument(fmt::format("the scenario reports no KPI '{}'; it has {}", k,
-                                                fmt::join(std::views::keys(c.kpis), ", ")));
-      }
-    };
-    require(spec.objective);
-    for (const Constraint& con : spec.constraints) require(con.kpi);
-    c.feasible =
-        std::all_of(spec.constraints.begin(), spec.constraints.end(),
-                    [&](const Constraint& con) { return meets(con, c.kpis[con.kpi].mean); });
+  // Runs candidates up to n replications each, all on the pool at once; what a candidate
+  // already has is not run again, as replication r is the same run whenever it is made
+  // (common random numbers).
+  const scenarios::ReplicationPool pool(spec.jobs);
+  using Values = std::vector<std::pair<std::string, double>>;
+  auto extend = [&](const std::vector<std::size_t>& which, std::uint64_t n) {
+    std::vector<std::pair<std::size_t, std::uint64_t>> tasks;
+    for (const std::size_t i : which) {
+      for (std::uint64_t r = out.candidates[i].replications; r < n; ++r) tasks.emplace_back(i, r);
+    }
+    std::vector<Values> values(tasks.size());
+    pool.run<Values>(
+        tasks.size(),
+        [&](std::size_t k) {
+          const Scenario& sc = sweep.points[tasks[k].first].scenario;
+          return ScenarioRunner::kpi_values(sc,
+                                            ScenarioRunner::run_replication(sc, tasks[k].second));
+        },
+        [&](std::size_t k, Values&& v) { values[k] = std::move(v); });
+    for (std::size_t k = 0; k < tasks.size(); ++k) {
+      for (const auto& [name, v] : values[k])
+        out.candidates[tasks[k].first].samples[name].push_back(v);
+    }
+    for (const std::size_t i : which) {
+      Candidate& c = out.candidates[i];
+      c.replications = n;
+      c.kpis.clear();
+      for (const auto& [name, v] : c.samples)
+        c.kpis[name] = engine::ConfidenceInterval::student_t(v);
+      auto require = [&](const std::string& k) {
+        if (!c.kpis.contains(k)) {
+          throw std::invalid_argument(fmt::format("the scenario reports no KPI '{}'; it has {}", k,
+                                                  fmt::join(std::views::keys(c.kpis), ", ")));
+        }
+      };
+      require(spec.objective);
+      for (const Constraint& con : spec.constraints) require(con.kpi);
+      c.feasible =
+          std::all_of(spec.constraints.begin(), spec.constraints.end(),
+                      [&](const Constraint& con) { return meets(con, c.kpis[con.kpi].mean); });
+    }
   };
+  std::vector<std::size_t> all;
   for (const SweepPoint& p : sweep.points) {
     Candidate c;
     c.values = p.values;
-    evaluate(p, c, spec.screening_replications);
+    all.push_back(out.candidates.size());
     out.candidates.push_back(std::move(c));
   }
+  extend(all, spec.screening_replications);
   // Confirm the most promising feasible candidates with more replications.
   std::vector<std::size_t> order(out.candidates.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -126,10 +147,10 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
   for (const std::size_t i : order) {
     if (confirmed.size() == spec.keep) break;
     if (!out.candidates[i].feasible) continue;
-    evaluate(sweep.points[i], out.candidates[i], spec.final_replications);
     out.candidates[i].confirmed = true;
     confirmed.push_back(i);
   }
+  extend(confirmed, spec.final_replications);
   std::stable_sort(confirmed.begin(), confirmed.end(),
                    [&](std::size_t a, std::size_t b) { return objective(a) > objective(b); });
   std::erase_if(confirmed, [&](std::size_t i) { return !out.candidates[i].feasible; });
@@ -220,4 +241,4 @@ nlohmann::json Optimizer::json(const Result& r) {
   return out;
 }
 
-}  // namespace cropline::scenarios
+}  // namespace cropline::experiments

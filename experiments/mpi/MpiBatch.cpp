@@ -1,4 +1,4 @@
-#include "scenarios/MpiBatch.hpp"
+#include "experiments/mpi/MpiBatch.hpp"
 
 #include <deque>
 #include <stdexcept>
@@ -7,7 +7,7 @@
 #include <mpi.h>
 #include <nlohmann/json.hpp>
 
-namespace cropline::scenarios {
+namespace cropline::experiments {
 namespace {
 
 enum Tag : int { kTask = 1, kStop = 2, kResult = 3, kError = 4 };
@@ -111,4 +111,4 @@ void MpiBatch::serve(const Sweep& sweep) {
   }
 }
 
-}  // namespace cropline::scenarios
+}  // namespace cropline::experiments

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "experiments/Sweep.hpp"
 #include <nlohmann/json_fwd.hpp>
 
 #include "engine/ConfidenceInterval.hpp"
-#include "scenarios/Sweep.hpp"
 
-namespace cropline::scenarios {
+namespace cropline::experiments {
 
 // What-if optimisation by simulation: the decision variables' values are expanded like a
 // sweep's parameters into candidates, every candidate runs with the same seed (common random
@@ -40,6 +40,7 @@ class Optimizer {
     std::uint64_t screening_replications = 5;
     std::uint64_t final_replications = 20;
     std::size_t keep = 3;
+    unsigned jobs = 0;  // threads; 0: all cores (the result is the same for any)
   };
   struct Candidate {
     std::map<std::string, std::string> values;  // path -> value as written
@@ -68,4 +69,4 @@ class Optimizer {
   static nlohmann::json json(const Result& r);
 };
 
-}  // namespace cropline::scenarios
+}  // namespace cropline::experiments

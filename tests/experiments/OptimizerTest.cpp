@@ -1,11 +1,11 @@
 // The what-if optimiser: candidates, constraints, confirmation and the paired comparison.
 
+#include "experiments/Optimizer.hpp"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
-#include "scenarios/Optimizer.hpp"
-
-namespace cropline::scenarios {
+namespace cropline::experiments {
 namespace {
 
 std::string scenario(const char* file) {
@@ -30,6 +30,18 @@ TEST(Optimizer, ParsesVariablesAndConstraints) {
                  "'success_rate>0.95'");
   }
   EXPECT_THROW((void)Optimizer::parse_variable("grippers"), std::invalid_argument);
+}
+
+TEST(Optimizer, AnyNumberOfThreadsGivesTheSameResult) {
+  Optimizer::Spec spec;
+  spec.scenario_path = scenario("kale_pipeline.toml");
+  spec.variables = {{"component.harvester.grippers", "1, 2"}};
+  spec.screening_replications = 3;
+  spec.final_replications = 4;
+  spec.jobs = 1;
+  const std::string one = Optimizer::json(Optimizer::run(spec)).dump();
+  spec.jobs = 2;
+  EXPECT_EQ(one, Optimizer::json(Optimizer::run(spec)).dump());
 }
 
 TEST(Optimizer, MoreGrippersWinAndCommonRandomNumbersSharpenTheComparison) {
@@ -80,4 +92,4 @@ TEST(Optimizer, ConstraintsDecide) {
 }
 
 }  // namespace
-}  // namespace cropline::scenarios
+}  // namespace cropline::experiments

@@ -1,4 +1,4 @@
-#include "scenarios/Sweep.hpp"
+#include "experiments/Sweep.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -15,8 +15,14 @@
 #include "scenarios/Suggestion.hpp"
 #include "scenarios/TableReader.hpp"
 
-namespace cropline::scenarios {
+namespace cropline::experiments {
 namespace {
+
+using scenarios::Diagnostic;
+using scenarios::ScenarioError;
+using scenarios::ScenarioLoader;
+using scenarios::Suggestion;
+using scenarios::TableReader;
 
 using Need = TableReader::Need;
 namespace fs = std::filesystem;
@@ -300,4 +306,4 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
   return sweep;
 }
 
-}  // namespace cropline::scenarios
+}  // namespace cropline::experiments

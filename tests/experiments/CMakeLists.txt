@@ -1,0 +1,3 @@
+add_cropline_test(experiments_tests
+  SOURCES OptimizerTest.cpp SweepTest.cpp
+  LIBRARIES cropline::experiments)
