@@ -37,7 +37,7 @@ void BM_KaleSchedule(benchmark::State& state) {
   spec.crop = models::KaleCrop::mature_greenhouse();
   spec.grippers = static_cast<std::size_t>(state.range(0));
   spec.arms = 2;
-  spec.pipeline_index_s = 1.5;
+  spec.pipeline_index = engine::Time::seconds(1.5);
   const scheduling::ScheduleBuilder::Belt belt{"belt", 0.2, 30, 6.0};
   for (auto _ : state) {
     const scheduling::CellSchedule c("harvester", "kale_harvester", "kale",

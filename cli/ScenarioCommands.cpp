@@ -13,7 +13,7 @@
 #include "models/analysis/MarkovLine.hpp"
 #include "models/calibration/CalibrationReport.hpp"
 #include "reports/GanttSvg.hpp"
-#include "scenarios/Quantity.hpp"
+#include "scenarios/QuantityParser.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 #include "scheduling/LineSchedule.hpp"
@@ -38,7 +38,8 @@ scenarios::Scenario load(const RunOptions& o) {
   if (o.seed) s.run.seed = *o.seed;
   if (o.horizon) {
     std::string problem;
-    const auto h = scenarios::Quantity::parse(*o.horizon, scenarios::Dimension::time, problem);
+    const auto h =
+        scenarios::QuantityParser::parse(*o.horizon, scenarios::Dimension::time, problem);
     if (!h || *h <= 0) {
       throw std::invalid_argument(
           fmt::format("--horizon: {}", problem.empty() ? "must be positive" : problem));

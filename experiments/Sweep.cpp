@@ -9,7 +9,7 @@
 #include <toml++/toml.h>
 
 #include "engine/RandomStream.hpp"
-#include "scenarios/Quantity.hpp"
+#include "scenarios/QuantityParser.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/Suggestion.hpp"

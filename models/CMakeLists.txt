@@ -15,6 +15,7 @@ add_library(cropline_models
   calibration/CalibrationReport.cpp
   calibration/CsvTable.cpp
   calibration/KaleCalibration.cpp
+  calibration/ReplicationParameters.cpp
   calibration/SeedlingCalibration.cpp
   analysis/MarkovLine.cpp
   cells/BroccoliPicker.cpp
@@ -24,6 +25,8 @@ add_library(cropline_models
   crops/BroccoliCrop.cpp
   crops/KaleCrop.cpp
   crops/SeedlingCrop.cpp
+  equipment/BreakdownSpec.cpp
+  equipment/Buffer.cpp
   equipment/Conveyor.cpp
   equipment/EmpiricalArm.cpp
   equipment/Gantry.cpp
@@ -35,6 +38,7 @@ add_library(cropline_models
   equipment/Source.cpp
   equipment/Station.cpp
   equipment/ToolSpeedArm.cpp
+  line/ComponentKinds.cpp
   line/Line.cpp
   line/LineGraph.cpp
 )

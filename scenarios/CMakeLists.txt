@@ -1,10 +1,11 @@
 add_library(cropline_scenarios
-  Quantity.cpp
+  QuantityParser.cpp
   ScenarioLoader.cpp
   RunSummary.cpp
   ScenarioRunner.cpp
   Suggestion.cpp
   TableReader.cpp
+  TomlParameters.cpp
 )
 add_library(cropline::scenarios ALIAS cropline_scenarios)
 target_link_libraries(cropline_scenarios

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "engine/Time.hpp"
+#include "models/line/RunOptions.hpp"
 
 namespace cropline::scenarios {
 
@@ -21,6 +22,8 @@ struct RunSpec {
   // Every crop cell succeeds at every attempt and no machine breaks down, so that a cell's
   // run can be checked against its analytic cycle (see scheduling/).
   bool deterministic = false;
+
+  models::RunOptions options() const { return {deterministic, parameter_uncertainty}; }
 };
 
 }  // namespace cropline::scenarios

@@ -22,19 +22,9 @@ struct Scenario {
   // Things the results must carry with them, such as a model used outside its data.
   std::vector<std::string> warnings;
 
-  // Turns every crop cell ideal and drops every breakdown: what `[run] deterministic = true`
-  // does. Random process times and arrivals stay as they are.
-  void make_deterministic() {
-    run.deterministic = true;
-    for (auto& c : line.components) {
-      std::visit(
-          [](auto& spec) {
-            if constexpr (requires { spec.ideal; }) spec.ideal = true;
-            if constexpr (requires { spec.breakdowns; }) spec.breakdowns.reset();
-          },
-          c);
-    }
-  }
+  // Every crop cell succeeds at every attempt and no machine breaks down: what `[run]
+  // deterministic = true` does. Random process times and arrivals stay as they are.
+  void make_deterministic() { run.deterministic = true; }
 };
 
 }  // namespace cropline::scenarios

@@ -1,19 +1,19 @@
 #pragma once
 
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "engine/InputError.hpp"
 #include "scenarios/Diagnostic.hpp"
 
 namespace cropline::scenarios {
 
 // A scenario that failed validation: every problem found, each with its place in the file.
 // Nothing runs and nothing is stored for such a scenario.
-class ScenarioError : public std::runtime_error {
+class ScenarioError : public InputError {
  public:
   explicit ScenarioError(std::vector<Diagnostic> diagnostics)
-      : std::runtime_error(join(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+      : InputError(join(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
 

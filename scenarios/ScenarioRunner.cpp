@@ -15,7 +15,7 @@ models::LineResult ScenarioRunner::run_replication(const Scenario& s, std::uint6
                                                    engine::Trace* trace) {
   engine::Simulation sim(s.run.seed, replication);
   sim.set_trace(trace);
-  models::Line line(sim, s.line);
+  models::Line line(sim, s.line, s.run.options());
   return line.run({s.run.warmup, s.run.horizon, s.run.items});
 }
 

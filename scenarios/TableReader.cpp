@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "scenarios/Quantity.hpp"
+#include "scenarios/QuantityParser.hpp"
 #include "scenarios/Suggestion.hpp"
 
 namespace cropline::scenarios {
@@ -103,7 +103,7 @@ std::optional<double> TableReader::number(std::string_view key, Need need) {
 }
 
 std::optional<double> TableReader::quantity_of(const toml::node& n, std::string_view key,
-                                               Dimension d, bool positive) {
+                                               Dimension d, Sign sign) {
   if (!n.is_string()) {
     if (n.is_integer() || n.is_floating_point()) {
       const double v = n.is_integer() ? static_cast<double>(n.as_integer()->get())
@@ -121,16 +121,16 @@ std::optional<double> TableReader::quantity_of(const toml::node& n, std::string_
   }
   std::string problem;
   const std::string& text = n.as_string()->get();
-  const std::optional<double> v = Quantity::parse(text, d, problem);
+  const std::optional<double> v = QuantityParser::parse(text, d, problem);
   if (!v) {
     error_at(n, fmt::format("'{}' of {}: {}", key, context_, problem));
     return std::nullopt;
   }
-  if (positive && !(*v > 0)) {
+  if (sign == Sign::positive && !(*v > 0)) {
     error_at(n, fmt::format("'{}' of {} must be positive, found \"{}\"", key, context_, text));
     return std::nullopt;
   }
-  if (!positive && *v < 0) {
+  if (sign == Sign::non_negative && *v < 0) {
     error_at(n, fmt::format("'{}' of {} must not be negative, found \"{}\"", key, context_, text));
     return std::nullopt;
   }
@@ -138,11 +138,11 @@ std::optional<double> TableReader::quantity_of(const toml::node& n, std::string_
 }
 
 std::optional<double> TableReader::quantity(std::string_view key, Dimension d, Need need,
-                                            bool positive) {
+                                            Sign sign) {
   const toml::node* n =
       get(key, need, fmt::format("{} such as \"{}\"", dimension_name(d), dimension_example(d)));
   if (n == nullptr) return std::nullopt;
-  return quantity_of(*n, key, d, positive);
+  return quantity_of(*n, key, d, sign);
 }
 
 std::optional<std::string> TableReader::choice(std::string_view key,
@@ -193,7 +193,8 @@ std::optional<engine::Distribution> TableReader::distribution(std::string_view k
   if (n == nullptr) return std::nullopt;
   const double floor = d == Dimension::time ? 0.0 : -engine::Distribution::inf;
   if (!n->is_table()) {
-    const auto v = quantity_of(*n, key, d, d == Dimension::time);
+    const auto v =
+        quantity_of(*n, key, d, d == Dimension::time ? Sign::positive : Sign::non_negative);
     if (!v) return std::nullopt;
     return engine::Distribution::constant(*v);
   }
@@ -205,7 +206,7 @@ std::optional<engine::Distribution> TableReader::distribution(std::string_view k
   std::optional<engine::Distribution> result;
   const std::size_t errors_before = out_.size();
   auto q = [&](std::string_view k, Need nd = Need::required, bool pos = true) {
-    return t.quantity(k, d, nd, pos);
+    return t.quantity(k, d, nd, pos ? Sign::positive : Sign::non_negative);
   };
   if (!kind) {
     // Reported; the other keys cannot be judged without the kind.
@@ -263,7 +264,7 @@ std::optional<engine::Distribution> TableReader::distribution(std::string_view k
       if (values && weights) {
         std::vector<double> vs, ws;
         for (const toml::node& v : *values) {
-          if (auto x = quantity_of(v, "values", d, false)) vs.push_back(*x);
+          if (auto x = quantity_of(v, "values", d, Sign::non_negative)) vs.push_back(*x);
         }
         for (const toml::node& w : *weights) {
           if (w.is_integer() || w.is_floating_point()) {

@@ -21,6 +21,7 @@ namespace cropline::scenarios {
 class TableReader {
  public:
   enum class Need { required, optional };
+  enum class Sign { positive, non_negative, any };
 
   TableReader(const toml::table& table, std::string context, std::vector<Diagnostic>& out,
               std::string file);
@@ -32,7 +33,13 @@ class TableReader {
   std::optional<double> number(std::string_view key, Need need);
   // A quantity with a unit, converted to SI; `positive` refuses zero and negative values.
   std::optional<double> quantity(std::string_view key, Dimension d, Need need,
-                                 bool positive = true);
+                                 bool positive = true) {
+    return quantity(key, d, need, positive ? Sign::positive : Sign::non_negative);
+  }
+  std::optional<double> quantity(std::string_view key, Dimension d, Need need, Sign sign);
+  // A quantity given as a node (an element of an array), reported as the value of `key`.
+  std::optional<double> quantity_of(const toml::node& n, std::string_view key, Dimension d,
+                                    Sign sign);
   // One of `choices`, written as a string.
   std::optional<std::string> choice(std::string_view key, const std::vector<std::string>& choices,
                                     Need need);
@@ -53,14 +60,13 @@ class TableReader {
   const std::string& context() const { return context_; }
   const std::string& file() const { return file_; }
   std::vector<Diagnostic>& diagnostics() { return out_; }
+  const std::vector<Diagnostic>& diagnostics() const { return out_; }
   const toml::table& raw() const { return table_; }
 
   static std::string type_name(const toml::node& n);
 
  private:
   const toml::node* get(std::string_view key, Need need, std::string_view what);
-  std::optional<double> quantity_of(const toml::node& n, std::string_view key, Dimension d,
-                                    bool positive);
 
   const toml::table& table_;
   std::string context_;

@@ -11,7 +11,7 @@ LineSchedule LineSchedule::of(const models::LineSpec& line) {
   LineSchedule s;
   s.cells_ = ScheduleBuilder::build(line);
   for (const auto& comp : line.components) {
-    if (const auto* seedling = std::get_if<models::SeedlingTransplanter::Spec>(&comp)) {
+    if (const auto* seedling = models::LineSpec::get<models::SeedlingTransplanter>(comp)) {
       s.orders_[seedling->name] = PickingOrders::compare(*seedling);
     }
   }

@@ -1,10 +1,14 @@
 #include "scheduling/ScheduleBuilder.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <map>
 
 #include <fmt/format.h>
 
 #include "engine/Time.hpp"
+#include "models/equipment/Conveyor.hpp"
+#include "models/equipment/Sink.hpp"
 #include "models/line/LineGraph.hpp"
 #include "scheduling/SchedulingError.hpp"
 
@@ -61,8 +65,8 @@ std::optional<ScheduleBuilder::Belt> belt_after(const LineSpec& line,
   const std::size_t next = *graph.downstream(cell);
   const auto& c = line.components[next];
   const std::string& next_name = LineSpec::name_of(c);
-  if (std::holds_alternative<models::Sink::Spec>(c)) return std::nullopt;
-  const auto* belt = std::get_if<models::Conveyor::Spec>(&c);
+  if (LineSpec::get<models::Sink>(c)) return std::nullopt;
+  const auto* belt = LineSpec::get<models::Conveyor>(c);
   if (!belt || belt->kind == models::Conveyor::Kind::indexing) {
     throw SchedulingError(fmt::format(
         "cell '{}' delivers to {} '{}': the scheduler models a cell delivering to a sink, "
@@ -77,14 +81,14 @@ std::optional<ScheduleBuilder::Belt> belt_after(const LineSpec& line,
         next_name, graph.upstream(next).size()));
   }
   const std::size_t after = *graph.downstream(next);
-  if (!std::holds_alternative<models::Sink::Spec>(line.components[after])) {
+  if (!LineSpec::get<models::Sink>(line.components[after])) {
     throw SchedulingError(fmt::format(
         "belt '{}' delivers to {} '{}': the scheduler needs it to end at a sink", next_name,
         LineSpec::kind_of(line.components[after]), LineSpec::name_of(line.components[after])));
   }
-  return ScheduleBuilder::Belt{next_name, belt->pitch_m / belt->speed_m_s,
+  return ScheduleBuilder::Belt{next_name, belt->pitch.m() / belt->speed.m_per_s(),
                                models::Conveyor::capacity_of(*belt),
-                               belt->length_m / belt->speed_m_s};
+                               belt->length.m() / belt->speed.m_per_s()};
 }
 
 }  // namespace
@@ -92,20 +96,21 @@ std::optional<ScheduleBuilder::Belt> belt_after(const LineSpec& line,
 EventGraph ScheduleBuilder::kale(const models::KaleHarvester::Spec& spec,
                                  const std::optional<Belt>& belt) {
   using models::KaleHarvester;
+  using A = KaleHarvester::Activity;
   const KaleHarvester::Segments seg = KaleHarvester::segments_of(spec);
   EventGraph g;
   Delivery delivery(g, belt);
   const std::size_t index =
-      g.add(op("index", spec.name + "/pipeline", tick(spec.pipeline_index_s), true,
+      g.add(op(A::index, KaleHarvester::pipeline_name(spec), spec.pipeline_index.to_seconds(), true,
                fmt::format("{} hole{}", spec.arms * spec.grippers,
                            spec.arms * spec.grippers == 1 ? "" : "s")));
   for (std::size_t a = 0; a < spec.arms; ++a) {
     const std::string who = KaleHarvester::arm_name(spec, a);
-    const std::size_t reach = g.add(op("reach in", who, tick(seg.reach_in)));
-    const std::size_t grasp = g.add(op("grasp", who, tick(seg.grasp)));
-    const std::size_t draw = g.add(op("draw out", who, tick(seg.draw_out)));
-    const std::size_t swing = g.add(op("swing to belt", who, tick(seg.swing)));
-    const std::size_t release = g.add(op("release", who, tick(seg.release)));
+    const std::size_t reach = g.add(op(A::reach_in, who, tick(seg.reach_in)));
+    const std::size_t grasp = g.add(op(A::grasp, who, tick(seg.grasp)));
+    const std::size_t draw = g.add(op(A::draw_out, who, tick(seg.draw_out)));
+    const std::size_t swing = g.add(op(A::swing, who, tick(seg.swing)));
+    const std::size_t release = g.add(op(A::release, who, tick(seg.release)));
     g.arc(reach, grasp);
     g.arc(grasp, draw);
     g.arc(draw, swing);
@@ -119,7 +124,7 @@ EventGraph ScheduleBuilder::kale(const models::KaleHarvester::Spec& spec,
       g.arc(last, h);
       last = h;
     }
-    const std::size_t back = g.add(op("return", who, tick(seg.back)));
+    const std::size_t back = g.add(op(A::back, who, tick(seg.back)));
     g.arc(last, back);
     g.arc(back, reach, 1);
   }
@@ -129,12 +134,13 @@ EventGraph ScheduleBuilder::kale(const models::KaleHarvester::Spec& spec,
 
 EventGraph ScheduleBuilder::broccoli(const models::BroccoliPicker::Spec& spec,
                                      const std::optional<Belt>& belt) {
+  using A = models::BroccoliPicker::Activity;
   const auto seg = models::BroccoliPicker::segments_of(spec);
   EventGraph g;
   Delivery delivery(g, belt);
-  const std::size_t reach = g.add(op("reach", spec.name, tick(seg.reach)));
-  const std::size_t cut = g.add(op("clamp and cut", spec.name, tick(seg.pick)));
-  const std::size_t release = g.add(op("release to basket", spec.name, tick(seg.release)));
+  const std::size_t reach = g.add(op(A::reach, spec.name, tick(seg.reach)));
+  const std::size_t cut = g.add(op(A::cut, spec.name, tick(seg.pick)));
+  const std::size_t release = g.add(op(A::release, spec.name, tick(seg.release)));
   g.arc(reach, cut);
   g.arc(cut, release);
   const std::size_t h = delivery.hand_over(spec.name, "head");
@@ -147,13 +153,14 @@ EventGraph ScheduleBuilder::broccoli(const models::BroccoliPicker::Spec& spec,
 EventGraph ScheduleBuilder::seedling(const models::SeedlingTransplanter::Spec& spec,
                                      const std::optional<Belt>& belt, bool paced) {
   using models::SeedlingTransplanter;
+  using A = SeedlingTransplanter::Activity;
   const std::vector<int> plan = SeedlingTransplanter::picking_plan(spec);
   const std::vector<SeedlingTransplanter::Segments> segments =
       SeedlingTransplanter::plan_segments(spec, plan);
   const std::size_t n = plan.size();
   const auto cells = static_cast<std::size_t>(SeedlingTransplanter::cells_per_row(spec));
   const auto pots = static_cast<std::size_t>(spec.destination_per_row);
-  const double period = tick(60.0 / spec.crop.frequency_per_min);
+  const double period = tick(SeedlingTransplanter::period_of(spec));
   EventGraph g;
   Delivery delivery(g, belt);
   struct Seedling {
@@ -168,25 +175,25 @@ EventGraph ScheduleBuilder::seedling(const models::SeedlingTransplanter::Spec& s
     if (paced) {
       s[i].pace = g.add(op("pace", spec.name + "/controller", period, false, at));
     }
-    s[i].approach = g.add(op("approach and grasp", spec.name, tick(seg.approach_grasp), true, at));
-    s[i].transfer = g.add(op("transfer", spec.name, tick(seg.transfer), true, at));
-    s[i].plant = g.add(op("plant", spec.name, tick(seg.plant), true, at));
+    s[i].approach = g.add(op(A::approach, spec.name, tick(seg.approach_grasp), true, at));
+    s[i].transfer = g.add(op(A::transfer, spec.name, tick(seg.transfer), true, at));
+    s[i].plant = g.add(op(A::plant, spec.name, tick(seg.plant), true, at));
     g.arc(s[i].approach, s[i].transfer);
     g.arc(s[i].transfer, s[i].plant);
     const std::size_t h = delivery.hand_over(spec.name, at);
     g.arc(s[i].plant, h);
-    s[i].back = g.add(op("return", spec.name, tick(seg.back), true, at));
+    s[i].back = g.add(op(A::back, spec.name, tick(seg.back), true, at));
     g.arc(h, s[i].back);
     // The tray indexes after the last cell of a row is grasped; the pots after the last pot of
     // a destination row is planted.
     if ((i + 1) % cells == 0) {
-      tray.push_back(g.add(op("index", spec.name + "/tray conveyor", tick(spec.tray_index_s), false,
-                              fmt::format("after tray row {}", (i + 1) / cells))));
+      tray.push_back(g.add(op("index", spec.name + "/tray conveyor", spec.tray_index.to_seconds(),
+                              false, fmt::format("after tray row {}", (i + 1) / cells))));
       g.arc(s[i].approach, tray.back());
     }
     if ((i + 1) % pots == 0) {
-      pot.push_back(g.add(op("index", spec.name + "/pot conveyor", tick(spec.pot_index_s), false,
-                             fmt::format("after destination row {}", (i + 1) / pots))));
+      pot.push_back(g.add(op("index", spec.name + "/pot conveyor", spec.pot_index.to_seconds(),
+                             false, fmt::format("after destination row {}", (i + 1) / pots))));
       g.arc(s[i].plant, pot.back());
     }
   }
@@ -232,17 +239,52 @@ void ScheduleBuilder::check_belt(const CellSchedule& schedule, const Belt& belt)
   }
 }
 
+namespace {
+
+// The cells with a fixed cycle, by kind: one line each to register a new one.
+struct CellGraph {
+  const char* item;
+  std::function<std::pair<EventGraph, std::size_t>(const models::ComponentSpec&,
+                                                   const std::optional<ScheduleBuilder::Belt>&)>
+      build;
+};
+
+const std::map<std::string_view, CellGraph>& cell_graphs() {
+  using models::BroccoliPicker, models::KaleHarvester, models::SeedlingTransplanter;
+  static const std::map<std::string_view, CellGraph> graphs = {
+      {KaleHarvester::kind().name,
+       {"kale",
+        [](const models::ComponentSpec& c, const std::optional<ScheduleBuilder::Belt>& belt) {
+          const auto& k = *LineSpec::get<KaleHarvester>(c);
+          return std::pair{ScheduleBuilder::kale(k, belt), k.arms * k.grippers};
+        }}},
+      {BroccoliPicker::kind().name,
+       {"head",
+        [](const models::ComponentSpec& c, const std::optional<ScheduleBuilder::Belt>& belt) {
+          return std::pair{ScheduleBuilder::broccoli(*LineSpec::get<BroccoliPicker>(c), belt),
+                           std::size_t{1}};
+        }}},
+      {SeedlingTransplanter::kind().name,
+       {"seedling",
+        [](const models::ComponentSpec& c, const std::optional<ScheduleBuilder::Belt>& belt) {
+          const auto& s = *LineSpec::get<SeedlingTransplanter>(c);
+          return std::pair{ScheduleBuilder::seedling(s, belt),
+                           SeedlingTransplanter::picking_plan(s).size()};
+        }}},
+  };
+  return graphs;
+}
+
+}  // namespace
+
 std::vector<CellSchedule> ScheduleBuilder::build(const LineSpec& line) {
   const models::LineGraph graph(line);
   std::vector<CellSchedule> out;
   for (std::size_t i = 0; i < line.components.size(); ++i) {
     const auto& c = line.components[i];
-    const bool cell = std::holds_alternative<models::KaleHarvester::Spec>(c) ||
-                      std::holds_alternative<models::BroccoliPicker::Spec>(c) ||
-                      std::holds_alternative<models::SeedlingTransplanter::Spec>(c);
-    if (!cell) {
-      if (std::holds_alternative<models::Station::Spec>(c) ||
-          std::holds_alternative<models::Buffer::Spec>(c)) {
+    const auto cell = cell_graphs().find(c->kind().name);
+    if (cell == cell_graphs().end()) {
+      if (c->kind().role == models::Role::machine || c->kind().role == models::Role::buffer) {
         throw SchedulingError(fmt::format(
             "{} '{}' is not a crop cell: the scheduler computes the cycles of kale_harvester, "
             "broccoli_picker and seedling_transplanter cells",
@@ -252,24 +294,17 @@ std::vector<CellSchedule> ScheduleBuilder::build(const LineSpec& line) {
     }
     const std::string& name = LineSpec::name_of(c);
     for (const std::size_t u : graph.upstream(i)) {
-      const auto* src = std::get_if<models::Source::Spec>(&line.components[u]);
-      if (!src || src->mode != models::Source::Mode::saturated || src->limit) {
+      const auto& up = line.components[u];
+      if (up->kind().role != models::Role::source || !up->endless()) {
         throw SchedulingError(fmt::format(
             "cell '{}' is fed by {} '{}': the scheduler needs a saturated source without a limit "
             "in front of each cell, so that a plant is always there",
-            name, LineSpec::kind_of(line.components[u]), LineSpec::name_of(line.components[u])));
+            name, LineSpec::kind_of(up), LineSpec::name_of(up)));
       }
     }
     const std::optional<Belt> belt = belt_after(line, graph, i);
-    if (const auto* k = std::get_if<models::KaleHarvester::Spec>(&c)) {
-      out.emplace_back(name, "kale_harvester", "kale", kale(*k, belt), k->arms * k->grippers);
-    } else if (const auto* b = std::get_if<models::BroccoliPicker::Spec>(&c)) {
-      out.emplace_back(name, "broccoli_picker", "head", broccoli(*b, belt), 1);
-    } else {
-      const auto& s = std::get<models::SeedlingTransplanter::Spec>(c);
-      out.emplace_back(name, "seedling_transplanter", "seedling", seedling(s, belt),
-                       models::SeedlingTransplanter::picking_plan(s).size());
-    }
+    auto [g, items] = cell->second.build(*c, belt);
+    out.emplace_back(name, std::string(c->kind().name), cell->second.item, std::move(g), items);
     if (belt) check_belt(out.back(), *belt);
   }
   if (out.empty()) {

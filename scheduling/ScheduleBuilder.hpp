@@ -4,6 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "models/cells/BroccoliPicker.hpp"
+#include "models/cells/KaleHarvester.hpp"
+#include "models/cells/SeedlingTransplanter.hpp"
 #include "models/line/LineSpec.hpp"
 #include "scheduling/CellSchedule.hpp"
 #include "scheduling/EventGraph.hpp"

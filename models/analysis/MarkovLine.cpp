@@ -6,6 +6,11 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
+#include "engine/InputError.hpp"
+#include "models/equipment/Buffer.hpp"
+#include "models/equipment/Sink.hpp"
+#include "models/equipment/Source.hpp"
+#include "models/equipment/Station.hpp"
 #include "models/line/LineGraph.hpp"
 
 namespace cropline::models {
@@ -134,47 +139,47 @@ MarkovLine MarkovLine::of_line(const LineSpec& line) {
   std::vector<std::size_t> buffers;
   std::optional<std::size_t> at;
   for (std::size_t i = 0; i < line.components.size(); ++i) {
-    if (const auto* s = std::get_if<Source::Spec>(&line.components[i])) {
+    if (const auto* s = LineSpec::get<Source>(line.components[i])) {
       if (at || s->mode != Source::Mode::saturated || s->limit) {
-        throw std::invalid_argument("exact analysis needs one saturated source without a limit");
+        throw InputError("exact analysis needs one saturated source without a limit");
       }
       at = i;
     }
   }
-  if (!at) throw std::invalid_argument("exact analysis needs one saturated source");
+  if (!at) throw InputError("exact analysis needs one saturated source");
   bool buffer_pending = false;
   for (std::optional<std::size_t> next = graph.downstream(*at); next;
        next = graph.downstream(*next)) {
     const auto& c = line.components[*next];
-    if (const auto* m = std::get_if<Station::Spec>(&c)) {
-      const double mean = m->process_time.mean();
-      const double var = m->process_time.variance();
+    if (const auto* m = LineSpec::get<Station>(c)) {
+      const engine::Distribution t = m->process_time.canonical();
+      const double mean = t.mean();
+      const double var = t.variance();
       if (m->servers != 1 || m->breakdowns || m->shifts ||
-          std::abs(var - mean * mean) > 1e-9 * mean * mean || m->process_time.min() != 0) {
-        throw std::invalid_argument(fmt::format(
+          std::abs(var - mean * mean) > 1e-9 * mean * mean || t.min() != 0) {
+        throw InputError(fmt::format(
             "station '{}' is not a single reliable server with exponential times", m->name));
       }
       if (!rates.empty() && !buffer_pending) buffers.push_back(0);
       buffer_pending = false;
       rates.push_back(1.0 / mean);
-    } else if (const auto* b = std::get_if<Buffer::Spec>(&c)) {
+    } else if (const auto* b = LineSpec::get<Buffer>(c)) {
       if (b->capacity == Buffer::unbounded) {
-        throw std::invalid_argument(
+        throw InputError(
             fmt::format("buffer '{}' is unbounded: the chain would be infinite", b->name));
       }
       buffers.push_back(b->capacity);
       buffer_pending = true;
-    } else if (std::holds_alternative<Sink::Spec>(c)) {
+    } else if (LineSpec::get<Sink>(c)) {
       break;
     } else {
-      throw std::invalid_argument(
-          fmt::format("'{}' is not a station or a buffer", LineSpec::name_of(c)));
+      throw InputError(fmt::format("'{}' is not a station or a buffer", LineSpec::name_of(c)));
     }
     if (graph.upstream(*next).size() > 1) {
-      throw std::invalid_argument("exact analysis needs a serial line without merges");
+      throw InputError("exact analysis needs a serial line without merges");
     }
   }
-  if (line.shifts) throw std::invalid_argument("exact analysis does not cover shifts");
+  if (line.shifts) throw InputError("exact analysis does not cover shifts");
   return MarkovLine(std::move(rates), std::move(buffers));
 }
 

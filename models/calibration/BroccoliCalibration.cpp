@@ -87,20 +87,25 @@ double BroccoliCalibration::height_over_12cm(double d) const {
   return groups_[g].height_over_12cm / groups_[g].picks;
 }
 
-void BroccoliCalibration::check_speed(double v, TimeModel m, bool allow) const {
-  if (!(v > 0))
-    throw std::invalid_argument(fmt::format("arm speed must be positive, got {} m/s", v));
+std::optional<std::string> BroccoliCalibration::speed_problem(double v, TimeModel m,
+                                                              bool allow) const {
+  if (!(v > 0)) return fmt::format("arm speed must be positive, got {} m/s", v);
   const bool outside = v < min_speed() - 1e-12 || v > max_speed() + 1e-12;
   if (outside && !allow) {
-    throw std::invalid_argument(fmt::format(
+    return fmt::format(
         "arm speed {} m/s is outside the measured {}..{} m/s (above 3.4 m/s the test stand "
         "shook); allow extrapolation to use it",
-        v, min_speed(), max_speed()));
+        v, min_speed(), max_speed());
   }
   if (outside && m == TimeModel::table) {
-    throw std::invalid_argument(fmt::format(
-        "arm speed {} m/s is outside the table; only the fitted time model extrapolates", v));
+    return fmt::format(
+        "arm speed {} m/s is outside the table; only the fitted time model extrapolates", v);
   }
+  return std::nullopt;
+}
+
+void BroccoliCalibration::check_speed(double v, TimeModel m, bool allow) const {
+  if (auto p = speed_problem(v, m, allow)) throw std::invalid_argument(*p);
 }
 
 double BroccoliCalibration::interpolate(double v, double Row::*column) const {

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,9 @@ class BroccoliCalibration {
   double min_speed() const { return rows_.front().speed; }
   double max_speed() const { return rows_.back().speed; }
   static constexpr double kOpeningMm = 210;
+
+  // Why arm speed v cannot be used with time model m, or nullopt when it can.
+  std::optional<std::string> speed_problem(double v, TimeModel m, bool allow_extrapolation) const;
 
   // Group rates drawn from their Beta posteriors.
   BroccoliCalibration draw(engine::RandomStream& rng) const;

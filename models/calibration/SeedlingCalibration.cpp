@@ -69,14 +69,19 @@ const SeedlingCalibration::Performance& SeedlingCalibration::performance(
       crop, tray));
 }
 
-double SeedlingCalibration::effect(std::size_t f, double x, bool allow) const {
+std::optional<std::string> SeedlingCalibration::factor_problem(std::size_t f, double x,
+                                                               bool allow) const {
   const Factor& fac = factors_[f];
   if ((x < fac.levels[0] - 1e-9 || x > fac.levels[2] + 1e-9) && !allow) {
-    throw std::invalid_argument(
-        fmt::format("{} {} is outside the measured {}..{}; allow "
-                    "extrapolation to use it",
-                    fac.name, x, fac.levels[0], fac.levels[2]));
+    return fmt::format("{} {} is outside the measured {}..{}; allow extrapolation to use it",
+                       fac.name, x, fac.levels[0], fac.levels[2]);
   }
+  return std::nullopt;
+}
+
+double SeedlingCalibration::effect(std::size_t f, double x, bool allow) const {
+  const Factor& fac = factors_[f];
+  if (auto p = factor_problem(f, x, allow)) throw std::invalid_argument(*p);
   const std::size_t hi = x <= fac.levels[1] ? 1 : 2;
   const double t = (x - fac.levels[hi - 1]) / (fac.levels[hi] - fac.levels[hi - 1]);
   return fac.means[hi - 1] + t * (fac.means[hi] - fac.means[hi - 1]) - grand_;

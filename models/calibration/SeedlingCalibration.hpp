@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,9 @@ class SeedlingCalibration {
   double damage_factor(double frequency_per_min, double force_n, double depth_mm,
                        bool allow_extrapolation = false) const;
   const std::array<Factor, 3>& factors() const { return factors_; }
+  // Why factor f (0 frequency, 1 spring force, 2 depth) cannot be used at x, or nullopt.
+  std::optional<std::string> factor_problem(std::size_t f, double x,
+                                            bool allow_extrapolation) const;
   double grand_mean() const { return grand_; }
 
   SeedlingCalibration draw(engine::RandomStream& rng) const;

@@ -1,39 +1,86 @@
 #include "models/cells/BroccoliPicker.hpp"
 
-#include <boost/math/distributions/beta.hpp>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "models/calibration/Fitted.hpp"
 #include "models/equipment/MachineState.hpp"
+#include "models/line/LineSpec.hpp"
+#include "models/line/ParameterReader.hpp"
 
 namespace cropline::models {
 namespace {
 
-BroccoliPicker::Parameters parameters(engine::Simulation& sim, bool uncertain) {
-  if (!uncertain) return {fitted<BroccoliCalibration>(), 0.0};
-  engine::RandomStream rng(sim.seed(), sim.replication(), "parameters/broccoli");
-  BroccoliCalibration c = fitted<BroccoliCalibration>().draw(rng);
-  const boost::math::beta_distribution<> damage(0.5, BroccoliCrop::kLosslessTrials + 0.5);
-  return {std::move(c), boost::math::quantile(damage, rng.uniform_open01())};
+using Need = ParameterReader::Need;
+using engine::Dimension;
+
+ComponentSpecPtr read(std::string name, ParameterReader& r) {
+  BroccoliPicker::Spec b;
+  b.name = std::move(name);
+  if (auto v = r.quantity<Dimension::speed>("arm_speed", Need::required)) b.arm_speed = *v;
+  if (r.choice("time_model", {"table", "fit"}, Need::optional) == "fit") {
+    b.time_model = BroccoliCalibration::TimeModel::fit;
+  }
+  b.allow_extrapolation = r.boolean("allow_extrapolation", Need::optional).value_or(false);
+  if (auto d = r.distribution<Dimension::length>("ball_diameter", Need::optional)) {
+    b.diameter = *d;
+  }
+  if (r.failed()) return nullptr;
+  for (const auto& [key, message] : BroccoliPicker::problems(b)) r.error(key, message);
+  if (r.failed()) return nullptr;
+  const auto& cal = fitted<BroccoliCalibration>();
+  const double v = b.arm_speed.m_per_s();
+  if (v < cal.min_speed() - 1e-12 || v > cal.max_speed() + 1e-12) {
+    r.warn(
+        fmt::format("broccoli_picker '{}': arm speed {} m/s is outside the measured {}..{} m/s "
+                    "(extrapolated with the a + b/v fit)",
+                    b.name, v, cal.min_speed(), cal.max_speed()));
+  }
+  return make_spec<BroccoliPicker>(std::move(b));
+}
+
+std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+  return std::make_unique<BroccoliPicker>(c, *LineSpec::get<BroccoliPicker>(spec));
 }
 
 }  // namespace
 
-BroccoliPicker::BroccoliPicker(engine::Simulation& sim, Spec spec, FlowStats& flow)
-    : BroccoliPicker(sim, spec, flow, parameters(sim, spec.parameter_uncertainty)) {}
+const ComponentKind& BroccoliPicker::kind() {
+  static const ComponentKind k{
+      "broccoli_picker",
+      "the broccoli paper's picker: a six-axis arm with the clamp-and-cut manipulator over a "
+      "ridge",
+      Role::machine, &read, &build};
+  return k;
+}
 
-BroccoliPicker::BroccoliPicker(engine::Simulation& sim, Spec spec, FlowStats& flow,
-                               Parameters drawn)
-    : CropCell(sim, spec.name, flow),
+std::vector<std::pair<std::string, std::string>> BroccoliPicker::problems(const Spec& spec) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const auto& cal = fitted<BroccoliCalibration>();
+  const std::string who = fmt::format("broccoli_picker '{}'", spec.name);
+  if (auto p =
+          cal.speed_problem(spec.arm_speed.m_per_s(), spec.time_model, spec.allow_extrapolation)) {
+    out.emplace_back("arm_speed", fmt::format("{}: {}", who, *p));
+  }
+  if (auto p = BroccoliCrop::diameter_problem(spec.diameter.in(1000), cal)) {
+    out.emplace_back("ball_diameter", fmt::format("{}: {}", who, *p));
+  }
+  return out;
+}
+
+BroccoliPicker::BroccoliPicker(LineContext& context, Spec spec)
+    : CropCell(context, spec.name),
       spec_(std::move(spec)),
-      calibration_(std::move(drawn.calibration)),
-      crop_(spec_.diameter_mm, calibration_, drawn.damage),
-      reach_(calibration_.reach_time(spec_.arm_speed_m_s, spec_.time_model,
+      calibration_(context.parameters.broccoli()),
+      crop_(spec_.diameter.in(1000), calibration_, context.parameters.broccoli_damage()),
+      reach_(calibration_.reach_time(spec_.arm_speed.m_per_s(), spec_.time_model,
                                      spec_.allow_extrapolation)),
       pick_(calibration_.pick_time()),
-      release_(calibration_.release_time(spec_.arm_speed_m_s, spec_.time_model,
+      release_(calibration_.release_time(spec_.arm_speed.m_per_s(), spec_.time_model,
                                          spec_.allow_extrapolation)),
-      plants_(sim.random_stream(spec_.name + "/plants")),
-      picks_(sim.random_stream(spec_.name + "/picks")) {
+      plants_(sim_.random_stream(spec_.name + "/plants")),
+      picks_(sim_.random_stream(spec_.name + "/picks")) {
   declare_failures({"not_picked", "refused_too_wide"});
   declare_quality("height_over_12cm");
   declare_quality("lossless");
@@ -41,14 +88,14 @@ BroccoliPicker::BroccoliPicker(engine::Simulation& sim, Spec spec, FlowStats& fl
 
 BroccoliPicker::Segments BroccoliPicker::segments_of(const Spec& spec) {
   const BroccoliCalibration& c = fitted<BroccoliCalibration>();
-  return {c.reach_time(spec.arm_speed_m_s, spec.time_model, spec.allow_extrapolation),
-          c.pick_time(),
-          c.release_time(spec.arm_speed_m_s, spec.time_model, spec.allow_extrapolation)};
+  const double v = spec.arm_speed.m_per_s();
+  return {c.reach_time(v, spec.time_model, spec.allow_extrapolation), c.pick_time(),
+          c.release_time(v, spec.time_model, spec.allow_extrapolation)};
 }
 
 bool BroccoliPicker::extrapolated() const {
-  return spec_.arm_speed_m_s < calibration_.min_speed() - 1e-12 ||
-         spec_.arm_speed_m_s > calibration_.max_speed() + 1e-12;
+  const double v = spec_.arm_speed.m_per_s();
+  return v < calibration_.min_speed() - 1e-12 || v > calibration_.max_speed() + 1e-12;
 }
 
 engine::Process BroccoliPicker::run() {
@@ -59,15 +106,15 @@ engine::Process BroccoliPicker::run() {
     set_state(MachineState::busy);
     Time t0 = sim_.now();
     co_await sim_.delay(Time::seconds(reach_));
-    trace(t0, "reach", item.id);
+    trace(t0, Activity::reach, item.id);
     t0 = sim_.now();
     BroccoliCrop::Pick p = crop_.pick(plant, picks_);
-    if (spec_.ideal) p = {BroccoliCrop::picked, p.height_over_12cm, false};
+    if (ideal_) p = {BroccoliCrop::picked, p.height_over_12cm, false};
     co_await sim_.delay(Time::seconds(pick_));
-    trace(t0, "clamp and cut", item.id);
+    trace(t0, Activity::cut, item.id);
     t0 = sim_.now();
     co_await sim_.delay(Time::seconds(release_));
-    trace(t0, "release to basket", item.id);
+    trace(t0, Activity::release, item.id);
     count_attempt();
     if (p.outcome == BroccoliCrop::picked) {
       count_good();

@@ -1,10 +1,15 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "engine/Quantity.hpp"
 #include "models/calibration/BroccoliCalibration.hpp"
 #include "models/cells/CropCell.hpp"
 #include "models/crops/BroccoliCrop.hpp"
+#include "models/line/ComponentKind.hpp"
+#include "models/line/ComponentSpec.hpp"
 
 namespace cropline::models {
 
@@ -17,15 +22,22 @@ class BroccoliPicker final : public CropCell {
  public:
   struct Spec {
     std::string name;
-    double arm_speed_m_s = 3.4;
+    engine::Speed arm_speed = engine::units::m_per_s(3.4);
     BroccoliCalibration::TimeModel time_model = BroccoliCalibration::TimeModel::table;
     bool allow_extrapolation = false;
-    engine::Distribution diameter_mm = BroccoliCrop::paper_diameters();
-    bool parameter_uncertainty = false;
-    bool ideal = false;  // every plant is picked, undamaged (deterministic runs)
+    engine::LengthDistribution diameter = BroccoliCrop::paper_diameters();
+    // The spec as a component of a line (LineSpec::components).
+    operator ComponentSpecPtr() const;
+  };
+  static const ComponentKind& kind();
+
+  struct Activity {
+    static constexpr const char* reach = "reach";
+    static constexpr const char* cut = "clamp and cut";
+    static constexpr const char* release = "release to basket";
   };
 
-  BroccoliPicker(engine::Simulation& sim, Spec spec, FlowStats& flow);
+  BroccoliPicker(LineContext& context, Spec spec);
 
   double cycle_time() const { return reach_ + pick_ + release_; }
   // Reach, clamp-and-cut and release times of a specification, from the fitted calibration.
@@ -34,15 +46,9 @@ class BroccoliPicker final : public CropCell {
   };
   static Segments segments_of(const Spec& spec);
   bool extrapolated() const;
-
-  // The calibration and damage probability of one replication (drawn once, when uncertain).
-  struct Parameters {
-    BroccoliCalibration calibration;
-    double damage;
-  };
+  static std::vector<std::pair<std::string, std::string>> problems(const Spec& spec);
 
  private:
-  BroccoliPicker(engine::Simulation& sim, Spec spec, FlowStats& flow, Parameters drawn);
   engine::Process run() override;
 
   Spec spec_;
@@ -51,5 +57,9 @@ class BroccoliPicker final : public CropCell {
   double reach_, pick_, release_;
   engine::RandomStream plants_, picks_;
 };
+
+inline BroccoliPicker::Spec::operator ComponentSpecPtr() const {
+  return make_spec<BroccoliPicker>(*this);
+}
 
 }  // namespace cropline::models

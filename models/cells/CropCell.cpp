@@ -5,18 +5,19 @@
 
 namespace cropline::models {
 
-CropCell::CropCell(engine::Simulation& sim, std::string name, FlowStats& flow)
-    : sim_(sim),
+CropCell::CropCell(LineContext& context, std::string name)
+    : sim_(context.sim),
       name_(std::move(name)),
-      flow_(flow),
-      states_(machine_state_names(), MachineState::starved, sim.now()) {}
+      flow_(context.flow),
+      ideal_(context.options.deterministic),
+      states_(machine_state_names(), MachineState::starved, context.sim.now()) {}
 
 void CropCell::start() {
   process_ = run();
   sim_.start(process_, name_);
 }
 
-std::vector<double> CropCell::state_shares(engine::Time now) const {
+std::optional<std::vector<double>> CropCell::state_shares(engine::Time now) const {
   std::vector<double> shares;
   for (std::size_t k = 0; k < kMachineStateNames.size(); ++k)
     shares.push_back(states_.share(k, now));

@@ -8,27 +8,27 @@
 #include "engine/Store.hpp"
 #include "models/equipment/FlowStats.hpp"
 #include "models/equipment/Item.hpp"
+#include "models/line/LineComponent.hpp"
+#include "models/line/LineContext.hpp"
 
 namespace cropline::models {
 
 // What the three harvesting and transplanting cells share: a place in a line (an input of
 // plants, an output of good items), a state timer, and the bookkeeping of attempts, good
 // items, failures by kind and quality outcomes. Each cell writes its own work cycle.
-class CropCell {
+class CropCell : public LineComponent {
  public:
-  CropCell(engine::Simulation& sim, std::string name, FlowStats& flow);
-  virtual ~CropCell() = default;
+  CropCell(LineContext& context, std::string name);
   CropCell(const CropCell&) = delete;
   CropCell& operator=(const CropCell&) = delete;
 
-  void connect(engine::Store<Item>& in, engine::Store<Item>& out) {
-    in_ = &in;
-    out_ = &out;
-  }
-  void start();
-  const std::string& name() const { return name_; }
-  std::vector<double> state_shares(engine::Time now) const;
-  void reset(engine::Time now) { states_.reset(now); }
+  void take_from(engine::Store<Item>& in) override { in_ = &in; }
+  void send_to(engine::Store<Item>& out) override { out_ = &out; }
+  std::optional<int> start_order() const override { return 0; }
+  void start() override;
+  const std::string& name() const override { return name_; }
+  std::optional<std::vector<double>> state_shares(engine::Time now) const override;
+  void reset(engine::Time now) override { states_.reset(now); }
 
  protected:
   virtual engine::Process run() = 0;
@@ -53,6 +53,8 @@ class CropCell {
   engine::Simulation& sim_;
   std::string name_;
   FlowStats& flow_;
+  // Every attempt succeeds (a deterministic run).
+  bool ideal_;
   engine::StateTimer states_;
   engine::Store<Item>* in_ = nullptr;
   engine::Store<Item>* out_ = nullptr;

@@ -5,56 +5,122 @@
 
 #include <fmt/format.h>
 
-#include "models/calibration/Fitted.hpp"
 #include "models/equipment/MachineState.hpp"
+#include "models/line/LineSpec.hpp"
+#include "models/line/ParameterReader.hpp"
 
 namespace cropline::models {
 namespace {
+
+using Need = ParameterReader::Need;
+using Bound = ParameterReader::Bound;
+using engine::Dimension;
 
 constexpr double kDeg = std::numbers::pi / 180;
 constexpr double kJointLimitDegS = 300;  // the kale paper's arm
 constexpr double kPaperTime = 3.0, kPaperFingerSpeed = 50;
 
+ComponentSpecPtr read(std::string name, ParameterReader& r) {
+  KaleHarvester::Spec k;
+  k.name = std::move(name);
+  k.crop = KaleCrop::mature_greenhouse();
+  if (auto n = r.integer("grippers", Need::optional, 1, INT64_MAX)) k.grippers = std::size_t(*n);
+  if (auto n = r.integer("arms", Need::optional, 1, INT64_MAX)) k.arms = std::size_t(*n);
+  if (auto t = r.time("pipeline_index_time", Need::optional, Bound::non_negative)) {
+    k.pipeline_index = *t;
+  }
+  if (auto w = r.quantity<Dimension::angular_speed>("finger_speed", Need::required)) {
+    k.crop.finger_speed = *w;
+  }
+  if (auto a = r.quantity<Dimension::angle>("finger_rotation", Need::optional)) {
+    k.finger_rotation = *a;
+  }
+  if (r.has("arm_speed") && r.string_if_any("arm_speed") != "calibrated") {
+    if (auto f = r.quantity<Dimension::ratio>("arm_speed", Need::required)) {
+      k.speed_override = f->canonical();
+    }
+  }
+  const auto policy = r.choice("failure_policy", {"skip", "retry"}, Need::optional);
+  if (policy == "retry") k.policy = GripperHead::FailurePolicy::retry;
+  if (auto n = r.integer("max_retries", Need::optional, 0, INT64_MAX)) {
+    k.max_retries = std::size_t(*n);
+  }
+  if (auto w = r.numbers("inclination_weights", Need::optional, 0)) {
+    if (w->size() != 4) {
+      r.error("inclination_weights",
+              fmt::format("'inclination_weights' of {} needs 4 weights (30-45, 45-60, 60-75, "
+                          "75-90 deg), found {}",
+                          r.context(), w->size()));
+    } else {
+      for (std::size_t i = 0; i < 4; ++i) k.crop.inclination_weights[i] = (*w)[i];
+    }
+  }
+  if (auto d = r.distribution<Dimension::length>("stalk_diameter", Need::optional)) {
+    k.crop.stalk_diameter = *d;
+  }
+  if (auto m = r.distribution<Dimension::mass>("mass", Need::optional)) k.crop.mass = *m;
+  k.crop.allow_extrapolation = r.boolean("allow_extrapolation", Need::optional).value_or(false);
+  for (const auto& [key, message] : KaleHarvester::problems(k)) r.error(key, message);
+  if (r.failed()) return nullptr;
+  if (k.crop.allow_extrapolation && !KaleCrop::measured(k.crop.finger_speed)) {
+    r.warn(fmt::format(
+        "kale_harvester '{}': finger speed {} deg/s is outside the measured {}..{} deg/s "
+        "(extrapolated)",
+        k.name, k.crop.finger_speed.deg_per_s(), KaleCalibration::kSpeedLevels.front(),
+        KaleCalibration::kSpeedLevels.back()));
+  }
+  return make_spec<KaleHarvester>(std::move(k));
+}
+
+std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+  return std::make_unique<KaleHarvester>(c, *LineSpec::get<KaleHarvester>(spec));
+}
+
 }  // namespace
+
+const ComponentKind& KaleHarvester::kind() {
+  static const ComponentKind k{
+      "kale_harvester",
+      "the kale paper's harvester: three-axis arms with K grabbing mechanisms over a "
+      "cultivation pipeline",
+      Role::machine, &read, &build};
+  return k;
+}
 
 JointArm KaleHarvester::arm_for(const Spec& s, double override) {
   const AxisLimits joint{override * kJointLimitDegS * kDeg, 5 * kJointLimitDegS * kDeg};
   const AxisLimits z{override * 0.5, 2.0};
-  return JointArm(s.link1, s.link2, {joint, joint, z});
+  return JointArm(s.link1.m(), s.link2.m(), {joint, joint, z});
 }
 
 KaleHarvester::Segments KaleHarvester::segments_at(const Spec& spec, double override,
                                                    double finger_speed) {
   const JointArm arm = arm_for(spec, override);
   const Eigen::Vector3d grasp = spec.grasp_point;
-  const Eigen::Vector3d beside = grasp - Eigen::Vector3d(0, spec.approach, 0);
-  const Eigen::Vector3d lifted = grasp + Eigen::Vector3d(0, 0, spec.draw_out);
-  const double fingers = spec.finger_rotation_deg / finger_speed;
+  const Eigen::Vector3d beside = grasp - Eigen::Vector3d(0, spec.approach.m(), 0);
+  const Eigen::Vector3d lifted = grasp + Eigen::Vector3d(0, 0, spec.draw_out.m());
+  const double fingers = spec.finger_rotation.deg() / finger_speed;
   return {arm.move_time(beside, grasp),           fingers, arm.move_time(grasp, lifted),
           arm.move_time(lifted, spec.belt_point), fingers, arm.move_time(spec.belt_point, beside)};
 }
 
 KaleHarvester::Segments KaleHarvester::segments_of(const Spec& spec) {
-  const double override = spec.speed_override ? *spec.speed_override : calibrate_override(spec);
-  return segments_at(spec, override, spec.crop.finger_speed_deg_s);
+  const double override =
+      spec.speed_override ? *spec.speed_override : calibrate_override(spec).value_or(1.0);
+  return segments_at(spec, override, spec.crop.finger_speed.deg_per_s());
 }
 
 std::string KaleHarvester::arm_name(const Spec& spec, std::size_t arm) {
   return spec.arms == 1 ? spec.name : fmt::format("{}/arm{}", spec.name, arm + 1);
 }
 
-double KaleHarvester::calibrate_override(const Spec& spec) {
+std::optional<double> KaleHarvester::calibrate_override(const Spec& spec) {
   // Bisection: the three segments shrink monotonically as the arm gets faster.
   auto time_at = [&](double override) {
     const Segments seg = segments_at(spec, override, kPaperFingerSpeed);
     return seg.reach_in + seg.grasp + seg.draw_out;
   };
-  if (time_at(1.0) > kPaperTime) {
-    throw std::invalid_argument(fmt::format(
-        "kale harvester '{}': even at full speed reach-in, grasp and draw-out take {:.2f} s, "
-        "more than the paper's 3 s",
-        spec.name, time_at(1.0)));
-  }
+  if (time_at(1.0) > kPaperTime) return std::nullopt;
   double lo = 1e-3, hi = 1.0;
   for (int i = 0; i < 100; ++i) {
     const double mid = 0.5 * (lo + hi);
@@ -63,33 +129,62 @@ double KaleHarvester::calibrate_override(const Spec& spec) {
   return 0.5 * (lo + hi);
 }
 
-KaleHarvester::KaleHarvester(engine::Simulation& sim, Spec spec, FlowStats& flow)
-    : CropCell(sim, spec.name, flow),
+std::vector<std::pair<std::string, std::string>> KaleHarvester::problems(const Spec& spec) {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (spec.speed_override && !(*spec.speed_override > 0 && *spec.speed_override <= 1)) {
+    out.emplace_back("arm_speed",
+                     fmt::format("'arm_speed' of kale_harvester '{}' is a share of the arm's 300 "
+                                 "deg/s and cannot exceed 100 %",
+                                 spec.name));
+  }
+  if (!spec.speed_override && !calibrate_override(spec)) {
+    const Segments full = segments_at(spec, 1.0, kPaperFingerSpeed);
+    out.emplace_back(
+        "arm_speed",
+        fmt::format("kale harvester '{}': even at full speed reach-in, grasp and draw-out take "
+                    "{:.2f} s, more than the paper's 3 s",
+                    spec.name, full.reach_in + full.grasp + full.draw_out));
+  }
+  if (spec.grippers == 0) {
+    out.emplace_back("grippers", fmt::format("kale harvester '{}' needs at least one grabbing "
+                                             "mechanism",
+                                             spec.name));
+  }
+  if (spec.arms == 0) {
+    out.emplace_back("arms", fmt::format("kale harvester '{}' needs at least one arm", spec.name));
+  }
+  if (spec.pipeline_index < engine::Time::zero()) {
+    out.emplace_back(
+        "pipeline_index_time",
+        fmt::format("kale harvester '{}': the pipeline index time is negative", spec.name));
+  }
+  for (auto& [key, message] : KaleCrop::problems(spec.crop)) {
+    out.emplace_back(key, fmt::format("kale_harvester '{}': {}", spec.name, message));
+  }
+  return out;
+}
+
+KaleHarvester::KaleHarvester(LineContext& context, Spec spec)
+    : CropCell(context, spec.name),
       spec_(std::move(spec)),
-      override_(spec_.speed_override ? *spec_.speed_override : calibrate_override(spec_)),
-      crop_(spec_.crop, calibration_for<KaleCalibration>(sim, spec_.parameter_uncertainty, "kale")),
-      head_({spec_.name, spec_.grippers, KaleCrop::kHolePitchM,
-             engine::Time::seconds(spec_.finger_rotation_deg / spec_.crop.finger_speed_deg_s),
-             engine::Time::seconds(spec_.finger_rotation_deg / spec_.crop.finger_speed_deg_s),
-             spec_.policy, spec_.max_retries, engine::Time::zero()}),
-      plants_(sim.random_stream(spec_.name + "/plants")),
-      grabs_(sim.random_stream(spec_.name + "/grabs")),
-      drawn_(sim, spec_.name + "/drawn") {
-  if (!(override_ > 0 && override_ <= 1)) {
-    throw std::invalid_argument(
-        fmt::format("kale harvester '{}': arm speed must be in (0, 100 %]", spec_.name));
-  }
-  if (spec_.arms == 0) {
-    throw std::invalid_argument(
-        fmt::format("kale harvester '{}' needs at least one arm", spec_.name));
-  }
-  if (!(spec_.pipeline_index_s >= 0)) {
-    throw std::invalid_argument(
-        fmt::format("kale harvester '{}': the pipeline index time is negative", spec_.name));
-  }
+      override_(spec_.speed_override ? *spec_.speed_override
+                                     : calibrate_override(spec_).value_or(0.0)),
+      crop_(spec_.crop, context.parameters.kale()),
+      head_(
+          {spec_.name, spec_.grippers, KaleCrop::kHolePitchM,
+           engine::Time::seconds(spec_.finger_rotation.deg() / spec_.crop.finger_speed.deg_per_s()),
+           engine::Time::seconds(spec_.finger_rotation.deg() / spec_.crop.finger_speed.deg_per_s()),
+           spec_.policy, spec_.max_retries, engine::Time::zero()}),
+      plants_(sim_.random_stream(spec_.name + "/plants")),
+      grabs_(sim_.random_stream(spec_.name + "/grabs")),
+      drawn_(sim_, spec_.name + "/drawn",
+             static_cast<double>(std::max<std::size_t>(spec_.arms, 1))) {
+  if (const auto p = problems(spec_); !p.empty()) throw std::invalid_argument(p.front().second);
   for (std::size_t a = 0; a < spec_.arms; ++a) {
-    indexed_.push_back(std::make_unique<engine::Store<int>>(sim, arm_name(spec_, a) + "/indexed"));
-    turn_.push_back(std::make_unique<engine::Store<int>>(sim, arm_name(spec_, a) + "/turn"));
+    const double room = static_cast<double>(spec_.arms);
+    indexed_.push_back(
+        std::make_unique<engine::Container>(sim_, arm_name(spec_, a) + "/indexed", room));
+    turn_.push_back(std::make_unique<engine::Container>(sim_, arm_name(spec_, a) + "/turn", room));
   }
   std::vector<std::string> kinds;
   for (const char* k : KaleCalibration::kFailureKinds) kinds.emplace_back(k);
@@ -101,13 +196,12 @@ engine::Process KaleHarvester::run() {
     arms_.push_back(arm(a));
     sim_.start(arms_.back(), arm_name(spec_, a));
   }
-  const engine::Time index = engine::Time::seconds(spec_.pipeline_index_s);
-  const std::string pipeline = spec_.name + "/pipeline";
+  const std::string pipeline = pipeline_name(spec_);
   for (std::uint64_t cycle = 0;; ++cycle) {
-    for (std::size_t a = 0; a < spec_.arms; ++a) (void)co_await drawn_.get();
+    for (std::size_t a = 0; a < spec_.arms; ++a) co_await drawn_.get(1);
     const engine::Time t0 = sim_.now();
-    co_await sim_.delay(index);
-    trace(pipeline, t0, "index", cycle);
+    co_await sim_.delay(spec_.pipeline_index);
+    trace(pipeline, t0, Activity::index, cycle);
     for (std::size_t a = 0; a < spec_.arms; ++a) co_await indexed_[a]->put(1);
   }
 }
@@ -122,7 +216,7 @@ engine::Process KaleHarvester::arm(std::size_t index) {
   using engine::Time;
   if (index == 0) co_await turn_[0]->put(1);
   for (std::uint64_t cycle = 0;; ++cycle) {
-    if (cycle > 0) (void)co_await indexed_[index]->get();  // the pipeline is in place at first
+    if (cycle > 0) co_await indexed_[index]->get(1);  // the pipeline is in place at first
     // K neighbouring holes come under the head together.
     std::vector<Item> batch;
     for (std::size_t k = 0; k < spec_.grippers; ++k) {
@@ -138,31 +232,31 @@ engine::Process KaleHarvester::arm(std::size_t index) {
     state(MachineState::busy);
     Time t0 = sim_.now();
     co_await sim_.delay(Time::seconds(seg.reach_in));
-    trace(who, t0, "reach in", batch.front().id);
+    trace(who, t0, Activity::reach_in, batch.front().id);
     t0 = sim_.now();
     const GripperHead::Grasp g = head_.grasp(
         batch.size(),
         [&](std::size_t k, std::size_t, engine::RandomStream& rng) -> std::size_t {
-          if (spec_.ideal) return 0;
+          if (ideal_) return 0;
           return crop_.grab(plants[k], rng);
         },
         grabs_);
     co_await sim_.delay(g.duration);
-    trace(who, t0, "grasp", batch.front().id);
+    trace(who, t0, Activity::grasp, batch.front().id);
     t0 = sim_.now();
     co_await sim_.delay(Time::seconds(seg.draw_out));
-    trace(who, t0, "draw out", batch.front().id);
+    trace(who, t0, Activity::draw_out, batch.front().id);
     co_await drawn_.put(1);
     t0 = sim_.now();
     co_await sim_.delay(Time::seconds(seg.swing));
-    trace(who, t0, "swing to belt", batch.front().id);
+    trace(who, t0, Activity::swing, batch.front().id);
     t0 = sim_.now();
     co_await sim_.delay(Time::seconds(seg.release));
-    trace(who, t0, "release", batch.front().id);
+    trace(who, t0, Activity::release, batch.front().id);
 
     // Good kale drop onto the belt in the arms' turn; the arm waits while the belt has no room.
     state(MachineState::blocked);
-    (void)co_await turn_[index]->get();
+    co_await turn_[index]->get(1);
     for (std::size_t k = 0; k < batch.size(); ++k) {
       count_attempt();
       if (g.outcome[k] == 0) {
@@ -176,7 +270,7 @@ engine::Process KaleHarvester::arm(std::size_t index) {
     state(MachineState::busy);
     t0 = sim_.now();
     co_await sim_.delay(Time::seconds(seg.back));
-    trace(who, t0, "return", batch.front().id);
+    trace(who, t0, Activity::back, batch.front().id);
   }
 }
 

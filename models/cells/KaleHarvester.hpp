@@ -3,13 +3,18 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
+#include "engine/Container.hpp"
+#include "engine/Quantity.hpp"
 #include "models/cells/CropCell.hpp"
 #include "models/crops/KaleCrop.hpp"
 #include "models/equipment/GripperHead.hpp"
 #include "models/equipment/JointArm.hpp"
+#include "models/line/ComponentKind.hpp"
+#include "models/line/ComponentSpec.hpp"
 
 namespace cropline::models {
 
@@ -29,38 +34,58 @@ class KaleHarvester final : public CropCell {
   struct Spec {
     std::string name;
     std::size_t grippers = 1;
-    double finger_rotation_deg = 30;
+    engine::Angle finger_rotation = engine::units::deg(30);
     KaleCrop::Spec crop;
     GripperHead::FailurePolicy policy = GripperHead::FailurePolicy::skip;
     std::size_t max_retries = 0;
-    std::optional<double> speed_override;  // 0..1 of the joint limits; none: calibrated
-    bool parameter_uncertainty = false;
+    std::optional<double> speed_override;  // share (0, 1] of the joint limits; none: calibrated
     std::size_t arms = 1;
-    double pipeline_index_s = 0;  // the pipeline advancing arms x K holes
-    bool ideal = false;           // every grab succeeds (deterministic runs)
-    // Geometry in the arm's base frame (m).
-    double link1 = 0.5, link2 = 0.5;
-    Eigen::Vector3d grasp_point{0.55, 0.35, -0.10};  // stalk of the middle hole
-    double approach = 0.10;                          // reach in from this far beside the pipe
-    double draw_out = 0.15;                          // lift
-    Eigen::Vector3d belt_point{0.0, 0.6, 0.05};      // release over the belt
+    engine::Time pipeline_index;  // the pipeline advancing arms x K holes
+    // Geometry in the arm's base frame; points in metres.
+    engine::Length link1 = engine::units::m(0.5), link2 = engine::units::m(0.5);
+    Eigen::Vector3d grasp_point{0.55, 0.35, -0.10};    // stalk of the middle hole
+    engine::Length approach = engine::units::m(0.10);  // reach in from this far beside the pipe
+    engine::Length draw_out = engine::units::m(0.15);  // lift
+    Eigen::Vector3d belt_point{0.0, 0.6, 0.05};        // release over the belt
+    // The spec as a component of a line (LineSpec::components).
+    operator ComponentSpecPtr() const;
+  };
+  static const ComponentKind& kind();
+
+  // The names of the activities an arm and the pipeline trace, shared with the cell's event
+  // graph (scheduling/ScheduleBuilder.cpp), so that the two always match.
+  struct Activity {
+    static constexpr const char* reach_in = "reach in";
+    static constexpr const char* grasp = "grasp";
+    static constexpr const char* draw_out = "draw out";
+    static constexpr const char* swing = "swing to belt";
+    static constexpr const char* release = "release";
+    static constexpr const char* back = "return";
+    static constexpr const char* index = "index";
   };
 
-  KaleHarvester(engine::Simulation& sim, Spec spec, FlowStats& flow);
+  KaleHarvester(LineContext& context, Spec spec);
 
   // Times of one cycle's segments at the cell's arm speed and finger speed.
   struct Segments {
     double reach_in, grasp, draw_out, swing, release, back;
     double total() const { return reach_in + grasp + draw_out + swing + release + back; }
   };
-  Segments segments() const { return segments_at(spec_, override_, spec_.crop.finger_speed_deg_s); }
+  Segments segments() const {
+    return segments_at(spec_, override_, spec_.crop.finger_speed.deg_per_s());
+  }
   // The same, from a specification alone (calibrating the arm speed when the spec has none).
   static Segments segments_of(const Spec& spec);
   // The name under which arm `arm` (from 0) records its activities.
   static std::string arm_name(const Spec& spec, std::size_t arm);
+  // The resource name of the pipeline's index.
+  static std::string pipeline_name(const Spec& spec) { return spec.name + "/pipeline"; }
   double speed_override() const { return override_; }
-  // The override giving reach-in + grasp + draw-out = 3 s at 50 deg/s.
-  static double calibrate_override(const Spec& spec);
+  // The override giving reach-in + grasp + draw-out = 3 s at 50 deg/s; nullopt when even
+  // the full joint speed is too slow for that.
+  static std::optional<double> calibrate_override(const Spec& spec);
+  // What the cell cannot run with, by the scenario key at fault; empty for a valid spec.
+  static std::vector<std::pair<std::string, std::string>> problems(const Spec& spec);
 
  private:
   engine::Process run() override;  // the pipeline
@@ -73,9 +98,13 @@ class KaleHarvester final : public CropCell {
   KaleCrop crop_;
   GripperHead head_;
   engine::RandomStream plants_, grabs_;
-  engine::Store<int> drawn_;  // one token per arm that has drawn its kale out
-  std::vector<std::unique_ptr<engine::Store<int>>> indexed_, turn_;  // per arm
+  engine::Container drawn_;  // one unit per arm that has drawn its kale out
+  std::vector<std::unique_ptr<engine::Container>> indexed_, turn_;  // per arm
   std::vector<engine::Process> arms_;
 };
+
+inline KaleHarvester::Spec::operator ComponentSpecPtr() const {
+  return make_spec<KaleHarvester>(*this);
+}
 
 }  // namespace cropline::models

@@ -2,11 +2,16 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "engine/Quantity.hpp"
 #include "models/cells/CropCell.hpp"
 #include "models/crops/SeedlingCrop.hpp"
 #include "models/equipment/Gantry.hpp"
+#include "models/equipment/LinearAxis.hpp"
+#include "models/line/ComponentKind.hpp"
+#include "models/line/ComponentSpec.hpp"
 
 namespace cropline::models {
 
@@ -31,23 +36,37 @@ class SeedlingTransplanter final : public CropCell {
   struct Spec {
     std::string name;
     SeedlingCrop::Spec crop;
-    AxisLimits x{3.0, 30.0, 500.0}, y{3.0, 30.0, 500.0};  // assumed servo belt axes
-    double hover_m = 0.20;       // clearance over tray and pots (seedlings up to 200 mm)
-    double cell_depth_m = 0.05;  // down into the plug cell
-    double pot_depth_m = 0.05;   // down into the destination cell
-    double pin_time_s = 0.15;    // pins in / out
-    double transfer_m = 0.40;    // tray to destination row, horizontally
+    // Assumed servo belt axes (the paper gives 400 W, 3000 rpm, S-curve, not the limits).
+    LinearAxis x{engine::units::m_per_s(3.0), engine::units::m_per_s2(30.0),
+                 engine::units::m_per_s3(500.0)};
+    LinearAxis y{engine::units::m_per_s(3.0), engine::units::m_per_s2(30.0),
+                 engine::units::m_per_s3(500.0)};
+    engine::Length hover = engine::units::m(0.20);        // clearance over tray and pots (seedlings
+                                                          // up to 200 mm)
+    engine::Length cell_depth = engine::units::m(0.05);   // down into the plug cell
+    engine::Length pot_depth = engine::units::m(0.05);    // down into the destination cell
+    engine::Time pin_time = engine::Time::seconds(0.15);  // pins in / out
+    engine::Length transfer = engine::units::m(0.40);     // tray to destination row
     int destination_per_row = 5;
-    double tray_index_s = 1.0, pot_index_s = 1.0;
-    bool parameter_uncertainty = false;
+    engine::Time tray_index = engine::Time::seconds(1.0), pot_index = engine::Time::seconds(1.0);
     PickingOrder picking_order = PickingOrder::row_major;
-    double pot_pitch_m = 0.056;  // 50-cell destination tray, 280 mm across 5 pots
-    bool ideal = false;          // every seedling is transplanted (deterministic runs)
+    engine::Length pot_pitch = engine::units::m(0.056);  // 50-cell tray, 280 mm across 5 pots
+    // The spec as a component of a line (LineSpec::components).
+    operator ComponentSpecPtr() const;
+  };
+  static const ComponentKind& kind();
+
+  struct Activity {
+    static constexpr const char* approach = "approach and grasp";
+    static constexpr const char* transfer = "transfer";
+    static constexpr const char* plant = "plant";
+    static constexpr const char* back = "return";
   };
 
-  SeedlingTransplanter(engine::Simulation& sim, Spec spec, FlowStats& flow);
+  SeedlingTransplanter(LineContext& context, Spec spec);
 
-  double period() const { return 60.0 / spec_.crop.frequency_per_min; }
+  static double period_of(const Spec& spec) { return 60.0 / spec.crop.frequency.per_min(); }
+  double period() const { return period_of(spec_); }
   struct Segments {
     double approach_grasp, transfer, plant, back;
     double total() const { return approach_grasp + transfer + plant + back; }
@@ -67,6 +86,8 @@ class SeedlingTransplanter final : public CropCell {
   }
   const std::vector<int>& plan() const { return plan_; }
   static const char* order_name(PickingOrder order);
+  // What the cell cannot run with, by scenario key; empty for a valid spec.
+  static std::vector<std::pair<std::string, std::string>> problems(const Spec& spec);
 
  private:
   engine::Process run() override;
@@ -77,5 +98,9 @@ class SeedlingTransplanter final : public CropCell {
   std::vector<Segments> segments_;  // of each seedling of the plan
   engine::RandomStream outcomes_;
 };
+
+inline SeedlingTransplanter::Spec::operator ComponentSpecPtr() const {
+  return make_spec<SeedlingTransplanter>(*this);
+}
 
 }  // namespace cropline::models

@@ -9,15 +9,20 @@ BroccoliCrop::BroccoliCrop(engine::Distribution diameter_mm, BroccoliCalibration
     : diameter_(std::move(diameter_mm)),
       calibration_(std::move(calibration)),
       damage_(damage_probability) {
-  const double lo = diameter_.min(), hi = diameter_.max();
-  if (lo < calibration_.groups().front().diameter_min_mm ||
-      (hi > calibration_.groups().back().diameter_max_mm &&
-       hi <= BroccoliCalibration::kOpeningMm)) {
-    throw std::invalid_argument(fmt::format(
+  if (auto p = diameter_problem(diameter_, calibration_)) throw std::invalid_argument(*p);
+}
+
+std::optional<std::string> BroccoliCrop::diameter_problem(const engine::Distribution& d,
+                                                          const BroccoliCalibration& c) {
+  const double lo = d.min(), hi = d.max();
+  if (lo < c.groups().front().diameter_min_mm ||
+      (hi > c.groups().back().diameter_max_mm && hi <= BroccoliCalibration::kOpeningMm)) {
+    return fmt::format(
         "flower-ball diameters {}..{} mm reach outside the measured 135..185 mm (and are not "
         "wider than the 210 mm opening)",
-        lo, hi));
+        lo, hi);
   }
+  return std::nullopt;
 }
 
 BroccoliCrop::Pick BroccoliCrop::pick(const Plant& p, engine::RandomStream& rng) const {

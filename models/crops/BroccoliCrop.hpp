@@ -1,6 +1,10 @@
 #pragma once
 
+#include <optional>
+#include <string>
+
 #include "engine/Distribution.hpp"
+#include "engine/QuantityDistribution.hpp"
 #include "engine/RandomStream.hpp"
 #include "models/calibration/BroccoliCalibration.hpp"
 
@@ -30,7 +34,13 @@ class BroccoliCrop {
   BroccoliCrop(engine::Distribution diameter_mm, BroccoliCalibration calibration,
                double damage_probability = 0.0);
 
-  static engine::Distribution paper_diameters() { return engine::Distribution::uniform(135, 185); }
+  // The paper's balls, 135..185 mm, in mm.
+  static engine::LengthDistribution paper_diameters() {
+    return engine::LengthDistribution::in_units(engine::Distribution::uniform(135, 185), 1000);
+  }
+  // Why balls of this distribution (mm) cannot be picked with the calibration, or nullopt.
+  static std::optional<std::string> diameter_problem(const engine::Distribution& diameter_mm,
+                                                     const BroccoliCalibration& calibration);
 
   Plant draw(engine::RandomStream& rng) const { return {diameter_.sample(rng)}; }
   Pick pick(const Plant& p, engine::RandomStream& rng) const;

@@ -3,8 +3,12 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "engine/Distribution.hpp"
+#include "engine/Quantity.hpp"
+#include "engine/QuantityDistribution.hpp"
 #include "engine/RandomStream.hpp"
 #include "models/calibration/KaleCalibration.hpp"
 
@@ -32,16 +36,23 @@ class KaleCrop {
 
   struct Spec {
     std::array<double, 4> inclination_weights = {0.25, 0.25, 0.25, 0.25};
-    engine::Distribution stalk_diameter_mm = engine::Distribution::constant(11.06);
-    engine::Distribution mass_g = engine::Distribution::constant(65.7);
-    double finger_speed_deg_s = 40;
+    engine::LengthDistribution stalk_diameter =
+        engine::LengthDistribution::in_units(engine::Distribution::constant(11.06), 1000);
+    engine::MassDistribution mass =
+        engine::MassDistribution::in_units(engine::Distribution::constant(65.7), 1000);
+    engine::AngularSpeed finger_speed = engine::units::deg_per_s(40);
     bool allow_extrapolation = false;
   };
 
   // The Table 1 trait distributions.
-  static engine::Distribution table1_diameter();
-  static engine::Distribution table1_mass();
+  static engine::LengthDistribution table1_diameter();
+  static engine::MassDistribution table1_mass();
   static Spec mature_greenhouse();
+
+  // Whether a finger speed lies within the measured levels (KaleCalibration::kSpeedLevels).
+  static bool measured(engine::AngularSpeed speed);
+  // What the crop model cannot take, by scenario key; empty when it can.
+  static std::vector<std::pair<std::string, std::string>> problems(const Spec& spec);
 
   KaleCrop(Spec spec, KaleCalibration calibration);
 
@@ -54,6 +65,8 @@ class KaleCrop {
   Spec spec_;
   KaleCalibration calibration_;
   engine::Distribution inclination_;
+  engine::Distribution diameter_mm_, mass_g_;
+  double finger_speed_;  // deg/s
 };
 
 }  // namespace cropline::models

@@ -6,15 +6,41 @@
 
 namespace cropline::models {
 
-SeedlingCrop::SeedlingCrop(Spec spec, const SeedlingCalibration& c) : spec_(std::move(spec)) {
-  if (spec_.tray_cells != 128 && spec_.tray_cells != 72) {
-    throw std::invalid_argument(
-        fmt::format("plug trays have 128 or 72 cells, got {}", spec_.tray_cells));
+std::vector<std::pair<std::string, std::string>> SeedlingCrop::problems(
+    const Spec& spec, const SeedlingCalibration& c) {
+  std::vector<std::pair<std::string, std::string>> out;
+  if (spec.tray_cells != 128 && spec.tray_cells != 72) {
+    out.emplace_back("tray_cells",
+                     fmt::format("plug trays have 128 or 72 cells, got {}", spec.tray_cells));
+    return out;
   }
-  p_ = c.failure_probabilities(spec_.tray_cells, spec_.crop, spec_.frequency_per_min,
-                               spec_.spring_force_n, spec_.depth_mm, spec_.allow_extrapolation);
-  integrity_ = c.integrity(spec_.frequency_per_min, spec_.spring_force_n, spec_.depth_mm,
-                           spec_.allow_extrapolation);
+  // The L9 factors in the order of Table 4, with the scenario key of each.
+  const double point[3] = {spec.frequency.per_min(), spec.spring_force.newtons(), spec.depth.mm()};
+  const char* keys[3] = {"frequency", "spring_force", "penetration_depth"};
+  for (std::size_t f = 0; f < 3; ++f) {
+    if (auto p = c.factor_problem(f, point[f], spec.allow_extrapolation)) {
+      out.emplace_back(keys[f], *p);
+    }
+  }
+  if (!out.empty()) return out;
+  try {
+    (void)c.failure_probabilities(spec.tray_cells, spec.crop, point[0], point[1], point[2],
+                                  spec.allow_extrapolation);
+  } catch (const std::invalid_argument& e) {
+    out.emplace_back("frequency", e.what());
+  }
+  return out;
+}
+
+SeedlingCrop::SeedlingCrop(Spec spec, const SeedlingCalibration& c) : spec_(std::move(spec)) {
+  if (const auto p = problems(spec_, c); !p.empty()) {
+    throw std::invalid_argument(p.front().second);
+  }
+  p_ = c.failure_probabilities(spec_.tray_cells, spec_.crop, spec_.frequency.per_min(),
+                               spec_.spring_force.newtons(), spec_.depth.mm(),
+                               spec_.allow_extrapolation);
+  integrity_ = c.integrity(spec_.frequency.per_min(), spec_.spring_force.newtons(),
+                           spec_.depth.mm(), spec_.allow_extrapolation);
 }
 
 std::size_t SeedlingCrop::transplant(engine::RandomStream& rng) const {

@@ -2,7 +2,10 @@
 
 #include <array>
 #include <string>
+#include <utility>
+#include <vector>
 
+#include "engine/Quantity.hpp"
 #include "engine/RandomStream.hpp"
 #include "models/calibration/SeedlingCalibration.hpp"
 
@@ -17,13 +20,16 @@ class SeedlingCrop {
   struct Spec {
     int tray_cells = 128;
     std::string crop = "tomato";
-    double frequency_per_min = 15;
-    double spring_force_n = 1.2;
-    double depth_mm = 35;
+    engine::Frequency frequency = engine::units::per_min(15);
+    engine::Force spring_force = engine::units::newtons(1.2);
+    engine::Length depth = engine::units::mm(35);  // pin penetration depth
     bool allow_extrapolation = false;
   };
 
   SeedlingCrop(Spec spec, const SeedlingCalibration& calibration);
+  // What the crop model cannot take, by scenario key; empty when it can.
+  static std::vector<std::pair<std::string, std::string>> problems(
+      const Spec& spec, const SeedlingCalibration& calibration);
 
   // 0 success, else 1 + index into SeedlingCalibration::kFailureModes.
   std::size_t transplant(engine::RandomStream& rng) const;

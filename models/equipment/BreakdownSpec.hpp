@@ -1,8 +1,12 @@
 #pragma once
 
-#include "engine/Distribution.hpp"
+#include <optional>
+
+#include "engine/QuantityDistribution.hpp"
 
 namespace cropline::models {
+
+class ParameterReader;
 
 // Failures of one machine. Time to failure counts working time (operation-dependent: the
 // failure clock runs only while the machine is busy) or calendar time (time-dependent: it runs
@@ -13,10 +17,13 @@ struct BreakdownSpec {
   enum class Clock { working, calendar };
   enum class AfterRepair { resume, restart, scrap };
 
-  engine::Distribution time_to_failure;
-  engine::Distribution time_to_repair;
+  engine::TimeDistribution time_to_failure;
+  engine::TimeDistribution time_to_repair;
   Clock clock = Clock::working;
   AfterRepair after_repair = AfterRepair::resume;
+
+  // Reads a `breakdowns` table; nullopt when it has a problem (reported through the reader).
+  static std::optional<BreakdownSpec> read(ParameterReader& r);
 };
 
 }  // namespace cropline::models

@@ -7,17 +7,66 @@
 
 #include <fmt/format.h>
 
+#include "models/line/LineContext.hpp"
+#include "models/line/LineSpec.hpp"
+#include "models/line/ParameterReader.hpp"
+
 namespace cropline::models {
+namespace {
+
+using engine::Time;
+using Need = ParameterReader::Need;
+using Bound = ParameterReader::Bound;
+
+ComponentSpecPtr read(std::string name, ParameterReader& r) {
+  Conveyor::Spec c{std::move(name),           Conveyor::Kind::accumulating, engine::units::m(1),
+                   engine::units::m_per_s(1), engine::units::m(1),          {}};
+  const auto kind =
+      r.choice("kind", {"accumulating", "non_accumulating", "indexing"}, Need::required);
+  c.kind = kind == "indexing"           ? Conveyor::Kind::indexing
+           : kind == "non_accumulating" ? Conveyor::Kind::non_accumulating
+                                        : Conveyor::Kind::accumulating;
+  const auto length = r.quantity<engine::Dimension::length>("length", Need::required);
+  const auto pitch = r.quantity<engine::Dimension::length>("pitch", Need::required);
+  if (length) c.length = *length;
+  if (pitch) c.pitch = *pitch;
+  if (length && pitch && length->m() + 1e-12 < pitch->m()) {
+    r.error("length",
+            fmt::format("{} is shorter than its pitch: it could hold no item", r.context()));
+  }
+  if (kind == "indexing") {
+    if (auto it = r.time("index_time", Need::required, Bound::positive)) c.index_time = *it;
+  } else if (auto v = r.quantity<engine::Dimension::speed>("speed", Need::required)) {
+    c.speed = *v;
+  }
+  if (r.failed()) return nullptr;
+  return make_spec<Conveyor>(std::move(c));
+}
+
+std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+  return std::make_unique<Conveyor>(c.sim, *LineSpec::get<Conveyor>(spec));
+}
+
+}  // namespace
 
 using engine::Time;
 
+const ComponentKind& Conveyor::kind() {
+  static const ComponentKind k{
+      "conveyor",
+      "an accumulating or non-accumulating belt, or an indexing chain with pushers, of a length "
+      "and pitch",
+      Role::conveyor, &read, &build};
+  return k;
+}
+
 std::size_t Conveyor::capacity_of(const Spec& s) {
-  if (!(s.length_m > 0) || !(s.pitch_m > 0)) {
+  if (!(s.length.m() > 0) || !(s.pitch.m() > 0)) {
     throw std::invalid_argument(
         fmt::format("conveyor '{}' needs a positive length and pitch", s.name));
   }
   // A hair of tolerance so that 1.0 m at 0.1 m holds 10, not 9, after rounding.
-  return static_cast<std::size_t>(std::floor(s.length_m / s.pitch_m + 1e-9));
+  return static_cast<std::size_t>(std::floor(s.length.m() / s.pitch.m() + 1e-9));
 }
 
 Conveyor::Conveyor(engine::Simulation& sim, Spec spec)
@@ -31,9 +80,9 @@ Conveyor::Conveyor(engine::Simulation& sim, Spec spec)
   if (capacity_ == 0) {
     throw std::invalid_argument(
         fmt::format("conveyor '{}' holds no item: length {} m is shorter than the pitch {} m",
-                    spec_.name, spec_.length_m, spec_.pitch_m));
+                    spec_.name, spec_.length.m(), spec_.pitch.m()));
   }
-  if (spec_.kind != Kind::indexing && !(spec_.speed_m_s > 0)) {
+  if (spec_.kind != Kind::indexing && !(spec_.speed.m_per_s() > 0)) {
     throw std::invalid_argument(fmt::format("conveyor '{}' needs a positive speed", spec_.name));
   }
   if (spec_.kind == Kind::indexing && !(spec_.index_time > Time::zero())) {
@@ -46,7 +95,7 @@ Conveyor::Conveyor(engine::Simulation& sim, Spec spec)
 
 Time Conveyor::transit_time() const {
   if (spec_.kind == Kind::indexing) return spec_.index_time * static_cast<std::int64_t>(capacity_);
-  return Time::seconds(spec_.length_m / spec_.speed_m_s);
+  return Time::seconds(spec_.length.m() / spec_.speed.m_per_s());
 }
 
 void Conveyor::start() {
@@ -63,7 +112,7 @@ void Conveyor::start() {
 
 double Conveyor::belt_position() const {
   return position_at_change_ +
-         (running_ ? spec_.speed_m_s * (sim_.now() - changed_at_).to_seconds() : 0.0);
+         (running_ ? spec_.speed.m_per_s() * (sim_.now() - changed_at_).to_seconds() : 0.0);
 }
 
 void Conveyor::set_running(bool running) {
@@ -87,7 +136,7 @@ engine::Process Conveyor::wait_for_belt(double position) {
     // at large belt positions can never stall the belt in zero-length waits.
     const double left = position - belt_position();
     if (left <= 1e-9) co_return;
-    const auto ticks = static_cast<Time::rep>(std::llround(left / spec_.speed_m_s * 1e9));
+    const auto ticks = static_cast<Time::rep>(std::llround(left / spec_.speed.m_per_s() * 1e9));
     co_await sim_.delay(Time::from_ticks(std::max<Time::rep>(ticks, 1)));
   }
 }
@@ -96,16 +145,16 @@ engine::Process Conveyor::load_belt() {
   for (;;) {
     co_await free_.get(1.0);  // room on the belt
     // One pitch behind the previous item, measured on the belt.
-    co_await wait_for_belt(last_entry_ + spec_.pitch_m);
+    co_await wait_for_belt(last_entry_ + spec_.pitch.m());
     Item item = co_await in_->get();
     const double at = belt_position();
     last_entry_ = at;
-    co_await carried_.put(Carried{item, at + spec_.length_m});
+    co_await carried_.put(Carried{item, at + spec_.length.m()});
   }
 }
 
 engine::Process Conveyor::unload_belt() {
-  const Time headway = Time::seconds(spec_.pitch_m / spec_.speed_m_s);
+  const Time headway = Time::seconds(spec_.pitch.m() / spec_.speed.m_per_s());
   for (;;) {
     Carried c = co_await carried_.get();
     co_await wait_for_belt(c.exit_at);

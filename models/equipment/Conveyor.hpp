@@ -4,9 +4,13 @@
 #include <string>
 
 #include "engine/Container.hpp"
+#include "engine/Quantity.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/Store.hpp"
 #include "models/equipment/Item.hpp"
+#include "models/line/ComponentKind.hpp"
+#include "models/line/ComponentSpec.hpp"
+#include "models/line/LineComponent.hpp"
 
 namespace cropline::models {
 
@@ -19,17 +23,20 @@ namespace cropline::models {
 // - indexing chain with pushers: moves every item one pitch per index, each index taking
 //   index_time; it indexes whenever it holds an item, and an index pushes the item in the
 //   last position off the end, waiting until the next component takes it.
-class Conveyor {
+class Conveyor final : public LineComponent {
  public:
   enum class Kind { accumulating, non_accumulating, indexing };
   struct Spec {
     std::string name;
     Kind kind = Kind::accumulating;
-    double length_m = 1.0;
-    double speed_m_s = 0.1;
-    double pitch_m = 0.1;
+    engine::Length length = engine::units::m(1.0);
+    engine::Speed speed = engine::units::m_per_s(0.1);  // belts only
+    engine::Length pitch = engine::units::m(0.1);
     engine::Time index_time;  // indexing chains only
+    // The spec as a component of a line (LineSpec::components).
+    operator ComponentSpecPtr() const;
   };
+  static const ComponentKind& kind();
 
   Conveyor(engine::Simulation& sim, Spec spec);
 
@@ -42,8 +49,12 @@ class Conveyor {
   engine::Store<Item>& input() { return *in_; }
   void feed_from(engine::Store<Item>& buffer) { in_ = &buffer; }
   void connect(engine::Store<Item>& out) { out_ = &out; }
-  void start();
-  const std::string& name() const { return spec_.name; }
+  engine::Store<Item>* own_input() override { return &entry_; }
+  void take_from(engine::Store<Item>& in) override { in_ = &in; }
+  void send_to(engine::Store<Item>& out) override { out_ = &out; }
+  std::optional<int> start_order() const override { return 1; }
+  void start() override;
+  const std::string& name() const override { return spec_.name; }
 
  private:
   struct Carried {
@@ -75,5 +86,9 @@ class Conveyor {
   engine::Event restarted_;
   engine::Process loader_, unloader_;
 };
+
+inline Conveyor::Spec::operator ComponentSpecPtr() const {
+  return make_spec<Conveyor>(*this);
+}
 
 }  // namespace cropline::models

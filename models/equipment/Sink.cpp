@@ -1,6 +1,27 @@
 #include "models/equipment/Sink.hpp"
 
+#include "models/line/LineContext.hpp"
+#include "models/line/LineSpec.hpp"
+#include "models/line/ParameterReader.hpp"
+
 namespace cropline::models {
+namespace {
+
+ComponentSpecPtr read(std::string name, ParameterReader&) {
+  return make_spec<Sink>(Sink::Spec{std::move(name)});
+}
+
+std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+  return std::make_unique<Sink>(c.sim, *LineSpec::get<Sink>(spec), c.flow);
+}
+
+}  // namespace
+
+const ComponentKind& Sink::kind() {
+  static const ComponentKind k{"sink", "where items leave the line; records time in system",
+                               Role::sink, &read, &build};
+  return k;
+}
 
 Sink::Sink(engine::Simulation& sim, Spec spec, FlowStats& flow)
     : sim_(sim), spec_(std::move(spec)), flow_(flow), in_(sim, spec_.name, 0) {}

@@ -7,23 +7,30 @@
 #include "engine/Store.hpp"
 #include "models/equipment/FlowStats.hpp"
 #include "models/equipment/Item.hpp"
+#include "models/line/ComponentKind.hpp"
+#include "models/line/ComponentSpec.hpp"
+#include "models/line/LineComponent.hpp"
 
 namespace cropline::models {
 
 // Where items leave a line. It takes every item at once and records its time in system.
-class Sink {
+class Sink final : public LineComponent {
  public:
   struct Spec {
     std::string name;
+    // The spec as a component of a line (LineSpec::components).
+    operator ComponentSpecPtr() const;
   };
+  static const ComponentKind& kind();
 
   Sink(engine::Simulation& sim, Spec spec, FlowStats& flow);
 
+  const std::string& name() const override { return spec_.name; }
+  engine::Store<Item>* own_input() override { return &in_; }
   engine::Store<Item>& input() { return in_; }
-  void start();
-  const std::string& name() const { return spec_.name; }
-  // Called on every item received, after the statistics: a run by item count stops here.
-  void on_item(std::function<void()> fn) { on_item_ = std::move(fn); }
+  std::optional<int> start_order() const override { return 2; }
+  void start() override;
+  void on_item(std::function<void()> fn) override { on_item_ = std::move(fn); }
 
  private:
   engine::Process run();
@@ -35,5 +42,9 @@ class Sink {
   std::function<void()> on_item_;
   engine::Process process_;
 };
+
+inline Sink::Spec::operator ComponentSpecPtr() const {
+  return make_spec<Sink>(*this);
+}
 
 }  // namespace cropline::models

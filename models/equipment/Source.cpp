@@ -1,8 +1,60 @@
 #include "models/equipment/Source.hpp"
 
+#include <fmt/format.h>
+
 #include "models/equipment/MachineState.hpp"
+#include "models/line/LineContext.hpp"
+#include "models/line/LineSpec.hpp"
+#include "models/line/ParameterReader.hpp"
 
 namespace cropline::models {
+namespace {
+
+using Need = ParameterReader::Need;
+
+ComponentSpecPtr read(std::string name, ParameterReader& r) {
+  Source::Spec s{std::move(name), Source::Mode::saturated, {}, {}, {}};
+  const bool has_ia = r.has("interarrival");
+  const bool has_schedule = r.has("schedule");
+  const bool saturated = r.boolean("saturated", Need::optional).value_or(false);
+  if (int(has_ia) + int(has_schedule) + int(saturated) != 1) {
+    r.error_here(fmt::format(
+        "{} needs exactly one of 'interarrival', 'schedule' or 'saturated = true'", r.context()));
+  }
+  if (has_ia) {
+    s.mode = Source::Mode::interarrival;
+    s.interarrival = r.distribution<engine::Dimension::time>("interarrival", Need::required);
+  }
+  if (has_schedule) {
+    s.mode = Source::Mode::schedule;
+    if (auto times = r.times("schedule", Need::required)) {
+      for (std::size_t i = 1; i < times->size(); ++i) {
+        if ((*times)[i] < (*times)[i - 1]) {
+          r.error_at_element(
+              "schedule", i,
+              fmt::format("'schedule' of {} must be in ascending order", r.context()));
+        }
+      }
+      s.schedule = std::move(*times);
+    }
+  }
+  if (auto lim = r.integer("limit", Need::optional, 1, INT64_MAX)) s.limit = std::uint64_t(*lim);
+  if (r.failed()) return nullptr;
+  return make_spec<Source>(std::move(s));
+}
+
+std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+  return std::make_unique<Source>(c.sim, *LineSpec::get<Source>(spec), c.flow);
+}
+
+}  // namespace
+
+const ComponentKind& Source::kind() {
+  static const ComponentKind k{
+      "source", "where items enter: by interarrival distribution, at scheduled times, or saturated",
+      Role::source, &read, &build};
+  return k;
+}
 
 Source::Source(engine::Simulation& sim, Spec spec, FlowStats& flow)
     : sim_(sim),
@@ -14,6 +66,13 @@ Source::Source(engine::Simulation& sim, Spec spec, FlowStats& flow)
 void Source::start() {
   process_ = run();
   sim_.start(process_, spec_.name);
+}
+
+std::optional<std::vector<double>> Source::state_shares(engine::Time now) const {
+  std::vector<double> shares;
+  for (std::size_t k = 0; k < kMachineStateNames.size(); ++k)
+    shares.push_back(states_.share(k, now));
+  return shares;
 }
 
 engine::Process Source::run() {

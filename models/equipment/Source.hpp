@@ -5,37 +5,46 @@
 #include <string>
 #include <vector>
 
-#include "engine/Distribution.hpp"
+#include "engine/QuantityDistribution.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/StateTimer.hpp"
 #include "engine/Store.hpp"
 #include "models/equipment/FlowStats.hpp"
 #include "models/equipment/Item.hpp"
+#include "models/line/ComponentKind.hpp"
+#include "models/line/ComponentSpec.hpp"
+#include "models/line/LineComponent.hpp"
 
 namespace cropline::models {
 
 // Where items enter a line: by interarrival distribution, at scheduled times, or saturated (a
 // part is always ready, so the next machine never starves for lack of input). A source whose
 // output is full holds its item and counts as blocked.
-class Source {
+class Source final : public LineComponent {
  public:
   enum class Mode { interarrival, schedule, saturated };
   struct Spec {
     std::string name;
     Mode mode = Mode::saturated;
-    std::optional<engine::Distribution> interarrival;
+    std::optional<engine::TimeDistribution> interarrival;
     std::vector<engine::Time> schedule;  // for Mode::schedule, ascending
     std::optional<std::uint64_t> limit;  // stop after this many items
+    // The spec as a component of a line (LineSpec::components).
+    operator ComponentSpecPtr() const;
   };
+  static const ComponentKind& kind();
+  static bool endless(const Spec& s) { return s.mode == Mode::saturated && !s.limit; }
 
   Source(engine::Simulation& sim, Spec spec, FlowStats& flow);
 
-  void connect(engine::Store<Item>& out) { out_ = &out; }
-  void start();
+  const std::string& name() const override { return spec_.name; }
+  void send_to(engine::Store<Item>& out) override { out_ = &out; }
+  std::optional<int> start_order() const override { return 4; }
+  void start() override;
+  void reset(engine::Time now) override { states_.reset(now); }
+  std::optional<std::vector<double>> state_shares(engine::Time now) const override;
 
-  const std::string& name() const { return spec_.name; }
   const engine::StateTimer& states() const { return states_; }
-  engine::StateTimer& states() { return states_; }
 
  private:
   engine::Process run();
@@ -48,5 +57,9 @@ class Source {
   engine::Store<Item>* out_ = nullptr;
   engine::Process process_;
 };
+
+inline Source::Spec::operator ComponentSpecPtr() const {
+  return make_spec<Source>(*this);
+}
 
 }  // namespace cropline::models

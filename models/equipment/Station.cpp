@@ -4,11 +4,39 @@
 
 #include "engine/Interrupt.hpp"
 #include "models/equipment/MachineState.hpp"
+#include "models/line/LineContext.hpp"
+#include "models/line/LineSpec.hpp"
+#include "models/line/ParameterReader.hpp"
 
 namespace cropline::models {
 namespace {
 
 using engine::Time;
+using Need = ParameterReader::Need;
+
+ComponentSpecPtr read(std::string name, ParameterReader& r) {
+  Station::Spec m{std::move(name),
+                  engine::TimeDistribution::canonical(engine::Distribution::constant(1.0)),
+                  1,
+                  {},
+                  {}};
+  if (auto d = r.distribution<engine::Dimension::time>("process_time", Need::required)) {
+    m.process_time = *d;
+  }
+  if (auto n = r.integer("servers", Need::optional, 1, INT64_MAX)) m.servers = std::size_t(*n);
+  if (auto b = r.table("breakdowns", Need::optional)) m.breakdowns = BreakdownSpec::read(*b);
+  if (r.failed()) return nullptr;
+  return make_spec<Station>(std::move(m));
+}
+
+// Breakdowns are off in a deterministic run; working hours come from the line's [shifts] when
+// the station has none of its own.
+std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+  Station::Spec s = *LineSpec::get<Station>(spec);
+  if (!s.shifts) s.shifts = c.shifts;
+  if (c.options.deterministic) s.breakdowns.reset();
+  return std::make_unique<Station>(c.sim, std::move(s), c.flow);
+}
 
 // What a calendar-time breakdown tells the server it interrupts.
 struct Breakdown {
@@ -16,6 +44,14 @@ struct Breakdown {
 };
 
 }  // namespace
+
+const ComponentKind& Station::kind() {
+  static const ComponentKind k{
+      "station",
+      "a machine of N identical servers with a process-time distribution, breakdowns and shifts",
+      Role::machine, &read, &build};
+  return k;
+}
 
 Station::Station(engine::Simulation& sim, Spec spec, FlowStats& flow)
     : sim_(sim), spec_(std::move(spec)), flow_(flow) {
@@ -49,7 +85,7 @@ void Station::start() {
   }
 }
 
-std::vector<double> Station::state_shares(Time now) const {
+std::optional<std::vector<double>> Station::state_shares(Time now) const {
   std::vector<double> shares(kMachineStateNames.size(), 0.0);
   for (const Server& s : servers_) {
     for (std::size_t i = 0; i < shares.size(); ++i) shares[i] += s.states.share(i, now);

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "engine/Counter.hpp"
-#include "engine/Distribution.hpp"
+#include "engine/QuantityDistribution.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/StateTimer.hpp"
 #include "engine/Store.hpp"
@@ -14,21 +14,29 @@
 #include "models/equipment/FlowStats.hpp"
 #include "models/equipment/Item.hpp"
 #include "models/equipment/ShiftCalendar.hpp"
+#include "models/line/ComponentKind.hpp"
+#include "models/line/ComponentSpec.hpp"
+#include "models/line/LineComponent.hpp"
 
 namespace cropline::models {
 
 // A machine with `servers` identical parallel servers, each taking one part at a time from the
 // input, processing it for a time drawn from its distribution, and then waiting until the
 // output has room (blocking after service). Breakdowns, when given, hit each server apart.
-class Station {
+class Station final : public LineComponent {
  public:
   struct Spec {
     std::string name;
-    engine::Distribution process_time = engine::Distribution::constant(1.0);
+    engine::TimeDistribution process_time =
+        engine::TimeDistribution::canonical(engine::Distribution::constant(1.0));
     std::size_t servers = 1;
     std::optional<BreakdownSpec> breakdowns;
     std::optional<ShiftCalendar> shifts;  // none: always working
+    // The spec as a component of a line (LineSpec::components).
+    operator ComponentSpecPtr() const;
   };
+
+  static const ComponentKind& kind();
 
   Station(engine::Simulation& sim, Spec spec, FlowStats& flow);
 
@@ -36,15 +44,18 @@ class Station {
     in_ = &in;
     out_ = &out;
   }
-  void start();
+  void take_from(engine::Store<Item>& in) override { in_ = &in; }
+  void send_to(engine::Store<Item>& out) override { out_ = &out; }
+  std::optional<int> start_order() const override { return 3; }
+  void start() override;
 
-  const std::string& name() const { return spec_.name; }
+  const std::string& name() const override { return spec_.name; }
   const Spec& spec() const { return spec_; }
   // Share of server time in each MachineState over the current window.
-  std::vector<double> state_shares(engine::Time now) const;
+  std::optional<std::vector<double>> state_shares(engine::Time now) const override;
   std::uint64_t completed() const { return completed_.value(); }
   std::uint64_t failures() const { return failures_.value(); }
-  void reset(engine::Time now);
+  void reset(engine::Time now) override;
 
  private:
   struct Server {
@@ -71,5 +82,9 @@ class Station {
   engine::Counter completed_;
   engine::Counter failures_;
 };
+
+inline Station::Spec::operator ComponentSpecPtr() const {
+  return make_spec<Station>(*this);
+}
 
 }  // namespace cropline::models

@@ -1,94 +1,57 @@
 #include "models/line/Line.hpp"
 
+#include <algorithm>
+#include <numeric>
+
 #include <fmt/format.h>
 
 #include "models/equipment/MachineState.hpp"
+#include "models/line/LineContext.hpp"
 
 namespace cropline::models {
 
-struct Line::Parts {
-  std::vector<std::unique_ptr<Source>> sources;
-  std::vector<std::unique_ptr<Buffer>> buffers;
-  std::vector<std::unique_ptr<Station>> stations;
-  std::vector<std::unique_ptr<Sink>> sinks;
-  std::vector<std::unique_ptr<Conveyor>> conveyors;
-  std::vector<std::unique_ptr<CropCell>> cells;
-  std::vector<std::unique_ptr<engine::Store<Item>>> handovers;
-  std::vector<engine::Store<Item>*> input;  // by component index: where items for it go
-};
-
-Line::Line(engine::Simulation& sim, const LineSpec& spec)
-    : sim_(sim), graph_(spec), parts_(std::make_unique<Parts>()) {
-  Parts& p = *parts_;
+Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
+    : sim_(sim), graph_(spec), options_(options), parameters_(sim, options.parameter_uncertainty) {
   const std::size_t n = spec.components.size();
-  p.input.assign(n, nullptr);
-  std::vector<Source*> source_at(n, nullptr);
-  std::vector<Station*> station_at(n, nullptr);
-  std::vector<Conveyor*> conveyor_at(n, nullptr);
-  std::vector<CropCell*> cell_at(n, nullptr);
-
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& c = spec.components[i];
-    if (const auto* s = std::get_if<Source::Spec>(&c)) {
-      p.sources.push_back(std::make_unique<Source>(sim, *s, flow_));
-      source_at[i] = p.sources.back().get();
-    } else if (const auto* b = std::get_if<Buffer::Spec>(&c)) {
-      p.buffers.push_back(std::make_unique<Buffer>(sim, *b));
-      p.input[i] = &p.buffers.back()->store();
-    } else if (const auto* m = std::get_if<Station::Spec>(&c)) {
-      Station::Spec with_shifts = *m;
-      if (!with_shifts.shifts) with_shifts.shifts = spec.shifts;
-      p.stations.push_back(std::make_unique<Station>(sim, std::move(with_shifts), flow_));
-      station_at[i] = p.stations.back().get();
-    } else if (const auto* k = std::get_if<Sink::Spec>(&c)) {
-      p.sinks.push_back(std::make_unique<Sink>(sim, *k, flow_));
-      p.input[i] = &p.sinks.back()->input();
-    } else if (const auto* v = std::get_if<Conveyor::Spec>(&c)) {
-      p.conveyors.push_back(std::make_unique<Conveyor>(sim, *v));
-      conveyor_at[i] = p.conveyors.back().get();
-    } else if (const auto* kh = std::get_if<KaleHarvester::Spec>(&c)) {
-      p.cells.push_back(std::make_unique<KaleHarvester>(sim, *kh, flow_));
-      cell_at[i] = p.cells.back().get();
-    } else if (const auto* bp = std::get_if<BroccoliPicker::Spec>(&c)) {
-      p.cells.push_back(std::make_unique<BroccoliPicker>(sim, *bp, flow_));
-      cell_at[i] = p.cells.back().get();
-    } else {
-      p.cells.push_back(std::make_unique<SeedlingTransplanter>(
-          sim, std::get<SeedlingTransplanter::Spec>(c), flow_));
-      cell_at[i] = p.cells.back().get();
-    }
+  LineContext context{sim, flow_, options_, parameters_, spec.shifts};
+  for (const ComponentSpecPtr& c : spec.components) {
+    components_.push_back(c->kind().build(*c, context));
   }
-  // A station reads from its buffer when one feeds it, else from a hand-over position that
-  // every upstream machine puts into.
+  // Where the items for each component go: its own store (a buffer, a sink, a conveyor's
+  // loading end), the buffer that alone feeds it, or a hand-over position, of capacity 0,
+  // that every upstream machine puts into.
+  std::vector<engine::Store<Item>*> input(n, nullptr);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!station_at[i] && !conveyor_at[i] && !cell_at[i]) continue;
+    if (spec.components[i]->kind().role == Role::source) continue;
     const std::vector<std::size_t> up = graph_.upstream(i);
-    const bool from_buffer = up.size() == 1 && spec.components[up[0]].index() == 1;
-    if (conveyor_at[i]) {
-      if (from_buffer) conveyor_at[i]->feed_from(*p.input[up[0]]);
-      p.input[i] = &conveyor_at[i]->input();
-    } else if (from_buffer) {
-      p.input[i] = p.input[up[0]];
+    const bool from_buffer = up.size() == 1 && spec.components[up[0]]->kind().role == Role::buffer;
+    LineComponent& c = *components_[i];
+    if (from_buffer) {
+      // A machine or a conveyor fed by a buffer alone takes its items from the buffer itself.
+      input[i] = components_[up[0]]->own_input();
+      c.take_from(*input[i]);
+    } else if (engine::Store<Item>* own = c.own_input()) {
+      input[i] = own;
     } else {
-      p.handovers.push_back(std::make_unique<engine::Store<Item>>(
-          sim, LineSpec::name_of(spec.components[i]) + "/in", 0));
-      p.input[i] = p.handovers.back().get();
+      handovers_.push_back(
+          std::make_unique<engine::Store<Item>>(sim, spec.components[i]->name() + "/in", 0));
+      input[i] = handovers_.back().get();
+      c.take_from(*input[i]);
     }
   }
   for (std::size_t i = 0; i < n; ++i) {
-    const std::optional<std::size_t> next = graph_.downstream(i);
-    if (!next) continue;
-    engine::Store<Item>& out = *p.input[*next];
-    if (source_at[i]) source_at[i]->connect(out);
-    if (station_at[i]) station_at[i]->connect(*p.input[i], out);
-    if (conveyor_at[i]) conveyor_at[i]->connect(out);
-    if (cell_at[i]) cell_at[i]->connect(*p.input[i], out);
+    if (const std::optional<std::size_t> next = graph_.downstream(i)) {
+      components_[i]->send_to(*input[*next]);
+    }
   }
-  for (auto& c : p.cells) c->start();
-  for (auto& c : p.conveyors) c->start();
-  for (auto& s : p.sinks) s->start();
-  for (auto& s : p.stations) s->start();
-  for (auto& s : p.sources) s->start();
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return components_[a]->start_order().value_or(99) < components_[b]->start_order().value_or(99);
+  });
+  for (const std::size_t i : order) {
+    if (components_[i]->start_order()) components_[i]->start();
+  }
 }
 
 Line::~Line() = default;
@@ -97,15 +60,12 @@ LineResult Line::run(const RunControl& control) {
   if (control.horizon.has_value() == control.items.has_value()) {
     throw std::invalid_argument("a run needs either a horizon or a number of items");
   }
-  Parts& p = *parts_;
   const engine::Time warmup_end = sim_.now() + control.warmup;
   bool warm = control.warmup == engine::Time::zero();
-  auto reset = [this, &p, &warm] {
+  auto reset = [this, &warm] {
     const engine::Time now = sim_.now();
     flow_.reset(now);
-    for (auto& s : p.stations) s->reset(now);
-    for (auto& c : p.cells) c->reset(now);
-    for (auto& s : p.sources) s->states().reset(now);
+    for (auto& c : components_) c->reset(now);
     warm = true;
   };
   if (!warm) sim_.schedule(warmup_end, reset, engine::priority::late);
@@ -114,14 +74,14 @@ LineResult Line::run(const RunControl& control) {
     sim_.run_until(warmup_end + *control.horizon);
   } else {
     bool done = false;
-    for (auto& s : p.sinks) {
-      s->on_item([&] {
+    for (auto& c : components_) {
+      c->on_item([&] {
         if (warm && flow_.completed.value() >= *control.items) done = true;
       });
     }
     while (!done && sim_.step()) {
     }
-    for (auto& s : p.sinks) s->on_item({});
+    for (auto& c : components_) c->on_item({});
     if (!done) {
       throw std::runtime_error(fmt::format("the line stopped after {} of {} items",
                                            flow_.completed.value(), *control.items));
@@ -137,15 +97,9 @@ LineResult Line::run(const RunControl& control) {
   r.wip = flow_.wip.mean(now);
   r.time_in_system_s = flow_.time_in_system.mean();
   r.events = sim_.events_processed();
-  for (auto& s : p.sources) {
-    std::vector<double> shares;
-    for (std::size_t k = 0; k < kMachineStateNames.size(); ++k) {
-      shares.push_back(s->states().share(k, now));
-    }
-    r.machines.push_back({s->name(), shares});
+  for (auto& c : components_) {
+    if (auto shares = c->state_shares(now)) r.machines.push_back({c->name(), std::move(*shares)});
   }
-  for (auto& s : p.stations) r.machines.push_back({s->name(), s->state_shares(now)});
-  for (auto& c : p.cells) r.machines.push_back({c->name(), c->state_shares(now)});
   r.attempts = flow_.attempts.value();
   r.good = flow_.good.value();
   for (const auto& [kind, count] : flow_.failures) r.failures[kind] = count.value();

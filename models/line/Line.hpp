@@ -6,16 +6,19 @@
 #include <vector>
 
 #include "engine/Simulation.hpp"
+#include "models/calibration/ReplicationParameters.hpp"
 #include "models/equipment/FlowStats.hpp"
+#include "models/line/LineComponent.hpp"
 #include "models/line/LineGraph.hpp"
 #include "models/line/LineResult.hpp"
 #include "models/line/LineSpec.hpp"
+#include "models/line/RunOptions.hpp"
 
 namespace cropline::models {
 
-// A line built from its spec inside one simulation: components created, wired along the
-// transfers and started. A buffer is a store; machines connected without a buffer between
-// them hand parts over directly (blocking after service, no room to wait).
+// A line built from its spec inside one simulation: components created by their kinds,
+// wired along the transfers and started. A buffer is a store; machines connected without a
+// buffer between them hand parts over directly (blocking after service, no room to wait).
 class Line {
  public:
   struct RunControl {
@@ -24,17 +27,19 @@ class Line {
     std::optional<std::uint64_t> items;   // or: items out after the warm-up
   };
 
-  Line(engine::Simulation& sim, const LineSpec& spec);
+  Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options = {});
   ~Line();
 
   LineResult run(const RunControl& control);
 
  private:
-  struct Parts;
   engine::Simulation& sim_;
   LineGraph graph_;
+  RunOptions options_;
   FlowStats flow_;
-  std::unique_ptr<Parts> parts_;
+  ReplicationParameters parameters_;
+  std::vector<std::unique_ptr<LineComponent>> components_;  // in the spec's order
+  std::vector<std::unique_ptr<engine::Store<Item>>> handovers_;
 };
 
 }  // namespace cropline::models

@@ -12,8 +12,6 @@
 namespace cropline::models {
 namespace {
 
-enum Kind : std::size_t { source, buffer, station, sink, conveyor };
-
 template <class G>
 std::vector<bool> reachable_from(const G& g, const std::vector<std::size_t>& starts) {
   std::vector<bool> seen(boost::num_vertices(g), false);
@@ -38,7 +36,7 @@ LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components
   const auto& comps = spec.components;
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < comps.size(); ++i) {
-    const std::string& name = LineSpec::name_of(comps[i]);
+    const std::string& name = comps[i]->name();
     if (name.empty()) throw LineError(fmt::format("component {} has no name", i + 1), i, {});
     if (!index.emplace(name, i).second) {
       throw LineError(fmt::format("component '{}' is declared twice", name), i, {});
@@ -58,19 +56,20 @@ LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components
     if (from->second == to->second) {
       throw LineError(fmt::format("component '{}' transfers to itself", tr.from), {}, t);
     }
-    const auto kind_from = comps[from->second].index(), kind_to = comps[to->second].index();
-    if (kind_from == sink) {
+    const Role kind_from = comps[from->second]->kind().role;
+    const Role kind_to = comps[to->second]->kind().role;
+    if (kind_from == Role::sink) {
       throw LineError(fmt::format("sink '{}' cannot pass items on", tr.from), {}, t);
     }
-    if (kind_to == source) {
+    if (kind_to == Role::source) {
       throw LineError(fmt::format("source '{}' cannot receive items", tr.to), {}, t);
     }
-    if (kind_from == buffer && kind_to == buffer) {
+    if (kind_from == Role::buffer && kind_to == Role::buffer) {
       throw LineError(
           fmt::format("buffer '{}' feeds buffer '{}': put a machine between them", tr.from, tr.to),
           {}, t);
     }
-    if (kind_from == buffer && kind_to == sink) {
+    if (kind_from == Role::buffer && kind_to == Role::sink) {
       throw LineError(
           fmt::format("buffer '{}' feeds sink '{}' directly: nothing would take items off it",
                       tr.from, tr.to),
@@ -81,33 +80,31 @@ LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components
 
   std::vector<std::size_t> sources, sinks;
   for (std::size_t i = 0; i < comps.size(); ++i) {
-    const std::string& name = LineSpec::name_of(comps[i]);
+    const std::string& name = comps[i]->name();
     const auto outs = boost::out_degree(i, graph_), ins = boost::in_degree(i, graph_);
-    const Kind k = static_cast<Kind>(comps[i].index());
-    if (k == source) sources.push_back(i);
-    if (k == sink) sinks.push_back(i);
-    if (k != sink && outs == 0) {
+    const Role k = comps[i]->kind().role;
+    if (k == Role::source) sources.push_back(i);
+    if (k == Role::sink) sinks.push_back(i);
+    if (k != Role::sink && outs == 0) {
       throw LineError(
           fmt::format("{} '{}' sends its items nowhere", LineSpec::kind_of(comps[i]), name), i, {});
     }
-    if (k != sink && outs > 1) {
+    if (k != Role::sink && outs > 1) {
       throw LineError(fmt::format("{} '{}' has {} transfers out; a component sends its items to "
                                   "one place",
                                   LineSpec::kind_of(comps[i]), name, outs),
                       i, {});
     }
-    if (k != source && ins == 0) {
+    if (k != Role::source && ins == 0) {
       throw LineError(fmt::format("{} '{}' receives no items", LineSpec::kind_of(comps[i]), name),
                       i, {});
     }
-    if (k == source) {
-      const auto& s = std::get<Source::Spec>(comps[i]);
+    if (k == Role::source) {
       const std::size_t next = boost::target(*boost::out_edges(i, graph_).first, graph_);
-      if (s.mode == Source::Mode::saturated && !s.limit && comps[next].index() == buffer &&
-          std::get<Buffer::Spec>(comps[next]).capacity == Buffer::unbounded) {
+      if (comps[i]->endless() && comps[next]->unbounded()) {
         throw LineError(fmt::format("saturated source '{}' feeds unbounded buffer '{}', which "
                                     "would fill without end",
-                                    name, LineSpec::name_of(comps[next])),
+                                    name, comps[next]->name()),
                         i, {});
       }
     }
@@ -116,7 +113,7 @@ LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components
     if (boost::in_degree(i, graph_) < 2) continue;
     for (auto [it, end] = boost::in_edges(i, graph_); it != end; ++it) {
       const std::size_t from = boost::source(*it, graph_);
-      if (comps[from].index() == buffer && comps[i].index() != buffer) {
+      if (comps[from]->kind().role == Role::buffer && comps[i]->kind().role != Role::buffer) {
         throw LineError(fmt::format("{} '{}' is fed by buffer '{}' and by other components: "
                                     "route them all through the buffer",
                                     LineSpec::kind_of(comps[i]), LineSpec::name_of(comps[i]),
@@ -154,7 +151,7 @@ LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components
 
 std::size_t LineGraph::index_of(const std::string& name) const {
   for (std::size_t i = 0; i < spec_.components.size(); ++i) {
-    if (LineSpec::name_of(spec_.components[i]) == name) return i;
+    if (spec_.components[i]->name() == name) return i;
   }
   throw std::out_of_range(fmt::format("no component named '{}'", name));
 }

@@ -2,44 +2,70 @@
 
 #include <optional>
 #include <string>
-#include <variant>
 #include <vector>
 
-#include "models/cells/BroccoliPicker.hpp"
-#include "models/cells/KaleHarvester.hpp"
-#include "models/cells/SeedlingTransplanter.hpp"
-#include "models/equipment/Buffer.hpp"
-#include "models/equipment/Conveyor.hpp"
-#include "models/equipment/Sink.hpp"
-#include "models/equipment/Source.hpp"
-#include "models/equipment/Station.hpp"
+#include "models/equipment/ShiftCalendar.hpp"
+#include "models/line/ComponentKind.hpp"
+#include "models/line/ComponentSpec.hpp"
 
 namespace cropline::models {
 
 // A line as data: its components and the transfers between them, in the order given.
 struct LineSpec {
-  using Component =
-      std::variant<Source::Spec, Buffer::Spec, Station::Spec, Sink::Spec, Conveyor::Spec,
-                   KaleHarvester::Spec, BroccoliPicker::Spec, SeedlingTransplanter::Spec>;
   struct Transfer {
     std::string from;
     std::string to;
   };
 
-  std::vector<Component> components;
+  std::vector<ComponentSpecPtr> components;
   std::vector<Transfer> transfers;
   // Working hours of every station that has none of its own.
   std::optional<ShiftCalendar> shifts;
 
-  static const std::string& name_of(const Component& c) {
-    return std::visit([](const auto& s) -> const std::string& { return s.name; }, c);
+  template <class Component>
+  LineSpec& add(typename Component::Spec spec) {
+    components.push_back(make_spec<Component>(std::move(spec)));
+    return *this;
   }
-  static const char* kind_of(const Component& c) {
-    static constexpr const char* kinds[] = {
-        "source",   "buffer",         "station",         "sink",
-        "conveyor", "kale_harvester", "broccoli_picker", "seedling_transplanter"};
-    return kinds[c.index()];
+  LineSpec& connect(std::string from, std::string to) {
+    transfers.push_back({std::move(from), std::move(to)});
+    return *this;
   }
+
+  // The Spec of a component of kind Component, or nullptr for a component of another kind.
+  template <class Component>
+  static const typename Component::Spec* get(const ComponentSpec& c) {
+    const auto* held = dynamic_cast<const SpecOf<Component>*>(&c);
+    return held ? &held->spec() : nullptr;
+  }
+  template <class Component>
+  static const typename Component::Spec* get(const ComponentSpecPtr& c) {
+    return get<Component>(*c);
+  }
+  // The first component of kind Component, or nullptr.
+  template <class Component>
+  const typename Component::Spec* first() const {
+    for (const ComponentSpecPtr& c : components) {
+      if (const auto* s = get<Component>(c)) return s;
+    }
+    return nullptr;
+  }
+  // Changes every component of kind Component: specs are shared, so each is copied, changed
+  // and put back.
+  template <class Component, class Change>
+  void update_all(Change&& change) {
+    for (ComponentSpecPtr& c : components) {
+      if (const auto* s = get<Component>(c)) {
+        typename Component::Spec copy = *s;
+        change(copy);
+        c = make_spec<Component>(std::move(copy));
+      }
+    }
+  }
+
+  static const std::string& name_of(const ComponentSpecPtr& c) { return c->name(); }
+  static std::string_view kind_of(const ComponentSpecPtr& c) { return c->kind().name; }
+  static Role role_of(const ComponentSpecPtr& c) { return c->kind().role; }
 };
 
 }  // namespace cropline::models

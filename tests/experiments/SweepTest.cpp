@@ -1,6 +1,7 @@
 #include "experiments/Sweep.hpp"
 #include <gtest/gtest.h>
 
+#include "models/line/Components.hpp"
 #include "scenarios/ScenarioError.hpp"
 
 namespace cropline::experiments {
@@ -13,12 +14,14 @@ TEST(Sweep, ExpandsEachStudyToItsCartesianProduct) {
   ASSERT_EQ(s.points.size(), 6u);  // 3 buffer sizes x 1 horizon, 3 repair times x 1 horizon
   EXPECT_EQ(s.points[0].values.at("component.b1.capacity"), "1");
   EXPECT_EQ(s.points[2].values.at("component.b1.capacity"), "4");
-  EXPECT_EQ(std::get<models::Buffer::Spec>(s.points[2].scenario.line.components[2]).capacity, 4u);
+  EXPECT_EQ(
+      models::LineSpec::get<models::Buffer>(s.points[2].scenario.line.components[2])->capacity, 4u);
   // The range 10 s .. 50 s by 20 s.
   EXPECT_EQ(s.points[3].values.at("component.press.breakdowns.time_to_repair.mean"), "10 s");
   EXPECT_EQ(s.points[5].values.at("component.press.breakdowns.time_to_repair.mean"), "50 s");
-  const auto& press = std::get<models::Station::Spec>(s.points[5].scenario.line.components[1]);
-  EXPECT_DOUBLE_EQ(press.breakdowns->time_to_repair.mean(), 50.0);
+  const auto& press =
+      *models::LineSpec::get<models::Station>(s.points[5].scenario.line.components[1]);
+  EXPECT_DOUBLE_EQ(press.breakdowns->time_to_repair.canonical().mean(), 50.0);
   // Every point: the sweep's seed and replications (common random numbers), its own hash.
   for (const auto& p : s.points) {
     EXPECT_EQ(p.scenario.run.seed, 11u);

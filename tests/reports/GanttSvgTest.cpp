@@ -20,8 +20,8 @@ TEST(GanttSvg, OneBarPerTimedOperationCriticalInRed) {
   models::KaleHarvester::Spec spec;
   spec.name = "harvester";
   spec.crop = models::KaleCrop::mature_greenhouse();
-  spec.crop.finger_speed_deg_s = 40;
-  spec.pipeline_index_s = 0.5;
+  spec.crop.finger_speed = engine::units::deg_per_s(40);
+  spec.pipeline_index = engine::Time::seconds(0.5);
   const ScheduleBuilder::Belt belt{"belt", 0.2, 30, 6.0};
   const CellSchedule c("harvester", "kale_harvester", "kale", ScheduleBuilder::kale(spec, belt), 1);
   const std::string svg = GanttSvg::render({c});

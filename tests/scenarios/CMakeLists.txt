@@ -1,6 +1,6 @@
 add_cropline_test(scenarios_tests
   SOURCES
-    QuantityTest.cpp
+    QuantityParserTest.cpp
     ScenarioLoaderTest.cpp
     ScenarioRunnerTest.cpp
     SuggestionTest.cpp

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "models/line/Components.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 
@@ -65,10 +66,10 @@ TEST(ScenarioLoader, ReadsEveryPartOfALine) {
   EXPECT_EQ(s.run.replications, 10u);
   EXPECT_EQ(s.run.seed, 3u);
   ASSERT_EQ(s.line.components.size(), 3u);
-  const auto& press = std::get<models::Station::Spec>(s.line.components[1]);
-  EXPECT_DOUBLE_EQ(press.process_time.mean(), 2.0);
+  const auto& press = *models::LineSpec::get<models::Station>(s.line.components[1]);
+  EXPECT_DOUBLE_EQ(press.process_time.canonical().mean(), 2.0);
   ASSERT_TRUE(press.breakdowns.has_value());
-  EXPECT_DOUBLE_EQ(press.breakdowns->time_to_failure.mean(), 300.0);
+  EXPECT_DOUBLE_EQ(press.breakdowns->time_to_failure.canonical().mean(), 300.0);
   EXPECT_EQ(press.breakdowns->clock, models::BreakdownSpec::Clock::working);
   EXPECT_EQ(s.line.transfers.size(), 2u);
   EXPECT_NE(s.text.find("[[component]]"), std::string::npos);

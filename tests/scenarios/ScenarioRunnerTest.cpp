@@ -99,7 +99,7 @@ TEST(ScenarioRunner, ParameterUncertaintyReachesTheCells) {
   text.replace(text.find("seed = 2024"), 11, "seed = 2024\nparameter_uncertainty = true");
   Scenario on = ScenarioLoader::load_string(text, "uncertain.toml");
   EXPECT_TRUE(on.run.parameter_uncertainty);
-  EXPECT_TRUE(std::get<models::BroccoliPicker::Spec>(on.line.components[1]).parameter_uncertainty);
+  EXPECT_TRUE(on.run.options().parameter_uncertainty);
   Scenario off = reference("broccoli_row.toml");
   on.run.replications = off.run.replications = 20;
   EXPECT_GT(ScenarioRunner::run(on).kpi("success_rate").half_width,

@@ -12,7 +12,7 @@ namespace {
 CellSchedule broccoli(double speed) {
   models::BroccoliPicker::Spec spec;
   spec.name = "picker";
-  spec.arm_speed_m_s = speed;
+  spec.arm_speed = engine::units::m_per_s(speed);
   return {"picker", "broccoli_picker", "head", ScheduleBuilder::broccoli(spec, std::nullopt), 1};
 }
 

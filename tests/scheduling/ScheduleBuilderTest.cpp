@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/Trace.hpp"
+#include "models/line/Components.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 #include "scheduling/ScheduleBuilder.hpp"
@@ -22,11 +23,9 @@ scenarios::Scenario reference(const std::string& file) {
   return scenarios::ScenarioLoader::load_file(fmt::format("{}/{}", CROPLINE_SCENARIOS_DIR, file));
 }
 
-template <class Spec>
-Spec& cell_of(scenarios::Scenario& s) {
-  for (auto& c : s.line.components) {
-    if (auto* spec = std::get_if<Spec>(&c)) return *spec;
-  }
+template <class Cell>
+const typename Cell::Spec& cell_of(const scenarios::Scenario& s) {
+  if (const auto* spec = s.line.first<Cell>()) return *spec;
   throw std::logic_error("no such cell");
 }
 
@@ -96,7 +95,7 @@ TEST(ScheduleBuilder, KaleReferenceCellFollowsItsGraph) {
   EXPECT_GT(a.compared, 40u * 6 - 7);
   // The arm alone: reach, grasp, draw out, swing, release, return.
   scenarios::Scenario s = reference("kale_pipeline.toml");
-  const auto seg = models::KaleHarvester::segments_of(cell_of<models::KaleHarvester::Spec>(s));
+  const auto seg = models::KaleHarvester::segments_of(cell_of<models::KaleHarvester>(s));
   EXPECT_NEAR(a.cycle_time, seg.total(), 6e-9);
   EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
 }
@@ -104,9 +103,11 @@ TEST(ScheduleBuilder, KaleReferenceCellFollowsItsGraph) {
 TEST(ScheduleBuilder, KaleWithOneToEightGrippers) {
   for (const std::size_t k : {1u, 2u, 4u, 8u}) {
     scenarios::Scenario s = reference("kale_pipeline.toml");
-    auto& spec = cell_of<models::KaleHarvester::Spec>(s);
-    spec.grippers = k;
-    spec.pipeline_index_s = 0.3 * static_cast<double>(k);  // K holes at 0.33 m/s
+    s.line.update_all<models::KaleHarvester>([&](models::KaleHarvester::Spec& spec) {
+      spec.grippers = k;
+      spec.pipeline_index = Time::seconds(0.3 * static_cast<double>(k));  // K holes at 0.33 m/s
+    });
+    const auto& spec = cell_of<models::KaleHarvester>(s);
     const Agreement a = agree(s, 30);
     SCOPED_TRACE(k);
     EXPECT_GT(a.compared, 30u * 7 - 8);
@@ -116,7 +117,7 @@ TEST(ScheduleBuilder, KaleWithOneToEightGrippers) {
     // binds where it is longer than the arm's swing, release, hand-overs and return.
     const auto seg = models::KaleHarvester::segments_of(spec);
     const double arm = seg.total() + 0.2 * static_cast<double>(k - 1);
-    const double pipe = seg.reach_in + seg.grasp + seg.draw_out + spec.pipeline_index_s;
+    const double pipe = seg.reach_in + seg.grasp + seg.draw_out + spec.pipeline_index.to_seconds();
     EXPECT_NEAR(a.cycle_time, std::max(arm, pipe), 1e-8);
   }
 }
@@ -132,9 +133,10 @@ TEST(ScheduleBuilder, TwoArmsShareThePipelineAndTheBelt) {
 
 TEST(ScheduleBuilder, SlowPipelineBecomesTheBottleneck) {
   scenarios::Scenario s = reference("kale_pipeline_two_arms.toml");
-  cell_of<models::KaleHarvester::Spec>(s).pipeline_index_s = 6.0;
+  s.line.update_all<models::KaleHarvester>(
+      [](models::KaleHarvester::Spec& k) { k.pipeline_index = Time::seconds(6.0); });
   const CellSchedule cell = ScheduleBuilder::build(s.line).front();
-  const auto seg = models::KaleHarvester::segments_of(cell_of<models::KaleHarvester::Spec>(s));
+  const auto seg = models::KaleHarvester::segments_of(cell_of<models::KaleHarvester>(s));
   // Index, then reach in, grasp and draw out again: nothing of the arms' way back matters.
   EXPECT_NEAR(cell.cycle_time(), 6.0 + seg.reach_in + seg.grasp + seg.draw_out, 1e-8);
   const auto b = cell.bottleneck();
@@ -162,12 +164,14 @@ TEST(ScheduleBuilder, SeedlingCellWhereTheConveyorsBind) {
   using Order = models::SeedlingTransplanter::PickingOrder;
   for (const Order order : {Order::row_major, Order::serpentine, Order::optimized}) {
     scenarios::Scenario s = reference("seedling_transplanter.toml");
-    auto& spec = cell_of<models::SeedlingTransplanter::Spec>(s);
-    spec.crop.frequency_per_min = 25;
-    spec.crop.allow_extrapolation = true;
-    spec.tray_index_s = 3.0;
-    spec.pot_index_s = 2.5;
-    spec.picking_order = order;
+    s.line.update_all<models::SeedlingTransplanter>([&](models::SeedlingTransplanter::Spec& spec) {
+      spec.crop.frequency = engine::units::per_min(25);
+      spec.crop.allow_extrapolation = true;
+      spec.tray_index = Time::seconds(3.0);
+      spec.pot_index = Time::seconds(2.5);
+      spec.picking_order = order;
+    });
+    const auto& spec = cell_of<models::SeedlingTransplanter>(s);
     SCOPED_TRACE(models::SeedlingTransplanter::order_name(order));
     const Agreement a = agree(s, 5);
     const auto plan = models::SeedlingTransplanter::picking_plan(spec);
@@ -195,11 +199,9 @@ TEST(ScheduleBuilder, RefusesLinesWithoutAFixedCycle) {
 
 TEST(ScheduleBuilder, RefusesABeltThatWouldFill) {
   scenarios::Scenario s = reference("kale_pipeline.toml");
-  auto& spec = cell_of<models::KaleHarvester::Spec>(s);
-  spec.grippers = 8;
-  for (auto& c : s.line.components) {
-    if (auto* belt = std::get_if<models::Conveyor::Spec>(&c)) belt->length_m = 0.5;  // 5 kale
-  }
+  s.line.update_all<models::KaleHarvester>([](models::KaleHarvester::Spec& k) { k.grippers = 8; });
+  s.line.update_all<models::Conveyor>(
+      [](models::Conveyor::Spec& belt) { belt.length = engine::units::m(0.5); });  // 5 kale
   try {
     (void)ScheduleBuilder::build(s.line);
     FAIL() << "a full belt went unnoticed";

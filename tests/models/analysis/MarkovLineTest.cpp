@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "models/analysis/MarkovLine.hpp"
+#include "models/line/Components.hpp"
 
 namespace cropline::models {
 namespace {

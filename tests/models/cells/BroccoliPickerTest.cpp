@@ -17,7 +17,7 @@ using namespace engine::literals;
 BroccoliPicker::Spec spec(double speed) {
   BroccoliPicker::Spec s;
   s.name = "picker";
-  s.arm_speed_m_s = speed;
+  s.arm_speed = engine::units::m_per_s(speed);
   return s;
 }
 
@@ -25,7 +25,7 @@ TEST(BroccoliPicker, TimePerHeadWithinTwoPercentOfTable4) {
   const double table[] = {15.11, 13.91, 12.90, 11.51, 11.37};
   const double speeds[] = {2.2, 2.5, 2.8, 3.1, 3.4};
   for (int i = 0; i < 5; ++i) {
-    const auto r = testing::run_cell(spec(speeds[i]), 1, 0_s, 2_h);
+    const auto r = testing::run_cell<BroccoliPicker>(spec(speeds[i]), 1, 0_s, 2_h);
     const double per_head = r[0].window_s / static_cast<double>(r[0].attempts);
     // The window holds a whole number of cycles plus a part: at most one cycle of slack.
     EXPECT_NEAR(per_head, table[i], 0.02 * table[i]) << speeds[i] << " m/s";
@@ -35,7 +35,7 @@ TEST(BroccoliPicker, TimePerHeadWithinTwoPercentOfTable4) {
 
 TEST(BroccoliPicker, SuccessEightyFourPercentAndEachGroupWithinItsInterval) {
   // Overall: 20 replications of 2 h, about 12600 heads, against the exact interval of 42/50.
-  const auto all = testing::run_cell(spec(2.8), 20, 0_s, 2_h);
+  const auto all = testing::run_cell<BroccoliPicker>(spec(2.8), 20, 0_s, 2_h);
   const double rate = testing::success_rate(all);
   EXPECT_TRUE(BinomialInterval::clopper_pearson(42, 50).contains(rate)) << rate;
   EXPECT_NEAR(rate, 0.84, 4 * std::sqrt(0.84 * 0.16 / testing::attempts(all)));
@@ -43,8 +43,9 @@ TEST(BroccoliPicker, SuccessEightyFourPercentAndEachGroupWithinItsInterval) {
   const BroccoliCalibration cal = BroccoliCalibration::fit();
   for (const auto& g : cal.groups()) {
     BroccoliPicker::Spec s = spec(2.8);
-    s.diameter_mm = engine::Distribution::uniform(g.diameter_min_mm, g.diameter_max_mm - 1e-6);
-    const auto r = testing::run_cell(s, 4, 0_s, 2_h);
+    s.diameter = engine::LengthDistribution::in_units(
+        engine::Distribution::uniform(g.diameter_min_mm, g.diameter_max_mm - 1e-6), 1000);
+    const auto r = testing::run_cell<BroccoliPicker>(s, 4, 0_s, 2_h);
     const double gr = testing::success_rate(r);
     EXPECT_TRUE(BinomialInterval::clopper_pearson(g.successes, g.picks).contains(gr))
         << g.diameter_min_mm;
@@ -53,7 +54,7 @@ TEST(BroccoliPicker, SuccessEightyFourPercentAndEachGroupWithinItsInterval) {
 }
 
 TEST(BroccoliPicker, LosslessAndHarvestHeight) {
-  const auto r = testing::run_cell(spec(3.4), 5, 0_s, 2_h);
+  const auto r = testing::run_cell<BroccoliPicker>(spec(3.4), 5, 0_s, 2_h);
   for (const auto& x : r) EXPECT_EQ(x.quality.at("lossless"), 1.0);
   // 46 of 50 cut above 12 cm, averaged over the groups the balls fall in.
   engine::Tally h;
@@ -63,17 +64,16 @@ TEST(BroccoliPicker, LosslessAndHarvestHeight) {
 
 TEST(BroccoliPicker, TooWideBallsAreRefused) {
   BroccoliPicker::Spec s = spec(3.4);
-  s.diameter_mm = engine::Distribution::constant(215);
-  const auto r = testing::run_cell(s, 1, 0_s, 10_min);
+  s.diameter = engine::LengthDistribution::in_units(engine::Distribution::constant(215), 1000);
+  const auto r = testing::run_cell<BroccoliPicker>(s, 1, 0_s, 10_min);
   EXPECT_EQ(r[0].good, 0u);
   EXPECT_EQ(r[0].failures.at("refused_too_wide"), r[0].attempts);
 }
 
 TEST(BroccoliPicker, SpeedsOutsideTheDataAreRefusedUnlessAllowed) {
-  engine::Simulation sim;
-  FlowStats flow;
+  testing::Harness h;
   try {
-    BroccoliPicker p(sim, spec(3.8), flow);
+    BroccoliPicker p(h.context, spec(3.8));
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
@@ -83,8 +83,8 @@ TEST(BroccoliPicker, SpeedsOutsideTheDataAreRefusedUnlessAllowed) {
   BroccoliPicker::Spec s = spec(3.8);
   s.allow_extrapolation = true;
   s.time_model = BroccoliCalibration::TimeModel::fit;
-  engine::Simulation sim2;
-  const BroccoliPicker fast(sim2, s, flow);
+  testing::Harness h2;
+  const BroccoliPicker fast(h2.context, s);
   EXPECT_TRUE(fast.extrapolated());
   EXPECT_LT(fast.cycle_time(), 11.37);
 }
@@ -97,9 +97,8 @@ TEST(BroccoliPicker, ParameterUncertaintyWidensTheSpreadBetweenReplications) {
   // 39 degrees of freedom).
   const BroccoliCalibration cal = BroccoliCalibration::fit();
   auto spread = [&](bool on) {
-    BroccoliPicker::Spec s = spec(3.4);
-    s.parameter_uncertainty = on;
-    const auto r = testing::run_cell(s, 40, 0_s, 2_h);
+    const auto r =
+        testing::run_cell<BroccoliPicker>(spec(3.4), 40, 0_s, 2_h, 99, RunOptions{false, on});
     engine::Tally t;
     for (const auto& x : r) t.add(double(x.good) / double(x.attempts));
     return std::pair{t.stddev(), testing::attempts(r) / 40};

@@ -19,14 +19,13 @@ KaleHarvester::Spec spec(double finger_speed, std::size_t k = 1) {
   s.name = "harvester";
   s.grippers = k;
   s.crop = KaleCrop::mature_greenhouse();
-  s.crop.finger_speed_deg_s = finger_speed;
+  s.crop.finger_speed = engine::units::deg_per_s(finger_speed);
   return s;
 }
 
 double reach_grasp_draw(double finger_speed) {
-  engine::Simulation sim;
-  FlowStats flow;
-  const KaleHarvester h(sim, spec(finger_speed), flow);
+  testing::Harness harness;
+  const KaleHarvester h(harness.context, spec(finger_speed));
   const auto s = h.segments();
   return s.reach_in + s.grasp + s.draw_out;
 }
@@ -36,7 +35,7 @@ TEST(KaleHarvester, ReachGraspAndDrawOutTakeAboutThreeSeconds) {
   EXPECT_NEAR(reach_grasp_draw(50), 3.0, 1e-6);
   EXPECT_NEAR(reach_grasp_draw(40), 3.0 + 30.0 / 40 - 30.0 / 50, 1e-6);
   EXPECT_NEAR(reach_grasp_draw(60), 3.0 + 30.0 / 60 - 30.0 / 50, 1e-6);
-  const double override = KaleHarvester::calibrate_override(spec(40));
+  const double override = KaleHarvester::calibrate_override(spec(40)).value();
   EXPECT_GT(override, 0.0);
   EXPECT_LT(override, 1.0);
 }
@@ -55,7 +54,7 @@ TEST(KaleHarvester, RepeatOfThePapersExperimentReproducesItsRates) {
   const int repeats = 3 * 100;
   for (std::size_t s = 0; s < 5; ++s) {
     KaleCrop::Spec cs;
-    cs.finger_speed_deg_s = KaleCalibration::kSpeedLevels[s];
+    cs.finger_speed = engine::units::deg_per_s(KaleCalibration::kSpeedLevels[s]);
     const KaleCrop crop(cs, cal);
     for (std::size_t p = 0; p < 8; ++p) {
       for (std::size_t i = 0; i < 4; ++i) {
@@ -99,7 +98,7 @@ TEST(KaleHarvester, MatureKaleAtFortyToSixtyDegreesPerSecondSucceedsAboveNinetyF
   for (const double speed : {40.0, 60.0}) {
     KaleHarvester::Spec s = spec(speed);
     s.crop.inclination_weights = {0, 0, 0.5, 0.5};
-    const auto results = testing::run_cell(s, 10, 2_min, 2_h);
+    const auto results = testing::run_cell<KaleHarvester>(s, 10, 2_min, 2_h);
     std::vector<double> rates;
     for (const auto& r : results) rates.push_back(double(r.good) / double(r.attempts));
     const auto ci = engine::ConfidenceInterval::student_t(rates);
@@ -109,8 +108,9 @@ TEST(KaleHarvester, MatureKaleAtFortyToSixtyDegreesPerSecondSucceedsAboveNinetyF
 
 TEST(KaleHarvester, StalksOutsideTheFingersRangeAreNotGrasped) {
   KaleHarvester::Spec s = spec(40);
-  s.crop.stalk_diameter_mm = engine::Distribution::constant(20.0);  // radius 10 mm > 8.30 mm
-  const auto results = testing::run_cell(s, 1, 0_s, 10_min);
+  s.crop.stalk_diameter = engine::LengthDistribution::in_units(engine::Distribution::constant(20.0),
+                                                               1000);  // radius 10 mm > 8.30 mm
+  const auto results = testing::run_cell<KaleHarvester>(s, 1, 0_s, 10_min);
   EXPECT_EQ(results[0].good, 0u);
   EXPECT_EQ(results[0].failures.at("not_grasped"), results[0].attempts);
 }
@@ -118,20 +118,18 @@ TEST(KaleHarvester, StalksOutsideTheFingersRangeAreNotGrasped) {
 TEST(KaleHarvester, SeveralGrippersShareOneArmCycle) {
   // K grippers grab K neighbouring holes in one cycle: the cycle is the same arm motion, so
   // attempts per hour scale by K when nothing downstream limits them.
-  const auto one = testing::run_cell(spec(40, 1), 1, 0_s, 1_h);
-  const auto two = testing::run_cell(spec(40, 2), 1, 0_s, 1_h);
-  engine::Simulation sim;
-  FlowStats flow;
-  const double cycle = KaleHarvester(sim, spec(40), flow).segments().total();
+  const auto one = testing::run_cell<KaleHarvester>(spec(40, 1), 1, 0_s, 1_h);
+  const auto two = testing::run_cell<KaleHarvester>(spec(40, 2), 1, 0_s, 1_h);
+  testing::Harness harness;
+  const double cycle = KaleHarvester(harness.context, spec(40)).segments().total();
   EXPECT_NEAR(static_cast<double>(one[0].attempts), std::floor(3600 / cycle), 1);
   EXPECT_NEAR(static_cast<double>(two[0].attempts), 2 * std::floor(3600 / cycle), 2);
 }
 
 TEST(KaleHarvester, UnmeasuredFingerSpeedIsRefused) {
-  engine::Simulation sim;
-  FlowStats flow;
+  testing::Harness harness;
   try {
-    KaleHarvester h(sim, spec(120), flow);
+    KaleHarvester h(harness.context, spec(120));
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),

@@ -18,12 +18,12 @@ SeedlingTransplanter::Spec spec(int cells, const std::string& crop, double frequ
   s.name = "workcell";
   s.crop.tray_cells = cells;
   s.crop.crop = crop;
-  s.crop.frequency_per_min = frequency;
+  s.crop.frequency = engine::units::per_min(frequency);
   return s;
 }
 
 TEST(SeedlingTransplanter, CycleIsFourSecondsAtFifteenPlantsPerMinute) {
-  const auto r = testing::run_cell(spec(128, "tomato"), 1, 0_s, 1_h);
+  const auto r = testing::run_cell<SeedlingTransplanter>(spec(128, "tomato"), 1, 0_s, 1_h);
   EXPECT_EQ(r[0].attempts, 900u);  // 3600 s / 4 s, the conveyors' indexing fully overlapped
   EXPECT_DOUBLE_EQ(r[0].window_s / static_cast<double>(r[0].attempts), 4.0);
 }
@@ -34,7 +34,8 @@ TEST(SeedlingTransplanter, EveryTrayAndCropMatchesTable6) {
   const SeedlingCalibration cal = SeedlingCalibration::fit();
   for (const auto& p : cal.table()) {
     const auto window = engine::Time::seconds(20 * p.fed * 4.0);
-    const auto r = testing::run_cell(spec(p.tray_cells, p.crop), 1, 0_s, window);
+    const auto r =
+        testing::run_cell<SeedlingTransplanter>(spec(p.tray_cells, p.crop), 1, 0_s, window);
     const double n = static_cast<double>(r[0].attempts);
     const double success = static_cast<double>(r[0].good) / n;
     const double published_success =
@@ -52,8 +53,8 @@ TEST(SeedlingTransplanter, EveryTrayAndCropMatchesTable6) {
 
 TEST(SeedlingTransplanter, FasterFrequencyLosesIntegrityAndSeedlings) {
   const SeedlingCalibration cal = SeedlingCalibration::fit();
-  const auto slow = testing::run_cell(spec(72, "tomato", 15), 1, 0_s, 4_h);
-  const auto fast = testing::run_cell(spec(72, "tomato", 25), 1, 0_s, 4_h);
+  const auto slow = testing::run_cell<SeedlingTransplanter>(spec(72, "tomato", 15), 1, 0_s, 4_h);
+  const auto fast = testing::run_cell<SeedlingTransplanter>(spec(72, "tomato", 25), 1, 0_s, 4_h);
   EXPECT_NEAR(slow[0].quality.at("integrity_pct") - fast[0].quality.at("integrity_pct"),
               92.18 - 88.81, 0.01);
   const double p15 = 1 - testing::success_rate(slow), p25 = 1 - testing::success_rate(fast);
@@ -69,24 +70,23 @@ TEST(SeedlingTransplanter, ASlowTrayConveyorDelaysEveryRow) {
   // waits for it. The extra time per row is then (grasp of the last cell + 5 s - 4 s) plus
   // whatever the first cycle of the new row overruns its 4 s.
   SeedlingTransplanter::Spec s = spec(128, "tomato");
-  s.tray_index_s = 5.0;
-  engine::Simulation sim;
-  FlowStats flow;
-  const SeedlingTransplanter cell(sim, s, flow);
+  s.tray_index = 5_s;
+  testing::Harness h;
+  const SeedlingTransplanter cell(h.context, s);
   const double wait = cell.segments(7).approach_grasp + 5.0 - 4.0;
   const double first = wait + cell.segments(0).total();
   const double row = 7 * 4.0 + std::max(4.0, first);
-  const auto r = testing::run_cell(s, 1, 0_s, engine::Time::seconds(row * 100));
+  const auto r =
+      testing::run_cell<SeedlingTransplanter>(s, 1, 0_s, engine::Time::seconds(row * 100));
   EXPECT_NEAR(static_cast<double>(r[0].attempts), 800, 1);
 }
 
 TEST(SeedlingTransplanter, AnUnreachableFrequencyIsRefused) {
-  engine::Simulation sim;
-  FlowStats flow;
+  testing::Harness h;
   SeedlingTransplanter::Spec s = spec(128, "tomato", 60);
   s.crop.allow_extrapolation = true;  // past the measured 25 plants/min, to reach the gantry check
   try {
-    SeedlingTransplanter t(sim, s, flow);
+    SeedlingTransplanter t(h.context, s);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "models/equipment/Conveyor.hpp"
+#include "models/line/Components.hpp"
 #include "models/line/Line.hpp"
 
 namespace cropline::models {
@@ -17,9 +18,10 @@ using namespace engine::literals;
 Time run_through(const Conveyor::Spec& belt, std::vector<Time> arrivals, double station_s,
                  std::uint64_t items) {
   LineSpec s;
-  s.components = {Source::Spec{"feed", Source::Mode::schedule, {}, std::move(arrivals), {}}, belt,
-                  Station::Spec{"m", Distribution::constant(station_s), 1, {}, {}},
-                  Sink::Spec{"out"}};
+  s.components = {
+      Source::Spec{"feed", Source::Mode::schedule, {}, std::move(arrivals), {}}, belt,
+      Station::Spec{"m", engine::in_seconds(Distribution::constant(station_s)), 1, {}, {}},
+      Sink::Spec{"out"}};
   s.transfers = {{"feed", belt.name}, {belt.name, "m"}, {"m", "out"}};
   Simulation sim(1);
   Line line(sim, s);
@@ -28,15 +30,34 @@ Time run_through(const Conveyor::Spec& belt, std::vector<Time> arrivals, double 
 }
 
 Conveyor::Spec belt(Conveyor::Kind kind) {
-  return {"belt", kind, 1.0, 0.5, 0.25, Time::zero()};  // 2 s transit, 4 places
+  return {
+      "belt",      kind, engine::units::m(1.0), engine::units::m_per_s(0.5), engine::units::m(0.25),
+      Time::zero()};  // 2 s transit, 4 places
 }
 
 TEST(Conveyor, CapacityFollowsFromLengthAndPitch) {
-  EXPECT_EQ(Conveyor::capacity_of({"c", Conveyor::Kind::accumulating, 1.0, 0.1, 0.1, {}}), 10u);
-  EXPECT_EQ(Conveyor::capacity_of({"c", Conveyor::Kind::accumulating, 0.95, 0.1, 0.1, {}}), 9u);
+  EXPECT_EQ(Conveyor::capacity_of({"c",
+                                   Conveyor::Kind::accumulating,
+                                   engine::units::m(1.0),
+                                   engine::units::m_per_s(0.1),
+                                   engine::units::m(0.1),
+                                   {}}),
+            10u);
+  EXPECT_EQ(Conveyor::capacity_of({"c",
+                                   Conveyor::Kind::accumulating,
+                                   engine::units::m(0.95),
+                                   engine::units::m_per_s(0.1),
+                                   engine::units::m(0.1),
+                                   {}}),
+            9u);
   Simulation sim;
   try {
-    Conveyor c(sim, {"short", Conveyor::Kind::accumulating, 0.05, 0.1, 0.1, {}});
+    Conveyor c(sim, {"short",
+                     Conveyor::Kind::accumulating,
+                     engine::units::m(0.05),
+                     engine::units::m_per_s(0.1),
+                     engine::units::m(0.1),
+                     {}});
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
@@ -69,7 +90,8 @@ TEST(Conveyor, EntrySpacingLimitsTheRateToSpeedOverPitch) {
   LineSpec s;
   s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
                   belt(Conveyor::Kind::accumulating),
-                  Station::Spec{"m", Distribution::constant(0.1), 1, {}, {}}, Sink::Spec{"out"}};
+                  Station::Spec{"m", engine::in_seconds(Distribution::constant(0.1)), 1, {}, {}},
+                  Sink::Spec{"out"}};
   s.transfers = {{"feed", "belt"}, {"belt", "m"}, {"m", "out"}};
   Simulation sim(1);
   Line line(sim, s);
@@ -83,7 +105,8 @@ TEST(Conveyor, LongRunsDoNotStallOnRounding) {
   LineSpec s;
   s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
                   belt(Conveyor::Kind::non_accumulating),
-                  Station::Spec{"m", Distribution::constant(0.7), 1, {}, {}}, Sink::Spec{"out"}};
+                  Station::Spec{"m", engine::in_seconds(Distribution::constant(0.7)), 1, {}, {}},
+                  Sink::Spec{"out"}};
   s.transfers = {{"feed", "belt"}, {"belt", "m"}, {"m", "out"}};
   Simulation sim(1);
   Line line(sim, s);
@@ -94,7 +117,12 @@ TEST(Conveyor, LongRunsDoNotStallOnRounding) {
 
 TEST(Conveyor, IndexingChainMovesOnePitchPerIndex) {
   // Four positions, 1.5 s per index: the first item leaves after 6 s, then one per index.
-  const Conveyor::Spec chain{"chain", Conveyor::Kind::indexing, 0.4, 0.0, 0.1, 1.5_s};
+  const Conveyor::Spec chain{"chain",
+                             Conveyor::Kind::indexing,
+                             engine::units::m(0.4),
+                             engine::units::m_per_s(0.0),
+                             engine::units::m(0.1),
+                             1.5_s};
   LineSpec s;
   s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, chain,
                   Sink::Spec{"out"}};

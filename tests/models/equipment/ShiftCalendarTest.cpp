@@ -4,6 +4,7 @@
 
 #include "models/equipment/MachineState.hpp"
 #include "models/equipment/ShiftCalendar.hpp"
+#include "models/line/Components.hpp"
 #include "models/line/Line.hpp"
 
 namespace cropline::models {
@@ -42,9 +43,10 @@ TEST(ShiftCalendar, AMachineWorksOnlyInItsShifts) {
   // A saturated 1 s machine working 06:00-22:00 makes 16 h x 3600 parts a day, and is idle
   // the other 8 h.
   LineSpec s;
-  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
-                  Station::Spec{"m", engine::Distribution::constant(1.0), 1, {}, {}},
-                  Sink::Spec{"out"}};
+  s.components = {
+      Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+      Station::Spec{"m", engine::in_seconds(engine::Distribution::constant(1.0)), 1, {}, {}},
+      Sink::Spec{"out"}};
   s.transfers = {{"feed", "m"}, {"m", "out"}};
   s.shifts = two_shifts();
   engine::Simulation sim(1);

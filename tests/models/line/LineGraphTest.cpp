@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "models/line/Components.hpp"
 #include "models/line/LineError.hpp"
 #include "models/line/LineGraph.hpp"
 
@@ -14,8 +15,10 @@ LineSpec serial() {
   LineSpec s;
   s.components = {
       Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
-      Station::Spec{"m1", Distribution::exponential(1.0), 1, {}, {}}, Buffer::Spec{"b1", 2},
-      Station::Spec{"m2", Distribution::exponential(1.0), 1, {}, {}}, Sink::Spec{"out"}};
+      Station::Spec{"m1", engine::in_seconds(Distribution::exponential(1.0)), 1, {}, {}},
+      Buffer::Spec{"b1", 2},
+      Station::Spec{"m2", engine::in_seconds(Distribution::exponential(1.0)), 1, {}, {}},
+      Sink::Spec{"out"}};
   s.transfers = {{"feed", "m1"}, {"m1", "b1"}, {"b1", "m2"}, {"m2", "out"}};
   return s;
 }
@@ -57,7 +60,8 @@ TEST(LineGraph, ProblemsAreNamed) {
             "station 'm2' has 2 transfers out; a component sends its items to one place");
 
   s = serial();
-  s.components.push_back(Station::Spec{"m3", Distribution::constant(1), 1, {}, {}});
+  s.components.push_back(
+      Station::Spec{"m3", engine::in_seconds(Distribution::constant(1)), 1, {}, {}});
   s.transfers.push_back({"m3", "out"});
   EXPECT_EQ(error_of(s), "station 'm3' receives no items");
 
@@ -104,7 +108,8 @@ TEST(LineGraph, ErrorsPointAtTheComponentOrTransfer) {
 TEST(LineGraph, LoopsHaveNoFlowOrder) {
   LineSpec s = serial();
   // m2 sends back to b1 and only a second path reaches the sink: a rework loop.
-  s.components.push_back(Station::Spec{"check", Distribution::constant(1), 1, {}, {}});
+  s.components.push_back(
+      Station::Spec{"check", engine::in_seconds(Distribution::constant(1)), 1, {}, {}});
   s.transfers = {{"feed", "m1"}, {"m1", "b1"}, {"b1", "m2"}, {"m2", "check"}, {"check", "out"}};
   EXPECT_TRUE(LineGraph(s).acyclic());
 }

@@ -15,6 +15,7 @@
 #include "engine/ConfidenceInterval.hpp"
 #include "models/analysis/MarkovLine.hpp"
 #include "models/equipment/MachineState.hpp"
+#include "models/line/Components.hpp"
 #include "models/line/Line.hpp"
 
 namespace cropline::models {
@@ -33,7 +34,8 @@ LineSpec exponential_line(const std::vector<double>& rates, const std::vector<st
   std::string prev = "feed";
   for (std::size_t i = 0; i < rates.size(); ++i) {
     const std::string m = fmt::format("m{}", i);
-    s.components.push_back(Station::Spec{m, Distribution::exponential(1 / rates[i]), 1, {}, {}});
+    s.components.push_back(
+        Station::Spec{m, engine::in_seconds(Distribution::exponential(1 / rates[i])), 1, {}, {}});
     s.transfers.push_back({prev, m});
     prev = m;
     if (i < caps.size() && caps[i] > 0) {
@@ -96,10 +98,12 @@ TEST(Line, NoBufferMeansDirectHandOver) {
 
 TEST(Line, UnreliableMachineLosesTheRepairShare) {
   LineSpec s;
-  BreakdownSpec b{Distribution::exponential(300), Distribution::exponential(30),
-                  BreakdownSpec::Clock::working, BreakdownSpec::AfterRepair::resume};
+  BreakdownSpec b{engine::in_seconds(Distribution::exponential(300)),
+                  engine::in_seconds(Distribution::exponential(30)), BreakdownSpec::Clock::working,
+                  BreakdownSpec::AfterRepair::resume};
   s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
-                  Station::Spec{"m", Distribution::constant(2.0), 1, b, {}}, Sink::Spec{"out"}};
+                  Station::Spec{"m", engine::in_seconds(Distribution::constant(2.0)), 1, b, {}},
+                  Sink::Spec{"out"}};
   s.transfers = {{"feed", "m"}, {"m", "out"}};
   const auto results = replicate(s, 10, 1000_s, 50000_s);
   expect_covers(throughput_ci(results), 0.5 * 300.0 / 330.0);
@@ -112,10 +116,12 @@ TEST(Line, CalendarBreakdownsInterruptWhateverTheMachineDoes) {
   // Time-dependent failures hit a starved or blocked machine too; with resume, the long-run
   // rate of a saturated machine is 1/2 per s times its up share, MTBF / (MTBF + MTTR).
   LineSpec s;
-  BreakdownSpec b{Distribution::exponential(300), Distribution::exponential(30),
-                  BreakdownSpec::Clock::calendar, BreakdownSpec::AfterRepair::resume};
+  BreakdownSpec b{engine::in_seconds(Distribution::exponential(300)),
+                  engine::in_seconds(Distribution::exponential(30)), BreakdownSpec::Clock::calendar,
+                  BreakdownSpec::AfterRepair::resume};
   s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
-                  Station::Spec{"m", Distribution::constant(2.0), 1, b, {}}, Sink::Spec{"out"}};
+                  Station::Spec{"m", engine::in_seconds(Distribution::constant(2.0)), 1, b, {}},
+                  Sink::Spec{"out"}};
   s.transfers = {{"feed", "m"}, {"m", "out"}};
   expect_covers(throughput_ci(replicate(s, 10, 1000_s, 50000_s)), 0.5 * 300.0 / 330.0);
 }
@@ -126,10 +132,12 @@ TEST(Line, AfterRepairPartsResumeRestartOrAreScrapped) {
   // already done on the part is lost, so fewer parts come out than with resume.
   auto run = [](BreakdownSpec::AfterRepair after) {
     LineSpec s;
-    BreakdownSpec b{Distribution::exponential(300), Distribution::exponential(30),
+    BreakdownSpec b{engine::in_seconds(Distribution::exponential(300)),
+                    engine::in_seconds(Distribution::exponential(30)),
                     BreakdownSpec::Clock::working, after};
     s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
-                    Station::Spec{"m", Distribution::constant(20.0), 1, b, {}}, Sink::Spec{"out"}};
+                    Station::Spec{"m", engine::in_seconds(Distribution::constant(20.0)), 1, b, {}},
+                    Sink::Spec{"out"}};
     s.transfers = {{"feed", "m"}, {"m", "out"}};
     Simulation sim(5);
     Line line(sim, s);
@@ -150,8 +158,9 @@ TEST(Line, AfterRepairPartsResumeRestartOrAreScrapped) {
 TEST(Line, DeterministicLineIsExact) {
   LineSpec s;
   s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
-                  Station::Spec{"a", Distribution::constant(2.0), 1, {}, {}},
-                  Station::Spec{"b", Distribution::constant(3.0), 1, {}, {}}, Sink::Spec{"out"}};
+                  Station::Spec{"a", engine::in_seconds(Distribution::constant(2.0)), 1, {}, {}},
+                  Station::Spec{"b", engine::in_seconds(Distribution::constant(3.0)), 1, {}, {}},
+                  Sink::Spec{"out"}};
   s.transfers = {{"feed", "a"}, {"a", "b"}, {"b", "out"}};
   Simulation sim(1);
   Line line(sim, s);

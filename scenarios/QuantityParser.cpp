@@ -1,4 +1,4 @@
-#include "scenarios/Quantity.hpp"
+#include "scenarios/QuantityParser.hpp"
 
 #include <array>
 #include <charconv>
@@ -16,8 +16,9 @@ struct Unit {
   double to_si;
 };
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kRev = 2 * std::numbers::pi;
+// Angles are held in degrees (see engine/Quantity.hpp).
+constexpr double kRad = 180.0 / std::numbers::pi;
+constexpr double kRev = 360.0;
 
 constexpr std::array kUnits = {
     Unit{"m", Dimension::length, 1.0},
@@ -37,14 +38,14 @@ constexpr std::array kUnits = {
     Unit{"mm/s^2", Dimension::acceleration, 1e-3},
     Unit{"m/s^3", Dimension::jerk, 1.0},
     Unit{"mm/s^3", Dimension::jerk, 1e-3},
-    Unit{"deg", Dimension::angle, kDeg},
-    Unit{"rad", Dimension::angle, 1.0},
-    Unit{"deg/s", Dimension::angular_speed, kDeg},
-    Unit{"rad/s", Dimension::angular_speed, 1.0},
+    Unit{"deg", Dimension::angle, 1.0},
+    Unit{"rad", Dimension::angle, kRad},
+    Unit{"deg/s", Dimension::angular_speed, 1.0},
+    Unit{"rad/s", Dimension::angular_speed, kRad},
     Unit{"r/min", Dimension::angular_speed, kRev / 60},
     Unit{"rpm", Dimension::angular_speed, kRev / 60},
-    Unit{"deg/s^2", Dimension::angular_acceleration, kDeg},
-    Unit{"rad/s^2", Dimension::angular_acceleration, 1.0},
+    Unit{"deg/s^2", Dimension::angular_acceleration, 1.0},
+    Unit{"rad/s^2", Dimension::angular_acceleration, kRad},
     Unit{"/s", Dimension::frequency, 1.0},
     Unit{"/min", Dimension::frequency, 1.0 / 60},
     Unit{"/h", Dimension::frequency, 1.0 / 3600},
@@ -130,12 +131,12 @@ std::string_view dimension_example(Dimension d) {
   return "";
 }
 
-std::optional<Dimension> Quantity::dimension_of_unit(std::string_view unit) {
+std::optional<Dimension> QuantityParser::dimension_of_unit(std::string_view unit) {
   if (const Unit* u = find_unit(unit)) return u->dimension;
   return std::nullopt;
 }
 
-std::string Quantity::units_for(Dimension d) {
+std::string QuantityParser::units_for(Dimension d) {
   std::string out;
   for (const Unit& u : kUnits) {
     if (u.dimension != d) continue;
@@ -145,8 +146,8 @@ std::string Quantity::units_for(Dimension d) {
   return out;
 }
 
-std::optional<double> Quantity::parse(std::string_view text, Dimension expected,
-                                      std::string& error) {
+std::optional<double> QuantityParser::parse(std::string_view text, Dimension expected,
+                                            std::string& error) {
   const std::string_view s = trim(text);
   double value = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);

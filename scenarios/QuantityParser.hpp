@@ -9,8 +9,8 @@
 namespace cropline::scenarios {
 
 // A number with a unit, as written in a scenario ("100 mm", "3.4 m/s", "40 deg/s", "15 /min"),
-// converted once to SI.
-class Quantity {
+// converted once to its canonical unit (SI; degrees for angles, see engine/Quantity.hpp).
+class QuantityParser {
  public:
   // Parses `text` as a quantity of dimension `expected`. On failure returns nullopt and sets
   // `error` to a sentence saying what was expected and what was found.

@@ -3,41 +3,42 @@
 
 #include <gtest/gtest.h>
 
-#include "scenarios/Quantity.hpp"
+#include "scenarios/QuantityParser.hpp"
 
 namespace cropline::scenarios {
 namespace {
 
 double si(const char* text, Dimension d) {
   std::string error;
-  const auto v = Quantity::parse(text, d, error);
+  const auto v = QuantityParser::parse(text, d, error);
   EXPECT_TRUE(v.has_value()) << text << ": " << error;
   return v.value_or(-1);
 }
 
 std::string problem(const char* text, Dimension d) {
   std::string error;
-  EXPECT_FALSE(Quantity::parse(text, d, error).has_value()) << text;
+  EXPECT_FALSE(QuantityParser::parse(text, d, error).has_value()) << text;
   return error;
 }
 
-TEST(Quantity, ConvertsToSI) {
+TEST(QuantityParser, ConvertsToSI) {
   EXPECT_DOUBLE_EQ(si("100 mm", Dimension::length), 0.1);
   EXPECT_DOUBLE_EQ(si("0.4 m", Dimension::length), 0.4);
   EXPECT_DOUBLE_EQ(si("3.4 m/s", Dimension::speed), 3.4);
   EXPECT_DOUBLE_EQ(si("2 m/s^2", Dimension::acceleration), 2.0);
-  EXPECT_DOUBLE_EQ(si("40 deg/s", Dimension::angular_speed), 40 * std::numbers::pi / 180);
+  EXPECT_EQ(si("40 deg/s", Dimension::angular_speed), 40);  // degrees, exactly
+  EXPECT_DOUBLE_EQ(si("1 rad/s", Dimension::angular_speed), 180 / std::numbers::pi);
   EXPECT_DOUBLE_EQ(si("2.5 s", Dimension::time), 2.5);
   EXPECT_DOUBLE_EQ(si("8 h", Dimension::time), 28800);
   EXPECT_DOUBLE_EQ(si("15 /min", Dimension::frequency), 0.25);
-  EXPECT_DOUBLE_EQ(si("60 r/min", Dimension::angular_speed), 2 * std::numbers::pi);
+  EXPECT_DOUBLE_EQ(si("60 r/min", Dimension::angular_speed), 360);
   EXPECT_DOUBLE_EQ(si("1.2 N", Dimension::force), 1.2);
   EXPECT_DOUBLE_EQ(si("95 %", Dimension::ratio), 0.95);
   EXPECT_DOUBLE_EQ(si("0.95", Dimension::ratio), 0.95);
   EXPECT_DOUBLE_EQ(si("  7e-3 m ", Dimension::length), 0.007);
 }
 
-TEST(Quantity, SaysWhatWasExpectedAndFound) {
+TEST(QuantityParser, SaysWhatWasExpectedAndFound) {
   EXPECT_EQ(problem("8", Dimension::time),
             "expected a time with a unit, such as \"2.5 s\", found the bare number \"8\"");
   EXPECT_EQ(problem("3.4 m", Dimension::speed),

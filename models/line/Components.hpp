@@ -1,0 +1,12 @@
+#pragma once
+
+// Every component kind's header, for code that builds lines of any kind (tests, benchmarks,
+// tools); ComponentKinds.cpp registers the same list.
+#include "models/cells/BroccoliPicker.hpp"
+#include "models/cells/KaleHarvester.hpp"
+#include "models/cells/SeedlingTransplanter.hpp"
+#include "models/equipment/Buffer.hpp"
+#include "models/equipment/Conveyor.hpp"
+#include "models/equipment/Sink.hpp"
+#include "models/equipment/Source.hpp"
+#include "models/equipment/Station.hpp"

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/Store.hpp"
+#include "engine/Time.hpp"
+#include "models/equipment/Item.hpp"
+
+namespace cropline::models {
+
+// A component running inside a line. The line wires components through stores: each takes
+// its items from one store and sends them to the next component's input store.
+class LineComponent {
+ public:
+  virtual ~LineComponent() = default;
+  virtual const std::string& name() const = 0;
+
+  // The store items for this component go into, when it has one of its own (a buffer, a sink,
+  // a conveyor's loading end); machines have none and read from a buffer that feeds them
+  // alone, or from a hand-over position the line makes for them.
+  virtual engine::Store<Item>* own_input() { return nullptr; }
+  // Where the component takes its items from, when something else holds them.
+  virtual void take_from(engine::Store<Item>& /*in*/) {}
+  virtual void send_to(engine::Store<Item>& /*out*/) {}
+
+  // Components start in this order, lowest first, so that a run is repeatable: crop cells,
+  // conveyors, sinks, stations, then sources. Components that start nothing return nullopt.
+  virtual std::optional<int> start_order() const { return std::nullopt; }
+  virtual void start() {}
+  // Starts a new observation window (the end of the warm-up).
+  virtual void reset(engine::Time /*now*/) {}
+  // Shares of time in each MachineState over the window, for components with a state timer.
+  virtual std::optional<std::vector<double>> state_shares(engine::Time /*now*/) const {
+    return std::nullopt;
+  }
+  // For sinks: called on every item received (a run by item count stops there).
+  virtual void on_item(std::function<void()> /*fn*/) {}
+};
+
+}  // namespace cropline::models

@@ -1,0 +1,24 @@
+#pragma once
+
+#include <optional>
+
+#include "engine/Simulation.hpp"
+#include "models/calibration/ReplicationParameters.hpp"
+#include "models/equipment/FlowStats.hpp"
+#include "models/equipment/ShiftCalendar.hpp"
+#include "models/line/RunOptions.hpp"
+
+namespace cropline::models {
+
+// What a component is built with inside a line: the simulation, the line's flow statistics,
+// how the run is made (deterministic, with parameter uncertainty), the replication's drawn
+// calibrations, and the working hours of stations that have none of their own.
+struct LineContext {
+  engine::Simulation& sim;
+  FlowStats& flow;
+  const RunOptions& options;
+  ReplicationParameters& parameters;
+  const std::optional<ShiftCalendar>& shifts;
+};
+
+}  // namespace cropline::models
