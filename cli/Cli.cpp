@@ -6,7 +6,6 @@
 
 #include "cli/Commands.hpp"
 #include "scenarios/ScenarioError.hpp"
-#include "scheduling/SchedulingError.hpp"
 
 namespace cropline::cli {
 namespace {
@@ -40,12 +39,10 @@ int run(int argc, char** argv, const ClusterFactory& cluster) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kBadInput;
   } catch (const scenarios::ScenarioError& e) {
+    // Its diagnostics name the file, line and column themselves.
     fmt::print(stderr, "{}\n", e.what());
     return kBadInput;
-  } catch (const scheduling::SchedulingError& e) {
-    fmt::print(stderr, "cropline: {}\n", e.what());
-    return kBadInput;
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     fmt::print(stderr, "cropline: {}\n", e.what());
     return kBadInput;
   } catch (const std::exception& e) {

@@ -15,6 +15,7 @@
 
 #include "cli/Commands.hpp"
 #include "cli/Progress.hpp"
+#include "engine/InputError.hpp"
 #include "reports/ResultStore.hpp"
 
 namespace cropline::cli {
@@ -29,7 +30,7 @@ experiments::BatchRunner::Shard parse_shard(const std::string& text) {
     }
   } catch (const std::exception&) {
   }
-  throw std::invalid_argument(fmt::format("--shard takes K/N with 1 <= K <= N, got '{}'", text));
+  throw InputError(fmt::format("--shard takes K/N with 1 <= K <= N, got '{}'", text));
 }
 
 // `cropline batch --mpi` in the executable without Open MPI: the same process becomes
@@ -46,7 +47,7 @@ experiments::BatchRunner::Shard parse_shard(const std::string& text) {
       execv(path.c_str(), argv);
     }
   }
-  throw std::invalid_argument(
+  throw InputError(
       "--mpi needs cropline-mpi beside cropline: this build has no MPI (CROPLINE_MPI)");
 }
 

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/Commands.hpp"
+#include "engine/InputError.hpp"
 #include "engine/Trace.hpp"
 #include "models/analysis/MarkovLine.hpp"
 #include "models/calibration/CalibrationReport.hpp"
@@ -41,7 +42,7 @@ scenarios::Scenario load(const RunOptions& o) {
     const auto h =
         scenarios::QuantityParser::parse(*o.horizon, scenarios::Dimension::time, problem);
     if (!h || *h <= 0) {
-      throw std::invalid_argument(
+      throw InputError(
           fmt::format("--horizon: {}", problem.empty() ? "must be positive" : problem));
     }
     s.run.horizon = engine::Time::seconds(*h);

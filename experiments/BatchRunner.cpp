@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "engine/ConfidenceInterval.hpp"
+#include "engine/InputError.hpp"
 #include "engine/RandomStream.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "scenarios/ReplicationPool.hpp"
@@ -15,7 +16,7 @@ using scenarios::ScenarioRunner;
 BatchRunner::BatchRunner(const Sweep& sweep, RunSink& sink, Options options)
     : sweep_(sweep), sink_(sink), options_(std::move(options)) {
   if (options_.shard.count == 0 || options_.shard.index >= options_.shard.count) {
-    throw std::invalid_argument("a shard is K/N with 1 <= K <= N");
+    throw InputError("a shard is K/N with 1 <= K <= N");
   }
 }
 

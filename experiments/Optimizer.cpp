@@ -8,9 +8,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/InputError.hpp"
 #include "scenarios/ReplicationPool.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
+#include "scenarios/Suggestion.hpp"
 
 namespace cropline::experiments {
 namespace {
@@ -42,18 +44,27 @@ Optimizer::Constraint Optimizer::parse_constraint(const std::string& text) {
       std::size_t used = 0;
       const std::string number = text.substr(at + 2);
       const double bound = std::stod(number, &used);
-      if (used == number.size()) return {text.substr(0, at), at_least, bound};
-    } catch (const std::exception&) {
+      if (used == number.size()) {
+        const std::string kpi = text.substr(0, at);
+        if (!models::KpiVocabulary::find(kpi)) {
+          const auto guess = scenarios::Suggestion::closest(kpi, models::KpiVocabulary::names());
+          throw InputError(fmt::format("--constraint: unknown KPI '{}'{}", kpi,
+                                       guess ? fmt::format("; did you mean '{}'?", *guess) : ""));
+        }
+        return {kpi, at_least, bound};
+      }
+    } catch (const std::invalid_argument&) {  // from std::stod: not a number
+    } catch (const std::out_of_range&) {
     }
   }
-  throw std::invalid_argument(fmt::format(
+  throw InputError(fmt::format(
       "--constraint takes KPI>=NUMBER or KPI<=NUMBER, such as success_rate>=0.95; got '{}'", text));
 }
 
 Optimizer::Variable Optimizer::parse_variable(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size()) {
-    throw std::invalid_argument(fmt::format(
+    throw InputError(fmt::format(
         "--vary takes PATH=VALUES, such as component.harvester.grippers=1,2,4,8; got '{}'", text));
   }
   return {text.substr(0, eq), text.substr(eq + 1)};
@@ -61,10 +72,10 @@ Optimizer::Variable Optimizer::parse_variable(const std::string& text) {
 
 Optimizer::Result Optimizer::run(const Spec& spec) {
   if (spec.variables.empty()) {
-    throw std::invalid_argument("optimize needs at least one decision variable (--vary)");
+    throw InputError("optimize needs at least one decision variable (--vary)");
   }
   if (spec.screening_replications < 2 || spec.final_replications < spec.screening_replications) {
-    throw std::invalid_argument(
+    throw InputError(
         "optimize needs at least 2 screening replications and no fewer confirming ones");
   }
   // The candidates are a sweep of the scenario over the variables, written out and loaded as
@@ -118,8 +129,8 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
         c.kpis[name] = engine::ConfidenceInterval::student_t(v);
       auto require = [&](const std::string& k) {
         if (!c.kpis.contains(k)) {
-          throw std::invalid_argument(fmt::format("the scenario reports no KPI '{}'; it has {}", k,
-                                                  fmt::join(std::views::keys(c.kpis), ", ")));
+          throw InputError(fmt::format("the scenario reports no KPI '{}'; it has {}", k,
+                                       fmt::join(std::views::keys(c.kpis), ", ")));
         }
       };
       require(spec.objective);

@@ -10,6 +10,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "engine/ConfidenceInterval.hpp"
+#include "models/line/KpiVocabulary.hpp"
 
 namespace cropline::experiments {
 
@@ -36,7 +37,7 @@ class Optimizer {
     std::string scenario_path;
     std::vector<Variable> variables;
     std::vector<Constraint> constraints;
-    std::string objective = "good_per_h";
+    std::string objective = std::string(models::kpi::good_per_h);
     std::uint64_t screening_replications = 5;
     std::uint64_t final_replications = 20;
     std::size_t keep = 3;

@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "engine/RandomStream.hpp"
+#include "models/line/KpiVocabulary.hpp"
 #include "scenarios/QuantityParser.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
@@ -131,6 +132,12 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
       TableReader sr(*st, "'stop' of [sweep]", out, path);
       StoppingRule rule;
       rule.kpi = sr.string("kpi", Need::required).value_or("");
+      if (sr.node("kpi") && !rule.kpi.empty() && !models::KpiVocabulary::find(rule.kpi)) {
+        const auto guess = Suggestion::closest(rule.kpi, models::KpiVocabulary::names());
+        sr.error_at(*sr.node("kpi"),
+                    fmt::format("unknown KPI '{}' in 'stop' of [sweep]{}", rule.kpi,
+                                guess ? fmt::format("; did you mean '{}'?", *guess) : ""));
+      }
       rule.half_width = sr.number("half_width", Need::required).value_or(0);
       rule.max_replications =
           std::uint64_t(sr.integer("max_replications", Need::required, 2).value_or(2));

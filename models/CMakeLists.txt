@@ -39,6 +39,7 @@ add_library(cropline_models
   equipment/Station.cpp
   equipment/ToolSpeedArm.cpp
   line/ComponentKinds.cpp
+  line/KpiVocabulary.cpp
   line/Line.cpp
   line/LineGraph.cpp
 )

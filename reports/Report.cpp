@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/InputError.hpp"
 #include "engine/Trace.hpp"
 #include "models/calibration/CalibrationReport.hpp"
 #include "reports/Markup.hpp"
@@ -531,7 +532,7 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
   if (!batch_id) {
     SQLite::Statement q(db, "SELECT MAX(id) FROM batches");
     if (!q.executeStep() || q.getColumn(0).isNull()) {
-      throw std::invalid_argument(fmt::format("{} holds no batch", db_path));
+      throw InputError(fmt::format("{} holds no batch", db_path));
     }
     batch_id = q.getColumn(0).getInt64();
   }
@@ -539,8 +540,7 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
                        "SELECT name, sweep_text, seed, replications, started, finished, "
                        "software_version FROM batches WHERE id = ?");
   bq.bind(1, *batch_id);
-  if (!bq.executeStep())
-    throw std::invalid_argument(fmt::format("{} has no batch {}", db_path, *batch_id));
+  if (!bq.executeStep()) throw InputError(fmt::format("{} has no batch {}", db_path, *batch_id));
   const std::string batch_name = bq.getColumn(0).getString();
   const std::string sweep_text = bq.getColumn(1).getString();
   const std::int64_t seed = bq.getColumn(2).getInt64();

@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "models/line/ComponentKind.hpp"
+#include "models/line/KpiVocabulary.hpp"
 #include "models/line/LineError.hpp"
 #include "models/line/LineGraph.hpp"
 #include "scenarios/QuantityParser.hpp"
@@ -25,11 +26,6 @@ namespace {
 using engine::Time;
 using models::LineSpec;
 using Need = TableReader::Need;
-
-const std::vector<std::string> kKpis = {"throughput_per_h", "wip",          "time_in_system_s",
-                                        "completed",        "scrapped",     "attempts_per_h",
-                                        "good_per_h",       "success_rate", "cycle_time_s",
-                                        "failures",         "quality"};
 
 class Loader {
  public:
@@ -188,8 +184,9 @@ class Loader {
     if (const toml::array* k = r.array("kpis", Need::optional)) {
       for (const toml::node& n : *k) {
         const std::string v = n.is_string() ? n.as_string()->get() : "";
-        if (std::find(kKpis.begin(), kKpis.end(), v) == kKpis.end()) {
-          const auto guess = Suggestion::closest(v, kKpis);
+        const std::vector<std::string> known = models::KpiVocabulary::names();
+        if (std::find(known.begin(), known.end(), v) == known.end()) {
+          const auto guess = Suggestion::closest(v, known);
           r.error_at(n, fmt::format("unknown KPI '{}' in [output]{}", v,
                                     guess ? fmt::format("; did you mean '{}'?", *guess) : ""));
         } else {

@@ -6,6 +6,7 @@
 
 #include "engine/Simulation.hpp"
 #include "models/equipment/MachineState.hpp"
+#include "models/line/KpiVocabulary.hpp"
 #include "models/line/Line.hpp"
 #include "scenarios/ReplicationPool.hpp"
 
@@ -21,33 +22,7 @@ models::LineResult ScenarioRunner::run_replication(const Scenario& s, std::uint6
 
 std::vector<std::pair<std::string, double>> ScenarioRunner::kpi_values(
     const Scenario& s, const models::LineResult& r) {
-  std::vector<std::pair<std::string, double>> out;
-  auto wanted = [&](const std::string& name) {
-    const std::string group = name.substr(0, name.find('.'));
-    return s.kpis.empty() || std::find(s.kpis.begin(), s.kpis.end(), group) != s.kpis.end();
-  };
-  auto add = [&](const std::string& name, double v) {
-    if (wanted(name)) out.emplace_back(name, v);
-  };
-  const double hours = r.window_s / 3600.0;
-  auto per_h = [&](double n) { return hours > 0 ? n / hours : 0.0; };
-  add("throughput_per_h", r.throughput_per_h);
-  add("wip", r.wip);
-  add("time_in_system_s", r.time_in_system_s);
-  add("completed", double(r.completed));
-  add("scrapped", double(r.scrapped));
-  if (r.attempts + r.failures.size() > 0) {
-    const double attempts = double(r.attempts);
-    add("attempts_per_h", per_h(attempts));
-    add("good_per_h", per_h(double(r.good)));
-    add("success_rate", attempts > 0 ? double(r.good) / attempts : 0.0);
-    add("cycle_time_s", attempts > 0 ? r.window_s / attempts : 0.0);
-    for (const auto& [kind, count] : r.failures) {
-      add("failures." + kind, attempts > 0 ? double(count) / attempts : 0.0);
-    }
-    for (const auto& [name, mean] : r.quality) add("quality." + name, mean);
-  }
-  return out;
+  return models::KpiVocabulary::values(r, s.kpis);
 }
 
 RunSummary ScenarioRunner::summarize(const Scenario& s,

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/InputError.hpp"
+
 namespace cropline::experiments {
 namespace {
 
@@ -24,12 +26,18 @@ TEST(Optimizer, ParsesVariablesAndConstraints) {
   try {
     (void)Optimizer::parse_constraint("success_rate>0.95");
     FAIL();
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
                  "--constraint takes KPI>=NUMBER or KPI<=NUMBER, such as success_rate>=0.95; got "
                  "'success_rate>0.95'");
   }
-  EXPECT_THROW((void)Optimizer::parse_variable("grippers"), std::invalid_argument);
+  EXPECT_THROW((void)Optimizer::parse_variable("grippers"), InputError);
+  try {
+    (void)Optimizer::parse_constraint("sucess_rate>=0.9");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--constraint: unknown KPI 'sucess_rate'; did you mean 'success_rate'?");
+  }
 }
 
 TEST(Optimizer, AnyNumberOfThreadsGivesTheSameResult) {

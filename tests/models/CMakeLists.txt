@@ -10,6 +10,7 @@ add_cropline_test(models_tests
     equipment/GripperHeadTest.cpp
     equipment/MotionProfileTest.cpp
     equipment/ShiftCalendarTest.cpp
+    line/KpiVocabularyTest.cpp
     line/LineGraphTest.cpp
     line/LineTest.cpp
   LIBRARIES cropline::models)

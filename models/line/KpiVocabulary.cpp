@@ -1,0 +1,127 @@
+#include "models/line/KpiVocabulary.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include <fmt/format.h>
+
+namespace cropline::models {
+namespace {
+
+using Scope = KpiDefinition::Scope;
+using Kind = KpiDefinition::Kind;
+
+constexpr std::array<KpiDefinition, 11> kKpis = {{
+    {kpi::throughput_per_h, "items/h",
+     "items that reached a sink, per hour of the observation window (after the warm-up)",
+     Scope::every_line, Kind::level},
+    {kpi::wip, "items", "time-average number of items in the line (work in process)",
+     Scope::every_line, Kind::level},
+    {kpi::time_in_system_s, "s", "mean time from entering the line to reaching a sink",
+     Scope::every_line, Kind::level},
+    {kpi::completed, "items", "items that reached a sink in the observation window",
+     Scope::every_line, Kind::level},
+    {kpi::scrapped, "items", "items scrapped by a station after a breakdown", Scope::every_line,
+     Kind::level},
+    {kpi::attempts_per_h, "attempts/h",
+     "grasps, picks or transplants attempted by the crop cells, per hour", Scope::crop_cells,
+     Kind::level},
+    {kpi::good_per_h, "items/h",
+     "attempts that succeeded, per hour; differs from throughput_per_h by the items still on "
+     "the way to the sink when the window closes",
+     Scope::crop_cells, Kind::level},
+    {kpi::success_rate, "share", "good items over attempts", Scope::crop_cells, Kind::share},
+    {kpi::cycle_time_s, "s", "observation window over attempts: the time per attempt",
+     Scope::crop_cells, Kind::level},
+    {kpi::failures, "share of attempts",
+     "attempts that failed in each way (failures.<kind>: not_grasped, stalk_stuck, only_leaves "
+     "for kale; not_picked, refused_too_wide for broccoli; pickup_failure, soil_lump_breakage, "
+     "seedling_damage, discharge_failure for seedlings)",
+     Scope::crop_cells, Kind::share, true},
+    {kpi::quality, "share or %",
+     "mean quality outcome of the good items (quality.<outcome>: height_over_12cm and lossless "
+     "for broccoli, shares; integrity_pct for seedlings, root-lump integrity in %)",
+     Scope::crop_cells, Kind::level, true},
+}};
+
+}  // namespace
+
+std::span<const KpiDefinition> KpiVocabulary::all() {
+  return kKpis;
+}
+
+const KpiDefinition* KpiVocabulary::find(std::string_view name) {
+  for (const KpiDefinition& k : kKpis) {
+    if (k.name == name) return &k;
+    if (k.family && member(name, k.name)) return &k;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> KpiVocabulary::names() {
+  std::vector<std::string> out;
+  for (const KpiDefinition& k : kKpis) out.emplace_back(k.name);
+  return out;
+}
+
+std::optional<std::string_view> KpiVocabulary::member(std::string_view name,
+                                                      std::string_view family) {
+  if (name.size() > family.size() + 1 && name.substr(0, family.size()) == family &&
+      name[family.size()] == '.') {
+    return name.substr(family.size() + 1);
+  }
+  return std::nullopt;
+}
+
+std::vector<std::pair<std::string, double>> KpiVocabulary::values(
+    const LineResult& r, const std::vector<std::string>& wanted) {
+  std::vector<std::pair<std::string, double>> out;
+  const bool crop = r.attempts + r.failures.size() > 0;
+  const double hours = r.window_s / 3600.0;
+  const double attempts = double(r.attempts);
+  auto per_h = [&](double n) { return hours > 0 ? n / hours : 0.0; };
+  auto per_attempt = [&](double n) { return attempts > 0 ? n / attempts : 0.0; };
+  for (const KpiDefinition& k : kKpis) {
+    if (k.scope == Scope::crop_cells && !crop) continue;
+    if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), k.name) == wanted.end()) {
+      continue;
+    }
+    auto add = [&](std::string name, double v) { out.emplace_back(std::move(name), v); };
+    if (k.name == kpi::throughput_per_h) add(std::string(k.name), r.throughput_per_h);
+    if (k.name == kpi::wip) add(std::string(k.name), r.wip);
+    if (k.name == kpi::time_in_system_s) add(std::string(k.name), r.time_in_system_s);
+    if (k.name == kpi::completed) add(std::string(k.name), double(r.completed));
+    if (k.name == kpi::scrapped) add(std::string(k.name), double(r.scrapped));
+    if (k.name == kpi::attempts_per_h) add(std::string(k.name), per_h(attempts));
+    if (k.name == kpi::good_per_h) add(std::string(k.name), per_h(double(r.good)));
+    if (k.name == kpi::success_rate) add(std::string(k.name), per_attempt(double(r.good)));
+    if (k.name == kpi::cycle_time_s) add(std::string(k.name), per_attempt(r.window_s));
+    if (k.name == kpi::failures) {
+      for (const auto& [kind, count] : r.failures) {
+        add(fmt::format("{}.{}", k.name, kind), per_attempt(double(count)));
+      }
+    }
+    if (k.name == kpi::quality) {
+      for (const auto& [name, mean] : r.quality) add(fmt::format("{}.{}", k.name, name), mean);
+    }
+  }
+  return out;
+}
+
+std::string KpiVocabulary::markdown() {
+  std::string out =
+      "# KPIs\n\n"
+      "Every KPI of a run is computed over its observation window (after the warm-up); over\n"
+      "replications each is reported as the mean with its 95 % Student t interval. This page\n"
+      "is generated from the KPI vocabulary (`models/line/KpiVocabulary.cpp`); a test keeps it\n"
+      "equal to that declaration.\n\n"
+      "| KPI | unit | reported by | meaning |\n|---|---|---|---|\n";
+  for (const KpiDefinition& k : kKpis) {
+    out += fmt::format("| `{}{}` | {} | {} | {} |\n", k.name, k.family ? ".<name>" : "", k.unit,
+                       k.scope == Scope::every_line ? "every line" : "lines with crop cells",
+                       k.description);
+  }
+  return out;
+}
+
+}  // namespace cropline::models
