@@ -5,11 +5,11 @@
 #include <chrono>
 #include <filesystem>
 
+#include "experiments/BatchRunner.hpp"
+#include "experiments/Sweep.hpp"
 #include <benchmark/benchmark.h>
 
 #include "reports/ResultStore.hpp"
-#include "experiments/BatchRunner.hpp"
-#include "experiments/Sweep.hpp"
 
 namespace {
 
@@ -38,7 +38,7 @@ base = "seedling_transplanter.toml"
 path = "run.horizon"
 values = ["8 h"]
 )",
-                                    "bench.toml", CROPLINE_SCENARIOS_DIR);
+                                      "bench.toml", CROPLINE_SCENARIOS_DIR);
   return s;
 }
 
@@ -53,11 +53,16 @@ std::string fresh_store(const char* name) {
 class NullSink final : public experiments::RunSink {
  public:
   bool has_run(const experiments::SweepPoint&, std::uint64_t) override { return false; }
-  void record(const experiments::RunOutcome& o) override { benchmark::DoNotOptimize(o.kpis.size()); }
+  void record(const experiments::RunOutcome& o) override {
+    benchmark::DoNotOptimize(o.kpis.size());
+  }
   std::vector<double> values(const experiments::SweepPoint&, const std::string&) override {
     return {};
   }
   void point_done(const experiments::SweepPoint&) override {}
+  bool has_artifacts(const experiments::SweepPoint&) override { return true; }
+  void record_artifacts(const experiments::SweepPoint&,
+                        const std::map<std::string, std::string>&) override {}
 };
 
 void BM_BatchNoStore(benchmark::State& state) {

@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "experiments/PointArtifacts.hpp"
+
 #include "engine/ConfidenceInterval.hpp"
 #include "engine/InputError.hpp"
 #include "engine/RandomStream.hpp"
@@ -72,6 +74,9 @@ void BatchRunner::run_on_threads(const std::vector<Task>& tasks,
 
 BatchRunner::Stats BatchRunner::run() {
   Stats stats;
+  for (const SweepPoint& p : sweep_.points) {
+    if (!sink_.has_artifacts(p)) sink_.record_artifacts(p, PointArtifacts::compute(p));
+  }
   std::vector<std::uint64_t> reps(sweep_.points.size(), sweep_.replications);
   std::vector<bool> open(sweep_.points.size(), true);
   for (bool first = true;; first = false) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -34,6 +35,12 @@ class RunSink {
   virtual std::vector<double> values(const SweepPoint& point, const std::string& kpi) = 0;
   // Called once a point has all its runs (for summaries).
   virtual void point_done(const SweepPoint& point) = 0;
+  // What a report shows of a point besides its runs (its schedule, a traced cycle, its
+  // components), computed once, when the batch runs, so that a report of the store never
+  // recomputes it with another version: by kind, as JSON text.
+  virtual bool has_artifacts(const SweepPoint& point) = 0;
+  virtual void record_artifacts(const SweepPoint& point,
+                                const std::map<std::string, std::string>& artifacts) = 0;
 };
 
 }  // namespace cropline::experiments

@@ -27,6 +27,13 @@ foreach(pkg vega vega-lite vega-embed)
   endif()
   string(APPEND CROPLINE_REPORT_VERSIONS "${pkg} ${pkg_version}")
 endforeach()
+# The page itself: its template, style sheet and script, kept as files of their own.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/report.html CROPLINE_REPORT_HTML)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/report.css CROPLINE_REPORT_CSS)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/report.js CROPLINE_REPORT_JS)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/web/report.html ${CMAKE_CURRENT_SOURCE_DIR}/web/report.css
+             ${CMAKE_CURRENT_SOURCE_DIR}/web/report.js)
 configure_file(ReportAssets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/ReportAssets.cpp @ONLY)
 
 add_library(cropline_reports

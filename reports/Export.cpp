@@ -1,8 +1,8 @@
 #include "reports/Export.hpp"
 
-#include <SQLiteCpp/Database.h>
-#include <SQLiteCpp/Statement.h>
 #include <nlohmann/json.hpp>
+
+#include "reports/ResultStore.hpp"
 
 namespace cropline::reports {
 namespace {
@@ -20,62 +20,39 @@ std::string csv_field(const std::string& s) {
 }  // namespace
 
 std::string Export::write(const std::string& db_path, Table table, Format format) {
-  SQLite::Database db(db_path, SQLite::OPEN_READONLY);
-  const char* sql =
-      table == Table::points
-          ? "SELECT s.study, s.hash, s.swept_values, p.name, p.n, p.mean, p.stddev, p.half_width, "
-            "p.ci_low, p.ci_high FROM point_kpis p JOIN scenarios s ON s.id = p.scenario_id "
-            "ORDER BY s.study, s.id, p.name"
-          : "SELECT study, hash, swept_values, replication, seed, name, value FROM run_kpis "
-            "ORDER BY study, hash, replication, name";
-  SQLite::Statement q(db, sql);
-  const int n = q.getColumnCount();
+  ResultStore store(db_path, ResultStore::Access::read);
+  const ResultStore::Rows rows = table == Table::points ? store.point_rows() : store.run_rows();
+  const std::size_t n = rows.columns.size();
   if (format == Format::csv) {
     std::string out;
-    for (int c = 0; c < n; ++c) {
+    for (std::size_t c = 0; c < n; ++c) {
       if (c) out += ',';
-      out += q.getColumnName(c);
+      out += rows.columns[c];
     }
     out += '\n';
-    while (q.executeStep()) {
-      for (int c = 0; c < n; ++c) {
-        const SQLite::Column col = q.getColumn(c);
-        std::string v;
-        if (col.isNull()) {
-          v = "";
-        } else if (col.isFloat()) {
-          v = nlohmann::json(col.getDouble()).dump();  // shortest text that reads back exactly
-        } else {
-          v = col.getString();
-        }
+    for (const auto& row : rows.values) {
+      for (std::size_t c = 0; c < n; ++c) {
+        const nlohmann::json& v = row[c];
+        // Reals as the shortest text that reads back exactly.
+        const std::string text = v.is_null() ? "" : v.is_string() ? v.get<std::string>() : v.dump();
         if (c) out += ',';
-        out += csv_field(v);
+        out += csv_field(text);
       }
       out += '\n';
     }
     return out;
   }
-  nlohmann::json rows = nlohmann::json::array();
-  while (q.executeStep()) {
-    nlohmann::json row;
-    for (int c = 0; c < n; ++c) {
-      const SQLite::Column col = q.getColumn(c);
-      const std::string name = q.getColumnName(c);
-      if (col.isNull()) {
-        row[name] = nullptr;
-      } else if (col.isFloat()) {
-        row[name] = col.getDouble();
-      } else if (col.isInteger()) {
-        row[name] = col.getInt64();
-      } else if (name == "swept_values") {
-        row[name] = nlohmann::json::parse(col.getString());
-      } else {
-        row[name] = col.getString();
-      }
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& row : rows.values) {
+    nlohmann::json j;
+    for (std::size_t c = 0; c < n; ++c) {
+      j[rows.columns[c]] = rows.columns[c] == "swept_values"
+                               ? nlohmann::json::parse(row[c].get<std::string>())
+                               : row[c];
     }
-    rows.push_back(std::move(row));
+    out.push_back(std::move(j));
   }
-  return rows.dump(2) + "\n";
+  return out.dump(2) + "\n";
 }
 
 }  // namespace cropline::reports

@@ -13,6 +13,10 @@ class ReportAssets {
   static std::string_view vega_lite();
   static std::string_view vega_embed();
   static std::string_view versions();  // "vega 6.2.0, vega-lite 6.4.1, vega-embed 7.1.0"
+  // The page (reports/web/report.html, with {{placeholders}}), its style sheet and script.
+  static std::string_view page();
+  static std::string_view style();
+  static std::string_view script();
 };
 
 }  // namespace cropline::reports

@@ -13,6 +13,8 @@
 #include <unistd.h>
 
 #include "engine/ConfidenceInterval.hpp"
+#include "engine/InputError.hpp"
+#include "models/calibration/CalibrationReport.hpp"
 
 namespace cropline::reports {
 namespace {
@@ -54,6 +56,13 @@ CREATE VIEW run_kpis AS
   FROM kpis k JOIN runs r ON r.id = k.run_id JOIN scenarios s ON s.id = r.scenario_id
   WHERE r.status = 'finished';
 )sql",
+    // 2: what the report shows is stored with the batch, not recomputed by the report.
+    R"sql(
+CREATE TABLE point_artifacts(
+  scenario_id INTEGER NOT NULL REFERENCES scenarios(id) ON DELETE CASCADE, kind TEXT NOT NULL,
+  content TEXT NOT NULL, software_version TEXT NOT NULL, PRIMARY KEY(scenario_id, kind));
+ALTER TABLE batches ADD COLUMN calibration TEXT;
+)sql",
 };
 
 std::string now_utc() {
@@ -68,9 +77,15 @@ std::string ResultStore::software_version() {
   return CROPLINE_VERSION;
 }
 
-ResultStore::ResultStore(const std::string& path)
-    : db_(std::make_unique<SQLite::Database>(path, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE)) {
+ResultStore::ResultStore(const std::string& path, Access access)
+    : db_(std::make_unique<SQLite::Database>(
+          path, access == Access::read ? SQLite::OPEN_READONLY
+                                       : SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE)) {
   db_->setBusyTimeout(60000);
+  if (access == Access::read) {
+    schema_ = db_->execAndGet("PRAGMA user_version").getInt();
+    return;
+  }
   db_->exec("PRAGMA journal_mode = WAL");
   db_->exec("PRAGMA foreign_keys = ON");
   db_->exec("PRAGMA synchronous = NORMAL");
@@ -82,6 +97,7 @@ ResultStore::ResultStore(const std::string& path)
                       kSchemaVersion));
     }
     for (; version < kSchemaVersion; ++version) db_->exec(kMigrations[version]);
+    schema_ = kSchemaVersion;
     db_->exec(fmt::format("PRAGMA user_version = {}", kSchemaVersion));
     SQLite::Statement meta(*db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?, ?)");
     meta.bind(1, "schema_version");
@@ -117,11 +133,11 @@ std::int64_t ResultStore::begin_batch(const experiments::Sweep& sweep) {
     SQLite::Statement s(
         *db_,
         "INSERT INTO batches(uid, name, sweep_text, sweep_hash, seed, replications, "
-        "started, software_version) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+        "started, software_version, calibration) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
     // Unique across machines and processes, so that merged shards keep their batches apart.
     const auto ns = std::chrono::system_clock::now().time_since_epoch().count();
     s.bind(1, experiments::Sweep::hash_text(fmt::format("{}/{}/{}/{}", sweep.text, ::getpid(), ns,
-                                                      reinterpret_cast<std::uintptr_t>(this))));
+                                                        reinterpret_cast<std::uintptr_t>(this))));
     s.bind(2, sweep.name);
     s.bind(3, sweep.text);
     s.bind(4, experiments::Sweep::hash_text(sweep.text));
@@ -129,6 +145,7 @@ std::int64_t ResultStore::begin_batch(const experiments::Sweep& sweep) {
     s.bind(6, static_cast<std::int64_t>(sweep.replications));
     s.bind(7, now_utc());
     s.bind(8, software_version());
+    s.bind(9, models::CalibrationReport::json().dump());
     s.exec();
     batch_ = db_->getLastInsertRowid();
     for (const auto& p : sweep.points) {
@@ -298,9 +315,12 @@ void ResultStore::merge_from(const std::string& other) {
 INSERT OR IGNORE INTO scenarios(hash, name, study, text, swept_values)
   SELECT hash, name, study, text, swept_values FROM src.scenarios;
 CREATE TEMP TABLE batch_map(src_id INTEGER PRIMARY KEY, dst_id INTEGER);
-INSERT OR IGNORE INTO batches(uid, name, sweep_text, sweep_hash, seed, replications, started, finished, software_version)
-  SELECT uid, name, sweep_text, sweep_hash, seed, replications, started, finished, software_version
+INSERT OR IGNORE INTO batches(uid, name, sweep_text, sweep_hash, seed, replications, started, finished, software_version, calibration)
+  SELECT uid, name, sweep_text, sweep_hash, seed, replications, started, finished, software_version, calibration
   FROM src.batches;
+INSERT OR IGNORE INTO point_artifacts(scenario_id, kind, content, software_version)
+  SELECT ms.id, a.kind, a.content, a.software_version FROM src.point_artifacts a
+  JOIN src.scenarios s ON s.id = a.scenario_id JOIN main.scenarios ms ON ms.hash = s.hash;
 INSERT INTO batch_map(src_id, dst_id)
   SELECT b.id, m.id FROM src.batches b JOIN main.batches m ON m.uid = b.uid;
 INSERT OR IGNORE INTO batch_scenarios(batch_id, scenario_id)
@@ -329,6 +349,160 @@ DROP TABLE batch_map;
   refresh_summaries();
   scenario_ids_.clear();
   done_.clear();
+}
+
+bool ResultStore::has_artifacts(const experiments::SweepPoint& p) {
+  SQLite::Statement q(*db_,
+                      "SELECT COUNT(*) FROM point_artifacts a JOIN scenarios s ON s.id = "
+                      "a.scenario_id WHERE s.hash = ?");
+  q.bind(1, p.hash);
+  return q.executeStep() && q.getColumn(0).getInt64() > 0;
+}
+
+void ResultStore::record_artifacts(const experiments::SweepPoint& p,
+                                   const std::map<std::string, std::string>& artifacts) {
+  write([&] {
+    const std::int64_t sid = scenario_id(p);
+    SQLite::Statement ins(*db_,
+                          "INSERT OR IGNORE INTO point_artifacts(scenario_id, kind, content, "
+                          "software_version) VALUES (?, ?, ?, ?)");
+    for (const auto& [kind, content] : artifacts) {
+      ins.bind(1, sid);
+      ins.bind(2, kind);
+      ins.bind(3, content);
+      ins.bind(4, software_version());
+      ins.exec();
+      ins.reset();
+    }
+  });
+}
+
+ResultStore::Batch ResultStore::batch(std::optional<std::int64_t> id) {
+  if (!id) {
+    SQLite::Statement q(*db_, "SELECT MAX(id) FROM batches");
+    if (!q.executeStep() || q.getColumn(0).isNull()) {
+      throw InputError(fmt::format("{} holds no batch", db_->getFilename()));
+    }
+    id = q.getColumn(0).getInt64();
+  }
+  SQLite::Statement q(*db_, fmt::format("SELECT name, sweep_text, seed, replications, started, "
+                                        "finished, software_version, {} FROM batches WHERE id = ?",
+                                        schema_ >= 2 ? "calibration" : "NULL"));
+  q.bind(1, *id);
+  if (!q.executeStep()) {
+    throw InputError(fmt::format("{} has no batch {}", db_->getFilename(), *id));
+  }
+  Batch b;
+  b.id = *id;
+  b.name = q.getColumn(0).getString();
+  b.sweep_text = q.getColumn(1).getString();
+  b.seed = q.getColumn(2).getInt64();
+  b.replications = q.getColumn(3).getInt64();
+  b.started = q.getColumn(4).getString();
+  if (!q.getColumn(5).isNull()) b.finished = q.getColumn(5).getString();
+  b.software_version = q.getColumn(6).getString();
+  if (!q.getColumn(7).isNull()) b.calibration = q.getColumn(7).getString();
+  return b;
+}
+
+std::vector<ResultStore::Point> ResultStore::points(std::int64_t batch_id) {
+  std::vector<Point> out;
+  SQLite::Statement q(
+      *db_,
+      "SELECT s.id, s.study, s.hash, s.name, s.swept_values, s.text FROM scenarios s "
+      "JOIN batch_scenarios b ON b.scenario_id = s.id WHERE b.batch_id = ? ORDER BY s.id");
+  q.bind(1, batch_id);
+  while (q.executeStep()) {
+    Point p;
+    p.id = q.getColumn(0).getInt64();
+    p.study = q.getColumn(1).getString();
+    p.hash = q.getColumn(2).getString();
+    p.name = q.getColumn(3).getString();
+    p.swept_values = q.getColumn(4).getString();
+    p.text = q.getColumn(5).getString();
+    out.push_back(std::move(p));
+  }
+  SQLite::Statement k(
+      *db_,
+      "SELECT name, n, mean, ci_low, ci_high, half_width FROM point_kpis WHERE scenario_id = ?");
+  for (Point& p : out) {
+    k.bind(1, p.id);
+    while (k.executeStep()) {
+      Summary s;
+      s.n = k.getColumn(1).getInt64();
+      s.mean = k.getColumn(2).getDouble();
+      s.low = k.getColumn(3).isNull() ? s.mean : k.getColumn(3).getDouble();
+      s.high = k.getColumn(4).isNull() ? s.mean : k.getColumn(4).getDouble();
+      s.half_width = k.getColumn(5).isNull() ? 0.0 : k.getColumn(5).getDouble();
+      p.kpis[k.getColumn(0).getString()] = s;
+    }
+    k.reset();
+  }
+  if (schema_ >= 2) {
+    SQLite::Statement a(*db_, "SELECT kind, content FROM point_artifacts WHERE scenario_id = ?");
+    for (Point& p : out) {
+      a.bind(1, p.id);
+      while (a.executeStep()) p.artifacts[a.getColumn(0).getString()] = a.getColumn(1).getString();
+      a.reset();
+    }
+  }
+  return out;
+}
+
+std::vector<ResultStore::MachineShare> ResultStore::machine_shares(std::int64_t scenario_id) {
+  SQLite::Statement q(*db_,
+                      "SELECT m.machine, m.state, AVG(m.share) FROM machine_states m JOIN runs r "
+                      "ON r.id = m.run_id WHERE r.scenario_id = ? GROUP BY m.machine, m.state");
+  q.bind(1, scenario_id);
+  std::vector<MachineShare> out;
+  while (q.executeStep()) {
+    out.push_back(
+        {q.getColumn(0).getString(), q.getColumn(1).getString(), q.getColumn(2).getDouble()});
+  }
+  return out;
+}
+
+namespace {
+
+ResultStore::Rows rows_of(SQLite::Statement& q) {
+  ResultStore::Rows out;
+  const int n = q.getColumnCount();
+  for (int c = 0; c < n; ++c) out.columns.emplace_back(q.getColumnName(c));
+  while (q.executeStep()) {
+    std::vector<nlohmann::json> row;
+    for (int c = 0; c < n; ++c) {
+      const SQLite::Column col = q.getColumn(c);
+      if (col.isNull()) {
+        row.emplace_back(nullptr);
+      } else if (col.isFloat()) {
+        row.emplace_back(col.getDouble());
+      } else if (col.isInteger()) {
+        row.emplace_back(col.getInt64());
+      } else {
+        row.emplace_back(col.getString());
+      }
+    }
+    out.values.push_back(std::move(row));
+  }
+  return out;
+}
+
+}  // namespace
+
+ResultStore::Rows ResultStore::point_rows() {
+  SQLite::Statement q(
+      *db_,
+      "SELECT s.study, s.hash, s.swept_values, p.name, p.n, p.mean, p.stddev, p.half_width, "
+      "p.ci_low, p.ci_high FROM point_kpis p JOIN scenarios s ON s.id = p.scenario_id "
+      "ORDER BY s.study, s.id, p.name");
+  return rows_of(q);
+}
+
+ResultStore::Rows ResultStore::run_rows() {
+  SQLite::Statement q(*db_,
+                      "SELECT study, hash, swept_values, replication, seed, name, value FROM "
+                      "run_kpis ORDER BY study, hash, replication, name");
+  return rows_of(q);
 }
 
 }  // namespace cropline::reports

@@ -3,14 +3,15 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
-#include <SQLiteCpp/Database.h>
-
 #include "experiments/RunSink.hpp"
 #include "experiments/Sweep.hpp"
+#include <SQLiteCpp/Database.h>
+#include <nlohmann/json.hpp>
 
 namespace cropline::reports {
 
@@ -24,6 +25,8 @@ namespace cropline::reports {
 //   kpis(run_id, name, value)
 //   machine_states(run_id, machine, state, share)
 //   point_kpis(scenario_id, name, n, mean, stddev, half_width, ci_low, ci_high)  -- 95 % t
+//   point_artifacts(scenario_id, kind, content, software_version)  -- what the report shows
+//   (batches also keep the calibration they used, as JSON)
 //   meta(key, value)                                        -- schema_version, software_version
 // A run is identified by its scenario's hash and its replication (unique), and is written
 // with its KPIs and machine states in one transaction, so a killed batch keeps every finished
@@ -31,10 +34,47 @@ namespace cropline::reports {
 // from a scenario are data, never SQL.
 class ResultStore final : public experiments::RunSink {
  public:
-  static constexpr int kSchemaVersion = 1;
+  static constexpr int kSchemaVersion = 2;
+  // Read: for reports and exports, which never change a store (and read one of an older
+  // schema as it is).
+  enum class Access { write, read };
 
-  explicit ResultStore(const std::string& path);
+  explicit ResultStore(const std::string& path, Access access = Access::write);
   ~ResultStore() override;
+
+  // What the report and the exports read, as the store holds it.
+  struct Batch {
+    std::int64_t id = 0;
+    std::string name, sweep_text, started, software_version;
+    std::optional<std::string> finished;
+    std::int64_t seed = 0, replications = 0;
+    std::string calibration;  // JSON of the calibration the batch used; empty in old stores
+  };
+  struct Summary {
+    std::int64_t n = 0;
+    double mean = 0, low = 0, high = 0, half_width = 0;  // an undefined interval is the mean
+  };
+  struct Point {
+    std::int64_t id = 0;
+    std::string study, hash, name, text, swept_values;  // swept_values: JSON
+    std::map<std::string, Summary> kpis;
+    std::map<std::string, std::string> artifacts;  // by kind, JSON text
+  };
+  struct MachineShare {
+    std::string machine, state;
+    double share = 0;  // mean over the point's runs
+  };
+  // The batch (the latest without an id); InputError when there is none.
+  Batch batch(std::optional<std::int64_t> id);
+  std::vector<Point> points(std::int64_t batch_id);
+  std::vector<MachineShare> machine_shares(std::int64_t scenario_id);
+  // A table for export: column names, then rows of values (null, integer, real or text).
+  struct Rows {
+    std::vector<std::string> columns;
+    std::vector<std::vector<nlohmann::json>> values;
+  };
+  Rows point_rows();
+  Rows run_rows();
 
   std::int64_t begin_batch(const experiments::Sweep& sweep);
   void finish_batch();
@@ -43,6 +83,9 @@ class ResultStore final : public experiments::RunSink {
   void record(const experiments::RunOutcome& outcome) override;
   std::vector<double> values(const experiments::SweepPoint& point, const std::string& kpi) override;
   void point_done(const experiments::SweepPoint& point) override;
+  bool has_artifacts(const experiments::SweepPoint& point) override;
+  void record_artifacts(const experiments::SweepPoint& point,
+                        const std::map<std::string, std::string>& artifacts) override;
 
   // Copies every scenario, batch and run of another store that this one lacks, value for value.
   void merge_from(const std::string& other_path);
@@ -59,6 +102,7 @@ class ResultStore final : public experiments::RunSink {
   void write(F&& body);  // one IMMEDIATE transaction, retried while the file is busy
 
   std::unique_ptr<SQLite::Database> db_;
+  int schema_ = 0;
   std::int64_t batch_ = 0;
   std::map<std::string, std::int64_t> scenario_ids_;
   std::map<std::string, std::set<std::uint64_t>> done_;  // by hash, loaded on first use

@@ -2,13 +2,13 @@
 #include <string>
 #include <vector>
 
+#include "experiments/BatchRunner.hpp"
+#include "experiments/Sweep.hpp"
 #include <SQLiteCpp/Statement.h>
 #include <gtest/gtest.h>
 
 #include "engine/ConfidenceInterval.hpp"
 #include "reports/ResultStore.hpp"
-#include "experiments/BatchRunner.hpp"
-#include "experiments/Sweep.hpp"
 
 namespace cropline::reports {
 namespace {
@@ -28,7 +28,7 @@ const experiments::Sweep& sweep() {
 }
 
 experiments::BatchRunner::Stats batch(const std::string& db, unsigned jobs,
-                                    experiments::BatchRunner::Shard shard = {}) {
+                                      experiments::BatchRunner::Shard shard = {}) {
   ResultStore store(db);
   store.begin_batch(sweep());
   experiments::BatchRunner runner(sweep(), store, {jobs, shard, {}, {}});
@@ -119,7 +119,7 @@ TEST(ResultStore, SchemaVersionIntegrityAndSummaries) {
   SQLite::Database d(db, SQLite::OPEN_READONLY);
   EXPECT_EQ(d.execAndGet("PRAGMA integrity_check").getString(), "ok");
   EXPECT_EQ(d.execAndGet("PRAGMA journal_mode").getString(), "wal");
-  EXPECT_EQ(d.execAndGet("SELECT value FROM meta WHERE key = 'schema_version'").getString(), "1");
+  EXPECT_EQ(d.execAndGet("SELECT value FROM meta WHERE key = 'schema_version'").getString(), "2");
   // point_kpis agrees with the runs it summarises.
   SQLite::Statement q(
       d,
@@ -156,8 +156,7 @@ values = [1, 4]
 path = "run.horizon"
 values = ["5000 s"]
 )";
-  const auto sw =
-      experiments::Sweep::load_string(text, "stopping.toml", CROPLINE_SWEEPS_DIR);
+  const auto sw = experiments::Sweep::load_string(text, "stopping.toml", CROPLINE_SWEEPS_DIR);
   auto stored = [&](unsigned jobs) {
     const std::string db = fresh("stopping" + std::to_string(jobs));
     ResultStore store(db);

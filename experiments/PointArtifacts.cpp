@@ -1,0 +1,82 @@
+#include "experiments/PointArtifacts.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/InputError.hpp"
+#include "engine/Trace.hpp"
+#include "models/line/ComponentKind.hpp"
+#include "scenarios/ScenarioRunner.hpp"
+#include "scheduling/LineSchedule.hpp"
+
+namespace cropline::experiments {
+namespace {
+
+using nlohmann::json;
+
+json components(const scenarios::Scenario& s) {
+  json out = json::array();
+  for (const auto& c : s.line.components) {
+    out.push_back({{"name", c->name()},
+                   {"kind", c->kind().name},
+                   {"role", models::role_name(c->kind().role)}});
+  }
+  return out;
+}
+
+json schedule(const scenarios::Scenario& s) {
+  try {
+    return scheduling::LineSchedule::of(s.line).json(s.name);
+  } catch (const InputError& e) {
+    return {{"refused", e.what()}};
+  }
+}
+
+// The second cycle of the first activity traced: from its second start to its third. The run
+// is replication 0 of the point itself, from time zero, long enough for three cycles.
+json cycle(const scenarios::Scenario& point, double cycle_hint_s) {
+  scenarios::Scenario s = point;
+  s.run.warmup = engine::Time::zero();
+  s.run.items.reset();
+  s.run.horizon = engine::Time::seconds(std::max(120.0, 4 * cycle_hint_s));
+  engine::Trace trace;
+  (void)scenarios::ScenarioRunner::run_replication(s, 0, &trace);
+  json out = {{"rows", json::array()}};
+  if (trace.records().empty()) return out;
+  const std::string first = trace.records().front().activity;
+  const std::string who = trace.records().front().resource;
+  std::vector<double> starts;
+  for (const auto& r : trace.records()) {
+    if (r.activity == first && r.resource == who) starts.push_back(r.start.to_seconds());
+  }
+  if (starts.size() < 3) return out;
+  out["from_s"] = starts[1];
+  out["length_s"] = starts[2] - starts[1];
+  for (const auto& r : trace.records()) {
+    const double from = r.start.to_seconds(), to = r.end.to_seconds();
+    if (from + 1e-9 < starts[1] || from >= starts[2] - 1e-9) continue;
+    out["rows"].push_back({{"resource", r.resource},
+                           {"activity", r.activity},
+                           {"start", from - starts[1]},
+                           {"end", to - starts[1]},
+                           {"item", r.item}});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::map<std::string, std::string> PointArtifacts::compute(const SweepPoint& point) {
+  const json sched = schedule(point.scenario);
+  double hint = 0;
+  if (sched.contains("cells")) {
+    for (const auto& c : sched["cells"]) hint = std::max(hint, c.value("cycle_time_s", 0.0));
+  }
+  return {{"components", components(point.scenario).dump()},
+          {"schedule", sched.dump()},
+          {"cycle", cycle(point.scenario, hint).dump()}};
+}
+
+}  // namespace cropline::experiments

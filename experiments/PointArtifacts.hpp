@@ -1,0 +1,21 @@
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "experiments/Sweep.hpp"
+
+namespace cropline::experiments {
+
+// What a report shows of a point besides its runs, computed when the batch runs and stored
+// with it, so that the report of a store is a view of what the store holds:
+// - "components": every component's name, kind and role;
+// - "schedule": the line's cyclic schedule (as `cropline schedule --json`), or why it has none;
+// - "cycle": one cycle of the line's first activity in a traced run of replication 0 (the
+//   second, so that the start-up is over), its length and every activity in it.
+class PointArtifacts {
+ public:
+  static std::map<std::string, std::string> compute(const SweepPoint& point);
+};
+
+}  // namespace cropline::experiments

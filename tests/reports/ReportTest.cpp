@@ -1,0 +1,101 @@
+// The report is a view of the results store: what it shows of a point is what the batch
+// stored, whatever today's binary would compute.
+
+#include <filesystem>
+#include <string>
+
+#include "experiments/BatchRunner.hpp"
+#include "experiments/Sweep.hpp"
+#include <SQLiteCpp/Database.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "reports/Report.hpp"
+#include "reports/ResultStore.hpp"
+
+namespace cropline::reports {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string stored_batch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("cropline_report_" + name + ".db");
+  for (const char* ext : {"", "-wal", "-shm"}) fs::remove(p.string() + ext);
+  const experiments::Sweep sweep =
+      experiments::Sweep::load_string(R"(
+[sweep]
+name = "view"
+seed = 3
+replications = 2
+[[study]]
+name = "kale"
+base = "../../scenarios/kale_pipeline.toml"
+[[study.parameter]]
+path = "run.horizon"
+values = ["10 min"]
+[[study]]
+name = "line"
+base = "../../scenarios/examples/three_station_line.toml"
+[[study.parameter]]
+path = "run.horizon"
+values = ["500 s"]
+)",
+                                      "view.toml", CROPLINE_SWEEPS_DIR);
+  ResultStore store(p.string());
+  store.begin_batch(sweep);
+  experiments::BatchRunner(sweep, store, {1, {}, {}, {}}).run();
+  store.finish_batch();
+  return p.string();
+}
+
+TEST(Report, EveryPointCarriesWhatTheReportShows) {
+  const std::string db = stored_batch("artifacts");
+  ResultStore store(db, ResultStore::Access::read);
+  const auto points = store.points(store.batch({}).id);
+  ASSERT_EQ(points.size(), 2u);
+  for (const auto& p : points) {
+    EXPECT_EQ(p.artifacts.size(), 3u) << p.study;
+    EXPECT_TRUE(nlohmann::json::parse(p.artifacts.at("components")).is_array());
+  }
+  // The kale line has a schedule and a traced cycle of the arm; the station line is refused.
+  const auto kale = nlohmann::json::parse(points[0].artifacts.at("schedule"));
+  EXPECT_NEAR(kale["cells"][0]["cycle_time_s"].get<double>(), 7.424448, 1e-6);
+  const auto cycle = nlohmann::json::parse(points[0].artifacts.at("cycle"));
+  EXPECT_NEAR(cycle["length_s"].get<double>(), 7.424448, 1e-6);
+  EXPECT_EQ(cycle["rows"].size(), 7u);  // reach in .. return, and the pipeline's index
+  const auto line = nlohmann::json::parse(points[1].artifacts.at("schedule"));
+  EXPECT_TRUE(line.contains("refused"));
+  EXPECT_FALSE(store.batch({}).calibration.empty());
+}
+
+TEST(Report, ShowsWhatTheStoreHoldsNotWhatItWouldCompute) {
+  const std::string db = stored_batch("view");
+  {
+    SQLite::Database d(db, SQLite::OPEN_READWRITE);
+    d.exec(
+        "UPDATE point_artifacts SET content = json_set(content, '$.length_s', 99.5) "
+        "WHERE kind = 'cycle'");
+  }
+  const std::string html = Report::html(db);
+  EXPECT_NE(html.find("one cycle, 99.50 s"), std::string::npos);
+  EXPECT_EQ(html.find("$schema\":\"https://vega.github.io/schema/vega-lite/v5"), std::string::npos);
+}
+
+TEST(Report, AStoreOfTheFirstSchemaStillReports) {
+  const std::string db = stored_batch("old");
+  {
+    SQLite::Database d(db, SQLite::OPEN_READWRITE);
+    d.exec(
+        "DROP TABLE point_artifacts; ALTER TABLE batches DROP COLUMN calibration; "
+        "PRAGMA user_version = 1");
+  }
+  const std::string html = Report::html(db);
+  EXPECT_NE(html.find("no traced cycle in this store"), std::string::npos);
+  EXPECT_NE(html.find("does not hold the calibration its batch used"), std::string::npos);
+  // And the report changed nothing in it.
+  SQLite::Database d(db, SQLite::OPEN_READONLY);
+  EXPECT_EQ(d.execAndGet("PRAGMA user_version").getInt(), 1);
+}
+
+}  // namespace
+}  // namespace cropline::reports
