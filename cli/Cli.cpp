@@ -1,19 +1,387 @@
+// The cropline command: one registration function per command (its subcommand, options and
+// callback, each calling one library function), and the one place where what escapes a
+// command becomes an exit status. Kept in one translation unit because CLI11, header-only,
+// costs a quarter of a minute to compile in each.
+
 #include "cli/Cli.hpp"
 
+#include <climits>
 #include <exception>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
+#include "experiments/BatchRunner.hpp"
+#include "experiments/Optimizer.hpp"
+#include "experiments/Sweep.hpp"
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
 
-#include "cli/Commands.hpp"
+#include "cli/Progress.hpp"
+#include "engine/InputError.hpp"
+#include "engine/Trace.hpp"
+#include "models/analysis/MarkovLine.hpp"
+#include "models/calibration/CalibrationReport.hpp"
+#include "reports/Export.hpp"
+#include "reports/GanttSvg.hpp"
+#include "reports/Report.hpp"
+#include "reports/ResultStore.hpp"
+#include "scenarios/QuantityParser.hpp"
 #include "scenarios/ScenarioError.hpp"
+#include "scenarios/ScenarioLoader.hpp"
+#include "scenarios/ScenarioRunner.hpp"
+#include "scheduling/LineSchedule.hpp"
 
 namespace cropline::cli {
 namespace {
 
-constexpr int kBadInput = 2;
-constexpr int kInternal = 1;
+// What every command's registration shares: the process's arguments (an MPI batch needs
+// them), the cluster factory, and the exit status the command sets.
+struct Context {
+  int& argc;
+  char**& argv;
+  const ClusterFactory& cluster;
+  int status = 0;
+};
+
+struct RunOptions {
+  std::string file;
+  bool json = false;
+  std::optional<std::uint64_t> replications;
+  std::optional<std::uint64_t> seed;
+  std::optional<std::string> horizon;
+  std::optional<std::string> trace;
+  bool deterministic = false;
+  unsigned jobs = 0;
+};
+
+scenarios::Scenario load(const RunOptions& o) {
+  scenarios::Scenario s = scenarios::ScenarioLoader::load_file(o.file);
+  if (o.replications) s.run.replications = *o.replications;
+  if (o.seed) s.run.seed = *o.seed;
+  if (o.horizon) {
+    std::string problem;
+    const auto h =
+        scenarios::QuantityParser::parse(*o.horizon, scenarios::Dimension::time, problem);
+    if (!h || *h <= 0) {
+      throw InputError(
+          fmt::format("--horizon: {}", problem.empty() ? "must be positive" : problem));
+    }
+    s.run.horizon = engine::Time::seconds(*h);
+    s.run.items.reset();
+  }
+  if (o.deterministic) s.make_deterministic();
+  return s;
+}
+
+CLI::App* scenario_command(CLI::App& app, const char* name, const char* help,
+                           std::shared_ptr<RunOptions> o) {
+  CLI::App* cmd = app.add_subcommand(name, help);
+  cmd->add_option("scenario", o->file, "scenario file (TOML)")->required();
+  return cmd;
+}
+
+void add_validate(CLI::App& app, Context& context) {
+  auto o = std::make_shared<RunOptions>();
+  scenario_command(app, "validate", "Check a scenario file and report every problem", o)
+      ->callback([o, &context] {
+        const scenarios::Scenario s = load(*o);
+        fmt::print("{}: valid: scenario '{}', {} components, {} transfers\n", o->file, s.name,
+                   s.line.components.size(), s.line.transfers.size());
+        context.status = 0;
+      });
+}
+
+void add_run(CLI::App& app, Context& context) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd =
+      scenario_command(app, "run", "Run a scenario and print its KPIs with 95 % intervals", o);
+  cmd->add_flag("--json", o->json, "print the results as one JSON object");
+  cmd->add_option("--replications", o->replications, "override [run] replications")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", o->seed, "override [run] seed");
+  cmd->add_option("--horizon", o->horizon, "override [run] with a horizon, e.g. \"8 h\"");
+  cmd->add_option("--trace", o->trace, "write replication 0's activity trace to this CSV file");
+  cmd->add_flag("--deterministic", o->deterministic,
+                "every crop cell succeeds at every attempt and nothing breaks down");
+  cmd->add_option("--jobs", o->jobs,
+                  "threads for the replications (default: all cores; the numbers are the same "
+                  "for any)");
+  cmd->callback([o, &context] {
+    const scenarios::Scenario s = load(*o);
+    const bool traced = o->trace || s.trace;
+    engine::Trace trace;
+    const scenarios::RunSummary summary =
+        scenarios::ScenarioRunner::run(s, traced ? &trace : nullptr, o->jobs);
+    if (traced) {
+      const std::string path = o->trace.value_or(o->file + ".trace.csv");
+      std::ofstream out(path);
+      out << scenarios::ScenarioRunner::trace_csv(trace);
+      if (!out) throw std::runtime_error("cannot write the trace to " + path);
+    }
+    if (o->json) {
+      fmt::print("{}\n", summary.to_json().dump(2));
+    } else {
+      fmt::print("{}", summary.to_table());
+    }
+    context.status = 0;
+  });
+}
+
+void add_analyze(CLI::App& app, Context& context) {
+  auto o = std::make_shared<RunOptions>();
+  scenario_command(app, "analyze",
+                   "Exact throughput of a line of exponential stations (Markov chain)", o)
+      ->callback([o, &context] {
+        const scenarios::Scenario s = load(*o);
+        const models::MarkovLine m = models::MarkovLine::of_line(s.line);
+        fmt::print("{}: exact steady state of {} states\n  throughput_per_h {:.6f}\n", s.name,
+                   m.state_count(), 3600 * m.throughput());
+        for (std::size_t i = 0; i < m.busy().size(); ++i) {
+          fmt::print("  station {}: busy {:.4f} blocked {:.4f} starved {:.4f}\n", i + 1,
+                     m.busy()[i], m.blocked()[i], m.starved()[i]);
+        }
+        context.status = 0;
+      });
+}
+
+void add_schedule(CLI::App& app, Context& context) {
+  struct Options {
+    std::string file;
+    bool json = false;
+    std::optional<std::string> gantt;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "schedule", "Cycle time, bottleneck and periodic schedule of each crop cell (event graph)");
+  cmd->add_option("scenario", o->file, "scenario file (TOML)")->required();
+  cmd->add_flag("--json", o->json, "print the schedules as one JSON object");
+  cmd->add_option("--gantt", o->gantt, "write the periodic Gantt chart to this SVG");
+  cmd->callback([o, &context] {
+    const scenarios::Scenario s = scenarios::ScenarioLoader::load_file(o->file);
+    const scheduling::LineSchedule schedule = scheduling::LineSchedule::of(s.line);
+    if (o->gantt) {
+      std::ofstream out(*o->gantt, std::ios::binary);
+      out << reports::GanttSvg::render(schedule.cells());
+      if (!out) throw std::runtime_error("cannot write the Gantt chart to " + *o->gantt);
+    }
+    if (o->json) {
+      fmt::print("{}\n", schedule.json(s.name).dump(2));
+    } else {
+      fmt::print("{}", schedule.text(s.name));
+    }
+    context.status = 0;
+  });
+}
+
+void add_calibrate(CLI::App& app, Context& context) {
+  auto json = std::make_shared<bool>(false);
+  CLI::App* cmd =
+      app.add_subcommand("calibrate", "Print every calibrated model beside the papers' numbers");
+  cmd->add_flag("--json", *json, "print the calibration as one JSON object");
+  cmd->callback([json, &context] {
+    if (*json) {
+      fmt::print("{}\n", models::CalibrationReport::json().dump(2));
+    } else {
+      fmt::print("{}", models::CalibrationReport::text());
+    }
+    context.status = 0;
+  });
+}
+
+experiments::BatchRunner::Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    if (slash != std::string::npos) {
+      const auto k = std::stoull(text.substr(0, slash)), n = std::stoull(text.substr(slash + 1));
+      if (k >= 1 && k <= n) return {k - 1, n};
+    }
+  } catch (const std::exception&) {
+  }
+  throw InputError(fmt::format("--shard takes K/N with 1 <= K <= N, got '{}'", text));
+}
+
+// `cropline batch --mpi` in the executable without Open MPI: the same process becomes
+// cropline-mpi, installed beside it, with the same arguments and environment (so that mpirun
+// still sees its rank).
+[[noreturn]] void hand_over_to_mpi(char** argv) {
+  char self[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n > 0) {
+    self[n] = '\0';
+    std::string path(self);
+    path = path.substr(0, path.rfind('/') + 1) + "cropline-mpi";
+    if (access(path.c_str(), X_OK) == 0) {
+      execv(path.c_str(), argv);
+    }
+  }
+  throw InputError(
+      "--mpi needs cropline-mpi beside cropline: this build has no MPI (CROPLINE_MPI)");
+}
+
+void add_optimize(CLI::App& app, Context& context) {
+  struct Options {
+    experiments::Optimizer::Spec spec;
+    std::vector<std::string> vary, constraints;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "optimize",
+      "Choose decision variables that maximise good items per hour under constraints, by "
+      "simulation with common random numbers");
+  cmd->add_option("scenario", o->spec.scenario_path, "scenario file (TOML)")->required();
+  cmd->add_option(
+         "--vary", o->vary,
+         "PATH=VALUES: a decision variable and its candidate values, as in a sweep: "
+         "component.harvester.grippers=1,2,4,8 or "
+         "'component.workcell.frequency={from=\"10 /min\",to=\"25 /min\",step=\"5 /min\"}'")
+      ->required();
+  cmd->add_option("--constraint", o->constraints,
+                  "KPI>=X or KPI<=X, e.g. success_rate>=0.95 (the first is the quality axis of "
+                  "the trade-off curve)");
+  cmd->add_option("--objective", o->spec.objective, "KPI to maximise")->capture_default_str();
+  cmd->add_option("--screening", o->spec.screening_replications, "replications of every candidate")
+      ->capture_default_str();
+  cmd->add_option("--replications", o->spec.final_replications,
+                  "replications of the candidates confirmed")
+      ->capture_default_str();
+  cmd->add_option("--keep", o->spec.keep, "how many candidates to confirm")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--jobs", o->spec.jobs,
+                  "threads (default: all cores; the result is the same for any)");
+  cmd->add_flag("--json", o->json, "print the result as one JSON object");
+  cmd->callback([o, &context] {
+    for (const std::string& v : o->vary) {
+      o->spec.variables.push_back(experiments::Optimizer::parse_variable(v));
+    }
+    for (const std::string& c : o->constraints) {
+      o->spec.constraints.push_back(experiments::Optimizer::parse_constraint(c));
+    }
+    const experiments::Optimizer::Result r = experiments::Optimizer::run(o->spec);
+    if (o->json) {
+      fmt::print("{}\n", experiments::Optimizer::json(r).dump(2));
+    } else {
+      fmt::print("{}", experiments::Optimizer::text(r));
+    }
+    context.status = 0;
+  });
+}
+
+void add_batch(CLI::App& app, Context& context) {
+  struct Options {
+    std::string sweep;
+    std::string db;
+    unsigned jobs = 0;
+    std::string shard = "1/1";
+    bool mpi = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "batch", "Run every point of a sweep into a SQLite results store (resumes if stopped)");
+  cmd->add_option("sweep", o->sweep, "sweep file (TOML)")->required();
+  cmd->add_option("--db", o->db, "results store (SQLite)")->required();
+  cmd->add_option("--jobs", o->jobs, "threads (default: all cores)");
+  cmd->add_option("--shard", o->shard, "run only shard K of N (K/N, K from 1), for job arrays");
+  cmd->add_flag("--mpi", o->mpi, "spread the runs over the ranks of an MPI job (rank 0 writes)");
+  cmd->callback([o, &context] {
+    if (o->mpi && !context.cluster) hand_over_to_mpi(context.argv);
+    const experiments::Sweep sweep = experiments::Sweep::load_file(o->sweep);
+    const auto shard = parse_shard(o->shard);
+    std::unique_ptr<experiments::Cluster> cluster;
+    experiments::BatchRunner::Executor executor;
+    if (o->mpi) {
+      cluster = context.cluster(context.argc, context.argv);
+      if (!cluster->coordinator()) {
+        cluster->serve(sweep);
+        context.status = 0;
+        return;
+      }
+      executor = cluster->executor(sweep);
+    }
+    reports::ResultStore store(o->db);
+    store.begin_batch(sweep);
+    experiments::BatchRunner runner(sweep, store,
+                                    {o->jobs, shard, progress_printer("batch"), executor});
+    const auto stats = runner.run();
+    store.finish_batch();
+    if (cluster) cluster->stop_workers();
+    fmt::print("{}: {} points, {} runs done, {} already in {}\n", sweep.name, sweep.points.size(),
+               stats.ran, stats.skipped, o->db);
+    context.status = 0;
+  });
+}
+
+void add_merge(CLI::App& app, Context& context) {
+  struct Options {
+    std::string out;
+    std::vector<std::string> in;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd =
+      app.add_subcommand("merge", "Merge results stores (shards) into one, value for value");
+  cmd->add_option("out", o->out, "store to merge into (created if missing)")->required();
+  cmd->add_option("in", o->in, "stores to merge from")->required()->check(CLI::ExistingFile);
+  cmd->callback([o, &context] {
+    reports::ResultStore store(o->out);
+    for (const std::string& in : o->in) store.merge_from(in);
+    fmt::print("merged {} stores into {}\n", o->in.size(), o->out);
+    context.status = 0;
+  });
+}
+
+void add_export(CLI::App& app, Context& context) {
+  struct Options {
+    std::string db, format = "csv", table = "points";
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("export", "Print a results store's tables as CSV or JSON");
+  cmd->add_option("db", o->db, "results store")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--format", o->format, "csv or json")
+      ->check(CLI::IsMember({"csv", "json"}))
+      ->capture_default_str();
+  cmd->add_option("--table", o->table, "points (means and intervals) or runs")
+      ->check(CLI::IsMember({"points", "runs"}))
+      ->capture_default_str();
+  cmd->callback([o, &context] {
+    fmt::print("{}", reports::Export::write(o->db,
+                                            o->table == "runs" ? reports::Export::Table::runs
+                                                               : reports::Export::Table::points,
+                                            o->format == "json" ? reports::Export::Format::json
+                                                                : reports::Export::Format::csv));
+    context.status = 0;
+  });
+}
+
+void add_report(CLI::App& app, Context& context) {
+  struct Options {
+    std::string db, out;
+    std::optional<std::int64_t> batch;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("report", "Write a batch's self-contained HTML report");
+  cmd->add_option("db", o->db, "results store")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->out, "HTML file to write")->required();
+  cmd->add_option("--batch", o->batch, "batch id (default: the latest)");
+  cmd->callback([o, &context] {
+    const std::string html = reports::Report::html(o->db, o->batch);
+    std::ofstream out(o->out, std::ios::binary);
+    out << html;
+    if (!out) throw std::runtime_error("cannot write " + o->out);
+    fmt::print("report: {} ({} KiB)\n", o->out, html.size() / 1024);
+    context.status = 0;
+  });
+}
 
 }  // namespace
+
+constexpr int kBadInput = 2;
+constexpr int kInternal = 1;
 
 int run(int argc, char** argv, const ClusterFactory& cluster) {
   CLI::App app{

@@ -11,7 +11,7 @@ packages=(
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libpcg-cpp-dev libfmt-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libopenmpi-dev openmpi-bin
-  clang-format clang-tidy ccache
+  clang-format clang-tidy ccache python3
 )
 # The report's charting libraries come from the npm registry; Node.js from Debian if absent.
 if ! command -v npm >/dev/null 2>&1; then

@@ -30,7 +30,7 @@ class Sink final : public LineComponent {
   engine::Store<Item>& input() { return in_; }
   std::optional<int> start_order() const override { return 2; }
   void start() override;
-  void on_item(std::function<void()> fn) override { on_item_ = std::move(fn); }
+  void on_item(const std::function<void()>& fn) override { on_item_ = fn; }
 
  private:
   engine::Process run();

@@ -37,7 +37,7 @@ class LineComponent {
     return std::nullopt;
   }
   // For sinks: called on every item received (a run by item count stops there).
-  virtual void on_item(std::function<void()> /*fn*/) {}
+  virtual void on_item(const std::function<void()>& /*fn*/) {}
 };
 
 }  // namespace cropline::models
