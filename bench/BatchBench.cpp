@@ -56,7 +56,8 @@ class NullSink final : public experiments::RunSink {
   void record(const experiments::RunOutcome& o) override {
     benchmark::DoNotOptimize(o.kpis.size());
   }
-  std::vector<double> values(const experiments::SweepPoint&, const std::string&) override {
+  std::vector<std::pair<std::uint64_t, double>> values(const experiments::SweepPoint&,
+                                                       const std::string&) override {
     return {};
   }
   void point_done(const experiments::SweepPoint&) override {}

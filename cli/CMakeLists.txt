@@ -1,6 +1,7 @@
 # The command's options and their mapping to the libraries, shared by the two executables.
 add_library(cropline_cli STATIC
   Cli.cpp
+  Console.cpp
   Progress.cpp)
 target_link_libraries(cropline_cli
   PUBLIC cropline::reports cropline::scheduling CLI11::CLI11

@@ -5,9 +5,12 @@
 
 #include "cli/Cli.hpp"
 
+#include <charconv>
 #include <climits>
+#include <cstdio>
 #include <exception>
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,13 +24,17 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "cli/Console.hpp"
 #include "cli/Progress.hpp"
 #include "engine/InputError.hpp"
+#include "engine/IoError.hpp"
 #include "engine/Trace.hpp"
 #include "models/analysis/MarkovLine.hpp"
 #include "models/calibration/CalibrationReport.hpp"
+#include "models/line/Limits.hpp"
 #include "reports/Export.hpp"
 #include "reports/GanttSvg.hpp"
+#include "reports/OutputFile.hpp"
 #include "reports/Report.hpp"
 #include "reports/ResultStore.hpp"
 #include "scenarios/QuantityParser.hpp"
@@ -47,6 +54,20 @@ struct Context {
   const ClusterFactory& cluster;
   int status = 0;
 };
+
+// A check for a whole-number option, with a message that says what it takes.
+CLI::Validator whole_number(std::int64_t min, std::int64_t max) {
+  return CLI::Validator(
+      [min, max](std::string& text) -> std::string {
+        std::int64_t v = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (ec != std::errc() || end != text.data() + text.size() || v < min || v > max) {
+          return fmt::format("takes a whole number from {} to {}, found '{}'", min, max, text);
+        }
+        return {};
+      },
+      fmt::format("INT in [{}, {}]", min, max));
+}
 
 struct RunOptions {
   std::string file;
@@ -102,8 +123,8 @@ void add_run(CLI::App& app, Context& context) {
       scenario_command(app, "run", "Run a scenario and print its KPIs with 95 % intervals", o);
   cmd->add_flag("--json", o->json, "print the results as one JSON object");
   cmd->add_option("--replications", o->replications, "override [run] replications")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", o->seed, "override [run] seed");
+      ->check(whole_number(1, models::Limits::kReplications));
+  cmd->add_option("--seed", o->seed, "override [run] seed")->check(whole_number(0, INT64_MAX));
   cmd->add_option("--horizon", o->horizon, "override [run] with a horizon, e.g. \"8 h\"");
   cmd->add_option("--trace", o->trace, "write replication 0's activity trace to this CSV file");
   cmd->add_flag("--deterministic", o->deterministic,
@@ -114,14 +135,19 @@ void add_run(CLI::App& app, Context& context) {
   cmd->callback([o, &context] {
     const scenarios::Scenario s = load(*o);
     const bool traced = o->trace || s.trace;
+    const std::string trace_path = o->trace.value_or(o->file + ".trace.csv");
+    if (traced && reports::OutputFile::same_file(trace_path, o->file)) {
+      throw InputError(
+          fmt::format("{} is the scenario: refusing to write the trace over it", trace_path));
+    }
     engine::Trace trace;
+    const auto progress = Console::stderr_is_terminal()
+                              ? progress_printer("run")
+                              : std::function<void(std::uint64_t, std::uint64_t)>{};
     const scenarios::RunSummary summary =
-        scenarios::ScenarioRunner::run(s, traced ? &trace : nullptr, o->jobs);
+        scenarios::ScenarioRunner::run(s, traced ? &trace : nullptr, o->jobs, progress);
     if (traced) {
-      const std::string path = o->trace.value_or(o->file + ".trace.csv");
-      std::ofstream out(path);
-      out << scenarios::ScenarioRunner::trace_csv(trace);
-      if (!out) throw std::runtime_error("cannot write the trace to " + path);
+      reports::OutputFile::write(trace_path, reports::Export::trace_csv(trace), {o->file});
     }
     if (o->json) {
       fmt::print("{}\n", summary.to_json().dump(2));
@@ -165,9 +191,7 @@ void add_schedule(CLI::App& app, Context& context) {
     const scenarios::Scenario s = scenarios::ScenarioLoader::load_file(o->file);
     const scheduling::LineSchedule schedule = scheduling::LineSchedule::of(s.line);
     if (o->gantt) {
-      std::ofstream out(*o->gantt, std::ios::binary);
-      out << reports::GanttSvg::render(schedule.cells());
-      if (!out) throw std::runtime_error("cannot write the Gantt chart to " + *o->gantt);
+      reports::OutputFile::write(*o->gantt, reports::GanttSvg::render(schedule.cells()), {o->file});
     }
     if (o->json) {
       fmt::print("{}\n", schedule.json(s.name).dump(2));
@@ -246,13 +270,15 @@ void add_optimize(CLI::App& app, Context& context) {
                   "the trade-off curve)");
   cmd->add_option("--objective", o->spec.objective, "KPI to maximise")->capture_default_str();
   cmd->add_option("--screening", o->spec.screening_replications, "replications of every candidate")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_number(2, models::Limits::kReplications));
   cmd->add_option("--replications", o->spec.final_replications,
                   "replications of the candidates confirmed")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_number(2, models::Limits::kReplications));
   cmd->add_option("--keep", o->spec.keep, "how many candidates to confirm")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number(1, 1000));
   cmd->add_option("--jobs", o->spec.jobs,
                   "threads (default: all cores; the result is the same for any)");
   cmd->add_flag("--json", o->json, "print the result as one JSON object");
@@ -304,6 +330,9 @@ void add_batch(CLI::App& app, Context& context) {
       }
       executor = cluster->executor(sweep);
     }
+    if (reports::OutputFile::same_file(o->db, o->sweep)) {
+      throw InputError(fmt::format("{} is the sweep: refusing to write the store over it", o->db));
+    }
     reports::ResultStore store(o->db);
     store.begin_batch(sweep);
     experiments::BatchRunner runner(sweep, store,
@@ -321,15 +350,24 @@ void add_merge(CLI::App& app, Context& context) {
   struct Options {
     std::string out;
     std::vector<std::string> in;
+    bool keep_existing = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd =
       app.add_subcommand("merge", "Merge results stores (shards) into one, value for value");
   cmd->add_option("out", o->out, "store to merge into (created if missing)")->required();
-  cmd->add_option("in", o->in, "stores to merge from")->required()->check(CLI::ExistingFile);
+  cmd->add_option("in", o->in, "stores to merge from")->required();
+  cmd->add_flag("--keep-existing", o->keep_existing,
+                "where both stores hold a run with different values, keep the one already in OUT "
+                "(otherwise that is an error)");
   cmd->callback([o, &context] {
+    for (const std::string& in : o->in) {
+      if (reports::OutputFile::same_file(in, o->out)) {
+        throw InputError(fmt::format("{} is the store being merged into", in));
+      }
+    }
     reports::ResultStore store(o->out);
-    for (const std::string& in : o->in) store.merge_from(in);
+    for (const std::string& in : o->in) store.merge_from(in, o->keep_existing);
     fmt::print("merged {} stores into {}\n", o->in.size(), o->out);
     context.status = 0;
   });
@@ -341,7 +379,7 @@ void add_export(CLI::App& app, Context& context) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("export", "Print a results store's tables as CSV or JSON");
-  cmd->add_option("db", o->db, "results store")->required()->check(CLI::ExistingFile);
+  cmd->add_option("db", o->db, "results store")->required();
   cmd->add_option("--format", o->format, "csv or json")
       ->check(CLI::IsMember({"csv", "json"}))
       ->capture_default_str();
@@ -365,14 +403,16 @@ void add_report(CLI::App& app, Context& context) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("report", "Write a batch's self-contained HTML report");
-  cmd->add_option("db", o->db, "results store")->required()->check(CLI::ExistingFile);
+  cmd->add_option("db", o->db, "results store")->required();
   cmd->add_option("-o,--output", o->out, "HTML file to write")->required();
   cmd->add_option("--batch", o->batch, "batch id (default: the latest)");
   cmd->callback([o, &context] {
+    if (reports::OutputFile::same_file(o->out, o->db)) {
+      throw InputError(
+          fmt::format("{} is the results store: refusing to write the report over it", o->out));
+    }
     const std::string html = reports::Report::html(o->db, o->batch);
-    std::ofstream out(o->out, std::ios::binary);
-    out << html;
-    if (!out) throw std::runtime_error("cannot write " + o->out);
+    reports::OutputFile::write(o->out, html, {o->db});
     fmt::print("report: {} ({} KiB)\n", o->out, html.size() / 1024);
     context.status = 0;
   });
@@ -400,23 +440,35 @@ int run(int argc, char** argv, const ClusterFactory& cluster) {
   add_report(app, context);
   add_calibrate(app, context);
   // The one place where what escapes a command becomes an exit status.
+  int status = kInternal;
   try {
     app.parse(argc, argv);
-    return context.status;
+    status = context.status;
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : kBadInput;
+    status = code == 0 ? 0 : kBadInput;
   } catch (const scenarios::ScenarioError& e) {
     // Its diagnostics name the file, line and column themselves.
-    fmt::print(stderr, "{}\n", e.what());
+    Console::error(fmt::format("{}\n", e.what()));
     return kBadInput;
   } catch (const InputError& e) {
-    fmt::print(stderr, "cropline: {}\n", e.what());
+    Console::error(fmt::format("cropline: {}\n", e.what()));
     return kBadInput;
+  } catch (const IoError& e) {
+    Console::error(fmt::format("cropline: {}\n", e.what()));
+    return kInternal;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "cropline: internal error: {}\n", e.what());
+    Console::error(fmt::format("cropline: internal error: {}\n", e.what()));
     return kInternal;
   }
+  // What went to stdout must have arrived (a full disk, a closed pipe): else the command
+  // failed, whatever it computed.
+  std::cout.flush();
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout) {
+    Console::error("cropline: cannot write to standard output\n");
+    return kInternal;
+  }
+  return status;
 }
 
 }  // namespace cropline::cli

@@ -1,16 +1,16 @@
 #include "cli/Progress.hpp"
 
 #include <chrono>
-#include <cstdio>
 #include <memory>
 
 #include <fmt/format.h>
-#include <unistd.h>
+
+#include "cli/Console.hpp"
 
 namespace cropline::cli {
 
 std::function<void(std::uint64_t, std::uint64_t)> progress_printer(const char* what) {
-  const bool tty = isatty(STDERR_FILENO) != 0;
+  const bool tty = Console::stderr_is_terminal();
   const auto start = std::chrono::steady_clock::now();
   auto last_tenth = std::make_shared<std::uint64_t>(0);
   return [tty, start, last_tenth, what](std::uint64_t done, std::uint64_t total) {
@@ -21,13 +21,13 @@ std::function<void(std::uint64_t, std::uint64_t)> progress_printer(const char* w
     if (tty) {
       const int width = 30;
       const int fill = total ? static_cast<int>(width * done / total) : width;
-      fmt::print(stderr, "\r[{:=<{}}{:<{}}] {}/{} runs, {:.1f} runs/s, {:.0f} s left ", "", fill,
-                 "", width - fill, done, total, rate, left);
-      if (done == total) fmt::print(stderr, "\n");
+      Console::error(fmt::format("\r[{:=<{}}{:<{}}] {}/{} runs, {:.1f} runs/s, {:.0f} s left {}",
+                                 "", fill, "", width - fill, done, total, rate, left,
+                                 done == total ? "\n" : ""));
     } else if (total && (done * 10 / total > *last_tenth || done == total)) {
       *last_tenth = done * 10 / total;
-      fmt::print(stderr, "{}: {}/{} runs, {:.1f} runs/s, {:.0f} s left\n", what, done, total, rate,
-                 left);
+      Console::error(fmt::format("{}: {}/{} runs, {:.1f} runs/s, {:.0f} s left\n", what, done,
+                                 total, rate, left));
     }
   };
 }

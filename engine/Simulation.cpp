@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "engine/RunawayError.hpp"
+
 namespace cropline::engine {
 
 Simulation::Simulation(std::uint64_t seed, std::uint64_t replication)
@@ -91,8 +93,33 @@ bool Simulation::step() {
   return true;
 }
 
+void Simulation::flooded() const {
+  throw RunawayError(fmt::format(
+      "{} events are pending at once at {}: something schedules events faster than they run "
+      "(cropline stops a run at {})",
+      events_.size(), Time::from_ticks(now_), max_pending_));
+}
+
+void Simulation::stands_still(const detail::EventEntry& e) const {
+  std::string who;
+  if ((e.target & kTagMask) == kProcessTag) {
+    const auto* p = reinterpret_cast<const detail::ProcessPromise*>(e.target);
+    if (!p->name().empty()) who = fmt::format(" (process '{}' among them)", p->name());
+  }
+  throw RunawayError(fmt::format(
+      "time stands still at {}: {} events ran without the clock advancing{}; a duration that "
+      "rounds to zero, or a loop of components handing items on in no time?",
+      Time::from_ticks(now_), at_instant_, who));
+}
+
 void Simulation::dispatch(const detail::EventEntry& e) {
   CROPLINE_ASSERT(e.time >= now_, "the clock would run backwards");
+  if (e.time == now_) {
+    if (++at_instant_ > max_at_one_instant_) [[unlikely]]
+      stands_still(e);
+  } else {
+    at_instant_ = 0;
+  }
   now_ = e.time;
   switch (e.target & kTagMask) {
     case kProcessTag: {

@@ -84,6 +84,15 @@ class Simulation {
   // per simulation, so that two components never share a stream by accident.
   RandomStream random_stream(std::string_view name);
 
+  // A run stops with a RunawayError when more events than `pending` wait at once, or more than
+  // `at_one_instant` run without the clock advancing (docs/limits.md).
+  static constexpr std::size_t kMaxPending = 10'000'000;
+  static constexpr std::uint64_t kMaxAtOneInstant = 100'000'000;
+  void set_limits(std::size_t pending, std::uint64_t at_one_instant) {
+    max_pending_ = pending;
+    max_at_one_instant_ = at_one_instant;
+  }
+
   // Opt-in activity trace; nullptr (the default) records nothing.
   void set_trace(Trace* trace) { trace_ = trace; }
   Trace* trace() const { return trace_; }
@@ -107,8 +116,12 @@ class Simulation {
     CROPLINE_ASSERT(at >= now_, "an entry before the clock");
     const std::uint64_t order = (static_cast<std::uint64_t>(prio + 128) << 56) | seq_++;
     events_.push(detail::EventEntry{at, order, target});
+    if (events_.size() > max_pending_) [[unlikely]]
+      flooded();
     return order;
   }
+  [[noreturn]] void flooded() const;
+  [[noreturn]] void stands_still(const detail::EventEntry& e) const;
 
   void wake(detail::ProcessPromise& p, Time at, int prio) {
     p.wake_order_ = push(at.ticks(), prio, tag(&p, kProcessTag));
@@ -126,6 +139,9 @@ class Simulation {
 
   std::int64_t now_ = 0;
   std::uint64_t seq_ = 0;
+  std::uint64_t at_instant_ = 0;  // events run since the clock last advanced
+  std::size_t max_pending_ = kMaxPending;
+  std::uint64_t max_at_one_instant_ = kMaxAtOneInstant;
   std::uint64_t processed_ = 0;
   std::uint64_t seed_;
   std::uint64_t replication_;

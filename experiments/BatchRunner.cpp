@@ -77,16 +77,18 @@ BatchRunner::Stats BatchRunner::run() {
   for (const SweepPoint& p : sweep_.points) {
     if (!sink_.has_artifacts(p)) sink_.record_artifacts(p, PointArtifacts::compute(p));
   }
+  // Each round runs replications from[p] .. reps[p] - 1 of every open point.
   std::vector<std::uint64_t> reps(sweep_.points.size(), sweep_.replications);
+  std::vector<std::uint64_t> from(sweep_.points.size(), 0);
   std::vector<bool> open(sweep_.points.size(), true);
-  for (bool first = true;; first = false) {
+  for (;;) {
     std::vector<Task> tasks;
     for (std::size_t p = 0; p < sweep_.points.size(); ++p) {
       if (!open[p]) continue;
-      for (std::uint64_t r = 0; r < reps[p]; ++r) {
+      for (std::uint64_t r = from[p]; r < reps[p]; ++r) {
         if (!in_shard(sweep_.points[p], r, options_.shard)) continue;
         if (sink_.has_run(sweep_.points[p], r)) {
-          if (first) ++stats.skipped;
+          ++stats.skipped;  // each (point, replication) is looked at in one round only
           continue;
         }
         tasks.push_back({p, r});
@@ -99,12 +101,18 @@ BatchRunner::Stats BatchRunner::run() {
     bool extended = false;
     for (std::size_t p = 0; p < sweep_.points.size(); ++p) {
       if (!open[p]) continue;
-      const std::vector<double> v = sink_.values(sweep_.points[p], sweep_.stop->kpi);
+      // Decided on replications 0 .. reps - 1 only, whatever else a killed batch stored, so
+      // that a resumed batch takes the decisions the uninterrupted one took.
+      std::vector<double> v;
+      for (const auto& [rep, value] : sink_.values(sweep_.points[p], sweep_.stop->kpi)) {
+        if (rep < reps[p]) v.push_back(value);
+      }
       const double hw = engine::ConfidenceInterval::student_t(v).half_width;
       if ((v.size() >= 2 && hw <= sweep_.stop->half_width) ||
           reps[p] >= sweep_.stop->max_replications) {
         open[p] = false;
       } else {
+        from[p] = reps[p];
         reps[p] = std::min(reps[p] + sweep_.replications, sweep_.stop->max_replications);
         extended = true;
       }

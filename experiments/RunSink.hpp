@@ -31,8 +31,10 @@ class RunSink {
   virtual ~RunSink() = default;
   virtual bool has_run(const SweepPoint& point, std::uint64_t replication) = 0;
   virtual void record(const RunOutcome& outcome) = 0;
-  // The stored values of one KPI over a point's runs (for sequential stopping).
-  virtual std::vector<double> values(const SweepPoint& point, const std::string& kpi) = 0;
+  // The stored values of one KPI over a point's runs, by replication, in order (for
+  // sequential stopping).
+  virtual std::vector<std::pair<std::uint64_t, double>> values(const SweepPoint& point,
+                                                               const std::string& kpi) = 0;
   // Called once a point has all its runs (for summaries).
   virtual void point_done(const SweepPoint& point) = 0;
   // What a report shows of a point besides its runs (its schedule, a traced cycle, its

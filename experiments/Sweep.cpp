@@ -1,5 +1,6 @@
 #include "experiments/Sweep.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,8 @@
 
 #include "engine/RandomStream.hpp"
 #include "models/line/KpiVocabulary.hpp"
+#include "models/line/Limits.hpp"
+#include "scenarios/InputFile.hpp"
 #include "scenarios/QuantityParser.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
@@ -29,11 +32,7 @@ using Need = TableReader::Need;
 namespace fs = std::filesystem;
 
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError({Diagnostic{path, 1, 1, "cannot open the file"}});
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return scenarios::InputFile::read(path);
 }
 
 struct Parameter {
@@ -84,8 +83,42 @@ std::string assign(toml::table& root, const std::string& path, const toml::node&
     t = next;
   }
   // A key the base does not have is allowed (an optional key): the scenario loader judges it.
+  // A value may replace a value or an inline table (a distribution), never a section such as
+  // [run] or a list of tables such as [[component]].
+  if (const toml::node* old = t->get(parts.back())) {
+    if (old->is_array_of_tables() || (old->is_table() && !value.is_table())) {
+      return fmt::format("'{}' names {} of the base scenario, not a value", path,
+                         old->is_table() ? "a table" : "a list of tables");
+    }
+  }
   value.visit([&](const auto& v) { t->insert_or_assign(parts.back(), v); });
   return {};
+}
+
+// A number written as text, finite, and nothing else (std::stod would take "nan", "inf" and
+// hexadecimal).
+std::optional<double> finite_number(std::string_view text) {
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\t')) text.remove_suffix(1);
+  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+  double v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) {
+    return std::nullopt;
+  }
+  return v;
+}
+
+// How many values from, from + step, ... up to `to` a range has, counted before any is made;
+// nullopt (reported) beyond the limit, or when the step is too small to advance from `from`.
+std::optional<std::size_t> range_count(double from, double to, double step, TableReader& where) {
+  const double n = std::floor((to - from) / step + 1e-9) + 1;
+  if (!(from + step > from) || !(n <= double(Sweep::kMaxValues))) {
+    where.error_here(fmt::format("'range' would give {} values; a parameter takes at most {}",
+                                 from + step > from ? fmt::format("{:.3g}", n) : "endless",
+                                 Sweep::kMaxValues));
+    return std::nullopt;
+  }
+  return static_cast<std::size_t>(n);
 }
 
 std::string shown_of(const toml::node& v) {
@@ -124,10 +157,11 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
   TableReader top(root, "the sweep", out, path);
   if (const toml::table* t = top.table("sweep", Need::required)) {
     TableReader r(*t, "[sweep]", out, path);
-    sweep.name = r.string("name", Need::required).value_or("");
+    sweep.name = r.name("name", Need::required).value_or("");
     if (auto s = r.integer("seed", Need::optional, 0)) sweep.seed = std::uint64_t(*s);
-    if (auto n = r.integer("replications", Need::optional, 1))
+    if (auto n = r.integer("replications", Need::optional, 1, models::Limits::kReplications)) {
       sweep.replications = std::uint64_t(*n);
+    }
     if (const toml::table* st = r.table("stop", Need::optional)) {
       TableReader sr(*st, "'stop' of [sweep]", out, path);
       StoppingRule rule;
@@ -139,8 +173,9 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
                                 guess ? fmt::format("; did you mean '{}'?", *guess) : ""));
       }
       rule.half_width = sr.number("half_width", Need::required).value_or(0);
-      rule.max_replications =
-          std::uint64_t(sr.integer("max_replications", Need::required, 2).value_or(2));
+      rule.max_replications = std::uint64_t(
+          sr.integer("max_replications", Need::required, 2, models::Limits::kReplications)
+              .value_or(2));
       if (!(rule.half_width > 0)) sr.error_here("'half_width' of 'stop' must be positive");
       sr.finish();
       sweep.stop = rule;
@@ -155,11 +190,12 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
   if (!out.empty()) throw ScenarioError(std::move(out));
 
   std::size_t study_index = 0;
+  double total_points = 0;
   for (const toml::node& sn : *studies->as_array()) {
     const toml::table& st = *sn.as_table();
     TableReader r(st, fmt::format("study {}", study_index + 1), out, path);
     const auto base = r.string("base", Need::required);
-    const std::string study_name = r.string("name", Need::optional).value_or(base.value_or(""));
+    const std::string study_name = r.name("name", Need::optional).value_or(base.value_or(""));
     std::vector<Parameter> params;
     if (const toml::node* pn = r.node("parameter")) {
       if (!pn->is_array_of_tables()) {
@@ -199,20 +235,17 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
                     s.compare(s.size() - unit.size(), unit.size(), unit) != 0) {
                   return std::nullopt;
                 }
-                try {
-                  return std::stod(s.substr(0, s.size() - unit.size()));
-                } catch (...) {
-                  return std::nullopt;
-                }
+                return finite_number(s.substr(0, s.size() - unit.size()));
               };
               const auto a = number_of(*from), b = number_of(*to), c = number_of(*step);
               if (!a || !b || !c || !(*c > 0) || *b < *a) {
                 rr.error_here(
-                    fmt::format("'range' needs from <= to and a positive step, all in "
-                                "the unit of 'from' ('{}')",
+                    fmt::format("'range' needs finite numbers with from <= to and a positive "
+                                "step, all in the unit of 'from' ('{}')",
                                 unit));
-              } else {
-                for (double x = *a; x <= *b + 1e-9 * std::abs(*c); x += *c) {
+              } else if (const auto n = range_count(*a, *b, *c, rr)) {
+                for (std::size_t i = 0; i < *n; ++i) {
+                  const double x = *a + static_cast<double>(i) * *c;
                   const std::string v = fmt::format("{} {}", std::round(x * 1e9) / 1e9, unit);
                   param.values.push_back(v);
                   param.shown.push_back(v);
@@ -222,10 +255,13 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
               const auto a = from->value<double>(), b = to->value<double>(),
                          c = step->value<double>();
               const bool ints = from->is_integer() && to->is_integer() && step->is_integer();
-              if (!a || !b || !c || !(*c > 0) || *b < *a) {
-                rr.error_here("'range' needs numbers with from <= to and a positive step");
-              } else {
-                for (double x = *a; x <= *b + 1e-9 * std::abs(*c); x += *c) {
+              const bool finite =
+                  a && b && c && std::isfinite(*a) && std::isfinite(*b) && std::isfinite(*c);
+              if (!finite || !(*c > 0) || *b < *a) {
+                rr.error_here("'range' needs finite numbers with from <= to and a positive step");
+              } else if (const auto n = range_count(*a, *b, *c, rr)) {
+                for (std::size_t i = 0; i < *n; ++i) {
+                  const double x = *a + static_cast<double>(i) * *c;
                   if (ints) {
                     param.values.push_back(static_cast<std::int64_t>(std::llround(x)));
                     param.shown.push_back(std::to_string(std::llround(x)));
@@ -259,6 +295,19 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
       ++study_index;
       continue;
     }
+    // Counted before anything is expanded: a sweep of 10^9 points is refused at once.
+    double count = 1;
+    for (const Parameter& p : params) count *= static_cast<double>(p.values.size());
+    total_points += count;
+    const double most = static_cast<double>(
+        std::max(sweep.replications, sweep.stop ? sweep.stop->max_replications : 0));
+    if (total_points > double(kMaxPoints) || total_points * most > double(kMaxRuns)) {
+      out.push_back({path, st.source().begin.line, st.source().begin.column,
+                     fmt::format("the sweep has {:.0f} points and up to {:.0f} runs so far; a "
+                                 "sweep takes at most {} points and {} runs",
+                                 total_points, total_points * most, kMaxPoints, kMaxRuns)});
+      break;
+    }
     // Cartesian product, the last parameter varying fastest.
     std::vector<std::size_t> at(params.size(), 0);
     for (bool more = true; more;) {
@@ -278,17 +327,19 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
         point.values[params[k].path] = params[k].shown[at[k]];
       }
       if (!ok) break;
-      toml::table& run = *t["run"].as_table();
-      run.insert_or_assign("seed", static_cast<std::int64_t>(sweep.seed));
-      run.insert_or_assign("replications", static_cast<std::int64_t>(sweep.replications));
+      // The seed is part of the point; the replication count is not (a batch that adds
+      // replications to a stored point reuses those it has).
+      t["run"].as_table()->insert_or_assign("seed", static_cast<std::int64_t>(sweep.seed));
       std::ostringstream text_out;
       text_out << toml::toml_formatter(t);
       point.resolved_text = text_out.str();
-      point.hash = hash_text(point.resolved_text);
+      // Two studies may produce the same scenario: each keeps a point of its own.
+      point.hash = hash_text(study_name + "\n" + point.resolved_text);
       std::string label = study_name;
       for (const auto& [k, v] : point.values) label += fmt::format(" {}={}", k, v);
       try {
         point.scenario = ScenarioLoader::load_string(point.resolved_text, label);
+        point.scenario.run.replications = sweep.replications;
       } catch (const ScenarioError& e) {
         for (const Diagnostic& d : e.diagnostics()) {
           out.push_back({path, params.empty() ? 1 : params.front().where.begin.line, 1,

@@ -27,8 +27,9 @@ namespace cropline::experiments {
 //   path = "component.harvester.finger_speed"   # dotted path; components by name
 //   values = ["40 deg/s", "60 deg/s"]            # or range = { from = 1, to = 4, step = 1 }
 //
-// A point's scenario is its base with the values written in and [run] seed and replications
-// set from the sweep; its text, re-serialised, is what identifies it (its hash).
+// A point's scenario is its base with the values written in and [run] seed set from the sweep;
+// its study and its text, re-serialised, are what identify it (its hash). The replication
+// count is not part of it: more replications of a stored point add to the runs it has.
 struct SweepPoint {
   std::size_t study = 0;
   std::string study_name;
@@ -45,6 +46,11 @@ struct StoppingRule {
 };
 
 struct Sweep {
+  // Limits checked before any point is made (docs/limits.md).
+  static constexpr std::size_t kMaxValues = 10'000;    // values of one parameter
+  static constexpr std::size_t kMaxPoints = 100'000;   // points of a sweep
+  static constexpr std::size_t kMaxRuns = 10'000'000;  // points x replications
+
   std::string name;
   std::string path;
   std::string text;

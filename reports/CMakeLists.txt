@@ -38,9 +38,11 @@ configure_file(ReportAssets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/ReportAssets.cpp 
 
 add_library(cropline_reports
   ${CMAKE_CURRENT_BINARY_DIR}/ReportAssets.cpp
+  CsvWriter.cpp
   Export.cpp
   GanttSvg.cpp
   Markup.cpp
+  OutputFile.cpp
   Report.cpp
   ResultStore.cpp)
 add_library(cropline::reports ALIAS cropline_reports)

@@ -1,23 +1,12 @@
 #include "reports/Export.hpp"
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "reports/CsvWriter.hpp"
 #include "reports/ResultStore.hpp"
 
 namespace cropline::reports {
-namespace {
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
-}  // namespace
 
 std::string Export::write(const std::string& db_path, Table table, Format format) {
   ResultStore store(db_path, ResultStore::Access::read);
@@ -33,10 +22,14 @@ std::string Export::write(const std::string& db_path, Table table, Format format
     for (const auto& row : rows.values) {
       for (std::size_t c = 0; c < n; ++c) {
         const nlohmann::json& v = row[c];
-        // Reals as the shortest text that reads back exactly.
-        const std::string text = v.is_null() ? "" : v.is_string() ? v.get<std::string>() : v.dump();
         if (c) out += ',';
-        out += csv_field(text);
+        if (v.is_string()) {
+          out += CsvWriter::text(v.get<std::string>());
+        } else if (v.is_number_float()) {
+          out += CsvWriter::number(v.get<double>());
+        } else if (!v.is_null()) {
+          out += v.dump();
+        }
       }
       out += '\n';
     }
@@ -53,6 +46,15 @@ std::string Export::write(const std::string& db_path, Table table, Format format
     out.push_back(std::move(j));
   }
   return out.dump(2) + "\n";
+}
+
+std::string Export::trace_csv(const engine::Trace& trace) {
+  std::string out = "start_s,end_s,resource,activity,item\n";
+  for (const auto& r : trace.records()) {
+    out += fmt::format("{:.9f},{:.9f},{},{},{}\n", r.start.to_seconds(), r.end.to_seconds(),
+                       CsvWriter::text(r.resource), CsvWriter::text(r.activity), r.item);
+  }
+  return out;
 }
 
 }  // namespace cropline::reports

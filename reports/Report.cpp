@@ -33,14 +33,6 @@ std::string key(std::string_view name) {
   return std::string(name);
 }
 
-// JSON inside <script>: no "</" may close the element early.
-std::string script_json(const json& j) {
-  std::string s = j.dump();
-  for (std::size_t at = 0; (at = s.find("</", at)) != std::string::npos; at += 3)
-    s.replace(at, 2, "<\\/");
-  return s;
-}
-
 struct Point {
   std::int64_t id;
   std::string study, hash, name, text;

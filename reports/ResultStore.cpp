@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <thread>
 
 #include <SQLiteCpp/Statement.h>
@@ -14,7 +15,10 @@
 
 #include "engine/ConfidenceInterval.hpp"
 #include "engine/InputError.hpp"
+#include "engine/IoError.hpp"
 #include "models/calibration/CalibrationReport.hpp"
+#include "reports/OutputFile.hpp"
+#include "reports/StoreError.hpp"
 
 namespace cropline::reports {
 namespace {
@@ -77,26 +81,90 @@ std::string ResultStore::software_version() {
   return CROPLINE_VERSION;
 }
 
-ResultStore::ResultStore(const std::string& path, Access access)
-    : db_(std::make_unique<SQLite::Database>(
-          path, access == Access::read ? SQLite::OPEN_READONLY
-                                       : SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE)) {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The connection to a store, or a StoreError saying why there is none. A store is read in
+// place even in a folder cropline cannot write: then immutably, which is right only when its
+// journal holds nothing (a finished batch checkpoints it into the file).
+std::unique_ptr<SQLite::Database> open_store(const std::string& path, ResultStore::Access access) {
+  if (path.empty() || path == ":memory:" || path.rfind("file:", 0) == 0) {
+    throw StoreError(fmt::format(
+        "'{}' is not a file name: a results store must be a file, or nothing would be kept", path));
+  }
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw StoreError(fmt::format("{} is a folder", path));
+  const bool exists = fs::exists(path, ec);
+  if (access == ResultStore::Access::read && !exists) {
+    throw StoreError(fmt::format("{} does not exist", path));
+  }
+  if (exists && !fs::is_regular_file(path, ec)) {
+    throw StoreError(fmt::format("{} is not a regular file", path));
+  }
+  if (exists && fs::file_size(path, ec) > 0 && !OutputFile::is_sqlite(path)) {
+    throw StoreError(fmt::format("{} is not a results store (it is not a SQLite database)", path));
+  }
+  try {
+    if (access == ResultStore::Access::write) {
+      return std::make_unique<SQLite::Database>(path, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+    }
+    try {
+      auto db = std::make_unique<SQLite::Database>(path, SQLite::OPEN_READONLY);
+      (void)db->execAndGet("PRAGMA user_version");  // reading the WAL index needs the folder
+      return db;
+    } catch (const SQLite::Exception&) {
+      const std::string wal = path + "-wal";
+      if (fs::exists(wal, ec) && fs::file_size(wal, ec) > 0) {
+        throw StoreError(fmt::format(
+            "{} cannot be read where it is: its journal {} holds runs not yet in the file, and "
+            "SQLite needs to write beside it to read them; copy both to a writable folder",
+            path, wal));
+      }
+      return std::make_unique<SQLite::Database>("file:" + path + "?immutable=1",
+                                                SQLite::OPEN_READONLY | SQLite::OPEN_URI);
+    }
+  } catch (const SQLite::Exception& e) {
+    throw StoreError(fmt::format("{} cannot be opened: {}", path, e.what()));
+  }
+}
+
+}  // namespace
+
+ResultStore::ResultStore(const std::string& path, Access access) : db_(open_store(path, access)) {
+  try {
+    check(path, access);
+  } catch (const SQLite::Exception& e) {
+    const int code = e.getErrorCode();
+    if (code == SQLITE_READONLY) throw StoreError(fmt::format("{} is read-only", path));
+    if (code == SQLITE_NOTADB || code == SQLITE_CORRUPT) {
+      throw StoreError(fmt::format("{} is damaged: {}", path, e.what()));
+    }
+    if (code == SQLITE_FULL) throw IoError(fmt::format("cannot write {}: the disk is full", path));
+    throw StoreError(fmt::format("{}: {}", path, e.what()));
+  }
+}
+
+void ResultStore::check(const std::string& path, Access access) {
   db_->setBusyTimeout(60000);
+  // A store with a damaged page is refused before anything is read from or added to it.
+  const std::string health = db_->execAndGet("PRAGMA quick_check").getString();
+  if (health != "ok") throw StoreError(fmt::format("{} is damaged: {}", path, health));
+  const int version = db_->execAndGet("PRAGMA user_version").getInt();
+  if (version > kSchemaVersion) {
+    throw StoreError(fmt::format("{} has schema version {}, newer than this cropline's {}", path,
+                                 version, kSchemaVersion));
+  }
   if (access == Access::read) {
-    schema_ = db_->execAndGet("PRAGMA user_version").getInt();
+    schema_ = version;
     return;
   }
   db_->exec("PRAGMA journal_mode = WAL");
   db_->exec("PRAGMA foreign_keys = ON");
   db_->exec("PRAGMA synchronous = NORMAL");
   write([&] {
-    int version = db_->execAndGet("PRAGMA user_version").getInt();
-    if (version > kSchemaVersion) {
-      throw std::runtime_error(
-          fmt::format("{} has schema version {}, newer than this cropline's {}", path, version,
-                      kSchemaVersion));
-    }
-    for (; version < kSchemaVersion; ++version) db_->exec(kMigrations[version]);
+    int v = db_->execAndGet("PRAGMA user_version").getInt();
+    for (; v < kSchemaVersion; ++v) db_->exec(kMigrations[v]);
     schema_ = kSchemaVersion;
     db_->exec(fmt::format("PRAGMA user_version = {}", kSchemaVersion));
     SQLite::Statement meta(*db_, "INSERT OR REPLACE INTO meta(key, value) VALUES (?, ?)");
@@ -166,6 +234,12 @@ void ResultStore::finish_batch() {
     s.bind(2, batch_);
     s.exec();
   });
+  // Everything into the file itself, so that the store reads whole wherever it is copied,
+  // even from a read-only folder. Other writers may hold the journal: then it stays.
+  try {
+    db_->exec("PRAGMA wal_checkpoint(TRUNCATE)");
+  } catch (const SQLite::Exception&) {
+  }
 }
 
 std::int64_t ResultStore::scenario_id(const experiments::SweepPoint& p) {
@@ -243,15 +317,19 @@ void ResultStore::record(const experiments::RunOutcome& o) {
   done_[o.point->hash].insert(o.replication);
 }
 
-std::vector<double> ResultStore::values(const experiments::SweepPoint& p, const std::string& kpi) {
+std::vector<std::pair<std::uint64_t, double>> ResultStore::values(const experiments::SweepPoint& p,
+                                                                  const std::string& kpi) {
   SQLite::Statement q(*db_,
-                      "SELECT k.value FROM kpis k JOIN runs r ON r.id = k.run_id "
+                      "SELECT r.replication, k.value FROM kpis k JOIN runs r ON r.id = k.run_id "
                       "JOIN scenarios s ON s.id = r.scenario_id WHERE s.hash = ? AND k.name = ? "
                       "ORDER BY r.replication");
   q.bind(1, p.hash);
   q.bind(2, kpi);
-  std::vector<double> out;
-  while (q.executeStep()) out.push_back(q.getColumn(0).getDouble());
+  std::vector<std::pair<std::uint64_t, double>> out;
+  while (q.executeStep()) {
+    out.emplace_back(static_cast<std::uint64_t>(q.getColumn(0).getInt64()),
+                     q.getColumn(1).getDouble());
+  }
   return out;
 }
 
@@ -303,7 +381,14 @@ void ResultStore::refresh_summaries() {
   });
 }
 
-void ResultStore::merge_from(const std::string& other) {
+void ResultStore::merge_from(const std::string& other, bool keep_on_conflict) {
+  if (OutputFile::same_file(db_->getFilename(), other)) {
+    throw StoreError(fmt::format("{} is the store being merged into", other));
+  }
+  {
+    // Read it as a store first: a file that is not one is refused with its reason.
+    const ResultStore check(other, Access::read);
+  }
   {
     SQLite::Statement attach(*db_, "ATTACH DATABASE ? AS src");
     attach.bind(1, other);
@@ -311,6 +396,23 @@ void ResultStore::merge_from(const std::string& other) {
   }
   try {
     write([&] {
+      // A run both stores hold with another value of a KPI is a conflict: the two cannot come
+      // from the same point and replication of one cropline, and neither may win silently.
+      SQLite::Statement conflicts(*db_, R"sql(
+SELECT s.hash, r.replication, k.name, k.value, mk.value FROM src.kpis k
+  JOIN src.runs r ON r.id = k.run_id JOIN src.scenarios s ON s.id = r.scenario_id
+  JOIN main.scenarios ms ON ms.hash = s.hash
+  JOIN main.runs mr ON mr.scenario_id = ms.id AND mr.replication = r.replication
+  JOIN main.kpis mk ON mk.run_id = mr.id AND mk.name = k.name
+  WHERE mk.value <> k.value LIMIT 1)sql");
+      if (conflicts.executeStep() && !keep_on_conflict) {
+        throw StoreError(fmt::format(
+            "{} and {} disagree on point {} replication {}: {} is {} in one and {} in the "
+            "other; merge with --keep-existing to keep the values already here",
+            other, db_->getFilename(), conflicts.getColumn(0).getString(),
+            conflicts.getColumn(1).getInt64(), conflicts.getColumn(2).getString(),
+            conflicts.getColumn(3).getDouble(), conflicts.getColumn(4).getDouble()));
+      }
       db_->exec(R"sql(
 INSERT OR IGNORE INTO scenarios(hash, name, study, text, swept_values)
   SELECT hash, name, study, text, swept_values FROM src.scenarios;

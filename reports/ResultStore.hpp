@@ -81,14 +81,16 @@ class ResultStore final : public experiments::RunSink {
 
   bool has_run(const experiments::SweepPoint& point, std::uint64_t replication) override;
   void record(const experiments::RunOutcome& outcome) override;
-  std::vector<double> values(const experiments::SweepPoint& point, const std::string& kpi) override;
+  std::vector<std::pair<std::uint64_t, double>> values(const experiments::SweepPoint& point,
+                                                       const std::string& kpi) override;
   void point_done(const experiments::SweepPoint& point) override;
   bool has_artifacts(const experiments::SweepPoint& point) override;
   void record_artifacts(const experiments::SweepPoint& point,
                         const std::map<std::string, std::string>& artifacts) override;
 
   // Copies every scenario, batch and run of another store that this one lacks, value for value.
-  void merge_from(const std::string& other_path);
+  // Conflicting values of a run are an error unless `keep_on_conflict`.
+  void merge_from(const std::string& other_path, bool keep_on_conflict = false);
   // Recomputes point_kpis for every scenario.
   void refresh_summaries();
 
@@ -100,6 +102,7 @@ class ResultStore final : public experiments::RunSink {
   void summarize(std::int64_t scenario_id);
   template <class F>
   void write(F&& body);  // one IMMEDIATE transaction, retried while the file is busy
+  void check(const std::string& path, Access access);
 
   std::unique_ptr<SQLite::Database> db_;
   int schema_ = 0;

@@ -1,4 +1,5 @@
 add_library(cropline_scenarios
+  InputFile.cpp
   QuantityParser.cpp
   ScenarioLoader.cpp
   RunSummary.cpp

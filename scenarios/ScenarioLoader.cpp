@@ -12,8 +12,10 @@
 
 #include "models/line/ComponentKind.hpp"
 #include "models/line/KpiVocabulary.hpp"
+#include "models/line/Limits.hpp"
 #include "models/line/LineError.hpp"
 #include "models/line/LineGraph.hpp"
+#include "scenarios/InputFile.hpp"
 #include "scenarios/QuantityParser.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/Suggestion.hpp"
@@ -35,7 +37,7 @@ class Loader {
     TableReader top(root, "the scenario", out_, path_);
     if (const toml::table* t = top.table("scenario", Need::required)) {
       TableReader r(*t, "[scenario]", out_, path_);
-      s.name = r.string("name", Need::required).value_or("");
+      s.name = r.name("name", Need::required).value_or("");
       s.description = r.string("description", Need::optional).value_or("");
       r.finish();
     }
@@ -44,7 +46,13 @@ class Loader {
       if (!n->is_array_of_tables()) {
         top.error_at(*n, "'component' must be an array of tables, written [[component]]");
       } else {
-        for (const toml::node& c : *n->as_array()) read_component(*c.as_table(), s.line);
+        const toml::array& all = *n->as_array();
+        if (all.size() > std::size_t(models::Limits::kComponents)) {
+          top.error_at(*n, fmt::format("the line has {} components; cropline takes at most {}",
+                                       all.size(), models::Limits::kComponents));
+        } else {
+          for (const toml::node& c : all) read_component(*c.as_table(), s.line);
+        }
       }
     } else {
       top.error_here(
@@ -68,22 +76,16 @@ class Loader {
   void read_run(const toml::table& t, RunSpec& run) {
     TableReader r(t, "[run]", out_, path_);
     const auto horizon = r.quantity("horizon", Dimension::time, Need::optional);
-    const auto items = r.integer("items", Need::optional, 1);
+    const auto items = r.integer("items", Need::optional, 1, models::Limits::kItems);
     if (r.node("horizon") && r.node("items")) {
       r.error_at(*r.node("items"), "[run] takes either 'horizon' or 'items', not both");
     } else if (!r.node("horizon") && !r.node("items")) {
       r.error_here("[run] needs 'horizon' (a time such as \"8 h\") or 'items' (a count)");
     }
-    using Bound = models::ParameterReader::Bound;
-    auto time_at = [&](const char* key, double seconds, Bound bound) {
-      const toml::node& n = *r.node(key);
-      return TomlParameters::time_of(r, n, key, seconds, n.is_string() ? n.as_string()->get() : "",
-                                     bound);
-    };
-    if (horizon) run.horizon = time_at("horizon", *horizon, Bound::positive);
+    if (horizon) run.horizon = Time::seconds(*horizon);
     if (items) run.items = static_cast<std::uint64_t>(*items);
     if (auto w = r.quantity("warmup", Dimension::time, Need::optional, false)) {
-      if (auto at = time_at("warmup", *w, Bound::non_negative)) run.warmup = *at;
+      run.warmup = Time::seconds(*w);
     }
     // The end of the run must be representable too.
     if (run.horizon && run.warmup.ticks() > Time::max().ticks() - run.horizon->ticks()) {
@@ -91,7 +93,9 @@ class Loader {
                  "[run]: warm-up and horizon together are beyond the longest time cropline "
                  "represents (about 292 years)");
     }
-    if (auto n = r.integer("replications", Need::optional, 1)) run.replications = std::uint64_t(*n);
+    if (auto n = r.integer("replications", Need::optional, 1, models::Limits::kReplications)) {
+      run.replications = std::uint64_t(*n);
+    }
     if (auto n = r.integer("seed", Need::optional, 0)) run.seed = static_cast<std::uint64_t>(*n);
     run.parameter_uncertainty = r.boolean("parameter_uncertainty", Need::optional).value_or(false);
     run.deterministic = r.boolean("deterministic", Need::optional).value_or(false);
@@ -101,7 +105,7 @@ class Loader {
   void read_component(const toml::table& t, LineSpec& line) {
     const std::size_t index = line.components.size() + 1;
     TableReader probe(t, fmt::format("component {}", index), out_, path_);
-    const auto name = probe.string("name", Need::required);
+    const auto name = probe.name("name", Need::required);
     std::vector<std::string> kinds;
     for (const models::ComponentKind* k : models::ComponentKinds::all()) {
       kinds.emplace_back(k->name);
@@ -267,13 +271,7 @@ Scenario ScenarioLoader::load_string(std::string_view text, const std::string& p
 }
 
 Scenario ScenarioLoader::load_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw ScenarioError({Diagnostic{path, 1, 1, "cannot open the file"}});
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  return load_string(buffer.str(), path);
+  return load_string(InputFile::read(path), path);
 }
 
 }  // namespace cropline::scenarios

@@ -1,6 +1,7 @@
 #include "scenarios/ScenarioRunner.hpp"
 
 #include <algorithm>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -33,12 +34,19 @@ RunSummary ScenarioRunner::summarize(const Scenario& s,
   out.seed = s.run.seed;
   out.warnings = s.warnings;
   if (results.empty()) return out;
-  std::vector<std::vector<std::pair<std::string, double>>> values;
-  for (const auto& r : results) values.push_back(kpi_values(s, r));
-  for (std::size_t k = 0; k < values.front().size(); ++k) {
-    std::vector<double> v;
-    for (const auto& row : values) v.push_back(row[k].second);
-    out.kpis.push_back({values.front()[k].first, engine::ConfidenceInterval::student_t(v)});
+  // Each KPI over the replications in which it is defined, in the order the KPIs first
+  // appear (the vocabulary's).
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<double>> by_name;
+  for (const auto& r : results) {
+    for (auto& [name, v] : kpi_values(s, r)) {
+      auto [it, fresh] = by_name.try_emplace(name);
+      if (fresh) names.push_back(name);
+      it->second.push_back(v);
+    }
+  }
+  for (const std::string& name : names) {
+    out.kpis.push_back({name, engine::ConfidenceInterval::student_t(by_name[name])});
   }
   for (const auto& r : results) out.events += r.events;
   for (std::size_t m = 0; m < results.front().machines.size(); ++m) {
@@ -54,21 +62,17 @@ RunSummary ScenarioRunner::summarize(const Scenario& s,
   return out;
 }
 
-std::string ScenarioRunner::trace_csv(const engine::Trace& trace) {
-  std::string out = "start_s,end_s,resource,activity,item\n";
-  for (const auto& r : trace.records()) {
-    out += fmt::format("{:.9f},{:.9f},{},{},{}\n", r.start.to_seconds(), r.end.to_seconds(),
-                       r.resource, r.activity, r.item);
-  }
-  return out;
-}
-
-RunSummary ScenarioRunner::run(const Scenario& s, engine::Trace* trace0, unsigned jobs) {
+RunSummary ScenarioRunner::run(const Scenario& s, engine::Trace* trace0, unsigned jobs,
+                               const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
   std::vector<models::LineResult> results(s.run.replications);
+  std::uint64_t done = 0;
   ReplicationPool(jobs).run<models::LineResult>(
       results.size(),
       [&](std::size_t r) { return run_replication(s, r, r == 0 ? trace0 : nullptr); },
-      [&](std::size_t r, models::LineResult&& result) { results[r] = std::move(result); });
+      [&](std::size_t r, models::LineResult&& result) {
+        results[r] = std::move(result);
+        if (progress) progress(++done, results.size());
+      });
   return summarize(s, results);
 }
 

@@ -42,6 +42,11 @@ std::optional<std::string> Suggestion::closest(std::string_view word,
   std::optional<std::string> best;
   std::size_t best_distance = limit + 1;
   for (const std::string& k : known) {
+    // Words whose lengths differ by more than the limit cannot be within it: skipping them
+    // bounds the work, whatever the length of what was written (kMaxWord bounds the rest).
+    const std::size_t gap =
+        k.size() > word.size() ? k.size() - word.size() : word.size() - k.size();
+    if (gap > limit || k.size() > kMaxWord || word.size() > kMaxWord) continue;
     const std::size_t d = edit_distance(word, k);
     if (d < best_distance) {
       best_distance = d;

@@ -12,6 +12,8 @@ namespace cropline::scenarios {
 // the one known word that it begins.
 class Suggestion {
  public:
+  // Longer words get no suggestion: the edit distance is quadratic in their length.
+  static constexpr std::size_t kMaxWord = 100;
   static std::optional<std::string> closest(std::string_view word,
                                             const std::vector<std::string>& known);
   static std::size_t edit_distance(std::string_view a, std::string_view b);

@@ -1,5 +1,6 @@
 #include "scenarios/TableReader.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -65,8 +66,24 @@ std::optional<std::string> TableReader::string(std::string_view key, Need need) 
   return n->as_string()->get();
 }
 
-std::optional<std::int64_t> TableReader::integer(std::string_view key, Need need,
-                                                 std::int64_t min) {
+std::optional<std::string> TableReader::name(std::string_view key, Need need) {
+  std::optional<std::string> v = string(key, need);
+  if (!v) return v;
+  const bool control = std::any_of(v->begin(), v->end(), [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return u < 0x20 || u == 0x7f;
+  });
+  if (v->empty() || v->size() > kMaxName || control) {
+    error_at(*node(key), fmt::format("'{}' of {} must be 1 to {} characters with no control "
+                                     "characters (newlines, tabs, escapes)",
+                                     key, context_, kMaxName));
+    return std::nullopt;
+  }
+  return v;
+}
+
+std::optional<std::int64_t> TableReader::integer(std::string_view key, Need need, std::int64_t min,
+                                                 std::int64_t max) {
   const toml::node* n = get(key, need, "a whole number");
   if (n == nullptr) return std::nullopt;
   if (!n->is_integer()) {
@@ -77,6 +94,10 @@ std::optional<std::int64_t> TableReader::integer(std::string_view key, Need need
   const std::int64_t v = n->as_integer()->get();
   if (v < min) {
     error_at(*n, fmt::format("'{}' of {} must be at least {}, found {}", key, context_, min, v));
+    return std::nullopt;
+  }
+  if (v > max) {
+    error_at(*n, fmt::format("'{}' of {} must be at most {}, found {}", key, context_, max, v));
     return std::nullopt;
   }
   return v;
@@ -128,6 +149,19 @@ std::optional<double> TableReader::quantity_of(const toml::node& n, std::string_
   }
   if (sign == Sign::positive && !(*v > 0)) {
     error_at(n, fmt::format("'{}' of {} must be positive, found \"{}\"", key, context_, text));
+    return std::nullopt;
+  }
+  // Every time becomes int64 nanoseconds in the kernel: 2^63 ns is about 292 years, and a
+  // positive time must not round to zero (a clock that never advances).
+  if (d == Dimension::time && !(std::abs(*v) < 9.2e9)) {
+    error_at(n, fmt::format("'{}' of {}: \"{}\" is beyond the longest time cropline represents "
+                            "(about 292 years)",
+                            key, context_, text));
+    return std::nullopt;
+  }
+  if (d == Dimension::time && sign == Sign::positive && *v * 1e9 < 0.5) {
+    error_at(n, fmt::format("'{}' of {}: \"{}\" is shorter than the kernel's tick of 1 ns", key,
+                            context_, text));
     return std::nullopt;
   }
   if (sign == Sign::non_negative && *v < 0) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <climits>
 #include <cstdint>
 #include <optional>
 #include <set>
@@ -28,7 +29,12 @@ class TableReader {
 
   const toml::node* node(std::string_view key);
   std::optional<std::string> string(std::string_view key, Need need);
-  std::optional<std::int64_t> integer(std::string_view key, Need need, std::int64_t min);
+  // A name (of a scenario, component, study): 1 to kMaxName characters, none of them a
+  // control character, so that it prints on one line and fits in any output.
+  std::optional<std::string> name(std::string_view key, Need need);
+  static constexpr std::size_t kMaxName = 100;
+  std::optional<std::int64_t> integer(std::string_view key, Need need, std::int64_t min,
+                                      std::int64_t max = INT64_MAX);
   std::optional<bool> boolean(std::string_view key, Need need);
   std::optional<double> number(std::string_view key, Need need);
   // A quantity with a unit, converted to SI; `positive` refuses zero and negative values.

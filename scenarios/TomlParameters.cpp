@@ -44,13 +44,7 @@ std::optional<std::string> TomlParameters::choice(std::string_view key,
 
 std::optional<std::int64_t> TomlParameters::integer(std::string_view key, Need need,
                                                     std::int64_t min, std::int64_t max) {
-  const auto v = reader_.integer(key, need_of(need), min);
-  if (v && *v > max) {
-    reader_.error_at(*reader_.node(key), fmt::format("'{}' of {} must be at most {}, found {}", key,
-                                                     reader_.context(), max, *v));
-    return std::nullopt;
-  }
-  return v;
+  return reader_.integer(key, need_of(need), min, max);
 }
 
 std::optional<bool> TomlParameters::boolean(std::string_view key, Need need) {
@@ -84,36 +78,10 @@ std::optional<std::vector<double>> TomlParameters::numbers(std::string_view key,
   return out;
 }
 
-std::optional<engine::Time> TomlParameters::time_of(TableReader& reader, const toml::node& where,
-                                                    std::string_view key, double seconds,
-                                                    std::string_view text, Bound bound) {
-  if (bound != Bound::any && seconds < 0) {
-    reader.error_at(where, fmt::format("'{}' of {} must not be negative, found \"{}\"", key,
-                                       reader.context(), text));
-    return std::nullopt;
-  }
-  // The kernel counts int64 nanoseconds: 2^63 ns is about 292 years.
-  if (!(std::abs(seconds) < 9.2e9)) {
-    reader.error_at(where, fmt::format("'{}' of {}: \"{}\" is beyond the longest time cropline "
-                                       "represents (about 292 years)",
-                                       key, reader.context(), text));
-    return std::nullopt;
-  }
-  const engine::Time t = engine::Time::seconds(seconds);
-  if (bound == Bound::positive && t <= engine::Time::zero()) {
-    reader.error_at(where, fmt::format("'{}' of {}: \"{}\" is shorter than the kernel's tick of "
-                                       "1 ns",
-                                       key, reader.context(), text));
-    return std::nullopt;
-  }
-  return t;
-}
-
 std::optional<engine::Time> TomlParameters::time(std::string_view key, Need need, Bound bound) {
   const auto v = reader_.quantity(key, Dimension::time, need_of(need), sign_of(bound));
   if (!v) return std::nullopt;
-  const toml::node& n = *reader_.node(key);
-  return time_of(reader_, n, key, *v, n.is_string() ? n.as_string()->get() : "", bound);
+  return engine::Time::seconds(*v);
 }
 
 std::optional<std::vector<engine::Time>> TomlParameters::times(std::string_view key, Need need) {
@@ -122,22 +90,18 @@ std::optional<std::vector<engine::Time>> TomlParameters::times(std::string_view 
   std::vector<engine::Time> out;
   bool ok = true;
   for (const toml::node& n : *a) {
-    std::string problem;
-    const auto v = n.is_string()
-                       ? QuantityParser::parse(n.as_string()->get(), Dimension::time, problem)
-                       : std::nullopt;
-    std::optional<engine::Time> t;
-    if (!v) {
-      reader_.error_at(n, fmt::format("'{}' of {} holds times such as \"2.5 s\"{}", key,
-                                      reader_.context(), problem.empty() ? "" : ": " + problem));
+    std::optional<double> v;
+    if (n.is_string()) {
+      v = reader_.quantity_of(n, key, Dimension::time, TableReader::Sign::non_negative);
     } else {
-      t = time_of(reader_, n, key, *v, n.as_string()->get(), Bound::non_negative);
+      reader_.error_at(
+          n, fmt::format("'{}' of {} holds times such as \"2.5 s\"", key, reader_.context()));
     }
-    if (!t) {
+    if (!v) {
       ok = false;
       continue;
     }
-    out.push_back(*t);
+    out.push_back(engine::Time::seconds(*v));
   }
   if (!ok) return std::nullopt;
   return out;

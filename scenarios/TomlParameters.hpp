@@ -42,12 +42,6 @@ class TomlParameters final : public models::ParameterReader {
   const std::string& context() const override { return reader_.context(); }
   bool failed() const override { return reader_.diagnostics().size() > errors_before_; }
 
-  // A time from its text, checked to be representable in nanoseconds and, with
-  // Bound::positive, not rounded to zero; reported at `where` as the value of `key`.
-  static std::optional<engine::Time> time_of(TableReader& reader, const toml::node& where,
-                                             std::string_view key, double seconds,
-                                             std::string_view text, Bound bound);
-
  protected:
   std::optional<double> quantity_in(std::string_view key, engine::Dimension d, Need need,
                                     Bound bound) override;

@@ -97,6 +97,12 @@ std::optional<std::string> BroccoliCalibration::speed_problem(double v, TimeMode
         "shook); allow extrapolation to use it",
         v, min_speed(), max_speed());
   }
+  if (outside && (v < 0.5 * min_speed() || v > 2 * max_speed())) {
+    return fmt::format(
+        "arm speed {} m/s is more than a factor 2 outside the measured {}..{} m/s: cropline does "
+        "not extrapolate that far",
+        v, min_speed(), max_speed());
+  }
   if (outside && m == TimeModel::table) {
     return fmt::format(
         "arm speed {} m/s is outside the table; only the fitted time model extrapolates", v);

@@ -76,6 +76,12 @@ std::optional<std::string> SeedlingCalibration::factor_problem(std::size_t f, do
     return fmt::format("{} {} is outside the measured {}..{}; allow extrapolation to use it",
                        fac.name, x, fac.levels[0], fac.levels[2]);
   }
+  if (x < 0.5 * fac.levels[0] || x > 2 * fac.levels[2]) {
+    return fmt::format(
+        "{} {} is more than a factor 2 outside the measured {}..{}: cropline does not "
+        "extrapolate that far",
+        fac.name, x, fac.levels[0], fac.levels[2]);
+  }
   return std::nullopt;
 }
 

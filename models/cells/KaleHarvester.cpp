@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "models/equipment/MachineState.hpp"
+#include "models/line/Limits.hpp"
 #include "models/line/LineSpec.hpp"
 #include "models/line/ParameterReader.hpp"
 
@@ -24,8 +25,10 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   KaleHarvester::Spec k;
   k.name = std::move(name);
   k.crop = KaleCrop::mature_greenhouse();
-  if (auto n = r.integer("grippers", Need::optional, 1, INT64_MAX)) k.grippers = std::size_t(*n);
-  if (auto n = r.integer("arms", Need::optional, 1, INT64_MAX)) k.arms = std::size_t(*n);
+  if (auto n = r.integer("grippers", Need::optional, 1, Limits::kGrippers)) {
+    k.grippers = std::size_t(*n);
+  }
+  if (auto n = r.integer("arms", Need::optional, 1, Limits::kArms)) k.arms = std::size_t(*n);
   if (auto t = r.time("pipeline_index_time", Need::optional, Bound::non_negative)) {
     k.pipeline_index = *t;
   }
@@ -42,7 +45,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   }
   const auto policy = r.choice("failure_policy", {"skip", "retry"}, Need::optional);
   if (policy == "retry") k.policy = GripperHead::FailurePolicy::retry;
-  if (auto n = r.integer("max_retries", Need::optional, 0, INT64_MAX)) {
+  if (auto n = r.integer("max_retries", Need::optional, 0, Limits::kRetries)) {
     k.max_retries = std::size_t(*n);
   }
   if (auto w = r.numbers("inclination_weights", Need::optional, 0)) {

@@ -8,6 +8,7 @@
 
 #include "models/calibration/Fitted.hpp"
 #include "models/equipment/MachineState.hpp"
+#include "models/line/Limits.hpp"
 #include "models/line/LineSpec.hpp"
 #include "models/line/ParameterReader.hpp"
 
@@ -47,7 +48,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   }
   if (auto t = r.time("tray_index_time", Need::optional, Bound::non_negative)) s.tray_index = *t;
   if (auto t = r.time("pot_index_time", Need::optional, Bound::non_negative)) s.pot_index = *t;
-  if (auto n = r.integer("destination_per_row", Need::optional, 1, INT32_MAX)) {
+  if (auto n = r.integer("destination_per_row", Need::optional, 1, Limits::kDestinationsPerRow)) {
     s.destination_per_row = int(*n);
   }
   if (auto p = r.quantity<Dimension::length>("pot_pitch", Need::optional, Bound::non_negative)) {

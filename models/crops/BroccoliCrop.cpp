@@ -15,11 +15,13 @@ BroccoliCrop::BroccoliCrop(engine::Distribution diameter_mm, BroccoliCalibration
 std::optional<std::string> BroccoliCrop::diameter_problem(const engine::Distribution& d,
                                                           const BroccoliCalibration& c) {
   const double lo = d.min(), hi = d.max();
+  // Every ball must be either within the measured groups or too wide for the opening (then
+  // refused): a support that reaches between 185 and 210 mm has no rate to draw from.
   if (lo < c.groups().front().diameter_min_mm ||
-      (hi > c.groups().back().diameter_max_mm && hi <= BroccoliCalibration::kOpeningMm)) {
+      (hi > c.groups().back().diameter_max_mm && lo <= BroccoliCalibration::kOpeningMm)) {
     return fmt::format(
         "flower-ball diameters {}..{} mm reach outside the measured 135..185 mm (and are not "
-        "wider than the 210 mm opening)",
+        "all wider than the 210 mm opening)",
         lo, hi);
   }
   return std::nullopt;

@@ -38,6 +38,15 @@ bool KaleCrop::measured(engine::AngularSpeed speed) {
 
 std::vector<std::pair<std::string, std::string>> KaleCrop::problems(const Spec& spec) {
   std::vector<std::pair<std::string, std::string>> out;
+  const double v = spec.finger_speed.deg_per_s();
+  const double lo = KaleCalibration::kSpeedLevels.front(),
+               hi = KaleCalibration::kSpeedLevels.back();
+  if (spec.allow_extrapolation && (v < 0.5 * lo || v > 2 * hi)) {
+    out.emplace_back("finger_speed",
+                     fmt::format("finger speed {} deg/s is more than a factor 2 outside the "
+                                 "measured {}..{} deg/s: cropline does not extrapolate that far",
+                                 v, lo, hi));
+  }
   if (!spec.allow_extrapolation && !measured(spec.finger_speed)) {
     out.emplace_back(
         "finger_speed",

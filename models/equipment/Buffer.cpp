@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "models/line/Limits.hpp"
 #include "models/line/LineContext.hpp"
 #include "models/line/LineSpec.hpp"
 #include "models/line/ParameterReader.hpp"
@@ -17,7 +18,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
     r.error_here(fmt::format("{} is missing 'capacity' (a whole number of parts, or \"unbounded\")",
                              r.context()));
   } else if (r.string_if_any("capacity") == "unbounded") {
-  } else if (auto c = r.integer("capacity", Need::required, 1, INT64_MAX)) {
+  } else if (auto c = r.integer("capacity", Need::required, 1, Limits::kBufferCapacity)) {
     b.capacity = static_cast<std::size_t>(*c);
   }
   if (r.failed()) return nullptr;

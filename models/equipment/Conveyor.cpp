@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "models/line/Limits.hpp"
 #include "models/line/LineContext.hpp"
 #include "models/line/LineSpec.hpp"
 #include "models/line/ParameterReader.hpp"
@@ -33,11 +34,21 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   if (length && pitch && length->m() + 1e-12 < pitch->m()) {
     r.error("length",
             fmt::format("{} is shorter than its pitch: it could hold no item", r.context()));
+  } else if (length && pitch && length->m() / pitch->m() > double(Limits::kConveyorItems)) {
+    r.error("length", fmt::format("{} would hold {:.3g} items; cropline models conveyors of at "
+                                  "most {} places",
+                                  r.context(), length->m() / pitch->m(), Limits::kConveyorItems));
   }
   if (kind == "indexing") {
     if (auto it = r.time("index_time", Need::required, Bound::positive)) c.index_time = *it;
   } else if (auto v = r.quantity<engine::Dimension::speed>("speed", Need::required)) {
     c.speed = *v;
+    // A belt so fast that an item crosses a pitch in under a nanosecond moves in no time.
+    if (pitch && pitch->m() / v->m_per_s() * 1e9 < 0.5) {
+      r.error("speed", fmt::format("{} is so fast that an item crosses its pitch in less than "
+                                   "the kernel's tick of 1 ns",
+                                   r.context()));
+    }
   }
   if (r.failed()) return nullptr;
   return make_spec<Conveyor>(std::move(c));

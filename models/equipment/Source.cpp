@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "engine/RunawayError.hpp"
 #include "models/equipment/MachineState.hpp"
+#include "models/line/Limits.hpp"
 #include "models/line/LineContext.hpp"
 #include "models/line/LineSpec.hpp"
 #include "models/line/ParameterReader.hpp"
@@ -93,6 +95,12 @@ engine::Process Source::run() {
       flow_.wip.add(sim_.now(), 1);
       return Item{flow_.next_id++, sim_.now()};
     });
+    if (flow_.wip.current() > double(Limits::kWorkInProcess)) [[unlikely]] {
+      throw engine::RunawayError(fmt::format(
+          "source '{}' floods the line: {} items in process at {} (cropline stops a run at "
+          "{}); give it a slower interarrival or a limit, or the line more capacity",
+          spec_.name, flow_.wip.current(), sim_.now(), Limits::kWorkInProcess));
+    }
   }
   states_.set(sim_.now(), MachineState::idle);
 }

@@ -4,6 +4,7 @@
 
 #include "engine/Interrupt.hpp"
 #include "models/equipment/MachineState.hpp"
+#include "models/line/Limits.hpp"
 #include "models/line/LineContext.hpp"
 #include "models/line/LineSpec.hpp"
 #include "models/line/ParameterReader.hpp"
@@ -23,7 +24,8 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   if (auto d = r.distribution<engine::Dimension::time>("process_time", Need::required)) {
     m.process_time = *d;
   }
-  if (auto n = r.integer("servers", Need::optional, 1, INT64_MAX)) m.servers = std::size_t(*n);
+  if (auto n = r.integer("servers", Need::optional, 1, Limits::kServers))
+    m.servers = std::size_t(*n);
   if (auto b = r.table("breakdowns", Need::optional)) m.breakdowns = BreakdownSpec::read(*b);
   if (r.failed()) return nullptr;
   return make_spec<Station>(std::move(m));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -86,7 +87,11 @@ std::vector<std::pair<std::string, double>> KpiVocabulary::values(
     if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), k.name) == wanted.end()) {
       continue;
     }
-    auto add = [&](std::string name, double v) { out.emplace_back(std::move(name), v); };
+    // A KPI without a value in this run (the time in system when no item reached a sink, the
+    // quality of good items when there were none) is left out of the run, not stored as NaN.
+    auto add = [&](std::string name, double v) {
+      if (!std::isnan(v)) out.emplace_back(std::move(name), v);
+    };
     if (k.name == kpi::throughput_per_h) add(std::string(k.name), r.throughput_per_h);
     if (k.name == kpi::wip) add(std::string(k.name), r.wip);
     if (k.name == kpi::time_in_system_s) add(std::string(k.name), r.time_in_system_s);

@@ -57,7 +57,7 @@ class KpiVocabulary {
 
   // The KPIs of one run, in vocabulary order (families in the order of their members),
   // restricted to `wanted` (names from names(); every KPI when empty). Crop-cell KPIs only for
-  // a line with a crop cell.
+  // a line with a crop cell; a KPI undefined in the run (a mean of nothing) is absent.
   static std::vector<std::pair<std::string, double>> values(const LineResult& r,
                                                             const std::vector<std::string>& wanted);
 

@@ -22,12 +22,14 @@ TEST(Sweep, ExpandsEachStudyToItsCartesianProduct) {
   const auto& press =
       *models::LineSpec::get<models::Station>(s.points[5].scenario.line.components[1]);
   EXPECT_DOUBLE_EQ(press.breakdowns->time_to_repair.canonical().mean(), 50.0);
-  // Every point: the sweep's seed and replications (common random numbers), its own hash.
+  // Every point: the sweep's seed and replications (common random numbers), its own hash of
+  // its study and text, which does not hold the replication count.
   for (const auto& p : s.points) {
     EXPECT_EQ(p.scenario.run.seed, 11u);
     EXPECT_EQ(p.scenario.run.replications, 4u);
     EXPECT_EQ(p.hash.size(), 16u);
-    EXPECT_EQ(p.hash, Sweep::hash_text(p.resolved_text));
+    EXPECT_EQ(p.hash, Sweep::hash_text(p.study_name + "\n" + p.resolved_text));
+    EXPECT_EQ(p.resolved_text.find("replications = 4"), std::string::npos);
   }
   EXPECT_NE(s.points[0].hash, s.points[1].hash);
 }

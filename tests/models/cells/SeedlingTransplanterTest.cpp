@@ -83,14 +83,14 @@ TEST(SeedlingTransplanter, ASlowTrayConveyorDelaysEveryRow) {
 
 TEST(SeedlingTransplanter, AnUnreachableFrequencyIsRefused) {
   testing::Harness h;
-  SeedlingTransplanter::Spec s = spec(128, "tomato", 60);
+  SeedlingTransplanter::Spec s = spec(128, "tomato", 50);
   s.crop.allow_extrapolation = true;  // past the measured 25 plants/min, to reach the gantry check
   try {
     SeedlingTransplanter t(h.context, s);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(
-        std::string(e.what()).find("60 plants/min needs a cycle of 1.000 s, but the gantry needs"),
+        std::string(e.what()).find("50 plants/min needs a cycle of 1.200 s, but the gantry needs"),
         std::string::npos)
         << e.what();
   }

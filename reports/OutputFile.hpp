@@ -1,0 +1,24 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace cropline::reports {
+
+// Every file a command writes (a report, a trace, a Gantt chart) goes through here: written
+// to a temporary file in the target's folder and renamed into place, so that a failed write
+// (a full disk) leaves what was there before and never a half-written file. Refused, as bad
+// input, before anything is written: an output that is one of the command's inputs, a folder,
+// or an existing SQLite database (a results store is never overwritten by an output).
+class OutputFile {
+ public:
+  static void write(const std::string& path, std::string_view content,
+                    const std::vector<std::string>& inputs);
+  // Whether two paths name the same existing file (by device and inode).
+  static bool same_file(const std::string& a, const std::string& b);
+  // Whether a file starts with SQLite's header.
+  static bool is_sqlite(const std::string& path);
+};
+
+}  // namespace cropline::reports
