@@ -112,10 +112,12 @@ class Loader {
     }
     const auto type = probe.choice("type", kinds, Need::required);
     if (!name || !type) {
-      // Keep the name, so that transfers to it do not report a second, misleading error.
-      if (name) {
-        names_.push_back(*name);
-        component_at_.emplace(*name, t.source());
+      // Keep the name (even one refused), so that transfers to it do not report a second,
+      // misleading error.
+      const toml::node* raw = t.get("name");
+      if (raw && raw->is_string()) {
+        names_.push_back(raw->as_string()->get());
+        component_at_.emplace(raw->as_string()->get(), t.source());
       }
       return;  // other keys cannot be judged without the type
     }

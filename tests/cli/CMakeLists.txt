@@ -43,3 +43,5 @@ add_test(NAME cli.batch_determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/det
 set_tests_properties(cli.batch_determinism PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 300)
 add_test(NAME cli.golden_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden.sh ${CROPLINE_BIN})
 set_tests_properties(cli.golden_outputs PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 300)
+add_test(NAME cli.hardening COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening.sh ${CROPLINE_BIN})
+set_tests_properties(cli.hardening PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 300)

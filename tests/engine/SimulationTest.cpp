@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/RunawayError.hpp"
 #include "engine/Simulation.hpp"
 
 namespace cropline::engine {
@@ -127,6 +128,40 @@ TEST(Simulation, StreamNamesAreTakenOnce) {
   }
   RandomStream same(42, 3, "arm");
   EXPECT_EQ(a.next_u64(), same.next_u64());
+}
+
+TEST(Simulation, AClockThatStandsStillStopsTheRun) {
+  Simulation sim;
+  sim.set_limits(1000, 5000);
+  std::function<void()> again;
+  again = [&] { sim.schedule_in(Time::zero(), again); };
+  sim.schedule(2_s, again);
+  try {
+    sim.run();
+    FAIL();
+  } catch (const RunawayError& e) {
+    EXPECT_EQ(std::string(e.what()).substr(0, 56),
+              "time stands still at 2 s: 5001 events ran without the cl");
+  }
+}
+
+TEST(Simulation, EventsThatPileUpStopTheRun) {
+  Simulation sim;
+  sim.set_limits(100, 1'000'000);
+  std::function<void()> twice;
+  twice = [&] {
+    sim.schedule_in(1_s, twice);
+    sim.schedule_in(1_s, twice);
+  };
+  sim.schedule(0_s, twice);
+  try {
+    sim.run();
+    FAIL();
+  } catch (const RunawayError& e) {
+    EXPECT_NE(std::string(e.what()).find("101 events are pending at once at 6 s"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

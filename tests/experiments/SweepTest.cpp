@@ -1,4 +1,5 @@
 #include "experiments/Sweep.hpp"
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "models/line/Components.hpp"
@@ -74,6 +75,93 @@ values = [0]
   const std::string error = load_error(text);
   EXPECT_NE(error.find("'capacity' of buffer 'b1' must be at least 1, found 0"), std::string::npos)
       << error;
+}
+
+// A study of the three-station line varying one parameter as `values` or `range` say.
+std::string study(const std::string& parameter, const std::string& extra = "") {
+  return R"(
+[sweep]
+name = "bad"
+)" + extra +
+         R"(
+[[study]]
+base = "../../scenarios/examples/three_station_line.toml"
+[[study.parameter]]
+)" + parameter +
+         "\n";
+}
+
+TEST(Sweep, APathNamingATableIsRefused) {
+  EXPECT_EQ(load_error(study("path = \"run\"\nvalues = [1, 2]")),
+            "bad.toml:7:1: error: parameter 'run': 'run' names a table of the base scenario, not "
+            "a value");
+  EXPECT_EQ(load_error(study("path = \"component\"\nvalues = [1]")),
+            "bad.toml:7:1: error: parameter 'component': 'component' names a list of tables of "
+            "the base scenario, not a value");
+}
+
+TEST(Sweep, RangesMustBeFiniteAndAdvance) {
+  const std::string quantities =
+      "error: 'range' needs finite numbers with from <= to and a positive step, all in the "
+      "unit of 'from' ('s')";
+  for (const char* range : {R"({ from = "nan s", to = "10 s", step = "1 s" })",
+                            R"({ from = "1 s", to = "inf s", step = "1 s" })",
+                            R"({ from = "0x1p3 s", to = "10 s", step = "1 s" })"}) {
+    const std::string e =
+        load_error(study(fmt::format("path = \"run.horizon\"\nrange = {}", range)));
+    EXPECT_NE(e.find(quantities), std::string::npos) << range << ": " << e;
+  }
+  EXPECT_NE(load_error(study("path = \"run.horizon\"\nrange = { from = \"1 s\", to = \"10 s\", "
+                             "step = \"1e-20 s\" }"))
+                .find("'range' would give endless values; a parameter takes at most 10000"),
+            std::string::npos);
+  EXPECT_NE(load_error(study("path = \"component.b1.capacity\"\nrange = { from = 1, to = "
+                             "1000000000, step = 1 }"))
+                .find("'range' would give 1e+09 values; a parameter takes at most 10000"),
+            std::string::npos);
+}
+
+TEST(Sweep, TooManyPointsAreRefusedBeforeAnyIsMade) {
+  std::string params;
+  for (const char* p : {"b1", "b2"}) {
+    params += fmt::format(
+        "path = \"component.{}.capacity\"\nrange = {{ from = 1, to = 1000, step = 1 }}\n"
+        "[[study.parameter]]\n",
+        p);
+  }
+  params += "path = \"run.seed\"\nvalues = [1]";
+  const std::string e = load_error(study(params));
+  EXPECT_NE(e.find("the sweep has 1000000 points and up to 10000000 runs so far; a sweep takes "
+                   "at most 100000 points and 10000000 runs"),
+            std::string::npos)
+      << e;
+}
+
+TEST(Sweep, AMisspeltStoppingKpiIsRefused) {
+  const std::string e =
+      load_error(study("path = \"component.b1.capacity\"\nvalues = [1]",
+                       "stop = { kpi = \"throughput\", half_width = 5, max_replications = 40 }"));
+  EXPECT_NE(e.find("unknown KPI 'throughput' in 'stop' of [sweep]; did you mean "
+                   "'throughput_per_h'?"),
+            std::string::npos)
+      << e;
+}
+
+TEST(Sweep, TwoStudiesOfTheSameScenarioKeepTheirOwnPoints) {
+  const std::string text = R"(
+[sweep]
+name = "twice"
+[[study]]
+name = "first"
+base = "../../scenarios/examples/three_station_line.toml"
+[[study]]
+name = "second"
+base = "../../scenarios/examples/three_station_line.toml"
+)";
+  const Sweep s = Sweep::load_string(text, "twice.toml", kDir);
+  ASSERT_EQ(s.points.size(), 2u);
+  EXPECT_EQ(s.points[0].resolved_text, s.points[1].resolved_text);
+  EXPECT_NE(s.points[0].hash, s.points[1].hash);
 }
 
 }  // namespace

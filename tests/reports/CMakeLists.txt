@@ -1,4 +1,5 @@
-add_cropline_test(reports_tests SOURCES GanttSvgTest.cpp ReportTest.cpp ResultStoreTest.cpp
+add_cropline_test(reports_tests SOURCES CsvWriterTest.cpp GanttSvgTest.cpp OutputFileTest.cpp ReportTest.cpp
+                                          ResultStoreTest.cpp
                   LIBRARIES cropline::reports)
 add_test(NAME reports.report_renders_in_chromium
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_report.sh $<TARGET_FILE:cropline> ${CMAKE_CURRENT_BINARY_DIR})

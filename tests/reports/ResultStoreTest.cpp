@@ -184,6 +184,28 @@ values = ["5000 s"]
     }
     EXPECT_EQ(counts[i], expected) << "point " << i;
   }
+  // A batch killed after it had stored more than its first round decides, when resumed, as
+  // the uninterrupted batch did: decisions look at the replications of their round only.
+  const std::string db = fresh("stopping_resumed");
+  {
+    ResultStore store(db);
+    store.begin_batch(sw);
+    for (std::size_t i = 0; i < sw.points.size(); ++i) {
+      for (std::uint64_t r = 0; r < 16; r += 3) {  // a killed batch's scattered runs
+        store.record(experiments::BatchRunner::execute(sw.points[i], r));
+      }
+    }
+  }
+  ResultStore store(db);
+  store.begin_batch(sw);
+  experiments::BatchRunner(sw, store, {1, {}, {}, {}}).run();
+  for (std::size_t i = 0; i < sw.points.size(); ++i) {
+    std::size_t below = 0;
+    for (const auto& [rep, v] : store.values(sw.points[i], "throughput_per_h")) {
+      if (rep < counts[i]) ++below;
+    }
+    EXPECT_EQ(below, counts[i]) << "point " << i;
+  }
 }
 
 }  // namespace

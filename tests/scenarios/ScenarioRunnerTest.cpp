@@ -106,5 +106,20 @@ TEST(ScenarioRunner, ParameterUncertaintyReachesTheCells) {
             2 * ScenarioRunner::run(off).kpi("success_rate").half_width);
 }
 
+TEST(ScenarioRunner, AKpiWithoutAValueInARunIsLeftOut) {
+  // Two seconds are too short for a kale to reach the collector: no time in system, yet the
+  // run gives its other KPIs, and a longer run gives them all.
+  Scenario s =
+      ScenarioLoader::load_file(fmt::format("{}/{}", CROPLINE_SCENARIOS_DIR, "kale_pipeline.toml"));
+  s.run.replications = 2;
+  s.run.warmup = engine::Time::zero();
+  s.run.horizon = engine::Time::seconds(2);
+  const RunSummary r = ScenarioRunner::run(s);
+  EXPECT_THROW((void)r.kpi("time_in_system_s"), std::out_of_range);
+  EXPECT_EQ(r.kpi("completed").mean, 0.0);
+  s.run.horizon = engine::Time::seconds(600);
+  EXPECT_EQ(ScenarioRunner::run(s).kpi("time_in_system_s").n, 2u);
+}
+
 }  // namespace
 }  // namespace cropline::scenarios

@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# What an attack found, kept fixed: no command writes over its inputs or keeps nothing, bad
+# stores and outputs are refused with what and where, stdio that cannot be written never
+# aborts a run, and exported text cannot run as a spreadsheet formula.
+set -uo pipefail
+cropline="$1"
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$here/../.."
+work="$(mktemp -d)"
+trap 'chmod -R u+w "$work"; rm -rf "$work"' EXIT
+failed=0
+# expect STATUS PATTERN -- COMMAND...: the exit status, and a pattern stderr must match.
+expect() {
+  local status="$1" pattern="$2"
+  shift 3
+  "$@" >"$work/out" 2>"$work/err"
+  local got=$?
+  if [[ $got != "$status" ]] || ! grep -qE -- "$pattern" "$work/err"; then
+    echo "FAIL: $* exited $got (wanted $status), stderr: $(head -c 300 "$work/err")"
+    failed=1
+  fi
+}
+kale="$work/kale.toml"
+cp "$root/scenarios/kale_pipeline.toml" "$kale"
+sweep="$work/sweep.toml"
+sed 's#base = "../../scenarios/examples/#base = "'"$root"'/scenarios/examples/#' \
+  "$root/experiments/sweeps/examples.toml" > "$sweep"
+"$cropline" batch "$sweep" --db "$work/a.db" >/dev/null 2>&1 || { echo "FAIL: batch"; exit 1; }
+before=$(md5sum < "$work/a.db")
+
+# Outputs never go over inputs, stores or folders.
+expect 2 "is also an input|is the results store" -- "$cropline" report "$work/a.db" -o "$work/a.db"
+[[ $(md5sum < "$work/a.db") == "$before" ]] || { echo "FAIL: report overwrote the store"; failed=1; }
+expect 2 "is the scenario" -- "$cropline" run "$kale" --replications 1 --trace "$kale"
+cmp -s "$kale" "$root/scenarios/kale_pipeline.toml" || { echo "FAIL: trace overwrote the scenario"; failed=1; }
+cp "$work/a.db" "$work/other.db"
+expect 2 "is a SQLite database" -- "$cropline" report "$work/a.db" -o "$work/other.db"
+expect 2 "is a folder" -- "$cropline" report "$work/a.db" -o "$work"
+expect 2 "is the sweep" -- "$cropline" batch "$sweep" --db "$sweep"
+
+# A store must be a file that keeps what is put in it.
+expect 2 "is not a file name" -- "$cropline" batch "$sweep" --db ""
+expect 2 "is not a file name" -- "$cropline" batch "$sweep" --db :memory:
+echo "not a store" > "$work/text.db"
+expect 2 "text.db is not a results store" -- "$cropline" export "$work/text.db"
+expect 2 "is a folder" -- "$cropline" export "$work"
+expect 2 "does not exist" -- "$cropline" report "$work/missing.db" -o "$work/r.html"
+expect 2 "is the store being merged into" -- timeout 20 "$cropline" merge "$work/a.db" "$work/a.db"
+cp "$work/a.db" "$work/broken.db"
+printf 'XXXXXXXXXXXXXXXX' | dd of="$work/broken.db" bs=1 seek=4096 conv=notrunc status=none
+expect 2 "broken.db is damaged" -- "$cropline" export "$work/broken.db"
+
+# A finished store reads from a folder nobody may write.
+mkdir "$work/ro" && cp "$work/a.db" "$work/ro/" && chmod a-w "$work/ro"
+if [[ $(id -u) != 0 ]]; then
+  expect 0 "" -- "$cropline" export "$work/ro/a.db"
+fi
+chmod u+w "$work/ro"
+
+# Output to a full stdout fails; a full stderr never aborts a run.
+expect 1 "cannot write to standard output" -- sh -c "exec '$cropline' calibrate > /dev/full"
+"$cropline" batch "$sweep" --db "$work/b.db" 2>/dev/full >/dev/null
+[[ $? == 0 ]] || { echo "FAIL: a batch with stderr on a full disk did not finish"; failed=1; }
+"$cropline" validate "$root/tests/scenarios/malformed/17_zero_replications.toml" 2>/dev/full
+[[ $? == 2 ]] || { echo "FAIL: a message to a full stderr changed the exit status"; failed=1; }
+
+# A decision variable naming a table is refused, not followed into a crash.
+expect 2 "'run' names a table of the base scenario" -- \
+  "$cropline" optimize "$kale" --vary 'run=1,2'
+
+# Options say what they take.
+expect 2 "--replications: .*takes a whole number from 1 to 100000, found '0'" -- \
+  "$cropline" run "$kale" --replications 0
+expect 2 "--seed: .*takes a whole number from 0 to" -- "$cropline" run "$kale" --seed -1
+expect 2 "this is a folder" -- "$cropline" validate "$work"
+expect 2 "not a regular file" -- "$cropline" validate /dev/zero
+
+# A window in which nothing reaches the sink leaves those KPIs out, and the batch goes on.
+cat > "$work/short.toml" <<TOML
+[sweep]
+name = "short"
+replications = 2
+[[study]]
+base = "$root/scenarios/kale_pipeline.toml"
+[[study.parameter]]
+path = "run.horizon"
+values = ["1 h", "2 s"]
+TOML
+expect 0 "" -- "$cropline" batch "$work/short.toml" --db "$work/short.db"
+
+# Exported text cannot run as a formula.
+sed 's/^name = "three-station buffers"/name = "=cmd|calc"/' "$sweep" > "$work/formula.toml"
+"$cropline" batch "$work/formula.toml" --db "$work/f.db" >/dev/null 2>&1
+if "$cropline" export "$work/f.db" | grep -q '^=cmd'; then
+  echo "FAIL: a formula went out as it is"
+  failed=1
+fi
+"$cropline" export "$work/f.db" | grep -q "^'=cmd" || { echo "FAIL: no inert formula"; failed=1; }
+
+((failed == 0)) && echo "PASS"

@@ -1,0 +1,58 @@
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "engine/InputError.hpp"
+#include "reports/OutputFile.hpp"
+
+namespace cropline::reports {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(OutputFile, WritesWholeAndLeavesNoTemporaryFile) {
+  const fs::path dir = fs::temp_directory_path() / "cropline_output_file";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path out = dir / "report.html";
+  OutputFile::write(out.string(), "first", {});
+  OutputFile::write(out.string(), "second", {});
+  EXPECT_EQ(read(out), "second");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+TEST(OutputFile, RefusesItsInputsStoresAndFolders) {
+  const fs::path dir = fs::temp_directory_path() / "cropline_output_refusals";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path in = dir / "in.toml";
+  std::ofstream(in) << "[scenario]\n";
+  // The same file by another name is the same file.
+  const fs::path alias = dir / "alias.toml";
+  fs::create_hard_link(in, alias);
+  try {
+    OutputFile::write(alias.string(), "x", {in.string()});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              alias.string() + " is also an input of this command: refusing to write over it");
+  }
+  EXPECT_EQ(read(in), "[scenario]\n");
+  const fs::path store = dir / "results.db";
+  std::ofstream(store, std::ios::binary) << std::string("SQLite format 3\0 and pages", 26);
+  EXPECT_THROW(OutputFile::write(store.string(), "x", {}), InputError);
+  EXPECT_THROW(OutputFile::write(dir.string(), "x", {}), InputError);
+  EXPECT_THROW(OutputFile::write("", "x", {}), InputError);
+}
+
+}  // namespace
+}  // namespace cropline::reports
