@@ -394,25 +394,34 @@ void ResultStore::merge_from(const std::string& other, bool keep_on_conflict) {
     attach.bind(1, other);
     attach.exec();
   }
+  // A run both stores hold with another value of a KPI is a conflict: the two cannot come
+  // from the same point and replication of one cropline, and neither may win silently.
+  std::optional<std::string> conflict;
   try {
-    write([&] {
-      // A run both stores hold with another value of a KPI is a conflict: the two cannot come
-      // from the same point and replication of one cropline, and neither may win silently.
-      SQLite::Statement conflicts(*db_, R"sql(
+    SQLite::Statement q(*db_, R"sql(
 SELECT s.hash, r.replication, k.name, k.value, mk.value FROM src.kpis k
   JOIN src.runs r ON r.id = k.run_id JOIN src.scenarios s ON s.id = r.scenario_id
   JOIN main.scenarios ms ON ms.hash = s.hash
   JOIN main.runs mr ON mr.scenario_id = ms.id AND mr.replication = r.replication
   JOIN main.kpis mk ON mk.run_id = mr.id AND mk.name = k.name
   WHERE mk.value <> k.value LIMIT 1)sql");
-      if (conflicts.executeStep() && !keep_on_conflict) {
-        throw StoreError(fmt::format(
-            "{} and {} disagree on point {} replication {}: {} is {} in one and {} in the "
-            "other; merge with --keep-existing to keep the values already here",
-            other, db_->getFilename(), conflicts.getColumn(0).getString(),
-            conflicts.getColumn(1).getInt64(), conflicts.getColumn(2).getString(),
-            conflicts.getColumn(3).getDouble(), conflicts.getColumn(4).getDouble()));
-      }
+    if (q.executeStep()) {
+      conflict = fmt::format(
+          "{} and {} disagree on point {} replication {}: {} is {} in one and {} in the other; "
+          "merge with --keep-existing to keep the values already here",
+          other, db_->getFilename(), q.getColumn(0).getString(), q.getColumn(1).getInt64(),
+          q.getColumn(2).getString(), q.getColumn(3).getDouble(), q.getColumn(4).getDouble());
+    }
+  } catch (...) {
+    db_->exec("DETACH DATABASE src");
+    throw;
+  }
+  if (conflict && !keep_on_conflict) {
+    db_->exec("DETACH DATABASE src");
+    throw StoreError(*conflict);
+  }
+  try {
+    write([&] {
       db_->exec(R"sql(
 INSERT OR IGNORE INTO scenarios(hash, name, study, text, swept_values)
   SELECT hash, name, study, text, swept_values FROM src.scenarios;

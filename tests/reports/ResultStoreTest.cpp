@@ -9,6 +9,7 @@
 
 #include "engine/ConfidenceInterval.hpp"
 #include "reports/ResultStore.hpp"
+#include "reports/StoreError.hpp"
 
 namespace cropline::reports {
 namespace {
@@ -110,6 +111,30 @@ TEST(ResultStore, ShardsMergeToTheSameValues) {
   EXPECT_EQ(kpi_rows(merged), kpi_rows(whole));
   EXPECT_EQ(count(merged, "SELECT COUNT(*) FROM batches"), 2);
   EXPECT_EQ(count(merged, "SELECT COUNT(*) FROM point_kpis WHERE name = 'throughput_per_h'"), 6);
+}
+
+TEST(ResultStore, AConflictingRunIsNotMergedSilently) {
+  const std::string a = fresh("conflict_a"), b = fresh("conflict_b");
+  batch(a, 1);
+  batch(b, 1);
+  {
+    SQLite::Database d(b, SQLite::OPEN_READWRITE);
+    d.exec("UPDATE kpis SET value = value + 1 WHERE name = 'throughput_per_h'");
+  }
+  const auto before = kpi_rows(a);
+  {
+    ResultStore m(a);
+    try {
+      m.merge_from(b);
+      FAIL();
+    } catch (const StoreError& e) {
+      EXPECT_NE(std::string(e.what()).find("disagree on point"), std::string::npos) << e.what();
+    }
+    m.merge_from(b, true);  // keeping what is already there
+  }
+  EXPECT_EQ(kpi_rows(a), before);
+  ResultStore m(a);
+  EXPECT_THROW(m.merge_from(a), StoreError);  // itself
 }
 
 TEST(ResultStore, SchemaVersionIntegrityAndSummaries) {
