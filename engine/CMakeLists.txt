@@ -6,6 +6,7 @@ add_library(cropline_engine
   Event.cpp
   detail/FramePool.cpp
   Process.cpp
+  Quantiles.cpp
   RandomStream.cpp
   Resource.cpp
   Simulation.cpp

@@ -4,9 +4,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include <boost/math/distributions/students_t.hpp>
 #include <fmt/format.h>
 
+#include "engine/Quantiles.hpp"
 #include "engine/Tally.hpp"
 
 namespace cropline::engine {
@@ -16,8 +16,7 @@ double ConfidenceInterval::t_quantile(double level, std::size_t dof) {
     throw std::invalid_argument(fmt::format("confidence level must lie in (0, 1), got {}", level));
   }
   if (dof == 0) throw std::invalid_argument("a t quantile needs at least one degree of freedom");
-  const boost::math::students_t_distribution<double> t(static_cast<double>(dof));
-  return boost::math::quantile(t, 0.5 + level / 2.0);
+  return Quantiles::student_t(static_cast<double>(dof), 0.5 + level / 2.0);
 }
 
 ConfidenceInterval ConfidenceInterval::student_t(std::span<const double> values, double level) {

@@ -5,22 +5,20 @@
 #include <numeric>
 #include <stdexcept>
 
-#include <boost/math/distributions/normal.hpp>
-#include <boost/math/special_functions/gamma.hpp>
 #include <fmt/format.h>
+
+#include "engine/Quantiles.hpp"
 
 namespace cropline::engine {
 namespace {
 
-const boost::math::normal_distribution<double> kStd(0.0, 1.0);
-
 double phi(double z) {
-  return std::isinf(z) ? 0.0 : boost::math::pdf(kStd, z);
+  return std::isinf(z) ? 0.0 : Quantiles::normal_pdf(z);
 }
 double cdf(double z) {
   if (z == -Distribution::inf) return 0.0;
   if (z == Distribution::inf) return 1.0;
-  return boost::math::cdf(kStd, z);
+  return Quantiles::normal_cdf(z);
 }
 double z_phi(double z) {
   return std::isinf(z) ? 0.0 : z * phi(z);
@@ -178,12 +176,11 @@ double Distribution::sample(RandomStream& rng) const {
           [&](const Exponential& d) { return -d.mean * std::log1p(-rng.uniform01()); },
           [&](const Normal& d) {
             const double p = d.p_lo + (d.p_hi - d.p_lo) * rng.uniform_open01();
-            return std::clamp(d.mean + d.sd * boost::math::quantile(kStd, p), d.lo, d.hi);
+            return std::clamp(d.mean + d.sd * Quantiles::normal(p), d.lo, d.hi);
           },
           [&](const LogNormal& d) {
             const double p = d.p_lo + (d.p_hi - d.p_lo) * rng.uniform_open01();
-            return std::clamp(std::exp(d.mu + d.sigma * boost::math::quantile(kStd, p)), d.lo,
-                              d.hi);
+            return std::clamp(std::exp(d.mu + d.sigma * Quantiles::normal(p)), d.lo, d.hi);
           },
           [&](const Triangular& d) {
             const double u = rng.uniform01();

@@ -2,8 +2,9 @@
 
 #include <stdexcept>
 
-#include <boost/math/distributions/beta.hpp>
 #include <fmt/format.h>
+
+#include "engine/Quantiles.hpp"
 
 namespace cropline::models {
 
@@ -14,10 +15,8 @@ BinomialInterval BinomialInterval::clopper_pearson(double s, double n, double le
   }
   const double alpha = 1 - level;
   BinomialInterval ci;
-  if (s > 0)
-    ci.lower = boost::math::quantile(boost::math::beta_distribution<>(s, n - s + 1), alpha / 2);
-  if (s < n)
-    ci.upper = boost::math::quantile(boost::math::beta_distribution<>(s + 1, n - s), 1 - alpha / 2);
+  if (s > 0) ci.lower = engine::Quantiles::beta(s, n - s + 1, alpha / 2);
+  if (s < n) ci.upper = engine::Quantiles::beta(s + 1, n - s, 1 - alpha / 2);
   return ci;
 }
 

@@ -4,9 +4,9 @@
 #include <stdexcept>
 
 #include <Eigen/Dense>
-#include <boost/math/distributions/beta.hpp>
 #include <fmt/format.h>
 
+#include "engine/Quantiles.hpp"
 #include "models/calibration/CsvTable.hpp"
 #include "models/calibration/EmbeddedData.hpp"
 
@@ -142,8 +142,8 @@ double BroccoliCalibration::cycle_time(double v, TimeModel m, bool allow) const 
 BroccoliCalibration BroccoliCalibration::draw(engine::RandomStream& rng) const {
   BroccoliCalibration b = *this;
   for (Group& g : b.groups_) {
-    const boost::math::beta_distribution<> post(g.successes + 0.5, g.picks - g.successes + 0.5);
-    g.successes = g.picks * boost::math::quantile(post, rng.uniform_open01());
+    g.successes = g.picks * engine::Quantiles::beta(g.successes + 0.5, g.picks - g.successes + 0.5,
+                                                    rng.uniform_open01());
   }
   return b;
 }

@@ -7,9 +7,9 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
-#include <boost/math/distributions/normal.hpp>
 #include <fmt/format.h>
 
+#include "engine/Quantiles.hpp"
 #include "models/calibration/CsvTable.hpp"
 #include "models/calibration/EmbeddedData.hpp"
 
@@ -228,9 +228,8 @@ KaleCalibration KaleCalibration::draw(engine::RandomStream& rng) const {
   KaleCalibration k = *this;
   const Eigen::MatrixXd l = covariance_.llt().matrixL();
   Eigen::VectorXd z(beta_.size());
-  const boost::math::normal_distribution<double> std_normal;
   for (Eigen::Index j = 0; j < z.size(); ++j)
-    z[j] = boost::math::quantile(std_normal, rng.uniform_open01());
+    z[j] = engine::Quantiles::normal(rng.uniform_open01());
   k.beta_ = beta_ + l * z;
   return k;
 }

@@ -1,7 +1,6 @@
 #include "models/calibration/ReplicationParameters.hpp"
 
-#include <boost/math/distributions/beta.hpp>
-
+#include "engine/Quantiles.hpp"
 #include "models/calibration/Fitted.hpp"
 #include "models/crops/BroccoliCrop.hpp"
 
@@ -29,8 +28,7 @@ void ReplicationParameters::draw_broccoli() {
   if (broccoli_) return;
   engine::RandomStream rng = sim_.random_stream("parameters/broccoli");
   broccoli_ = fitted<BroccoliCalibration>().draw(rng);
-  const boost::math::beta_distribution<> damage(0.5, BroccoliCrop::kLosslessTrials + 0.5);
-  damage_ = boost::math::quantile(damage, rng.uniform_open01());
+  damage_ = engine::Quantiles::beta(0.5, BroccoliCrop::kLosslessTrials + 0.5, rng.uniform_open01());
 }
 
 const BroccoliCalibration& ReplicationParameters::broccoli() {

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include <boost/math/distributions/gamma.hpp>
 #include <fmt/format.h>
 
+#include "engine/Quantiles.hpp"
 #include "models/calibration/CsvTable.hpp"
 #include "models/calibration/EmbeddedData.hpp"
 
@@ -128,7 +128,7 @@ SeedlingCalibration SeedlingCalibration::draw(engine::RandomStream& rng) const {
     const double success = p.fed - (p.counts[0] + p.counts[1] + p.counts[2] + p.counts[3]);
     for (std::size_t m = 0; m < 5; ++m) {
       const double alpha = (m == 0 ? success : p.counts[m - 1]) + 0.5;
-      g[m] = boost::math::quantile(boost::math::gamma_distribution<>(alpha), rng.uniform_open01());
+      g[m] = engine::Quantiles::gamma(alpha, rng.uniform_open01());
       sum += g[m];
     }
     for (std::size_t m = 0; m < 4; ++m) p.counts[m] = p.fed * g[m + 1] / sum;

@@ -6,6 +6,7 @@ add_cropline_test(engine_tests
     DistributionTest.cpp
     EventListTest.cpp
     ProcessTest.cpp
+    QuantilesTest.cpp
     QueueingTheoryTest.cpp
     RandomStreamTest.cpp
     ResourceTest.cpp
