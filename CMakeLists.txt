@@ -64,6 +64,10 @@ add_subdirectory(experiments)
 add_subdirectory(reports)
 add_subdirectory(cli)
 
+# The models the kernel benchmarks time, also checked by a test against their exact answers.
+add_library(cropline_bench_models STATIC bench/BenchModels.cpp)
+target_link_libraries(cropline_bench_models PUBLIC cropline::engine PRIVATE cropline_warnings)
+
 if(CROPLINE_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

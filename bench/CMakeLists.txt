@@ -1,5 +1,8 @@
 add_executable(engine_bench EngineBench.cpp AllocationCounter.cpp)
-target_link_libraries(engine_bench PRIVATE cropline::engine benchmark::benchmark cropline_warnings)
+target_link_libraries(engine_bench PRIVATE cropline_bench_models cropline::engine benchmark::benchmark
+                      cropline_warnings)
+add_executable(kernel_ratio KernelRatio.cpp)
+target_link_libraries(kernel_ratio PRIVATE cropline_bench_models cropline_warnings)
 add_executable(batch_bench BatchBench.cpp)
 target_link_libraries(batch_bench PRIVATE cropline::reports benchmark::benchmark cropline_warnings)
 target_compile_definitions(batch_bench PRIVATE CROPLINE_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

@@ -1,0 +1,212 @@
+#include "bench/BenchModels.hpp"
+
+#include <cmath>
+#include <vector>
+
+#include "engine/ConfidenceInterval.hpp"
+#include "engine/Resource.hpp"
+#include "engine/Simulation.hpp"
+#include "engine/Store.hpp"
+
+namespace cropline::bench {
+namespace {
+
+using namespace engine;
+
+// Exp(mean) in ticks from one uniform, as Distribution::exponential draws it.
+inline std::int64_t exp_ticks(RandomStream& rng, double mean_s = 1.0) {
+  return std::llround(-mean_s * std::log1p(-rng.uniform01()) * 1e9);
+}
+
+std::int64_t ticks(double seconds) {
+  return Time::seconds(seconds).ticks();
+}
+
+// ---- PHOLD, bare reference: the same heap layout and (time, sequence) order as the kernel.
+struct BareEntry {
+  std::int64_t time;
+  std::uint64_t seq;
+  bool operator<(const BareEntry& o) const {
+    return time < o.time || (time == o.time && seq < o.seq);
+  }
+};
+
+class BareHeap {
+ public:
+  void push(BareEntry e) {
+    std::size_t hole = v_.size();
+    v_.push_back(e);
+    while (hole > 0) {
+      const std::size_t parent = (hole - 1) / 4;
+      if (!(e < v_[parent])) break;
+      v_[hole] = v_[parent];
+      hole = parent;
+    }
+    v_[hole] = e;
+  }
+  BareEntry pop() {
+    const BareEntry top = v_.front(), last = v_.back();
+    v_.pop_back();
+    const std::size_t n = v_.size();
+    if (n == 0) return top;
+    std::size_t hole = 0;
+    for (;;) {
+      const std::size_t first = hole * 4 + 1;
+      if (first >= n) break;
+      const std::size_t end = first + 4 < n ? first + 4 : n;
+      std::size_t best = first;
+      for (std::size_t c = first + 1; c < end; ++c) {
+        if (v_[c] < v_[best]) best = c;
+      }
+      if (!(v_[best] < last)) break;
+      v_[hole] = v_[best];
+      hole = best;
+    }
+    v_[hole] = last;
+    return top;
+  }
+  const BareEntry& top() const { return v_.front(); }
+
+ private:
+  std::vector<BareEntry> v_;
+};
+
+struct Hop {
+  Simulation* sim;
+  RandomStream* rng;
+  void operator()() const { sim->schedule_in(Time::from_ticks(exp_ticks(*rng)), *this); }
+};
+
+Process hopper(Simulation& sim, RandomStream& rng) {
+  for (;;) co_await sim.delay(Time::from_ticks(exp_ticks(rng)));
+}
+
+// ---- M/M/1 --------------------------------------------------------------------------------
+Process mm1_customer(Simulation& sim, Resource& server, Time service, std::vector<double>& waits) {
+  const Time arrived = sim.now();
+  auto lease = co_await server.acquire();
+  waits.push_back((sim.now() - arrived).to_seconds());
+  co_await sim.delay(service);
+}
+
+Process mm1_source(Simulation& sim, Resource& server, std::uint64_t customers,
+                   std::vector<double>& waits) {
+  RandomStream arrivals = sim.random_stream("arrivals");
+  RandomStream services = sim.random_stream("services");
+  for (std::uint64_t i = 0; i < customers; ++i) {
+    co_await sim.delay(Time::from_ticks(exp_ticks(arrivals, 1 / 0.9)));
+    sim.start(mm1_customer(sim, server, Time::from_ticks(exp_ticks(services)), waits));
+  }
+}
+
+// ---- Tandem line with blocking ------------------------------------------------------------
+Process first_station(Simulation& sim, Store<std::uint64_t>& out, RandomStream& rng,
+                      std::uint64_t& completions) {
+  for (std::uint64_t part = 0;; ++part) {
+    co_await sim.delay(Time::from_ticks(exp_ticks(rng, 1.0)));
+    ++completions;
+    co_await out.put(part);  // blocked after service while the buffer is full
+  }
+}
+
+Process middle_station(Simulation& sim, Store<std::uint64_t>& in, Store<std::uint64_t>& out,
+                       RandomStream& rng, std::uint64_t& completions) {
+  for (;;) {
+    const std::uint64_t part = co_await in.get();
+    co_await sim.delay(Time::from_ticks(exp_ticks(rng, 1 / 1.1)));
+    ++completions;
+    co_await out.put(part);
+  }
+}
+
+Process last_station(Simulation& sim, Store<std::uint64_t>& in, RandomStream& rng,
+                     std::uint64_t& completions, std::uint64_t parts, std::vector<double>& out) {
+  while (out.size() < parts) {
+    (void)co_await in.get();
+    co_await sim.delay(Time::from_ticks(exp_ticks(rng, 1.0)));
+    ++completions;
+    out.push_back(sim.now().to_seconds());
+  }
+}
+
+// The standard error of a mean from 20 batch means of consecutive observations.
+double batch_se(const std::vector<double>& batch_means) {
+  return engine::ConfidenceInterval::student_t(batch_means).stddev /
+         std::sqrt(static_cast<double>(batch_means.size()));
+}
+
+}  // namespace
+
+std::uint64_t BenchModels::phold_bare(double horizon) {
+  RandomStream rng(1, 0, "phold");
+  BareHeap heap;
+  std::uint64_t seq = 0;
+  for (int i = 0; i < kPending; ++i) heap.push({exp_ticks(rng), seq++});
+  const std::int64_t end = ticks(horizon);
+  std::uint64_t n = 0;
+  while (heap.top().time < end) {
+    const BareEntry e = heap.pop();
+    heap.push({e.time + exp_ticks(rng), seq++});
+    ++n;
+  }
+  return n;
+}
+
+std::uint64_t BenchModels::phold_raw(double horizon) {
+  Simulation sim(1);
+  RandomStream rng(1, 0, "phold");
+  for (int i = 0; i < kPending; ++i) sim.schedule(Time::from_ticks(exp_ticks(rng)), Hop{&sim, &rng});
+  sim.run_until(Time::seconds(horizon));
+  return sim.events_processed();
+}
+
+std::uint64_t BenchModels::phold_coroutine(double horizon) {
+  Simulation sim(1);
+  RandomStream rng(1, 0, "phold");
+  for (int i = 0; i < kPending; ++i) sim.start(hopper(sim, rng));
+  sim.run_until(Time::seconds(horizon));
+  return sim.events_processed() - kPending;  // minus the starts
+}
+
+BenchModels::Mm1 BenchModels::mm1(std::uint64_t customers) {
+  Simulation sim(1);
+  Resource server(sim, "server");
+  std::vector<double> waits;
+  waits.reserve(customers);
+  sim.start(mm1_source(sim, server, customers, waits));
+  sim.run();
+  std::vector<double> batches(20, 0.0);
+  const std::size_t per = waits.size() / batches.size();
+  double total = 0;
+  for (std::size_t i = 0; i < waits.size(); ++i) {
+    total += waits[i];
+    if (i / per < batches.size()) batches[i / per] += waits[i] / static_cast<double>(per);
+  }
+  return {2 * customers, total / static_cast<double>(waits.size()), batch_se(batches)};
+}
+
+BenchModels::Tandem BenchModels::tandem(std::uint64_t parts) {
+  Simulation sim(1);
+  Store<std::uint64_t> b1(sim, "b1", 5), b2(sim, "b2", 5);
+  RandomStream r1 = sim.random_stream("s1"), r2 = sim.random_stream("s2"),
+               r3 = sim.random_stream("s3");
+  std::uint64_t completions = 0;
+  std::vector<double> out;
+  out.reserve(parts);
+  sim.start(first_station(sim, b1, r1, completions));
+  sim.start(middle_station(sim, b1, b2, r2, completions));
+  Process last = last_station(sim, b2, r3, completions, parts, out);
+  sim.start(last);
+  while (!last.finished() && sim.step()) {
+  }
+  // Throughput of each batch of parts: parts over the time they took to leave.
+  std::vector<double> batches;
+  const std::size_t per = out.size() / 20;
+  for (std::size_t b = 0; b < 20; ++b) {
+    const double from = b == 0 ? 0.0 : out[b * per - 1];
+    batches.push_back(static_cast<double>(per) / (out[(b + 1) * per - 1] - from));
+  }
+  return {completions, static_cast<double>(out.size()) / out.back(), batch_se(batches)};
+}
+
+}  // namespace cropline::bench
