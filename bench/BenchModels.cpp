@@ -155,7 +155,8 @@ std::uint64_t BenchModels::phold_bare(double horizon) {
 std::uint64_t BenchModels::phold_raw(double horizon) {
   Simulation sim(1);
   RandomStream rng(1, 0, "phold");
-  for (int i = 0; i < kPending; ++i) sim.schedule(Time::from_ticks(exp_ticks(rng)), Hop{&sim, &rng});
+  for (int i = 0; i < kPending; ++i)
+    sim.schedule(Time::from_ticks(exp_ticks(rng)), Hop{&sim, &rng});
   sim.run_until(Time::seconds(horizon));
   return sim.events_processed();
 }

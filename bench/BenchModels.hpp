@@ -9,22 +9,22 @@ namespace cropline::bench {
 // a benchmark can never time the wrong model.
 class BenchModels {
  public:
-  static constexpr int kPending = 1000;                 // PHOLD: events pending at any time
-  static constexpr double kPholdHorizon = 10'000;       // s, about 10^7 events
+  static constexpr int kPending = 1000;                   // PHOLD: events pending at any time
+  static constexpr double kPholdHorizon = 10'000;         // s, about 10^7 events
   static constexpr std::uint64_t kCustomers = 1'000'000;  // M/M/1
   static constexpr std::uint64_t kTandemParts = 1'000'000;
 
   // PHOLD: each handled event schedules one at now + Exp(1). The same event sequence three
   // ways; each returns the number of events handled.
-  static std::uint64_t phold_bare(double horizon = kPholdHorizon);  // a 4-ary heap, no kernel
-  static std::uint64_t phold_raw(double horizon = kPholdHorizon);   // Simulation::schedule
+  static std::uint64_t phold_bare(double horizon = kPholdHorizon);       // a 4-ary heap, no kernel
+  static std::uint64_t phold_raw(double horizon = kPholdHorizon);        // Simulation::schedule
   static std::uint64_t phold_coroutine(double horizon = kPholdHorizon);  // 1000 processes
 
   // M/M/1 through processes and a Resource, lambda 0.9, mu 1.
   struct Mm1 {
     std::uint64_t events;
-    double mean_wait;           // in queue, over every customer (exact: 9)
-    double batch_means_se;      // standard error of mean_wait from 20 batch means
+    double mean_wait;       // in queue, over every customer (exact: 9)
+    double batch_means_se;  // standard error of mean_wait from 20 batch means
   };
   static Mm1 mm1(std::uint64_t customers = kCustomers);
 

@@ -5,12 +5,14 @@
 // with its range, which holds on a shared machine where absolute times drift.
 //
 // Usage: kernel_ratio [PAIRS] [HORIZON_S]   (defaults 11 and 10000 s, about 10^7 events)
+//        kernel_ratio --one bare|raw|coro HORIZON_S   (one run, for valgrind --tool=callgrind)
 
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <functional>
+#include <string_view>
 #include <vector>
 
 #include "bench/BenchModels.hpp"
@@ -41,6 +43,16 @@ void summary(const char* what, std::vector<double> ratios) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // `kernel_ratio --one MODEL HORIZON`: one run of one model, for an instruction counter.
+  if (argc == 4 && std::string_view(argv[1]) == "--one") {
+    const double h = std::atof(argv[3]);
+    const std::string_view m = argv[2];
+    const std::uint64_t n = m == "bare"  ? BenchModels::phold_bare(h)
+                            : m == "raw" ? BenchModels::phold_raw(h)
+                                         : BenchModels::phold_coroutine(h);
+    std::printf("%s: %llu events\n", argv[2], static_cast<unsigned long long>(n));
+    return 0;
+  }
   const int pairs = argc > 1 ? std::atoi(argv[1]) : 11;
   const double horizon = argc > 2 ? std::atof(argv[2]) : BenchModels::kPholdHorizon;
   std::vector<double> raw, coro, bare_rates;

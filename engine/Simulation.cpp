@@ -44,8 +44,8 @@ void Simulation::check_not_past(Time at) const {
   }
 }
 
-void Simulation::check_delay(Time d) {
-  if (d < Time::zero()) throw SimulationError(fmt::format("negative delay {}", d));
+void Simulation::negative_delay(Time d) {
+  throw SimulationError(fmt::format("negative delay {}", d));
 }
 
 Event Simulation::event() {
@@ -77,42 +77,15 @@ void Simulation::start(const Process& process, std::string name) {
   wake(*p, now(), priority::urgent);
 }
 
-void Simulation::run() {
-  run_until(Time::max());
+// The hook of a wait is read only while the process waits (by an interrupt), so resuming
+// leaves it as it is.
+[[gnu::always_inline]] inline void Simulation::resume(detail::ProcessPromise& p) {
+  p.state_ = detail::ProcessState::running;
+  p.handle().resume();
 }
 
-void Simulation::run_until(Time end) {
-  const std::int64_t end_ticks = end.ticks();
-  while (!events_.empty() && events_.top().time < end_ticks) dispatch(events_.pop());
-  if (!end.is_max() && now_ < end_ticks) now_ = end_ticks;
-}
-
-bool Simulation::step() {
-  if (events_.empty()) return false;
-  dispatch(events_.pop());
-  return true;
-}
-
-void Simulation::flooded() const {
-  throw RunawayError(fmt::format(
-      "{} events are pending at once at {}: something schedules events faster than they run "
-      "(cropline stops a run at {})",
-      events_.size(), Time::from_ticks(now_), max_pending_));
-}
-
-void Simulation::stands_still(const detail::EventEntry& e) const {
-  std::string who;
-  if ((e.target & kTagMask) == kProcessTag) {
-    const auto* p = reinterpret_cast<const detail::ProcessPromise*>(e.target);
-    if (!p->name().empty()) who = fmt::format(" (process '{}' among them)", p->name());
-  }
-  throw RunawayError(fmt::format(
-      "time stands still at {}: {} events ran without the clock advancing{}; a duration that "
-      "rounds to zero, or a loop of components handing items on in no time?",
-      Time::from_ticks(now_), at_instant_, who));
-}
-
-void Simulation::dispatch(const detail::EventEntry& e) {
+// Inlined into the event loop: a call per event is a tenth of a bare event's cost.
+[[gnu::always_inline]] inline void Simulation::dispatch(const detail::EventEntry& e) {
   CROPLINE_ASSERT(e.time >= now_, "the clock would run backwards");
   if (e.time == now_) {
     if (++at_instant_ > max_at_one_instant_) [[unlikely]]
@@ -161,10 +134,39 @@ void Simulation::dispatch(const detail::EventEntry& e) {
   }
 }
 
-void Simulation::resume(detail::ProcessPromise& p) {
-  p.state_ = detail::ProcessState::running;
-  p.hook_ = {};
-  p.handle().resume();
+void Simulation::run() {
+  run_until(Time::max());
+}
+
+void Simulation::run_until(Time end) {
+  const std::int64_t end_ticks = end.ticks();
+  while (!events_.empty() && events_.top().time < end_ticks) dispatch(events_.pop());
+  if (!end.is_max() && now_ < end_ticks) now_ = end_ticks;
+}
+
+bool Simulation::step() {
+  if (events_.empty()) return false;
+  dispatch(events_.pop());
+  return true;
+}
+
+void Simulation::flooded() const {
+  throw RunawayError(fmt::format(
+      "{} events are pending at once at {}: something schedules events faster than they run "
+      "(cropline stops a run at {})",
+      events_.size(), Time::from_ticks(now_), max_pending_));
+}
+
+void Simulation::stands_still(const detail::EventEntry& e) const {
+  std::string who;
+  if ((e.target & kTagMask) == kProcessTag) {
+    const auto* p = reinterpret_cast<const detail::ProcessPromise*>(e.target);
+    if (!p->name().empty()) who = fmt::format(" (process '{}' among them)", p->name());
+  }
+  throw RunawayError(fmt::format(
+      "time stands still at {}: {} events ran without the clock advancing{}; a duration that "
+      "rounds to zero, or a loop of components handing items on in no time?",
+      Time::from_ticks(now_), at_instant_, who));
 }
 
 void Simulation::report_unhandled(std::exception_ptr error) {

@@ -115,9 +115,12 @@ class Simulation {
   std::uint64_t push(std::int64_t at, int prio, std::uintptr_t target) {
     CROPLINE_ASSERT(at >= now_, "an entry before the clock");
     const std::uint64_t order = (static_cast<std::uint64_t>(prio + 128) << 56) | seq_++;
-    events_.push(detail::EventEntry{at, order, target});
-    if (events_.size() > max_pending_) [[unlikely]]
+    // The flood check runs only when the heap is about to grow, so that it costs nothing in a
+    // steady state (the heap's capacity doubles: it is checked at sizes 1, 2, 4, ...).
+    if (events_.at_capacity() && events_.size() >= max_pending_) [[unlikely]] {
       flooded();
+    }
+    events_.push(detail::EventEntry{at, order, target});
     return order;
   }
   [[noreturn]] void flooded() const;
@@ -135,7 +138,11 @@ class Simulation {
   void dispatch(const detail::EventEntry& e);
   void resume(detail::ProcessPromise& p);
   void check_not_past(Time at) const;
-  static void check_delay(Time d);
+  static void check_delay(Time d) {
+    if (d < Time::zero()) [[unlikely]]
+      negative_delay(d);
+  }
+  [[noreturn]] static void negative_delay(Time d);
 
   std::int64_t now_ = 0;
   std::uint64_t seq_ = 0;

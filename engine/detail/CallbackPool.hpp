@@ -40,7 +40,12 @@ class CallbackPool {
                   std::is_nothrow_move_constructible_v<Fn>) {
       ::new (static_cast<void*>(slot->storage)) Fn(std::forward<F>(fn));
       slot->invoke = [](Slot& s) { (*std::launder(reinterpret_cast<Fn*>(s.storage)))(); };
-      slot->destroy = [](Slot& s) { std::launder(reinterpret_cast<Fn*>(s.storage))->~Fn(); };
+      // Nothing to call for a callable with nothing to destroy (most are a few pointers).
+      if constexpr (std::is_trivially_destructible_v<Fn>) {
+        slot->destroy = nullptr;
+      } else {
+        slot->destroy = [](Slot& s) { std::launder(reinterpret_cast<Fn*>(s.storage))->~Fn(); };
+      }
     } else {
       Fn* heap = new Fn(std::forward<F>(fn));
       ::new (static_cast<void*>(slot->storage)) Fn*(heap);
@@ -52,7 +57,7 @@ class CallbackPool {
 
   // Destroys the callable and returns the slot to the free list.
   void release(Slot* slot) {
-    slot->destroy(*slot);
+    if (slot->destroy) slot->destroy(*slot);
     slot->next_free = free_;
     free_ = slot;
   }

@@ -1,8 +1,9 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <memory>
 #include <string_view>
-#include <vector>
 
 #include "engine/detail/Assert.hpp"
 #include "engine/detail/EventEntry.hpp"
@@ -14,7 +15,8 @@ namespace cropline::engine::detail {
 // never depends on the heap's layout. Cancellation is lazy (the simulation recognises stale
 // entries when they surface), so there is no remove.
 //
-// push and pop are O(log_D n); memory is one entry per pending event plus the vector's slack.
+// push and pop are O(log_D n); memory is one entry per pending event plus the buffer's slack
+// (it doubles when full and never shrinks, so a steady state allocates nothing).
 // D = 4 keeps a node's children in about one and a half cache lines and halves the depth of a
 // binary heap; sifting moves a hole instead of swapping, one store per level. The simulation
 // holds the heap by value, not behind a virtual interface, so that push and pop inline into
@@ -25,28 +27,32 @@ class DaryHeap {
 
  public:
   DaryHeap() = default;
-  explicit DaryHeap(std::size_t reserve) { heap_.reserve(reserve); }
+  explicit DaryHeap(std::size_t reserve) { grow(reserve); }
+  DaryHeap(const DaryHeap&) = delete;
+  DaryHeap& operator=(const DaryHeap&) = delete;
 
   void push(const EventEntry& entry) {
-    std::size_t hole = heap_.size();
-    heap_.push_back(entry);
+    if (size_ == capacity_) [[unlikely]]
+      grow(capacity_ ? 2 * capacity_ : 64);
+    std::size_t hole = size_++;
+    EventEntry* h = heap_.get();
     while (hole > 0) {
       const std::size_t parent = (hole - 1) / D;
-      if (!(entry < heap_[parent])) break;
-      heap_[hole] = heap_[parent];
+      if (!(entry < h[parent])) break;
+      h[hole] = h[parent];
       hole = parent;
     }
-    heap_[hole] = entry;
+    h[hole] = entry;
   }
 
   // Removes and returns the earliest entry. Precondition: !empty().
   EventEntry pop() {
-    CROPLINE_ASSERT(!heap_.empty(), "pop from an empty event list");
-    const EventEntry result = heap_.front();
-    const EventEntry last = heap_.back();
-    heap_.pop_back();
-    const std::size_t n = heap_.size();
+    CROPLINE_ASSERT(size_ > 0, "pop from an empty event list");
+    EventEntry* h = heap_.get();
+    const EventEntry result = h[0];
+    const std::size_t n = --size_;
     if (n == 0) return result;
+    const EventEntry last = h[n];
     std::size_t hole = 0;
     for (;;) {
       const std::size_t first = hole * D + 1;
@@ -54,29 +60,42 @@ class DaryHeap {
       const std::size_t end = first + D < n ? first + D : n;
       std::size_t best = first;
       for (std::size_t c = first + 1; c < end; ++c) {
-        if (heap_[c] < heap_[best]) best = c;
+        if (h[c] < h[best]) best = c;
       }
-      if (!(heap_[best] < last)) break;
-      heap_[hole] = heap_[best];
+      if (!(h[best] < last)) break;
+      h[hole] = h[best];
       hole = best;
     }
-    heap_[hole] = last;
-    CROPLINE_ASSERT(!(heap_.front() < result), "event list out of order");
+    h[hole] = last;
+    CROPLINE_ASSERT(!(h[0] < result), "event list out of order");
     return result;
   }
 
   // The earliest entry. Precondition: !empty().
-  const EventEntry& top() const { return heap_.front(); }
-  bool empty() const { return heap_.empty(); }
-  std::size_t size() const { return heap_.size(); }
-  std::size_t capacity() const { return heap_.capacity(); }
+  const EventEntry& top() const { return heap_[0]; }
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+  std::size_t capacity() const { return capacity_; }
+  // Whether the next push makes the heap grow.
+  bool at_capacity() const { return size_ == capacity_; }
   static constexpr std::string_view name() { return kName; }
 
  private:
   static constexpr std::string_view kName = D == 2   ? "binary heap"
                                             : D == 4 ? "4-ary heap"
                                                      : "d-ary heap";
-  std::vector<EventEntry> heap_;
+  // The entries in a buffer of the heap's own: its size and capacity are plain counters, so
+  // that a push or a pop does no vector bookkeeping.
+  void grow(std::size_t capacity) {
+    auto bigger = std::make_unique_for_overwrite<EventEntry[]>(capacity);
+    std::copy(heap_.get(), heap_.get() + size_, bigger.get());
+    heap_ = std::move(bigger);
+    capacity_ = capacity;
+  }
+
+  std::unique_ptr<EventEntry[]> heap_;
+  std::size_t size_ = 0;
+  std::size_t capacity_ = 0;
 };
 
 }  // namespace cropline::engine::detail

@@ -68,10 +68,7 @@ class ProcessPromise : public IntrusiveListNode {
   [[noreturn]] void throw_interrupt();
   // The wait is over and its outcome decided; the process resumes at a wake-up already
   // scheduled. An interrupt arriving now is kept for the next wait.
-  void end_wait() {
-    state_ = ProcessState::resuming;
-    hook_ = {};
-  }
+  void end_wait() { state_ = ProcessState::resuming; }
 
   Simulation& sim() const { return *sim_; }
   const std::string& name() const { return name_; }
