@@ -7,7 +7,9 @@
 namespace cropline::engine {
 
 Simulation::Simulation(std::uint64_t seed, std::uint64_t replication)
-    : seed_(seed), replication_(replication) {}
+    : seed_(seed), replication_(replication) {
+  events_.limit_growth(max_pending_);
+}
 
 Simulation::~Simulation() {
   tearing_down_ = true;

@@ -90,6 +90,7 @@ class Simulation {
   static constexpr std::uint64_t kMaxAtOneInstant = 100'000'000;
   void set_limits(std::size_t pending, std::uint64_t at_one_instant) {
     max_pending_ = pending;
+    events_.limit_growth(pending);
     max_at_one_instant_ = at_one_instant;
   }
 

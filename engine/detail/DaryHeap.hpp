@@ -33,7 +33,7 @@ class DaryHeap {
 
   void push(const EventEntry& entry) {
     if (size_ == capacity_) [[unlikely]]
-      grow(capacity_ ? 2 * capacity_ : 64);
+      grow(std::max(capacity_ + 1, std::min(capacity_ ? 2 * capacity_ : 64, growth_limit_)));
     std::size_t hole = size_++;
     EventEntry* h = heap_.get();
     while (hole > 0) {
@@ -78,6 +78,9 @@ class DaryHeap {
   std::size_t capacity() const { return capacity_; }
   // Whether the next push makes the heap grow.
   bool at_capacity() const { return size_ == capacity_; }
+  // Growth stops at `limit` entries (one at a time past it), so that the owner's check at
+  // capacity sees the limit itself.
+  void limit_growth(std::size_t limit) { growth_limit_ = limit; }
   static constexpr std::string_view name() { return kName; }
 
  private:
@@ -96,6 +99,7 @@ class DaryHeap {
   std::unique_ptr<EventEntry[]> heap_;
   std::size_t size_ = 0;
   std::size_t capacity_ = 0;
+  std::size_t growth_limit_ = static_cast<std::size_t>(-1);
 };
 
 }  // namespace cropline::engine::detail

@@ -91,10 +91,11 @@ expect 0 "" -- "$cropline" batch "$work/short.toml" --db "$work/short.db"
 # Exported text cannot run as a formula.
 sed 's/^name = "three-station buffers"/name = "=cmd|calc"/' "$sweep" > "$work/formula.toml"
 "$cropline" batch "$work/formula.toml" --db "$work/f.db" >/dev/null 2>&1
-if "$cropline" export "$work/f.db" | grep -q '^=cmd'; then
+"$cropline" export "$work/f.db" > "$work/f.csv"
+if grep -q '^=cmd' "$work/f.csv"; then
   echo "FAIL: a formula went out as it is"
   failed=1
 fi
-"$cropline" export "$work/f.db" | grep -q "^'=cmd" || { echo "FAIL: no inert formula"; failed=1; }
+grep -q "^'=cmd" "$work/f.csv" || { echo "FAIL: no inert formula"; failed=1; }
 
 ((failed == 0)) && echo "PASS"

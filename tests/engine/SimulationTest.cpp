@@ -158,7 +158,7 @@ TEST(Simulation, EventsThatPileUpStopTheRun) {
     sim.run();
     FAIL();
   } catch (const RunawayError& e) {
-    EXPECT_NE(std::string(e.what()).find("101 events are pending at once at 6 s"),
+    EXPECT_NE(std::string(e.what()).find("100 events are pending at once at 6 s"),
               std::string::npos)
         << e.what();
   }
