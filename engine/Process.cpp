@@ -64,23 +64,27 @@ Event Process::completion() const {
 }
 
 bool Process::JoinAwaiter::await_ready() const noexcept {
-  return child->state() == detail::ProcessState::finished;
+  return child_->state() == detail::ProcessState::finished;
 }
 
 bool Process::JoinAwaiter::await_suspend(promise_type::Handle h) {
-  if (child->state() == detail::ProcessState::created) {
-    h.promise().sim().start(Process(child));
+  if (child_->state() == detail::ProcessState::created) {
+    h.promise().sim().start(Process(child_));
   }
-  inner.emplace(Process(child).completion());
-  return inner->await_suspend(h);
+  if (child_->completion_ == nullptr && child_->joiner_ == nullptr) {
+    return suspend(h, this, [&] { child_->joiner_ = &h.promise(); });
+  }
+  inner_.emplace(Process(child_).completion());
+  return inner_->await_suspend(h);
 }
 
 void Process::JoinAwaiter::await_resume() {
-  if (inner) {
-    inner->await_resume();
-  } else if (child->error_) {
-    std::rethrow_exception(child->error_);
+  if (inner_) {
+    inner_->await_resume();
+    return;
   }
+  finish();
+  if (child_->error_) std::rethrow_exception(child_->error_);
 }
 
 }  // namespace cropline::engine

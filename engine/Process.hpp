@@ -10,6 +10,7 @@
 
 #include "engine/Event.hpp"
 #include "engine/detail/ProcessPromise.hpp"
+#include "engine/detail/WaitBase.hpp"
 
 namespace cropline::engine {
 
@@ -53,14 +54,22 @@ class [[nodiscard]] Process {
   // The event that triggers when the process finishes (fails if it failed).
   Event completion() const;
 
-  struct JoinAwaiter {
-    promise_type* child;
-    std::optional<Event::Awaiter> inner;
+  // Waits for the process to finish. The first process that waits for it alone is woken
+  // directly by its end; others, or waits on its completion event, share that event.
+  class JoinAwaiter : detail::WaitBase {
+   public:
+    explicit JoinAwaiter(promise_type* child) : child_(child) {}
     bool await_ready() const noexcept;
     bool await_suspend(promise_type::Handle h);
     void await_resume();
+
+   private:
+    friend class detail::WaitBase;
+    void leave() { child_->joiner_ = nullptr; }
+    promise_type* child_;
+    std::optional<Event::Awaiter> inner_;
   };
-  JoinAwaiter operator co_await() const { return JoinAwaiter{p_, std::nullopt}; }
+  JoinAwaiter operator co_await() const { return JoinAwaiter(p_); }
 
   promise_type* promise() const { return p_; }
 

@@ -27,6 +27,12 @@ Simulation::~Simulation() {
       case kCallbackTag:
         callbacks_.release(reinterpret_cast<detail::CallbackPool::Slot*>(e.target & ~kTagMask));
         break;
+      case kJoinTag: {
+        auto* p = reinterpret_cast<detail::ProcessPromise*>(e.target & ~kTagMask);
+        --p->pending_wakes_;
+        p->destroy_if_unreferenced();
+        break;
+      }
       default:
         reinterpret_cast<EventState*>(e.target & ~kTagMask)->release();
         break;
@@ -120,6 +126,18 @@ void Simulation::start(const Process& process, std::string name) {
       slot->invoke(*slot);
       break;
     }
+    case kJoinTag: {
+      // As an event's processing: the joiner, if it still waits, resumes next (urgently).
+      auto* child = reinterpret_cast<detail::ProcessPromise*>(e.target & ~kTagMask);
+      ++processed_;
+      --child->pending_wakes_;
+      if (detail::ProcessPromise* joiner = std::exchange(child->joiner_, nullptr)) {
+        joiner->end_wait();
+        wake(*joiner, now(), priority::urgent);
+      }
+      child->destroy_if_unreferenced();
+      break;
+    }
     default: {
       auto* state = reinterpret_cast<EventState*>(e.target & ~kTagMask);
       ++processed_;
@@ -203,13 +221,19 @@ void Simulation::finish(detail::ProcessPromise& p) noexcept {
   p.state_ = detail::ProcessState::finished;
   live_.remove(p);
   EventState* c = p.completion_;
+  const bool joined = p.joiner_ != nullptr;
+  if (joined) {
+    // The joiner receives the error, if any, when it resumes.
+    push(now_, priority::normal, tag(&p, kJoinTag));
+    ++p.pending_wakes_;
+  }
   if (c && c->status() == EventState::Status::pending) {
     if (p.error_) {
       c->fail(p.error_);
     } else {
       c->succeed();
     }
-  } else if (p.error_) {
+  } else if (p.error_ && !joined) {
     report_unhandled(p.error_);
   }
 }

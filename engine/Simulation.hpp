@@ -106,6 +106,9 @@ class Simulation {
   static constexpr std::uintptr_t kProcessTag = 0;
   static constexpr std::uintptr_t kCallbackTag = 1;
   static constexpr std::uintptr_t kEventTag = 2;
+  // The end of a process that another one joins: the joiner is woken from it, the way an
+  // event wakes its waiters, without allocating a completion event.
+  static constexpr std::uintptr_t kJoinTag = 3;
   static constexpr std::uintptr_t kTagMask = 3;
 
   template <class T>

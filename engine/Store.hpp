@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstddef>
-#include <deque>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -13,6 +12,7 @@
 #include "engine/Process.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/detail/IntrusiveList.hpp"
+#include "engine/detail/Ring.hpp"
 
 namespace cropline::engine {
 
@@ -50,7 +50,6 @@ class Store {
   bool accepts_now() const { return !getters_.empty() || items_.size() < capacity_; }
   std::size_t waiting_putters() const { return putters_.size(); }
   std::size_t waiting_getters() const { return getters_.size(); }
-  const std::deque<T>& items() const { return items_; }
 
   class PutAwaiter : public detail::IntrusiveListNode, detail::WaitBase {
    public:
@@ -134,7 +133,7 @@ class Store {
   Simulation& sim_;
   std::string name_;
   std::size_t capacity_;
-  std::deque<T> items_;
+  detail::Ring<T> items_;
   detail::IntrusiveList<PutAwaiter> putters_;
   detail::IntrusiveList<GetAwaiter> getters_;
 };

@@ -90,6 +90,8 @@ class ProcessPromise : public IntrusiveListNode {
   std::vector<std::any> interrupts_;
   std::exception_ptr error_;
   EventState* completion_ = nullptr;
+  // The one process that waits for this one to finish, when it waits by co_await alone.
+  ProcessPromise* joiner_ = nullptr;
   std::string name_;
 };
 

@@ -1,5 +1,6 @@
 #include "models/cells/BroccoliPicker.hpp"
 
+#include <array>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -14,6 +15,10 @@ namespace {
 
 using Need = ParameterReader::Need;
 using engine::Dimension;
+
+// In the order of BroccoliCrop's outcomes after `picked`, and of the quality outcomes.
+constexpr std::array<const char*, 2> kFailures = {"not_picked", "refused_too_wide"};
+constexpr std::array<const char*, 2> kQuality = {"height_over_12cm", "lossless"};
 
 ComponentSpecPtr read(std::string name, ParameterReader& r) {
   BroccoliPicker::Spec b;
@@ -81,9 +86,8 @@ BroccoliPicker::BroccoliPicker(LineContext& context, Spec spec)
                                          spec_.allow_extrapolation)),
       plants_(sim_.random_stream(spec_.name + "/plants")),
       picks_(sim_.random_stream(spec_.name + "/picks")) {
-  declare_failures({"not_picked", "refused_too_wide"});
-  declare_quality("height_over_12cm");
-  declare_quality("lossless");
+  declare_failures(kFailures);
+  declare_quality(kQuality);
 }
 
 BroccoliPicker::Segments BroccoliPicker::segments_of(const Spec& spec) {
@@ -118,12 +122,12 @@ engine::Process BroccoliPicker::run() {
     count_attempt();
     if (p.outcome == BroccoliCrop::picked) {
       count_good();
-      record_quality("height_over_12cm", p.height_over_12cm ? 1.0 : 0.0);
-      record_quality("lossless", p.damaged ? 0.0 : 1.0);
+      record_quality(0, p.height_over_12cm ? 1.0 : 0.0);
+      record_quality(1, p.damaged ? 0.0 : 1.0);
       set_state(MachineState::blocked);
       co_await out_->put(item);
     } else {
-      count_failure(p.outcome == BroccoliCrop::not_picked ? "not_picked" : "refused_too_wide");
+      count_failure(p.outcome == BroccoliCrop::not_picked ? 0 : 1);
     }
   }
 }

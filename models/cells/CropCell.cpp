@@ -29,13 +29,18 @@ engine::Store<Item>::GetAwaiter CropCell::take() {
   return in_->get();
 }
 
-void CropCell::count_failure(const std::string& kind) {
-  flow_.failures[kind].add();
+void CropCell::count_failure(std::size_t index) {
+  failures_[index]->add();
   flow_.wip.add(sim_.now(), -1);
 }
 
-void CropCell::declare_failures(const std::vector<std::string>& kinds) {
-  for (const std::string& k : kinds) (void)flow_.failures[k];
+// The flow's maps hold their entries where they are: the pointers stay valid for the run.
+void CropCell::declare_failures(std::span<const char* const> kinds) {
+  for (const char* k : kinds) failures_.push_back(&flow_.failures[k]);
+}
+
+void CropCell::declare_quality(std::span<const char* const> names) {
+  for (const char* n : names) quality_.push_back(&flow_.quality[n]);
 }
 
 void CropCell::trace(const std::string& resource, engine::Time start, const char* activity,

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -38,12 +39,15 @@ class CropCell : public LineComponent {
   void set_state(std::size_t state) { states_.set(sim_.now(), state); }
   // Outcome bookkeeping: a failed attempt leaves the flow; a good one is to be delivered.
   void count_attempt() { flow_.attempts.add(); }
-  void count_failure(const std::string& kind);
+  // A failure of the kind at `index` among those declared.
+  void count_failure(std::size_t index);
   void count_good() { flow_.good.add(); }
-  void record_quality(const std::string& name, double value) { flow_.quality[name].add(value); }
-  // Declares the failure kinds up front, so that a kind that never occurs still reports 0.
-  void declare_failures(const std::vector<std::string>& kinds);
-  void declare_quality(const std::string& name) { (void)flow_.quality[name]; }
+  // A quality outcome of the kind at `index` among those declared.
+  void record_quality(std::size_t index, double value) { quality_[index]->add(value); }
+  // Declares the failure kinds and quality outcomes up front, so that a kind that never occurs
+  // still reports 0, and counting one is an index, not a lookup by name.
+  void declare_failures(std::span<const char* const> kinds);
+  void declare_quality(std::span<const char* const> names);
   void trace(engine::Time start, const char* activity, std::uint64_t item) {
     trace(name_, start, activity, item);
   }
@@ -60,6 +64,8 @@ class CropCell : public LineComponent {
   engine::Store<Item>* out_ = nullptr;
 
  private:
+  std::vector<engine::Counter*> failures_;
+  std::vector<engine::Tally*> quality_;
   engine::Process process_;
 };
 

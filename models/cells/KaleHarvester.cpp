@@ -189,9 +189,7 @@ KaleHarvester::KaleHarvester(LineContext& context, Spec spec)
         std::make_unique<engine::Container>(sim_, arm_name(spec_, a) + "/indexed", room));
     turn_.push_back(std::make_unique<engine::Container>(sim_, arm_name(spec_, a) + "/turn", room));
   }
-  std::vector<std::string> kinds;
-  for (const char* k : KaleCalibration::kFailureKinds) kinds.emplace_back(k);
-  declare_failures(kinds);
+  declare_failures(KaleCalibration::kFailureKinds);
 }
 
 engine::Process KaleHarvester::run() {
@@ -218,10 +216,15 @@ engine::Process KaleHarvester::arm(std::size_t index) {
   };
   using engine::Time;
   if (index == 0) co_await turn_[0]->put(1);
+  // Kept from cycle to cycle, so that a cycle allocates nothing.
+  std::vector<Item> batch;
+  std::vector<KaleCrop::Plant> plants;
+  GripperHead::Grasp g;
   for (std::uint64_t cycle = 0;; ++cycle) {
     if (cycle > 0) co_await indexed_[index]->get(1);  // the pipeline is in place at first
     // K neighbouring holes come under the head together.
-    std::vector<Item> batch;
+    batch.clear();
+    plants.clear();
     for (std::size_t k = 0; k < spec_.grippers; ++k) {
       if (index == 0) {
         batch.push_back(co_await take());
@@ -229,7 +232,6 @@ engine::Process KaleHarvester::arm(std::size_t index) {
         batch.push_back(co_await in_->get());
       }
     }
-    std::vector<KaleCrop::Plant> plants;
     for (std::size_t k = 0; k < batch.size(); ++k) plants.push_back(crop_.draw(plants_));
 
     state(MachineState::busy);
@@ -237,13 +239,13 @@ engine::Process KaleHarvester::arm(std::size_t index) {
     co_await sim_.delay(Time::seconds(seg.reach_in));
     trace(who, t0, Activity::reach_in, batch.front().id);
     t0 = sim_.now();
-    const GripperHead::Grasp g = head_.grasp(
+    head_.grasp_into(
         batch.size(),
         [&](std::size_t k, std::size_t, engine::RandomStream& rng) -> std::size_t {
           if (ideal_) return 0;
           return crop_.grab(plants[k], rng);
         },
-        grabs_);
+        grabs_, g);
     co_await sim_.delay(g.duration);
     trace(who, t0, Activity::grasp, batch.front().id);
     t0 = sim_.now();
@@ -266,7 +268,7 @@ engine::Process KaleHarvester::arm(std::size_t index) {
         count_good();
         co_await out_->put(batch[k]);
       } else {
-        count_failure(KaleCalibration::kFailureKinds[g.outcome[k] - 1]);
+        count_failure(g.outcome[k] - 1);
       }
     }
     co_await turn_[(index + 1) % spec_.arms]->put(1);

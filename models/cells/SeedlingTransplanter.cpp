@@ -16,6 +16,7 @@ namespace cropline::models {
 namespace {
 
 constexpr double kTrayWidthM = 0.280;
+constexpr std::array<const char*, 1> kQuality = {"integrity_pct"};
 
 Eigen::VectorXd at(double x, double y) {
   Eigen::VectorXd p(2);
@@ -134,10 +135,8 @@ SeedlingTransplanter::SeedlingTransplanter(LineContext& context, Spec spec)
       segments_(plan_segments(spec_, plan_)),
       outcomes_(sim_.random_stream(spec_.name + "/seedlings")) {
   if (const auto p = problems(spec_); !p.empty()) throw std::invalid_argument(p.front().second);
-  std::vector<std::string> kinds;
-  for (const char* m : SeedlingCalibration::kFailureModes) kinds.emplace_back(m);
-  declare_failures(kinds);
-  declare_quality("integrity_pct");
+  declare_failures(SeedlingCalibration::kFailureModes);
+  declare_quality(kQuality);
 }
 
 const char* SeedlingTransplanter::order_name(PickingOrder order) {
@@ -254,14 +253,14 @@ engine::Process SeedlingTransplanter::run() {
     }
     const std::size_t outcome = ideal_ ? 0 : crop_.transplant(outcomes_);
     count_attempt();
-    record_quality("integrity_pct", crop_.integrity_pct());
+    record_quality(0, crop_.integrity_pct());
     if (outcome == 0) {
       count_good();
       set_state(MachineState::blocked);
       co_await out_->put(item);
       set_state(MachineState::busy);
     } else {
-      count_failure(SeedlingCalibration::kFailureModes[outcome - 1]);
+      count_failure(outcome - 1);
     }
     t0 = sim_.now();
     co_await sim_.delay(Time::seconds(seg.back));

@@ -31,33 +31,11 @@ GripperHead::OutcomeModel GripperHead::bernoulli(double p) {
   };
 }
 
-GripperHead::Grasp GripperHead::grasp(std::size_t items, const OutcomeModel& model,
-                                      engine::RandomStream& rng) const {
+void GripperHead::check(std::size_t items) const {
   if (items > spec_.grippers) {
     throw std::invalid_argument(fmt::format("gripper head '{}' has {} grippers, asked to grasp {}",
                                             spec_.name, spec_.grippers, items));
   }
-  Grasp g;
-  g.outcome.assign(items, 1);
-  g.attempts.assign(items, 0);
-  const std::size_t max_rounds = spec_.policy == FailurePolicy::retry ? 1 + spec_.max_retries : 1;
-  for (std::size_t round = 0; round < max_rounds; ++round) {
-    bool any = false;
-    // Grippers draw in order, so a run is repeatable and K = 1 draws like a single gripper.
-    for (std::size_t k = 0; k < items; ++k) {
-      if (g.outcome[k] == 0) continue;
-      any = true;
-      g.outcome[k] = model(k, g.attempts[k]++, rng);
-    }
-    if (!any) break;
-    ++g.rounds;
-    g.duration += spec_.grasp_time;
-  }
-  if (spec_.policy == FailurePolicy::stop_for_clearing && g.successes() < items) {
-    g.cleared = true;
-    g.duration += spec_.clearing_time;
-  }
-  return g;
 }
 
 }  // namespace cropline::models

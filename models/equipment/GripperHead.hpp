@@ -49,13 +49,48 @@ class GripperHead {
 
   explicit GripperHead(Spec spec);
 
-  Grasp grasp(std::size_t items, const OutcomeModel& model, engine::RandomStream& rng) const;
+  Grasp grasp(std::size_t items, const OutcomeModel& model, engine::RandomStream& rng) const {
+    Grasp g;
+    grasp_into(items, model, rng, g);
+    return g;
+  }
+  // The same into a Grasp the caller keeps, with any callable as the model: a cell's hot loop
+  // reuses one Grasp, and allocates nothing once its vectors have their size.
+  template <class Model>
+  void grasp_into(std::size_t items, const Model& model, engine::RandomStream& rng,
+                  Grasp& g) const {
+    check(items);
+    g.outcome.assign(items, 1);
+    g.attempts.assign(items, 0);
+    g.duration = engine::Time::zero();
+    g.rounds = 0;
+    g.cleared = false;
+    const std::size_t max_rounds = spec_.policy == FailurePolicy::retry ? 1 + spec_.max_retries : 1;
+    for (std::size_t round = 0; round < max_rounds; ++round) {
+      bool any = false;
+      // Grippers draw in order, so a run is repeatable and K = 1 draws like a single gripper.
+      for (std::size_t k = 0; k < items; ++k) {
+        if (g.outcome[k] == 0) continue;
+        any = true;
+        g.outcome[k] = model(k, g.attempts[k]++, rng);
+      }
+      if (!any) break;
+      ++g.rounds;
+      g.duration += spec_.grasp_time;
+    }
+    if (spec_.policy == FailurePolicy::stop_for_clearing && g.successes() < items) {
+      g.cleared = true;
+      g.duration += spec_.clearing_time;
+    }
+  }
   // A plain outcome model: each attempt succeeds with probability p, else fails with kind 1.
   static OutcomeModel bernoulli(double p);
 
   const Spec& spec() const { return spec_; }
 
  private:
+  void check(std::size_t items) const;
+
   Spec spec_;
 };
 

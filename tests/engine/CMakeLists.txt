@@ -10,6 +10,7 @@ add_cropline_test(engine_tests
     QueueingTheoryTest.cpp
     RandomStreamTest.cpp
     ResourceTest.cpp
+    RingTest.cpp
     SimulationTest.cpp
     StatisticsTest.cpp
     StoreTest.cpp

@@ -14,3 +14,6 @@ add_cropline_test(models_tests
     line/LineGraphTest.cpp
     line/LineTest.cpp
   LIBRARIES cropline::models)
+# Its own binary: it replaces operator new to count allocations.
+add_cropline_test(allocation_tests SOURCES allocation/AllocationTest.cpp
+                  LIBRARIES cropline::scenarios)
