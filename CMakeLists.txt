@@ -49,7 +49,22 @@ find_package(PkgConfig REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# SQLite from its archive where one is installed (libsqlite3-dev ships it): with {fmt} and toml++
+# compiled into cropline (engine/detail/FmtLibrary.cpp, scenarios/TomlLibrary.cpp) and libstdc++
+# linked statically into the command, a cropline process loads the C library only, and its
+# start-up is not the dynamic loader relocating six shared libraries.
+find_library(SQLite3_LIBRARY NAMES libsqlite3.a sqlite3)
 find_package(SQLiteCpp REQUIRED)
+if(SQLite3_LIBRARY MATCHES "[.]a$")
+  target_link_libraries(SQLite::SQLite3 INTERFACE m)
+endif()
+add_library(cropline_fmt INTERFACE)
+get_target_property(_fmt_includes fmt::fmt INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(cropline_fmt SYSTEM INTERFACE ${_fmt_includes})
+add_library(cropline_toml INTERFACE)
+get_target_property(_toml_includes tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(cropline_toml SYSTEM INTERFACE ${_toml_includes})
+target_compile_definitions(cropline_toml INTERFACE TOML_HEADER_ONLY=0)
 
 # pcg-cpp ships headers only, with no CMake or pkg-config file.
 find_path(PCG_INCLUDE_DIR pcg_random.hpp REQUIRED)

@@ -9,3 +9,5 @@ target_compile_definitions(batch_bench PRIVATE CROPLINE_SCENARIOS_DIR="${PROJECT
 add_executable(schedule_bench ScheduleBench.cpp)
 target_link_libraries(schedule_bench PRIVATE cropline::scheduling benchmark::benchmark
                       cropline_warnings)
+add_executable(startup_cost StartupCost.cpp)
+target_link_libraries(startup_cost PRIVATE cropline_warnings)

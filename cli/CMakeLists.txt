@@ -9,6 +9,12 @@ target_link_libraries(cropline_cli
 
 add_executable(cropline main.cpp)
 target_link_libraries(cropline PRIVATE cropline_cli cropline_warnings)
+# A process's start-up was mostly the dynamic loader mapping and relocating shared libraries.
+# With libstdc++ linked in, {fmt}, toml++ and SQLite built in (see the top-level CMakeLists.txt)
+# and no position-independent relocations to apply, `cropline --help` costs about 3.5 ms of CPU
+# against 1.7 ms for an empty process (bench/StartupCost.cpp; docs/performance.md).
+set_target_properties(cropline PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+target_link_options(cropline PRIVATE -no-pie -static-libstdc++ -static-libgcc)
 
 # The same command with Open MPI, for `mpirun ... cropline batch --mpi` (cropline hands over
 # to it); only this executable loads Open MPI's libraries.

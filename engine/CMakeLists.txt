@@ -4,6 +4,7 @@ add_library(cropline_engine
   Container.cpp
   Distribution.cpp
   Event.cpp
+  detail/FmtLibrary.cpp
   detail/FramePool.cpp
   Process.cpp
   Quantiles.cpp
@@ -15,7 +16,7 @@ add_library(cropline_engine
 add_library(cropline::engine ALIAS cropline_engine)
 target_include_directories(cropline_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cropline_engine
-  PUBLIC fmt::fmt pcg Boost::headers
+  PUBLIC cropline_fmt pcg Boost::headers
   PRIVATE cropline_warnings)
 target_compile_features(cropline_engine PUBLIC cxx_std_20)
 if(CROPLINE_DEBUG_CHECKS)

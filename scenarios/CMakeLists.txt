@@ -6,9 +6,10 @@ add_library(cropline_scenarios
   ScenarioRunner.cpp
   Suggestion.cpp
   TableReader.cpp
+  TomlLibrary.cpp
   TomlParameters.cpp
 )
 add_library(cropline::scenarios ALIAS cropline_scenarios)
 target_link_libraries(cropline_scenarios
-  PUBLIC cropline::models tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json
+  PUBLIC cropline::models cropline_toml nlohmann_json::nlohmann_json
   PRIVATE cropline_warnings)

@@ -45,3 +45,5 @@ add_test(NAME cli.golden_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/golden
 set_tests_properties(cli.golden_outputs PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 300)
 add_test(NAME cli.hardening COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening.sh ${CROPLINE_BIN})
 set_tests_properties(cli.hardening PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 300)
+add_test(NAME cli.loads_only_the_c_library COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/linkage.sh ${CROPLINE_BIN})
+set_tests_properties(cli.loads_only_the_c_library PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
