@@ -1,6 +1,8 @@
 #include "experiments/BatchRunner.hpp"
 
 #include <chrono>
+#include <map>
+#include <string>
 
 #include "experiments/PointArtifacts.hpp"
 
@@ -74,9 +76,20 @@ void BatchRunner::run_on_threads(const std::vector<Task>& tasks,
 
 BatchRunner::Stats BatchRunner::run() {
   Stats stats;
-  for (const SweepPoint& p : sweep_.points) {
-    if (!sink_.has_artifacts(p)) sink_.record_artifacts(p, PointArtifacts::compute(p));
+  // Each point's artifacts (a schedule and a traced run) on the pool too: computed one after
+  // another they held --jobs 2 back by a point's short run each.
+  std::vector<std::size_t> missing;
+  for (std::size_t p = 0; p < sweep_.points.size(); ++p) {
+    if (!sink_.has_artifacts(sweep_.points[p])) missing.push_back(p);
   }
+  using Artifacts = std::map<std::string, std::string>;
+  scenarios::ReplicationPool(options_.jobs)
+      .run<Artifacts>(
+          missing.size(),
+          [&](std::size_t i) { return PointArtifacts::compute(sweep_.points[missing[i]]); },
+          [&](std::size_t i, Artifacts&& a) {
+            sink_.record_artifacts(sweep_.points[missing[i]], a);
+          });
   // Each round runs replications from[p] .. reps[p] - 1 of every open point.
   std::vector<std::uint64_t> reps(sweep_.points.size(), sweep_.replications);
   std::vector<std::uint64_t> from(sweep_.points.size(), 0);

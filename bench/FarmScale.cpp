@@ -1,0 +1,110 @@
+// The scale target: a generated farm (bench/Farm.hpp; 100 crop cells and 50 packing stations
+// with buffers by default) run to N items and to 10 N items, each in a child process of its own
+// so that the kernel's peak resident set (wait4's ru_maxrss) is that run's alone. Prints kernel
+// events per CPU-second of each run (the run's own thread CPU, loading excluded) and the ratio
+// of the two peak resident sets: memory is flat in the horizon when it stays near 1.
+//
+// Usage: farm_scale [ITEMS] [CELLS]   (defaults 10^6 and 100: runs 10^6 and 10^7 items)
+//        farm_scale --one ITEMS [CELLS]   (one run in this process, for valgrind --tool=callgrind)
+
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <exception>
+#include <string_view>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "bench/Farm.hpp"
+#include "scenarios/ScenarioLoader.hpp"
+#include "scenarios/ScenarioRunner.hpp"
+
+namespace {
+
+using namespace cropline;
+
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct Measured {
+  unsigned long long events = 0, completed = 0;
+  double cpu_s = 0;
+  double peak_rss_mib = 0;
+};
+
+Measured run(std::size_t cells, std::uint64_t items) {
+  const scenarios::Scenario s =
+      scenarios::ScenarioLoader::load_string(bench::Farm::scenario(cells, items), "farm.toml");
+  const double start = thread_cpu_s();
+  const models::LineResult r = scenarios::ScenarioRunner::run_replication(s, 0);
+  Measured out;
+  out.cpu_s = thread_cpu_s() - start;
+  out.events = r.events;
+  out.completed = r.completed;
+  return out;
+}
+
+// Runs the farm to `items` in a child process and reads back what it measured.
+bool measure(std::size_t cells, std::uint64_t items, Measured& m) {
+  int fds[2];
+  if (pipe(fds) != 0) return false;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fds[0]);
+    int status = 1;
+    try {
+      const Measured out = run(cells, items);
+      status = write(fds[1], &out, sizeof out) == sizeof out ? 0 : 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "farm_scale: %s\n", e.what());
+    }
+    _exit(status);
+  }
+  close(fds[1]);
+  const bool read_all = pid > 0 && read(fds[0], &m, sizeof m) == sizeof m;
+  close(fds[0]);
+  int status = 0;
+  rusage usage{};
+  if (pid <= 0 || wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) ||
+      WEXITSTATUS(status) != 0 || !read_all) {
+    return false;
+  }
+  m.peak_rss_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc >= 3 && std::string_view(argv[1]) == "--one") {
+    const std::size_t cells = argc > 3 ? std::strtoull(argv[3], nullptr, 10) : bench::Farm::kCells;
+    const Measured m = run(cells, std::strtoull(argv[2], nullptr, 10));
+    std::printf("%llu items, %llu events\n", m.completed, m.events);
+    return 0;
+  }
+  const std::uint64_t items = argc > 1 ? std::strtoull(argv[1], nullptr, 10) : 1'000'000;
+  const std::size_t cells = argc > 2 ? std::strtoull(argv[2], nullptr, 10) : bench::Farm::kCells;
+  Measured runs[2];
+  const std::uint64_t sizes[2] = {items, 10 * items};
+  for (int k = 0; k < 2; ++k) {
+    if (!measure(cells, sizes[k], runs[k])) {
+      std::fprintf(stderr, "farm_scale: the run to %llu items failed\n",
+                   static_cast<unsigned long long>(sizes[k]));
+      return 1;
+    }
+    const Measured& m = runs[k];
+    std::printf(
+        "%zu cells, %llu items: %llu events in %.2f CPU s, %.1f M events per CPU-second, "
+        "peak RSS %.1f MiB\n",
+        cells, m.completed, m.events, m.cpu_s, 1e-6 * static_cast<double>(m.events) / m.cpu_s,
+        m.peak_rss_mib);
+  }
+  std::printf("peak RSS at 10x the items over 1x: %.3f\n",
+              runs[1].peak_rss_mib / runs[0].peak_rss_mib);
+  return 0;
+}
