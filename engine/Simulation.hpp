@@ -16,7 +16,7 @@
 #include "engine/Time.hpp"
 #include "engine/detail/Assert.hpp"
 #include "engine/detail/CallbackPool.hpp"
-#include "engine/detail/DaryHeap.hpp"
+#include "engine/detail/EventList.hpp"
 #include "engine/detail/WaitBase.hpp"
 
 namespace cropline::engine {
@@ -119,12 +119,10 @@ class Simulation {
   std::uint64_t push(std::int64_t at, int prio, std::uintptr_t target) {
     CROPLINE_ASSERT(at >= now_, "an entry before the clock");
     const std::uint64_t order = (static_cast<std::uint64_t>(prio + 128) << 56) | seq_++;
-    // The flood check runs only when the heap is about to grow, so that it costs nothing in a
-    // steady state (the heap's capacity doubles: it is checked at sizes 1, 2, 4, ...).
-    if (events_.at_capacity() && events_.size() >= max_pending_) [[unlikely]] {
+    // The flood check runs only when the list is about to grow, so that it costs nothing in a
+    // steady state (capacities double: it is checked at sizes 64, 128, 256, ...).
+    if (!events_.push(detail::EventEntry{at, order, target}, now_)) [[unlikely]]
       flooded();
-    }
-    events_.push(detail::EventEntry{at, order, target});
     return order;
   }
   [[noreturn]] void flooded() const;
@@ -156,7 +154,7 @@ class Simulation {
   std::uint64_t processed_ = 0;
   std::uint64_t seed_;
   std::uint64_t replication_;
-  detail::DaryHeap<4> events_;
+  detail::EventList events_;
   detail::CallbackPool callbacks_;
   detail::IntrusiveList<detail::ProcessPromise> live_;
   std::exception_ptr unhandled_;

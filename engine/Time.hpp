@@ -31,7 +31,7 @@ class Time {
     if (std::isnan(ticks) || std::abs(ticks) >= 9.2e18) {
       throw std::domain_error(fmt::format("time of {} s is not representable", s));
     }
-    return Time(static_cast<rep>(std::llround(ticks)));
+    return Time(round_half_away(ticks));
   }
   static Time minutes(double m) { return seconds(m * 60.0); }
   static Time hours(double h) { return seconds(h * 3600.0); }
@@ -75,6 +75,15 @@ class Time {
   std::string to_string() const;
 
  private:
+  // std::llround's rounding (halves away from zero), inline: the library call was 3 % of a
+  // farm's run. Exact for |x| < 9.2e18: below 2^53 the truncation and the fraction are exact,
+  // above it every double is an integer.
+  static constexpr rep round_half_away(double x) {
+    const rep r = static_cast<rep>(x);
+    const double fraction = x - static_cast<double>(r);
+    return fraction >= 0.5 ? r + 1 : fraction <= -0.5 ? r - 1 : r;
+  }
+
   constexpr explicit Time(rep ticks) : ticks_(ticks) {}
   rep ticks_ = 0;
 };

@@ -43,9 +43,9 @@ void CropCell::declare_quality(std::span<const char* const> names) {
   for (const char* n : names) quality_.push_back(&flow_.quality[n]);
 }
 
-void CropCell::trace(const std::string& resource, engine::Time start, const char* activity,
-                     std::uint64_t item) {
-  if (engine::Trace* t = sim_.trace()) t->record(start, sim_.now(), resource, activity, item);
+void CropCell::record_trace(const std::string& resource, engine::Time start, const char* activity,
+                            std::uint64_t item) {
+  sim_.trace()->record(start, sim_.now(), resource, activity, item);
 }
 
 }  // namespace cropline::models

@@ -51,8 +51,13 @@ class CropCell : public LineComponent {
   void trace(engine::Time start, const char* activity, std::uint64_t item) {
     trace(name_, start, activity, item);
   }
+  // The check inline, the recording not: most runs trace nothing.
   void trace(const std::string& resource, engine::Time start, const char* activity,
-             std::uint64_t item);
+             std::uint64_t item) {
+    if (sim_.trace()) record_trace(resource, start, activity, item);
+  }
+  void record_trace(const std::string& resource, engine::Time start, const char* activity,
+                    std::uint64_t item);
 
   engine::Simulation& sim_;
   std::string name_;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/detail/DaryHeap.hpp"
+#include "engine/detail/EventList.hpp"
 #include "tests/engine/SortedVectorList.hpp"
 
 namespace cropline::engine {
@@ -75,6 +76,55 @@ TYPED_TEST(EventListTest, MatchesSortedReferenceUnderRandomLoad) {
     ASSERT_EQ(this->list.pop().order, reference.pop().order);
   }
   EXPECT_TRUE(this->list.empty());
+}
+
+// The list the simulation uses: heap plus a queue of entries due now. Against the sorted
+// reference under a load where most pushes are due at the clock's own time, with priorities
+// mixed in (an urgent entry pushed after a normal one at the same instant must overtake it).
+TEST(EventList, RunsInTheOrderOfASortedListWhateverIsDueNow) {
+  detail::EventList list;
+  SortedVectorList reference;
+  std::mt19937_64 rng(2026);
+  std::uniform_int_distribution<std::int64_t> later(1, 30);
+  std::uniform_int_distribution<int> action(0, 9), prio(0, 2);
+  std::uint64_t seq = 0;
+  std::int64_t now = 0;
+  std::size_t from_now = 0;
+  for (int step = 0; step < 50000; ++step) {
+    const int a = action(rng);
+    if (reference.empty() || a < 6) {
+      const std::int64_t at = a < 4 ? now : now + later(rng);
+      from_now += at == now;
+      const std::uint64_t order = (static_cast<std::uint64_t>(prio(rng)) << 56) | seq;
+      const EventEntry e{at, order, seq++};
+      ASSERT_TRUE(list.push(e, now));
+      reference.push(e);
+    } else {
+      ASSERT_EQ(list.top().order, reference.top().order);
+      const EventEntry x = list.pop(), y = reference.pop();
+      ASSERT_EQ(x.time, y.time);
+      ASSERT_EQ(x.order, y.order);
+      ASSERT_EQ(x.target, y.target);
+      now = x.time;
+    }
+    ASSERT_EQ(list.size(), reference.size());
+  }
+  while (!reference.empty()) ASSERT_EQ(list.pop().order, reference.pop().order);
+  EXPECT_TRUE(list.empty());
+  EXPECT_GT(from_now, 10000u);  // the queue was exercised, not only the heap
+}
+
+// The limit holds for both parts: entries due now count as much as later ones.
+TEST(EventList, RefusesToGrowPastItsLimit) {
+  for (const std::int64_t delay : {0, 5}) {
+    detail::EventList list;
+    list.limit_growth(100);
+    std::uint64_t seq = 0;
+    while (list.push({delay, seq, 0}, 0)) ++seq;
+    EXPECT_EQ(list.size(), 100u) << "delay " << delay;
+    EXPECT_EQ(list.pop().order, 0u);
+    EXPECT_TRUE(list.push({delay, seq, 0}, 0));
+  }
 }
 
 TEST(DaryHeap, EntriesAreSmallAndPlain) {
