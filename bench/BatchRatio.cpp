@@ -13,6 +13,7 @@
 #include <ctime>
 #include <exception>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -37,35 +38,41 @@ class TimedSink final : public experiments::RunSink {
  public:
   explicit TimedSink(reports::ResultStore& store) : store_(store) {}
   double store_cpu_s = 0;
+  std::map<std::string, double> by_call;  // CPU seconds by the store's method
 
   template <class F>
-  auto timed(F&& f) {
+  auto timed(const char* call, F&& f) {
     struct Add {
       double& total;
+      double& mine;
       double start;
-      ~Add() { total += clock_s(CLOCK_THREAD_CPUTIME_ID) - start; }
-    } add{store_cpu_s, clock_s(CLOCK_THREAD_CPUTIME_ID)};
+      ~Add() {
+        const double d = clock_s(CLOCK_THREAD_CPUTIME_ID) - start;
+        total += d;
+        mine += d;
+      }
+    } add{store_cpu_s, by_call[call], clock_s(CLOCK_THREAD_CPUTIME_ID)};
     return f();
   }
   bool has_run(const experiments::SweepPoint& p, std::uint64_t r) override {
-    return timed([&] { return store_.has_run(p, r); });
+    return timed("has_run", [&] { return store_.has_run(p, r); });
   }
   void record(const experiments::RunOutcome& o) override {
-    timed([&] { store_.record(o); });
+    timed("record", [&] { store_.record(o); });
   }
   std::vector<std::pair<std::uint64_t, double>> values(const experiments::SweepPoint& p,
                                                        const std::string& kpi) override {
-    return timed([&] { return store_.values(p, kpi); });
+    return timed("values", [&] { return store_.values(p, kpi); });
   }
   void point_done(const experiments::SweepPoint& p) override {
-    timed([&] { store_.point_done(p); });
+    timed("point_done", [&] { store_.point_done(p); });
   }
   bool has_artifacts(const experiments::SweepPoint& p) override {
-    return timed([&] { return store_.has_artifacts(p); });
+    return timed("has_artifacts", [&] { return store_.has_artifacts(p); });
   }
   void record_artifacts(const experiments::SweepPoint& p,
                         const std::map<std::string, std::string>& a) override {
-    timed([&] { store_.record_artifacts(p, a); });
+    timed("record_artifacts", [&] { store_.record_artifacts(p, a); });
   }
 
  private:
@@ -75,6 +82,7 @@ class TimedSink final : public experiments::RunSink {
 struct Measured {
   double wall_s, cpu_s, store_share;
   std::uint64_t runs;
+  std::map<std::string, double> by_call;  // shares of the process's CPU
 };
 
 Measured batch(const experiments::Sweep& sweep, unsigned jobs) {
@@ -89,20 +97,27 @@ Measured batch(const experiments::Sweep& sweep, unsigned jobs) {
     f();
     store_cpu += clock_s(CLOCK_THREAD_CPUTIME_ID) - start;
   };
+  double open_cpu = 0, close_cpu = 0;
   timed([&] {
     store.emplace(path);
     store->begin_batch(sweep);
   });
+  open_cpu = store_cpu;
   TimedSink sink(*store);
   const std::uint64_t runs = experiments::BatchRunner(sweep, sink, {jobs, {}, {}, {}}).run().ran;
   timed([&] {
     store->finish_batch();
     store.reset();
   });
+  close_cpu = store_cpu - open_cpu;
   store_cpu += sink.store_cpu_s;
   const double cpu = clock_s(CLOCK_PROCESS_CPUTIME_ID) - cpu0;
   for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(path + ext);
-  return {clock_s(CLOCK_MONOTONIC) - wall0, cpu, store_cpu / cpu, runs};
+  std::map<std::string, double> by_call = sink.by_call;
+  by_call["open and begin_batch"] = open_cpu;
+  by_call["finish_batch and close"] = close_cpu;
+  for (auto& [call, s] : by_call) s /= cpu;
+  return {clock_s(CLOCK_MONOTONIC) - wall0, cpu, store_cpu / cpu, runs, std::move(by_call)};
 }
 
 void summary(const char* what, std::vector<double> v, const char* unit = "") {
@@ -123,8 +138,10 @@ int main(int argc, char** argv) try {
   if (argc > 3) sweep.replications = std::strtoull(argv[3], nullptr, 10);
   std::vector<double> speedup, cpu_ratio, share1, share2, cpu1;
   std::uint64_t runs = 0;
+  std::map<std::string, std::vector<double>> by_call;
   for (int k = 0; k < pairs; ++k) {
     const Measured one = batch(sweep, 1);
+    for (const auto& [call, share] : one.by_call) by_call[call].push_back(100 * share);
     const Measured two = batch(sweep, 2);
     runs = one.runs;
     speedup.push_back(one.wall_s / two.wall_s);
@@ -140,6 +157,8 @@ int main(int argc, char** argv) try {
   summary("CPU, 2 jobs over 1", cpu_ratio);
   summary("SQLite share of CPU, 1 job", share1, " %");
   summary("SQLite share of CPU, 2 jobs", share2, " %");
+  std::printf("the 1-job share by call:\n");
+  for (const auto& [call, shares] : by_call) summary(("  " + call).c_str(), shares, " %");
   return 0;
 } catch (const std::exception& e) {
   std::fprintf(stderr, "batch_ratio: %s\n", e.what());

@@ -178,7 +178,14 @@ void ResultStore::check(const std::string& path, Access access) {
   });
 }
 
-ResultStore::~ResultStore() = default;
+ResultStore::~ResultStore() {
+  // A batch that stops on an error keeps the runs it finished; a store that cannot take them
+  // now loses only those, which a resumed batch computes again.
+  try {
+    flush();
+  } catch (...) {
+  }
+}
 
 template <class F>
 void ResultStore::write(F&& body) {
@@ -228,6 +235,7 @@ std::int64_t ResultStore::begin_batch(const experiments::Sweep& sweep) {
 }
 
 void ResultStore::finish_batch() {
+  flush();
   write([&] {
     SQLite::Statement s(*db_, "UPDATE batches SET finished = ? WHERE id = ?");
     s.bind(1, now_utc());
@@ -276,49 +284,76 @@ bool ResultStore::has_run(const experiments::SweepPoint& p, std::uint64_t replic
 }
 
 void ResultStore::record(const experiments::RunOutcome& o) {
-  write([&] {
-    const std::int64_t sid = scenario_id(*o.point);
-    SQLite::Statement run(*db_,
-                          "INSERT OR IGNORE INTO runs(scenario_id, replication, seed, status, "
-                          "wall_time_s, events, finished, batch_id) "
-                          "VALUES (?, ?, ?, 'finished', ?, ?, ?, ?)");
-    run.bind(1, sid);
-    run.bind(2, static_cast<std::int64_t>(o.replication));
-    run.bind(3, static_cast<std::int64_t>(o.seed));
-    run.bind(4, o.wall_time_s);
-    run.bind(5, static_cast<std::int64_t>(o.events));
-    run.bind(6, now_utc());
-    if (batch_ != 0) {
-      run.bind(7, batch_);
-    } else {
-      run.bind(7);
-    }
-    if (run.exec() == 0) return;  // another batch stored this run already
-    const std::int64_t run_id = db_->getLastInsertRowid();
-    SQLite::Statement kpi(*db_, "INSERT INTO kpis(run_id, name, value) VALUES (?, ?, ?)");
-    for (const auto& [name, value] : o.kpis) {
-      kpi.bind(1, run_id);
-      kpi.bind(2, name);
-      kpi.bind(3, value);
-      kpi.exec();
-      kpi.reset();
-    }
-    SQLite::Statement st(
-        *db_, "INSERT INTO machine_states(run_id, machine, state, share) VALUES (?, ?, ?, ?)");
-    for (const auto& [machine, state, share] : o.machine_states) {
-      st.bind(1, run_id);
-      st.bind(2, machine);
-      st.bind(3, state);
-      st.bind(4, share);
-      st.exec();
-      st.reset();
-    }
-  });
+  std::int64_t sid = 0;
+  if (const auto it = scenario_ids_.find(o.point->hash); it != scenario_ids_.end()) {
+    sid = it->second;
+  } else {
+    write([&] { sid = scenario_id(*o.point); });
+  }
+  queued_.emplace_back(sid, o).second.point = nullptr;
+  queued_work_s_ += o.wall_time_s;
   done_[o.point->hash].insert(o.replication);
+  if (queued_work_s_ >= kFlushWork || queued_.size() >= kFlushRuns) flush();
+}
+
+void ResultStore::flush() {
+  if (queued_.empty()) return;
+  write([&] {
+    for (const auto& [sid, o] : queued_) insert(sid, o);
+  });
+  queued_.clear();
+  queued_work_s_ = 0;
+}
+
+// One run's rows, inside the caller's transaction.
+void ResultStore::insert(std::int64_t sid, const experiments::RunOutcome& o) {
+  if (!insert_run_) {
+    insert_run_ = std::make_unique<SQLite::Statement>(
+        *db_,
+        "INSERT OR IGNORE INTO runs(scenario_id, replication, seed, status, wall_time_s, events, "
+        "finished, batch_id) VALUES (?, ?, ?, 'finished', ?, ?, ?, ?)");
+    insert_kpi_ = std::make_unique<SQLite::Statement>(
+        *db_, "INSERT INTO kpis(run_id, name, value) VALUES (?, ?, ?)");
+    insert_state_ = std::make_unique<SQLite::Statement>(
+        *db_, "INSERT INTO machine_states(run_id, machine, state, share) VALUES (?, ?, ?, ?)");
+  }
+  SQLite::Statement& run = *insert_run_;
+  run.reset();  // also after a busy retry
+  run.bind(1, sid);
+  run.bind(2, static_cast<std::int64_t>(o.replication));
+  run.bind(3, static_cast<std::int64_t>(o.seed));
+  run.bind(4, o.wall_time_s);
+  run.bind(5, static_cast<std::int64_t>(o.events));
+  run.bind(6, now_utc());
+  if (batch_ != 0) {
+    run.bind(7, batch_);
+  } else {
+    run.bind(7);
+  }
+  if (run.exec() == 0) return;  // another batch stored this run already
+  const std::int64_t run_id = db_->getLastInsertRowid();
+  SQLite::Statement& kpi = *insert_kpi_;
+  for (const auto& [name, value] : o.kpis) {
+    kpi.reset();
+    kpi.bind(1, run_id);
+    kpi.bind(2, name);
+    kpi.bind(3, value);
+    kpi.exec();
+  }
+  SQLite::Statement& st = *insert_state_;
+  for (const auto& [machine, state, share] : o.machine_states) {
+    st.reset();
+    st.bind(1, run_id);
+    st.bind(2, machine);
+    st.bind(3, state);
+    st.bind(4, share);
+    st.exec();
+  }
 }
 
 std::vector<std::pair<std::uint64_t, double>> ResultStore::values(const experiments::SweepPoint& p,
                                                                   const std::string& kpi) {
+  flush();
   SQLite::Statement q(*db_,
                       "SELECT r.replication, k.value FROM kpis k JOIN runs r ON r.id = k.run_id "
                       "JOIN scenarios s ON s.id = r.scenario_id WHERE s.hash = ? AND k.name = ? "
@@ -369,10 +404,12 @@ void ResultStore::summarize(std::int64_t sid) {
 }
 
 void ResultStore::point_done(const experiments::SweepPoint& p) {
+  flush();
   write([&] { summarize(scenario_id(p)); });
 }
 
 void ResultStore::refresh_summaries() {
+  flush();
   write([&] {
     std::vector<std::int64_t> ids;
     SQLite::Statement q(*db_, "SELECT id FROM scenarios");
@@ -382,6 +419,7 @@ void ResultStore::refresh_summaries() {
 }
 
 void ResultStore::merge_from(const std::string& other, bool keep_on_conflict) {
+  flush();
   if (OutputFile::same_file(db_->getFilename(), other)) {
     throw StoreError(fmt::format("{} is the store being merged into", other));
   }
@@ -517,6 +555,7 @@ ResultStore::Batch ResultStore::batch(std::optional<std::int64_t> id) {
 }
 
 std::vector<ResultStore::Point> ResultStore::points(std::int64_t batch_id) {
+  flush();
   std::vector<Point> out;
   SQLite::Statement q(
       *db_,
@@ -561,6 +600,7 @@ std::vector<ResultStore::Point> ResultStore::points(std::int64_t batch_id) {
 }
 
 std::vector<ResultStore::MachineShare> ResultStore::machine_shares(std::int64_t scenario_id) {
+  flush();
   SQLite::Statement q(*db_,
                       "SELECT m.machine, m.state, AVG(m.share) FROM machine_states m JOIN runs r "
                       "ON r.id = m.run_id WHERE r.scenario_id = ? GROUP BY m.machine, m.state");
@@ -601,6 +641,7 @@ ResultStore::Rows rows_of(SQLite::Statement& q) {
 }  // namespace
 
 ResultStore::Rows ResultStore::point_rows() {
+  flush();
   SQLite::Statement q(
       *db_,
       "SELECT s.study, s.hash, s.swept_values, p.name, p.n, p.mean, p.stddev, p.half_width, "
@@ -610,6 +651,7 @@ ResultStore::Rows ResultStore::point_rows() {
 }
 
 ResultStore::Rows ResultStore::run_rows() {
+  flush();
   SQLite::Statement q(*db_,
                       "SELECT study, hash, swept_values, replication, seed, name, value FROM "
                       "run_kpis ORDER BY study, hash, replication, name");

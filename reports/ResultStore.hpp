@@ -29,12 +29,17 @@ namespace cropline::reports {
 //   (batches also keep the calibration they used, as JSON)
 //   meta(key, value)                                        -- schema_version, software_version
 // A run is identified by its scenario's hash and its replication (unique), and is written
-// with its KPIs and machine states in one transaction, so a killed batch keeps every finished
-// run and a resumed one adds each missing run exactly once. Every statement is prepared: names
+// with its KPIs and machine states in one transaction, so a resumed batch adds each missing
+// run exactly once. Runs are committed in groups (kFlushWork of computing, or kFlushRuns
+// runs, whichever comes first, and before anything reads them): one commit per run was most
+// of a batch's store time. A killed batch loses at most the group in progress, which the
+// resumed batch computes again. Every statement is prepared: names
 // from a scenario are data, never SQL.
 class ResultStore final : public experiments::RunSink {
  public:
   static constexpr int kSchemaVersion = 2;
+  static constexpr double kFlushWork = 0.5;  // seconds of computing the queued runs stand for
+  static constexpr std::size_t kFlushRuns = 256;
   // Read: for reports and exports, which never change a store (and read one of an older
   // schema as it is).
   enum class Access { write, read };
@@ -103,12 +108,20 @@ class ResultStore final : public experiments::RunSink {
   template <class F>
   void write(F&& body);  // one IMMEDIATE transaction, retried while the file is busy
   void check(const std::string& path, Access access);
+  void flush();  // commits the queued runs, in one transaction
+  void insert(std::int64_t scenario_id, const experiments::RunOutcome& outcome);
 
   std::unique_ptr<SQLite::Database> db_;
   int schema_ = 0;
   std::int64_t batch_ = 0;
   std::map<std::string, std::int64_t> scenario_ids_;
   std::map<std::string, std::set<std::uint64_t>> done_;  // by hash, loaded on first use
+  // record()'s statements, prepared once: preparing them per run was most of the store's CPU.
+  // Declared after db_, so that they are finalised before it closes.
+  std::unique_ptr<SQLite::Statement> insert_run_, insert_kpi_, insert_state_;
+  // With their scenario's id: a queued run does not point into the caller's sweep.
+  std::vector<std::pair<std::int64_t, experiments::RunOutcome>> queued_;
+  double queued_work_s_ = 0;
 };
 
 }  // namespace cropline::reports
