@@ -1,7 +1,10 @@
 #include "reports/Report.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <vector>
@@ -9,6 +12,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/ConfidenceInterval.hpp"
 #include "engine/InputError.hpp"
 #include "models/line/KpiVocabulary.hpp"
 #include "reports/Markup.hpp"
@@ -52,20 +56,91 @@ std::string label_of(const Point& p, const std::set<std::string>& varying) {
   return out.empty() ? "reference" : out;
 }
 
+// A swept value as a number when it reads as one ("2.8 m/s", "15 /min", "60"), so that axes
+// and facets run 5, 10, 30, 60 and not 10, 30, 5, 60.
+std::optional<double> leading_number(const std::string& v) {
+  const char* begin = v.c_str();
+  char* end = nullptr;
+  const double x = std::strtod(begin, &end);
+  if (end == begin || !std::isfinite(x)) return std::nullopt;
+  return x;
+}
+
+// Values in numeric order when every one is a number, else in the order given (the sweep's).
+std::vector<std::string> in_value_order(std::vector<std::string> values) {
+  if (std::all_of(values.begin(), values.end(),
+                  [](const std::string& v) { return leading_number(v).has_value(); })) {
+    std::stable_sort(values.begin(), values.end(), [](const std::string& a, const std::string& b) {
+      return *leading_number(a) < *leading_number(b);
+    });
+  }
+  return values;
+}
+
+std::string swept_value(const Point& p, const std::string& param) {
+  return p.swept.value(param, json("")).get<std::string>();
+}
+
+// The distinct values of `param` over `points`, in value order.
+std::vector<std::string> values_of(const std::vector<const Point*>& points,
+                                   const std::string& param) {
+  std::vector<std::string> seen;
+  for (const Point* p : points) {
+    const std::string v = swept_value(*p, param);
+    if (std::find(seen.begin(), seen.end(), v) == seen.end()) seen.push_back(v);
+  }
+  return in_value_order(std::move(seen));
+}
+
+// The labels of the other parameters' combinations, ordered by those values in turn.
+std::vector<std::string> others_in_order(const std::vector<const Point*>& points,
+                                         const std::vector<std::string>& others) {
+  std::vector<const Point*> sorted = points;
+  std::vector<std::vector<std::string>> orders;
+  for (const std::string& o : others) orders.push_back(values_of(points, o));
+  const auto rank = [&](const Point* p) {
+    std::vector<std::size_t> r;
+    for (std::size_t i = 0; i < others.size(); ++i) {
+      const auto& order = orders[i];
+      r.push_back(static_cast<std::size_t>(
+          std::find(order.begin(), order.end(), swept_value(*p, others[i])) - order.begin()));
+    }
+    return r;
+  };
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [&](const Point* a, const Point* b) { return rank(a) < rank(b); });
+  std::vector<std::string> labels;
+  const std::set<std::string> other_set(others.begin(), others.end());
+  for (const Point* p : sorted) {
+    const std::string l = label_of(*p, other_set);
+    if (std::find(labels.begin(), labels.end(), l) == labels.end()) labels.push_back(l);
+  }
+  return labels;
+}
+
+// Means with their 95 % intervals against a swept parameter, one colour per KPI. The y axis
+// starts where the data do (an effect of a few per cent is invisible on an axis from zero),
+// and the subtitle says so.
 json error_bar_chart(const std::string& title, const json& rows, const std::string& x_title,
-                     bool facet) {
+                     const std::vector<std::string>& x_order,
+                     const std::vector<std::string>& facet_order) {
+  const bool facet = facet_order.size() > 1;
   json layer = json::array();
   layer.push_back(
       {{"mark", {{"type", "errorbar"}, {"ticks", true}}},
        {"encoding",
-        {{"x", {{"field", "x"}, {"type", "ordinal"}, {"sort", nullptr}, {"title", x_title}}},
-         {"y", {{"field", "lo"}, {"type", "quantitative"}, {"title", "per hour"}}},
+        {{"x", {{"field", "x"}, {"type", "ordinal"}, {"sort", x_order}, {"title", x_title}}},
+         {"y",
+          {{"field", "lo"},
+           {"type", "quantitative"},
+           {"title", "per hour"},
+           {"scale", {{"zero", false}}}}},
          {"y2", {{"field", "hi"}}},
          {"color", {{"field", "kpi"}, {"type", "nominal"}}}}}});
   layer.push_back(
       {{"mark", {{"type", "point"}, {"filled", true}, {"size", 60}, {"tooltip", true}}},
        {"encoding",
-        {{"x", {{"field", "x"}, {"type", "ordinal"}, {"sort", nullptr}}},
+        {{"x", {{"field", "x"}, {"type", "ordinal"}, {"sort", x_order}}},
          {"y", {{"field", "mean"}, {"type", "quantitative"}}},
          {"color", {{"field", "kpi"}, {"type", "nominal"}, {"title", "KPI"}}},
          {"tooltip",
@@ -75,11 +150,13 @@ json error_bar_chart(const std::string& title, const json& rows, const std::stri
                        {{"field", "mean"}, {"format", ".1f"}},
                        {{"field", "lo"}, {"title", "95 % low"}, {"format", ".1f"}},
                        {{"field", "hi"}, {"title", "95 % high"}, {"format", ".1f"}}})}}}});
-  json spec = vega_lite({{"title", title}, {"data", {{"values", rows}}}});
+  json spec =
+      vega_lite({{"title", {{"text", title}, {"subtitle", "the y axis does not start at zero"}}},
+                 {"data", {{"values", rows}}}});
   if (facet) {
     spec["facet"] = {
         {"column",
-         {{"field", "others"}, {"type", "nominal"}, {"title", nullptr}, {"sort", nullptr}}}};
+         {{"field", "others"}, {"type", "nominal"}, {"title", nullptr}, {"sort", facet_order}}}};
     spec["spec"] = {{"layer", layer}, {"width", 180}, {"height", 180}};
   } else {
     spec["layer"] = layer;
@@ -89,13 +166,16 @@ json error_bar_chart(const std::string& title, const json& rows, const std::stri
   return spec;
 }
 
-// A batch as the report sees it: points in order, grouped by study, with the parameters each
-// study varies (those that take more than one value), in sweep order.
+// A batch as the report sees it: points grouped by study, each study's points in the numeric
+// order of its swept values, with the parameters each study varies (those that take more than
+// one value, in sweep order) and each parameter's baseline (its first value in the sweep).
 struct Batch {
-  std::vector<Point> points;
+  std::vector<Point> points;  // as stored
   std::vector<std::string> studies;
   std::map<std::string, std::vector<const Point*>> by_study;
+  std::vector<const Point*> ordered;  // study by study, in value order
   std::map<std::string, std::vector<std::string>> varying;
+  std::map<std::string, std::map<std::string, std::string>> baseline;
 
   const std::vector<std::string>& varying_of(const std::string& study) const {
     static const std::vector<std::string> none;
@@ -145,34 +225,112 @@ Batch load_batch(ResultStore& store, std::int64_t batch_id) {
         values.insert(p->swept.value(it.key(), json("")).get<std::string>());
       if (values.size() > 1) varying[s].push_back(it.key());
     }
+    auto& ps_sorted = by_study[s];
+    std::vector<std::vector<std::string>> orders;
+    for (const std::string& param : varying[s]) {
+      batch.baseline[s][param] = swept_value(*ps_sorted.front(), param);
+      orders.push_back(values_of(ps_sorted, param));
+    }
+    const auto rank = [&](const Point* p) {
+      std::vector<std::size_t> r;
+      for (std::size_t i = 0; i < orders.size(); ++i) {
+        const auto& o = orders[i];
+        r.push_back(static_cast<std::size_t>(
+            std::find(o.begin(), o.end(), swept_value(*p, varying[s][i])) - o.begin()));
+      }
+      return r;
+    };
+    std::stable_sort(ps_sorted.begin(), ps_sorted.end(),
+                     [&](const Point* x, const Point* y) { return rank(x) < rank(y); });
+    batch.ordered.insert(batch.ordered.end(), ps_sorted.begin(), ps_sorted.end());
   }
 
   return batch;
 }
 
-// KPIs against each swept parameter.
+// Good items per hour (or the line's throughput) over a study's first two swept parameters,
+// the interval on hover; further parameters facet it.
+std::string heat_map(const Batch& b, const std::string& study, Charts& charts) {
+  const auto& params = b.varying_of(study);
+  const auto& points = b.by_study.at(study);
+  const std::string& px = params[0];
+  const std::string& py = params[1];
+  const std::vector<std::string> rest(params.begin() + 2, params.end());
+  const std::set<std::string> rest_set(rest.begin(), rest.end());
+  const std::string measure =
+      std::all_of(points.begin(), points.end(),
+                  [](const Point* p) { return p->kpis.contains(key(kpi::good_per_h)); })
+          ? key(kpi::good_per_h)
+          : key(kpi::throughput_per_h);
+  json rows = json::array();
+  for (const Point* p : points) {
+    const auto it = p->kpis.find(measure);
+    if (it == p->kpis.end()) continue;
+    rows.push_back({{"x", swept_value(*p, px)},
+                    {"y", swept_value(*p, py)},
+                    {"others", label_of(*p, rest_set)},
+                    {"mean", it->second["mean"]},
+                    {"lo", it->second["lo"]},
+                    {"hi", it->second["hi"]}});
+  }
+  const std::string sx = px.substr(px.rfind('.') + 1), sy = py.substr(py.rfind('.') + 1);
+  const json layer = json::array(
+      {{{"mark", {{"type", "rect"}, {"tooltip", true}}},
+        {"encoding",
+         {{"color", {{"field", "mean"}, {"type", "quantitative"}, {"title", measure}}},
+          {"tooltip",
+           json::array({{{"field", "x"}, {"title", sx}},
+                        {{"field", "y"}, {"title", sy}},
+                        {{"field", "mean"}, {"format", ".1f"}},
+                        {{"field", "lo"}, {"title", "95 % low"}, {"format", ".1f"}},
+                        {{"field", "hi"}, {"title", "95 % high"}, {"format", ".1f"}}})}}}},
+       {{"mark", {{"type", "text"}, {"fontSize", 10}}},
+        {"encoding", {{"text", {{"field", "mean"}, {"format", ".0f"}}}}}}});
+  json inner = {
+      {"layer", layer},
+      {"width", 60.0 * static_cast<double>(values_of(points, px).size())},
+      {"height", 30.0 * static_cast<double>(values_of(points, py).size())},
+      {"encoding",
+       {{"x",
+         {{"field", "x"}, {"type", "ordinal"}, {"title", sx}, {"sort", values_of(points, px)}}},
+        {"y",
+         {{"field", "y"}, {"type", "ordinal"}, {"title", sy}, {"sort", values_of(points, py)}}}}}};
+  json spec = vega_lite({{"title", fmt::format("{}: {} over {} and {}", study, measure, sx, sy)},
+                         {"data", {{"values", rows}}}});
+  const auto facets = others_in_order(points, rest);
+  if (facets.size() > 1) {
+    spec["facet"] = {
+        {"column",
+         {{"field", "others"}, {"type", "nominal"}, {"title", nullptr}, {"sort", facets}}}};
+    spec["spec"] = inner;
+  } else {
+    for (auto& [k, v] : inner.items()) spec[k] = v;
+  }
+  return charts.add(spec);
+}
+
+// The line's output against each swept parameter: what leaves the line (throughput) and the
+// good items among it, in the parameter's numeric order; and, for a study that varies two
+// parameters, a heat map of good items over both.
 std::string sweep_section(const Batch& b, Charts& charts) {
   std::string out;
   out += "<h2>Throughput and good items per hour against each swept parameter</h2>\n";
   for (const auto& s : b.studies) {
     const auto& params = b.varying_of(s);
+    const auto& points = b.by_study.at(s);
     for (const std::string& param : params) {
       json rows = json::array();
-      std::set<std::string> others_seen;
-      for (const Point* p : b.by_study.at(s)) {
-        std::set<std::string> other(params.begin(), params.end());
-        other.erase(param);
-        const std::string others = label_of(*p, other);
-        others_seen.insert(others);
-        for (const std::string_view name :
-             {kpi::attempts_per_h, kpi::good_per_h, kpi::throughput_per_h}) {
-          const std::string kpi_name(name);
-          if (!p->kpis.contains(kpi_name)) continue;
-          if (name == kpi::throughput_per_h && p->kpis.contains(key(kpi::good_per_h))) continue;
-          const json& k = p->kpis.at(kpi_name);
-          rows.push_back({{"x", p->swept.value(param, json("")).get<std::string>()},
-                          {"others", others},
-                          {"kpi", kpi_name},
+      std::vector<std::string> other(params.begin(), params.end());
+      other.erase(std::find(other.begin(), other.end(), param));
+      const std::set<std::string> other_set(other.begin(), other.end());
+      for (const Point* p : points) {
+        for (const std::string_view name : {kpi::throughput_per_h, kpi::good_per_h}) {
+          const auto it = p->kpis.find(std::string(name));
+          if (it == p->kpis.end()) continue;
+          const json& k = it->second;
+          rows.push_back({{"x", swept_value(*p, param)},
+                          {"others", label_of(*p, other_set)},
+                          {"kpi", std::string(name)},
                           {"mean", k["mean"]},
                           {"lo", k["lo"]},
                           {"hi", k["hi"]}});
@@ -180,10 +338,138 @@ std::string sweep_section(const Batch& b, Charts& charts) {
       }
       const std::string short_param = param.substr(param.rfind('.') + 1);
       out += charts.add(error_bar_chart(fmt::format("{}: against {}", s, short_param), rows,
-                                        short_param, others_seen.size() > 1));
+                                        short_param, values_of(points, param),
+                                        others_in_order(points, other)));
     }
+    if (params.size() >= 2) out += heat_map(b, s, charts);
   }
   return out;
+}
+
+// Each point's difference from its study's baseline (the parameter's first value in the
+// sweep, the other parameters held), paired by replication: points share their random numbers
+// replication by replication, so the difference is far more precise than either level. A
+// chart per swept parameter, and a sentence saying which values are distinguishable.
+std::string differences_section(ResultStore& store, const Batch& b, Charts& charts) {
+  std::string out;
+  for (const auto& s : b.studies) {
+    const auto& params = b.varying_of(s);
+    const auto& points = b.by_study.at(s);
+    const std::string measure =
+        std::all_of(points.begin(), points.end(),
+                    [](const Point* p) { return p->kpis.contains(key(kpi::good_per_h)); })
+            ? key(kpi::good_per_h)
+            : key(kpi::throughput_per_h);
+    std::map<std::int64_t, std::map<std::uint64_t, double>> runs;
+    const auto runs_of = [&](const Point& p) -> const std::map<std::uint64_t, double>& {
+      auto it = runs.find(p.id);
+      if (it == runs.end()) it = runs.emplace(p.id, store.run_values(p.id, measure)).first;
+      return it->second;
+    };
+    for (const std::string& param : params) {
+      const std::string& baseline = b.baseline.at(s).at(param);
+      std::vector<std::string> other(params.begin(), params.end());
+      other.erase(std::find(other.begin(), other.end(), param));
+      const std::set<std::string> other_set(other.begin(), other.end());
+      const std::string short_param = param.substr(param.rfind('.') + 1);
+      json rows = json::array();
+      std::vector<std::string> apart, alike;
+      for (const Point* p : points) {
+        if (swept_value(*p, param) == baseline) continue;
+        const auto base = std::find_if(points.begin(), points.end(), [&](const Point* q) {
+          if (swept_value(*q, param) != baseline) return false;
+          return std::all_of(other.begin(), other.end(), [&](const std::string& o) {
+            return swept_value(*q, o) == swept_value(*p, o);
+          });
+        });
+        if (base == points.end()) continue;
+        const auto& xs = runs_of(*p);
+        const auto& bs = runs_of(**base);
+        std::vector<double> d;
+        for (const auto& [rep, x] : xs) {
+          if (const auto it = bs.find(rep); it != bs.end()) d.push_back(x - it->second);
+        }
+        if (d.size() < 2) continue;
+        const auto ci = engine::ConfidenceInterval::student_t(d);
+        const bool distinct = !ci.contains(0.0);
+        const std::string where = label_of(*p, other_set);
+        const std::string what =
+            fmt::format("{}{} ({:+.1f} &plusmn; {:.1f})", escape_markup(swept_value(*p, param)),
+                        other.empty() ? "" : " at " + escape_markup(where), ci.mean, ci.half_width);
+        (distinct ? apart : alike).push_back(what);
+        rows.push_back({{"x", swept_value(*p, param)},
+                        {"others", where},
+                        {"mean", ci.mean},
+                        {"lo", ci.lower()},
+                        {"hi", ci.upper()},
+                        {"pairs", d.size()},
+                        {"verdict", distinct ? "distinguishable" : "not distinguishable"}});
+      }
+      if (rows.empty()) continue;
+      std::vector<std::string> order = values_of(points, param);
+      order.erase(std::find(order.begin(), order.end(), baseline));
+      const auto facets = others_in_order(points, other);
+      const json layer = json::array(
+          {{{"mark", {{"type", "rule"}, {"strokeDash", {4, 4}}, {"color", "#888"}}},
+            {"encoding", {{"y", {{"datum", 0}}}}}},
+           {{"mark", {{"type", "errorbar"}, {"ticks", true}}},
+            {"encoding",
+             {{"x", {{"field", "x"}, {"type", "ordinal"}, {"sort", order}, {"title", short_param}}},
+              {"y",
+               {{"field", "lo"},
+                {"type", "quantitative"},
+                {"title", fmt::format("{} minus baseline", measure)}}},
+              {"y2", {{"field", "hi"}}}}}},
+           {{"mark", {{"type", "point"}, {"filled", true}, {"size", 60}, {"tooltip", true}}},
+            {"encoding",
+             {{"x", {{"field", "x"}, {"type", "ordinal"}, {"sort", order}}},
+              {"y", {{"field", "mean"}, {"type", "quantitative"}}},
+              {"color",
+               {{"field", "verdict"},
+                {"type", "nominal"},
+                {"title", nullptr},
+                {"scale",
+                 {{"domain", {"distinguishable", "not distinguishable"}},
+                  {"range", {"#1f77b4", "#aaaaaa"}}}}}},
+              {"tooltip",
+               json::array({{{"field", "x"}, {"title", short_param}},
+                            {{"field", "others"}, {"title", "other values"}},
+                            {{"field", "mean"}, {"title", "difference"}, {"format", "+.2f"}},
+                            {{"field", "lo"}, {"title", "95 % low"}, {"format", "+.2f"}},
+                            {{"field", "hi"}, {"title", "95 % high"}, {"format", "+.2f"}},
+                            {{"field", "pairs"}, {"title", "paired runs"}}})}}}}});
+      json spec = vega_lite(
+          {{"title",
+            {{"text", fmt::format("{}: {} against {} {}", s, measure, short_param, baseline)},
+             {"subtitle", "paired by replication, mean with its 95 % interval"}}},
+           {"data", {{"values", rows}}}});
+      if (facets.size() > 1) {
+        spec["facet"] = {
+            {"column",
+             {{"field", "others"}, {"type", "nominal"}, {"title", nullptr}, {"sort", facets}}}};
+        spec["spec"] = {{"layer", layer}, {"width", 180}, {"height", 180}};
+      } else {
+        spec["layer"] = layer;
+        spec["width"] = 360;
+        spec["height"] = 220;
+      }
+      out += fmt::format(
+          "<p class=\"verdict\"><b>{}, {}</b> against {} {}, in {} per point paired by "
+          "replication: distinguishable from it: {}; not distinguishable: {}.</p>\n",
+          escape_markup(s), escape_markup(short_param), escape_markup(short_param),
+          escape_markup(baseline), measure,
+          apart.empty() ? "none" : fmt::format("{}", fmt::join(apart, ", ")),
+          alike.empty() ? "none" : fmt::format("{}", fmt::join(alike, ", ")));
+      out += charts.add(spec);
+    }
+  }
+  if (out.empty()) return "";
+  return "<h2>Differences from a baseline</h2>\n<p>Each point against its study's first value "
+         "of a parameter with the other parameters held. The points share their random numbers "
+         "replication by replication (common random numbers), so the paired difference is much "
+         "more precise than the two levels' intervals suggest; a value is distinguishable from "
+         "the baseline when the 95 % interval of the difference excludes zero.</p>\n" +
+         out;
 }
 
 // A Gantt chart of one cycle of each study's first point, as the batch traced it.
@@ -204,9 +490,21 @@ std::string cycle_section(const Batch& b, Charts& charts) {
     if (cycle["rows"].empty() || !cycle.contains("length_s")) continue;
     std::set<std::string> params(b.varying_of(s).begin(), b.varying_of(s).end());
     const double length = cycle["length_s"].get<double>();
+    // The whole cycle: what is left of it after the last activity is the wait for the pace
+    // (a paced cell idles until its next slot), drawn as a bar of its own.
+    json rows = cycle["rows"];
+    double last = 0;
+    for (const json& r : rows) last = std::max(last, r["end"].get<double>());
+    if (length - last > 1e-6) {
+      rows.push_back({{"resource", rows.front().value("resource", json(""))},
+                      {"activity", "wait for the pace"},
+                      {"start", last},
+                      {"end", length},
+                      {"item", rows.front().value("item", json(nullptr))}});
+    }
     json spec = vega_lite(
         {{"title", fmt::format("{} ({}): one cycle, {:.2f} s", s, label_of(p, params), length)},
-         {"data", {{"values", cycle["rows"]}}},
+         {"data", {{"values", rows}}},
          {"mark", {{"type", "bar"}, {"tooltip", true}}},
          {"width", 520},
          {"encoding",
@@ -304,7 +602,20 @@ std::string failure_section(const Batch& b, Charts& charts) {
 }
 
 // The calibrations the batch used, against the papers' data.
-std::string calibration_section(const std::string& stored, Charts& charts) {
+// The calibrated models the batch used (a sweep of seedlings only shows the seedling model),
+// beside the papers' numbers. Rates are drawn as points on axes that do not start at zero; a
+// bar would have to.
+std::string calibration_section(const std::string& stored, const Batch& b, Charts& charts) {
+  // The stored text is the resolved scenario as TOML, which quotes with either mark.
+  const auto used = [&](std::string_view type) {
+    const std::string single = fmt::format("'{}'", type), dbl = fmt::format("\"{}\"", type);
+    return std::any_of(b.points.begin(), b.points.end(), [&](const Point& p) {
+      return p.text.find(single) != std::string::npos || p.text.find(dbl) != std::string::npos;
+    });
+  };
+  const bool kale = used("kale_harvester"), broccoli = used("broccoli_picker"),
+             seedling = used("seedling_transplanter");
+  if (!kale && !broccoli && !seedling) return "";
   std::string out;
   out += "<h2>Calibration against the papers</h2>\n";
   if (stored.empty()) {
@@ -313,7 +624,7 @@ std::string calibration_section(const std::string& stored, Charts& charts) {
            "(it was written before batches stored it).</p>\n";
   }
   const json cal = json::parse(stored);
-  {
+  if (kale) {
     json rows = json::array();
     for (const auto& m : cal["kale"]["marginals"]) {
       for (const auto& [series, key] :
@@ -333,25 +644,36 @@ std::string calibration_section(const std::string& stored, Charts& charts) {
          {"resolve", {{"scale", {{"x", "independent"}}}}},
          {"spec",
           {{"width", 200},
-           {"mark", {{"type", "bar"}, {"tooltip", true}}},
-           {"encoding",
-            {{"x", {{"field", "level"}, {"type", "nominal"}, {"sort", nullptr}}},
-             {"xOffset", {{"field", "series"}}},
-             {"y",
-              {{"field", "rate"},
-               {"type", "quantitative"},
-               {"scale", {{"domain", {0.6, 1.0}}}},
-               {"axis", {{"format", "%"}}}}},
-             {"color", {{"field", "series"}, {"type", "nominal"}}},
-             {"tooltip",
-              json::array(
-                  {{{"field", "level"}},
-                   {{"field", "series"}},
-                   {{"field", "rate"}, {"format", ".2%"}},
-                   {{"field", "low"}, {"title", "paper 95 % low"}, {"format", ".1%"}},
-                   {{"field", "high"}, {"title", "paper 95 % high"}, {"format", ".1%"}}})}}}}}}));
+           {"layer",
+            json::array(
+                {{{"transform", json::array({{{"filter", "datum.series == 'published'"}}})},
+                  {"mark", {{"type", "errorbar"}, {"ticks", true}, {"color", "#999"}}},
+                  {"encoding",
+                   {{"x", {{"field", "level"}, {"type", "nominal"}, {"sort", nullptr}}},
+                    {"y", {{"field", "low"}, {"type", "quantitative"}}},
+                    {"y2", {{"field", "high"}}}}}},
+                 {{"mark", {{"type", "point"}, {"filled", true}, {"size", 70}, {"tooltip", true}}},
+                  {"encoding",
+                   {{"x", {{"field", "level"}, {"type", "nominal"}, {"sort", nullptr}}},
+                    {"xOffset", {{"field", "series"}}},
+                    {"y",
+                     {{"field", "rate"},
+                      {"type", "quantitative"},
+                      {"scale", {{"zero", false}}},
+                      {"axis", {{"format", "%"}}}}},
+                    {"color", {{"field", "series"}, {"type", "nominal"}}},
+                    {"tooltip",
+                     json::array(
+                         {{{"field", "level"}},
+                          {{"field", "series"}},
+                          {{"field", "rate"}, {"format", ".2%"}},
+                          {{"field", "low"}, {"title", "paper 95 % low"}, {"format", ".1%"}},
+                          {{"field", "high"},
+                           {"title", "paper 95 % high"},
+                           {"format", ".1%"}}})}}}}})}}}}));
+    out += "<p class=\"note\">Grey bars: the binomial 95 % interval of each published rate.</p>\n";
   }
-  {
+  if (broccoli) {
     json rows = json::array();
     for (const auto& r : cal["broccoli"]["timing"]) {
       rows.push_back(
@@ -379,7 +701,7 @@ std::string calibration_section(const std::string& stored, Charts& charts) {
                                      {"scale", {{"zero", false}}}}},
                                    {"color", {{"field", "series"}, {"type", "nominal"}}}}}}));
   }
-  {
+  if (seedling) {
     json rows = json::array();
     for (const auto& p : cal["seedling"]["performance"]) {
       const std::string tc =
@@ -393,7 +715,7 @@ std::string calibration_section(const std::string& stored, Charts& charts) {
         {{"title", "Seedlings: transplanting success by tray and crop"},
          {"data", {{"values", rows}}},
          {"width", 420},
-         {"mark", {{"type", "bar"}, {"tooltip", true}}},
+         {"mark", {{"type", "point"}, {"filled", true}, {"size", 70}, {"tooltip", true}}},
          {"encoding",
           {{"x", {{"field", "tray"}, {"type", "nominal"}, {"sort", nullptr}, {"title", nullptr}}},
            {"xOffset", {{"field", "series"}}},
@@ -401,7 +723,7 @@ std::string calibration_section(const std::string& stored, Charts& charts) {
             {{"field", "success"},
              {"type", "quantitative"},
              {"title", "success (%)"},
-             {"scale", {{"domain", {85, 100}}}}}},
+             {"scale", {{"zero", false}}}}},
            {"color", {{"field", "series"}, {"type", "nominal"}}}}}}));
   }
   return out;
@@ -423,7 +745,8 @@ std::string kpi_table(const Batch& b) {
   std::string table = "<table><thead><tr><th>study</th><th>point</th><th>runs</th>";
   for (const auto& c : columns) table += "<th>" + c + "</th>";
   table += "</tr></thead><tbody>\n";
-  for (const Point& p : b.points) {
+  for (const Point* pp : b.ordered) {
+    const Point& p = *pp;
     std::set<std::string> params(b.varying_of(p.study).begin(), b.varying_of(p.study).end());
     const std::string runs = key(kpi::throughput_per_h);
     table += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td>", escape_markup(p.study),
@@ -455,7 +778,8 @@ std::string ideal_section(const Batch& b) {
       "<th>lost to failures</th></tr></thead><tbody>\n";
   std::size_t ideal_rows = 0;
   const std::string good_key = key(kpi::good_per_h), attempts_key = key(kpi::attempts_per_h);
-  for (const Point& p : b.points) {
+  for (const Point* pp : b.ordered) {
+    const Point& p = *pp;
     if (!p.kpis.contains(good_key) || !p.kpis.contains(attempts_key)) continue;
     const auto it = p.artifacts.find("schedule");
     if (it == p.artifacts.end() || !it->second.contains("cells")) continue;
@@ -488,6 +812,19 @@ std::string ideal_section(const Batch& b) {
          ideal;
 }
 
+// Every KPI's definition and unit, from the one vocabulary (docs/kpis.md is the same text).
+std::string glossary_section() {
+  std::string out =
+      "<h2>KPI glossary</h2>\n<table><thead><tr><th>KPI</th><th>unit</th><th>what it is</th>"
+      "</tr></thead><tbody>\n";
+  for (const models::KpiDefinition& d : models::KpiVocabulary::all()) {
+    out += fmt::format("<tr><td><code>{}{}</code></td><td>{}</td><td>{}</td></tr>\n",
+                       escape_markup(d.name), d.family ? ".&lt;kind&gt;" : "",
+                       escape_markup(d.unit), escape_markup(d.description));
+  }
+  return out + "</tbody></table>\n";
+}
+
 // Replaces each {{name}} of the page template once, in one pass, so that nothing substituted
 // (a script that happens to hold braces) is read as a placeholder.
 std::string fill(std::string_view page, const std::map<std::string, std::string>& values) {
@@ -513,10 +850,12 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
   const Batch b = load_batch(store, batch.id);
   Charts charts;
   std::string sections = sweep_section(b, charts);
+  sections += differences_section(store, b, charts);
   sections += cycle_section(b, charts);
   sections += machine_section(store, b, charts);
   sections += failure_section(b, charts);
-  sections += calibration_section(batch.calibration, charts);
+  sections += calibration_section(batch.calibration, b, charts);
+  sections += glossary_section();
 
   std::string body;
   body += fmt::format("<h1>cropline report: {}</h1>\n", escape_markup(batch.name));

@@ -599,6 +599,21 @@ std::vector<ResultStore::Point> ResultStore::points(std::int64_t batch_id) {
   return out;
 }
 
+std::map<std::uint64_t, double> ResultStore::run_values(std::int64_t scenario_id,
+                                                        const std::string& kpi) {
+  flush();
+  SQLite::Statement q(*db_,
+                      "SELECT r.replication, k.value FROM kpis k JOIN runs r ON r.id = k.run_id "
+                      "WHERE r.scenario_id = ? AND r.status = 'finished' AND k.name = ?");
+  q.bind(1, scenario_id);
+  q.bind(2, kpi);
+  std::map<std::uint64_t, double> out;
+  while (q.executeStep()) {
+    out[static_cast<std::uint64_t>(q.getColumn(0).getInt64())] = q.getColumn(1).getDouble();
+  }
+  return out;
+}
+
 std::vector<ResultStore::MachineShare> ResultStore::machine_shares(std::int64_t scenario_id) {
   flush();
   SQLite::Statement q(*db_,

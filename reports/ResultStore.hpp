@@ -73,6 +73,9 @@ class ResultStore final : public experiments::RunSink {
   Batch batch(std::optional<std::int64_t> id);
   std::vector<Point> points(std::int64_t batch_id);
   std::vector<MachineShare> machine_shares(std::int64_t scenario_id);
+  // One KPI's value in each finished run of a scenario, by replication (for paired
+  // differences between points, which share their random numbers replication by replication).
+  std::map<std::uint64_t, double> run_values(std::int64_t scenario_id, const std::string& kpi);
   // A table for export: column names, then rows of values (null, integer, real or text).
   struct Rows {
     std::vector<std::string> columns;

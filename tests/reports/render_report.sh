@@ -35,5 +35,8 @@ if empty:
     print("FAIL: charts without drawn marks:", empty)
     sys.exit(1)
 PY
+# What the page says against what the store holds: the line's throughput in every row, the
+# paired differences as the stored runs give them, values in numeric order.
+python3 "$here/check_report.py" "$work/report.html" "$work/r.db"
 [[ -s "$artifacts/report-screenshot.png" ]] || { echo "FAIL: no screenshot"; exit 1; }
 echo "PASS"
