@@ -376,6 +376,7 @@ void add_merge(CLI::App& app, Context& context) {
 void add_export(CLI::App& app, Context& context) {
   struct Options {
     std::string db, format = "csv", table = "points";
+    bool wide = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("export", "Print a results store's tables as CSV or JSON");
@@ -386,10 +387,16 @@ void add_export(CLI::App& app, Context& context) {
   cmd->add_option("--table", o->table, "points (means and intervals) or runs")
       ->check(CLI::IsMember({"points", "runs"}))
       ->capture_default_str();
+  cmd->add_flag("--wide", o->wide,
+                "one row per point: swept values as columns, then each KPI's mean, low, high");
   cmd->callback([o, &context] {
-    fmt::print("{}", reports::Export::write(o->db,
-                                            o->table == "runs" ? reports::Export::Table::runs
-                                                               : reports::Export::Table::points,
+    if (o->wide && o->table == "runs") {
+      throw InputError("--wide is one row per point: it does not combine with --table runs");
+    }
+    const auto table = o->wide              ? reports::Export::Table::wide
+                       : o->table == "runs" ? reports::Export::Table::runs
+                                            : reports::Export::Table::points;
+    fmt::print("{}", reports::Export::write(o->db, table,
                                             o->format == "json" ? reports::Export::Format::json
                                                                 : reports::Export::Format::csv));
     context.status = 0;

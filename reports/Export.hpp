@@ -7,11 +7,14 @@
 namespace cropline::reports {
 
 // The store's tables for people who analyse elsewhere: per point (every KPI's mean and 95 %
-// interval, with the point's study and swept values) or per run (every KPI of every run).
+// interval, with the point's study and swept values), per run (every KPI of every run), or
+// wide (one row per point: its swept values as columns, then each KPI's mean, low and high).
+// Numbers carry ten significant digits, so that 1602.9 prints as 1602.9 and not as the
+// 1602.9000000000003 a sum of doubles leaves.
 class Export {
  public:
   enum class Format { csv, json };
-  enum class Table { points, runs };
+  enum class Table { points, runs, wide };
 
   static std::string write(const std::string& db_path, Table table, Format format);
   // An activity trace as CSV: start_s,end_s,resource,activity,item.
