@@ -106,10 +106,31 @@ CLI::App* scenario_command(CLI::App& app, const char* name, const char* help,
   return cmd;
 }
 
+// Whether a file is a sweep (it has a [sweep] table) rather than a scenario.
+bool is_sweep_file(const std::string& path) {
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first != std::string::npos && line.compare(first, 7, "[sweep]") == 0) return true;
+  }
+  return false;
+}
+
 void add_validate(CLI::App& app, Context& context) {
   auto o = std::make_shared<RunOptions>();
-  scenario_command(app, "validate", "Check a scenario file and report every problem", o)
+  scenario_command(app, "validate",
+                   "Check a scenario file, or a sweep file and every point of it, and report "
+                   "every problem",
+                   o)
       ->callback([o, &context] {
+        if (is_sweep_file(o->file)) {
+          const experiments::Sweep sweep = experiments::Sweep::load_file(o->file);
+          const std::size_t studies = sweep.points.empty() ? 0 : sweep.points.back().study + 1;
+          fmt::print("{}: valid: sweep '{}', {} studies, {} points, each a valid scenario\n",
+                     o->file, sweep.name, studies, sweep.points.size());
+          context.status = 0;
+          return;
+        }
         const scenarios::Scenario s = load(*o);
         fmt::print("{}: valid: scenario '{}', {} components, {} transfers\n", o->file, s.name,
                    s.line.components.size(), s.line.transfers.size());
@@ -435,6 +456,7 @@ int run(int argc, char** argv, const ClusterFactory& cluster) {
       "cropline: discrete-event simulation and cycle scheduling of vegetable-handling "
       "lines"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", fmt::format("cropline {}", reports::ResultStore::software_version()));
   Context context{argc, argv, cluster};
   add_validate(app, context);
   add_run(app, context);

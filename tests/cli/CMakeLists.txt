@@ -5,6 +5,13 @@ set(MALFORMED ${PROJECT_SOURCE_DIR}/tests/scenarios/malformed)
 
 add_test(NAME cli.validate_ok COMMAND ${CROPLINE_BIN} validate ${EXAMPLES}/mm1.toml)
 set_tests_properties(cli.validate_ok PROPERTIES PASS_REGULAR_EXPRESSION "valid: scenario 'M/M/1, rho 0.9', 4 components, 3 transfers")
+add_test(NAME cli.validate_sweep_ok COMMAND ${CROPLINE_BIN} validate ${PROJECT_SOURCE_DIR}/experiments/sweeps/nightly.toml)
+set_tests_properties(cli.validate_sweep_ok PROPERTIES PASS_REGULAR_EXPRESSION "valid: sweep 'nightly', 3 studies, 38 points, each a valid scenario")
+add_test(NAME cli.validate_sweep_names_the_bad_point COMMAND ${CROPLINE_BIN} validate ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_point_sweep.toml)
+set_tests_properties(cli.validate_sweep_names_the_bad_point PROPERTIES PASS_REGULAR_EXPRESSION "bad_point_sweep.toml:7:1: error: point '[^']*component.harvester.grippers=99': 'grippers' of kale_harvester 'harvester' must be at most 64, found 99")
+add_test(NAME cli.validate_bad_sweep_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=validate;${CMAKE_CURRENT_SOURCE_DIR}/data/bad_point_sweep.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.version COMMAND ${CROPLINE_BIN} --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^cropline [0-9]+\\.[0-9]+\\.[0-9]+\n$")
 
 add_test(NAME cli.validate_bad_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=validate;${MALFORMED}/15_wrong_dimension_horizon.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.missing_file_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=run;/nonexistent.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
