@@ -205,6 +205,22 @@ void ResultStore::write(F&& body) {
 
 std::int64_t ResultStore::begin_batch(const experiments::Sweep& sweep) {
   write([&] {
+    // The same sweep by the same software and calibration is the same batch: a resumed or
+    // repeated batch carries on under its id instead of appearing twice in the report.
+    const std::string calibration = models::CalibrationReport::json().dump();
+    SQLite::Statement same(*db_,
+                           "SELECT id FROM batches WHERE sweep_hash = ? AND seed = ? AND "
+                           "replications = ? AND software_version = ? AND calibration = ? "
+                           "ORDER BY id DESC LIMIT 1");
+    same.bind(1, experiments::Sweep::hash_text(sweep.text));
+    same.bind(2, static_cast<std::int64_t>(sweep.seed));
+    same.bind(3, static_cast<std::int64_t>(sweep.replications));
+    same.bind(4, software_version());
+    same.bind(5, calibration);
+    if (same.executeStep()) {
+      batch_ = same.getColumn(0).getInt64();
+      return;
+    }
     SQLite::Statement s(
         *db_,
         "INSERT INTO batches(uid, name, sweep_text, sweep_hash, seed, replications, "
@@ -220,7 +236,7 @@ std::int64_t ResultStore::begin_batch(const experiments::Sweep& sweep) {
     s.bind(6, static_cast<std::int64_t>(sweep.replications));
     s.bind(7, now_utc());
     s.bind(8, software_version());
-    s.bind(9, models::CalibrationReport::json().dump());
+    s.bind(9, calibration);
     s.exec();
     batch_ = db_->getLastInsertRowid();
     for (const auto& p : sweep.points) {
@@ -528,7 +544,11 @@ void ResultStore::record_artifacts(const experiments::SweepPoint& p,
 
 ResultStore::Batch ResultStore::batch(std::optional<std::int64_t> id) {
   if (!id) {
-    SQLite::Statement q(*db_, "SELECT MAX(id) FROM batches");
+    // The latest: the batch finished (or, unfinished, started) last, which a repeated batch
+    // that kept its id can be.
+    SQLite::Statement q(*db_,
+                        "SELECT id FROM batches ORDER BY COALESCE(finished, started) DESC, id "
+                        "DESC LIMIT 1");
     if (!q.executeStep() || q.getColumn(0).isNull()) {
       throw InputError(fmt::format("{} holds no batch", db_->getFilename()));
     }

@@ -21,6 +21,7 @@ runs=$(sqlite3 "$db" "SELECT COUNT(*) FROM runs")
 distinct=$(sqlite3 "$db" "SELECT COUNT(*) FROM (SELECT scenario_id, replication FROM runs GROUP BY 1, 2)")
 finished=$(sqlite3 "$db" "SELECT COUNT(*) FROM batches WHERE finished IS NOT NULL")
 echo "runs $runs, distinct $distinct, finished batches $finished"
-[[ "$runs" == 144 && "$distinct" == 144 && "$finished" == 3 ]] || { echo "FAIL"; exit 1; }
+# The two runs of examples.toml are one batch: the same sweep by the same software.
+[[ "$runs" == 144 && "$distinct" == 144 && "$finished" == 2 ]] || { echo "FAIL"; exit 1; }
 [[ "$(sqlite3 "$db" "PRAGMA integrity_check")" == "ok" ]] || { echo "FAIL: integrity"; exit 1; }
 echo "PASS"

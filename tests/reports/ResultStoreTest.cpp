@@ -90,7 +90,9 @@ TEST(ResultStore, ResumeAddsEachMissingRunOnce) {
               batch(full, 1);
               return full;
             }()));
-  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM batches WHERE finished IS NOT NULL"), 2);
+  // The resumed batch is the batch it resumes, not a second one.
+  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM batches"), 1);
+  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM batches WHERE finished IS NOT NULL"), 1);
 }
 
 TEST(ResultStore, ShardsMergeToTheSameValues) {
