@@ -11,6 +11,7 @@
 
 #include "engine/Process.hpp"
 #include "engine/Simulation.hpp"
+#include "engine/TimeWeighted.hpp"
 #include "engine/detail/IntrusiveList.hpp"
 #include "engine/detail/Ring.hpp"
 
@@ -51,6 +52,15 @@ class Store {
   std::size_t waiting_putters() const { return putters_.size(); }
   std::size_t waiting_getters() const { return getters_.size(); }
 
+  // Follows the store's content over time, and whether it is full (1) or not (0), for a
+  // component that reports them; nullptr (the default) follows nothing, at the cost of one
+  // test per change.
+  void observe(TimeWeighted* content, TimeWeighted* full) {
+    content_ = content;
+    full_ = full;
+    changed();
+  }
+
   class PutAwaiter : public detail::IntrusiveListNode, detail::WaitBase {
    public:
     PutAwaiter(Store& s, T item) : store_(s), item_(std::move(item)) {}
@@ -68,6 +78,7 @@ class Store {
       }
       if (s.items_.size() < s.capacity_) {
         s.items_.push_back(take());
+        s.changed();
         return true;
       }
       return false;
@@ -110,6 +121,7 @@ class Store {
         s.items_.push_back(p->take());
         p->grant();
       }
+      s.changed();
       return true;
     }
     bool await_suspend(detail::ProcessPromise::Handle h) {
@@ -130,9 +142,17 @@ class Store {
   };
 
  private:
+  void changed() {
+    if (content_ == nullptr) return;
+    content_->set(sim_.now(), static_cast<double>(items_.size()));
+    full_->set(sim_.now(), full() ? 1.0 : 0.0);
+  }
+
   Simulation& sim_;
   std::string name_;
   std::size_t capacity_;
+  TimeWeighted* content_ = nullptr;
+  TimeWeighted* full_ = nullptr;
   detail::Ring<T> items_;
   detail::IntrusiveList<PutAwaiter> putters_;
   detail::IntrusiveList<GetAwaiter> getters_;

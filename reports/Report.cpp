@@ -733,8 +733,9 @@ std::string calibration_section(const std::string& stored, const Batch& b, Chart
 // is left out.
 std::string kpi_table(const Batch& b) {
   const std::vector<std::string> all = {key(kpi::throughput_per_h), key(kpi::attempts_per_h),
-                                        key(kpi::good_per_h), key(kpi::success_rate),
-                                        key(kpi::cycle_time_s)};
+                                        key(kpi::good_per_h),       key(kpi::success_rate),
+                                        key(kpi::cycle_time_s),     key(kpi::wip),
+                                        key(kpi::time_in_system_s)};
   std::vector<std::string> columns;
   for (const std::string& c : all) {
     if (std::any_of(b.points.begin(), b.points.end(),
@@ -766,6 +767,48 @@ std::string kpi_table(const Batch& b) {
   }
   table += "</tbody></table>\n";
   return table;
+}
+
+// What each buffer held, per point: time-average content with its interval, the largest
+// content over the runs' means, and the share of time full (when its feeder blocks).
+std::string buffer_section(const Batch& b) {
+  const std::string prefix = key(kpi::buffer) + ".";
+  std::string rows;
+  for (const Point* pp : b.ordered) {
+    const Point& p = *pp;
+    std::set<std::string> params(b.varying_of(p.study).begin(), b.varying_of(p.study).end());
+    for (const auto& [name, k] : p.kpis) {
+      const std::string suffix = ".mean_content";
+      if (name.rfind(prefix, 0) != 0 || name.size() <= prefix.size() + suffix.size() ||
+          name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) {
+        continue;
+      }
+      const std::string buffer =
+          name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+      const auto stat = [&](const char* what) -> const json* {
+        const auto it = p.kpis.find(prefix + buffer + what);
+        return it == p.kpis.end() ? nullptr : &it->second;
+      };
+      const json* max = stat(".max_content");
+      const json* full = stat(".full_share");
+      rows += fmt::format(
+          "<tr><td>{}</td><td>{}</td><td>{}</td><td>{:.2f} &plusmn; {:.2f}</td><td>{}</td>"
+          "<td>{}</td></tr>\n",
+          escape_markup(p.study), escape_markup(label_of(p, params)), escape_markup(buffer),
+          k["mean"].get<double>(), k["hw"].get<double>(),
+          max ? fmt::format("{:.1f}", (*max)["mean"].get<double>()) : "",
+          full ? fmt::format("{:.1f} &plusmn; {:.1f} %", 100 * (*full)["mean"].get<double>(),
+                             100 * (*full)["hw"].get<double>())
+               : "");
+    }
+  }
+  if (rows.empty()) return "";
+  return "<h2>Buffers</h2>\n<p>What each buffer held over the observation window: its "
+         "time-average content (mean over runs &plusmn; 95 % half-width), its largest content "
+         "(mean over runs), and the share of the time it was full, when the machine feeding it "
+         "is blocked.</p>\n<table><thead><tr><th>study</th><th>point</th><th>buffer</th>"
+         "<th>mean content</th><th>max content</th><th>time full</th></tr></thead><tbody>\n" +
+         rows + "</tbody></table>\n";
 }
 
 // The ideal cycle of each point's cells (event graph, every attempt succeeding, as the batch
@@ -870,6 +913,7 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
   body += "<div id=\"errors\"></div>\n";
   body += "<h2>KPIs per point (mean &plusmn; 95 % half-width)</h2>\n" + kpi_table(b);
   body += ideal_section(b);
+  body += buffer_section(b);
   body += sections;
   return fill(ReportAssets::page(), {{"title", escape_markup(batch.name)},
                                      {"style", std::string(ReportAssets::style())},

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "engine/Store.hpp"
@@ -27,15 +28,28 @@ class Buffer final : public LineComponent {
   static bool unlimited(const Spec& s) { return s.capacity == unbounded; }
 
   Buffer(engine::Simulation& sim, Spec spec)
-      : spec_(std::move(spec)), store_(sim, spec_.name, spec_.capacity) {}
+      : spec_(std::move(spec)),
+        store_(sim, spec_.name, spec_.capacity),
+        content_(sim.now()),
+        full_(sim.now()) {
+    store_.observe(&content_, &full_);
+  }
 
   const std::string& name() const override { return spec_.name; }
   engine::Store<Item>* own_input() override { return &store_; }
   engine::Store<Item>& store() { return store_; }
+  void reset(engine::Time now) override {
+    content_.reset(now);
+    full_.reset(now);
+  }
+  std::optional<LineResult::Content> content(engine::Time now) const override {
+    return LineResult::Content{content_.mean(now), content_.max(), full_.mean(now)};
+  }
 
  private:
   Spec spec_;
   engine::Store<Item> store_;
+  engine::TimeWeighted content_, full_;
 };
 
 inline Buffer::Spec::operator ComponentSpecPtr() const {

@@ -12,7 +12,7 @@ namespace {
 using Scope = KpiDefinition::Scope;
 using Kind = KpiDefinition::Kind;
 
-constexpr std::array<KpiDefinition, 11> kKpis = {{
+constexpr std::array<KpiDefinition, 12> kKpis = {{
     {kpi::throughput_per_h, "items/h",
      "items that reached a sink, per hour of the observation window (after the warm-up)",
      Scope::every_line, Kind::level},
@@ -43,6 +43,11 @@ constexpr std::array<KpiDefinition, 11> kKpis = {{
      "mean quality outcome of the good items (quality.<outcome>: height_over_12cm and lossless "
      "for broccoli, shares; integrity_pct for seedlings, root-lump integrity in %)",
      Scope::crop_cells, Kind::level, true},
+    {kpi::buffer, "items or share",
+     "what each buffer held over the window (buffer.<name>.mean_content: time-average items; "
+     ".max_content: the most it held; .full_share: share of the time it was full, when the "
+     "machine feeding it blocks)",
+     Scope::every_line, Kind::level, true},
 }};
 
 }  // namespace
@@ -108,6 +113,13 @@ std::vector<std::pair<std::string, double>> KpiVocabulary::values(
     }
     if (k.name == kpi::quality) {
       for (const auto& [name, mean] : r.quality) add(fmt::format("{}.{}", k.name, name), mean);
+    }
+    if (k.name == kpi::buffer) {
+      for (const auto& [name, c] : r.buffers) {
+        add(fmt::format("{}.{}.mean_content", k.name, name), c.mean);
+        add(fmt::format("{}.{}.max_content", k.name, name), c.max);
+        add(fmt::format("{}.{}.full_share", k.name, name), c.full_share);
+      }
     }
   }
   return out;

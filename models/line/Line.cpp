@@ -99,6 +99,7 @@ LineResult Line::run(const RunControl& control) {
   r.events = sim_.events_processed();
   for (auto& c : components_) {
     if (auto shares = c->state_shares(now)) r.machines.push_back({c->name(), std::move(*shares)});
+    if (auto held = c->content(now)) r.buffers[c->name()] = *held;
   }
   r.attempts = flow_.attempts.value();
   r.good = flow_.good.value();

@@ -8,6 +8,7 @@
 #include "engine/Store.hpp"
 #include "engine/Time.hpp"
 #include "models/equipment/Item.hpp"
+#include "models/line/LineResult.hpp"
 
 namespace cropline::models {
 
@@ -34,6 +35,10 @@ class LineComponent {
   virtual void reset(engine::Time /*now*/) {}
   // Shares of time in each MachineState over the window, for components with a state timer.
   virtual std::optional<std::vector<double>> state_shares(engine::Time /*now*/) const {
+    return std::nullopt;
+  }
+  // For buffers: what the component held over the window.
+  virtual std::optional<LineResult::Content> content(engine::Time /*now*/) const {
     return std::nullopt;
   }
   // For sinks: called on every item received (a run by item count stops there).

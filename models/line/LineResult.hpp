@@ -21,6 +21,12 @@ struct LineResult {
   std::uint64_t scrapped = 0;
   std::uint64_t events = 0;
   std::vector<Machine> machines;
+  // What a buffer held over the window: its time-average and largest content, and the share
+  // of the time it was full.
+  struct Content {
+    double mean = 0, max = 0, full_share = 0;
+  };
+  std::map<std::string, Content> buffers;
   // Crop cells only (attempts == 0 elsewhere).
   std::uint64_t attempts = 0;
   std::uint64_t good = 0;

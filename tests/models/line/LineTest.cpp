@@ -7,6 +7,7 @@
 // renewal-reward argument gives Var(N(T) / T) = Var(W / 2 - theta (W + D)) / E[W + D] / T
 // = 1.13 / T per part^2/s^2, so T = 5e4 s gives 1 % per replication.
 
+#include <algorithm>
 #include <vector>
 
 #include <fmt/format.h>
@@ -88,6 +89,34 @@ TEST(Line, ThreeStationsWithBuffersMatchTheMarkovChain) {
   expect_covers(
       throughput_ci(replicate(exponential_line({1.0, 1.1, 1.0}, {1, 2}), 10, 1000_s, 20000_s)),
       exact.throughput());
+}
+
+// A buffer's time-average content in front of an M/M/1 station at rho = 0.5 is the queue
+// length Lq = rho^2 / (1 - rho) = 0.5. The time average of the number in an M/M/1 system has
+// asymptotic variance 2 rho (1 + rho) / (mu (1 - rho)^4) = 24 per second (Whitt), so 2e5 s
+// give a standard deviation of about 0.011 per replication: the 99 % interval of 10 is
+// about 2 % of Lq.
+TEST(Line, ABuffersMeanContentIsTheQueueLength) {
+  LineSpec s;
+  s.components = {
+      Source::Spec{"arrivals",
+                   Source::Mode::interarrival,
+                   engine::in_seconds(Distribution::exponential(2.0)),
+                   {},
+                   {}},
+      Buffer::Spec{"queue", Buffer::unbounded},
+      Station::Spec{"server", engine::in_seconds(Distribution::exponential(1.0)), 1, {}, {}},
+      Sink::Spec{"out"}};
+  s.transfers = {{"arrivals", "queue"}, {"queue", "server"}, {"server", "out"}};
+  std::vector<double> mean, full;
+  for (const auto& r : replicate(s, 10, 1000_s, 200000_s)) {
+    const LineResult::Content& c = r.buffers.at("queue");
+    mean.push_back(c.mean);
+    full.push_back(c.full_share);
+    EXPECT_GE(c.max, 10.0);  // an unbounded queue at rho 0.5 reaches 10 in 2e5 s
+  }
+  expect_covers(ConfidenceInterval::student_t(mean, 0.99), 0.5);
+  EXPECT_EQ(*std::max_element(full.begin(), full.end()), 0.0);  // never full: unbounded
 }
 
 TEST(Line, NoBufferMeansDirectHandOver) {
