@@ -363,6 +363,15 @@ void add_batch(CLI::App& app, Context& context) {
     if (cluster) cluster->stop_workers();
     fmt::print("{}: {} points, {} runs done, {} already in {}\n", sweep.name, sweep.points.size(),
                stats.ran, stats.skipped, o->db);
+    for (const auto& u : stats.unreached) {
+      const experiments::SweepPoint& p = sweep.points[u.point];
+      std::string values;
+      for (const auto& [path, v] : p.values) values += fmt::format(" {}={}", path, v);
+      fmt::print(
+          "{}:{}: stopped at max_replications {} with {} half-width {:.4g}, above the target "
+          "{:.4g}\n",
+          p.study_name, values, u.runs, sweep.stop->kpi, u.half_width, sweep.stop->half_width);
+    }
     context.status = 0;
   });
 }
@@ -456,7 +465,8 @@ int run(int argc, char** argv, const ClusterFactory& cluster) {
       "cropline: discrete-event simulation and cycle scheduling of vegetable-handling "
       "lines"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", fmt::format("cropline {}", reports::ResultStore::software_version()));
+  app.set_version_flag("--version",
+                       fmt::format("cropline {}", reports::ResultStore::software_version()));
   Context context{argc, argv, cluster};
   add_validate(app, context);
   add_run(app, context);

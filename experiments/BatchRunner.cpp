@@ -1,10 +1,12 @@
 #include "experiments/BatchRunner.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <string>
 
 #include "experiments/PointArtifacts.hpp"
+#include <nlohmann/json.hpp>
 
 #include "engine/ConfidenceInterval.hpp"
 #include "engine/InputError.hpp"
@@ -121,9 +123,21 @@ BatchRunner::Stats BatchRunner::run() {
         if (rep < reps[p]) v.push_back(value);
       }
       const double hw = engine::ConfidenceInterval::student_t(v).half_width;
-      if ((v.size() >= 2 && hw <= sweep_.stop->half_width) ||
-          reps[p] >= sweep_.stop->max_replications) {
+      const bool reached = v.size() >= 2 && hw <= sweep_.stop->half_width;
+      if (reached || reps[p] >= sweep_.stop->max_replications) {
         open[p] = false;
+        if (!reached) stats.unreached.push_back({p, v.size(), hw});
+        // What the report says of the rule for this point.
+        sink_.record_artifacts(
+            sweep_.points[p],
+            {{"stopping", nlohmann::json{{"kpi", sweep_.stop->kpi},
+                                         {"target_half_width", sweep_.stop->half_width},
+                                         {"max_replications", sweep_.stop->max_replications},
+                                         {"runs", v.size()},
+                                         {"half_width", std::isfinite(hw) ? nlohmann::json(hw)
+                                                                          : nlohmann::json()},
+                                         {"reached", reached}}
+                              .dump()}});
       } else {
         from[p] = reps[p];
         reps[p] = std::min(reps[p] + sweep_.replications, sweep_.stop->max_replications);

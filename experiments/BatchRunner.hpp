@@ -40,9 +40,16 @@ class BatchRunner {
     std::function<void(std::uint64_t, std::uint64_t)> progress;
     Executor executor;
   };
+  // A point the stopping rule closed at its maximum without reaching its half-width.
+  struct Unreached {
+    std::size_t point = 0;
+    std::uint64_t runs = 0;
+    double half_width = 0;
+  };
   struct Stats {
     std::uint64_t ran = 0;
     std::uint64_t skipped = 0;
+    std::vector<Unreached> unreached;  // in point order
   };
 
   BatchRunner(const Sweep& sweep, RunSink& sink, Options options);

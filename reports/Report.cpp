@@ -769,6 +769,40 @@ std::string kpi_table(const Batch& b) {
   return table;
 }
 
+// What the stopping rule did: how many points reached the target half-width, and which ran to
+// the maximum without reaching it.
+std::string stopping_section(const Batch& b) {
+  std::size_t reached = 0, ruled = 0;
+  std::string missed;
+  json rule;
+  for (const Point* pp : b.ordered) {
+    const auto it = pp->artifacts.find("stopping");
+    if (it == pp->artifacts.end()) continue;
+    const json& s = it->second;
+    rule = s;
+    ++ruled;
+    if (s["reached"].get<bool>()) {
+      ++reached;
+      continue;
+    }
+    std::set<std::string> params(b.varying_of(pp->study).begin(), b.varying_of(pp->study).end());
+    missed += fmt::format("<li>{} ({}): {} runs, half-width {}</li>\n", escape_markup(pp->study),
+                          escape_markup(label_of(*pp, params)), s["runs"].get<std::uint64_t>(),
+                          s["half_width"].is_null()
+                              ? std::string("undefined")
+                              : fmt::format("{:.4g}", s["half_width"].get<double>()));
+  }
+  if (ruled == 0) return "";
+  std::string out = fmt::format(
+      "<h2>Stopping rule</h2>\n<p>Replications were added until the 95 % half-width of "
+      "<code>{}</code> was at most {:.4g}, up to {} runs a point: {} of {} points reached it.",
+      escape_markup(rule["kpi"].get<std::string>()), rule["target_half_width"].get<double>(),
+      rule["max_replications"].get<std::uint64_t>(), reached, ruled);
+  if (missed.empty()) return out + "</p>\n";
+  return out + " These stopped at the maximum without reaching it:</p>\n<ul class=\"missed\">\n" +
+         missed + "</ul>\n";
+}
+
 // What each buffer held, per point: time-average content with its interval, the largest
 // content over the runs' means, and the share of time full (when its feeder blocks).
 std::string buffer_section(const Batch& b) {
@@ -913,6 +947,7 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
   body += "<div id=\"errors\"></div>\n";
   body += "<h2>KPIs per point (mean &plusmn; 95 % half-width)</h2>\n" + kpi_table(b);
   body += ideal_section(b);
+  body += stopping_section(b);
   body += buffer_section(b);
   body += sections;
   return fill(ReportAssets::page(), {{"title", escape_markup(batch.name)},

@@ -519,7 +519,7 @@ DROP TABLE batch_map;
 bool ResultStore::has_artifacts(const experiments::SweepPoint& p) {
   SQLite::Statement q(*db_,
                       "SELECT COUNT(*) FROM point_artifacts a JOIN scenarios s ON s.id = "
-                      "a.scenario_id WHERE s.hash = ?");
+                      "a.scenario_id WHERE s.hash = ? AND a.kind != 'stopping'");
   q.bind(1, p.hash);
   return q.executeStep() && q.getColumn(0).getInt64() > 0;
 }
@@ -529,7 +529,7 @@ void ResultStore::record_artifacts(const experiments::SweepPoint& p,
   write([&] {
     const std::int64_t sid = scenario_id(p);
     SQLite::Statement ins(*db_,
-                          "INSERT OR IGNORE INTO point_artifacts(scenario_id, kind, content, "
+                          "INSERT OR REPLACE INTO point_artifacts(scenario_id, kind, content, "
                           "software_version) VALUES (?, ?, ?, ?)");
     for (const auto& [kind, content] : artifacts) {
       ins.bind(1, sid);

@@ -6,6 +6,7 @@
 #include "experiments/Sweep.hpp"
 #include <SQLiteCpp/Statement.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "engine/ConfidenceInterval.hpp"
 #include "reports/ResultStore.hpp"
@@ -163,6 +164,51 @@ TEST(ResultStore, SchemaVersionIntegrityAndSummaries) {
     EXPECT_GE(q.getColumn(4).getDouble(), q.getColumn(0).getDouble());
   }
   EXPECT_EQ(rows, 3 * (5 + 2 * 3) + 3 * 5);
+}
+
+// A target no point can reach in 8 runs: every point stops at the maximum, the batch says
+// which with the half-width it reached, and the store keeps the verdict for the report.
+TEST(ResultStore, AStoppingRuleThatEndsAtItsMaximumSaysSo) {
+  const std::string text = R"(
+[sweep]
+name = "unreachable"
+seed = 3
+replications = 4
+stop = { kpi = "throughput_per_h", half_width = 0.001, max_replications = 8 }
+
+[[study]]
+base = "../../scenarios/examples/three_station_line.toml"
+[[study.parameter]]
+path = "component.b1.capacity"
+values = [1, 4]
+[[study.parameter]]
+path = "run.horizon"
+values = ["2000 s"]
+)";
+  const auto sw = experiments::Sweep::load_string(text, "unreachable.toml", CROPLINE_SWEEPS_DIR);
+  const std::string db = fresh("unreachable");
+  ResultStore store(db);
+  store.begin_batch(sw);
+  const auto stats = experiments::BatchRunner(sw, store, {2, {}, {}, {}}).run();
+  store.finish_batch();
+  ASSERT_EQ(stats.unreached.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto& u = stats.unreached[i];
+    EXPECT_EQ(u.point, i);
+    EXPECT_EQ(u.runs, 8u);
+    std::vector<double> v;
+    for (const auto& [rep, x] : store.values(sw.points[i], "throughput_per_h")) v.push_back(x);
+    EXPECT_DOUBLE_EQ(u.half_width, engine::ConfidenceInterval::student_t(v).half_width);
+    EXPECT_GT(u.half_width, 0.001);
+  }
+  const auto points = store.points(store.batch(std::nullopt).id);
+  ASSERT_EQ(points.size(), 2u);
+  for (const auto& p : points) {
+    const auto verdict = nlohmann::json::parse(p.artifacts.at("stopping"));
+    EXPECT_EQ(verdict["reached"], false);
+    EXPECT_EQ(verdict["runs"], 8);
+    EXPECT_EQ(verdict["kpi"], "throughput_per_h");
+  }
 }
 
 TEST(ResultStore, SequentialStoppingReplicatesUntilTheIntervalIsNarrowEnough) {
