@@ -5,6 +5,7 @@
 
 #include "cli/Cli.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <climits>
 #include <cstdio>
@@ -37,6 +38,7 @@
 #include "reports/OutputFile.hpp"
 #include "reports/Report.hpp"
 #include "reports/ResultStore.hpp"
+#include "scenarios/InputFile.hpp"
 #include "scenarios/QuantityParser.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
@@ -106,12 +108,15 @@ CLI::App* scenario_command(CLI::App& app, const char* name, const char* help,
   return cmd;
 }
 
-// Whether a file is a sweep (it has a [sweep] table) rather than a scenario.
+// Whether a file is a sweep (it has a [sweep] table) rather than a scenario. Read as the
+// loaders read it, so that a folder, a device or a file past 1 MiB is refused the same way.
 bool is_sweep_file(const std::string& path) {
-  std::ifstream in(path);
-  for (std::string line; std::getline(in, line);) {
-    const auto first = line.find_first_not_of(" \t");
-    if (first != std::string::npos && line.compare(first, 7, "[sweep]") == 0) return true;
+  const std::string text = scenarios::InputFile::read(path);
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::size_t first = text.find_first_not_of(" \t", at);
+    if (first < end && text.compare(first, 7, "[sweep]") == 0) return true;
+    at = end + 1;
   }
   return false;
 }
@@ -271,7 +276,7 @@ experiments::BatchRunner::Shard parse_shard(const std::string& text) {
 void add_optimize(CLI::App& app, Context& context) {
   struct Options {
     experiments::Optimizer::Spec spec;
-    std::vector<std::string> vary, constraints;
+    std::vector<std::string> vary, constraints, costs;
     bool json = false;
   };
   auto o = std::make_shared<Options>();
@@ -290,6 +295,10 @@ void add_optimize(CLI::App& app, Context& context) {
                   "KPI>=X or KPI<=X, e.g. success_rate>=0.95 (the first is the quality axis of "
                   "the trade-off curve)");
   cmd->add_option("--objective", o->spec.objective, "KPI to maximise")->capture_default_str();
+  cmd->add_option("--cost", o->costs,
+                  "PATH=C: each unit of a decision variable costs C of the objective's unit "
+                  "(component.pots.capacity=0.5: a pot of buffer costs half a good item an "
+                  "hour); the optimiser then maximises the objective less the costs");
   cmd->add_option("--screening", o->spec.screening_replications, "replications of every candidate")
       ->capture_default_str()
       ->check(whole_number(2, models::Limits::kReplications));
@@ -309,6 +318,9 @@ void add_optimize(CLI::App& app, Context& context) {
     }
     for (const std::string& c : o->constraints) {
       o->spec.constraints.push_back(experiments::Optimizer::parse_constraint(c));
+    }
+    for (const std::string& c : o->costs) {
+      o->spec.costs.push_back(experiments::Optimizer::parse_cost(c));
     }
     const experiments::Optimizer::Result r = experiments::Optimizer::run(o->spec);
     if (o->json) {

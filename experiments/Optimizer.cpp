@@ -1,6 +1,8 @@
 #include "experiments/Optimizer.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <ranges>
 #include <stdexcept>
@@ -70,9 +72,32 @@ Optimizer::Variable Optimizer::parse_variable(const std::string& text) {
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
+Optimizer::Cost Optimizer::parse_cost(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq != std::string::npos && eq > 0) {
+    const std::string number = text.substr(eq + 1);
+    char* end = nullptr;
+    const double x = std::strtod(number.c_str(), &end);
+    if (!number.empty() && end == number.c_str() + number.size() && std::isfinite(x)) {
+      return {text.substr(0, eq), x};
+    }
+  }
+  throw InputError(fmt::format(
+      "--cost takes PATH=NUMBER, the objective's units a unit of the variable costs, such as "
+      "component.pots.capacity=0.5; got '{}'",
+      text));
+}
+
 Optimizer::Result Optimizer::run(const Spec& spec) {
   if (spec.variables.empty()) {
     throw InputError("optimize needs at least one decision variable (--vary)");
+  }
+  for (const Cost& cost : spec.costs) {
+    if (std::none_of(spec.variables.begin(), spec.variables.end(),
+                     [&](const Variable& v) { return v.path == cost.path; })) {
+      throw InputError(
+          fmt::format("--cost {}: not a decision variable (give it with --vary)", cost.path));
+    }
   }
   if (spec.screening_replications < 2 || spec.final_replications < spec.screening_replications) {
     throw InputError(
@@ -95,7 +120,8 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
   const Sweep sweep = Sweep::load_string(text, "--vary", dir.empty() ? "." : dir);
 
   Result out;
-  out.objective = spec.objective;
+  const std::string goal = spec.costs.empty() ? spec.objective : "net_" + spec.objective;
+  out.objective = goal;
   out.constraints = spec.constraints;
   if (!spec.constraints.empty()) out.quality = spec.constraints.front().kpi;
   // Runs candidates up to n replications each, all on the pool at once; what a candidate
@@ -124,6 +150,13 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
     for (const std::size_t i : which) {
       Candidate& c = out.candidates[i];
       c.replications = n;
+      if (!spec.costs.empty() && c.samples.contains(spec.objective)) {
+        // The objective less the cost, replication by replication: the cost is the same in
+        // every replication, so the net values keep the pairing of common random numbers.
+        std::vector<double>& net = c.samples[goal];
+        net.clear();
+        for (const double x : c.samples.at(spec.objective)) net.push_back(x - c.cost);
+      }
       c.kpis.clear();
       for (const auto& [name, v] : c.samples)
         c.kpis[name] = engine::ConfidenceInterval::student_t(v);
@@ -134,6 +167,7 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
         }
       };
       require(spec.objective);
+      require(goal);
       for (const Constraint& con : spec.constraints) require(con.kpi);
       c.feasible =
           std::all_of(spec.constraints.begin(), spec.constraints.end(),
@@ -144,6 +178,15 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
   for (const SweepPoint& p : sweep.points) {
     Candidate c;
     c.values = p.values;
+    for (const Cost& cost : spec.costs) {
+      const std::string& v = c.values.at(cost.path);
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (end == v.c_str()) {
+        throw InputError(fmt::format("--cost {}: the value '{}' is not a number", cost.path, v));
+      }
+      c.cost += cost.per_unit * x;
+    }
     all.push_back(out.candidates.size());
     out.candidates.push_back(std::move(c));
   }
@@ -151,7 +194,7 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
   // Confirm the most promising feasible candidates with more replications.
   std::vector<std::size_t> order(out.candidates.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  auto objective = [&](std::size_t i) { return out.candidates[i].kpis.at(spec.objective).mean; };
+  auto objective = [&](std::size_t i) { return out.candidates[i].kpis.at(goal).mean; };
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return objective(a) > objective(b); });
   std::vector<std::size_t> confirmed;
@@ -169,8 +212,8 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
   if (confirmed.size() > 1) {
     out.runner_up = confirmed[1];
     // Paired differences: replication r of both candidates used the same random numbers.
-    const auto& a = out.candidates[confirmed[0]].samples.at(spec.objective);
-    const auto& b = out.candidates[confirmed[1]].samples.at(spec.objective);
+    const auto& a = out.candidates[confirmed[0]].samples.at(goal);
+    const auto& b = out.candidates[confirmed[1]].samples.at(goal);
     std::vector<double> d;
     for (std::size_t r = 0; r < a.size(); ++r) d.push_back(a[r] - b[r]);
     out.best_minus_runner_up = engine::ConfidenceInterval::student_t(d);
@@ -198,6 +241,7 @@ std::string Optimizer::text(const Result& r) {
     const auto& ci = b.kpis.at(r.objective);
     out += fmt::format("best: {}\n  {} {:.4g} +- {:.3g} (95 %, {} replications)\n", values_of(b),
                        r.objective, ci.mean, ci.half_width, b.replications);
+    if (b.cost != 0) out += fmt::format("  of which its values cost {:.4g}\n", b.cost);
     for (const Constraint& c : r.constraints) {
       const auto& k = b.kpis.at(c.kpi);
       out += fmt::format("  {} {:.4g} +- {:.3g} (needs {} {:g})\n", c.kpi, k.mean, k.half_width,
@@ -240,6 +284,7 @@ nlohmann::json Optimizer::json(const Result& r) {
                   {"feasible", c.feasible},
                   {"confirmed", c.confirmed},
                   {"pareto", c.pareto},
+                  {"cost", c.cost},
                   {"kpis", kpis}});
   }
   nlohmann::json out = {{"objective", r.objective}, {"quality", r.quality}, {"candidates", cs}};

@@ -33,6 +33,13 @@ class Optimizer {
     std::string path;    // dotted path, as in a sweep: component.harvester.grippers
     std::string values;  // TOML array contents "1, 2, 4" or a range table "{ from = ... }"
   };
+  // What a unit of a decision variable costs, in the objective's unit ("a pot of buffer costs
+  // 0.5 good items an hour"): the optimiser then maximises the objective less the costs, so
+  // that the biggest buffer does not win for nothing.
+  struct Cost {
+    std::string path;  // one of the variables
+    double per_unit = 0;
+  };
   struct Spec {
     std::string scenario_path;
     std::vector<Variable> variables;
@@ -42,6 +49,7 @@ class Optimizer {
     std::uint64_t final_replications = 20;
     std::size_t keep = 3;
     unsigned jobs = 0;  // threads; 0: all cores (the result is the same for any)
+    std::vector<Cost> costs;
   };
   struct Candidate {
     std::map<std::string, std::string> values;  // path -> value as written
@@ -51,9 +59,12 @@ class Optimizer {
     bool feasible = false;
     bool confirmed = false;  // ran the confirmation stage
     bool pareto = false;     // no other candidate is better in the objective and the quality
+    double cost = 0;         // of its values, in the objective's unit
   };
   struct Result {
-    std::string objective, quality;  // quality: the first constraint's KPI, if any
+    // What was maximised: the objective, or with costs "net_<objective>" (the objective less
+    // the candidate's cost, one value a replication). quality: the first constraint's KPI.
+    std::string objective, quality;
     std::vector<Constraint> constraints;
     std::vector<Candidate> candidates;
     std::optional<std::size_t> best, runner_up;
@@ -64,6 +75,8 @@ class Optimizer {
   static Constraint parse_constraint(const std::string& text);
   // Parses "PATH=VALUES"; throws std::invalid_argument otherwise.
   static Variable parse_variable(const std::string& text);
+  // Parses "PATH=NUMBER"; throws InputError otherwise.
+  static Cost parse_cost(const std::string& text);
 
   static Result run(const Spec& spec);
   static std::string text(const Result& r);

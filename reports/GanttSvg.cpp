@@ -11,7 +11,8 @@
 namespace cropline::reports {
 namespace {
 
-constexpr double kLeft = 230, kWidth = 900, kRow = 22, kTitle = 44, kAxis = 30, kGap = 24;
+constexpr double kLeft = 230, kWidth = 900, kRow = 22, kTitle = 44, kAxis = 30, kGap = 24,
+                 kLegend = 40;
 
 // A round step for about eight ticks over `span` seconds.
 double tick_step(double span) {
@@ -23,14 +24,38 @@ double tick_step(double span) {
   return 10 * p;
 }
 
-std::vector<std::string> resources_of(const scheduling::EventGraph& g) {
+// Where an operation starts within the cycle [0, cycle).
+double start_in_cycle(const scheduling::CellSchedule& c, std::size_t v) {
+  const double s = std::fmod(c.offsets()[v], c.cycle_time());
+  return s < 0 ? s + c.cycle_time() : s;
+}
+
+// The timed operations in cycle order: by where they start within the cycle.
+std::vector<std::size_t> in_cycle_order(const scheduling::CellSchedule& c) {
+  std::vector<std::size_t> order;
+  const auto& ops = c.graph().operations();
+  for (std::size_t v = 0; v < ops.size(); ++v) {
+    if (ops[v].duration > 0) order.push_back(v);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return start_in_cycle(c, a) < start_in_cycle(c, b);
+  });
+  return order;
+}
+
+// One row per resource, in the order their first operation of the cycle starts.
+std::vector<std::string> resources_of(const scheduling::CellSchedule& c) {
   std::vector<std::string> rows;
-  for (const auto& op : g.operations()) {
-    if (op.duration > 0 && std::find(rows.begin(), rows.end(), op.resource) == rows.end()) {
-      rows.push_back(op.resource);
-    }
+  for (const std::size_t v : in_cycle_order(c)) {
+    const std::string& r = c.graph().operations()[v].resource;
+    if (std::find(rows.begin(), rows.end(), r) == rows.end()) rows.push_back(r);
   }
   return rows;
+}
+
+// About the width a label takes at the chart's 11 px font.
+double label_width(const std::string& text) {
+  return 6.2 * static_cast<double>(text.size()) + 6;
 }
 
 }  // namespace
@@ -38,13 +63,20 @@ std::vector<std::string> resources_of(const scheduling::EventGraph& g) {
 std::string GanttSvg::render(const std::vector<scheduling::CellSchedule>& cells) {
   double height = 0;
   for (const scheduling::CellSchedule& c : cells) {
-    height += kTitle + kRow * static_cast<double>(resources_of(c.graph()).size()) + kAxis + kGap;
+    height += kTitle + kRow * static_cast<double>(resources_of(c).size()) + kAxis + kGap;
   }
-  std::string body;
-  double y0 = 0;
+  // The legend, once at the top.
+  std::string body = fmt::format(
+      "<rect x=\"{0:.1f}\" y=\"6\" width=\"14\" height=\"10\" fill=\"#b2182b\"/>"
+      "<text x=\"{1:.1f}\" y=\"15\">critical operation (on the bottleneck circuit)</text>\n"
+      "<rect x=\"{0:.1f}\" y=\"22\" width=\"14\" height=\"10\" fill=\"#4393c3\"/>"
+      "<text x=\"{1:.1f}\" y=\"31\">other operation</text>\n",
+      kLeft + kWidth - 300, kLeft + kWidth - 280);
+  height += kLegend;
+  double y0 = kLegend;
   for (const scheduling::CellSchedule& c : cells) {
     const auto& ops = c.graph().operations();
-    const std::vector<std::string> rows = resources_of(c.graph());
+    const std::vector<std::string> rows = resources_of(c);
     const double lambda = c.cycle_time();
     const double scale = kWidth / lambda;
     body += fmt::format(
@@ -67,12 +99,11 @@ std::string GanttSvg::render(const std::vector<scheduling::CellSchedule>& cells)
     }
     const std::set<std::size_t> critical(c.critical().operations.begin(),
                                          c.critical().operations.end());
-    for (std::size_t v = 0; v < ops.size(); ++v) {
-      if (ops[v].duration <= 0) continue;
+    for (const std::size_t v : in_cycle_order(c)) {
       const auto r =
           static_cast<double>(std::find(rows.begin(), rows.end(), ops[v].resource) - rows.begin());
       // Wrap the operation into [0, cycle): it may start in one cycle and end in the next.
-      const double start = std::fmod(c.offsets()[v], lambda);
+      const double start = start_in_cycle(c, v);
       for (const double shift : {0.0, -lambda}) {
         const double a = std::max(0.0, start + shift),
                      b = std::min(lambda, start + shift + ops[v].duration);
@@ -85,6 +116,13 @@ std::string GanttSvg::render(const std::vector<scheduling::CellSchedule>& cells)
             critical.contains(v) ? "#b2182b" : "#4393c3", escape_markup(ops[v].name),
             ops[v].detail.empty() ? "" : " (" + escape_markup(ops[v].detail) + ")", ops[v].duration,
             c.offsets()[v], critical.contains(v) ? ", critical" : "");
+        // The operation's name on its bar, where the bar is wide enough to hold it.
+        if ((b - a) * scale >= label_width(ops[v].name)) {
+          body += fmt::format(
+              "<text x=\"{:.2f}\" y=\"{:.1f}\" text-anchor=\"middle\" fill=\"#ffffff\" "
+              "font-size=\"11\" pointer-events=\"none\">{}</text>\n",
+              kLeft + (a + b) / 2 * scale, top + kRow * r + 15, escape_markup(ops[v].name));
+        }
       }
     }
     const double axis = top + kRow * static_cast<double>(rows.size());

@@ -118,13 +118,30 @@ std::vector<std::string> others_in_order(const std::vector<const Point*>& points
   return labels;
 }
 
+// A layered chart of `rows`, in columns by the other parameters' values ("others") when
+// there is more than one combination of them.
+json layered(json title, const json& rows, const json& layer,
+             const std::vector<std::string>& facets) {
+  json spec = vega_lite({{"title", std::move(title)}, {"data", {{"values", rows}}}});
+  if (facets.size() > 1) {
+    spec["facet"] = {
+        {"column",
+         {{"field", "others"}, {"type", "nominal"}, {"title", nullptr}, {"sort", facets}}}};
+    spec["spec"] = {{"layer", layer}, {"width", 180}, {"height", 180}};
+  } else {
+    spec["layer"] = layer;
+    spec["width"] = 360;
+    spec["height"] = 220;
+  }
+  return spec;
+}
+
 // Means with their 95 % intervals against a swept parameter, one colour per KPI. The y axis
 // starts where the data do (an effect of a few per cent is invisible on an axis from zero),
 // and the subtitle says so.
 json error_bar_chart(const std::string& title, const json& rows, const std::string& x_title,
                      const std::vector<std::string>& x_order,
                      const std::vector<std::string>& facet_order) {
-  const bool facet = facet_order.size() > 1;
   json layer = json::array();
   layer.push_back(
       {{"mark", {{"type", "errorbar"}, {"ticks", true}}},
@@ -150,20 +167,8 @@ json error_bar_chart(const std::string& title, const json& rows, const std::stri
                        {{"field", "mean"}, {"format", ".1f"}},
                        {{"field", "lo"}, {"title", "95 % low"}, {"format", ".1f"}},
                        {{"field", "hi"}, {"title", "95 % high"}, {"format", ".1f"}}})}}}});
-  json spec =
-      vega_lite({{"title", {{"text", title}, {"subtitle", "the y axis does not start at zero"}}},
-                 {"data", {{"values", rows}}}});
-  if (facet) {
-    spec["facet"] = {
-        {"column",
-         {{"field", "others"}, {"type", "nominal"}, {"title", nullptr}, {"sort", facet_order}}}};
-    spec["spec"] = {{"layer", layer}, {"width", 180}, {"height", 180}};
-  } else {
-    spec["layer"] = layer;
-    spec["width"] = 360;
-    spec["height"] = 220;
-  }
-  return spec;
+  return layered({{"text", title}, {"subtitle", "the y axis does not start at zero"}}, rows, layer,
+                 facet_order);
 }
 
 // A batch as the report sees it: points grouped by study, each study's points in the numeric
@@ -438,21 +443,10 @@ std::string differences_section(ResultStore& store, const Batch& b, Charts& char
                             {{"field", "lo"}, {"title", "95 % low"}, {"format", "+.2f"}},
                             {{"field", "hi"}, {"title", "95 % high"}, {"format", "+.2f"}},
                             {{"field", "pairs"}, {"title", "paired runs"}}})}}}}});
-      json spec = vega_lite(
-          {{"title",
-            {{"text", fmt::format("{}: {} against {} {}", s, measure, short_param, baseline)},
-             {"subtitle", "paired by replication, mean with its 95 % interval"}}},
-           {"data", {{"values", rows}}}});
-      if (facets.size() > 1) {
-        spec["facet"] = {
-            {"column",
-             {{"field", "others"}, {"type", "nominal"}, {"title", nullptr}, {"sort", facets}}}};
-        spec["spec"] = {{"layer", layer}, {"width", 180}, {"height", 180}};
-      } else {
-        spec["layer"] = layer;
-        spec["width"] = 360;
-        spec["height"] = 220;
-      }
+      const json spec =
+          layered({{"text", fmt::format("{}: {} against {} {}", s, measure, short_param, baseline)},
+                   {"subtitle", "paired by replication, mean with its 95 % interval"}},
+                  rows, layer, facets);
       out += fmt::format(
           "<p class=\"verdict\"><b>{}, {}</b> against {} {}, in {} per point paired by "
           "replication: distinguishable from it: {}; not distinguishable: {}.</p>\n",

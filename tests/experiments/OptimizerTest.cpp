@@ -78,6 +78,39 @@ TEST(Optimizer, MoreGrippersWinAndCommonRandomNumbersSharpenTheComparison) {
   EXPECT_LT(r.best_minus_runner_up->half_width, best.half_width + second.half_width);
 }
 
+// A cost per gripper larger than what a gripper adds (about 450 good kale an hour) turns
+// the verdict: with it, one gripper wins; the net objective is the objective less the cost
+// in every replication, so the comparison stays paired.
+TEST(Optimizer, CostsWeighTheDecisionVariables) {
+  Optimizer::Spec spec;
+  spec.scenario_path = scenario("kale_pipeline.toml");
+  spec.variables = {{"component.harvester.grippers", "1, 2"}};
+  spec.screening_replications = 3;
+  spec.final_replications = 4;
+  const Optimizer::Result free = Optimizer::run(spec);
+  ASSERT_TRUE(free.best);
+  EXPECT_EQ(free.candidates[*free.best].values.at("component.harvester.grippers"), "2");
+  spec.costs = {Optimizer::parse_cost("component.harvester.grippers=1000")};
+  const Optimizer::Result costly = Optimizer::run(spec);
+  EXPECT_EQ(costly.objective, "net_good_per_h");
+  ASSERT_TRUE(costly.best);
+  EXPECT_EQ(costly.candidates[*costly.best].values.at("component.harvester.grippers"), "1");
+  for (const auto& c : costly.candidates) {
+    const double grippers = std::stod(c.values.at("component.harvester.grippers"));
+    EXPECT_DOUBLE_EQ(c.cost, 1000 * grippers);
+    EXPECT_DOUBLE_EQ(c.kpis.at("net_good_per_h").mean, c.kpis.at("good_per_h").mean - c.cost);
+  }
+  try {
+    spec.costs = {Optimizer::parse_cost("component.belt.speed=3")};
+    (void)Optimizer::run(spec);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "--cost component.belt.speed: not a decision variable (give it with --vary)");
+  }
+  EXPECT_THROW((void)Optimizer::parse_cost("component.harvester.grippers=lots"), InputError);
+}
+
 TEST(Optimizer, ConstraintsDecide) {
   Optimizer::Spec spec;
   spec.scenario_path = scenario("seedling_transplanter.toml");

@@ -6,8 +6,10 @@
 
 #include "experiments/BatchRunner.hpp"
 #include "experiments/Sweep.hpp"
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "reports/Export.hpp"
 #include "reports/ResultStore.hpp"
@@ -17,19 +19,33 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The example sweep (6 points, 4 replications) in a fresh store.
-const std::string& store() {
-  static const std::string path = [] {
-    const fs::path p = fs::temp_directory_path() / "cropline_export_test.db";
-    for (const char* ext : {"", "-wal", "-shm"}) fs::remove(p.string() + ext);
+// The example sweep (6 points, 4 replications) in a fresh store of this process's own (each
+// test runs in a process of its own, in parallel), removed at exit.
+class Store {
+ public:
+  Store()
+      : path_((fs::temp_directory_path() / fmt::format("cropline_export_{}.db", ::getpid()))
+                  .string()) {
+    remove();
     const auto sweep = experiments::Sweep::load_file(CROPLINE_SWEEPS_DIR "/examples.toml");
-    ResultStore s(p.string());
+    ResultStore s(path_);
     s.begin_batch(sweep);
     experiments::BatchRunner(sweep, s, {1, {}, {}, {}}).run();
     s.finish_batch();
-    return p.string();
-  }();
-  return path;
+  }
+  ~Store() { remove(); }
+  const std::string& path() const { return path_; }
+
+ private:
+  void remove() const {
+    for (const char* ext : {"", "-wal", "-shm"}) fs::remove(path_ + ext);
+  }
+  std::string path_;
+};
+
+const std::string& store() {
+  static const Store s;
+  return s.path();
 }
 
 std::vector<std::string> lines(const std::string& text) {

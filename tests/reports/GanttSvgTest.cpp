@@ -1,5 +1,9 @@
 // The Gantt chart: one bar per operation with a duration, critical ones in their colour.
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "reports/GanttSvg.hpp"
@@ -34,6 +38,19 @@ TEST(GanttSvg, OneBarPerTimedOperationCriticalInRed) {
   EXPECT_EQ(count(svg, ", critical</title>"), 6u);
   EXPECT_NE(svg.find(">harvester/pipeline</text>"), std::string::npos);
   EXPECT_NE(svg.find(">belt</text>"), std::string::npos);
+  // A legend names the colours.
+  EXPECT_NE(svg.find(">critical operation (on the bottleneck circuit)</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">other operation</text>"), std::string::npos);
+  // Bars wide enough carry their operation's name.
+  EXPECT_GE(count(svg, "fill=\"#ffffff\" font-size=\"11\""), 3u);
+  // Bars come in cycle order: their start times (wrapped into the cycle) never decrease.
+  std::vector<double> starts;
+  for (std::size_t at = svg.find(" s from "); at != std::string::npos;
+       at = svg.find(" s from ", at + 1)) {
+    starts.push_back(std::fmod(std::stod(svg.substr(at + 8)), c.cycle_time()));
+  }
+  ASSERT_EQ(starts.size(), 8u);
+  EXPECT_TRUE(std::is_sorted(starts.begin(), starts.end()));
 }
 
 }  // namespace

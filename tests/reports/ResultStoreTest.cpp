@@ -5,6 +5,7 @@
 #include "experiments/BatchRunner.hpp"
 #include "experiments/Sweep.hpp"
 #include <SQLiteCpp/Statement.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -166,15 +167,15 @@ TEST(ResultStore, SchemaVersionIntegrityAndSummaries) {
   EXPECT_EQ(rows, 3 * (5 + 2 * 3) + 3 * 5);
 }
 
-// A target no point can reach in 8 runs: every point stops at the maximum, the batch says
-// which with the half-width it reached, and the store keeps the verdict for the report.
-TEST(ResultStore, AStoppingRuleThatEndsAtItsMaximumSaysSo) {
-  const std::string text = R"(
+// The three-station line at two buffer sizes, in rounds of 4 replications until the 95 %
+// half-width of throughput is at most `half_width` parts/h or `max` runs.
+experiments::Sweep stopping_sweep(double half_width, int max, const char* horizon) {
+  const std::string text = fmt::format(R"(
 [sweep]
-name = "unreachable"
+name = "stopping"
 seed = 3
 replications = 4
-stop = { kpi = "throughput_per_h", half_width = 0.001, max_replications = 8 }
+stop = {{ kpi = "throughput_per_h", half_width = {}, max_replications = {} }}
 
 [[study]]
 base = "../../scenarios/examples/three_station_line.toml"
@@ -183,9 +184,16 @@ path = "component.b1.capacity"
 values = [1, 4]
 [[study.parameter]]
 path = "run.horizon"
-values = ["2000 s"]
-)";
-  const auto sw = experiments::Sweep::load_string(text, "unreachable.toml", CROPLINE_SWEEPS_DIR);
+values = ["{}"]
+)",
+                                       half_width, max, horizon);
+  return experiments::Sweep::load_string(text, "stopping.toml", CROPLINE_SWEEPS_DIR);
+}
+
+// A target no point can reach in 8 runs: every point stops at the maximum, the batch says
+// which with the half-width it reached, and the store keeps the verdict for the report.
+TEST(ResultStore, AStoppingRuleThatEndsAtItsMaximumSaysSo) {
+  const auto sw = stopping_sweep(0.001, 8, "2000 s");
   const std::string db = fresh("unreachable");
   ResultStore store(db);
   store.begin_batch(sw);
@@ -214,23 +222,7 @@ values = ["2000 s"]
 TEST(ResultStore, SequentialStoppingReplicatesUntilTheIntervalIsNarrowEnough) {
   // Rounds of 4 replications, up to 16, until the 95 % half-width of throughput is under
   // 40 parts/h. The expected count for each point follows from its own first 16 values.
-  const std::string text = R"(
-[sweep]
-name = "stopping"
-seed = 3
-replications = 4
-stop = { kpi = "throughput_per_h", half_width = 40, max_replications = 16 }
-
-[[study]]
-base = "../../scenarios/examples/three_station_line.toml"
-[[study.parameter]]
-path = "component.b1.capacity"
-values = [1, 4]
-[[study.parameter]]
-path = "run.horizon"
-values = ["5000 s"]
-)";
-  const auto sw = experiments::Sweep::load_string(text, "stopping.toml", CROPLINE_SWEEPS_DIR);
+  const auto sw = stopping_sweep(40, 16, "5000 s");
   auto stored = [&](unsigned jobs) {
     const std::string db = fresh("stopping" + std::to_string(jobs));
     ResultStore store(db);
