@@ -152,11 +152,18 @@ std::uint64_t BenchModels::phold_bare(double horizon) {
   return n;
 }
 
+void BenchModels::schedule_hops(Simulation& sim, RandomStream& rng, int n) {
+  for (int i = 0; i < n; ++i) sim.schedule(Time::from_ticks(exp_ticks(rng)), Hop{&sim, &rng});
+}
+
+void BenchModels::start_hoppers(Simulation& sim, RandomStream& rng, int n) {
+  for (int i = 0; i < n; ++i) sim.start(hopper(sim, rng));
+}
+
 std::uint64_t BenchModels::phold_raw(double horizon) {
   Simulation sim(1);
   RandomStream rng(1, 0, "phold");
-  for (int i = 0; i < kPending; ++i)
-    sim.schedule(Time::from_ticks(exp_ticks(rng)), Hop{&sim, &rng});
+  schedule_hops(sim, rng, kPending);
   sim.run_until(Time::seconds(horizon));
   return sim.events_processed();
 }
@@ -164,7 +171,7 @@ std::uint64_t BenchModels::phold_raw(double horizon) {
 std::uint64_t BenchModels::phold_coroutine(double horizon) {
   Simulation sim(1);
   RandomStream rng(1, 0, "phold");
-  for (int i = 0; i < kPending; ++i) sim.start(hopper(sim, rng));
+  start_hoppers(sim, rng, kPending);
   sim.run_until(Time::seconds(horizon));
   return sim.events_processed() - kPending;  // minus the starts
 }

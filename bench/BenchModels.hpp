@@ -2,6 +2,11 @@
 
 #include <cstdint>
 
+namespace cropline::engine {
+class Simulation;
+class RandomStream;
+}  // namespace cropline::engine
+
 namespace cropline::bench {
 
 // The models the kernel benchmarks time, shared with the ratio driver and with a test that
@@ -19,6 +24,10 @@ class BenchModels {
   static std::uint64_t phold_bare(double horizon = kPholdHorizon);       // a 4-ary heap, no kernel
   static std::uint64_t phold_raw(double horizon = kPholdHorizon);        // Simulation::schedule
   static std::uint64_t phold_coroutine(double horizon = kPholdHorizon);  // 1000 processes
+  // PHOLD's population, also for measuring what a pending event costs: n hops scheduled as
+  // raw callbacks, or n processes started (each waits in its first delay once run).
+  static void schedule_hops(engine::Simulation& sim, engine::RandomStream& rng, int n);
+  static void start_hoppers(engine::Simulation& sim, engine::RandomStream& rng, int n);
 
   // M/M/1 through processes and a Resource, lambda 0.9, mu 1.
   struct Mm1 {

@@ -24,11 +24,6 @@ using cropline::bench::BenchModels;
 using namespace cropline::engine;
 using namespace cropline::engine::literals;
 
-// Exp(1) in ticks from one uniform, as Distribution::exponential draws it.
-inline std::int64_t exp_ticks(RandomStream& rng, double mean_s = 1.0) {
-  return std::llround(-mean_s * std::log1p(-rng.uniform01()) * 1e9);
-}
-
 void report(benchmark::State& state, double events) {
   state.counters["events"] = benchmark::Counter(events, benchmark::Counter::kAvgIterations);
   state.counters["events_per_s"] = benchmark::Counter(events, benchmark::Counter::kIsRate);
@@ -61,16 +56,6 @@ void BM_Tandem(benchmark::State& state) {
   timed(state, [] { return BenchModels::tandem().events; });
 }
 
-struct Hop {
-  Simulation* sim;
-  RandomStream* rng;
-  void operator()() const { sim->schedule_in(Time::from_ticks(exp_ticks(*rng)), *this); }
-};
-
-Process hopper(Simulation& sim, RandomStream& rng) {
-  for (;;) co_await sim.delay(Time::from_ticks(exp_ticks(rng)));
-}
-
 // ---- Memory per pending event -------------------------------------------------------------
 
 void BM_BytesPerPendingCallback(benchmark::State& state) {
@@ -79,7 +64,7 @@ void BM_BytesPerPendingCallback(benchmark::State& state) {
     Simulation sim(1);
     RandomStream rng(1, 0, "mem");
     const std::size_t before = AllocationCounter::live_bytes();
-    for (int i = 0; i < n; ++i) sim.schedule(Time::from_ticks(exp_ticks(rng)), Hop{&sim, &rng});
+    BenchModels::schedule_hops(sim, rng, n);
     state.counters["bytes_per_pending"] =
         static_cast<double>(AllocationCounter::live_bytes() - before) / n;
   }
@@ -91,7 +76,7 @@ void BM_BytesPerPendingProcess(benchmark::State& state) {
     Simulation sim(1);
     RandomStream rng(1, 0, "mem");
     const std::size_t before = AllocationCounter::live_bytes();
-    for (int i = 0; i < n; ++i) sim.start(hopper(sim, rng));
+    BenchModels::start_hoppers(sim, rng, n);
     sim.run_until(1_ns);  // every process now waits in its first delay
     state.counters["bytes_per_pending"] =
         static_cast<double>(AllocationCounter::live_bytes() - before) / n;

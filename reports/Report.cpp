@@ -253,6 +253,15 @@ Batch load_batch(ResultStore& store, std::int64_t batch_id) {
   return batch;
 }
 
+// What a study's charts of one KPI show: good items per hour where every point has them (a
+// line with crop cells), else the line's throughput.
+std::string measure_of(const std::vector<const Point*>& points) {
+  return std::all_of(points.begin(), points.end(),
+                     [](const Point* p) { return p->kpis.contains(key(kpi::good_per_h)); })
+             ? key(kpi::good_per_h)
+             : key(kpi::throughput_per_h);
+}
+
 // Good items per hour (or the line's throughput) over a study's first two swept parameters,
 // the interval on hover; further parameters facet it.
 std::string heat_map(const Batch& b, const std::string& study, Charts& charts) {
@@ -262,11 +271,7 @@ std::string heat_map(const Batch& b, const std::string& study, Charts& charts) {
   const std::string& py = params[1];
   const std::vector<std::string> rest(params.begin() + 2, params.end());
   const std::set<std::string> rest_set(rest.begin(), rest.end());
-  const std::string measure =
-      std::all_of(points.begin(), points.end(),
-                  [](const Point* p) { return p->kpis.contains(key(kpi::good_per_h)); })
-          ? key(kpi::good_per_h)
-          : key(kpi::throughput_per_h);
+  const std::string measure = measure_of(points);
   json rows = json::array();
   for (const Point* p : points) {
     const auto it = p->kpis.find(measure);
@@ -360,11 +365,7 @@ std::string differences_section(ResultStore& store, const Batch& b, Charts& char
   for (const auto& s : b.studies) {
     const auto& params = b.varying_of(s);
     const auto& points = b.by_study.at(s);
-    const std::string measure =
-        std::all_of(points.begin(), points.end(),
-                    [](const Point* p) { return p->kpis.contains(key(kpi::good_per_h)); })
-            ? key(kpi::good_per_h)
-            : key(kpi::throughput_per_h);
+    const std::string measure = measure_of(points);
     std::map<std::int64_t, std::map<std::uint64_t, double>> runs;
     const auto runs_of = [&](const Point& p) -> const std::map<std::uint64_t, double>& {
       auto it = runs.find(p.id);
