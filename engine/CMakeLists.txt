@@ -1,6 +1,7 @@
 add_library(cropline_engine
   Condition.cpp
   ConfidenceInterval.cpp
+  InputUncertainty.cpp
   Container.cpp
   Distribution.cpp
   Event.cpp

@@ -1,6 +1,9 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 
 namespace cropline::engine {
@@ -14,9 +17,24 @@ struct ConfidenceInterval {
   double stddev = 0;
   std::size_t n = 0;
   double level = 0.95;
+  // What the quantity can be: the interval's ends are clipped to it (a proportion's interval
+  // stays inside [0, 1]).
+  double lowest = -std::numeric_limits<double>::infinity();
+  double highest = std::numeric_limits<double>::infinity();
 
-  double lower() const { return mean - half_width; }
-  double upper() const { return mean + half_width; }
+  double lower() const { return std::max(mean - half_width, lowest); }
+  double upper() const { return std::min(mean + half_width, highest); }
+  // Whether a bound cuts the interval (by more than rounding).
+  bool clipped() const {
+    const double eps = 1e-9 * std::max(1.0, std::abs(mean));
+    return mean - half_width < lowest - eps || mean + half_width > highest + eps;
+  }
+  ConfidenceInterval within(double low, double high) const {
+    ConfidenceInterval c = *this;
+    c.lowest = low;
+    c.highest = high;
+    return c;
+  }
   bool contains(double x) const { return lower() <= x && x <= upper(); }
 
   static ConfidenceInterval student_t(std::span<const double> values, double level = 0.95);

@@ -1,5 +1,6 @@
 add_library(cropline_scenarios
   InputFile.cpp
+  KpiUncertainty.cpp
   QuantityParser.cpp
   ScenarioLoader.cpp
   RunSummary.cpp

@@ -16,14 +16,26 @@ struct RunSpec {
   engine::Time warmup;
   std::uint64_t replications = 10;
   std::uint64_t seed = 1;
-  // Draw each replication's calibrated parameters from their posterior, so that intervals
-  // include how little data the rates rest on.
+  // A nested design for the uncertainty the calibration data leave: `outer_draws` draws of
+  // the calibrated parameters from their posterior, `replications` runs at each; run r uses
+  // draw r mod outer_draws, so that adding replications adds runs at every draw.
   bool parameter_uncertainty = false;
+  std::uint64_t outer_draws = 40;
   // Every crop cell succeeds at every attempt and no machine breaks down, so that a cell's
   // run can be checked against its analytic cycle (see scheduling/).
   bool deterministic = false;
 
-  models::RunOptions options() const { return {deterministic, parameter_uncertainty}; }
+  // How many runs `replications` replications are: one each, or one at every posterior draw.
+  std::uint64_t runs(std::uint64_t replications_per_draw) const {
+    return parameter_uncertainty ? replications_per_draw * outer_draws : replications_per_draw;
+  }
+  std::uint64_t runs() const { return runs(replications); }
+  // The options of run r: its posterior draw, of every parameter group or of those given.
+  models::RunOptions options(std::uint64_t run = 0, models::ParameterGroups groups =
+                                                        models::ParameterGroups::all()) const {
+    return {deterministic, parameter_uncertainty, parameter_uncertainty ? run % outer_draws : 0,
+            groups};
+  }
 };
 
 }  // namespace cropline::scenarios

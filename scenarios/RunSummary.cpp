@@ -8,7 +8,8 @@
 namespace cropline::scenarios {
 namespace {
 
-nlohmann::json interval(const engine::ConfidenceInterval& ci) {
+nlohmann::json interval(const engine::ConfidenceInterval& ci,
+                        const std::optional<KpiUncertainty>& u = std::nullopt) {
   nlohmann::json j;
   j["mean"] = ci.mean;
   if (std::isnan(ci.half_width)) {
@@ -19,11 +20,28 @@ nlohmann::json interval(const engine::ConfidenceInterval& ci) {
     j["half_width"] = ci.half_width;
   }
   j["n"] = ci.n;
+  if (u) {
+    nlohmann::json& uj = j["uncertainty"];
+    uj["interval95"] = {u->low, u->high};
+    uj["half_width"] = u->half_width();
+    uj["parameter_share"] = u->parameter_share;
+    uj["noise_share"] = 1 - u->parameter_share;
+    uj["groups"] = nlohmann::json::object();
+    for (const KpiUncertainty::Group& g : u->groups) {
+      uj["groups"][g.name] = {{"share", g.share},
+                              {"half_width_if_repeated", g.half_width_if_repeated}};
+    }
+  }
   return j;
 }
 
+// mean +- half-width, or mean [low, high] where the interval is clipped to the KPI's range.
 std::string cell(const engine::ConfidenceInterval& ci, int decimals) {
   if (std::isnan(ci.half_width)) return fmt::format("{:.{}f}", ci.mean, decimals);
+  if (ci.clipped()) {
+    return fmt::format("{:.{}f} [{:.{}f}, {:.{}f}]", ci.mean, decimals, ci.lower(), decimals,
+                       ci.upper(), decimals);
+  }
   return fmt::format("{:.{}f} +- {:.{}f}", ci.mean, decimals, ci.half_width, decimals);
 }
 
@@ -40,15 +58,19 @@ nlohmann::json RunSummary::to_json() const {
   nlohmann::json j;
   j["scenario"] = scenario;
   j["replications"] = replications;
+  if (outer_draws > 0) {
+    j["outer_draws"] = outer_draws;
+    j["replications_per_draw"] = replications / outer_draws;
+  }
   j["seed"] = seed;
   j["events"] = events;
   j["kpis"] = nlohmann::json::object();
   for (const Kpi& k : kpis) {
     const auto dot = k.name.find('.');
     if (dot == std::string::npos) {
-      j["kpis"][k.name] = interval(k.ci);
+      j["kpis"][k.name] = interval(k.ci, k.uncertainty);
     } else {
-      j["kpis"][k.name.substr(0, dot)][k.name.substr(dot + 1)] = interval(k.ci);
+      j["kpis"][k.name.substr(0, dot)][k.name.substr(dot + 1)] = interval(k.ci, k.uncertainty);
     }
   }
   j["warnings"] = warnings;
@@ -61,10 +83,39 @@ nlohmann::json RunSummary::to_json() const {
 }
 
 std::string RunSummary::to_table() const {
-  std::string out = fmt::format("{}: {} replications, seed {}, 95 % confidence intervals\n\n",
-                                scenario, replications, seed);
+  std::string out;
+  if (outer_draws == 0) {
+    out = fmt::format("{}: {} replications, seed {}, 95 % confidence intervals\n\n", scenario,
+                      replications, seed);
+  } else {
+    out = fmt::format(
+        "{}: {} runs, {} at each of {} posterior draws of the calibrated parameters, seed {}\n"
+        "  the mean with its 95 % Monte Carlo interval (narrows with more runs); the 95 %\n"
+        "  uncertainty interval of the long-run value given the calibration data (does not);\n"
+        "  the share of a run's variance that comes from the parameters\n\n",
+        scenario, replications, replications / outer_draws, outer_draws, seed);
+  }
   for (const std::string& w : warnings) out += "  WARNING: " + w + "\n";
-  for (const Kpi& k : kpis) out += fmt::format("  {:<34} {:>24}\n", k.name, cell(k.ci, 4));
+  for (const Kpi& k : kpis) {
+    out += fmt::format("  {:<34} {:>24}", k.name, cell(k.ci, 4));
+    if (k.uncertainty) {
+      out += fmt::format("   [{:.4f}, {:.4f}] {:>5.1f} %", k.uncertainty->low, k.uncertainty->high,
+                         100 * k.uncertainty->parameter_share);
+    }
+    out += '\n';
+  }
+  // Which trial would narrow the forecast of good items most: good_per_h's groups.
+  for (const Kpi& k : kpis) {
+    if (k.name != "good_per_h" || !k.uncertainty || k.uncertainty->groups.empty()) continue;
+    out += fmt::format(
+        "\n  good_per_h's uncertainty (half-width {:.4g}) by parameter group: its share, and the\n"
+        "  half-width were that group's experiment repeated\n",
+        k.uncertainty->half_width());
+    for (const KpiUncertainty::Group& g : k.uncertainty->groups) {
+      out += fmt::format("    {:<28} {:>5.1f} %   {:.4g}\n", g.name, 100 * g.share,
+                         g.half_width_if_repeated);
+    }
+  }
   if (!machines.empty()) {
     out += fmt::format("\n  {:<14}", "machine");
     for (const Kpi& s : machines.front().states) out += fmt::format(" {:>17}", s.name);
@@ -75,6 +126,8 @@ std::string RunSummary::to_table() const {
         engine::ConfidenceInterval pct = s.ci;
         pct.mean *= 100;
         pct.half_width *= 100;
+        pct.lowest *= 100;
+        pct.highest *= 100;
         out += fmt::format(" {:>15} %", cell(pct, 1));
       }
       out += '\n';

@@ -1,20 +1,25 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "engine/ConfidenceInterval.hpp"
+#include "scenarios/KpiUncertainty.hpp"
 
 namespace cropline::scenarios {
 
-// A scenario's KPIs over its replications, each as a mean with a 95 % confidence interval.
+// A scenario's KPIs over its replications, each as a mean with a 95 % confidence interval;
+// under parameter uncertainty the interval is the Monte Carlo one of the nested design and
+// each KPI also carries its uncertainty interval given the calibration data.
 struct RunSummary {
   struct Kpi {
     std::string name;
     engine::ConfidenceInterval ci;
+    std::optional<KpiUncertainty> uncertainty;
   };
   struct Machine {
     std::string name;
@@ -22,7 +27,8 @@ struct RunSummary {
   };
 
   std::string scenario;
-  std::uint64_t replications = 0;
+  std::uint64_t replications = 0;  // runs, at every draw together
+  std::uint64_t outer_draws = 0;   // posterior draws; 0 without parameter uncertainty
   std::uint64_t seed = 0;
   std::uint64_t events = 0;
   std::vector<Kpi> kpis;
@@ -32,7 +38,10 @@ struct RunSummary {
   const engine::ConfidenceInterval& kpi(const std::string& name) const;
   // {"scenario", "replications", "kpis": {name: {"mean", "ci95": [lo, hi], "half_width"}},
   //  "machines": {name: {state: {...}}}, "warnings": [...]}; an undefined interval is null.
-  // A KPI named "group.name" (failures.not_picked) nests as kpis.group.name.
+  // A KPI named "group.name" (failures.not_picked) nests as kpis.group.name. Under parameter
+  // uncertainty, "outer_draws" and each KPI's "uncertainty": {"interval95", "half_width",
+  // "parameter_share", "noise_share", "groups": {name: {"share", "half_width_if_repeated"}}}
+  // (docs/uncertainty.md).
   nlohmann::json to_json() const;
   std::string to_table() const;
 };

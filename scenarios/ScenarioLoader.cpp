@@ -98,6 +98,26 @@ class Loader {
     }
     if (auto n = r.integer("seed", Need::optional, 0)) run.seed = static_cast<std::uint64_t>(*n);
     run.parameter_uncertainty = r.boolean("parameter_uncertainty", Need::optional).value_or(false);
+    if (auto n = r.integer("outer_draws", Need::optional, 2, models::Limits::kOuterDraws)) {
+      if (!run.parameter_uncertainty) {
+        r.error_at(*r.node("outer_draws"),
+                   "'outer_draws' counts posterior draws: it needs parameter_uncertainty = true");
+      } else if (std::uint64_t(*n) * run.replications >
+                 std::uint64_t(models::Limits::kReplications)) {
+        r.error_at(*r.node("outer_draws"),
+                   fmt::format("{} outer draws of {} replications are {} runs; a scenario runs at "
+                               "most {}",
+                               *n, run.replications, std::uint64_t(*n) * run.replications,
+                               models::Limits::kReplications));
+      }
+      run.outer_draws = std::uint64_t(*n);
+    }
+    if (run.parameter_uncertainty && run.replications < 2) {
+      r.error_at(
+          r.node("replications") ? *r.node("replications") : *r.node("parameter_uncertainty"),
+          "parameter_uncertainty needs at least 2 replications at each draw, to tell the "
+          "simulation's own noise from the parameters' spread");
+    }
     run.deterministic = r.boolean("deterministic", Need::optional).value_or(false);
     r.finish();
   }

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/InputUncertainty.hpp"
 #include "engine/Simulation.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "models/line/KpiVocabulary.hpp"
@@ -12,12 +13,38 @@
 #include "scenarios/ReplicationPool.hpp"
 
 namespace cropline::scenarios {
+namespace {
 
-models::LineResult ScenarioRunner::run_replication(const Scenario& s, std::uint64_t replication,
-                                                   engine::Trace* trace) {
-  engine::Simulation sim(s.run.seed, replication);
+// One quantity's values by run, as (run, value): those runs in which it is defined.
+using ByRun = std::vector<std::pair<std::uint64_t, double>>;
+
+std::vector<std::vector<double>> by_draw(const ByRun& values, std::uint64_t draws) {
+  std::vector<std::vector<double>> out(draws);
+  for (const auto& [r, v] : values) out[r % draws].push_back(v);
+  return out;
+}
+
+// The mean's interval: Student t over the runs, or over the draw means of a nested design.
+engine::ConfidenceInterval interval(const Scenario& s, const ByRun& values,
+                                    std::pair<double, double> range) {
+  if (s.run.parameter_uncertainty) {
+    return engine::InputUncertainty::of(by_draw(values, s.run.outer_draws), range.first,
+                                        range.second)
+        .mean.within(range.first, range.second);
+  }
+  std::vector<double> v;
+  for (const auto& [r, x] : values) v.push_back(x);
+  return engine::ConfidenceInterval::student_t(v).within(range.first, range.second);
+}
+
+}  // namespace
+
+models::LineResult ScenarioRunner::run_replication(const Scenario& s, std::uint64_t run,
+                                                   engine::Trace* trace,
+                                                   models::ParameterGroups groups) {
+  engine::Simulation sim(s.run.seed, run);
   sim.set_trace(trace);
-  models::Line line(sim, s.line, s.run.options());
+  models::Line line(sim, s.line, s.run.options(run, groups));
   return line.run({s.run.warmup, s.run.horizon, s.run.items});
 }
 
@@ -26,54 +53,119 @@ std::vector<std::pair<std::string, double>> ScenarioRunner::kpi_values(
   return models::KpiVocabulary::values(r, s.kpis);
 }
 
+models::ParameterGroups ScenarioRunner::parameter_groups(const Scenario& s) {
+  engine::Simulation sim(s.run.seed, 0);
+  const models::Line line(sim, s.line, s.run.options());
+  return line.parameter_groups();
+}
+
 RunSummary ScenarioRunner::summarize(const Scenario& s,
                                      const std::vector<models::LineResult>& results) {
   RunSummary out;
   out.scenario = s.name;
   out.replications = results.size();
+  out.outer_draws = s.run.parameter_uncertainty ? s.run.outer_draws : 0;
   out.seed = s.run.seed;
   out.warnings = s.warnings;
   if (results.empty()) return out;
-  // Each KPI over the replications in which it is defined, in the order the KPIs first
-  // appear (the vocabulary's).
+  // Each KPI over the runs in which it is defined, in the order the KPIs first appear (the
+  // vocabulary's).
   std::vector<std::string> names;
-  std::map<std::string, std::vector<double>> by_name;
-  for (const auto& r : results) {
-    for (auto& [name, v] : kpi_values(s, r)) {
+  std::map<std::string, ByRun> by_name;
+  for (std::uint64_t r = 0; r < results.size(); ++r) {
+    for (auto& [name, v] : kpi_values(s, results[r])) {
       auto [it, fresh] = by_name.try_emplace(name);
       if (fresh) names.push_back(name);
-      it->second.push_back(v);
+      it->second.emplace_back(r, v);
     }
   }
   for (const std::string& name : names) {
-    out.kpis.push_back({name, engine::ConfidenceInterval::student_t(by_name[name])});
+    const auto range = models::KpiVocabulary::range(name);
+    RunSummary::Kpi k{name, interval(s, by_name[name], range), std::nullopt};
+    if (s.run.parameter_uncertainty) {
+      const auto u = engine::InputUncertainty::of(by_draw(by_name[name], s.run.outer_draws),
+                                                  range.first, range.second);
+      k.uncertainty = KpiUncertainty{u.low, u.high, u.parameter_share(), {}};
+    }
+    out.kpis.push_back(std::move(k));
   }
   for (const auto& r : results) out.events += r.events;
   for (std::size_t m = 0; m < results.front().machines.size(); ++m) {
     RunSummary::Machine machine{results.front().machines[m].name, {}};
     for (std::size_t k = 0; k < models::kMachineStateNames.size(); ++k) {
-      std::vector<double> v;
-      for (const auto& r : results) v.push_back(r.machines[m].shares[k]);
-      machine.states.push_back(
-          {models::kMachineStateNames[k], engine::ConfidenceInterval::student_t(v)});
+      ByRun v;
+      for (std::uint64_t r = 0; r < results.size(); ++r) {
+        v.emplace_back(r, results[r].machines[m].shares[k]);
+      }
+      machine.states.push_back({models::kMachineStateNames[k], interval(s, v, {0.0, 1.0}), {}});
     }
     out.machines.push_back(std::move(machine));
   }
   return out;
 }
 
+ScenarioRunner::GroupVariances ScenarioRunner::group_variances(
+    const Scenario& s,
+    const std::vector<std::pair<models::ParameterGroup, std::vector<models::LineResult>>>&
+        by_group) {
+  GroupVariances out;
+  for (const auto& [group, results] : by_group) {
+    std::map<std::string, ByRun> by_name;
+    for (std::uint64_t r = 0; r < results.size(); ++r) {
+      for (auto& [name, v] : kpi_values(s, results[r])) by_name[name].emplace_back(r, v);
+    }
+    for (const auto& [name, values] : by_name) {
+      out[name].emplace_back(
+          std::string(models::info(group).name),
+          engine::InputUncertainty::of(by_draw(values, s.run.outer_draws)).parameter_variance);
+    }
+  }
+  return out;
+}
+
 RunSummary ScenarioRunner::run(const Scenario& s, engine::Trace* trace0, unsigned jobs,
                                const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
-  std::vector<models::LineResult> results(s.run.replications);
+  // The runs of the full design, then under parameter uncertainty those of each group the line
+  // uses drawn alone, all on the pool at once: (group index, run), group 0 the full design.
+  std::vector<models::ParameterGroups> designs = {models::ParameterGroups::all()};
+  std::vector<models::ParameterGroup> groups;
+  if (s.run.parameter_uncertainty) {
+    const models::ParameterGroups used = parameter_groups(s);
+    for (std::size_t g = 0; g < models::kParameterGroups; ++g) {
+      const auto group = static_cast<models::ParameterGroup>(g);
+      if (!used.has(group)) continue;
+      groups.push_back(group);
+      designs.push_back(models::ParameterGroups::only(group));
+    }
+  }
+  const std::uint64_t runs = s.run.runs();
+  std::vector<std::vector<models::LineResult>> results(designs.size(),
+                                                       std::vector<models::LineResult>(runs));
   std::uint64_t done = 0;
+  const std::uint64_t total = runs * designs.size();
   ReplicationPool(jobs).run<models::LineResult>(
-      results.size(),
-      [&](std::size_t r) { return run_replication(s, r, r == 0 ? trace0 : nullptr); },
-      [&](std::size_t r, models::LineResult&& result) {
-        results[r] = std::move(result);
-        if (progress) progress(++done, results.size());
+      total,
+      [&](std::size_t i) {
+        const std::size_t d = i / runs, r = i % runs;
+        return run_replication(s, r, d == 0 && r == 0 ? trace0 : nullptr, designs[d]);
+      },
+      [&](std::size_t i, models::LineResult&& result) {
+        results[i / runs][i % runs] = std::move(result);
+        if (progress) progress(++done, total);
       });
-  return summarize(s, results);
+  RunSummary summary = summarize(s, results[0]);
+  if (groups.empty()) return summary;
+  std::vector<std::pair<models::ParameterGroup, std::vector<models::LineResult>>> by_group;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    by_group.emplace_back(groups[g], std::move(results[g + 1]));
+  }
+  const GroupVariances variances = group_variances(s, by_group);
+  for (RunSummary::Kpi& k : summary.kpis) {
+    if (const auto it = variances.find(k.name); it != variances.end() && k.uncertainty) {
+      k.uncertainty->attribute(it->second);
+    }
+  }
+  return summary;
 }
 
 }  // namespace cropline::scenarios

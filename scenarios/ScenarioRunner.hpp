@@ -2,31 +2,47 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "engine/Trace.hpp"
+#include "models/calibration/ParameterGroups.hpp"
 #include "models/line/LineResult.hpp"
 #include "scenarios/RunSummary.hpp"
 #include "scenarios/Scenario.hpp"
 
 namespace cropline::scenarios {
 
-// Runs a scenario's replications: replication r uses the streams of (seed, r), so the same
-// replication of two scenarios shares its random numbers.
+// Runs a scenario's replications: run r uses the streams of (seed, r), so the same run of two
+// scenarios shares its random numbers. Under parameter uncertainty run r is at posterior draw
+// r mod outer_draws (docs/uncertainty.md).
 class ScenarioRunner {
  public:
-  // `trace`, when given, records every activity of the replication.
-  static models::LineResult run_replication(const Scenario& s, std::uint64_t replication,
-                                            engine::Trace* trace = nullptr);
+  // `trace`, when given, records every activity of the run; `groups` are the parameter groups
+  // drawn from their posterior under parameter uncertainty (the others at their estimates).
+  static models::LineResult run_replication(
+      const Scenario& s, std::uint64_t run, engine::Trace* trace = nullptr,
+      models::ParameterGroups groups = models::ParameterGroups::all());
   // The KPIs of one run, by name, in a fixed order (those the scenario asks for).
   static std::vector<std::pair<std::string, double>> kpi_values(const Scenario& s,
                                                                 const models::LineResult& r);
+  // `results[r]` is run r. Under parameter uncertainty each KPI is summarised by the nested
+  // decomposition; every interval is clipped to what its KPI can be.
   static RunSummary summarize(const Scenario& s, const std::vector<models::LineResult>& results);
-  // Every replication, on `jobs` threads (0: all cores; the numbers are the same for any);
-  // `trace0`, when given, records replication 0's activities.
-  // `progress`, when given, hears (replications done, replications) after each.
+  // Each parameter group's variance of each KPI's long-run value: `by_group` holds, for each
+  // group the line uses, the scenario's runs with that group alone drawn.
+  using GroupVariances = std::map<std::string, std::vector<std::pair<std::string, double>>>;
+  static GroupVariances group_variances(
+      const Scenario& s,
+      const std::vector<std::pair<models::ParameterGroup, std::vector<models::LineResult>>>&
+          by_group);
+  // The parameter groups the scenario's line rests on, from building it.
+  static models::ParameterGroups parameter_groups(const Scenario& s);
+  // Every run, on `jobs` threads (0: all cores; the numbers are the same for any); under
+  // parameter uncertainty also each group's runs, to weigh the groups. `trace0`, when given,
+  // records run 0's activities. `progress`, when given, hears (runs done, runs) after each.
   static RunSummary run(const Scenario& s, engine::Trace* trace0 = nullptr, unsigned jobs = 0,
                         const std::function<void(std::uint64_t, std::uint64_t)>& progress = {});
 };

@@ -139,8 +139,10 @@ double BroccoliCalibration::cycle_time(double v, TimeModel m, bool allow) const 
   return reach_time(v, m, allow) + pick_ + release_time(v, m, allow);
 }
 
-BroccoliCalibration BroccoliCalibration::draw(engine::RandomStream& rng) const {
+BroccoliCalibration BroccoliCalibration::draw(engine::RandomStream& rng,
+                                              ParameterGroups groups) const {
   BroccoliCalibration b = *this;
+  if (!groups.has(ParameterGroup::broccoli_diameter)) return b;
   for (Group& g : b.groups_) {
     g.successes = g.picks * engine::Quantiles::beta(g.successes + 0.5, g.picks - g.successes + 0.5,
                                                     rng.uniform_open01());

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/RandomStream.hpp"
+#include "models/calibration/ParameterGroups.hpp"
 
 namespace cropline::models {
 
@@ -67,8 +68,9 @@ class BroccoliCalibration {
   // Why arm speed v cannot be used with time model m, or nullopt when it can.
   std::optional<std::string> speed_problem(double v, TimeModel m, bool allow_extrapolation) const;
 
-  // Group rates drawn from their Beta posteriors.
-  BroccoliCalibration draw(engine::RandomStream& rng) const;
+  // Group rates drawn from their Beta posteriors (when `groups` has broccoli.diameter).
+  BroccoliCalibration draw(engine::RandomStream& rng,
+                           ParameterGroups groups = ParameterGroups::all()) const;
 
  private:
   void check_speed(double v, TimeModel m, bool allow) const;

@@ -224,13 +224,40 @@ std::array<double, 3> KaleCalibration::failures(std::size_t p, std::size_t i, do
   return out;
 }
 
-KaleCalibration KaleCalibration::draw(engine::RandomStream& rng) const {
+KaleCalibration KaleCalibration::draw(engine::RandomStream& rng, ParameterGroups groups) const {
   KaleCalibration k = *this;
-  const Eigen::MatrixXd l = covariance_.llt().matrixL();
-  Eigen::VectorXd z(beta_.size());
-  for (Eigen::Index j = 0; j < z.size(); ++j)
-    z[j] = engine::Quantiles::normal(rng.uniform_open01());
-  k.beta_ = beta_ + l * z;
+  const Eigen::Index n = beta_.size();
+  if (groups.has(ParameterGroup::kale_position) && groups.has(ParameterGroup::kale_inclination) &&
+      groups.has(ParameterGroup::kale_finger_speed)) {
+    // Every coefficient, the intercept with them, from the joint approximate posterior.
+    const Eigen::MatrixXd l = covariance_.llt().matrixL();
+    Eigen::VectorXd z(n);
+    for (Eigen::Index j = 0; j < n; ++j) z[j] = engine::Quantiles::normal(rng.uniform_open01());
+    k.beta_ = beta_ + l * z;
+    return k;
+  }
+  // Some factors alone: their coefficients from the posterior conditional on the others at
+  // their estimates, whose covariance is the inverse of their block of the information.
+  std::vector<Eigen::Index> chosen;
+  const auto add = [&](ParameterGroup g, std::size_t first, std::size_t count) {
+    if (!groups.has(g)) return;
+    for (std::size_t j = 0; j < count; ++j) chosen.push_back(static_cast<Eigen::Index>(first + j));
+  };
+  add(ParameterGroup::kale_position, 1, P - 1);
+  add(ParameterGroup::kale_inclination, P, I - 1);
+  add(ParameterGroup::kale_finger_speed, P + I - 1, S - 1);
+  if (chosen.empty()) return k;
+  const Eigen::MatrixXd info = covariance_.inverse();
+  const auto m = static_cast<Eigen::Index>(chosen.size());
+  Eigen::MatrixXd block(m, m);
+  for (Eigen::Index a = 0; a < m; ++a) {
+    for (Eigen::Index b = 0; b < m; ++b) block(a, b) = info(chosen[a], chosen[b]);
+  }
+  const Eigen::MatrixXd l = Eigen::MatrixXd(block.inverse()).llt().matrixL();
+  Eigen::VectorXd z(m);
+  for (Eigen::Index j = 0; j < m; ++j) z[j] = engine::Quantiles::normal(rng.uniform_open01());
+  const Eigen::VectorXd d = l * z;
+  for (Eigen::Index a = 0; a < m; ++a) k.beta_[chosen[a]] += d[a];
   return k;
 }
 

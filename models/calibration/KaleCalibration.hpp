@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "engine/RandomStream.hpp"
+#include "models/calibration/ParameterGroups.hpp"
 
 namespace cropline::models {
 
@@ -63,8 +64,10 @@ class KaleCalibration {
                                  bool allow_extrapolation = false) const;
 
   // A draw of the coefficients from their approximate posterior, normal with the inverse
-  // Fisher information as covariance.
-  KaleCalibration draw(engine::RandomStream& rng) const;
+  // Fisher information as covariance; of the factors in `groups` only (the others, and the
+  // intercept, at their estimates) when not all three are.
+  KaleCalibration draw(engine::RandomStream& rng,
+                       ParameterGroups groups = ParameterGroups::all()) const;
 
   const Eigen::VectorXd& coefficients() const { return beta_; }
   const Eigen::MatrixXd& covariance() const { return covariance_; }

@@ -5,18 +5,23 @@
 #include "engine/Simulation.hpp"
 #include "models/calibration/BroccoliCalibration.hpp"
 #include "models/calibration/KaleCalibration.hpp"
+#include "models/calibration/ParameterGroups.hpp"
 #include "models/calibration/SeedlingCalibration.hpp"
+#include "models/line/RunOptions.hpp"
 
 namespace cropline::models {
 
 // The calibrated parameters of one replication, drawn at most once per crop and shared by
-// every cell of that crop: the fits themselves, or under parameter uncertainty draws from
-// their posteriors, each on the replication's stream `parameters/<crop>`, so that replication
-// r of every point of a sweep draws the same parameters (common random numbers).
+// every cell of that crop: the fits themselves, or under parameter uncertainty posterior draw
+// number d, on the stream `parameters/<crop>` of (seed, d), so that every replication and
+// every point of a sweep that uses draw d has the same parameters (common random numbers).
 class ReplicationParameters {
  public:
-  ReplicationParameters(engine::Simulation& sim, bool uncertain)
-      : sim_(sim), uncertain_(uncertain) {}
+  ReplicationParameters(engine::Simulation& sim, const RunOptions& options)
+      : seed_(sim.seed()),
+        uncertain_(options.parameter_uncertainty),
+        draw_(options.parameter_draw),
+        groups_(options.uncertain_groups) {}
 
   const KaleCalibration& kale();
   const SeedlingCalibration& seedling();
@@ -25,11 +30,18 @@ class ReplicationParameters {
   const BroccoliCalibration& broccoli();
   double broccoli_damage();
 
+  // The parameter groups of the crops asked for so far: those the line's forecast rests on.
+  ParameterGroups used() const { return used_; }
+
  private:
+  engine::RandomStream stream(const char* crop) const;
   void draw_broccoli();
 
-  engine::Simulation& sim_;
+  std::uint64_t seed_;
   bool uncertain_;
+  std::uint64_t draw_;
+  ParameterGroups groups_;
+  ParameterGroups used_;
   std::optional<KaleCalibration> kale_;
   std::optional<SeedlingCalibration> seedling_;
   std::optional<BroccoliCalibration> broccoli_;

@@ -1,6 +1,7 @@
 #include "models/calibration/SeedlingCalibration.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -55,6 +56,22 @@ SeedlingCalibration SeedlingCalibration::fit() {
     }
     c.factors_[f] = fac;
   }
+  // The additive model's residual variance, on the two degrees of freedom of the error column.
+  const std::vector<std::vector<double>> x = {
+      l9.numbers(factor_columns[0]), l9.numbers(factor_columns[1]), l9.numbers(factor_columns[2])};
+  double ss = 0;
+  for (std::size_t r = 0; r < integrity.size(); ++r) {
+    double fit = c.grand_;
+    for (std::size_t f = 0; f < 3; ++f) {
+      const Factor& fac = c.factors_[f];
+      for (std::size_t l = 0; l < 3; ++l) {
+        if (x[f][r] == fac.levels[l]) fit += fac.means[l] - c.grand_;
+      }
+    }
+    ss += (integrity[r] - fit) * (integrity[r] - fit);
+  }
+  c.l9_tests_ = static_cast<double>(integrity.size());
+  c.residual_variance_ = ss / (c.l9_tests_ - 7);
   return c;
 }
 
@@ -119,19 +136,39 @@ std::array<double, 4> SeedlingCalibration::failure_probabilities(int tray, const
   return out;
 }
 
-SeedlingCalibration SeedlingCalibration::draw(engine::RandomStream& rng) const {
-  // Dirichlet(counts + 1/2) over (success, four modes), by normalised Gamma draws.
+SeedlingCalibration SeedlingCalibration::draw(engine::RandomStream& rng,
+                                              ParameterGroups groups) const {
   SeedlingCalibration c = *this;
-  for (Performance& p : c.table_) {
-    std::array<double, 5> g{};
-    double sum = 0;
-    const double success = p.fed - (p.counts[0] + p.counts[1] + p.counts[2] + p.counts[3]);
-    for (std::size_t m = 0; m < 5; ++m) {
-      const double alpha = (m == 0 ? success : p.counts[m - 1]) + 0.5;
-      g[m] = engine::Quantiles::gamma(alpha, rng.uniform_open01());
-      sum += g[m];
+  if (groups.has(ParameterGroup::seedling_failure_modes)) {
+    // Dirichlet(counts + 1/2) over (success, four modes), by normalised Gamma draws.
+    for (Performance& p : c.table_) {
+      std::array<double, 5> g{};
+      double sum = 0;
+      const double success = p.fed - (p.counts[0] + p.counts[1] + p.counts[2] + p.counts[3]);
+      for (std::size_t m = 0; m < 5; ++m) {
+        const double alpha = (m == 0 ? success : p.counts[m - 1]) + 0.5;
+        g[m] = engine::Quantiles::gamma(alpha, rng.uniform_open01());
+        sum += g[m];
+      }
+      for (std::size_t m = 0; m < 4; ++m) p.counts[m] = p.fed * g[m + 1] / sum;
     }
-    for (std::size_t m = 0; m < 4; ++m) p.counts[m] = p.fed * g[m + 1] / sum;
+  }
+  if (groups.has(ParameterGroup::seedling_integrity)) {
+    // The grand mean and each factor's level deviations, normal about their estimates with
+    // the residual variance taken as known: a level mean rests on a third of the tests, and a
+    // factor's deviations sum to zero.
+    const double s2 = residual_variance_;
+    c.grand_ = grand_ + std::sqrt(s2 / l9_tests_) * engine::Quantiles::normal(rng.uniform_open01());
+    for (std::size_t f = 0; f < 3; ++f) {
+      std::array<double, 3> e{};
+      for (double& v : e) {
+        v = std::sqrt(s2 / (l9_tests_ / 3)) * engine::Quantiles::normal(rng.uniform_open01());
+      }
+      const double mean_e = (e[0] + e[1] + e[2]) / 3;
+      for (std::size_t l = 0; l < 3; ++l) {
+        c.factors_[f].means[l] = c.grand_ + (factors_[f].means[l] - grand_) + (e[l] - mean_e);
+      }
+    }
   }
   return c;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/RandomStream.hpp"
+#include "models/calibration/ParameterGroups.hpp"
 
 namespace cropline::models {
 
@@ -64,8 +65,14 @@ class SeedlingCalibration {
   std::optional<std::string> factor_problem(std::size_t f, double x,
                                             bool allow_extrapolation) const;
   double grand_mean() const { return grand_; }
+  // The additive model's residual variance (%^2), from the L9's error column (2 df).
+  double residual_variance() const { return residual_variance_; }
 
-  SeedlingCalibration draw(engine::RandomStream& rng) const;
+  // A draw from the posterior of the groups named: the failure modes, Dirichlet(counts + 1/2)
+  // per tray and crop; the integrity effects, normal about the level means with the residual
+  // variance taken as known (two degrees of freedom cannot bound it: a named assumption).
+  SeedlingCalibration draw(engine::RandomStream& rng,
+                           ParameterGroups groups = ParameterGroups::all()) const;
 
  private:
   double effect(std::size_t factor, double x, bool allow) const;
@@ -73,6 +80,8 @@ class SeedlingCalibration {
   std::vector<Performance> table_;
   std::array<Factor, 3> factors_;
   double grand_ = 0;
+  double residual_variance_ = 0;
+  double l9_tests_ = 9;
 };
 
 }  // namespace cropline::models

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -51,6 +52,17 @@ constexpr std::array<KpiDefinition, 12> kKpis = {{
 }};
 
 }  // namespace
+
+std::pair<double, double> KpiVocabulary::range(std::string_view name) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const KpiDefinition* k = find(name);
+  if (k == nullptr) return {-inf, inf};
+  if (name.ends_with("_pct")) return {0.0, 100.0};
+  if (k->kind == Kind::share || name.ends_with("_share") || k->name == kpi::quality) {
+    return {0.0, 1.0};
+  }
+  return {0.0, inf};
+}
 
 std::span<const KpiDefinition> KpiVocabulary::all() {
   return kKpis;

@@ -62,6 +62,10 @@ class KpiVocabulary {
   static std::vector<std::pair<std::string, double>> values(const LineResult& r,
                                                             const std::vector<std::string>& wanted);
 
+  // The values a KPI can take: every KPI is at least 0; a share (and a quality outcome that is
+  // one) at most 1, a percentage at most 100. Intervals are clipped to it.
+  static std::pair<double, double> range(std::string_view name);
+
   // The glossary as Markdown (docs/kpis.md is this text; a test keeps them equal).
   static std::string markdown();
 };

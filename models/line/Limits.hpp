@@ -18,6 +18,9 @@ struct Limits {
   static constexpr std::int64_t kBufferCapacity = 10'000'000;
   static constexpr std::int64_t kDestinationsPerRow = 1000;
   static constexpr std::int64_t kReplications = 100'000;
+  // Posterior draws of a nested uncertainty design (outer_draws x replications is a
+  // scenario's runs, within kReplications).
+  static constexpr std::int64_t kOuterDraws = 10'000;
   static constexpr std::int64_t kItems = 1'000'000'000;  // [run] items
   // Items in the line before a run stops as a flood (the kernel's own limits on pending events
   // and on events at one instant are engine::Simulation::kMaxPending and kMaxAtOneInstant).

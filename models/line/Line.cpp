@@ -11,7 +11,7 @@
 namespace cropline::models {
 
 Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
-    : sim_(sim), graph_(spec), options_(options), parameters_(sim, options.parameter_uncertainty) {
+    : sim_(sim), graph_(spec), options_(options), parameters_(sim, options) {
   const std::size_t n = spec.components.size();
   LineContext context{sim, flow_, options_, parameters_, spec.shifts};
   for (const ComponentSpecPtr& c : spec.components) {
@@ -97,6 +97,7 @@ LineResult Line::run(const RunControl& control) {
   r.wip = flow_.wip.mean(now);
   r.time_in_system_s = flow_.time_in_system.mean();
   r.events = sim_.events_processed();
+  r.parameter_groups = parameters_.used().bits();
   for (auto& c : components_) {
     if (auto shares = c->state_shares(now)) r.machines.push_back({c->name(), std::move(*shares)});
     if (auto held = c->content(now)) r.buffers[c->name()] = *held;

@@ -31,6 +31,8 @@ class Line {
   ~Line();
 
   LineResult run(const RunControl& control);
+  // The calibrated parameter groups the line's crop cells rest on (known once it is built).
+  ParameterGroups parameter_groups() const { return parameters_.used(); }
 
  private:
   engine::Simulation& sim_;

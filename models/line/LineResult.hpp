@@ -32,6 +32,8 @@ struct LineResult {
   std::uint64_t good = 0;
   std::map<std::string, std::uint64_t> failures;
   std::map<std::string, double> quality;  // mean of each quality outcome
+  // The calibrated parameter groups the line's crops use (a ParameterGroups set).
+  std::uint32_t parameter_groups = 0;
 };
 
 }  // namespace cropline::models

@@ -1,5 +1,9 @@
 #pragma once
 
+#include <cstdint>
+
+#include "models/calibration/ParameterGroups.hpp"
+
 namespace cropline::models {
 
 // How every component of a line is run.
@@ -8,8 +12,12 @@ struct RunOptions {
   // be checked against its analytic cycle (see scheduling/). Random process times and
   // arrivals stay as they are.
   bool deterministic = false;
-  // Each replication draws the calibrated parameters from their posterior.
+  // The replication's calibrated parameters are posterior draw number `parameter_draw` (the
+  // same draw in every replication and every point that names it), of the groups in
+  // `uncertain_groups` only; the others keep their estimates.
   bool parameter_uncertainty = false;
+  std::uint64_t parameter_draw = 0;
+  ParameterGroups uncertain_groups = ParameterGroups::all();
 };
 
 }  // namespace cropline::models

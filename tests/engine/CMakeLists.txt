@@ -5,6 +5,7 @@ add_cropline_test(engine_tests
     ContainerTest.cpp
     DistributionTest.cpp
     EventListTest.cpp
+    InputUncertaintyTest.cpp
     ProcessTest.cpp
     QuantilesTest.cpp
     QueueingTheoryTest.cpp

@@ -1,6 +1,13 @@
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "engine/Quantiles.hpp"
+#include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 
@@ -94,16 +101,129 @@ TEST(ScenarioRunner, ExtrapolationIsFlaggedInTheResults) {
   EXPECT_EQ(j["warnings"][0], s.warnings[0]);
 }
 
-TEST(ScenarioRunner, ParameterUncertaintyReachesTheCells) {
+Scenario uncertain_broccoli(const std::string& extra_run_keys, const std::string& diameter = "") {
   std::string text = reference("broccoli_row.toml").text;
-  text.replace(text.find("seed = 2024"), 11, "seed = 2024\nparameter_uncertainty = true");
-  Scenario on = ScenarioLoader::load_string(text, "uncertain.toml");
-  EXPECT_TRUE(on.run.parameter_uncertainty);
-  EXPECT_TRUE(on.run.options().parameter_uncertainty);
-  Scenario off = reference("broccoli_row.toml");
-  on.run.replications = off.run.replications = 20;
-  EXPECT_GT(ScenarioRunner::run(on).kpi("success_rate").half_width,
-            2 * ScenarioRunner::run(off).kpi("success_rate").half_width);
+  text.replace(text.find("replications = 10"), 17,
+               extra_run_keys + "\nparameter_uncertainty = true");
+  if (!diameter.empty()) {
+    const std::string from =
+        "ball_diameter = { distribution = \"uniform\", min = \"135 mm\", max = "
+        "\"185 mm\" }";
+    text.replace(text.find(from), from.size(), "ball_diameter = \"" + diameter + "\"");
+  }
+  return ScenarioLoader::load_string(text, "uncertain.toml");
+}
+
+double beta_pdf(double a, double b, double x) {
+  return std::pow(x, a - 1) * std::pow(1 - x, b - 1) * engine::Quantiles::tgamma(a + b) /
+         (engine::Quantiles::tgamma(a) * engine::Quantiles::tgamma(b));
+}
+
+TEST(ScenarioRunner, ParameterUncertaintyRunsEveryReplicationAtEveryDraw) {
+  const Scenario s = uncertain_broccoli("replications = 3\nouter_draws = 7");
+  EXPECT_EQ(s.run.runs(), 21u);
+  EXPECT_EQ(s.run.options(9).parameter_draw, 2u);
+  const RunSummary r = ScenarioRunner::run(s);
+  EXPECT_EQ(r.replications, 21u);
+  EXPECT_EQ(r.outer_draws, 7u);
+  // The Monte Carlo interval is over the 7 draw means.
+  EXPECT_EQ(r.kpi("success_rate").n, 7u);
+  const nlohmann::json j = r.to_json();
+  EXPECT_EQ(j["outer_draws"], 7);
+  EXPECT_EQ(j["replications_per_draw"], 3);
+  const nlohmann::json& u = j["kpis"]["success_rate"]["uncertainty"];
+  ASSERT_TRUE(u["interval95"].is_array());
+  EXPECT_NEAR(u["parameter_share"].get<double>() + u["noise_share"].get<double>(), 1.0, 1e-12);
+  EXPECT_TRUE(u["groups"]["broccoli.diameter"]["share"].is_number());
+  // Damage does not change which heads are picked: none of success_rate's uncertainty.
+  EXPECT_EQ(u["groups"]["broccoli.damage"]["share"].get<double>(), 0.0);
+  EXPECT_GT(j["kpis"]["quality"]["lossless"]["uncertainty"]["groups"]["broccoli.damage"]["share"]
+                .get<double>(),
+            0.99);
+}
+
+TEST(ScenarioRunner, ASingleCalibratedRateGetsItsBetaPosteriorsQuantiles) {
+  // Every ball 160 mm: success is the 155..165 mm group's rate, 9 of 10 (Table 3), whose
+  // posterior is Beta(9.5, 1.5). About 630 heads a run leave noise of variance 0.00014
+  // against the posterior's 0.0098, which the decomposition removes.
+  const Scenario s = uncertain_broccoli("replications = 2\nouter_draws = 1000", "160 mm");
+  const RunSummary r = ScenarioRunner::run(s);
+  const KpiUncertainty& u = *r.kpis[7].uncertainty;
+  ASSERT_EQ(r.kpis[7].name, "success_rate");
+  const double a = 9.5, b = 1.5, draws = 1000;
+  for (const auto& [p, end] : {std::pair{0.025, u.low}, std::pair{0.975, u.high}}) {
+    const double q = engine::Quantiles::beta(a, b, p);
+    // A sample quantile of 1000 draws: standard error sqrt(p (1 - p) / B) / f(q).
+    const double se = std::sqrt(p * (1 - p) / draws) / beta_pdf(a, b, q);
+    EXPECT_NEAR(end, q, 3 * se) << p;
+  }
+  EXPECT_GT(u.parameter_share, 0.95);
+}
+
+TEST(ScenarioRunner, TheUncertaintyIntervalDoesNotShrinkWithMoreDraws) {
+  // 20 and 80 draws (seeds apart, so the draws are independent): the Monte Carlo interval of
+  // the mean narrows by about 2, the uncertainty interval's width agrees within the standard
+  // errors of its ends.
+  auto run = [](const char* keys, std::uint64_t seed) {
+    Scenario s = uncertain_broccoli(keys);
+    s.run.seed = seed;
+    const RunSummary r = ScenarioRunner::run(s);
+    const auto& k = r.kpis[7];
+    EXPECT_EQ(k.name, "success_rate");
+    return std::pair{k.ci.half_width, *k.uncertainty};
+  };
+  const auto [mc20, u20] = run("replications = 5\nouter_draws = 20", 11);
+  const auto [mc80, u80] = run("replications = 5\nouter_draws = 80", 12);
+  EXPECT_LT(mc80, mc20 / 1.4);
+  // The ends' standard errors, from the normal density of the long-run spread: with 20 draws
+  // sqrt(0.025 * 0.975 / 20) / phi(1.96) * sigma_P = 0.60 sigma_P, half-width / 1.96 = sigma_P.
+  const double sigma20 = u20.half_width() / 1.96, sigma80 = u80.half_width() / 1.96;
+  const double se = std::sqrt(2 * std::pow(0.599 * sigma20, 2) + 2 * std::pow(0.300 * sigma80, 2));
+  EXPECT_NEAR(u20.high - u20.low, u80.high - u80.low, 3 * se);
+  // About 71..93 %, the spread the 50 plants of Table 3 allow.
+  EXPECT_NEAR(u80.low, 0.745, 0.03);
+  EXPECT_NEAR(u80.high, 0.915, 0.03);
+}
+
+TEST(ScenarioRunner, EveryGroupALineUsesIsWeighed) {
+  for (const auto& [file, groups] :
+       {std::pair<const char*, std::vector<std::string>>{
+            "kale_pipeline.toml", {"kale.position", "kale.inclination", "kale.finger_speed"}},
+        {"seedling_transplanter.toml", {"seedling.failure_modes", "seedling.integrity"}}}) {
+    Scenario s = reference(file);
+    s.run.parameter_uncertainty = true;
+    s.run.outer_draws = 10;
+    s.run.replications = 2;
+    s.run.horizon = engine::Time::seconds(1800);
+    const RunSummary r = ScenarioRunner::run(s);
+    for (const RunSummary::Kpi& k : r.kpis) {
+      ASSERT_TRUE(k.uncertainty) << file << " " << k.name;
+      std::vector<std::string> names;
+      double sum = 0;
+      for (const auto& g : k.uncertainty->groups) {
+        names.push_back(g.name);
+        sum += g.share;
+        EXPECT_LE(g.half_width_if_repeated, k.uncertainty->half_width() + 1e-12);
+      }
+      EXPECT_EQ(names, groups) << file << " " << k.name;
+      if (sum > 0) {
+        EXPECT_NEAR(sum, 1.0, 1e-12) << file << " " << k.name;
+      }
+    }
+  }
+}
+
+TEST(ScenarioRunner, OuterDrawsNeedParameterUncertainty) {
+  std::string text = reference("broccoli_row.toml").text;
+  text.replace(text.find("seed = 2024"), 11, "seed = 2024\nouter_draws = 20");
+  try {
+    (void)ScenarioLoader::load_string(text, "draws.toml");
+    FAIL() << "accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "draws.toml:13:15: error: 'outer_draws' counts posterior draws: it needs "
+              "parameter_uncertainty = true");
+  }
 }
 
 TEST(ScenarioRunner, AKpiWithoutAValueInARunIsLeftOut) {

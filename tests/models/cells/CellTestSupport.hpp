@@ -12,7 +12,8 @@
 
 namespace cropline::models::testing {
 
-// Saturated source -> cell -> sink, run `reps` replications of `window` after `warmup`.
+// Saturated source -> cell -> sink, run `reps` replications of `window` after `warmup`; under
+// parameter uncertainty replication r is at posterior draw r.
 template <class Cell>
 std::vector<LineResult> run_cell(const typename Cell::Spec& cell, int reps, engine::Time warmup,
                                  engine::Time window, std::uint64_t seed = 99,
@@ -25,6 +26,7 @@ std::vector<LineResult> run_cell(const typename Cell::Spec& cell, int reps, engi
   std::vector<LineResult> out;
   for (int r = 0; r < reps; ++r) {
     engine::Simulation sim(seed, static_cast<std::uint64_t>(r));
+    options.parameter_draw = static_cast<std::uint64_t>(r);
     Line line(sim, s, options);
     out.push_back(line.run({warmup, window, std::nullopt}));
   }
@@ -34,7 +36,7 @@ std::vector<LineResult> run_cell(const typename Cell::Spec& cell, int reps, engi
 // What a cell is built with outside a line.
 struct Harness {
   explicit Harness(std::uint64_t seed = 0, RunOptions run = {})
-      : sim(seed, 0), options(run), parameters(sim, run.parameter_uncertainty) {}
+      : sim(seed, 0), options(run), parameters(sim, run) {}
   engine::Simulation sim;
   FlowStats flow;
   RunOptions options;
