@@ -10,6 +10,7 @@
 
 #include "engine/ConfidenceInterval.hpp"
 #include "engine/InputError.hpp"
+#include "engine/InputUncertainty.hpp"
 #include "engine/RandomStream.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "scenarios/ReplicationPool.hpp"
@@ -92,7 +93,8 @@ BatchRunner::Stats BatchRunner::run() {
           [&](std::size_t i, Artifacts&& a) {
             sink_.record_artifacts(sweep_.points[missing[i]], a);
           });
-  // Each round runs replications from[p] .. reps[p] - 1 of every open point.
+  // Each round runs replications from[p] .. reps[p] - 1 of every open point: under parameter
+  // uncertainty that many at each posterior draw, runs runs(from[p]) .. runs(reps[p]) - 1.
   std::vector<std::uint64_t> reps(sweep_.points.size(), sweep_.replications);
   std::vector<std::uint64_t> from(sweep_.points.size(), 0);
   std::vector<bool> open(sweep_.points.size(), true);
@@ -100,7 +102,8 @@ BatchRunner::Stats BatchRunner::run() {
     std::vector<Task> tasks;
     for (std::size_t p = 0; p < sweep_.points.size(); ++p) {
       if (!open[p]) continue;
-      for (std::uint64_t r = from[p]; r < reps[p]; ++r) {
+      const scenarios::RunSpec& run = sweep_.points[p].scenario.run;
+      for (std::uint64_t r = run.runs(from[p]); r < run.runs(reps[p]); ++r) {
         if (!in_shard(sweep_.points[p], r, options_.shard)) continue;
         if (sink_.has_run(sweep_.points[p], r)) {
           ++stats.skipped;  // each (point, replication) is looked at in one round only
@@ -118,11 +121,18 @@ BatchRunner::Stats BatchRunner::run() {
       if (!open[p]) continue;
       // Decided on replications 0 .. reps - 1 only, whatever else a killed batch stored, so
       // that a resumed batch takes the decisions the uninterrupted one took.
+      const scenarios::RunSpec& run = sweep_.points[p].scenario.run;
       std::vector<double> v;
+      std::vector<std::vector<double>> by_draw(run.parameter_uncertainty ? run.outer_draws : 1);
       for (const auto& [rep, value] : sink_.values(sweep_.points[p], sweep_.stop->kpi)) {
-        if (rep < reps[p]) v.push_back(value);
+        if (rep >= run.runs(reps[p])) continue;
+        v.push_back(value);
+        by_draw[rep % by_draw.size()].push_back(value);
       }
-      const double hw = engine::ConfidenceInterval::student_t(v).half_width;
+      // The Monte Carlo half-width: over the draw means of a nested design.
+      const double hw = run.parameter_uncertainty
+                            ? engine::InputUncertainty::of(by_draw).mean.half_width
+                            : engine::ConfidenceInterval::student_t(v).half_width;
       const bool reached = v.size() >= 2 && hw <= sweep_.stop->half_width;
       if (reached || reps[p] >= sweep_.stop->max_replications) {
         open[p] = false;

@@ -66,6 +66,16 @@ json cycle(const scenarios::Scenario& point, double cycle_hint_s) {
   return out;
 }
 
+// Under parameter uncertainty, each parameter group's variance of each KPI's long-run value,
+// from the point's design with that group alone drawn: {kpi: {group: variance}}.
+json uncertainty(const scenarios::Scenario& s) {
+  json out = json::object();
+  for (const auto& [kpi, groups] : scenarios::ScenarioRunner::weigh_groups(s, 1)) {
+    for (const auto& [group, variance] : groups) out[kpi][group] = variance;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::map<std::string, std::string> PointArtifacts::compute(const SweepPoint& point) {
@@ -74,9 +84,13 @@ std::map<std::string, std::string> PointArtifacts::compute(const SweepPoint& poi
   if (sched.contains("cells")) {
     for (const auto& c : sched["cells"]) hint = std::max(hint, c.value("cycle_time_s", 0.0));
   }
-  return {{"components", components(point.scenario).dump()},
-          {"schedule", sched.dump()},
-          {"cycle", cycle(point.scenario, hint).dump()}};
+  std::map<std::string, std::string> out = {{"components", components(point.scenario).dump()},
+                                            {"schedule", sched.dump()},
+                                            {"cycle", cycle(point.scenario, hint).dump()}};
+  if (point.scenario.run.parameter_uncertainty) {
+    out["uncertainty"] = uncertainty(point.scenario).dump();
+  }
+  return out;
 }
 
 }  // namespace cropline::experiments

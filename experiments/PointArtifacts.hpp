@@ -12,7 +12,10 @@ namespace cropline::experiments {
 // - "components": every component's name, kind and role;
 // - "schedule": the line's cyclic schedule (as `cropline schedule --json`), or why it has none;
 // - "cycle": one cycle of the line's first activity in a traced run of replication 0 (the
-//   second, so that the start-up is over), its length and every activity in it.
+//   second, so that the start-up is over), its length and every activity in it;
+// - "uncertainty", under parameter uncertainty: each parameter group's variance of each KPI's
+//   long-run value with that group alone drawn, {kpi: {group: variance}}, over the sweep's
+//   replications at each draw.
 class PointArtifacts {
  public:
   static std::map<std::string, std::string> compute(const SweepPoint& point);

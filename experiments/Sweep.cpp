@@ -1,5 +1,6 @@
 #include "experiments/Sweep.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -191,6 +192,7 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
 
   std::size_t study_index = 0;
   double total_points = 0;
+  double nested_runs = 0;  // the runs posterior draws add beyond one per replication
   for (const toml::node& sn : *studies->as_array()) {
     const toml::table& st = *sn.as_table();
     TableReader r(st, fmt::format("study {}", study_index + 1), out, path);
@@ -273,6 +275,19 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
               }
             }
           }
+          // The value the report measures the others against (default: the first).
+          if (const toml::node* b = pr.node("baseline"); b && !param.shown.empty()) {
+            const std::string shown = shown_of(*b);
+            if (std::find(param.shown.begin(), param.shown.end(), shown) == param.shown.end()) {
+              std::string all;
+              for (const std::string& v : param.shown) all += (all.empty() ? "" : ", ") + v;
+              if (all.size() > 200) all = all.substr(0, 200) + "...";
+              pr.error_at(*b, fmt::format("'baseline' {} is not one of the parameter's values ({})",
+                                          shown, all));
+            } else {
+              sweep.baselines[study_name][param.path] = shown;
+            }
+          }
           pr.finish();
           params.push_back(std::move(param));
         }
@@ -340,11 +355,23 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
       try {
         point.scenario = ScenarioLoader::load_string(point.resolved_text, label);
         point.scenario.run.replications = sweep.replications;
+        // A point under parameter uncertainty runs its replications at every posterior draw.
+        nested_runs += static_cast<double>(point.scenario.run.runs(std::max(
+                           sweep.replications, sweep.stop ? sweep.stop->max_replications : 0))) -
+                       static_cast<double>(std::max(sweep.replications,
+                                                    sweep.stop ? sweep.stop->max_replications : 0));
       } catch (const ScenarioError& e) {
         for (const Diagnostic& d : e.diagnostics()) {
           out.push_back({path, params.empty() ? 1 : params.front().where.begin.line, 1,
                          fmt::format("point '{}': {}", label, d.message)});
         }
+        break;
+      }
+      if (total_points * most + nested_runs > double(kMaxRuns)) {
+        out.push_back({path, st.source().begin.line, st.source().begin.column,
+                       fmt::format("the sweep has up to {:.0f} runs so far, counting each "
+                                   "replication at every posterior draw; a sweep takes at most {}",
+                                   total_points * most + nested_runs, kMaxRuns)});
         break;
       }
       sweep.points.push_back(std::move(point));

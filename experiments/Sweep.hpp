@@ -26,6 +26,7 @@ namespace cropline::experiments {
 //   [[study.parameter]]
 //   path = "component.harvester.finger_speed"   # dotted path; components by name
 //   values = ["40 deg/s", "60 deg/s"]            # or range = { from = 1, to = 4, step = 1 }
+//   baseline = "60 deg/s"                        # optional: what the report compares with
 //
 // A point's scenario is its base with the values written in and [run] seed set from the sweep;
 // its study and its text, re-serialised, are what identify it (its hash). The replication
@@ -58,6 +59,9 @@ struct Sweep {
   std::uint64_t replications = 10;
   std::optional<StoppingRule> stop;
   std::vector<SweepPoint> points;
+  // The baseline value a study's parameter names ({study: {path: value as written}}); a
+  // parameter without one is measured against its first value.
+  std::map<std::string, std::map<std::string, std::string>> baselines;
 
   // Throws ScenarioError with file, line and column for the sweep and for every point.
   static Sweep load_file(const std::string& path);

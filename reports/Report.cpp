@@ -14,10 +14,12 @@
 
 #include "engine/ConfidenceInterval.hpp"
 #include "engine/InputError.hpp"
+#include "engine/InputUncertainty.hpp"
 #include "models/line/KpiVocabulary.hpp"
 #include "reports/Markup.hpp"
 #include "reports/ReportAssets.hpp"
 #include "reports/ResultStore.hpp"
+#include "scenarios/KpiUncertainty.hpp"
 
 namespace cropline::reports {
 namespace {
@@ -40,6 +42,7 @@ std::string key(std::string_view name) {
 struct Point {
   std::int64_t id;
   std::string study, hash, name, text;
+  std::int64_t outer_draws;  // 0 without parameter uncertainty
   json swept;
   std::map<std::string, json> kpis;  // name -> {mean, lo, hi, hw, n}
   std::map<std::string, json> artifacts;
@@ -200,15 +203,23 @@ struct Charts {
   }
 };
 
-// The batch's points with their KPIs, grouped by study, with the parameters each study varies.
-Batch load_batch(ResultStore& store, std::int64_t batch_id) {
+// The batch's points with their KPIs, grouped by study, with the parameters each study varies
+// and their baselines (those the sweep names, else the first values).
+Batch load_batch(ResultStore& store, const ResultStore::Batch& stored) {
   Batch batch;
   std::vector<Point>& points = batch.points;
-  for (ResultStore::Point& p : store.points(batch_id)) {
-    Point q{p.id, p.study, p.hash, p.name, p.text, json::parse(p.swept_values), {}, {}};
+  const json named = json::parse(stored.baselines);
+  for (ResultStore::Point& p : store.points(stored.id)) {
+    Point q{p.id, p.study, p.hash, p.name, p.text, p.outer_draws, json::parse(p.swept_values),
+            {},   {}};
     for (const auto& [name, k] : p.kpis) {
       q.kpis[name] = {
           {"n", k.n}, {"mean", k.mean}, {"lo", k.low}, {"hi", k.high}, {"hw", k.half_width}};
+      if (k.uncertainty_low && k.uncertainty_high && k.parameter_share) {
+        q.kpis[name]["ulo"] = *k.uncertainty_low;
+        q.kpis[name]["uhi"] = *k.uncertainty_high;
+        q.kpis[name]["share"] = *k.parameter_share;
+      }
     }
     for (const auto& [kind, content] : p.artifacts) q.artifacts[kind] = json::parse(content);
     points.push_back(std::move(q));
@@ -234,6 +245,9 @@ Batch load_batch(ResultStore& store, std::int64_t batch_id) {
     std::vector<std::vector<std::string>> orders;
     for (const std::string& param : varying[s]) {
       batch.baseline[s][param] = swept_value(*ps_sorted.front(), param);
+      if (named.contains(s) && named[s].contains(param)) {
+        batch.baseline[s][param] = named[s][param].get<std::string>();
+      }
       orders.push_back(values_of(ps_sorted, param));
     }
     const auto rank = [&](const Point* p) {
@@ -392,11 +406,19 @@ std::string differences_section(ResultStore& store, const Batch& b, Charts& char
         const auto& xs = runs_of(*p);
         const auto& bs = runs_of(**base);
         std::vector<double> d;
+        // Under parameter uncertainty pairs at one posterior draw share its parameters: the
+        // interval is over the draws' mean differences.
+        const auto draws = static_cast<std::uint64_t>(std::max<std::int64_t>(p->outer_draws, 1));
+        std::vector<std::vector<double>> by_draw(draws);
         for (const auto& [rep, x] : xs) {
-          if (const auto it = bs.find(rep); it != bs.end()) d.push_back(x - it->second);
+          if (const auto it = bs.find(rep); it != bs.end()) {
+            d.push_back(x - it->second);
+            by_draw[rep % draws].push_back(x - it->second);
+          }
         }
         if (d.size() < 2) continue;
-        const auto ci = engine::ConfidenceInterval::student_t(d);
+        const auto ci = draws > 1 ? engine::InputUncertainty::of(by_draw).mean
+                                  : engine::ConfidenceInterval::student_t(d);
         const bool distinct = !ci.contains(0.0);
         const std::string where = label_of(*p, other_set);
         const std::string what =
@@ -459,8 +481,9 @@ std::string differences_section(ResultStore& store, const Batch& b, Charts& char
     }
   }
   if (out.empty()) return "";
-  return "<h2>Differences from a baseline</h2>\n<p>Each point against its study's first value "
-         "of a parameter with the other parameters held. The points share their random numbers "
+  return "<h2>Differences from a baseline</h2>\n<p>Each point against its study's baseline "
+         "value of a parameter (the one the sweep names, else the first), with the other "
+         "parameters held. The points share their random numbers "
          "replication by replication (common random numbers), so the paired difference is much "
          "more precise than the two levels' intervals suggest; a value is distinguishable from "
          "the baseline when the 95 % interval of the difference excludes zero.</p>\n" +
@@ -745,9 +768,11 @@ std::string kpi_table(const Batch& b) {
     const Point& p = *pp;
     std::set<std::string> params(b.varying_of(p.study).begin(), b.varying_of(p.study).end());
     const std::string runs = key(kpi::throughput_per_h);
+    // A nested point's intervals are over its posterior draws.
+    const int n = p.kpis.contains(runs) ? p.kpis.at(runs)["n"].get<int>() : 0;
     table += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td>", escape_markup(p.study),
                          escape_markup(label_of(p, params)),
-                         p.kpis.contains(runs) ? p.kpis.at(runs)["n"].get<int>() : 0);
+                         p.outer_draws > 0 ? fmt::format("{} draws", n) : std::to_string(n));
     for (const auto& c : columns) {
       if (!p.kpis.contains(c)) {
         table += "<td></td>";
@@ -755,13 +780,72 @@ std::string kpi_table(const Batch& b) {
       }
       const json& k = p.kpis.at(c);
       const int digits = c == kpi::success_rate ? 4 : 1;
-      table += fmt::format("<td>{:.{}f} &plusmn; {:.{}f}</td>", k["mean"].get<double>(), digits,
+      table += fmt::format("<td>{:.{}f} &plusmn; {:.{}f}", k["mean"].get<double>(), digits,
                            k["hw"].get<double>(), digits);
+      if (k.contains("ulo")) {
+        table += fmt::format("<br><span class=\"uncertainty\">[{:.{}f}, {:.{}f}]</span>",
+                             k["ulo"].get<double>(), digits, k["uhi"].get<double>(), digits);
+      }
+      table += "</td>";
     }
     table += "</tr>\n";
   }
   table += "</tbody></table>\n";
   return table;
+}
+
+// What the calibration data leave unknown, for each point run under parameter uncertainty:
+// each KPI's uncertainty interval and parameter share, and for the first of good_per_h and
+// success_rate each parameter group's part and what repeating its experiment would give.
+std::string uncertainty_section(const Batch& b) {
+  std::string rows;
+  for (const Point* pp : b.ordered) {
+    const Point& p = *pp;
+    std::string measure;
+    for (const std::string_view m : {kpi::good_per_h, kpi::success_rate, kpi::throughput_per_h}) {
+      if (p.kpis.contains(key(m)) && p.kpis.at(key(m)).contains("ulo")) {
+        measure = key(m);
+        break;
+      }
+    }
+    if (measure.empty()) continue;
+    const json& k = p.kpis.at(measure);
+    scenarios::KpiUncertainty u{
+        k["ulo"].get<double>(), k["uhi"].get<double>(), k["share"].get<double>(), {}};
+    if (const auto a = p.artifacts.find("uncertainty");
+        a != p.artifacts.end() && a->second.contains(measure)) {
+      std::vector<std::pair<std::string, double>> variances;
+      for (auto it = a->second[measure].begin(); it != a->second[measure].end(); ++it) {
+        variances.emplace_back(it.key(), it.value().get<double>());
+      }
+      u.attribute(variances);
+    }
+    std::string groups;
+    for (const auto& g : u.groups) {
+      groups += fmt::format("{} {:.0f} % (&plusmn;{:.3g} if repeated)<br>", escape_markup(g.name),
+                            100 * g.share, g.half_width_if_repeated);
+    }
+    std::set<std::string> params(b.varying_of(p.study).begin(), b.varying_of(p.study).end());
+    rows += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.4g} &plusmn; "
+        "{:.3g}</td><td>[{:.4g}, "
+        "{:.4g}]</td><td>{:.0f} %</td><td>{}</td></tr>\n",
+        escape_markup(p.study), escape_markup(label_of(p, params)), p.outer_draws, measure,
+        k["mean"].get<double>(), k["hw"].get<double>(), u.low, u.high, 100 * u.parameter_share,
+        groups.empty() ? "not stored" : groups);
+  }
+  if (rows.empty()) return "";
+  return "<h2>What the calibration data leave unknown</h2>\n<p>Points run under parameter "
+         "uncertainty: each replication at every one of the posterior draws of the calibrated "
+         "parameters. The mean carries its Monte Carlo interval, which narrows with more runs; "
+         "the uncertainty interval is where the long-run value lies given the trials the "
+         "calibration rests on, and does not narrow with more runs (docs/uncertainty.md). The "
+         "parameter share is the part of a run's variance that comes from the parameters; each "
+         "group's share is of that part, with the uncertainty half-width were the group's "
+         "experiment repeated.</p>\n<table><thead><tr><th>study</th><th>point</th><th>draws</th>"
+         "<th>KPI</th><th>mean</th><th>uncertainty</th><th>from parameters</th><th>by "
+         "group</th></tr></thead><tbody>\n" +
+         rows + "</tbody></table>\n";
 }
 
 // What the stopping rule did: how many points reached the target half-width, and which ran to
@@ -919,7 +1003,7 @@ std::string fill(std::string_view page, const std::map<std::string, std::string>
 std::string Report::html(const std::string& db_path, std::optional<std::int64_t> batch_id) {
   ResultStore store(db_path, ResultStore::Access::read);
   const ResultStore::Batch batch = store.batch(batch_id);
-  const Batch b = load_batch(store, batch.id);
+  const Batch b = load_batch(store, batch);
   Charts charts;
   std::string sections = sweep_section(b, charts);
   sections += differences_section(store, b, charts);
@@ -940,7 +1024,14 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
   body += "<details><summary>The sweep</summary><pre>" + escape_markup(batch.sweep_text) +
           "</pre></details>\n";
   body += "<div id=\"errors\"></div>\n";
-  body += "<h2>KPIs per point (mean &plusmn; 95 % half-width)</h2>\n" + kpi_table(b);
+  const bool nested = std::any_of(b.points.begin(), b.points.end(),
+                                  [](const Point& p) { return p.outer_draws > 0; });
+  body += std::string("<h2>KPIs per point (mean &plusmn; 95 % half-width)</h2>\n") +
+          (nested ? "<p>Under each mean of a point run under parameter uncertainty, the 95 % "
+                    "uncertainty interval given the calibration data.</p>\n"
+                  : "") +
+          kpi_table(b);
+  body += uncertainty_section(b);
   body += ideal_section(b);
   body += stopping_section(b);
   body += buffer_section(b);

@@ -3,6 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
+#include <map>
+#include <optional>
 #include <thread>
 
 #include <SQLiteCpp/Statement.h>
@@ -15,8 +18,10 @@
 
 #include "engine/ConfidenceInterval.hpp"
 #include "engine/InputError.hpp"
+#include "engine/InputUncertainty.hpp"
 #include "engine/IoError.hpp"
 #include "models/calibration/CalibrationReport.hpp"
+#include "models/line/KpiVocabulary.hpp"
 #include "reports/OutputFile.hpp"
 #include "reports/StoreError.hpp"
 
@@ -66,6 +71,14 @@ CREATE TABLE point_artifacts(
   scenario_id INTEGER NOT NULL REFERENCES scenarios(id) ON DELETE CASCADE, kind TEXT NOT NULL,
   content TEXT NOT NULL, software_version TEXT NOT NULL, PRIMARY KEY(scenario_id, kind));
 ALTER TABLE batches ADD COLUMN calibration TEXT;
+)sql",
+    // 3: parameter uncertainty as a nested design; baselines a sweep names.
+    R"sql(
+ALTER TABLE scenarios ADD COLUMN outer_draws INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE point_kpis ADD COLUMN uncertainty_low REAL;
+ALTER TABLE point_kpis ADD COLUMN uncertainty_high REAL;
+ALTER TABLE point_kpis ADD COLUMN parameter_share REAL;
+ALTER TABLE batches ADD COLUMN baselines TEXT;
 )sql",
 };
 
@@ -224,7 +237,8 @@ std::int64_t ResultStore::begin_batch(const experiments::Sweep& sweep) {
     SQLite::Statement s(
         *db_,
         "INSERT INTO batches(uid, name, sweep_text, sweep_hash, seed, replications, "
-        "started, software_version, calibration) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        "started, software_version, calibration, baselines) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, "
+        "?)");
     // Unique across machines and processes, so that merged shards keep their batches apart.
     const auto ns = std::chrono::system_clock::now().time_since_epoch().count();
     s.bind(1, experiments::Sweep::hash_text(fmt::format("{}/{}/{}/{}", sweep.text, ::getpid(), ns,
@@ -237,6 +251,7 @@ std::int64_t ResultStore::begin_batch(const experiments::Sweep& sweep) {
     s.bind(7, now_utc());
     s.bind(8, software_version());
     s.bind(9, calibration);
+    s.bind(10, nlohmann::json(sweep.baselines).dump());
     s.exec();
     batch_ = db_->getLastInsertRowid();
     for (const auto& p : sweep.points) {
@@ -269,13 +284,15 @@ void ResultStore::finish_batch() {
 std::int64_t ResultStore::scenario_id(const experiments::SweepPoint& p) {
   if (const auto it = scenario_ids_.find(p.hash); it != scenario_ids_.end()) return it->second;
   SQLite::Statement ins(*db_,
-                        "INSERT OR IGNORE INTO scenarios(hash, name, study, text, swept_values) "
-                        "VALUES (?, ?, ?, ?, ?)");
+                        "INSERT OR IGNORE INTO scenarios(hash, name, study, text, swept_values, "
+                        "outer_draws) VALUES (?, ?, ?, ?, ?, ?)");
   ins.bind(1, p.hash);
   ins.bind(2, p.scenario.name);
   ins.bind(3, p.study_name);
   ins.bind(4, p.resolved_text);
   ins.bind(5, nlohmann::json(p.values).dump());
+  ins.bind(6, static_cast<std::int64_t>(
+                  p.scenario.run.parameter_uncertainty ? p.scenario.run.outer_draws : 0));
   ins.exec();
   SQLite::Statement get(*db_, "SELECT id FROM scenarios WHERE hash = ?");
   get.bind(1, p.hash);
@@ -385,20 +402,41 @@ std::vector<std::pair<std::uint64_t, double>> ResultStore::values(const experime
 }
 
 void ResultStore::summarize(std::int64_t sid) {
-  std::map<std::string, std::vector<double>> by_name;
+  SQLite::Statement d(*db_, "SELECT outer_draws FROM scenarios WHERE id = ?");
+  d.bind(1, sid);
+  const std::int64_t draws = d.executeStep() ? d.getColumn(0).getInt64() : 0;
+  std::map<std::string, std::vector<std::pair<std::uint64_t, double>>> by_name;
   SQLite::Statement q(*db_,
-                      "SELECT k.name, k.value FROM kpis k JOIN runs r ON r.id = k.run_id "
-                      "WHERE r.scenario_id = ? AND r.status = 'finished' ORDER BY r.replication");
+                      "SELECT k.name, r.replication, k.value FROM kpis k JOIN runs r ON r.id = "
+                      "k.run_id WHERE r.scenario_id = ? AND r.status = 'finished' ORDER BY "
+                      "r.replication");
   q.bind(1, sid);
-  while (q.executeStep()) by_name[q.getColumn(0).getString()].push_back(q.getColumn(1).getDouble());
+  while (q.executeStep()) {
+    by_name[q.getColumn(0).getString()].emplace_back(
+        static_cast<std::uint64_t>(q.getColumn(1).getInt64()), q.getColumn(2).getDouble());
+  }
   SQLite::Statement del(*db_, "DELETE FROM point_kpis WHERE scenario_id = ?");
   del.bind(1, sid);
   del.exec();
   SQLite::Statement ins(*db_,
                         "INSERT INTO point_kpis(scenario_id, name, n, mean, stddev, half_width, "
-                        "ci_low, ci_high) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
-  for (const auto& [name, v] : by_name) {
-    const auto ci = engine::ConfidenceInterval::student_t(v);
+                        "ci_low, ci_high, uncertainty_low, uncertainty_high, parameter_share) "
+                        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  for (const auto& [name, values] : by_name) {
+    const auto [lowest, highest] = models::KpiVocabulary::range(name);
+    engine::ConfidenceInterval ci;
+    std::optional<engine::InputUncertainty> u;
+    if (draws > 0) {
+      // The nested design: run r is at draw r mod outer_draws.
+      std::vector<std::vector<double>> by_draw(static_cast<std::size_t>(draws));
+      for (const auto& [r, v] : values) by_draw[r % static_cast<std::uint64_t>(draws)].push_back(v);
+      u = engine::InputUncertainty::of(by_draw, lowest, highest);
+      ci = u->mean.within(lowest, highest);
+    } else {
+      std::vector<double> v;
+      for (const auto& rv : values) v.push_back(rv.second);
+      ci = engine::ConfidenceInterval::student_t(v).within(lowest, highest);
+    }
     ins.bind(1, sid);
     ins.bind(2, name);
     ins.bind(3, static_cast<std::int64_t>(ci.n));
@@ -414,6 +452,10 @@ void ResultStore::summarize(std::int64_t sid) {
     nullable(6, ci.half_width);
     nullable(7, ci.lower());
     nullable(8, ci.upper());
+    const double none = std::numeric_limits<double>::quiet_NaN();
+    nullable(9, u ? u->low : none);
+    nullable(10, u ? u->high : none);
+    nullable(11, u ? u->parameter_share() : none);
     ins.exec();
     ins.reset();
   }
@@ -442,6 +484,12 @@ void ResultStore::merge_from(const std::string& other, bool keep_on_conflict) {
   {
     // Read it as a store first: a file that is not one is refused with its reason.
     const ResultStore check(other, Access::read);
+    if (check.schema() != kSchemaVersion) {
+      throw StoreError(fmt::format(
+          "{} has schema version {} and this store {}: merge stores of one version (a batch "
+          "run into {} brings it up to date)",
+          other, check.schema(), kSchemaVersion, other));
+    }
   }
   {
     SQLite::Statement attach(*db_, "ATTACH DATABASE ? AS src");
@@ -477,11 +525,11 @@ SELECT s.hash, r.replication, k.name, k.value, mk.value FROM src.kpis k
   try {
     write([&] {
       db_->exec(R"sql(
-INSERT OR IGNORE INTO scenarios(hash, name, study, text, swept_values)
-  SELECT hash, name, study, text, swept_values FROM src.scenarios;
+INSERT OR IGNORE INTO scenarios(hash, name, study, text, swept_values, outer_draws)
+  SELECT hash, name, study, text, swept_values, outer_draws FROM src.scenarios;
 CREATE TEMP TABLE batch_map(src_id INTEGER PRIMARY KEY, dst_id INTEGER);
-INSERT OR IGNORE INTO batches(uid, name, sweep_text, sweep_hash, seed, replications, started, finished, software_version, calibration)
-  SELECT uid, name, sweep_text, sweep_hash, seed, replications, started, finished, software_version, calibration
+INSERT OR IGNORE INTO batches(uid, name, sweep_text, sweep_hash, seed, replications, started, finished, software_version, calibration, baselines)
+  SELECT uid, name, sweep_text, sweep_hash, seed, replications, started, finished, software_version, calibration, baselines
   FROM src.batches;
 INSERT OR IGNORE INTO point_artifacts(scenario_id, kind, content, software_version)
   SELECT ms.id, a.kind, a.content, a.software_version FROM src.point_artifacts a
@@ -555,8 +603,10 @@ ResultStore::Batch ResultStore::batch(std::optional<std::int64_t> id) {
     id = q.getColumn(0).getInt64();
   }
   SQLite::Statement q(*db_, fmt::format("SELECT name, sweep_text, seed, replications, started, "
-                                        "finished, software_version, {} FROM batches WHERE id = ?",
-                                        schema_ >= 2 ? "calibration" : "NULL"));
+                                        "finished, software_version, {}, {} FROM batches WHERE "
+                                        "id = ?",
+                                        schema_ >= 2 ? "calibration" : "NULL",
+                                        schema_ >= 3 ? "baselines" : "NULL"));
   q.bind(1, *id);
   if (!q.executeStep()) {
     throw InputError(fmt::format("{} has no batch {}", db_->getFilename(), *id));
@@ -571,6 +621,7 @@ ResultStore::Batch ResultStore::batch(std::optional<std::int64_t> id) {
   if (!q.getColumn(5).isNull()) b.finished = q.getColumn(5).getString();
   b.software_version = q.getColumn(6).getString();
   if (!q.getColumn(7).isNull()) b.calibration = q.getColumn(7).getString();
+  if (!q.getColumn(8).isNull()) b.baselines = q.getColumn(8).getString();
   return b;
 }
 
@@ -579,8 +630,10 @@ std::vector<ResultStore::Point> ResultStore::points(std::int64_t batch_id) {
   std::vector<Point> out;
   SQLite::Statement q(
       *db_,
-      "SELECT s.id, s.study, s.hash, s.name, s.swept_values, s.text FROM scenarios s "
-      "JOIN batch_scenarios b ON b.scenario_id = s.id WHERE b.batch_id = ? ORDER BY s.id");
+      fmt::format("SELECT s.id, s.study, s.hash, s.name, s.swept_values, s.text, {} FROM "
+                  "scenarios s JOIN batch_scenarios b ON b.scenario_id = s.id WHERE b.batch_id "
+                  "= ? ORDER BY s.id",
+                  schema_ >= 3 ? "s.outer_draws" : "0"));
   q.bind(1, batch_id);
   while (q.executeStep()) {
     Point p;
@@ -590,11 +643,15 @@ std::vector<ResultStore::Point> ResultStore::points(std::int64_t batch_id) {
     p.name = q.getColumn(3).getString();
     p.swept_values = q.getColumn(4).getString();
     p.text = q.getColumn(5).getString();
+    p.outer_draws = q.getColumn(6).getInt64();
     out.push_back(std::move(p));
   }
   SQLite::Statement k(
       *db_,
-      "SELECT name, n, mean, ci_low, ci_high, half_width FROM point_kpis WHERE scenario_id = ?");
+      fmt::format("SELECT name, n, mean, ci_low, ci_high, half_width, {} FROM point_kpis WHERE "
+                  "scenario_id = ?",
+                  schema_ >= 3 ? "uncertainty_low, uncertainty_high, parameter_share"
+                               : "NULL, NULL, NULL"));
   for (Point& p : out) {
     k.bind(1, p.id);
     while (k.executeStep()) {
@@ -604,6 +661,9 @@ std::vector<ResultStore::Point> ResultStore::points(std::int64_t batch_id) {
       s.low = k.getColumn(3).isNull() ? s.mean : k.getColumn(3).getDouble();
       s.high = k.getColumn(4).isNull() ? s.mean : k.getColumn(4).getDouble();
       s.half_width = k.getColumn(5).isNull() ? 0.0 : k.getColumn(5).getDouble();
+      if (!k.getColumn(6).isNull()) s.uncertainty_low = k.getColumn(6).getDouble();
+      if (!k.getColumn(7).isNull()) s.uncertainty_high = k.getColumn(7).getDouble();
+      if (!k.getColumn(8).isNull()) s.parameter_share = k.getColumn(8).getDouble();
       p.kpis[k.getColumn(0).getString()] = s;
     }
     k.reset();

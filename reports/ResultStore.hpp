@@ -24,9 +24,11 @@ namespace cropline::reports {
 //   runs(id, scenario_id, replication, seed, status, wall_time_s, events, finished, batch_id)
 //   kpis(run_id, name, value)
 //   machine_states(run_id, machine, state, share)
-//   point_kpis(scenario_id, name, n, mean, stddev, half_width, ci_low, ci_high)  -- 95 % t
+//   point_kpis(scenario_id, name, n, mean, stddev, half_width, ci_low, ci_high,  -- 95 % t
+//              uncertainty_low, uncertainty_high, parameter_share)  -- nested points only
 //   point_artifacts(scenario_id, kind, content, software_version)  -- what the report shows
-//   (batches also keep the calibration they used, as JSON)
+//   (batches also keep the calibration they used and each study's baselines, as JSON;
+//   scenarios their outer_draws, 0 without parameter uncertainty)
 //   meta(key, value)                                        -- schema_version, software_version
 // A run is identified by its scenario's hash and its replication (unique), and is written
 // with its KPIs and machine states in one transaction, so a resumed batch adds each missing
@@ -37,7 +39,7 @@ namespace cropline::reports {
 // from a scenario are data, never SQL.
 class ResultStore final : public experiments::RunSink {
  public:
-  static constexpr int kSchemaVersion = 2;
+  static constexpr int kSchemaVersion = 3;
   static constexpr double kFlushWork = 0.5;  // seconds of computing the queued runs stand for
   static constexpr std::size_t kFlushRuns = 256;
   // Read: for reports and exports, which never change a store (and read one of an older
@@ -54,14 +56,21 @@ class ResultStore final : public experiments::RunSink {
     std::optional<std::string> finished;
     std::int64_t seed = 0, replications = 0;
     std::string calibration;  // JSON of the calibration the batch used; empty in old stores
+    // {study: {parameter path: value as written}} the sweep names as baselines; "{}" if none.
+    std::string baselines = "{}";
   };
   struct Summary {
     std::int64_t n = 0;
     double mean = 0, low = 0, high = 0, half_width = 0;  // an undefined interval is the mean
+    // Of a point under parameter uncertainty: the 95 % uncertainty interval of the long-run
+    // value and the share of a run's variance from the parameters (the interval above is then
+    // the Monte Carlo one over the draw means).
+    std::optional<double> uncertainty_low, uncertainty_high, parameter_share;
   };
   struct Point {
     std::int64_t id = 0;
     std::string study, hash, name, text, swept_values;  // swept_values: JSON
+    std::int64_t outer_draws = 0;  // posterior draws of a nested design; 0 without
     std::map<std::string, Summary> kpis;
     std::map<std::string, std::string> artifacts;  // by kind, JSON text
   };
@@ -69,6 +78,8 @@ class ResultStore final : public experiments::RunSink {
     std::string machine, state;
     double share = 0;  // mean over the point's runs
   };
+  // The schema version the file has (an older one is read as it is, not migrated).
+  int schema() const { return schema_; }
   // The batch (the latest without an id); InputError when there is none.
   Batch batch(std::optional<std::int64_t> id);
   std::vector<Point> points(std::int64_t batch_id);

@@ -123,21 +123,20 @@ ScenarioRunner::GroupVariances ScenarioRunner::group_variances(
   return out;
 }
 
-RunSummary ScenarioRunner::run(const Scenario& s, engine::Trace* trace0, unsigned jobs,
-                               const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
-  // The runs of the full design, then under parameter uncertainty those of each group the line
-  // uses drawn alone, all on the pool at once: (group index, run), group 0 the full design.
-  std::vector<models::ParameterGroups> designs = {models::ParameterGroups::all()};
-  std::vector<models::ParameterGroup> groups;
-  if (s.run.parameter_uncertainty) {
-    const models::ParameterGroups used = parameter_groups(s);
-    for (std::size_t g = 0; g < models::kParameterGroups; ++g) {
-      const auto group = static_cast<models::ParameterGroup>(g);
-      if (!used.has(group)) continue;
-      groups.push_back(group);
-      designs.push_back(models::ParameterGroups::only(group));
-    }
+std::vector<models::ParameterGroup> ScenarioRunner::groups_of(const Scenario& s) {
+  std::vector<models::ParameterGroup> out;
+  if (!s.run.parameter_uncertainty) return out;
+  const models::ParameterGroups used = parameter_groups(s);
+  for (std::size_t g = 0; g < models::kParameterGroups; ++g) {
+    const auto group = static_cast<models::ParameterGroup>(g);
+    if (used.has(group)) out.push_back(group);
   }
+  return out;
+}
+
+std::vector<std::vector<models::LineResult>> ScenarioRunner::run_designs(
+    const Scenario& s, const std::vector<models::ParameterGroups>& designs, engine::Trace* trace0,
+    unsigned jobs, const Progress& progress) {
   const std::uint64_t runs = s.run.runs();
   std::vector<std::vector<models::LineResult>> results(designs.size(),
                                                        std::vector<models::LineResult>(runs));
@@ -153,6 +152,29 @@ RunSummary ScenarioRunner::run(const Scenario& s, engine::Trace* trace0, unsigne
         results[i / runs][i % runs] = std::move(result);
         if (progress) progress(++done, total);
       });
+  return results;
+}
+
+ScenarioRunner::GroupVariances ScenarioRunner::weigh_groups(const Scenario& s, unsigned jobs) {
+  const std::vector<models::ParameterGroup> groups = groups_of(s);
+  std::vector<models::ParameterGroups> designs;
+  for (const models::ParameterGroup g : groups) designs.push_back(models::ParameterGroups::only(g));
+  auto results = run_designs(s, designs, nullptr, jobs, {});
+  std::vector<std::pair<models::ParameterGroup, std::vector<models::LineResult>>> by_group;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    by_group.emplace_back(groups[g], std::move(results[g]));
+  }
+  return group_variances(s, by_group);
+}
+
+RunSummary ScenarioRunner::run(const Scenario& s, engine::Trace* trace0, unsigned jobs,
+                               const Progress& progress) {
+  // The runs of the full design and, under parameter uncertainty, those of each group the line
+  // uses drawn alone, all on the pool at once (design 0 is the full one).
+  const std::vector<models::ParameterGroup> groups = groups_of(s);
+  std::vector<models::ParameterGroups> designs = {models::ParameterGroups::all()};
+  for (const models::ParameterGroup g : groups) designs.push_back(models::ParameterGroups::only(g));
+  auto results = run_designs(s, designs, trace0, jobs, progress);
   RunSummary summary = summarize(s, results[0]);
   if (groups.empty()) return summary;
   std::vector<std::pair<models::ParameterGroup, std::vector<models::LineResult>>> by_group;

@@ -38,6 +38,9 @@ class ScenarioRunner {
       const Scenario& s,
       const std::vector<std::pair<models::ParameterGroup, std::vector<models::LineResult>>>&
           by_group);
+  // Runs each parameter group the line uses drawn alone, at every run of the scenario's
+  // design, and gives each group's variance of each KPI's long-run value.
+  static GroupVariances weigh_groups(const Scenario& s, unsigned jobs = 0);
   // The parameter groups the scenario's line rests on, from building it.
   static models::ParameterGroups parameter_groups(const Scenario& s);
   // Every run, on `jobs` threads (0: all cores; the numbers are the same for any); under
@@ -45,6 +48,14 @@ class ScenarioRunner {
   // records run 0's activities. `progress`, when given, hears (runs done, runs) after each.
   static RunSummary run(const Scenario& s, engine::Trace* trace0 = nullptr, unsigned jobs = 0,
                         const std::function<void(std::uint64_t, std::uint64_t)>& progress = {});
+
+ private:
+  using Progress = std::function<void(std::uint64_t, std::uint64_t)>;
+  // Every run of each design (the parameter groups drawn), on one pool; results[d][r].
+  static std::vector<std::vector<models::LineResult>> run_designs(
+      const Scenario& s, const std::vector<models::ParameterGroups>& designs,
+      engine::Trace* trace0, unsigned jobs, const Progress& progress);
+  static std::vector<models::ParameterGroup> groups_of(const Scenario& s);
 };
 
 }  // namespace cropline::scenarios

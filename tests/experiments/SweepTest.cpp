@@ -121,6 +121,29 @@ TEST(Sweep, RangesMustBeFiniteAndAdvance) {
             std::string::npos);
 }
 
+TEST(Sweep, ABaselineIsOneOfTheValues) {
+  const Sweep s = Sweep::load_string(
+      study("path = \"component.b1.capacity\"\nvalues = [1, 2, 4]\nbaseline = 2"), "ok.toml", kDir);
+  EXPECT_EQ(s.baselines.at("../../scenarios/examples/three_station_line.toml")
+                .at("component.b1.capacity"),
+            "2");
+  EXPECT_EQ(load_error(study("path = \"component.b1.capacity\"\nvalues = [1, 2, 4]\nbaseline = 3")),
+            "bad.toml:10:12: error: 'baseline' 3 is not one of the parameter's values (1, 2, 4)");
+}
+
+TEST(Sweep, NestedPointsCountEveryDrawTowardsTheRunLimit) {
+  // 100 posterior draws of 100,000 replications are 10^7 runs a point: two points are too many.
+  const std::string e = load_error(
+      study("path = \"run.parameter_uncertainty\"\nvalues = [true]\n[[study.parameter]]\npath = "
+            "\"run.outer_draws\"\nvalues = [100]\n[[study.parameter]]\npath = "
+            "\"component.b1.capacity\"\nvalues = [1, 2]",
+            "replications = 100000\n"));
+  EXPECT_NE(e.find("counting each replication at every posterior draw; a sweep takes at most "
+                   "10000000"),
+            std::string::npos)
+      << e;
+}
+
 TEST(Sweep, TooManyPointsAreRefusedBeforeAnyIsMade) {
   std::string params;
   for (const char* p : {"b1", "b2"}) {

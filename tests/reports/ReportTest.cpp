@@ -81,6 +81,46 @@ TEST(Report, ShowsWhatTheStoreHoldsNotWhatItWouldCompute) {
   EXPECT_EQ(html.find("$schema\":\"https://vega.github.io/schema/vega-lite/v5"), std::string::npos);
 }
 
+TEST(Report, ANestedBatchShowsWhatTheCalibrationLeavesUnknown) {
+  const fs::path p = fs::temp_directory_path() / "cropline_report_nested.db";
+  for (const char* ext : {"", "-wal", "-shm"}) fs::remove(p.string() + ext);
+  const experiments::Sweep sweep =
+      experiments::Sweep::load_string(R"(
+[sweep]
+name = "nested"
+seed = 5
+replications = 2
+[[study]]
+name = "speed"
+base = "../../scenarios/broccoli_row.toml"
+[[study.parameter]]
+path = "run.parameter_uncertainty"
+values = [true]
+[[study.parameter]]
+path = "run.outer_draws"
+values = [5]
+[[study.parameter]]
+path = "component.picker.arm_speed"
+values = ["2.8 m/s", "3.1 m/s", "3.4 m/s"]
+baseline = "3.4 m/s"
+)",
+                                      "nested.toml", CROPLINE_SWEEPS_DIR);
+  {
+    ResultStore store(p.string());
+    store.begin_batch(sweep);
+    experiments::BatchRunner(sweep, store, {1, {}, {}, {}}).run();
+    store.finish_batch();
+  }
+  const std::string html = Report::html(p.string());
+  EXPECT_NE(html.find("<h2>What the calibration data leave unknown</h2>"), std::string::npos);
+  EXPECT_NE(html.find("broccoli.diameter 100 %"), std::string::npos);
+  EXPECT_NE(html.find("<span class=\"uncertainty\">["), std::string::npos);
+  EXPECT_NE(html.find("<td>5 draws</td>"), std::string::npos);
+  // The sweep's baseline, not the first value.
+  EXPECT_NE(html.find("against arm_speed 3.4 m/s"), std::string::npos);
+  EXPECT_EQ(html.find("against arm_speed 2.8 m/s"), std::string::npos);
+}
+
 TEST(Report, AStoreOfTheFirstSchemaStillReports) {
   const std::string db = stored_batch("old");
   {

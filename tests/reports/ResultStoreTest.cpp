@@ -142,6 +142,67 @@ TEST(ResultStore, AConflictingRunIsNotMergedSilently) {
   EXPECT_THROW(m.merge_from(a), StoreError);  // itself
 }
 
+TEST(ResultStore, ANestedPointIsSummarisedOverItsDraws) {
+  const experiments::Sweep sweep =
+      experiments::Sweep::load_string(R"(
+[sweep]
+name = "nested"
+seed = 5
+replications = 3
+[[study]]
+name = "speed"
+base = "../../scenarios/broccoli_row.toml"
+[[study.parameter]]
+path = "run.parameter_uncertainty"
+values = [true]
+[[study.parameter]]
+path = "run.outer_draws"
+values = [6]
+[[study.parameter]]
+path = "component.picker.arm_speed"
+values = ["2.8 m/s", "3.4 m/s"]
+baseline = "3.4 m/s"
+)",
+                                      "nested.toml", CROPLINE_SWEEPS_DIR);
+  const std::string db = fresh("nested");
+  {
+    ResultStore store(db);
+    store.begin_batch(sweep);
+    experiments::BatchRunner(sweep, store, {2, {}, {}, {}}).run();
+    store.finish_batch();
+  }
+  // 2 points x 3 replications x 6 draws.
+  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM runs"), 36);
+  ResultStore store(db, ResultStore::Access::read);
+  const auto batch = store.batch({});
+  EXPECT_EQ(batch.baselines, R"({"speed":{"component.picker.arm_speed":"3.4 m/s"}})");
+  for (const auto& p : store.points(batch.id)) {
+    EXPECT_EQ(p.outer_draws, 6);
+    const auto& k = p.kpis.at("success_rate");
+    // The interval is over the 6 draw means; their mean is the mean of the runs (balanced).
+    EXPECT_EQ(k.n, 6);
+    const auto runs = store.run_values(p.id, "success_rate");
+    std::vector<std::vector<double>> by_draw(6);
+    double sum = 0;
+    for (const auto& [r, v] : runs) {
+      by_draw[r % 6].push_back(v);
+      sum += v;
+    }
+    EXPECT_NEAR(k.mean, sum / 18, 1e-12);
+    std::vector<double> means;
+    for (const auto& d : by_draw) means.push_back((d[0] + d[1] + d[2]) / 3);
+    EXPECT_NEAR(k.half_width, engine::ConfidenceInterval::student_t(means).half_width, 1e-12);
+    ASSERT_TRUE(k.uncertainty_low && k.uncertainty_high && k.parameter_share);
+    EXPECT_LT(*k.uncertainty_low, k.mean);
+    EXPECT_GT(*k.uncertainty_high, k.mean);
+    EXPECT_LE(*k.uncertainty_high, 1.0);
+    // Each group's variance of each KPI, stored when the batch ran.
+    const auto u = nlohmann::json::parse(p.artifacts.at("uncertainty"));
+    EXPECT_GT(u["success_rate"]["broccoli.diameter"].get<double>(), 0.0);
+    EXPECT_EQ(u["success_rate"]["broccoli.damage"].get<double>(), 0.0);
+  }
+}
+
 TEST(ResultStore, SchemaVersionIntegrityAndSummaries) {
   const std::string db = fresh("schema");
   batch(db, 2);
@@ -149,7 +210,7 @@ TEST(ResultStore, SchemaVersionIntegrityAndSummaries) {
   SQLite::Database d(db, SQLite::OPEN_READONLY);
   EXPECT_EQ(d.execAndGet("PRAGMA integrity_check").getString(), "ok");
   EXPECT_EQ(d.execAndGet("PRAGMA journal_mode").getString(), "wal");
-  EXPECT_EQ(d.execAndGet("SELECT value FROM meta WHERE key = 'schema_version'").getString(), "2");
+  EXPECT_EQ(d.execAndGet("SELECT value FROM meta WHERE key = 'schema_version'").getString(), "3");
   // point_kpis agrees with the runs it summarises.
   SQLite::Statement q(
       d,
