@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "experiments/BatchRunner.hpp"
@@ -507,6 +508,15 @@ int run(int argc, char** argv, const ClusterFactory& cluster) {
     return kBadInput;
   } catch (const IoError& e) {
     Console::error(fmt::format("cropline: {}\n", e.what()));
+    return kInternal;
+  } catch (const std::system_error& e) {
+    // fmt::print failing to write stdout (a full disk, a closed pipe) mid-output.
+    if (std::ferror(stdout)) {
+      Console::error(
+          fmt::format("cropline: cannot write to standard output: {}\n", e.code().message()));
+      return kInternal;
+    }
+    Console::error(fmt::format("cropline: internal error: {}\n", e.what()));
     return kInternal;
   } catch (const std::exception& e) {
     Console::error(fmt::format("cropline: internal error: {}\n", e.what()));

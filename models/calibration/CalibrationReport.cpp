@@ -14,9 +14,13 @@ nlohmann::json CalibrationReport::json() {
   nlohmann::json j;
   const KaleCalibration& kale = fitted<KaleCalibration>();
   auto& k = j["kale"];
-  k["model"] = "logit p = mu + a[position] + b[inclination] + c[finger speed]";
+  k["model"] =
+      "logit p = mu + e[experiment] + a[position] + b[inclination] + c[finger speed]; the "
+      "forecast at the mean of e";
   k["reconciliation"] = KaleCalibration::reconciliation();
-  k["speed_logit_shift"] = kale.speed_shift();
+  const auto effects = kale.experiment_effects();
+  k["experiment_effects"] = {
+      {"position", effects[0]}, {"inclination", effects[1]}, {"finger_speed", effects[2]}};
   k["iterations"] = kale.iterations();
   k["coefficients"] = std::vector<double>(kale.coefficients().begin(), kale.coefficients().end());
   for (const auto& m : kale.marginals()) {
@@ -28,7 +32,8 @@ nlohmann::json CalibrationReport::json() {
                               {"calibrated_to", m.calibrated_rate},
                               {"fitted", m.fitted_rate},
                               {"residual", m.residual()},
-                              {"binomial_ci95", {ci.lower, ci.upper}}});
+                              {"binomial_ci95", {ci.lower, ci.upper}},
+                              {"inside", ci.lower <= m.fitted_rate && m.fitted_rate <= ci.upper}});
   }
   k["failure_kinds"] =
       "excess failure over the best cell split by logit deficit: inclination -> "
@@ -91,18 +96,22 @@ std::string CalibrationReport::text() {
   std::string out;
   out += "Kale: " + j["kale"]["model"].get<std::string>() + "\n";
   out += "  reconciliation: " + j["kale"]["reconciliation"].get<std::string>() + "\n";
-  out +=
-      fmt::format("  speed logit shift {:.4f}, Fisher scoring converged in {} iterations\n",
-                  j["kale"]["speed_logit_shift"].get<double>(), j["kale"]["iterations"].get<int>());
-  out += fmt::format("  {:<13}{:<12}{:>8}{:>11}{:>10}{:>10}{:>10}   {}\n", "factor", "level",
-                     "trials", "published", "given", "fitted", "residual", "binomial 95 %");
+  const auto& e = j["kale"]["experiment_effects"];
+  out += fmt::format(
+      "  experiment effects (logit, against the position figure's): inclination {:+.4f}, finger "
+      "speed {:+.4f}; Fisher scoring converged in {} iterations\n",
+      e["inclination"].get<double>(), e["finger_speed"].get<double>(),
+      j["kale"]["iterations"].get<int>());
+  out += fmt::format("  {:<13}{:<12}{:>8}{:>11}{:>10}{:>10}   {:<15}{}\n", "factor", "level",
+                     "trials", "published", "fitted", "residual", "binomial 95 %", "fit");
   for (const auto& m : j["kale"]["marginals"]) {
-    out += fmt::format(
-        "  {:<13}{:<12}{:>8.0f}{:>10.2f}%{:>9.2f}%{:>9.2f}%{:>+9.2f}%   {:.1f}..{:.1f} %\n",
-        m["factor"].get<std::string>(), m["level"].get<std::string>(), m["trials"].get<double>(),
-        100 * m["published"].get<double>(), 100 * m["calibrated_to"].get<double>(),
-        100 * m["fitted"].get<double>(), 100 * m["residual"].get<double>(),
-        100 * m["binomial_ci95"][0].get<double>(), 100 * m["binomial_ci95"][1].get<double>());
+    out += fmt::format("  {:<13}{:<12}{:>8.0f}{:>10.2f}%{:>9.2f}%{:>+9.2f}%   {:<15}{}\n",
+                       m["factor"].get<std::string>(), m["level"].get<std::string>(),
+                       m["trials"].get<double>(), 100 * m["published"].get<double>(),
+                       100 * m["fitted"].get<double>(), 100 * m["residual"].get<double>(),
+                       fmt::format("{:.1f}..{:.1f} %", 100 * m["binomial_ci95"][0].get<double>(),
+                                   100 * m["binomial_ci95"][1].get<double>()),
+                       m["inside"].get<bool>() ? "inside" : "OUTSIDE");
   }
   out += "  failure kinds: " + j["kale"]["failure_kinds"].get<std::string>() + "\n\n";
 

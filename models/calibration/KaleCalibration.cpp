@@ -18,7 +18,10 @@ namespace {
 
 constexpr std::size_t P = KaleCalibration::kPositions, I = KaleCalibration::kInclinations,
                       S = KaleCalibration::kSpeeds;
-constexpr Eigen::Index kParams = 1 + (P - 1) + (I - 1) + (S - 1);
+// mu, a[P1..P8], b[inclination], c[speed], then the inclination and speed experiments' offsets
+// against the position experiment's.
+constexpr Eigen::Index kEffects = 1 + (P - 1) + (I - 1) + (S - 1);
+constexpr Eigen::Index kParams = kEffects + 2;
 
 double logistic(double x) {
   return 1.0 / (1.0 + std::exp(-x));
@@ -27,9 +30,11 @@ double logit(double p) {
   return std::log(p / (1 - p));
 }
 
-Eigen::VectorXd cell_row(std::size_t pos, std::size_t inc, std::size_t spd) {
+// The design row of a cell in experiment `experiment` (0 position, 1 inclination, 2 speed).
+Eigen::VectorXd cell_row(std::size_t pos, std::size_t inc, std::size_t spd, int experiment) {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(kParams);
   x[0] = 1;
+  if (experiment > 0) x[kEffects + experiment - 1] = 1;
   if (pos > 0) x[static_cast<Eigen::Index>(pos)] = 1;
   if (inc > 0) x[static_cast<Eigen::Index>(P - 1 + inc)] = 1;
   if (spd > 0) x[static_cast<Eigen::Index>(P - 1 + I - 1 + spd)] = 1;
@@ -49,10 +54,12 @@ bool in_level(int factor, std::size_t level, std::size_t p, std::size_t i, std::
 }  // namespace
 
 std::string KaleCalibration::reconciliation() {
-  return "the speed figure (insignificant, p = 0.54) keeps its relative effects only: its rates "
-         "are shifted by one logit amount until they imply 427.5 of 480 successes, the mean of "
-         "the position (429) and inclination (426) totals; every marginal is binomial data with "
-         "half a success and half a failure added (Jeffreys)";
+  return "the three figures are three experiments of 480 grabs whose totals disagree (429, 426 "
+         "and 460 successes): each experiment has an effect of its own on the logit scale, so "
+         "that every published marginal is fitted; the forecast uses the mean of the three "
+         "experiments' effects (each 480 grabs, weighted alike), and their sampling error is "
+         "in the posterior but not their disagreement beyond it (an assumption); every marginal "
+         "is binomial data with half a success and half a failure added (Jeffreys)";
 }
 
 KaleCalibration KaleCalibration::fit() {
@@ -64,50 +71,26 @@ KaleCalibration KaleCalibration::fit() {
   }
   KaleCalibration k;
   std::vector<Observation> obs;
-  double pos_total = 0, inc_total = 0;
   for (std::size_t r = 0; r < P; ++r) {
     const double s = pos.number(r, "successes_if_60");
-    pos_total += s;
     obs.push_back({0, r, s, 60});
     k.marginals_.push_back({"position", pos.text(r, "position"), 60,
                             pos.number(r, "success_rate_pct") / 100, s / 60, 0});
   }
   for (std::size_t r = 0; r < I; ++r) {
     const double s = inc.number(r, "successes_if_120");
-    inc_total += s;
     obs.push_back({1, r, s, 120});
     k.marginals_.push_back({"inclination",
                             fmt::format("{}-{} deg", inc.text(r, "inclination_min_deg"),
                                         inc.text(r, "inclination_max_deg")),
                             120, inc.number(r, "success_rate_pct") / 100, s / 120, 0});
   }
-  // Reconcile the speed marginal: one logit shift so that it implies the mean total.
-  const double target = 0.5 * (pos_total + inc_total);
-  std::vector<double> speed_logits;
   for (std::size_t r = 0; r < S; ++r) {
-    const double s = spd.number(r, "successes"), n = spd.number(r, "trials");
-    speed_logits.push_back(logit((s + 0.5) / (n + 1)));
-  }
-  auto implied = [&](double shift) {
-    double total = 0;
-    for (std::size_t r = 0; r < S; ++r) {
-      total += spd.number(r, "trials") * logistic(speed_logits[r] + shift);
-    }
-    return total;
-  };
-  double lo = -10, hi = 10;
-  for (int it = 0; it < 200; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (implied(mid) > target ? hi : lo) = mid;
-  }
-  k.speed_shift_ = 0.5 * (lo + hi);
-  for (std::size_t r = 0; r < S; ++r) {
-    const double n = spd.number(r, "trials");
-    const double s = n * logistic(speed_logits[r] + k.speed_shift_);
-    obs.push_back({2, r, s, n});
+    const double n = spd.number(r, "trials"), sc = spd.number(r, "successes");
+    obs.push_back({2, r, sc, n});
     k.marginals_.push_back({"finger_speed",
                             fmt::format("{} deg/s", spd.text(r, "finger_speed_deg_s")), n,
-                            spd.number(r, "success_rate_pct") / 100, s / n, 0});
+                            spd.number(r, "success_rate_pct") / 100, sc / n, 0});
   }
 
   // Fisher scoring on the marginal likelihood.
@@ -128,11 +111,11 @@ KaleCalibration KaleCalibration::fit() {
     for (std::size_t p = 0; p < P; ++p) {
       for (std::size_t i = 0; i < I; ++i) {
         for (std::size_t s = 0; s < S; ++s) {
-          const Eigen::VectorXd x = cell_row(p, i, s);
-          const double pr = logistic(x.dot(beta));
           for (Eigen::Index o = 0; o < m; ++o) {
             const auto& ob = obs[static_cast<std::size_t>(o)];
             if (!in_level(ob.factor, ob.level, p, i, s)) continue;
+            const Eigen::VectorXd x = cell_row(p, i, s, ob.factor);
+            const double pr = logistic(x.dot(beta));
             pbar[o] += pr;
             jac.row(o) += pr * (1 - pr) * x.transpose();
             count[o] += 1;
@@ -182,12 +165,20 @@ double KaleCalibration::speed_term(double speed, bool allow) const {
   return c(hi - 1) + t * (c(hi) - c(hi - 1));
 }
 
+double KaleCalibration::intercept() const {
+  return beta_[0] + (beta_[kEffects] + beta_[kEffects + 1]) / 3;
+}
+
+std::array<double, 3> KaleCalibration::experiment_effects() const {
+  return {0.0, beta_[kEffects], beta_[kEffects + 1]};
+}
+
 double KaleCalibration::eta(std::size_t p, std::size_t i, double speed_logit) const {
   if (p >= P || i >= I) {
     throw std::out_of_range(
         fmt::format("kale position {} or inclination class {} out of range", p, i));
   }
-  double e = beta_[0] + speed_logit;
+  double e = intercept() + speed_logit;
   if (p > 0) e += beta_[static_cast<Eigen::Index>(p)];
   if (i > 0) e += beta_[static_cast<Eigen::Index>(P - 1 + i)];
   return e;
@@ -210,7 +201,7 @@ std::array<double, 3> KaleCalibration::failures(std::size_t p, std::size_t i, do
   const double d_inc = best_inc - coef(P - 1, i);
   const double d_spd = best_spd - speed_term(speed, allow);
   const double fail = 1 - success(p, i, speed, allow);
-  const double best_fail = 1 - logistic(beta_[0] + best_pos + best_inc + best_spd);
+  const double best_fail = 1 - logistic(intercept() + best_pos + best_inc + best_spd);
   const double excess = std::max(0.0, fail - best_fail);
   const double total = d_pos + d_inc + std::max(0.0, d_spd);
   std::array<double, 3> out{};

@@ -17,17 +17,18 @@ namespace cropline::models {
 // 45-60, 60-75, 75-90 deg) and finger deflection speed (20..100 deg/s):
 //   logit p = mu + a[position] + b[inclination] + c[speed]   (P1, 30-45, 20 deg/s as reference).
 //
-// The paper prints only the three one-way marginals of its 480-grab experiment (8 x 4 x 5 x 3
+// The paper prints only the three one-way marginals of its 480-grab experiments (8 x 4 x 5 x 3
 // repeats), and they disagree: the position and inclination figures imply 429 and 426
-// successes, the speed figure 460. Reconciliation used here: the speed figure (whose effect the
-// paper finds insignificant, p = 0.54) is kept for its relative effects only; its rates are
-// shifted by one common amount on the logit scale until they imply the mean of the other two
-// totals, 427.5 of 480. Every marginal then counts as binomial data (position 60 grabs a
+// successes, the speed figure 460. They are treated as what they are, three experiments:
+//   logit p = mu + e[experiment] + a[position] + b[inclination] + c[speed]
+// with the position experiment as reference (e = 0), so that every published marginal is
+// fitted and lies inside its binomial interval. The machine's forecast uses the mean of the
+// three experiments' effects. Every marginal counts as binomial data (position 60 grabs a
 // level, inclination 120, speed 96), with half a success and half a failure added to each
 // (Jeffreys), which keeps the 100 % at 75-90 deg finite. The model's marginal rate of a level
-// is the mean of its cells over the balanced design, and the coefficients maximise the
-// binomial likelihood of all 17 marginals, by Fisher scoring (iteratively reweighted least
-// squares on the Jacobian of the marginal rates).
+// is the mean of its cells over the balanced design in its experiment, and the 17
+// coefficients maximise the binomial likelihood of the 17 marginals, by Fisher scoring
+// (iteratively reweighted least squares on the Jacobian of the marginal rates).
 //
 // Failure kinds (the paper names three, without counts) are a stated assumption: the excess
 // failure probability of a cell over the best cell is split between the factors in proportion
@@ -47,7 +48,7 @@ class KaleCalibration {
     std::string level;
     double trials;
     double published_rate;   // as printed
-    double calibrated_rate;  // the rate the fit was given (speed: reconciled)
+    double calibrated_rate;  // the rate the fit was given: the published one
     double fitted_rate;      // the model's marginal
     double residual() const { return fitted_rate - published_rate; }
   };
@@ -72,18 +73,21 @@ class KaleCalibration {
   const Eigen::VectorXd& coefficients() const { return beta_; }
   const Eigen::MatrixXd& covariance() const { return covariance_; }
   const std::vector<Marginal>& marginals() const { return marginals_; }
-  double speed_shift() const { return speed_shift_; }
+  // Each experiment's effect on the logit scale: position (the reference, 0), inclination,
+  // finger speed.
+  std::array<double, 3> experiment_effects() const;
   int iterations() const { return iterations_; }
   static std::string reconciliation();
 
  private:
+  // mu plus the mean of the experiments' effects: the forecast's level.
+  double intercept() const;
   double eta(std::size_t position, std::size_t inclination, double speed_logit_term) const;
   double speed_term(double speed_deg_s, bool allow) const;
 
   Eigen::VectorXd beta_;
   Eigen::MatrixXd covariance_;
   std::vector<Marginal> marginals_;
-  double speed_shift_ = 0;
   int iterations_ = 0;
 };
 

@@ -45,24 +45,25 @@ TEST(BinomialInterval, ClopperPearsonKnownValues) {
   EXPECT_DOUBLE_EQ(BinomialInterval::clopper_pearson(10, 10).upper, 1.0);
 }
 
-TEST(KaleCalibration, FitsEveryCalibratedMarginalInsideItsBinomialInterval) {
+TEST(KaleCalibration, FitsEveryPublishedMarginalInsideItsBinomialInterval) {
   const KaleCalibration k = KaleCalibration::fit();
   ASSERT_EQ(k.marginals().size(), 17u);
   for (const auto& m : k.marginals()) {
-    const auto ci = BinomialInterval::clopper_pearson(m.calibrated_rate * m.trials, m.trials);
+    // The counts, which the printed percentages round to two decimals.
+    EXPECT_NEAR(m.calibrated_rate, m.published_rate, 5e-5) << m.factor << " " << m.level;
+    const auto ci = BinomialInterval::clopper_pearson(m.published_rate * m.trials, m.trials);
     EXPECT_TRUE(ci.contains(m.fitted_rate)) << m.factor << " " << m.level;
-    // Position and inclination are fitted to the printed rates within one point.
-    if (m.factor != "finger_speed") {
-      EXPECT_NEAR(m.fitted_rate, m.published_rate, 0.01) << m.level;
-    }
+    // 17 coefficients for 17 marginals: each is fitted to its Jeffreys-adjusted rate
+    // (s + 1/2) / (n + 1), within half a trial of the printed one.
+    EXPECT_NEAR(m.fitted_rate, (m.calibrated_rate * m.trials + 0.5) / (m.trials + 1), 1e-9)
+        << m.factor << " " << m.level;
   }
-  // The reconciliation: the speed figure shifted to 427.5 of 480 in total.
-  double total = 0;
-  for (const auto& m : k.marginals()) {
-    if (m.factor == "finger_speed") total += m.calibrated_rate * m.trials;
-  }
-  EXPECT_NEAR(total, 427.5, 1e-6);
-  EXPECT_LT(k.speed_shift(), 0);
+  // The speed experiment succeeded more often than the other two (460 against 429 and 426 of
+  // 480): its effect is positive, the inclination experiment's about nil.
+  const auto e = k.experiment_effects();
+  EXPECT_EQ(e[0], 0.0);
+  EXPECT_GT(e[2], 0.5);
+  EXPECT_LT(std::abs(e[1]), 0.2);
   EXPECT_LT(k.iterations(), 50);
 }
 
@@ -86,11 +87,17 @@ TEST(KaleCalibration, FailureKindsAddUpAndFollowTheirFactors) {
 TEST(KaleCalibration, PosteriorDrawsScatterAroundTheFit) {
   const KaleCalibration k = KaleCalibration::fit();
   engine::RandomStream rng(1, 0, "posterior");
-  engine::Tally p;
-  for (int i = 0; i < 2000; ++i) p.add(k.draw(rng).success(0, 0, 40));
-  // Mean of the draws near the fitted value (the logistic is nearly linear over the spread),
-  // and a spread that reflects 60 to 120 grabs a level.
-  EXPECT_NEAR(p.mean(), k.success(0, 0, 40), 0.02);
+  engine::Tally eta, p;
+  const auto logit = [](double x) { return std::log(x / (1 - x)); };
+  for (int i = 0; i < 2000; ++i) {
+    const double s = k.draw(rng).success(0, 0, 40);
+    eta.add(logit(s));
+    p.add(s);
+  }
+  // The logit is linear in the coefficients, so its draws are normal about the fitted logit:
+  // their mean is within 3 standard errors of it. The rate's spread reflects 60 to 120 grabs
+  // a level.
+  EXPECT_NEAR(eta.mean(), logit(k.success(0, 0, 40)), 3 * eta.stddev() / std::sqrt(2000.0));
   EXPECT_GT(p.stddev(), 0.02);
   EXPECT_LT(p.stddev(), 0.15);
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "engine/ConfidenceInterval.hpp"
@@ -43,9 +44,10 @@ TEST(KaleHarvester, ReachGraspAndDrawOutTakeAboutThreeSeconds) {
 TEST(KaleHarvester, RepeatOfThePapersExperimentReproducesItsRates) {
   // 8 positions x 4 inclinations x 5 speeds x 3 repeats, repeated 100 times (48000 grabs),
   // with the stalk diameter at its Table 1 mean. Each simulated marginal must (a) agree with
-  // the model's exact marginal within 4 standard errors of the simulation, and (b) lie inside
-  // the exact binomial 95 % interval of the rate it was calibrated to, at the paper's sample
-  // size (60 grabs a position, 120 an inclination class, 96 a speed).
+  // the forecast's exact marginal (at the mean of the three experiments' effects) within 4
+  // standard errors of the simulation, and (b) lie inside the exact binomial 95 % interval of
+  // the published rate, at the paper's sample size (60 grabs a position, 120 an inclination
+  // class, 96 a speed): the forecast agrees with each experiment as far as it can tell.
   const KaleCalibration cal = KaleCalibration::fit();
   engine::RandomStream rng(17, 0, "experiment");
   std::array<double, 8> pos{};
@@ -84,9 +86,25 @@ TEST(KaleHarvester, RepeatOfThePapersExperimentReproducesItsRates) {
       sim = spd[l];
       n = 8.0 * 4 * repeats;
     }
+    // The forecast's marginal: the model's cells, at the mean of the experiments' effects,
+    // averaged over the balanced design.
+    double forecast = 0, cells = 0;
+    for (std::size_t sp = 0; sp < 5; ++sp) {
+      for (std::size_t p = 0; p < 8; ++p) {
+        for (std::size_t i = 0; i < 4; ++i) {
+          const bool in = (m.factor == "position" && m.level == fmt::format("P{}", p + 1)) ||
+                          (m.factor == "inclination" && cal.marginals()[8 + i].level == m.level) ||
+                          (m.factor == "finger_speed" && cal.marginals()[12 + sp].level == m.level);
+          if (!in) continue;
+          forecast += cal.success(p, i, KaleCalibration::kSpeedLevels[sp]);
+          cells += 1;
+        }
+      }
+    }
+    forecast /= cells;
     const double rate = sim / n;
-    const double se = std::sqrt(m.fitted_rate * (1 - m.fitted_rate) / n);
-    EXPECT_NEAR(rate, m.fitted_rate, 4 * se + 1e-9) << m.factor << " " << m.level;
+    const double se = std::sqrt(forecast * (1 - forecast) / n);
+    EXPECT_NEAR(rate, forecast, 4 * se + 1e-9) << m.factor << " " << m.level;
     const auto ci = BinomialInterval::clopper_pearson(m.calibrated_rate * m.trials, m.trials);
     EXPECT_TRUE(ci.contains(rate)) << m.factor << " " << m.level << ": " << rate;
   }
