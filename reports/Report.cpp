@@ -810,8 +810,10 @@ std::string uncertainty_section(const Batch& b) {
     }
     if (measure.empty()) continue;
     const json& k = p.kpis.at(measure);
-    scenarios::KpiUncertainty u{
-        k["ulo"].get<double>(), k["uhi"].get<double>(), k["share"].get<double>(), {}};
+    scenarios::KpiUncertainty u;
+    u.low = k["ulo"].get<double>();
+    u.high = k["uhi"].get<double>();
+    u.parameter_share = k["share"].get<double>();
     if (const auto a = p.artifacts.find("uncertainty");
         a != p.artifacts.end() && a->second.contains(measure)) {
       std::vector<std::pair<std::string, double>> variances;

@@ -21,6 +21,8 @@ struct KpiUncertainty {
   };
   double low = 0, high = 0;
   double parameter_share = 0;
+  // Approximate standard errors of the interval's ends (engine::InputUncertainty).
+  double low_se = 0, high_se = 0;
   std::vector<Group> groups;  // in ParameterGroup order
 
   double half_width() const { return (high - low) / 2; }

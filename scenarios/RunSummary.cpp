@@ -24,6 +24,7 @@ nlohmann::json interval(const engine::ConfidenceInterval& ci,
     nlohmann::json& uj = j["uncertainty"];
     uj["interval95"] = {u->low, u->high};
     uj["half_width"] = u->half_width();
+    uj["ends_se"] = {u->low_se, u->high_se};
     uj["parameter_share"] = u->parameter_share;
     uj["noise_share"] = 1 - u->parameter_share;
     uj["groups"] = nlohmann::json::object();

@@ -85,7 +85,7 @@ RunSummary ScenarioRunner::summarize(const Scenario& s,
     if (s.run.parameter_uncertainty) {
       const auto u = engine::InputUncertainty::of(by_draw(by_name[name], s.run.outer_draws),
                                                   range.first, range.second);
-      k.uncertainty = KpiUncertainty{u.low, u.high, u.parameter_share(), {}};
+      k.uncertainty = KpiUncertainty{u.low, u.high, u.parameter_share(), u.low_se, u.high_se, {}};
     }
     out.kpis.push_back(std::move(k));
   }

@@ -53,8 +53,8 @@ class ScenarioRunner {
   using Progress = std::function<void(std::uint64_t, std::uint64_t)>;
   // Every run of each design (the parameter groups drawn), on one pool; results[d][r].
   static std::vector<std::vector<models::LineResult>> run_designs(
-      const Scenario& s, const std::vector<models::ParameterGroups>& designs,
-      engine::Trace* trace0, unsigned jobs, const Progress& progress);
+      const Scenario& s, const std::vector<models::ParameterGroups>& designs, engine::Trace* trace0,
+      unsigned jobs, const Progress& progress);
   static std::vector<models::ParameterGroup> groups_of(const Scenario& s);
 };
 

@@ -1,5 +1,6 @@
 #include "models/calibration/BroccoliCalibration.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -46,6 +47,22 @@ BroccoliCalibration BroccoliCalibration::fit() {
   const std::vector<double> release = times.numbers("release_to_basket_s");
   const std::vector<double> pick = times.numbers("pick_s");
   const std::vector<double> total = times.numbers("total_s");
+  // Cut too low: the heads of either table left at 12 cm or less, pooled (Table 4 shows no
+  // trend with arm speed).
+  double low = 0, heads = 0;
+  for (const Group& g : b.groups_) {
+    low += g.picks - g.height_over_12cm;
+    heads += g.picks;
+  }
+  const std::vector<double> plants = times.numbers("plants");
+  const std::vector<double> high = times.numbers("height_over_12cm");
+  for (std::size_t i = 0; i < plants.size(); ++i) {
+    b.height_by_speed_.push_back({v[i], plants[i], high[i]});
+    low += plants[i] - high[i];
+    heads += plants[i];
+  }
+  b.cut_too_low_count_ = low;
+  b.cut_too_low_heads_ = heads;
   b.reach_ = least_squares(v, reach, v.size());
   b.release_ = least_squares(v, release, v.size());
   double pick_sum = 0;
@@ -81,10 +98,9 @@ double BroccoliCalibration::success(double d) const {
   return groups_[g].rate();
 }
 
-double BroccoliCalibration::height_over_12cm(double d) const {
-  const std::size_t g = group_of(d);
-  if (g == groups_.size()) return 0.0;
-  return groups_[g].height_over_12cm / groups_[g].picks;
+double BroccoliCalibration::cut_too_low(double d) const {
+  // A failure by the paper's criteria (Fig. 15): never more than the group's failures.
+  return std::min(cut_too_low_count_ / cut_too_low_heads_, 1 - success(d));
 }
 
 std::optional<std::string> BroccoliCalibration::speed_problem(double v, TimeModel m,
@@ -142,6 +158,12 @@ double BroccoliCalibration::cycle_time(double v, TimeModel m, bool allow) const 
 BroccoliCalibration BroccoliCalibration::draw(engine::RandomStream& rng,
                                               ParameterGroups groups) const {
   BroccoliCalibration b = *this;
+  // Drawn whether or not the group is uncertain, so that the stream stays in step.
+  const double u_low = rng.uniform_open01();
+  if (groups.has(ParameterGroup::broccoli_cut_height)) {
+    const double k = cut_too_low_count_, n = cut_too_low_heads_;
+    b.cut_too_low_count_ = n * engine::Quantiles::beta(k + 0.5, n - k + 0.5, u_low);
+  }
   if (!groups.has(ParameterGroup::broccoli_diameter)) return b;
   for (Group& g : b.groups_) {
     g.successes = g.picks * engine::Quantiles::beta(g.successes + 0.5, g.picks - g.successes + 0.5,

@@ -15,8 +15,14 @@ namespace cropline::models {
 //
 // Success by flower-ball diameter group (135..185 mm in five 10 mm groups, 10 picks each, at
 // 2.8 m/s): the group's rate, with a Beta(s + 1/2, n - s + 1/2) posterior for parameter
-// uncertainty; a ball wider than the 210 mm opening is refused. Harvest height above 12 cm is
-// a quality outcome by group (46 of 50).
+// uncertainty; a ball wider than the 210 mm opening is refused. The paper measured success at
+// 2.8 m/s only: using it at every arm speed is an assumption.
+//
+// A successful pick leaves the plant above 12 cm (one of Fig. 15's three criteria), so a head
+// cut at 12 cm or less is a failure, "cut_too_low": 4 of Table 3's 50 heads (all among the
+// groups' 8 failures) and 4 of Table 4's 50 (0, 1, 2, 0, 1 of 10 from 2.2 to 3.4 m/s, no trend
+// with speed). Its probability is the pooled 8 of 100, at every speed and diameter (at most
+// the group's failure rate), with a Beta(8 + 1/2, 92 + 1/2) posterior.
 //
 // Timing by arm speed v (10 plants a speed): reach and release each as t = a + b / v fitted by
 // least squares; the pick itself (2.02 s) does not depend on v. The fit is reported with its
@@ -50,7 +56,15 @@ class BroccoliCalibration {
   // The group of a diameter; nullopt-like index groups().size() when outside 135..185 mm.
   std::size_t group_of(double diameter_mm) const;
   double success(double diameter_mm) const;
-  double height_over_12cm(double diameter_mm) const;
+  // The probability that a pick of this ball fails by leaving the plant at 12 cm or less.
+  double cut_too_low(double diameter_mm) const;
+  // Table 4's heads above 12 cm at each arm speed.
+  struct HeightAtSpeed {
+    double speed, plants, height_over_12cm;
+  };
+  const std::vector<HeightAtSpeed>& height_by_speed() const { return height_by_speed_; }
+  double cut_too_low_count() const { return cut_too_low_count_; }
+  double cut_too_low_heads() const { return cut_too_low_heads_; }
 
   // Reach + pick + release time at arm speed v (m/s).
   double reach_time(double v, TimeModel m, bool allow_extrapolation = false) const;
@@ -68,7 +82,8 @@ class BroccoliCalibration {
   // Why arm speed v cannot be used with time model m, or nullopt when it can.
   std::optional<std::string> speed_problem(double v, TimeModel m, bool allow_extrapolation) const;
 
-  // Group rates drawn from their Beta posteriors (when `groups` has broccoli.diameter).
+  // Group rates drawn from their Beta posteriors (when `groups` has broccoli.diameter), and
+  // the cut-too-low probability (broccoli.cut_height).
   BroccoliCalibration draw(engine::RandomStream& rng,
                            ParameterGroups groups = ParameterGroups::all()) const;
 
@@ -77,6 +92,8 @@ class BroccoliCalibration {
   double interpolate(double v, double Row::*column) const;
 
   std::vector<Group> groups_;
+  std::vector<HeightAtSpeed> height_by_speed_;
+  double cut_too_low_count_ = 0, cut_too_low_heads_ = 1;
   std::vector<Row> rows_;
   Line reach_, release_;
   double pick_ = 0;

@@ -61,6 +61,18 @@ nlohmann::json CalibrationReport::json() {
                             {"rate", g.rate()},
                             {"height_over_12cm", g.height_over_12cm / g.picks}});
   }
+  for (const auto& h : b.height_by_speed()) {
+    bj["height_by_speed"].push_back(
+        {{"speed_m_s", h.speed}, {"plants", h.plants}, {"height_over_12cm", h.height_over_12cm}});
+  }
+  bj["cut_too_low"] = {{"heads", b.cut_too_low_heads()},
+                       {"cut_too_low", b.cut_too_low_count()},
+                       {"probability", b.cut_too_low_count() / b.cut_too_low_heads()}};
+  bj["assumptions"] = {
+      "success by diameter group was measured at 2.8 m/s only (Table 3): it is used at every "
+      "arm speed",
+      "a head cut at 12 cm or less is a failed pick (Fig. 15's criteria); its probability is "
+      "the same at every arm speed and diameter (Table 4 shows no trend)"};
 
   const SeedlingCalibration& s = fitted<SeedlingCalibration>();
   auto& sj = j["seedling"];
@@ -132,11 +144,24 @@ std::string CalibrationReport::text() {
   }
   for (const auto& g : b["groups"]) {
     out += fmt::format(
-        "  {:.0f}..{:.0f} mm: {:.0f} of {:.0f} picked ({:.0f} %), {:.0f} % cut above 12 cm\n",
+        "  {:.0f}..{:.0f} mm: {:.0f} of {:.0f} picked ({:.0f} %), {:.0f} % of the heads above 12 "
+        "cm\n",
         g["diameter_mm"][0].get<double>(), g["diameter_mm"][1].get<double>(),
         g["successes"].get<double>(), g["picks"].get<double>(), 100 * g["rate"].get<double>(),
         100 * g["height_over_12cm"].get<double>());
   }
+  std::string by_speed;
+  for (const auto& h : b["height_by_speed"]) {
+    by_speed += fmt::format("{}{:.0f} of {:.0f} at {:.1f} m/s", by_speed.empty() ? "" : ", ",
+                            h["plants"].get<double>() - h["height_over_12cm"].get<double>(),
+                            h["plants"].get<double>(), h["speed_m_s"].get<double>());
+  }
+  out += fmt::format(
+      "  cut at 12 cm or less (a failure): {:.0f} of {:.0f} heads, {:.1f} % (Table 3, and Table 4: "
+      "{})\n",
+      b["cut_too_low"]["cut_too_low"].get<double>(), b["cut_too_low"]["heads"].get<double>(),
+      100 * b["cut_too_low"]["probability"].get<double>(), by_speed);
+  for (const auto& a : b["assumptions"]) out += "  assumption: " + a.get<std::string>() + "\n";
   out += "\n";
   const auto& s = j["seedling"];
   out += "Seedlings: integrity main effects (Table 4), grand mean " +

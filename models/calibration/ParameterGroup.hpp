@@ -16,6 +16,7 @@ enum class ParameterGroup : std::size_t {
   kale_finger_speed,
   broccoli_diameter,
   broccoli_damage,
+  broccoli_cut_height,
   seedling_failure_modes,
   seedling_integrity,
 };
@@ -26,14 +27,16 @@ struct ParameterGroupInfo {
   std::string_view source;  // the experiment it rests on
 };
 
-inline constexpr std::size_t kParameterGroups = 7;
+inline constexpr std::size_t kParameterGroups = 8;
 
 inline constexpr std::array<ParameterGroupInfo, kParameterGroups> kParameterGroupInfo = {{
     {"kale.position", "kale", "kale paper Fig. 17: 480 grabs over stalk positions P1..P8"},
     {"kale.inclination", "kale", "kale paper Fig. 18: 480 grabs over four inclination classes"},
     {"kale.finger_speed", "kale", "kale paper Fig. 19: 480 grabs over five finger speeds"},
     {"broccoli.diameter", "broccoli", "broccoli paper Table 3: 50 picks in five diameter groups"},
-    {"broccoli.damage", "broccoli", "broccoli paper Sec. 3: 100 heads picked, none damaged"},
+    {"broccoli.damage", "broccoli", "broccoli paper Sec. 5.2: 100 heads picked, none damaged"},
+    {"broccoli.cut_height", "broccoli",
+     "broccoli paper Tables 3 and 4: 8 of 100 heads cut at 12 cm or less"},
     {"seedling.failure_modes", "seedling",
      "seedling paper Table 6: the four failure modes in 640 or 360 seedlings per tray and crop"},
     {"seedling.integrity", "seedling",

@@ -48,6 +48,7 @@ void ReplicationParameters::draw_broccoli() {
 
 const BroccoliCalibration& ReplicationParameters::broccoli() {
   used_ = used_ | ParameterGroups::only(ParameterGroup::broccoli_diameter) |
+          ParameterGroups::only(ParameterGroup::broccoli_cut_height) |
           ParameterGroups::only(ParameterGroup::broccoli_damage);
   if (!uncertain_) return fitted<BroccoliCalibration>();
   draw_broccoli();

@@ -17,8 +17,8 @@ using Need = ParameterReader::Need;
 using engine::Dimension;
 
 // In the order of BroccoliCrop's outcomes after `picked`, and of the quality outcomes.
-constexpr std::array<const char*, 2> kFailures = {"not_picked", "refused_too_wide"};
-constexpr std::array<const char*, 2> kQuality = {"height_over_12cm", "lossless"};
+constexpr std::array<const char*, 3> kFailures = {"not_picked", "cut_too_low", "refused_too_wide"};
+constexpr std::array<const char*, 1> kQuality = {"lossless"};
 
 ComponentSpecPtr read(std::string name, ParameterReader& r) {
   BroccoliPicker::Spec b;
@@ -113,7 +113,7 @@ engine::Process BroccoliPicker::run() {
     trace(t0, Activity::reach, item.id);
     t0 = sim_.now();
     BroccoliCrop::Pick p = crop_.pick(plant, picks_);
-    if (ideal_) p = {BroccoliCrop::picked, p.height_over_12cm, false};
+    if (ideal_) p = {BroccoliCrop::picked, false};
     co_await sim_.delay(Time::seconds(pick_));
     trace(t0, Activity::cut, item.id);
     t0 = sim_.now();
@@ -122,12 +122,11 @@ engine::Process BroccoliPicker::run() {
     count_attempt();
     if (p.outcome == BroccoliCrop::picked) {
       count_good();
-      record_quality(0, p.height_over_12cm ? 1.0 : 0.0);
-      record_quality(1, p.damaged ? 0.0 : 1.0);
+      record_quality(0, p.damaged ? 0.0 : 1.0);
       set_state(MachineState::blocked);
       co_await out_->put(item);
     } else {
-      count_failure(p.outcome == BroccoliCrop::not_picked ? 0 : 1);
+      count_failure(p.outcome - 1);
     }
   }
 }

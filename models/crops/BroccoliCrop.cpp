@@ -28,15 +28,17 @@ std::optional<std::string> BroccoliCrop::diameter_problem(const engine::Distribu
 }
 
 BroccoliCrop::Pick BroccoliCrop::pick(const Plant& p, engine::RandomStream& rng) const {
-  // Three uniforms a head whatever happens, so that streams stay in step across scenarios.
-  const double u_pick = rng.uniform01(), u_height = rng.uniform01(), u_damage = rng.uniform01();
-  if (p.diameter_mm > BroccoliCalibration::kOpeningMm) return {refused_too_wide, false, false};
+  // Two uniforms a head whatever happens, so that streams stay in step across scenarios.
+  const double u_pick = rng.uniform01(), u_damage = rng.uniform01();
+  if (p.diameter_mm > BroccoliCalibration::kOpeningMm) return {refused_too_wide, false};
   if (p.diameter_mm > calibration_.groups().back().diameter_max_mm) {
     throw std::invalid_argument(
         fmt::format("flower ball of {} mm is outside the measured groups", p.diameter_mm));
   }
-  if (u_pick >= calibration_.success(p.diameter_mm)) return {not_picked, false, false};
-  return {picked, u_height < calibration_.height_over_12cm(p.diameter_mm), u_damage < damage_};
+  const double success = calibration_.success(p.diameter_mm);
+  if (u_pick < success) return {picked, u_damage < damage_};
+  if (u_pick < success + calibration_.cut_too_low(p.diameter_mm)) return {cut_too_low, false};
+  return {not_picked, false};
 }
 
 }  // namespace cropline::models

@@ -13,12 +13,13 @@ namespace cropline::models {
 // Broccoli on a ridge, a plant every 400 mm, flower-ball diameter drawn from the scenario's
 // distribution (by default uniform over the paper's 135..185 mm). A ball wider than the
 // manipulator's 210 mm opening is refused; otherwise the pick succeeds with its diameter
-// group's rate, and a picked head is cut above 12 cm with the group's share. No head was
+// group's rate, and fails either by leaving the plant at 12 cm or less (cut too low) or
+// otherwise (not picked), as BroccoliCalibration splits them. No head was
 // damaged in the paper's 100 (100 % lossless): damage has probability 0, or a draw from
 // Beta(1/2, 100 + 1/2) under parameter uncertainty.
 class BroccoliCrop {
  public:
-  enum Outcome : std::size_t { picked = 0, not_picked = 1, refused_too_wide = 2 };
+  enum Outcome : std::size_t { picked = 0, not_picked = 1, cut_too_low = 2, refused_too_wide = 3 };
   static constexpr double kPlantSpacingM = 0.400;
   static constexpr double kLosslessTrials = 100;
 
@@ -27,7 +28,6 @@ class BroccoliCrop {
   };
   struct Pick {
     Outcome outcome;
-    bool height_over_12cm;
     bool damaged;
   };
 

@@ -37,12 +37,13 @@ constexpr std::array<KpiDefinition, 12> kKpis = {{
      Scope::crop_cells, Kind::level},
     {kpi::failures, "share of attempts",
      "attempts that failed in each way (failures.<kind>: not_grasped, stalk_stuck, only_leaves "
-     "for kale; not_picked, refused_too_wide for broccoli; pickup_failure, soil_lump_breakage, "
+     "for kale; not_picked, cut_too_low, refused_too_wide for broccoli; pickup_failure, "
+     "soil_lump_breakage, "
      "seedling_damage, discharge_failure for seedlings)",
      Scope::crop_cells, Kind::share, true},
     {kpi::quality, "share or %",
-     "mean quality outcome of the good items (quality.<outcome>: height_over_12cm and lossless "
-     "for broccoli, shares; integrity_pct for seedlings, root-lump integrity in %)",
+     "mean quality outcome of the good items (quality.<outcome>: lossless for broccoli, a "
+     "share; integrity_pct for seedlings, root-lump integrity in %)",
      Scope::crop_cells, Kind::level, true},
     {kpi::buffer, "items or share",
      "what each buffer held over the window (buffer.<name>.mean_content: time-average items; "
@@ -141,9 +142,12 @@ std::string KpiVocabulary::markdown() {
   std::string out =
       "# KPIs\n\n"
       "Every KPI of a run is computed over its observation window (after the warm-up); over\n"
-      "replications each is reported as the mean with its 95 % Student t interval. This page\n"
-      "is generated from the KPI vocabulary (`models/line/KpiVocabulary.cpp`); a test keeps it\n"
-      "equal to that declaration.\n\n"
+      "replications each is reported as the mean with its 95 % Student t interval, clipped to\n"
+      "what the KPI can be (a share to [0, 1], a percentage to [0, 100], every KPI to at least\n"
+      "0). Under parameter uncertainty the interval is over the posterior draws' means, and each\n"
+      "KPI also carries its uncertainty interval (docs/uncertainty.md). This page is generated\n"
+      "from the KPI vocabulary (`models/line/KpiVocabulary.cpp`); a test keeps it equal to\n"
+      "that declaration.\n\n"
       "| KPI | unit | reported by | meaning |\n|---|---|---|---|\n";
   for (const KpiDefinition& k : kKpis) {
     out += fmt::format("| `{}{}` | {} | {} | {} |\n", k.name, k.family ? ".<name>" : "", k.unit,

@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "engine/Quantiles.hpp"
+#include "models/calibration/BroccoliCalibration.hpp"
+#include "models/calibration/Fitted.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
@@ -180,9 +182,18 @@ TEST(ScenarioRunner, TheUncertaintyIntervalDoesNotShrinkWithMoreDraws) {
   const double sigma20 = u20.half_width() / 1.96, sigma80 = u80.half_width() / 1.96;
   const double se = std::sqrt(2 * std::pow(0.599 * sigma20, 2) + 2 * std::pow(0.300 * sigma80, 2));
   EXPECT_NEAR(u20.high - u20.low, u80.high - u80.low, 3 * se);
-  // About 71..93 %, the spread the 50 plants of Table 3 allow.
-  EXPECT_NEAR(u80.low, 0.745, 0.03);
-  EXPECT_NEAR(u80.high, 0.915, 0.03);
+  // The spread the 50 plants of Table 3 allow: over uniform diameters the long-run success is
+  // the mean of the five groups' rates, each Beta(s + 1/2, n - s + 1/2): nearly normal, with
+  // the mean and variance of that mean.
+  const auto& cal = models::fitted<models::BroccoliCalibration>();
+  double mean = 0, var = 0;
+  for (const auto& g : cal.groups()) {
+    const double a = g.successes + 0.5, b = g.picks - g.successes + 0.5;
+    mean += a / (a + b) / 5;
+    var += a * b / ((a + b) * (a + b) * (a + b + 1)) / 25;
+  }
+  EXPECT_NEAR(u80.low, mean - 1.959964 * std::sqrt(var), 3 * u80.low_se);
+  EXPECT_NEAR(u80.high, mean + 1.959964 * std::sqrt(var), 3 * u80.high_se);
 }
 
 TEST(ScenarioRunner, EveryGroupALineUsesIsWeighed) {

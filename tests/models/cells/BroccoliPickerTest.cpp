@@ -53,13 +53,23 @@ TEST(BroccoliPicker, SuccessEightyFourPercentAndEachGroupWithinItsInterval) {
   }
 }
 
-TEST(BroccoliPicker, LosslessAndHarvestHeight) {
+TEST(BroccoliPicker, LosslessAndCutTooLowIsAFailure) {
   const auto r = testing::run_cell<BroccoliPicker>(spec(3.4), 5, 0_s, 2_h);
   for (const auto& x : r) EXPECT_EQ(x.quality.at("lossless"), 1.0);
-  // 46 of 50 cut above 12 cm, averaged over the groups the balls fall in.
-  engine::Tally h;
-  for (const auto& x : r) h.add(x.quality.at("height_over_12cm"));
-  EXPECT_TRUE(BinomialInterval::clopper_pearson(46, 50).contains(h.mean())) << h.mean();
+  // A head left at 12 cm or less fails by the paper's criteria: 8 of 100 heads (Tables 3 and
+  // 4), the rest of the failures not picked. Every good head is above 12 cm.
+  double attempts = 0, low = 0, other = 0, good = 0;
+  for (const auto& x : r) {
+    attempts += double(x.attempts);
+    low += double(x.failures.at("cut_too_low"));
+    other += double(x.failures.at("not_picked"));
+    good += double(x.good);
+    EXPECT_FALSE(x.quality.contains("height_over_12cm"));
+  }
+  EXPECT_NEAR(low / attempts, 0.08, 4 * std::sqrt(0.08 * 0.92 / attempts));
+  // Success 84 % over the uniform diameters: not picked 16 - 8 = 8 %.
+  EXPECT_NEAR(other / attempts, 0.08, 4 * std::sqrt(0.08 * 0.92 / attempts));
+  EXPECT_NEAR(good / attempts, 0.84, 4 * std::sqrt(0.84 * 0.16 / attempts));
 }
 
 TEST(BroccoliPicker, TooWideBallsAreRefused) {
