@@ -20,6 +20,7 @@
 
 #include "experiments/BatchRunner.hpp"
 #include "experiments/Optimizer.hpp"
+#include "experiments/Sensitivity.hpp"
 #include "experiments/Sweep.hpp"
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -39,6 +40,7 @@
 #include "reports/OutputFile.hpp"
 #include "reports/Report.hpp"
 #include "reports/ResultStore.hpp"
+#include "reports/TornadoSvg.hpp"
 #include "scenarios/InputFile.hpp"
 #include "scenarios/QuantityParser.hpp"
 #include "scenarios/ScenarioError.hpp"
@@ -239,6 +241,36 @@ void add_calibrate(CLI::App& app, Context& context) {
       fmt::print("{}\n", models::CalibrationReport::json().dump(2));
     } else {
       fmt::print("{}", models::CalibrationReport::text());
+    }
+    context.status = 0;
+  });
+}
+
+void add_sensitivity(CLI::App& app, Context& context) {
+  struct Options {
+    std::string file;
+    std::string kpi = "good_per_h";
+    std::optional<std::string> svg;
+    bool json = false;
+    unsigned jobs = 0;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "sensitivity",
+      "Each named assumption at its alternatives, one at a time, with common random numbers");
+  cmd->add_option("scenario", o->file, "scenario file (TOML)")->required();
+  cmd->add_option("--kpi", o->kpi, "the KPI to weigh them by (default good_per_h)");
+  cmd->add_option("--svg", o->svg, "write the tornado chart to this SVG");
+  cmd->add_flag("--json", o->json, "print the study as one JSON object");
+  cmd->add_option("--jobs", o->jobs, "threads (default: all cores; the numbers are the same)");
+  cmd->callback([o, &context] {
+    const scenarios::Scenario s = scenarios::ScenarioLoader::load_file(o->file);
+    const experiments::Sensitivity study = experiments::Sensitivity::run(s, o->kpi, o->jobs);
+    if (o->svg) reports::OutputFile::write(*o->svg, reports::TornadoSvg::render(study), {o->file});
+    if (o->json) {
+      fmt::print("{}\n", study.json().dump(2));
+    } else {
+      fmt::print("{}", study.text());
     }
     context.status = 0;
   });
@@ -491,6 +523,7 @@ int run(int argc, char** argv, const ClusterFactory& cluster) {
   add_export(app, context);
   add_report(app, context);
   add_calibrate(app, context);
+  add_sensitivity(app, context);
   // The one place where what escapes a command becomes an exit status.
   int status = kInternal;
   try {

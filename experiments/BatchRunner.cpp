@@ -89,7 +89,11 @@ BatchRunner::Stats BatchRunner::run() {
   scenarios::ReplicationPool(options_.jobs)
       .run<Artifacts>(
           missing.size(),
-          [&](std::size_t i) { return PointArtifacts::compute(sweep_.points[missing[i]]); },
+          [&](std::size_t i) {
+            const std::size_t p = missing[i];
+            const bool first = p == 0 || sweep_.points[p - 1].study != sweep_.points[p].study;
+            return PointArtifacts::compute(sweep_.points[p], first);
+          },
           [&](std::size_t i, Artifacts&& a) {
             sink_.record_artifacts(sweep_.points[missing[i]], a);
           });

@@ -2,6 +2,7 @@ add_library(cropline_experiments
   BatchRunner.cpp
   PointArtifacts.cpp
   Optimizer.cpp
+  Sensitivity.cpp
   Sweep.cpp
 )
 add_library(cropline::experiments ALIAS cropline_experiments)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "experiments/Sensitivity.hpp"
 #include <nlohmann/json.hpp>
 
 #include "engine/InputError.hpp"
@@ -78,7 +79,8 @@ json uncertainty(const scenarios::Scenario& s) {
 
 }  // namespace
 
-std::map<std::string, std::string> PointArtifacts::compute(const SweepPoint& point) {
+std::map<std::string, std::string> PointArtifacts::compute(const SweepPoint& point,
+                                                           bool first_of_study) {
   const json sched = schedule(point.scenario);
   double hint = 0;
   if (sched.contains("cells")) {
@@ -89,6 +91,13 @@ std::map<std::string, std::string> PointArtifacts::compute(const SweepPoint& poi
                                             {"cycle", cycle(point.scenario, hint).dump()}};
   if (point.scenario.run.parameter_uncertainty) {
     out["uncertainty"] = uncertainty(point.scenario).dump();
+  }
+  if (first_of_study) {
+    const bool crops = !scenarios::ScenarioRunner::parameter_groups(point.scenario).empty();
+    out["sensitivity"] =
+        Sensitivity::run(point.scenario, crops ? "good_per_h" : "throughput_per_h", 1)
+            .json()
+            .dump();
   }
   return out;
 }

@@ -16,9 +16,13 @@ namespace cropline::experiments {
 // - "uncertainty", under parameter uncertainty: each parameter group's variance of each KPI's
 //   long-run value with that group alone drawn, {kpi: {group: variance}}, over the sweep's
 //   replications at each draw.
+// - "sensitivity", for the first point of each study (`first_of_study`): each named
+//   assumption at its alternatives (Sensitivity), by good_per_h where the line has crop cells
+//   and by throughput_per_h otherwise.
 class PointArtifacts {
  public:
-  static std::map<std::string, std::string> compute(const SweepPoint& point);
+  static std::map<std::string, std::string> compute(const SweepPoint& point,
+                                                    bool first_of_study = false);
 };
 
 }  // namespace cropline::experiments

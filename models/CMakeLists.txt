@@ -11,6 +11,7 @@ configure_file(calibration/EmbeddedData.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/Embed
 add_library(cropline_models
   ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedData.cpp
   calibration/BinomialInterval.cpp
+  calibration/AssumptionLedger.cpp
   calibration/BroccoliCalibration.cpp
   calibration/CalibrationReport.cpp
   calibration/CsvTable.cpp

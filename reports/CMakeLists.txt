@@ -41,6 +41,7 @@ add_library(cropline_reports
   CsvWriter.cpp
   Export.cpp
   GanttSvg.cpp
+  TornadoSvg.cpp
   Markup.cpp
   OutputFile.cpp
   Report.cpp

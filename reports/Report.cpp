@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "experiments/Sensitivity.hpp"
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -19,6 +20,7 @@
 #include "reports/Markup.hpp"
 #include "reports/ReportAssets.hpp"
 #include "reports/ResultStore.hpp"
+#include "reports/TornadoSvg.hpp"
 #include "scenarios/KpiUncertainty.hpp"
 
 namespace cropline::reports {
@@ -850,6 +852,60 @@ std::string uncertainty_section(const Batch& b) {
          rows + "</tbody></table>\n";
 }
 
+// The named assumptions the batch's lines rest on, and for each study the tornado of its
+// first point: each assumption at its alternatives, as the batch stored it.
+std::string assumptions_section(const Batch& b, const std::string& calibration) {
+  std::string tornadoes;
+  for (const auto& s : b.studies) {
+    const Point* first = b.by_study.at(s).empty() ? nullptr : b.by_study.at(s).front();
+    for (const Point& p : b.points) {
+      if (p.study == s && p.artifacts.contains("sensitivity")) first = &p;
+    }
+    if (!first || !first->artifacts.contains("sensitivity")) continue;
+    const auto study = experiments::Sensitivity::from_json(first->artifacts.at("sensitivity"));
+    if (study.bars.empty()) continue;
+    std::set<std::string> params(b.varying_of(s).begin(), b.varying_of(s).end());
+    tornadoes +=
+        fmt::format("<h3>{} ({})</h3>\n<div class=\"tornado\">{}</div>\n", escape_markup(s),
+                    escape_markup(label_of(*first, params)), TornadoSvg::render(study));
+  }
+  std::string ledger;
+  if (!calibration.empty()) {
+    const json c = json::parse(calibration);
+    if (c.contains("assumptions")) {
+      for (const auto& a : c["assumptions"]["overridable"]) {
+        std::string alts;
+        for (const auto& v : a["alternatives"]) {
+          alts += (alts.empty() ? "" : ", ") + escape_markup(v.get<std::string>());
+        }
+        ledger += fmt::format(
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td class=\"why\">{}</td></tr>\n",
+            escape_markup(a["kind"].get<std::string>()), escape_markup(a["key"].get<std::string>()),
+            escape_markup(a["default"].get<std::string>()), alts,
+            escape_markup(a["source"].get<std::string>()));
+      }
+      for (const auto& f : c["assumptions"]["fixed"]) {
+        ledger +=
+            fmt::format("<tr><td colspan=\"4\">without a key</td><td class=\"why\">{}</td></tr>\n",
+                        escape_markup(f.get<std::string>()));
+      }
+    }
+  }
+  if (ledger.empty() && tornadoes.empty()) return "";
+  std::string out =
+      "<h2>Assumptions</h2>\n<p>Every number the models use that no paper gives, with its "
+      "default and the alternatives that bound it (a scenario key of the component kind); "
+      "<code>cropline sensitivity</code> runs each alternative, one at a time, with common "
+      "random numbers.</p>\n";
+  if (!ledger.empty()) {
+    out +=
+        "<table class=\"ledger\"><thead><tr><th>kind</th><th>key</th><th>default</th>"
+        "<th>alternatives</th><th>why</th></tr></thead><tbody>\n" +
+        ledger + "</tbody></table>\n";
+  }
+  return out + tornadoes;
+}
+
 // What the stopping rule did: how many points reached the target half-width, and which ran to
 // the maximum without reaching it.
 std::string stopping_section(const Batch& b) {
@@ -1013,6 +1069,7 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
   sections += machine_section(store, b, charts);
   sections += failure_section(b, charts);
   sections += calibration_section(batch.calibration, b, charts);
+  sections += assumptions_section(b, batch.calibration);
   sections += glossary_section();
 
   std::string body;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "models/calibration/AssumptionLedger.hpp"
 #include "models/calibration/BinomialInterval.hpp"
 #include "models/calibration/BroccoliCalibration.hpp"
 #include "models/calibration/Fitted.hpp"
@@ -77,17 +78,23 @@ nlohmann::json CalibrationReport::json() {
   const SeedlingCalibration& s = fitted<SeedlingCalibration>();
   auto& sj = j["seedling"];
   sj["assumption"] =
-      "each failure probability scales with (100 - integrity) relative to 15 "
-      "plants/min, 1.2 N, 35 mm";
+      "the failure modes were measured at 15 plants/min only (and integrity on tomato only): by "
+      "default (failure_scaling = \"integrity\") each failure probability scales with "
+      "(100 - integrity) relative to 15 plants/min, 1.2 N, 35 mm; \"none\" keeps Table 6's, "
+      "\"frequency\" scales with f / 15";
   sj["integrity_grand_mean_pct"] = s.grand_mean();
   for (const auto& f : s.factors()) {
     sj["integrity_main_effects"].push_back(
         {{"factor", f.name}, {"levels", f.levels}, {"means", f.means}});
   }
   for (double f : {15.0, 20.0, 25.0}) {
-    sj["damage_factor"].push_back({{"frequency_per_min", f},
-                                   {"factor", s.damage_factor(f, 1.2, 35)},
-                                   {"integrity_pct", s.integrity(f, 1.2, 35)}});
+    using Scaling = SeedlingCalibration::FailureScaling;
+    sj["damage_factor"].push_back(
+        {{"frequency_per_min", f},
+         {"factor", s.damage_factor(f, 1.2, 35)},
+         {"integrity_pct", s.integrity(f, 1.2, 35)},
+         {"factor_none", s.failure_factor(Scaling::none, f, 1.2, 35)},
+         {"factor_frequency", s.failure_factor(Scaling::frequency, f, 1.2, 35)}});
   }
   for (const auto& p : s.table()) {
     const auto probs = s.failure_probabilities(p.tray_cells, p.crop, 15, 1.2, 35);
@@ -100,6 +107,7 @@ nlohmann::json CalibrationReport::json() {
                                  {"model_success_pct", 100 * (1 - fail)},
                                  {"failure_probabilities", probs}});
   }
+  j["assumptions"] = AssumptionLedger::json();
   return j;
 }
 
@@ -174,9 +182,12 @@ std::string CalibrationReport::text() {
   }
   out += "  assumption: " + s["assumption"].get<std::string>() + "\n";
   for (const auto& d : s["damage_factor"]) {
-    out += fmt::format("  {:.0f} plants/min: integrity {:.2f} %, failure factor {:.3f}\n",
-                       d["frequency_per_min"].get<double>(), d["integrity_pct"].get<double>(),
-                       d["factor"].get<double>());
+    out += fmt::format(
+        "  {:.0f} plants/min: integrity {:.2f} %, failure factor {:.3f} (none {:.3f}, frequency "
+        "{:.3f})\n",
+        d["frequency_per_min"].get<double>(), d["integrity_pct"].get<double>(),
+        d["factor"].get<double>(), d["factor_none"].get<double>(),
+        d["factor_frequency"].get<double>());
   }
   for (const auto& p : s["performance"]) {
     out +=
@@ -184,6 +195,8 @@ std::string CalibrationReport::text() {
                     p["tray_cells"].get<int>(), p["crop"].get<std::string>(),
                     p["model_success_pct"].get<double>(), p["published_success_pct"].get<double>());
   }
+  out += '\n';
+  out += AssumptionLedger::text();
   return out;
 }
 

@@ -118,11 +118,25 @@ double SeedlingCalibration::damage_factor(double f, double force, double depth, 
   return (100 - integrity(f, force, depth, allow)) / (100 - integrity(15, 1.2, 35));
 }
 
+double SeedlingCalibration::failure_factor(FailureScaling scaling, double f, double force,
+                                           double depth, bool allow) const {
+  switch (scaling) {
+    case FailureScaling::none:
+      return 1.0;
+    case FailureScaling::frequency:
+      return f / 15.0;
+    case FailureScaling::integrity:
+      break;
+  }
+  return damage_factor(f, force, depth, allow);
+}
+
 std::array<double, 4> SeedlingCalibration::failure_probabilities(int tray, const std::string& crop,
                                                                  double f, double force,
-                                                                 double depth, bool allow) const {
+                                                                 double depth, bool allow,
+                                                                 FailureScaling scaling) const {
   const Performance& p = performance(tray, crop);
-  const double k = damage_factor(f, force, depth, allow);
+  const double k = failure_factor(scaling, f, force, depth, allow);
   std::array<double, 4> out{};
   double total = 0;
   for (std::size_t m = 0; m < 4; ++m) {

@@ -22,14 +22,22 @@ namespace cropline::models {
 // the level means of each factor, computed from the nine tests, and integrity at (f, F, d) is
 // the grand mean plus each factor's deviation, interpolated linearly between levels.
 //
-// The papers measured the failure modes only at 15 plants/min. Modelling assumption: every
-// failure probability scales with the root-lump damage, 100 % - integrity: at (f, F, d) each
-// mode's probability is its Table 6 value times (100 - I(f, F, d)) / (100 - I(15, 1.2, 35)).
-// The paper ties the drop in quality at higher frequency to the same inertial impact on the
-// root lump that breaks it (Discussion). `cropline calibrate` prints the factor at 20 and 25
-// plants/min (1.38 and 1.53 at 1.2 N and 35 mm).
+// The papers measured the failure modes only at 15 plants/min (and integrity on tomato only).
+// How they change elsewhere is a named assumption, `failure_scaling`:
+// - "integrity" (default): every failure probability scales with the root-lump damage,
+//   100 % - integrity: at (f, F, d) each mode's probability is its Table 6 value times
+//   (100 - I(f, F, d)) / (100 - I(15, 1.2, 35)). The paper ties the drop in quality at higher
+//   frequency to the same inertial impact on the root lump that breaks it (Discussion).
+//   `cropline calibrate` prints the factor at 20 and 25 plants/min (1.38 and 1.53).
+// - "none": the Table 6 probabilities at every operating point (the optimistic end).
+// - "frequency": in proportion to the frequency, f / 15 (1.33 and 1.67 at 20 and 25 /min: the
+//   pessimistic end, as many more impacts a minute).
 class SeedlingCalibration {
  public:
+  enum class FailureScaling { integrity, none, frequency };
+  static constexpr std::array<const char*, 3> kFailureScalings = {"integrity", "none",
+                                                                  "frequency"};
+
   static constexpr std::array<const char*, 4> kFailureModes = {
       "pickup_failure", "soil_lump_breakage", "seedling_damage", "discharge_failure"};
 
@@ -51,15 +59,18 @@ class SeedlingCalibration {
   const Performance& performance(int tray_cells, const std::string& crop) const;
   const std::vector<Performance>& table() const { return table_; }
   // Failure-mode probabilities at an operating point.
-  std::array<double, 4> failure_probabilities(int tray_cells, const std::string& crop,
-                                              double frequency_per_min, double force_n,
-                                              double depth_mm,
-                                              bool allow_extrapolation = false) const;
+  std::array<double, 4> failure_probabilities(
+      int tray_cells, const std::string& crop, double frequency_per_min, double force_n,
+      double depth_mm, bool allow_extrapolation = false,
+      FailureScaling scaling = FailureScaling::integrity) const;
   // Root-lump integrity (%) at an operating point.
   double integrity(double frequency_per_min, double force_n, double depth_mm,
                    bool allow_extrapolation = false) const;
   double damage_factor(double frequency_per_min, double force_n, double depth_mm,
                        bool allow_extrapolation = false) const;
+  // The factor on Table 6's failure probabilities under a scaling.
+  double failure_factor(FailureScaling scaling, double frequency_per_min, double force_n,
+                        double depth_mm, bool allow_extrapolation = false) const;
   const std::array<Factor, 3>& factors() const { return factors_; }
   // Why factor f (0 frequency, 1 spring force, 2 depth) cannot be used at x, or nullopt.
   std::optional<std::string> factor_problem(std::size_t f, double x,

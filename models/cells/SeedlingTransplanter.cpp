@@ -65,6 +65,13 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
     }
   }
   s.crop.allow_extrapolation = r.boolean("allow_extrapolation", Need::optional).value_or(false);
+  {
+    const auto& names = SeedlingCalibration::kFailureScalings;
+    if (const auto v = r.choice("failure_scaling", {names.begin(), names.end()}, Need::optional)) {
+      const auto at = std::find(names.begin(), names.end(), *v) - names.begin();
+      s.crop.failure_scaling = static_cast<SeedlingCalibration::FailureScaling>(at);
+    }
+  }
   if (auto v = r.quantity<Dimension::speed>("gantry_speed", Need::optional)) {
     s.x.max_speed = s.y.max_speed = *v;
   }

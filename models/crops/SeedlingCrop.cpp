@@ -25,7 +25,7 @@ std::vector<std::pair<std::string, std::string>> SeedlingCrop::problems(
   if (!out.empty()) return out;
   try {
     (void)c.failure_probabilities(spec.tray_cells, spec.crop, point[0], point[1], point[2],
-                                  spec.allow_extrapolation);
+                                  spec.allow_extrapolation, spec.failure_scaling);
   } catch (const std::invalid_argument& e) {
     out.emplace_back("frequency", e.what());
   }
@@ -38,7 +38,7 @@ SeedlingCrop::SeedlingCrop(Spec spec, const SeedlingCalibration& c) : spec_(std:
   }
   p_ = c.failure_probabilities(spec_.tray_cells, spec_.crop, spec_.frequency.per_min(),
                                spec_.spring_force.newtons(), spec_.depth.mm(),
-                               spec_.allow_extrapolation);
+                               spec_.allow_extrapolation, spec_.failure_scaling);
   integrity_ = c.integrity(spec_.frequency.per_min(), spec_.spring_force.newtons(),
                            spec_.depth.mm(), spec_.allow_extrapolation);
 }

@@ -24,6 +24,9 @@ class SeedlingCrop {
     engine::Force spring_force = engine::units::newtons(1.2);
     engine::Length depth = engine::units::mm(35);  // pin penetration depth
     bool allow_extrapolation = false;
+    // How the Table 6 failure modes change away from 15 plants/min (an assumption).
+    SeedlingCalibration::FailureScaling failure_scaling =
+        SeedlingCalibration::FailureScaling::integrity;
   };
 
   SeedlingCrop(Spec spec, const SeedlingCalibration& calibration);

@@ -54,9 +54,19 @@ TEST(Report, EveryPointCarriesWhatTheReportShows) {
   const auto points = store.points(store.batch({}).id);
   ASSERT_EQ(points.size(), 2u);
   for (const auto& p : points) {
-    EXPECT_EQ(p.artifacts.size(), 3u) << p.study;
+    // Each the first point of its study: its sensitivity study too.
+    EXPECT_EQ(p.artifacts.size(), 4u) << p.study;
     EXPECT_TRUE(nlohmann::json::parse(p.artifacts.at("components")).is_array());
   }
+  // The kale arm's speed moves good items most; the station line has no named assumption.
+  const auto kale_sensitivity = nlohmann::json::parse(points[0].artifacts.at("sensitivity"));
+  EXPECT_EQ(kale_sensitivity["kpi"], "good_per_h");
+  EXPECT_EQ(kale_sensitivity["tornado"][0]["key"], "arm_speed");
+  EXPECT_TRUE(nlohmann::json::parse(points[1].artifacts.at("sensitivity"))["tornado"].empty());
+  const std::string html = Report::html(db);
+  EXPECT_NE(html.find("<h2>Assumptions</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<td>kale_harvester</td><td>inclination_weights</td>"), std::string::npos);
+  EXPECT_NE(html.find("<div class=\"tornado\"><svg"), std::string::npos);
   // The kale line has a schedule and a traced cycle of the arm; the station line is refused.
   const auto kale = nlohmann::json::parse(points[0].artifacts.at("schedule"));
   EXPECT_NEAR(kale["cells"][0]["cycle_time_s"].get<double>(), 7.424448, 1e-6);

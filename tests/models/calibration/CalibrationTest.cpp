@@ -1,9 +1,12 @@
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "engine/RandomStream.hpp"
 #include "engine/Tally.hpp"
+#include "models/calibration/AssumptionLedger.hpp"
 #include "models/calibration/BinomialInterval.hpp"
 #include "models/calibration/BroccoliCalibration.hpp"
 #include "models/calibration/CalibrationReport.hpp"
@@ -176,6 +179,28 @@ TEST(CalibrationReport, TextAndJsonCarryEveryModel) {
   const std::string t = CalibrationReport::text();
   EXPECT_NE(t.find("reconciliation"), std::string::npos);
   EXPECT_NE(t.find("assumption"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace cropline::models
+
+namespace cropline::models {
+namespace {
+
+TEST(AssumptionLedger, TheDocsAreTheDeclaration) {
+  std::ifstream in(CROPLINE_TESTS_DIR "/../docs/assumptions.md");
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), AssumptionLedger::markdown())
+      << "regenerate docs/assumptions.md from AssumptionLedger::markdown()";
+}
+
+TEST(AssumptionLedger, EveryAssumptionNamesAKeyOfItsKindAndAReason) {
+  for (const Assumption& a : AssumptionLedger::all()) {
+    EXPECT_FALSE(a.alternatives.empty()) << a.key;
+    EXPECT_GT(a.source.size(), 20u) << a.key;
+    for (const std::string& v : a.alternatives) EXPECT_NE(v, a.default_value) << a.key;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,73 @@
+#include <string>
+
+#include "experiments/Sensitivity.hpp"
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "engine/InputError.hpp"
+#include "models/calibration/Fitted.hpp"
+#include "models/calibration/SeedlingCalibration.hpp"
+#include "scenarios/ScenarioLoader.hpp"
+
+namespace cropline::experiments {
+namespace {
+
+scenarios::Scenario seedlings_at_25() {
+  std::string text = scenarios::ScenarioLoader::load_file(
+                         fmt::format("{}/seedling_transplanter.toml", CROPLINE_SCENARIOS_DIR))
+                         .text;
+  const std::string from = "frequency = \"15 /min\"";
+  text.replace(text.find(from), from.size(), "frequency = \"25 /min\"\nallow_extrapolation = true");
+  return scenarios::ScenarioLoader::load_string(text, "s25.toml");
+}
+
+TEST(Sensitivity, TheFailureScalingsMoveGoodItemsAsTheyShould) {
+  const Sensitivity s = Sensitivity::run(seedlings_at_25(), "good_per_h", 2);
+  ASSERT_EQ(s.variants.size(), 8u);  // failure scaling and the three gantry limits, two each
+  // 1500 attempts an hour; Table 6's 128-cell tomato fails 4.53 % at 15 /min, by a factor of
+  // 1.528 at 25 /min under "integrity", 1 under "none" and 25/15 under "frequency".
+  const auto& cal = models::fitted<models::SeedlingCalibration>();
+  const auto& p = cal.performance(128, "tomato");
+  const double fail = (p.counts[0] + p.counts[1] + p.counts[2] + p.counts[3]) / p.fed;
+  const double k = cal.damage_factor(25, 1.2, 35);
+  const double expected[2] = {1500 * fail * (k - 1), -1500 * fail * (25.0 / 15 - k)};
+  for (int i = 0; i < 2; ++i) {
+    const auto& v = s.variants[static_cast<std::size_t>(i)];
+    EXPECT_EQ(v.key, "failure_scaling");
+    ASSERT_FALSE(v.refused);
+    // Paired by replication: the expected difference lies in the difference's 95 % interval.
+    EXPECT_NEAR(v.difference.mean, expected[i], v.difference.half_width) << v.alternative;
+  }
+  // Slower axes cannot keep 2.4 s a seedling: refused with the cell's reason; faster ones
+  // change nothing, the controller paces the cell.
+  EXPECT_EQ(*s.variants[2].refused,
+            "seedling transplanter 'workcell': 25 plants/min needs a cycle of 2.400 s, but the "
+            "gantry needs 2.431 s a seedling");
+  EXPECT_EQ(s.variants[3].difference.mean, 0.0);
+  // Widest first; the refused alternatives counted.
+  ASSERT_EQ(s.bars.size(), 4u);
+  EXPECT_EQ(s.bars[0].key, "failure_scaling");
+  EXPECT_NEAR(s.bars[0].high, s.variants[0].difference.mean, 1e-12);
+  EXPECT_NEAR(s.bars[0].low, s.variants[1].difference.mean, 1e-12);
+  EXPECT_EQ(s.bars[1].refused, 1u);
+  // What the report stores reads back the same.
+  EXPECT_EQ(Sensitivity::from_json(s.json()).json(), s.json());
+}
+
+TEST(Sensitivity, AFasterKaleArmGivesMoreKale) {
+  const scenarios::Scenario kale = scenarios::ScenarioLoader::load_file(
+      fmt::format("{}/kale_pipeline.toml", CROPLINE_SCENARIOS_DIR));
+  const Sensitivity s = Sensitivity::run(kale, "good_per_h", 2);
+  ASSERT_EQ(s.bars.front().key, "arm_speed");
+  EXPECT_LT(s.bars.front().low, 0.0);
+  EXPECT_GT(s.bars.front().high, 0.0);
+  for (const auto& v : s.variants) {
+    if (v.key != "arm_speed") continue;
+    // 20 % slower or faster: good items move by more than their interval, in that direction.
+    EXPECT_GT(std::abs(v.difference.mean), 10 * v.difference.half_width) << v.alternative;
+  }
+  EXPECT_THROW((void)Sensitivity::run(kale, "good_per_day"), InputError);
+}
+
+}  // namespace
+}  // namespace cropline::experiments
