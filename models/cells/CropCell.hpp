@@ -38,7 +38,7 @@ class CropCell : public LineComponent {
   engine::Store<Item>::GetAwaiter take();
   void set_state(std::size_t state) { states_.set(sim_.now(), state); }
   // Outcome bookkeeping: a failed attempt leaves the flow; a good one is to be delivered.
-  void count_attempt() { flow_.attempts.add(); }
+  void count_attempt() { flow_.attempt(sim_.now()); }
   // A failure of the kind at `index` among those declared.
   void count_failure(std::size_t index);
   void count_good() { flow_.good.add(); }

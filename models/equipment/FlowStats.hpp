@@ -22,6 +22,21 @@ struct FlowStats {
   // Cells that handle crops: attempts, good items, failures by kind, quality outcomes.
   engine::Counter attempts;
   engine::Counter good;
+  // When the window's first and last attempts ended, and the attempts after the first
+  // instant: attempts over that span is a rate without the window's part-cycles at its ends,
+  // exact for a fixed cycle (one attempt, or K at one instant, a cycle).
+  engine::Time first_attempt, last_attempt;
+  std::uint64_t attempts_after_first = 0;
+
+  void attempt(engine::Time now) {
+    if (attempts.value() == 0) {
+      first_attempt = now;
+    } else if (now > first_attempt) {
+      ++attempts_after_first;
+    }
+    last_attempt = now;
+    attempts.add();
+  }
   std::map<std::string, engine::Counter> failures;
   std::map<std::string, engine::Tally> quality;
 
@@ -32,6 +47,7 @@ struct FlowStats {
     scrapped.reset();
     attempts.reset();
     good.reset();
+    attempts_after_first = 0;
     for (auto& [k, c] : failures) c.reset();
     for (auto& [k, t] : quality) t.reset();
   }

@@ -26,14 +26,19 @@ constexpr std::array<KpiDefinition, 12> kKpis = {{
     {kpi::scrapped, "items", "items scrapped by a station after a breakdown", Scope::every_line,
      Kind::level},
     {kpi::attempts_per_h, "attempts/h",
-     "grasps, picks or transplants attempted by the crop cells, per hour", Scope::crop_cells,
-     Kind::level},
+     "grasps, picks or transplants attempted by the crop cells, per hour: 3600 over "
+     "cycle_time_s",
+     Scope::crop_cells, Kind::level},
     {kpi::good_per_h, "items/h",
-     "attempts that succeeded, per hour; differs from throughput_per_h by the items still on "
-     "the way to the sink when the window closes",
+     "attempts that succeeded, per hour: attempts_per_h times success_rate; differs from "
+     "throughput_per_h, items counted at the sink over the whole window, by the items still on "
+     "the way when it closes and by the window's part-cycles at its ends",
      Scope::crop_cells, Kind::level},
     {kpi::success_rate, "share", "good items over attempts", Scope::crop_cells, Kind::share},
-    {kpi::cycle_time_s, "s", "observation window over attempts: the time per attempt",
+    {kpi::cycle_time_s, "s",
+     "the time per attempt: from the window's first attempt to its last, over the attempts "
+     "after the first instant (exact for a fixed cycle, without the part-cycles at the "
+     "window's ends)",
      Scope::crop_cells, Kind::level},
     {kpi::failures, "share of attempts",
      "attempts that failed in each way (failures.<kind>: not_grasped, stalk_stuck, only_leaves "
@@ -96,9 +101,12 @@ std::vector<std::pair<std::string, double>> KpiVocabulary::values(
     const LineResult& r, const std::vector<std::string>& wanted) {
   std::vector<std::pair<std::string, double>> out;
   const bool crop = r.attempts + r.failures.size() > 0;
-  const double hours = r.window_s / 3600.0;
   const double attempts = double(r.attempts);
-  auto per_h = [&](double n) { return hours > 0 ? n / hours : 0.0; };
+  // The time per attempt over the span from the first attempt to the last, which a fixed cycle
+  // divides exactly; with fewer than two instants, the window over the attempts.
+  const double cycle = r.attempts_after_first > 0 && r.attempt_span_s > 0
+                           ? r.attempt_span_s / double(r.attempts_after_first)
+                           : (attempts > 0 ? r.window_s / attempts : 0.0);
   auto per_attempt = [&](double n) { return attempts > 0 ? n / attempts : 0.0; };
   for (const KpiDefinition& k : kKpis) {
     if (k.scope == Scope::crop_cells && !crop) continue;
@@ -115,10 +123,12 @@ std::vector<std::pair<std::string, double>> KpiVocabulary::values(
     if (k.name == kpi::time_in_system_s) add(std::string(k.name), r.time_in_system_s);
     if (k.name == kpi::completed) add(std::string(k.name), double(r.completed));
     if (k.name == kpi::scrapped) add(std::string(k.name), double(r.scrapped));
-    if (k.name == kpi::attempts_per_h) add(std::string(k.name), per_h(attempts));
-    if (k.name == kpi::good_per_h) add(std::string(k.name), per_h(double(r.good)));
+    if (k.name == kpi::attempts_per_h) add(std::string(k.name), cycle > 0 ? 3600 / cycle : 0.0);
+    if (k.name == kpi::good_per_h) {
+      add(std::string(k.name), cycle > 0 ? 3600 / cycle * per_attempt(double(r.good)) : 0.0);
+    }
     if (k.name == kpi::success_rate) add(std::string(k.name), per_attempt(double(r.good)));
-    if (k.name == kpi::cycle_time_s) add(std::string(k.name), per_attempt(r.window_s));
+    if (k.name == kpi::cycle_time_s) add(std::string(k.name), cycle);
     if (k.name == kpi::failures) {
       for (const auto& [kind, count] : r.failures) {
         add(fmt::format("{}.{}", k.name, kind), per_attempt(double(count)));

@@ -103,6 +103,8 @@ LineResult Line::run(const RunControl& control) {
     if (auto held = c->content(now)) r.buffers[c->name()] = *held;
   }
   r.attempts = flow_.attempts.value();
+  r.attempt_span_s = r.attempts > 0 ? (flow_.last_attempt - flow_.first_attempt).to_seconds() : 0;
+  r.attempts_after_first = flow_.attempts_after_first;
   r.good = flow_.good.value();
   for (const auto& [kind, count] : flow_.failures) r.failures[kind] = count.value();
   for (const auto& [name, tally] : flow_.quality) r.quality[name] = tally.mean();

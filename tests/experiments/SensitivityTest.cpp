@@ -1,3 +1,4 @@
+#include <cmath>
 #include <string>
 
 #include "experiments/Sensitivity.hpp"
@@ -39,11 +40,12 @@ TEST(Sensitivity, TheFailureScalingsMoveGoodItemsAsTheyShould) {
     EXPECT_NEAR(v.difference.mean, expected[i], v.difference.half_width) << v.alternative;
   }
   // Slower axes cannot keep 2.4 s a seedling: refused with the cell's reason; faster ones
-  // change nothing, the controller paces the cell.
+  // change next to nothing, the controller paces the cell (only where in its 2.4 s slot a
+  // seedling lands moves, by less than a hundredth of a percent of the rate).
   EXPECT_EQ(*s.variants[2].refused,
             "seedling transplanter 'workcell': 25 plants/min needs a cycle of 2.400 s, but the "
             "gantry needs 2.431 s a seedling");
-  EXPECT_EQ(s.variants[3].difference.mean, 0.0);
+  EXPECT_LT(std::abs(s.variants[3].difference.mean), 1e-4 * s.base.mean);
   // Widest first; the refused alternatives counted.
   ASSERT_EQ(s.bars.size(), 4u);
   EXPECT_EQ(s.bars[0].key, "failure_scaling");
