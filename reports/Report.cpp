@@ -974,10 +974,12 @@ std::string buffer_section(const Batch& b) {
     }
   }
   if (rows.empty()) return "";
-  return "<h2>Buffers</h2>\n<p>What each buffer held over the observation window: its "
-         "time-average content (mean over runs &plusmn; 95 % half-width), its largest content "
-         "(mean over runs), and the share of the time it was full, when the machine feeding it "
-         "is blocked.</p>\n<table><thead><tr><th>study</th><th>point</th><th>buffer</th>"
+  return "<h2>Buffers and conveyors</h2>\n<p>What each buffer and conveyor held over the "
+         "observation window (a conveyor: the items aboard, from loading to the hand-over at its "
+         "end): its time-average content (mean over runs &plusmn; 95 % half-width), its largest "
+         "content (mean over runs), and the share of the time it was full, when the machine "
+         "feeding it is blocked.</p>\n<table><thead><tr><th>study</th><th>point</th><th>buffer "
+         "or conveyor</th>"
          "<th>mean content</th><th>max content</th><th>time full</th></tr></thead><tbody>\n" +
          rows + "</tbody></table>\n";
 }

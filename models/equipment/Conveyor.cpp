@@ -102,6 +102,8 @@ Conveyor::Conveyor(engine::Simulation& sim, Spec spec)
   }
   changed_at_ = sim.now();
   restarted_ = sim.event();
+  content_.reset(sim.now());
+  full_.reset(sim.now());
 }
 
 Time Conveyor::transit_time() const {
@@ -158,6 +160,7 @@ engine::Process Conveyor::load_belt() {
     // One pitch behind the previous item, measured on the belt.
     co_await wait_for_belt(last_entry_ + spec_.pitch.m());
     Item item = co_await in_->get();
+    count_aboard(sim_.now(), +1);
     const double at = belt_position();
     last_entry_ = at;
     co_await carried_.put(Carried{item, at + spec_.length.m()});
@@ -180,6 +183,7 @@ engine::Process Conveyor::unload_belt() {
       co_await out_->put(c.item);
     }
     last_exit_ = sim_.now();
+    count_aboard(sim_.now(), -1);
     co_await free_.put(1.0);
   }
 }
@@ -193,6 +197,7 @@ engine::Process Conveyor::run_chain() {
     if (!slots.front() && (aboard == 0 || in_->waiting_putters() > 0 || !in_->empty())) {
       slots.front() = co_await in_->get();
       ++aboard;
+      count_aboard(sim_.now(), +1);
     }
     // One index: every item moves a pitch; the one in the last position is pushed off, which
     // waits until the next component takes it.
@@ -200,6 +205,7 @@ engine::Process Conveyor::run_chain() {
     if (slots.back()) {
       co_await out_->put(*slots.back());
       --aboard;
+      count_aboard(sim_.now(), -1);
     }
     for (std::size_t i = slots.size() - 1; i > 0; --i) slots[i] = slots[i - 1];
     slots.front().reset();

@@ -7,6 +7,7 @@
 #include "engine/Quantity.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/Store.hpp"
+#include "engine/TimeWeighted.hpp"
 #include "models/equipment/Item.hpp"
 #include "models/line/ComponentKind.hpp"
 #include "models/line/ComponentSpec.hpp"
@@ -55,8 +56,21 @@ class Conveyor final : public LineComponent {
   std::optional<int> start_order() const override { return 1; }
   void start() override;
   const std::string& name() const override { return spec_.name; }
+  // Items aboard, from loading to handing over at the end: time-average, most, share full.
+  void reset(engine::Time now) override {
+    content_.reset(now);
+    full_.reset(now);
+  }
+  std::optional<LineResult::Content> content(engine::Time now) const override {
+    return LineResult::Content{content_.mean(now), content_.max(), full_.mean(now)};
+  }
 
  private:
+  void count_aboard(engine::Time now, int delta) {
+    content_.add(now, delta);
+    full_.set(now, content_.current() >= static_cast<double>(capacity_) ? 1.0 : 0.0);
+  }
+
   struct Carried {
     Item item;
     double exit_at;  // belt position (m) or index count at which the item reaches the end
@@ -78,6 +92,7 @@ class Conveyor final : public LineComponent {
   engine::Store<Carried> carried_;
   engine::Container free_;
   engine::Store<Item>* out_ = nullptr;
+  engine::TimeWeighted content_, full_;
   bool running_ = true;
   double position_at_change_ = 0;
   engine::Time changed_at_;

@@ -51,9 +51,11 @@ constexpr std::array<KpiDefinition, 12> kKpis = {{
      "share; integrity_pct for seedlings, root-lump integrity in %)",
      Scope::crop_cells, Kind::level, true},
     {kpi::buffer, "items or share",
-     "what each buffer held over the window (buffer.<name>.mean_content: time-average items; "
+     "what each buffer and conveyor held over the window (buffer.<name>.mean_content: "
+     "time-average items; "
      ".max_content: the most it held; .full_share: share of the time it was full, when the "
-     "machine feeding it blocks)",
+     "machine feeding it blocks; a conveyor's items are those aboard, from loading to the "
+     "hand-over at its end)",
      Scope::every_line, Kind::level, true},
 }};
 

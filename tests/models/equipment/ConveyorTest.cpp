@@ -135,5 +135,37 @@ TEST(Conveyor, IndexingChainMovesOnePitchPerIndex) {
   EXPECT_EQ(Conveyor(other, chain).transit_time(), 6_s);
 }
 
+TEST(Conveyor, ItsContentIsWhatIsAboard) {
+  // Items every 1 s onto a free 2 s belt, taken at once at its end: by Little's law one item
+  // a second for 2 s each is 2 aboard, less the first second's missing item over the 900 s
+  // window; 3 at the instants where an item leaves as the next enters (the entry goes
+  // first), never the 4 that fill it.
+  std::vector<Time> arrivals;
+  for (int i = 0; i < 1000; ++i) arrivals.push_back(Time::seconds(i));
+  LineSpec s;
+  s.components = {Source::Spec{"feed", Source::Mode::schedule, {}, arrivals, {}},
+                  belt(Conveyor::Kind::accumulating), Sink::Spec{"out"}};
+  s.transfers = {{"feed", "belt"}, {"belt", "out"}};
+  Simulation sim(1);
+  Line line(sim, s);
+  const LineResult r = line.run({0_s, 900_s, std::nullopt});
+  const LineResult::Content& c = r.buffers.at("belt");
+  EXPECT_NEAR(c.mean, 2.0 - 1.0 / 900, 1e-9);
+  EXPECT_EQ(c.max, 3.0);
+  EXPECT_EQ(c.full_share, 0.0);
+  // A saturated feed behind a 0.7 s station: the belt fills and stays full (4 places).
+  LineSpec b;
+  b.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+                  belt(Conveyor::Kind::accumulating),
+                  Station::Spec{"m", engine::in_seconds(Distribution::constant(0.7)), 1, {}, {}},
+                  Sink::Spec{"out"}};
+  b.transfers = {{"feed", "belt"}, {"belt", "m"}, {"m", "out"}};
+  Simulation sim2(1);
+  Line blocked(sim2, b);
+  const LineResult full = blocked.run({60_s, 600_s, std::nullopt});
+  EXPECT_EQ(full.buffers.at("belt").max, 4.0);
+  EXPECT_GT(full.buffers.at("belt").full_share, 0.9);
+}
+
 }  // namespace
 }  // namespace cropline::models
