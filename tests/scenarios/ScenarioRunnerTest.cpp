@@ -149,7 +149,12 @@ TEST(ScenarioRunner, ASingleCalibratedRateGetsItsBetaPosteriorsQuantiles) {
   // posterior is Beta(9.5, 1.5). About 630 heads a run leave noise of variance 0.00014
   // against the posterior's 0.0098, which the decomposition removes.
   const Scenario s = uncertain_broccoli("replications = 2\nouter_draws = 1000", "160 mm");
-  const RunSummary r = ScenarioRunner::run(s);
+  // The full design alone: the groups' own designs would only weigh the one group.
+  std::vector<models::LineResult> runs;
+  for (std::uint64_t i = 0; i < s.run.runs(); ++i) {
+    runs.push_back(ScenarioRunner::run_replication(s, i));
+  }
+  const RunSummary r = ScenarioRunner::summarize(s, runs);
   const KpiUncertainty& u = *r.kpis[7].uncertainty;
   ASSERT_EQ(r.kpis[7].name, "success_rate");
   const double a = 9.5, b = 1.5, draws = 1000;
