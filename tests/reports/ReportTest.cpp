@@ -95,26 +95,7 @@ TEST(Report, ANestedBatchShowsWhatTheCalibrationLeavesUnknown) {
   const fs::path p = fs::temp_directory_path() / "cropline_report_nested.db";
   for (const char* ext : {"", "-wal", "-shm"}) fs::remove(p.string() + ext);
   const experiments::Sweep sweep =
-      experiments::Sweep::load_string(R"(
-[sweep]
-name = "nested"
-seed = 5
-replications = 2
-[[study]]
-name = "speed"
-base = "../../scenarios/broccoli_row.toml"
-[[study.parameter]]
-path = "run.parameter_uncertainty"
-values = [true]
-[[study.parameter]]
-path = "run.outer_draws"
-values = [5]
-[[study.parameter]]
-path = "component.picker.arm_speed"
-values = ["2.8 m/s", "3.1 m/s", "3.4 m/s"]
-baseline = "3.4 m/s"
-)",
-                                      "nested.toml", CROPLINE_SWEEPS_DIR);
+      experiments::Sweep::load_file(CROPLINE_SWEEPS_DIR "/uncertain_broccoli.toml");
   {
     ResultStore store(p.string());
     store.begin_batch(sweep);

@@ -144,26 +144,7 @@ TEST(ResultStore, AConflictingRunIsNotMergedSilently) {
 
 TEST(ResultStore, ANestedPointIsSummarisedOverItsDraws) {
   const experiments::Sweep sweep =
-      experiments::Sweep::load_string(R"(
-[sweep]
-name = "nested"
-seed = 5
-replications = 3
-[[study]]
-name = "speed"
-base = "../../scenarios/broccoli_row.toml"
-[[study.parameter]]
-path = "run.parameter_uncertainty"
-values = [true]
-[[study.parameter]]
-path = "run.outer_draws"
-values = [6]
-[[study.parameter]]
-path = "component.picker.arm_speed"
-values = ["2.8 m/s", "3.4 m/s"]
-baseline = "3.4 m/s"
-)",
-                                      "nested.toml", CROPLINE_SWEEPS_DIR);
+      experiments::Sweep::load_file(CROPLINE_SWEEPS_DIR "/uncertain_broccoli.toml");
   const std::string db = fresh("nested");
   {
     ResultStore store(db);
@@ -171,26 +152,26 @@ baseline = "3.4 m/s"
     experiments::BatchRunner(sweep, store, {2, {}, {}, {}}).run();
     store.finish_batch();
   }
-  // 2 points x 3 replications x 6 draws.
-  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM runs"), 36);
+  // 3 points x 2 replications x 5 draws.
+  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM runs"), 30);
   ResultStore store(db, ResultStore::Access::read);
   const auto batch = store.batch({});
   EXPECT_EQ(batch.baselines, R"({"speed":{"component.picker.arm_speed":"3.4 m/s"}})");
   for (const auto& p : store.points(batch.id)) {
-    EXPECT_EQ(p.outer_draws, 6);
+    EXPECT_EQ(p.outer_draws, 5);
     const auto& k = p.kpis.at("success_rate");
-    // The interval is over the 6 draw means; their mean is the mean of the runs (balanced).
-    EXPECT_EQ(k.n, 6);
+    // The interval is over the 5 draw means; their mean is the mean of the runs (balanced).
+    EXPECT_EQ(k.n, 5);
     const auto runs = store.run_values(p.id, "success_rate");
-    std::vector<std::vector<double>> by_draw(6);
+    std::vector<std::vector<double>> by_draw(5);
     double sum = 0;
     for (const auto& [r, v] : runs) {
-      by_draw[r % 6].push_back(v);
+      by_draw[r % 5].push_back(v);
       sum += v;
     }
-    EXPECT_NEAR(k.mean, sum / 18, 1e-12);
+    EXPECT_NEAR(k.mean, sum / 10, 1e-12);
     std::vector<double> means;
-    for (const auto& d : by_draw) means.push_back((d[0] + d[1] + d[2]) / 3);
+    for (const auto& d : by_draw) means.push_back((d[0] + d[1]) / 2);
     EXPECT_NEAR(k.half_width, engine::ConfidenceInterval::student_t(means).half_width, 1e-12);
     ASSERT_TRUE(k.uncertainty_low && k.uncertainty_high && k.parameter_share);
     EXPECT_LT(*k.uncertainty_low, k.mean);
