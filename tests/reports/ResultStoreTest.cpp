@@ -184,6 +184,41 @@ TEST(ResultStore, ANestedPointIsSummarisedOverItsDraws) {
   }
 }
 
+TEST(ResultStore, AStoreOfSchemaTwoIsMigratedWhenABatchWritesToIt) {
+  const std::string db = fresh("schema2");
+  batch(db, 1);
+  {
+    // What a store of schema 2 lacked.
+    SQLite::Database d(db, SQLite::OPEN_READWRITE);
+    d.exec(
+        "ALTER TABLE scenarios DROP COLUMN outer_draws; ALTER TABLE point_kpis DROP COLUMN "
+        "uncertainty_low; ALTER TABLE point_kpis DROP COLUMN uncertainty_high; ALTER TABLE "
+        "point_kpis DROP COLUMN parameter_share; ALTER TABLE batches DROP COLUMN baselines; "
+        "PRAGMA user_version = 2");
+  }
+  {
+    // Read as it is: its points have no posterior draws.
+    ResultStore old(db, ResultStore::Access::read);
+    EXPECT_EQ(old.schema(), 2);
+    for (const auto& p : old.points(old.batch({}).id)) EXPECT_EQ(p.outer_draws, 0);
+  }
+  const experiments::Sweep nested =
+      experiments::Sweep::load_file(CROPLINE_SWEEPS_DIR "/uncertain_broccoli.toml");
+  {
+    ResultStore store(db);
+    store.begin_batch(nested);
+    experiments::BatchRunner(nested, store, {1, {}, {}, {}}).run();
+    store.finish_batch();
+  }
+  EXPECT_EQ(count(db, "PRAGMA user_version"), 3);
+  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM batches"), 2);
+  EXPECT_EQ(count(db, "SELECT COUNT(*) FROM point_kpis WHERE uncertainty_low IS NOT NULL"),
+            count(db,
+                  "SELECT COUNT(*) FROM point_kpis p JOIN scenarios s ON s.id = "
+                  "p.scenario_id WHERE s.outer_draws = 5"));
+  EXPECT_GT(count(db, "SELECT COUNT(*) FROM point_kpis WHERE uncertainty_low IS NOT NULL"), 0);
+}
+
 TEST(ResultStore, SchemaVersionIntegrityAndSummaries) {
   const std::string db = fresh("schema");
   batch(db, 2);
