@@ -35,8 +35,7 @@ namespace cropline::models {
 class SeedlingCalibration {
  public:
   enum class FailureScaling { integrity, none, frequency };
-  static constexpr std::array<const char*, 3> kFailureScalings = {"integrity", "none",
-                                                                  "frequency"};
+  static constexpr std::array<const char*, 3> kFailureScalings = {"integrity", "none", "frequency"};
 
   static constexpr std::array<const char*, 4> kFailureModes = {
       "pickup_failure", "soil_lump_breakage", "seedling_damage", "discharge_failure"};
