@@ -19,6 +19,19 @@ double quantile(const std::vector<double>& sorted, double p) {
 
 }  // namespace
 
+std::vector<std::vector<double>> InputUncertainty::by_draw(const ByRun& runs, std::uint64_t draws) {
+  std::vector<std::vector<double>> out(std::max<std::uint64_t>(draws, 1));
+  for (const auto& [r, v] : runs) out[r % out.size()].push_back(v);
+  return out;
+}
+
+ConfidenceInterval InputUncertainty::mean_interval(const ByRun& runs, std::uint64_t draws) {
+  if (draws > 1) return of(runs, draws).mean;
+  std::vector<double> v;
+  for (const auto& rv : runs) v.push_back(rv.second);
+  return ConfidenceInterval::student_t(v);
+}
+
 InputUncertainty InputUncertainty::of(const std::vector<std::vector<double>>& by_draw,
                                       double lowest, double highest) {
   InputUncertainty u;

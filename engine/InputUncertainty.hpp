@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "engine/ConfidenceInterval.hpp"
@@ -41,6 +43,18 @@ struct InputUncertainty {
     return total > 0 ? parameter_variance / total : 0.0;
   }
   double half_width() const { return (high - low) / 2; }
+
+  // One quantity's values by run, as (run, value): run r is at draw r mod draws.
+  using ByRun = std::vector<std::pair<std::uint64_t, double>>;
+  static std::vector<std::vector<double>> by_draw(const ByRun& runs, std::uint64_t draws);
+  // The mean's Monte Carlo interval: Student t over the runs (draws <= 1, no nested design)
+  // or over the draw means.
+  static ConfidenceInterval mean_interval(const ByRun& runs, std::uint64_t draws);
+  static InputUncertainty of(const ByRun& runs, std::uint64_t draws,
+                             double lowest = -std::numeric_limits<double>::infinity(),
+                             double highest = std::numeric_limits<double>::infinity()) {
+    return of(by_draw(runs, draws), lowest, highest);
+  }
 
   // `by_draw[b]` holds the inner replications of draw b; a draw with none is left out.
   static InputUncertainty of(const std::vector<std::vector<double>>& by_draw,

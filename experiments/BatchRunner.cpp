@@ -126,17 +126,14 @@ BatchRunner::Stats BatchRunner::run() {
       // Decided on replications 0 .. reps - 1 only, whatever else a killed batch stored, so
       // that a resumed batch takes the decisions the uninterrupted one took.
       const scenarios::RunSpec& run = sweep_.points[p].scenario.run;
-      std::vector<double> v;
-      std::vector<std::vector<double>> by_draw(run.parameter_uncertainty ? run.outer_draws : 1);
+      engine::InputUncertainty::ByRun v;
       for (const auto& [rep, value] : sink_.values(sweep_.points[p], sweep_.stop->kpi)) {
-        if (rep >= run.runs(reps[p])) continue;
-        v.push_back(value);
-        by_draw[rep % by_draw.size()].push_back(value);
+        if (rep < run.runs(reps[p])) v.emplace_back(rep, value);
       }
       // The Monte Carlo half-width: over the draw means of a nested design.
-      const double hw = run.parameter_uncertainty
-                            ? engine::InputUncertainty::of(by_draw).mean.half_width
-                            : engine::ConfidenceInterval::student_t(v).half_width;
+      const double hw = engine::InputUncertainty::mean_interval(
+                            v, run.parameter_uncertainty ? run.outer_draws : 0)
+                            .half_width;
       const bool reached = v.size() >= 2 && hw <= sweep_.stop->half_width;
       if (reached || reps[p] >= sweep_.stop->max_replications) {
         open[p] = false;

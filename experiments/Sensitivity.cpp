@@ -42,12 +42,14 @@ std::string with_value(const std::string& text, const std::string& component,
   return out.str();
 }
 
-// The mean's interval over runs by index: Student t, or over the draw means of a nested design.
-engine::ConfidenceInterval interval(const Scenario& s, const std::vector<double>& v) {
-  if (!s.run.parameter_uncertainty) return engine::ConfidenceInterval::student_t(v);
-  std::vector<std::vector<double>> by_draw(s.run.outer_draws);
-  for (std::size_t r = 0; r < v.size(); ++r) by_draw[r % by_draw.size()].push_back(v[r]);
-  return engine::InputUncertainty::of(by_draw).mean;
+// The defined values of runs by index, as (run, value): a nested design's draws follow the
+// run, not the position among the defined ones.
+engine::InputUncertainty::ByRun defined(const std::vector<double>& v) {
+  engine::InputUncertainty::ByRun out;
+  for (std::size_t r = 0; r < v.size(); ++r) {
+    if (!std::isnan(v[r])) out.emplace_back(r, v[r]);
+  }
+  return out;
 }
 
 json ci_json(const engine::ConfidenceInterval& ci) {
@@ -110,18 +112,12 @@ Sensitivity Sensitivity::run(const Scenario& s, const std::string& kpi, unsigned
         return std::nan("");
       },
       [&](std::size_t i, double&& v) { values[i / runs][i % runs] = v; });
-  const auto defined = [](const std::vector<double>& v) {
-    std::vector<double> kept;
-    for (double x : v) {
-      if (!std::isnan(x)) kept.push_back(x);
-    }
-    return kept;
-  };
-  const std::vector<double> base = defined(values[0]);
+  const std::uint64_t draws = s.run.parameter_uncertainty ? s.run.outer_draws : 0;
+  const auto base = defined(values[0]);
   if (base.empty()) {
     throw InputError(fmt::format("{} has no value of {} in its runs", s.name, kpi));
   }
-  out.base = interval(s, base);
+  out.base = engine::InputUncertainty::mean_interval(base, draws);
   std::map<std::pair<std::string, std::string>, Bar> bars;
   std::vector<std::pair<std::string, std::string>> order;
   for (std::size_t k = 0; k < out.variants.size(); ++k) {
@@ -136,12 +132,12 @@ Sensitivity Sensitivity::run(const Scenario& s, const std::string& kpi, unsigned
       continue;
     }
     const std::vector<double>& x = values[scenario_of[k]];
-    std::vector<double> d;
+    engine::InputUncertainty::ByRun d;
     for (std::uint64_t r = 0; r < runs; ++r) {
-      if (!std::isnan(x[r]) && !std::isnan(values[0][r])) d.push_back(x[r] - values[0][r]);
+      if (!std::isnan(x[r]) && !std::isnan(values[0][r])) d.emplace_back(r, x[r] - values[0][r]);
     }
-    v.level = interval(s, defined(x));
-    v.difference = interval(s, d);
+    v.level = engine::InputUncertainty::mean_interval(defined(x), draws);
+    v.difference = engine::InputUncertainty::mean_interval(d, draws);
     Bar& b = bars[id];
     b.low = std::min(b.low, v.difference.mean);
     b.high = std::max(b.high, v.difference.mean);

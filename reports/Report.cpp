@@ -407,20 +407,15 @@ std::string differences_section(ResultStore& store, const Batch& b, Charts& char
         if (base == points.end()) continue;
         const auto& xs = runs_of(*p);
         const auto& bs = runs_of(**base);
-        std::vector<double> d;
-        // Under parameter uncertainty pairs at one posterior draw share its parameters: the
-        // interval is over the draws' mean differences.
-        const auto draws = static_cast<std::uint64_t>(std::max<std::int64_t>(p->outer_draws, 1));
-        std::vector<std::vector<double>> by_draw(draws);
+        engine::InputUncertainty::ByRun d;
         for (const auto& [rep, x] : xs) {
-          if (const auto it = bs.find(rep); it != bs.end()) {
-            d.push_back(x - it->second);
-            by_draw[rep % draws].push_back(x - it->second);
-          }
+          if (const auto it = bs.find(rep); it != bs.end()) d.emplace_back(rep, x - it->second);
         }
         if (d.size() < 2) continue;
-        const auto ci = draws > 1 ? engine::InputUncertainty::of(by_draw).mean
-                                  : engine::ConfidenceInterval::student_t(d);
+        // Under parameter uncertainty pairs at one posterior draw share its parameters: the
+        // interval is over the draws' mean differences.
+        const auto ci =
+            engine::InputUncertainty::mean_interval(d, static_cast<std::uint64_t>(p->outer_draws));
         const bool distinct = !ci.contains(0.0);
         const std::string where = label_of(*p, other_set);
         const std::string what =

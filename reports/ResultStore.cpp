@@ -424,19 +424,12 @@ void ResultStore::summarize(std::int64_t sid) {
                         "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   for (const auto& [name, values] : by_name) {
     const auto [lowest, highest] = models::KpiVocabulary::range(name);
-    engine::ConfidenceInterval ci;
+    // The nested design's runs: run r at draw r mod outer_draws.
+    const auto outer = static_cast<std::uint64_t>(draws);
+    const engine::ConfidenceInterval ci =
+        engine::InputUncertainty::mean_interval(values, outer).within(lowest, highest);
     std::optional<engine::InputUncertainty> u;
-    if (draws > 0) {
-      // The nested design: run r is at draw r mod outer_draws.
-      std::vector<std::vector<double>> by_draw(static_cast<std::size_t>(draws));
-      for (const auto& [r, v] : values) by_draw[r % static_cast<std::uint64_t>(draws)].push_back(v);
-      u = engine::InputUncertainty::of(by_draw, lowest, highest);
-      ci = u->mean.within(lowest, highest);
-    } else {
-      std::vector<double> v;
-      for (const auto& rv : values) v.push_back(rv.second);
-      ci = engine::ConfidenceInterval::student_t(v).within(lowest, highest);
-    }
+    if (draws > 0) u = engine::InputUncertainty::of(values, outer, lowest, highest);
     ins.bind(1, sid);
     ins.bind(2, name);
     ins.bind(3, static_cast<std::int64_t>(ci.n));

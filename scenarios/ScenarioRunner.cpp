@@ -15,26 +15,11 @@
 namespace cropline::scenarios {
 namespace {
 
-// One quantity's values by run, as (run, value): those runs in which it is defined.
-using ByRun = std::vector<std::pair<std::uint64_t, double>>;
+using ByRun = engine::InputUncertainty::ByRun;
 
-std::vector<std::vector<double>> by_draw(const ByRun& values, std::uint64_t draws) {
-  std::vector<std::vector<double>> out(draws);
-  for (const auto& [r, v] : values) out[r % draws].push_back(v);
-  return out;
-}
-
-// The mean's interval: Student t over the runs, or over the draw means of a nested design.
-engine::ConfidenceInterval interval(const Scenario& s, const ByRun& values,
-                                    std::pair<double, double> range) {
-  if (s.run.parameter_uncertainty) {
-    return engine::InputUncertainty::of(by_draw(values, s.run.outer_draws), range.first,
-                                        range.second)
-        .mean.within(range.first, range.second);
-  }
-  std::vector<double> v;
-  for (const auto& [r, x] : values) v.push_back(x);
-  return engine::ConfidenceInterval::student_t(v).within(range.first, range.second);
+// The posterior draws of a nested design; none without parameter uncertainty.
+std::uint64_t draws_of(const Scenario& s) {
+  return s.run.parameter_uncertainty ? s.run.outer_draws : 0;
 }
 
 }  // namespace
@@ -81,10 +66,13 @@ RunSummary ScenarioRunner::summarize(const Scenario& s,
   }
   for (const std::string& name : names) {
     const auto range = models::KpiVocabulary::range(name);
-    RunSummary::Kpi k{name, interval(s, by_name[name], range), std::nullopt};
+    RunSummary::Kpi k{name,
+                      engine::InputUncertainty::mean_interval(by_name[name], draws_of(s))
+                          .within(range.first, range.second),
+                      std::nullopt};
     if (s.run.parameter_uncertainty) {
-      const auto u = engine::InputUncertainty::of(by_draw(by_name[name], s.run.outer_draws),
-                                                  range.first, range.second);
+      const auto u =
+          engine::InputUncertainty::of(by_name[name], draws_of(s), range.first, range.second);
       k.uncertainty = KpiUncertainty{u.low, u.high, u.parameter_share(), u.low_se, u.high_se, {}};
     }
     out.kpis.push_back(std::move(k));
@@ -97,7 +85,10 @@ RunSummary ScenarioRunner::summarize(const Scenario& s,
       for (std::uint64_t r = 0; r < results.size(); ++r) {
         v.emplace_back(r, results[r].machines[m].shares[k]);
       }
-      machine.states.push_back({models::kMachineStateNames[k], interval(s, v, {0.0, 1.0}), {}});
+      machine.states.push_back(
+          {models::kMachineStateNames[k],
+           engine::InputUncertainty::mean_interval(v, draws_of(s)).within(0.0, 1.0),
+           {}});
     }
     out.machines.push_back(std::move(machine));
   }
@@ -105,19 +96,19 @@ RunSummary ScenarioRunner::summarize(const Scenario& s,
 }
 
 ScenarioRunner::GroupVariances ScenarioRunner::group_variances(
-    const Scenario& s,
-    const std::vector<std::pair<models::ParameterGroup, std::vector<models::LineResult>>>&
-        by_group) {
+    const Scenario& s, const std::vector<models::ParameterGroup>& groups,
+    std::span<const std::vector<models::LineResult>> results_by_group) {
   GroupVariances out;
-  for (const auto& [group, results] : by_group) {
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const models::ParameterGroup group = groups[g];
+    const std::vector<models::LineResult>& results = results_by_group[g];
     std::map<std::string, ByRun> by_name;
     for (std::uint64_t r = 0; r < results.size(); ++r) {
       for (auto& [name, v] : kpi_values(s, results[r])) by_name[name].emplace_back(r, v);
     }
     for (const auto& [name, values] : by_name) {
-      out[name].emplace_back(
-          std::string(models::info(group).name),
-          engine::InputUncertainty::of(by_draw(values, s.run.outer_draws)).parameter_variance);
+      out[name].emplace_back(std::string(models::info(group).name),
+                             engine::InputUncertainty::of(values, draws_of(s)).parameter_variance);
     }
   }
   return out;
@@ -159,12 +150,7 @@ ScenarioRunner::GroupVariances ScenarioRunner::weigh_groups(const Scenario& s, u
   const std::vector<models::ParameterGroup> groups = groups_of(s);
   std::vector<models::ParameterGroups> designs;
   for (const models::ParameterGroup g : groups) designs.push_back(models::ParameterGroups::only(g));
-  auto results = run_designs(s, designs, nullptr, jobs, {});
-  std::vector<std::pair<models::ParameterGroup, std::vector<models::LineResult>>> by_group;
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    by_group.emplace_back(groups[g], std::move(results[g]));
-  }
-  return group_variances(s, by_group);
+  return group_variances(s, groups, run_designs(s, designs, nullptr, jobs, {}));
 }
 
 RunSummary ScenarioRunner::run(const Scenario& s, engine::Trace* trace0, unsigned jobs,
@@ -177,11 +163,7 @@ RunSummary ScenarioRunner::run(const Scenario& s, engine::Trace* trace0, unsigne
   auto results = run_designs(s, designs, trace0, jobs, progress);
   RunSummary summary = summarize(s, results[0]);
   if (groups.empty()) return summary;
-  std::vector<std::pair<models::ParameterGroup, std::vector<models::LineResult>>> by_group;
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    by_group.emplace_back(groups[g], std::move(results[g + 1]));
-  }
-  const GroupVariances variances = group_variances(s, by_group);
+  const GroupVariances variances = group_variances(s, groups, std::span(results).subspan(1));
   for (RunSummary::Kpi& k : summary.kpis) {
     if (const auto it = variances.find(k.name); it != variances.end() && k.uncertainty) {
       k.uncertainty->attribute(it->second);

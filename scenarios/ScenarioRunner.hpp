@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -31,13 +32,12 @@ class ScenarioRunner {
   // `results[r]` is run r. Under parameter uncertainty each KPI is summarised by the nested
   // decomposition; every interval is clipped to what its KPI can be.
   static RunSummary summarize(const Scenario& s, const std::vector<models::LineResult>& results);
-  // Each parameter group's variance of each KPI's long-run value: `by_group` holds, for each
-  // group the line uses, the scenario's runs with that group alone drawn.
+  // Each parameter group's variance of each KPI's long-run value: `results_by_group[g]` are
+  // the scenario's runs with `groups[g]` alone drawn.
   using GroupVariances = std::map<std::string, std::vector<std::pair<std::string, double>>>;
   static GroupVariances group_variances(
-      const Scenario& s,
-      const std::vector<std::pair<models::ParameterGroup, std::vector<models::LineResult>>>&
-          by_group);
+      const Scenario& s, const std::vector<models::ParameterGroup>& groups,
+      std::span<const std::vector<models::LineResult>> results_by_group);
   // Runs each parameter group the line uses drawn alone, at every run of the scenario's
   // design, and gives each group's variance of each KPI's long-run value.
   static GroupVariances weigh_groups(const Scenario& s, unsigned jobs = 0);

@@ -40,12 +40,18 @@ TEST(Optimizer, ParsesVariablesAndConstraints) {
   }
 }
 
-TEST(Optimizer, AnyNumberOfThreadsGivesTheSameResult) {
+// The kale cell with one or two grippers, 3 screening and 4 confirming replications.
+Optimizer::Spec one_or_two_grippers() {
   Optimizer::Spec spec;
   spec.scenario_path = scenario("kale_pipeline.toml");
   spec.variables = {{"component.harvester.grippers", "1, 2"}};
   spec.screening_replications = 3;
   spec.final_replications = 4;
+  return spec;
+}
+
+TEST(Optimizer, AnyNumberOfThreadsGivesTheSameResult) {
+  Optimizer::Spec spec = one_or_two_grippers();
   spec.jobs = 1;
   const std::string one = Optimizer::json(Optimizer::run(spec)).dump();
   spec.jobs = 2;
@@ -82,11 +88,7 @@ TEST(Optimizer, MoreGrippersWinAndCommonRandomNumbersSharpenTheComparison) {
 // the verdict: with it, one gripper wins; the net objective is the objective less the cost
 // in every replication, so the comparison stays paired.
 TEST(Optimizer, CostsWeighTheDecisionVariables) {
-  Optimizer::Spec spec;
-  spec.scenario_path = scenario("kale_pipeline.toml");
-  spec.variables = {{"component.harvester.grippers", "1, 2"}};
-  spec.screening_replications = 3;
-  spec.final_replications = 4;
+  Optimizer::Spec spec = one_or_two_grippers();
   const Optimizer::Result free = Optimizer::run(spec);
   ASSERT_TRUE(free.best);
   EXPECT_EQ(free.candidates[*free.best].values.at("component.harvester.grippers"), "2");
