@@ -93,6 +93,11 @@ if(CROPLINE_TESTS)
     cmake_parse_arguments(T "" "" "SOURCES;LIBRARIES" ${ARGN})
     add_executable(${name} ${T_SOURCES})
     target_link_libraries(${name} PRIVATE ${T_LIBRARIES} GTest::gtest_main cropline_warnings)
+    # A test file's own code is assertions; the libraries it calls keep -O3. At -O1 the suites
+    # compile in four fifths of the time (a fifth of a CI run's build).
+    if(CMAKE_BUILD_TYPE STREQUAL "Release")
+      target_compile_options(${name} PRIVATE -O1)
+    endif()
     target_compile_definitions(${name} PRIVATE
       CROPLINE_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
       CROPLINE_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/scenarios/examples"

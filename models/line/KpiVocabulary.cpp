@@ -117,20 +117,20 @@ std::vector<std::pair<std::string, double>> KpiVocabulary::values(
     }
     // A KPI without a value in this run (the time in system when no item reached a sink, the
     // quality of good items when there were none) is left out of the run, not stored as NaN.
-    auto add = [&](std::string name, double v) {
-      if (!std::isnan(v)) out.emplace_back(std::move(name), v);
+    auto add = [&](std::string_view name, double v) {
+      if (!std::isnan(v)) out.emplace_back(std::string(name), v);
     };
-    if (k.name == kpi::throughput_per_h) add(std::string(k.name), r.throughput_per_h);
-    if (k.name == kpi::wip) add(std::string(k.name), r.wip);
-    if (k.name == kpi::time_in_system_s) add(std::string(k.name), r.time_in_system_s);
-    if (k.name == kpi::completed) add(std::string(k.name), double(r.completed));
-    if (k.name == kpi::scrapped) add(std::string(k.name), double(r.scrapped));
-    if (k.name == kpi::attempts_per_h) add(std::string(k.name), cycle > 0 ? 3600 / cycle : 0.0);
+    if (k.name == kpi::throughput_per_h) add(k.name, r.throughput_per_h);
+    if (k.name == kpi::wip) add(k.name, r.wip);
+    if (k.name == kpi::time_in_system_s) add(k.name, r.time_in_system_s);
+    if (k.name == kpi::completed) add(k.name, double(r.completed));
+    if (k.name == kpi::scrapped) add(k.name, double(r.scrapped));
+    if (k.name == kpi::attempts_per_h) add(k.name, cycle > 0 ? 3600 / cycle : 0.0);
     if (k.name == kpi::good_per_h) {
-      add(std::string(k.name), cycle > 0 ? 3600 / cycle * per_attempt(double(r.good)) : 0.0);
+      add(k.name, cycle > 0 ? 3600 / cycle * per_attempt(double(r.good)) : 0.0);
     }
-    if (k.name == kpi::success_rate) add(std::string(k.name), per_attempt(double(r.good)));
-    if (k.name == kpi::cycle_time_s) add(std::string(k.name), cycle);
+    if (k.name == kpi::success_rate) add(k.name, per_attempt(double(r.good)));
+    if (k.name == kpi::cycle_time_s) add(k.name, cycle);
     if (k.name == kpi::failures) {
       for (const auto& [kind, count] : r.failures) {
         add(fmt::format("{}.{}", k.name, kind), per_attempt(double(count)));

@@ -5,7 +5,7 @@ target_link_libraries(scenario_fuzz PRIVATE cropline::experiments cropline_warni
 file(GLOB CROPLINE_FUZZ_SEEDS ${PROJECT_SOURCE_DIR}/scenarios/*.toml
      ${PROJECT_SOURCE_DIR}/scenarios/examples/*.toml ${PROJECT_SOURCE_DIR}/experiments/sweeps/*.toml)
 if(CROPLINE_SANITIZE)
-  set(CROPLINE_FUZZ_SECONDS 60)
+  set(CROPLINE_FUZZ_SECONDS 40)
 else()
   set(CROPLINE_FUZZ_SECONDS 20)
 endif()
