@@ -3,7 +3,9 @@
 #include <cstddef>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -61,42 +63,81 @@ class Store {
     changed();
   }
 
-  class PutAwaiter : public detail::IntrusiveListNode, detail::WaitBase {
+  // A put's place in a store's queue of waiting putters. A put into one store has one; a put
+  // into whichever of several stores accepts first has one in each, and the store that takes
+  // the item unlinks the others.
+  struct PutLeg : detail::IntrusiveListNode {
+    PutAwaiter* owner = nullptr;
+    Store* store = nullptr;
+  };
+
+  class PutAwaiter : detail::WaitBase {
    public:
-    PutAwaiter(Store& s, T item) : store_(s), item_(std::move(item)) {}
-    PutAwaiter(Store& s, std::function<T()> make) : store_(s), make_(std::move(make)) {}
+    PutAwaiter(Store& s, T item) : first_(&s), item_(std::move(item)) {}
+    PutAwaiter(Store& s, std::function<T()> make) : first_(&s), make_(std::move(make)) {}
+    // Into the first of `stores` (at least one) that accepts now, tried in their order; when
+    // none does, into the first that accepts later. `stores` must outlive the wait.
+    PutAwaiter(std::span<Store* const> stores, T item)
+        : first_(stores.front()), others_(stores.subspan(1)), item_(std::move(item)) {}
+    PutAwaiter(const PutAwaiter&) = delete;
+    PutAwaiter& operator=(const PutAwaiter&) = delete;
     ~PutAwaiter() {
-      if (linked() && !tearing_down()) store_.putters_.remove(*this);
+      if (waiting_ && !tearing_down()) leave();
     }
 
     bool await_ready() {
-      Store& s = store_;
-      if (GetAwaiter* g = s.getters_.pop_front()) {
-        g->item_.emplace(take());
-        g->grant();
-        return true;
-      }
-      if (s.items_.size() < s.capacity_) {
-        s.items_.push_back(take());
-        s.changed();
-        return true;
+      if (first_->accept(*this)) return true;
+      for (Store* s : others_) {
+        if (s->accept(*this)) return true;
       }
       return false;
     }
     bool await_suspend(detail::ProcessPromise::Handle h) {
-      return suspend(h, this, [&] { store_.putters_.push_back(*this); });
+      return suspend(h, this, [&] {
+        waiting_ = true;
+        first_leg_.owner = this;
+        first_leg_.store = first_;
+        first_->putters_.push_back(first_leg_);
+        if (others_.empty()) return;
+        // Only a put into several stores that must wait allocates: one leg per extra store.
+        other_legs_ = std::make_unique<PutLeg[]>(others_.size());
+        for (std::size_t i = 0; i < others_.size(); ++i) {
+          other_legs_[i].owner = this;
+          other_legs_[i].store = others_[i];
+          others_[i]->putters_.push_back(other_legs_[i]);
+        }
+      });
     }
     void await_resume() const { finish(); }
+    // The store that took the item, once the put is done.
+    Store* chosen() const { return chosen_; }
 
    private:
     friend class Store;
     friend class detail::WaitBase;
-    void leave() { store_.putters_.remove(*this); }
-    T take() { return make_ ? make_() : std::move(*item_); }
+    void leave() {
+      waiting_ = false;
+      auto unlink = [](PutLeg& leg) {
+        if (leg.linked()) leg.store->putters_.remove(leg);
+      };
+      unlink(first_leg_);
+      for (std::size_t i = 0; other_legs_ && i < others_.size(); ++i) unlink(other_legs_[i]);
+    }
+    // The item, as `into` takes it; a put waiting in other stores' queues leaves them.
+    T take(Store& into) {
+      chosen_ = &into;
+      if (waiting_) leave();
+      return make_ ? make_() : std::move(*item_);
+    }
 
-    Store& store_;
+    Store* first_;
+    std::span<Store* const> others_;
     std::optional<T> item_;
     std::function<T()> make_;
+    PutLeg first_leg_;
+    std::unique_ptr<PutLeg[]> other_legs_;
+    Store* chosen_ = nullptr;
+    bool waiting_ = false;
   };
 
   class GetAwaiter : public detail::IntrusiveListNode, detail::WaitBase {
@@ -109,17 +150,19 @@ class Store {
     bool await_ready() {
       Store& s = store_;
       if (s.items_.empty()) {
-        PutAwaiter* p = s.capacity_ == 0 ? s.putters_.pop_front() : nullptr;
+        PutLeg* p = s.capacity_ == 0 ? s.putters_.pop_front() : nullptr;
         if (p == nullptr) return false;
-        item_.emplace(p->take());
-        p->grant();
+        PutAwaiter& put = *p->owner;
+        item_.emplace(put.take(s));
+        put.grant();
         return true;
       }
       item_.emplace(std::move(s.items_.front()));
       s.items_.pop_front();
-      if (PutAwaiter* p = s.putters_.pop_front()) {
-        s.items_.push_back(p->take());
-        p->grant();
+      if (PutLeg* p = s.putters_.pop_front()) {
+        PutAwaiter& put = *p->owner;
+        s.items_.push_back(put.take(s));
+        put.grant();
       }
       s.changed();
       return true;
@@ -142,6 +185,20 @@ class Store {
   };
 
  private:
+  // Takes the put's item now if a getter waits or there is room.
+  bool accept(PutAwaiter& p) {
+    if (GetAwaiter* g = getters_.pop_front()) {
+      g->item_.emplace(p.take(*this));
+      g->grant();
+      return true;
+    }
+    if (items_.size() < capacity_) {
+      items_.push_back(p.take(*this));
+      changed();
+      return true;
+    }
+    return false;
+  }
   void changed() {
     if (content_ == nullptr) return;
     content_->set(sim_.now(), static_cast<double>(items_.size()));
@@ -154,7 +211,7 @@ class Store {
   TimeWeighted* content_ = nullptr;
   TimeWeighted* full_ = nullptr;
   detail::Ring<T> items_;
-  detail::IntrusiveList<PutAwaiter> putters_;
+  detail::IntrusiveList<PutLeg> putters_;
   detail::IntrusiveList<GetAwaiter> getters_;
 };
 

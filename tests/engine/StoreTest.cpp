@@ -1,7 +1,10 @@
+#include <array>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "engine/Interrupt.hpp"
@@ -87,6 +90,66 @@ TEST(Store, InterruptedPutterLeavesTheQueueAndKeepsOrder) {
   });
   sim.run();
   EXPECT_EQ(got, (std::vector<int>{0, 2}));
+}
+
+// A put into several stores: the first that accepts now, in their order; else the first to
+// accept later, leaving the other stores' queues at once.
+TEST(Store, PutIntoSeveralTakesTheFirstThatAccepts) {
+  Simulation sim;
+  Store<int> a(sim, "a", 1), b(sim, "b", 1);
+  const std::array<Store<int>*, 2> both{&a, &b};
+  std::vector<std::string> log;
+  auto producer = [&]() -> Process {
+    for (int i = 0; i < 4; ++i) {
+      auto put = Store<int>::PutAwaiter(std::span<Store<int>* const>(both), i);
+      co_await put;
+      log.push_back(fmt::format("{} into {} @{}", i, put.chosen()->name(), sim.now().to_string()));
+    }
+  };
+  auto drain_b = [&]() -> Process {
+    co_await sim.delay(2_s);
+    (void)co_await b.get();
+    EXPECT_EQ(a.waiting_putters(), 0u);  // the put that b took has left a's queue
+    co_await sim.delay(1_s);
+    (void)co_await b.get();
+  };
+  auto drain_a = [&]() -> Process {
+    co_await sim.delay(5_s);
+    (void)co_await a.get();
+  };
+  sim.start(producer());
+  sim.start(drain_b());
+  sim.start(drain_a());
+  sim.run();
+  EXPECT_EQ(log, (std::vector<std::string>{"0 into a @0 s", "1 into b @0 s", "2 into b @2 s",
+                                           "3 into b @3 s"}));
+  EXPECT_EQ(a.size(), 0u);
+  EXPECT_EQ(b.size(), 1u);
+}
+
+TEST(Store, InterruptedPutIntoSeveralLeavesEveryQueue) {
+  Simulation sim;
+  Store<int> a(sim, "a", 0), b(sim, "b", 0);
+  const std::array<Store<int>*, 2> both{&a, &b};
+  bool interrupted = false;
+  auto body = [&]() -> Process {
+    try {
+      co_await Store<int>::PutAwaiter(std::span<Store<int>* const>(both), 7);
+    } catch (const Interrupt&) {
+      interrupted = true;
+    }
+  };
+  Process p = body();
+  sim.start(p);
+  sim.schedule(1_s, [&] {
+    EXPECT_EQ(a.waiting_putters(), 1u);
+    EXPECT_EQ(b.waiting_putters(), 1u);
+    p.interrupt();
+  });
+  sim.run();
+  EXPECT_TRUE(interrupted);
+  EXPECT_EQ(a.waiting_putters(), 0u);
+  EXPECT_EQ(b.waiting_putters(), 0u);
 }
 
 TEST(Store, UnboundedByDefault) {
