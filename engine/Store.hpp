@@ -79,6 +79,8 @@ class Store {
     // none does, into the first that accepts later. `stores` must outlive the wait.
     PutAwaiter(std::span<Store* const> stores, T item)
         : first_(stores.front()), others_(stores.subspan(1)), item_(std::move(item)) {}
+    PutAwaiter(std::span<Store* const> stores, std::function<T()> make)
+        : first_(stores.front()), others_(stores.subspan(1)), make_(std::move(make)) {}
     PutAwaiter(const PutAwaiter&) = delete;
     PutAwaiter& operator=(const PutAwaiter&) = delete;
     ~PutAwaiter() {

@@ -43,6 +43,8 @@ add_library(cropline_models
   line/KpiVocabulary.cpp
   line/Line.cpp
   line/LineGraph.cpp
+  line/Outlet.cpp
+  line/RouteRules.cpp
 )
 add_library(cropline::models ALIAS cropline_models)
 target_link_libraries(cropline_models

@@ -24,7 +24,7 @@ class CropCell : public LineComponent {
   CropCell& operator=(const CropCell&) = delete;
 
   void take_from(engine::Store<Item>& in) override { in_ = &in; }
-  void send_to(engine::Store<Item>& out) override { out_ = &out; }
+  void send_to(Outlet& out) override { out_ = &out; }
   std::optional<int> start_order() const override { return 0; }
   void start() override;
   const std::string& name() const override { return name_; }
@@ -66,7 +66,7 @@ class CropCell : public LineComponent {
   bool ideal_;
   engine::StateTimer states_;
   engine::Store<Item>* in_ = nullptr;
-  engine::Store<Item>* out_ = nullptr;
+  Outlet* out_ = nullptr;
 
  private:
   std::vector<engine::Counter*> failures_;

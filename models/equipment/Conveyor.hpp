@@ -49,10 +49,9 @@ class Conveyor final : public LineComponent {
   // Where items for the conveyor go: its own loading position, unless a buffer feeds it.
   engine::Store<Item>& input() { return *in_; }
   void feed_from(engine::Store<Item>& buffer) { in_ = &buffer; }
-  void connect(engine::Store<Item>& out) { out_ = &out; }
   engine::Store<Item>* own_input() override { return &entry_; }
   void take_from(engine::Store<Item>& in) override { in_ = &in; }
-  void send_to(engine::Store<Item>& out) override { out_ = &out; }
+  void send_to(Outlet& out) override { out_ = &out; }
   std::optional<int> start_order() const override { return 1; }
   void start() override;
   const std::string& name() const override { return spec_.name; }
@@ -91,7 +90,7 @@ class Conveyor final : public LineComponent {
   engine::Store<Item>* in_ = &entry_;
   engine::Store<Carried> carried_;
   engine::Container free_;
-  engine::Store<Item>* out_ = nullptr;
+  Outlet* out_ = nullptr;
   engine::TimeWeighted content_, full_;
   bool running_ = true;
   double position_at_change_ = 0;

@@ -38,7 +38,7 @@ class Source final : public LineComponent {
   Source(engine::Simulation& sim, Spec spec, FlowStats& flow);
 
   const std::string& name() const override { return spec_.name; }
-  void send_to(engine::Store<Item>& out) override { out_ = &out; }
+  void send_to(Outlet& out) override { out_ = &out; }
   std::optional<int> start_order() const override { return 4; }
   void start() override;
   void reset(engine::Time now) override { states_.reset(now); }
@@ -54,7 +54,7 @@ class Source final : public LineComponent {
   FlowStats& flow_;
   engine::RandomStream rng_;
   engine::StateTimer states_;
-  engine::Store<Item>* out_ = nullptr;
+  Outlet* out_ = nullptr;
   engine::Process process_;
 };
 

@@ -40,12 +40,8 @@ class Station final : public LineComponent {
 
   Station(engine::Simulation& sim, Spec spec, FlowStats& flow);
 
-  void connect(engine::Store<Item>& in, engine::Store<Item>& out) {
-    in_ = &in;
-    out_ = &out;
-  }
   void take_from(engine::Store<Item>& in) override { in_ = &in; }
-  void send_to(engine::Store<Item>& out) override { out_ = &out; }
+  void send_to(Outlet& out) override { out_ = &out; }
   std::optional<int> start_order() const override { return 3; }
   void start() override;
 
@@ -78,7 +74,7 @@ class Station final : public LineComponent {
   FlowStats& flow_;
   std::vector<Server> servers_;
   engine::Store<Item>* in_ = nullptr;
-  engine::Store<Item>* out_ = nullptr;
+  Outlet* out_ = nullptr;
   engine::Counter completed_;
   engine::Counter failures_;
 };

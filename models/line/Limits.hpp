@@ -13,6 +13,7 @@ struct Limits {
   static constexpr std::int64_t kServers = 1000;          // servers of a station
   static constexpr std::int64_t kGrippers = 64;           // grippers of a head
   static constexpr std::int64_t kArms = 16;               // arms of a kale harvester
+  static constexpr std::int64_t kRoutePriority = 1000;    // |priority| of a routed transfer
   static constexpr std::int64_t kRetries = 100;           // retries of a failed grasp
   static constexpr std::size_t kConveyorItems = 100'000;  // items a conveyor holds
   static constexpr std::int64_t kBufferCapacity = 10'000'000;

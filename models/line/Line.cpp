@@ -39,10 +39,25 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
       c.take_from(*input[i]);
     }
   }
+  // What each component sends to: one place, or several by its route rule. A buffer sends
+  // nothing: the machines it feeds take from it.
   for (std::size_t i = 0; i < n; ++i) {
-    if (const std::optional<std::size_t> next = graph_.downstream(i)) {
-      components_[i]->send_to(*input[*next]);
+    if (spec.components[i]->kind().role == Role::buffer) continue;
+    const std::vector<LineGraph::Out> next = graph_.downstreams(i);
+    if (next.empty()) continue;
+    if (next.size() == 1) {
+      outlets_.push_back(std::make_unique<Outlet>(*input[next.front().component]));
+    } else {
+      std::vector<Outlet::Destination> to;
+      for (const LineGraph::Out& o : next) {
+        const LineSpec::Transfer& t = spec.transfers[o.transfer];
+        to.push_back({input[o.component], t.weight, t.priority});
+      }
+      const std::string& name = spec.components[i]->name();
+      outlets_.push_back(std::make_unique<Outlet>(spec.routes.at(name), std::move(to),
+                                                  sim.random_stream("route/" + name)));
     }
+    components_[i]->send_to(*outlets_.back());
   }
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);

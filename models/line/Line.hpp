@@ -42,6 +42,7 @@ class Line {
   ReplicationParameters parameters_;
   std::vector<std::unique_ptr<LineComponent>> components_;  // in the spec's order
   std::vector<std::unique_ptr<engine::Store<Item>>> handovers_;
+  std::vector<std::unique_ptr<Outlet>> outlets_;
 };
 
 }  // namespace cropline::models

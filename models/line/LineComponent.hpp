@@ -9,6 +9,7 @@
 #include "engine/Time.hpp"
 #include "models/equipment/Item.hpp"
 #include "models/line/LineResult.hpp"
+#include "models/line/Outlet.hpp"
 
 namespace cropline::models {
 
@@ -25,7 +26,7 @@ class LineComponent {
   virtual engine::Store<Item>* own_input() { return nullptr; }
   // Where the component takes its items from, when something else holds them.
   virtual void take_from(engine::Store<Item>& /*in*/) {}
-  virtual void send_to(engine::Store<Item>& /*out*/) {}
+  virtual void send_to(Outlet& /*out*/) {}
 
   // Components start in this order, lowest first, so that a run is repeatable: crop cells,
   // conveyors, sinks, stations, then sources. Components that start nothing return nullopt.

@@ -1,11 +1,15 @@
 #include "models/line/LineGraph.hpp"
 
+#include <algorithm>
+#include <cstdint>
+#include <functional>
 #include <map>
 
 #include <boost/graph/breadth_first_search.hpp>
 #include <boost/graph/reverse_graph.hpp>
 #include <boost/graph/topological_sort.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "models/line/LineError.hpp"
 
@@ -89,9 +93,24 @@ LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components
       throw LineError(
           fmt::format("{} '{}' sends its items nowhere", LineSpec::kind_of(comps[i]), name), i, {});
     }
-    if (k != Role::sink && outs > 1) {
-      throw LineError(fmt::format("{} '{}' has {} transfers out; a component sends its items to "
-                                  "one place",
+    const auto route = spec.routes.find(name);
+    if (k == Role::buffer && route != spec.routes.end()) {
+      throw LineError(fmt::format("buffer '{}' has a route rule: the machines a buffer feeds "
+                                  "take its items as they come free; give the rule to the "
+                                  "component that feeds it",
+                                  name),
+                      i, {});
+    }
+    if (k != Role::sink && k != Role::buffer && outs > 1 && route == spec.routes.end()) {
+      throw LineError(
+          fmt::format("{} '{}' has {} transfers out: give it a route rule ({}) to say how it "
+                      "chooses, or put a buffer after it that the next machines share",
+                      LineSpec::kind_of(comps[i]), name, outs, fmt::join(RouteRules::names(), ", ")),
+          i, {});
+    }
+    if (route != spec.routes.end() && outs < 2) {
+      throw LineError(fmt::format("{} '{}' has a route rule but {} transfer out: a route chooses "
+                                  "between several",
                                   LineSpec::kind_of(comps[i]), name, outs),
                       i, {});
     }
@@ -99,8 +118,8 @@ LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components
       throw LineError(fmt::format("{} '{}' receives no items", LineSpec::kind_of(comps[i]), name),
                       i, {});
     }
-    if (k == Role::source) {
-      const std::size_t next = boost::target(*boost::out_edges(i, graph_).first, graph_);
+    for (auto [it, end] = boost::out_edges(i, graph_); k == Role::source && it != end; ++it) {
+      const std::size_t next = boost::target(*it, graph_);
       if (comps[i]->endless() && comps[next]->unbounded()) {
         throw LineError(fmt::format("saturated source '{}' feeds unbounded buffer '{}', which "
                                     "would fill without end",
@@ -140,12 +159,94 @@ LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components
     }
   }
 
+  check_routes();
+  check_loops();
+
   try {
     std::vector<std::size_t> reversed;
     boost::topological_sort(graph_, std::back_inserter(reversed));
     order_.assign(reversed.rbegin(), reversed.rend());
   } catch (const boost::not_a_dag&) {
     order_.clear();  // loops are allowed (a recirculating conveyor); no flow order then
+  }
+}
+
+void LineGraph::check_routes() const {
+  for (std::size_t t = 0; t < spec_.transfers.size(); ++t) {
+    const LineSpec::Transfer& tr = spec_.transfers[t];
+    const auto route = spec_.routes.find(tr.from);
+    const bool by_weight = route != spec_.routes.end() && route->second == RouteRule::probability;
+    const bool by_priority = route != spec_.routes.end() && route->second == RouteRule::priority;
+    if (tr.weight != 1.0 && !by_weight) {
+      throw LineError(fmt::format("the transfer from '{}' to '{}' has a weight, which only a "
+                                  "route by probability uses",
+                                  tr.from, tr.to),
+                      {}, t);
+    }
+    if (tr.priority != 0 && !by_priority) {
+      throw LineError(fmt::format("the transfer from '{}' to '{}' has a priority, which only a "
+                                  "route by priority uses",
+                                  tr.from, tr.to),
+                      {}, t);
+    }
+  }
+}
+
+void LineGraph::check_loops() const {
+  const auto& comps = spec_.components;
+  const std::size_t n = comps.size();
+  // A place on a loop that never waits for the next place on it: an unbounded buffer, or a
+  // component that sends by first_available or priority and can always send to a sink or an
+  // unbounded buffer. A loop without one can fill and then wait on itself for ever.
+  auto always_accepts = [&](std::size_t v) {
+    return comps[v]->kind().role == Role::sink || comps[v]->unbounded();
+  };
+  std::vector<bool> relief(n, false);
+  for (std::size_t v = 0; v < n; ++v) {
+    if (comps[v]->unbounded()) relief[v] = true;
+    const auto route = spec_.routes.find(comps[v]->name());
+    if (route == spec_.routes.end() ||
+        (route->second != RouteRule::first_available && route->second != RouteRule::priority)) {
+      continue;
+    }
+    for (const Out& o : downstreams(v)) {
+      if (always_accepts(o.component)) relief[v] = true;
+    }
+  }
+  // Depth-first search for a circuit through places without relief.
+  enum Colour : std::uint8_t { white, grey, black };
+  std::vector<Colour> colour(n, white);
+  std::vector<std::size_t> path;
+  std::function<std::optional<std::size_t>(std::size_t)> visit =
+      [&](std::size_t v) -> std::optional<std::size_t> {
+    colour[v] = grey;
+    path.push_back(v);
+    for (auto [it, end] = boost::adjacent_vertices(v, graph_); it != end; ++it) {
+      const std::size_t w = *it;
+      if (relief[w]) continue;
+      if (colour[w] == grey) return w;
+      if (colour[w] == white) {
+        if (auto found = visit(w)) return found;
+      }
+    }
+    colour[v] = black;
+    path.pop_back();
+    return std::nullopt;
+  };
+  for (std::size_t v = 0; v < n; ++v) {
+    if (colour[v] != white || relief[v]) continue;
+    if (const std::optional<std::size_t> start = visit(v)) {
+      std::vector<std::string> names;
+      const auto from = std::find(path.begin(), path.end(), *start);
+      for (auto it = from; it != path.end(); ++it) names.push_back(comps[*it]->name());
+      names.push_back(comps[*start]->name());
+      throw LineError(fmt::format("the loop {} can deadlock: once every place on it is full, "
+                                  "each waits for the next; give a buffer on it capacity = "
+                                  "\"unbounded\", or let a component on it send by "
+                                  "first_available to a sink",
+                                  fmt::join(names, " -> ")),
+                      *start, {});
+    }
   }
 }
 
@@ -157,9 +258,18 @@ std::size_t LineGraph::index_of(const std::string& name) const {
 }
 
 std::optional<std::size_t> LineGraph::downstream(std::size_t component) const {
-  const auto [it, end] = boost::out_edges(component, graph_);
-  if (it == end) return std::nullopt;
-  return boost::target(*it, graph_);
+  if (boost::out_degree(component, graph_) != 1) return std::nullopt;
+  return boost::target(*boost::out_edges(component, graph_).first, graph_);
+}
+
+std::vector<LineGraph::Out> LineGraph::downstreams(std::size_t component) const {
+  std::vector<Out> out;
+  for (auto [it, end] = boost::out_edges(component, graph_); it != end; ++it) {
+    out.push_back({boost::target(*it, graph_), boost::get(boost::edge_index, graph_, *it)});
+  }
+  std::sort(out.begin(), out.end(),
+            [](const Out& a, const Out& b) { return a.transfer < b.transfer; });
+  return out;
 }
 
 std::vector<std::size_t> LineGraph::upstream(std::size_t component) const {

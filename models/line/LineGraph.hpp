@@ -11,9 +11,10 @@
 namespace cropline::models {
 
 // The line as a directed graph: one vertex per component, one edge per transfer. Built and
-// checked before any run: names unique, no dangling transfer, each source, buffer and station
-// with exactly one way out, sinks with none, every component reachable from a source and
-// reaching a sink.
+// checked before any run: names unique, no dangling transfer, each component with a way out
+// (several only with a route rule, or from a buffer that the next machines share), sinks with
+// none, every component reachable from a source and reaching a sink, and no loop that can
+// deadlock when full.
 class LineGraph {
  public:
   using Graph =
@@ -28,11 +29,22 @@ class LineGraph {
   // Component indices in flow order (upstream first); empty if the line has a cycle.
   const std::vector<std::size_t>& topological_order() const { return order_; }
   bool acyclic() const { return !order_.empty() || spec_.components.empty(); }
-  // The component each component sends its items to (none for a sink).
+  struct Out {
+    std::size_t component;
+    std::size_t transfer;  // index into LineSpec::transfers
+  };
+  // The one component a component sends its items to; none for a sink or a split.
   std::optional<std::size_t> downstream(std::size_t component) const;
+  // Where each component sends its items, in the order of the transfers (none for a sink).
+  std::vector<Out> downstreams(std::size_t component) const;
   std::vector<std::size_t> upstream(std::size_t component) const;
 
  private:
+  // Weights and priorities only where a route uses them.
+  void check_routes() const;
+  // Refuses a loop that can deadlock when full, naming its circuit.
+  void check_loops() const;
+
   const LineSpec& spec_;
   Graph graph_;
   std::vector<std::size_t> order_;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 #include "models/equipment/ShiftCalendar.hpp"
 #include "models/line/ComponentKind.hpp"
 #include "models/line/ComponentSpec.hpp"
+#include "models/line/RouteRules.hpp"
 
 namespace cropline::models {
 
@@ -15,10 +17,14 @@ struct LineSpec {
   struct Transfer {
     std::string from;
     std::string to;
+    double weight = 1.0;  // for a sender routed by probability
+    int priority = 0;     // for a sender routed by priority, highest first
   };
 
   std::vector<ComponentSpecPtr> components;
   std::vector<Transfer> transfers;
+  // How each component with several transfers out chooses between them, by name.
+  std::map<std::string, RouteRule> routes;
   // Working hours of every station that has none of its own.
   std::optional<ShiftCalendar> shifts;
 

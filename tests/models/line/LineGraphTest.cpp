@@ -57,7 +57,9 @@ TEST(LineGraph, ProblemsAreNamed) {
   s = serial();
   s.transfers.push_back({"m2", "b1"});
   EXPECT_EQ(error_of(s),
-            "station 'm2' has 2 transfers out; a component sends its items to one place");
+            "station 'm2' has 2 transfers out: give it a route rule (round_robin, probability, "
+            "shortest_queue, first_available, priority) to say how it chooses, or put a buffer "
+            "after it that the next machines share");
 
   s = serial();
   s.components.push_back(
@@ -103,6 +105,92 @@ TEST(LineGraph, ErrorsPointAtTheComponentOrTransfer) {
     EXPECT_EQ(e.transfer(), std::optional<std::size_t>(2));
     EXPECT_FALSE(e.component().has_value());
   }
+}
+
+// Two packers behind a split, and a rework loop through an inspection.
+LineSpec split_line(RouteRule rule) {
+  LineSpec s;
+  s.components = {
+      Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+      Station::Spec{"wash", engine::in_seconds(Distribution::constant(1.0)), 1, {}, {}},
+      Station::Spec{"pack_a", engine::in_seconds(Distribution::constant(2.0)), 1, {}, {}},
+      Station::Spec{"pack_b", engine::in_seconds(Distribution::constant(3.0)), 1, {}, {}},
+      Sink::Spec{"out"}};
+  s.transfers = {{"feed", "wash"}, {"wash", "pack_a"}, {"wash", "pack_b"},
+                 {"pack_a", "out"}, {"pack_b", "out"}};
+  s.routes["wash"] = rule;
+  return s;
+}
+
+TEST(LineGraph, ASplitNeedsARouteAndARouteNeedsASplit) {
+  LineSpec s = split_line(RouteRule::round_robin);
+  const LineGraph g(s);
+  ASSERT_EQ(g.downstreams(1).size(), 2u);
+  EXPECT_EQ(g.downstreams(1)[1].component, 3u);
+  EXPECT_EQ(g.downstreams(1)[1].transfer, 2u);
+  EXPECT_EQ(g.downstream(1), std::nullopt);  // no single place
+
+  s.routes["pack_a"] = RouteRule::round_robin;
+  EXPECT_EQ(error_of(s),
+            "station 'pack_a' has a route rule but 1 transfer out: a route chooses between "
+            "several");
+
+  s = split_line(RouteRule::round_robin);
+  s.transfers[1].weight = 0.7;
+  EXPECT_EQ(error_of(s),
+            "the transfer from 'wash' to 'pack_a' has a weight, which only a route by "
+            "probability uses");
+  s.routes["wash"] = RouteRule::probability;
+  EXPECT_EQ(error_of(s), "no error");
+
+  s = split_line(RouteRule::first_available);
+  s.transfers[2].priority = 2;
+  EXPECT_EQ(error_of(s),
+            "the transfer from 'wash' to 'pack_b' has a priority, which only a route by "
+            "priority uses");
+
+  s = serial();
+  s.routes["b1"] = RouteRule::round_robin;
+  EXPECT_EQ(error_of(s),
+            "buffer 'b1' has a route rule: the machines a buffer feeds take its items as they "
+            "come free; give the rule to the component that feeds it");
+}
+
+TEST(LineGraph, ABufferMayFeedSeveralMachines) {
+  LineSpec s = serial();
+  s.components.push_back(
+      Station::Spec{"m3", engine::in_seconds(Distribution::constant(1)), 1, {}, {}});
+  s.transfers.push_back({"b1", "m3"});
+  s.transfers.push_back({"m3", "out"});
+  EXPECT_EQ(error_of(s), "no error");
+}
+
+TEST(LineGraph, ALoopThatCanFillAndWaitOnItselfIsNamed) {
+  // Inspection sends a share back to rework, which returns it to the inspection's buffer.
+  LineSpec s;
+  s.components = {
+      Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+      Buffer::Spec{"queue", 4},
+      Station::Spec{"inspect", engine::in_seconds(Distribution::constant(1.0)), 1, {}, {}},
+      Station::Spec{"rework", engine::in_seconds(Distribution::constant(5.0)), 1, {}, {}},
+      Sink::Spec{"out"}};
+  s.transfers = {{"feed", "queue"}, {"queue", "inspect"}, {"inspect", "out"},
+                 {"inspect", "rework"}, {"rework", "queue"}};
+  s.routes["inspect"] = RouteRule::probability;
+  EXPECT_EQ(error_of(s),
+            "the loop queue -> inspect -> rework -> queue can deadlock: once every place on it "
+            "is full, each waits for the next; give a buffer on it capacity = \"unbounded\", or "
+            "let a component on it send by first_available to a sink");
+  // An unbounded buffer on the loop always takes what comes back.
+  s.components[1] = Buffer::Spec{"queue", Buffer::unbounded};
+  s.components[0] = Source::Spec{"feed", Source::Mode::interarrival,
+                                 engine::in_seconds(Distribution::exponential(2.0)), {}, {}};
+  EXPECT_EQ(error_of(s), "no error");
+  EXPECT_FALSE(LineGraph(s).acyclic());
+  // So does an inspection that can always send to the sink instead.
+  s.components[1] = Buffer::Spec{"queue", 4};
+  s.routes["inspect"] = RouteRule::first_available;
+  EXPECT_EQ(error_of(s), "no error");
 }
 
 TEST(LineGraph, LoopsHaveNoFlowOrder) {

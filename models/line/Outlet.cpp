@@ -1,0 +1,92 @@
+#include "models/line/Outlet.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace cropline::models {
+
+Outlet::Outlet(ItemStore& store) : destinations_{{&store, 1.0, 0}}, stores_{&store} {}
+
+Outlet::Outlet(RouteRule rule, std::vector<Destination> destinations, engine::RandomStream rng)
+    : rule_(rule), destinations_(std::move(destinations)), rng_(std::move(rng)) {
+  for (const Destination& d : destinations_) stores_.push_back(d.store);
+  if (rule_ == RouteRule::priority) {
+    // Highest priority first; equal priorities keep the transfers' order.
+    std::vector<std::size_t> order(destinations_.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return destinations_[a].priority > destinations_[b].priority;
+    });
+    for (std::size_t i = 0; i < order.size(); ++i) stores_[i] = destinations_[order[i]].store;
+  }
+  double total = 0;
+  for (const Destination& d : destinations_) total += d.weight;
+  double sum = 0;
+  for (const Destination& d : destinations_) {
+    sum += d.weight;
+    cumulative_.push_back(sum / total);
+  }
+}
+
+std::size_t Outlet::choose() {
+  switch (rule_) {
+    case RouteRule::round_robin: {
+      const std::size_t i = turn_;
+      turn_ = (turn_ + 1) % stores_.size();
+      return i;
+    }
+    case RouteRule::probability: {
+      const double u = rng_->uniform01();
+      const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), u);
+      return std::min<std::size_t>(std::size_t(it - cumulative_.begin()), stores_.size() - 1);
+    }
+    case RouteRule::shortest_queue: {
+      // Items in the store and waiting to enter it, less the machines waiting for one.
+      auto queue = [](const ItemStore* s) {
+        return double(s->size()) + double(s->waiting_putters()) - double(s->waiting_getters());
+      };
+      std::size_t best = 0;
+      for (std::size_t i = 1; i < stores_.size(); ++i) {
+        if (queue(stores_[i]) < queue(stores_[best])) best = i;
+      }
+      return best;
+    }
+    case RouteRule::first_available:
+    case RouteRule::priority:
+      break;
+  }
+  return 0;
+}
+
+Outlet::ItemStore::PutAwaiter Outlet::put(Item item) {
+  if (stores_.size() == 1) return stores_.front()->put(item);
+  if (rule_ == RouteRule::first_available || rule_ == RouteRule::priority) {
+    return ItemStore::PutAwaiter(std::span<ItemStore* const>(stores_), item);
+  }
+  std::size_t i = pending_ ? *pending_ : choose();
+  pending_.reset();
+  return stores_[i]->put(item);
+}
+
+Outlet::ItemStore::PutAwaiter Outlet::put_made(std::function<Item()> make) {
+  if (stores_.size() == 1) return stores_.front()->put_made(std::move(make));
+  if (rule_ == RouteRule::first_available || rule_ == RouteRule::priority) {
+    return ItemStore::PutAwaiter(std::span<ItemStore* const>(stores_), std::move(make));
+  }
+  std::size_t i = pending_ ? *pending_ : choose();
+  pending_.reset();
+  return stores_[i]->put_made(std::move(make));
+}
+
+bool Outlet::accepts_now() {
+  if (stores_.size() == 1 || rule_ == RouteRule::first_available ||
+      rule_ == RouteRule::priority) {
+    return std::any_of(stores_.begin(), stores_.end(),
+                       [](const ItemStore* s) { return s->accepts_now(); });
+  }
+  // A rule that picks one destination picks it now, and the next put goes there.
+  if (!pending_) pending_ = choose();
+  return stores_[*pending_]->accepts_now();
+}
+
+}  // namespace cropline::models

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/RandomStream.hpp"
+#include "engine/Store.hpp"
+#include "models/equipment/Item.hpp"
+#include "models/line/RouteRules.hpp"
+
+namespace cropline::models {
+
+// Where a component sends its items: one store, or several chosen by a rule. The component
+// waits in `co_await outlet.put(item)`, blocked, until the destination the rule chose (or,
+// for first_available and priority, any destination) takes the item, so routing adds no
+// place for an item to wait in.
+class Outlet {
+ public:
+  using ItemStore = engine::Store<Item>;
+  struct Destination {
+    ItemStore* store = nullptr;
+    double weight = 1.0;  // for RouteRule::probability
+    int priority = 0;     // for RouteRule::priority, highest first
+  };
+
+  // One destination.
+  explicit Outlet(ItemStore& store);
+  // Several, in the order of the line's transfers; `rng` draws for RouteRule::probability.
+  Outlet(RouteRule rule, std::vector<Destination> destinations, engine::RandomStream rng);
+
+  ItemStore::PutAwaiter put(Item item);
+  // Puts an item made at the moment a destination accepts it (Store::put_made).
+  ItemStore::PutAwaiter put_made(std::function<Item()> make);
+  // Whether a put now would complete without waiting (for a belt that stops when its
+  // destination is busy). A rule that picks one destination picks it here for the next put.
+  bool accepts_now();
+  std::size_t size() const { return stores_.size(); }
+
+ private:
+  std::size_t choose();
+
+  RouteRule rule_ = RouteRule::round_robin;
+  std::vector<Destination> destinations_;
+  // The destinations' stores in the order a put tries them.
+  std::vector<ItemStore*> stores_;
+  std::vector<double> cumulative_;  // normalised weights, for RouteRule::probability
+  std::optional<engine::RandomStream> rng_;
+  std::size_t turn_ = 0;
+  std::optional<std::size_t> pending_;  // chosen by accepts_now() for the next put
+};
+
+}  // namespace cropline::models
