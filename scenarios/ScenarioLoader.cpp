@@ -152,7 +152,8 @@ class Loader {
     names_.push_back(*name);
     std::vector<std::string> rules(models::RouteRules::names().begin(),
                                    models::RouteRules::names().end());
-    const std::optional<std::string> route = r.choice("route", rules, models::ParameterReader::Need::optional);
+    const std::optional<std::string> route =
+        r.choice("route", rules, models::ParameterReader::Need::optional);
     if (route) line.routes[*name] = *models::RouteRules::parse(*route);
     // A component whose parameters have a problem is left out; the line is not checked then.
     if (models::ComponentSpecPtr spec = models::ComponentKinds::find(*type)->read(*name, r)) {
@@ -167,13 +168,11 @@ class Loader {
     const auto to = r.string("to", Need::required);
     const auto weight = r.number("weight", Need::optional);
     if (weight && !(*weight > 0 && std::isfinite(*weight))) {
-      r.error_at(*t.get("weight"),
-                 fmt::format("{}: 'weight' must be a positive number, found {}", r.context(),
-                             *weight));
+      r.error_at(*t.get("weight"), fmt::format("'weight' of {} must be a positive number, found {}",
+                                               r.context(), *weight));
     }
-    const auto priority =
-        r.integer("priority", Need::optional, -models::Limits::kRoutePriority,
-                  models::Limits::kRoutePriority);
+    const auto priority = r.integer("priority", Need::optional, -models::Limits::kRoutePriority,
+                                    models::Limits::kRoutePriority);
     r.finish();
     transfer_sources_.push_back(t.source());
     for (const auto& [key, value] : {std::pair{"from", from}, std::pair{"to", to}}) {
@@ -184,8 +183,8 @@ class Loader {
                                guess ? fmt::format("; did you mean '{}'?", *guess) : ""));
       }
     }
-    line.transfers.push_back({from.value_or(""), to.value_or(""), weight.value_or(1.0),
-                              int(priority.value_or(0))});
+    line.transfers.push_back(
+        {from.value_or(""), to.value_or(""), weight.value_or(1.0), int(priority.value_or(0))});
   }
 
   void read_shifts(const toml::table& t, LineSpec& line) {

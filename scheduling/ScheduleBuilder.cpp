@@ -279,6 +279,15 @@ const std::map<std::string_view, CellGraph>& cell_graphs() {
 
 std::vector<CellSchedule> ScheduleBuilder::build(const LineSpec& line) {
   const models::LineGraph graph(line);
+  for (std::size_t i = 0; i < line.components.size(); ++i) {
+    if (const std::size_t n = graph.downstreams(i).size(); n > 1) {
+      const auto& c = line.components[i];
+      throw SchedulingError(fmt::format(
+          "{} '{}' splits its items between {} places: the scheduler needs each item's path "
+          "fixed, so a line with a split has no fixed cycle",
+          LineSpec::kind_of(c), LineSpec::name_of(c), n));
+    }
+  }
   std::vector<CellSchedule> out;
   for (std::size_t i = 0; i < line.components.size(); ++i) {
     const auto& c = line.components[i];

@@ -135,6 +135,14 @@ namespace cropline::models {
 
 MarkovLine MarkovLine::of_line(const LineSpec& line) {
   const LineGraph graph(line);
+  for (std::size_t i = 0; i < line.components.size(); ++i) {
+    if (const std::size_t n = graph.downstreams(i).size(); n > 1) {
+      throw InputError(fmt::format(
+          "{} '{}' splits its items between {} places: exact analysis "
+          "needs a serial line",
+          LineSpec::kind_of(line.components[i]), LineSpec::name_of(line.components[i]), n));
+    }
+  }
   std::vector<double> rates;
   std::vector<std::size_t> buffers;
   std::optional<std::size_t> at;

@@ -105,7 +105,8 @@ LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components
       throw LineError(
           fmt::format("{} '{}' has {} transfers out: give it a route rule ({}) to say how it "
                       "chooses, or put a buffer after it that the next machines share",
-                      LineSpec::kind_of(comps[i]), name, outs, fmt::join(RouteRules::names(), ", ")),
+                      LineSpec::kind_of(comps[i]), name, outs,
+                      fmt::join(RouteRules::names(), ", ")),
           i, {});
     }
     if (route != spec.routes.end() && outs < 2) {

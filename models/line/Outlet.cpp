@@ -79,8 +79,7 @@ Outlet::ItemStore::PutAwaiter Outlet::put_made(std::function<Item()> make) {
 }
 
 bool Outlet::accepts_now() {
-  if (stores_.size() == 1 || rule_ == RouteRule::first_available ||
-      rule_ == RouteRule::priority) {
+  if (stores_.size() == 1 || rule_ == RouteRule::first_available || rule_ == RouteRule::priority) {
     return std::any_of(stores_.begin(), stores_.end(),
                        [](const ItemStore* s) { return s->accepts_now(); });
   }

@@ -1,6 +1,6 @@
-#include <array>
-
 #include "models/line/RouteRules.hpp"
+
+#include <array>
 
 namespace cropline::models {
 namespace {
@@ -10,7 +10,9 @@ constexpr std::array<std::string_view, 5> kNames = {"round_robin", "probability"
 
 }  // namespace
 
-std::span<const std::string_view> RouteRules::names() { return kNames; }
+std::span<const std::string_view> RouteRules::names() {
+  return kNames;
+}
 
 std::optional<RouteRule> RouteRules::parse(std::string_view name) {
   for (std::size_t i = 0; i < kNames.size(); ++i) {
@@ -19,6 +21,8 @@ std::optional<RouteRule> RouteRules::parse(std::string_view name) {
   return std::nullopt;
 }
 
-std::string_view RouteRules::name(RouteRule rule) { return kNames[static_cast<std::size_t>(rule)]; }
+std::string_view RouteRules::name(RouteRule rule) {
+  return kNames[static_cast<std::size_t>(rule)];
+}
 
 }  // namespace cropline::models

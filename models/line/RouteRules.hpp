@@ -11,7 +11,8 @@ enum class RouteRule {
   round_robin,      // each destination in turn, waiting for the one whose turn it is
   probability,      // drawn by the transfers' weights, waiting for the one drawn
   shortest_queue,   // the destination with the fewest items waiting for it (ties: first)
-  first_available,  // the first, in the transfers' order, that accepts now; else the first to accept
+  first_available,  // the first, in the transfers' order, that accepts now; else the first to
+                    // accept
   priority,         // the first that accepts by the transfers' priority, highest first
 };
 

@@ -116,8 +116,11 @@ LineSpec split_line(RouteRule rule) {
       Station::Spec{"pack_a", engine::in_seconds(Distribution::constant(2.0)), 1, {}, {}},
       Station::Spec{"pack_b", engine::in_seconds(Distribution::constant(3.0)), 1, {}, {}},
       Sink::Spec{"out"}};
-  s.transfers = {{"feed", "wash"}, {"wash", "pack_a"}, {"wash", "pack_b"},
-                 {"pack_a", "out"}, {"pack_b", "out"}};
+  s.transfers = {{"feed", "wash"},
+                 {"wash", "pack_a"},
+                 {"wash", "pack_b"},
+                 {"pack_a", "out"},
+                 {"pack_b", "out"}};
   s.routes["wash"] = rule;
   return s;
 }
@@ -169,13 +172,15 @@ TEST(LineGraph, ALoopThatCanFillAndWaitOnItselfIsNamed) {
   // Inspection sends a share back to rework, which returns it to the inspection's buffer.
   LineSpec s;
   s.components = {
-      Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
-      Buffer::Spec{"queue", 4},
+      Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, Buffer::Spec{"queue", 4},
       Station::Spec{"inspect", engine::in_seconds(Distribution::constant(1.0)), 1, {}, {}},
       Station::Spec{"rework", engine::in_seconds(Distribution::constant(5.0)), 1, {}, {}},
       Sink::Spec{"out"}};
-  s.transfers = {{"feed", "queue"}, {"queue", "inspect"}, {"inspect", "out"},
-                 {"inspect", "rework"}, {"rework", "queue"}};
+  s.transfers = {{"feed", "queue"},
+                 {"queue", "inspect"},
+                 {"inspect", "out"},
+                 {"inspect", "rework"},
+                 {"rework", "queue"}};
   s.routes["inspect"] = RouteRule::probability;
   EXPECT_EQ(error_of(s),
             "the loop queue -> inspect -> rework -> queue can deadlock: once every place on it "
@@ -183,8 +188,11 @@ TEST(LineGraph, ALoopThatCanFillAndWaitOnItselfIsNamed) {
             "let a component on it send by first_available to a sink");
   // An unbounded buffer on the loop always takes what comes back.
   s.components[1] = Buffer::Spec{"queue", Buffer::unbounded};
-  s.components[0] = Source::Spec{"feed", Source::Mode::interarrival,
-                                 engine::in_seconds(Distribution::exponential(2.0)), {}, {}};
+  s.components[0] = Source::Spec{"feed",
+                                 Source::Mode::interarrival,
+                                 engine::in_seconds(Distribution::exponential(2.0)),
+                                 {},
+                                 {}};
   EXPECT_EQ(error_of(s), "no error");
   EXPECT_FALSE(LineGraph(s).acyclic());
   // So does an inspection that can always send to the sink instead.

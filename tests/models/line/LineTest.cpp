@@ -184,6 +184,127 @@ TEST(Line, AfterRepairPartsResumeRestartOrAreScrapped) {
               0.02 * 200000.0 * 300 / 330 / 20);
 }
 
+double share_of(const LineResult& r, const std::string& name, MachineState state) {
+  for (const auto& m : r.machines) {
+    if (m.name == name) return m.shares[state];
+  }
+  ADD_FAILURE() << "no machine " << name;
+  return 0;
+}
+
+// A washer (0.5 s) feeding two packers (2 s and 3 s) without buffers. Round robin alternates,
+// so the slower packer paces every pair: 2 items per 3 s, packer a busy 2 s of every 3 and the
+// washer blocked 2 s. First available (and priority) gives each packer the next item the
+// moment it frees, the washer having one ready: both stay busy, 1/2 + 1/3 = 5/6 items per s.
+TEST(Line, RoutesShareTheWorkAsTheirRulesSay) {
+  auto run = [](RouteRule rule) {
+    LineSpec s;
+    s.components = {
+        Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+        Station::Spec{"wash", engine::in_seconds(Distribution::constant(0.5)), 1, {}, {}},
+        Station::Spec{"pack_a", engine::in_seconds(Distribution::constant(2.0)), 1, {}, {}},
+        Station::Spec{"pack_b", engine::in_seconds(Distribution::constant(3.0)), 1, {}, {}},
+        Sink::Spec{"out"}};
+    s.transfers = {{"feed", "wash"},
+                   {"wash", "pack_a"},
+                   {"wash", "pack_b"},
+                   {"pack_a", "out"},
+                   {"pack_b", "out"}};
+    s.routes["wash"] = rule;
+    if (rule == RouteRule::priority) s.transfers[2].priority = 1;
+    Simulation sim(3);
+    Line line(sim, s);
+    return line.run({60_s, 6000_s, std::nullopt});
+  };
+  // Within the window's edges: at most one item in progress at each end.
+  const LineResult rr = run(RouteRule::round_robin);
+  EXPECT_NEAR(double(rr.completed), 6000.0 * 2 / 3, 2);
+  EXPECT_NEAR(share_of(rr, "pack_a", MachineState::busy), 2.0 / 3, 1e-3);
+  EXPECT_NEAR(share_of(rr, "pack_b", MachineState::busy), 1.0, 1e-3);
+  EXPECT_NEAR(share_of(rr, "wash", MachineState::blocked), 2.0 / 3, 1e-3);
+  for (const RouteRule rule : {RouteRule::first_available, RouteRule::priority}) {
+    const LineResult fa = run(rule);
+    EXPECT_NEAR(double(fa.completed), 6000.0 * 5 / 6, 2) << RouteRules::name(rule);
+    EXPECT_NEAR(share_of(fa, "pack_a", MachineState::busy), 1.0, 1e-3);
+    EXPECT_NEAR(share_of(fa, "pack_b", MachineState::busy), 1.0, 1e-3);
+  }
+}
+
+// Poisson arrivals at 1 per s split by probability 0.3 / 0.7 into two M/M/1 queues (service
+// rates 0.6 and 1.0 per s): thinning a Poisson stream leaves each queue M/M/1 at the thinned
+// rate, so the servers are busy 0.5 and 0.7 of the time and the second queue holds
+// Lq = 0.7^2 / 0.3 = 1.633 on average. Its time-average number in system has asymptotic
+// variance 2 rho (1 + rho) / (mu (1 - rho)^4) = 294 per s (Whitt), so 2e5 s give a standard
+// deviation of 0.038 per replication, and the 99 % interval of 10 is 2.4 % of Lq.
+TEST(Line, ASplitByProbabilityMakesTwoMM1Queues) {
+  LineSpec s;
+  s.components = {
+      Source::Spec{"arrivals",
+                   Source::Mode::interarrival,
+                   engine::in_seconds(Distribution::exponential(1.0)),
+                   {},
+                   {}},
+      Buffer::Spec{"queue_a", Buffer::unbounded},
+      Station::Spec{"a", engine::in_seconds(Distribution::exponential(1 / 0.6)), 1, {}, {}},
+      Buffer::Spec{"queue_b", Buffer::unbounded},
+      Station::Spec{"b", engine::in_seconds(Distribution::exponential(1.0)), 1, {}, {}},
+      Sink::Spec{"out"}};
+  s.transfers = {{"arrivals", "queue_a", 0.3},
+                 {"arrivals", "queue_b", 0.7},
+                 {"queue_a", "a"},
+                 {"queue_b", "b"},
+                 {"a", "out"},
+                 {"b", "out"}};
+  s.routes["arrivals"] = RouteRule::probability;
+  std::vector<double> busy_a, busy_b, lq_b;
+  for (const auto& r : replicate(s, 10, 1000_s, 200000_s)) {
+    busy_a.push_back(share_of(r, "a", MachineState::busy));
+    busy_b.push_back(share_of(r, "b", MachineState::busy));
+    lq_b.push_back(r.buffers.at("queue_b").mean);
+  }
+  expect_covers(ConfidenceInterval::student_t(busy_a, 0.99), 0.5);
+  expect_covers(ConfidenceInterval::student_t(busy_b, 0.99), 0.7);
+  expect_covers(ConfidenceInterval::student_t(lq_b, 0.99), 0.49 / 0.3);
+}
+
+// Bernoulli feedback: Poisson arrivals at 0.5 per s, one exponential server at 1 per s, and a
+// quarter of the items sent back to the end of the queue for rework. By Jackson's theorem the
+// server sees Poisson arrivals at 0.5 / 0.75 = 2/3 per s and the number in the system is that
+// of an M/M/1 queue at rho = 2/3: Lq = rho^2 / (1 - rho) = 4/3, L = 2, so an item spends
+// L / lambda = 4 s in the system (Little), and good items leave at lambda. The number in the
+// system is a birth-death chain with births at 0.5 and deaths at 1 x 0.75 per s, whose time
+// average has asymptotic variance 2 rho (1 + rho) / (0.75 (1 - rho)^4) = 240 per s: 4e5 s
+// give a standard deviation of 0.024 per replication, and the 99 % interval of 10 is 1.9 %
+// of Lq.
+TEST(Line, BernoulliFeedbackIsAnMM1QueueAtTheInflatedRate) {
+  LineSpec s;
+  s.components = {
+      Source::Spec{"arrivals",
+                   Source::Mode::interarrival,
+                   engine::in_seconds(Distribution::exponential(2.0)),
+                   {},
+                   {}},
+      Buffer::Spec{"queue", Buffer::unbounded},
+      Station::Spec{"server", engine::in_seconds(Distribution::exponential(1.0)), 1, {}, {}},
+      Sink::Spec{"out"}};
+  s.transfers = {{"arrivals", "queue"},
+                 {"queue", "server"},
+                 {"server", "out", 0.75},
+                 {"server", "queue", 0.25}};
+  s.routes["server"] = RouteRule::probability;
+  std::vector<double> lq, busy, sojourn, rate;
+  for (const auto& r : replicate(s, 10, 1000_s, 400000_s)) {
+    lq.push_back(r.buffers.at("queue").mean);
+    busy.push_back(share_of(r, "server", MachineState::busy));
+    sojourn.push_back(r.time_in_system_s);
+    rate.push_back(r.throughput_per_h / 3600);
+  }
+  expect_covers(ConfidenceInterval::student_t(lq, 0.99), 4.0 / 3);
+  expect_covers(ConfidenceInterval::student_t(busy, 0.99), 2.0 / 3);
+  expect_covers(ConfidenceInterval::student_t(sojourn, 0.99), 4.0);
+  expect_covers(ConfidenceInterval::student_t(rate, 0.99), 0.5);
+}
+
 TEST(Line, DeterministicLineIsExact) {
   LineSpec s;
   s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
