@@ -42,6 +42,23 @@ Time ShiftCalendar::next_start(Time t) const {
   return base + period_ + windows_.front().first;
 }
 
+Time ShiftCalendar::next_end(Time t) const {
+  if (working_share() >= 1.0) return Time::max();  // always working: no stretch ends
+  Time at = next_start(t);
+  for (;;) {
+    const Time::rep p = period_.ticks();
+    const Time::rep cycle = at.ticks() >= 0 ? at.ticks() / p : (at.ticks() - p + 1) / p;
+    const Time base = Time::from_ticks(cycle * p);
+    const Time phase = at - base;
+    Time end = at;
+    for (const auto& [s, e] : windows_) {
+      if (s <= phase && phase < e) end = base + e;
+    }
+    if (!working(end)) return end;
+    at = end;  // the next window starts where this one ends
+  }
+}
+
 double ShiftCalendar::working_share() const {
   Time total;
   for (const auto& [s, e] : windows_) total += e - s;

@@ -20,6 +20,9 @@ class ShiftCalendar {
   bool working(engine::Time t) const;
   // The earliest time >= t inside a window.
   engine::Time next_start(engine::Time t) const;
+  // The end of the working stretch that contains t, or of the next one (adjacent windows
+  // make one stretch); Time::max() for a calendar that is always working.
+  engine::Time next_end(engine::Time t) const;
   // Share of the period inside windows.
   double working_share() const;
   engine::Time period() const { return period_; }

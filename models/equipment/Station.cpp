@@ -69,11 +69,36 @@ Station::Station(engine::Simulation& sim, Spec spec, FlowStats& flow)
                sim.random_stream(tag + "/failures"),
                0.0,
                {},
-               {}});
+               {},
+               MachineState::starved,
+               false});
+  }
+}
+
+void Station::show(Server& s, MachineState state) {
+  s.actual = state;
+  // Off-shift time is idle, whether the machine waits for a part or for room.
+  const bool waiting = state == MachineState::starved || state == MachineState::blocked;
+  s.states.set(sim_.now(), s.off_shift && waiting ? MachineState::idle : state);
+}
+
+engine::Process Station::follow_shifts() {
+  const ShiftCalendar& c = *spec_.shifts;
+  for (;;) {
+    const bool off = !c.working(sim_.now());
+    for (Server& s : servers_) {
+      s.off_shift = off;
+      show(s, s.actual);
+    }
+    co_await sim_.delay((off ? c.next_start(sim_.now()) : c.next_end(sim_.now())) - sim_.now());
   }
 }
 
 void Station::start() {
+  if (spec_.shifts && spec_.shifts->working_share() < 1.0) {
+    shift_follower_ = follow_shifts();
+    sim_.start(shift_follower_, spec_.name + "/shifts");
+  }
   for (Server& s : servers_) {
     if (spec_.breakdowns && spec_.breakdowns->clock == BreakdownSpec::Clock::working) {
       s.working_to_failure = spec_.breakdowns->time_to_failure.sample(s.failure_rng);
@@ -114,7 +139,7 @@ engine::Process Station::calendar_failures(Server& s) {
 
 engine::Simulation::DelayAwaiter Station::begin_repair(Server& s, Time duration) {
   failures_.add();
-  s.states.set(sim_.now(), MachineState::failed);
+  show(s, MachineState::failed);
   return sim_.delay(duration);
 }
 
@@ -137,7 +162,7 @@ engine::Process Station::work_with_failures(Server& s, Time work, bool& scrapped
       co_return;
     }
     if (b.after_repair == BreakdownSpec::AfterRepair::restart) work = full;
-    s.states.set(sim_.now(), MachineState::busy);
+    show(s, MachineState::busy);
   }
 }
 
@@ -148,7 +173,7 @@ engine::Process Station::serve(Server& s) {
     // Starved until a part comes; a breakdown meanwhile is repaired, then the wait goes on.
     std::optional<Item> item;
     while (!item) {
-      s.states.set(sim_.now(), MachineState::starved);
+      show(s, MachineState::starved);
       std::optional<Time> repair_for;
       try {
         item = co_await in_->get();
@@ -160,7 +185,7 @@ engine::Process Station::serve(Server& s) {
 
     // Outside working hours the part waits on the machine until the next shift starts.
     while (spec_.shifts && !spec_.shifts->working(sim_.now())) {
-      s.states.set(sim_.now(), MachineState::idle);
+      show(s, MachineState::idle);
       std::optional<Time> repair_for;
       try {
         co_await sim_.delay(spec_.shifts->next_start(sim_.now()) - sim_.now());
@@ -170,7 +195,7 @@ engine::Process Station::serve(Server& s) {
       if (repair_for) co_await begin_repair(s, *repair_for);
     }
 
-    s.states.set(sim_.now(), MachineState::busy);
+    show(s, MachineState::busy);
     const Time full = spec_.process_time.sample_time(s.work_rng);
     bool scrapped = false;
     if (calendar) {
@@ -190,7 +215,7 @@ engine::Process Station::serve(Server& s) {
           const auto after = spec_.breakdowns->after_repair;
           if (after == BreakdownSpec::AfterRepair::scrap) scrapped = true;
           if (after == BreakdownSpec::AfterRepair::restart) left = full;
-          s.states.set(sim_.now(), MachineState::busy);
+          show(s, MachineState::busy);
         }
       }
     } else if (spec_.breakdowns) {
@@ -208,7 +233,7 @@ engine::Process Station::serve(Server& s) {
 
     // Blocked until the output takes the part; a breakdown meanwhile is repaired first.
     for (bool placed = false; !placed;) {
-      s.states.set(sim_.now(), MachineState::blocked);
+      show(s, MachineState::blocked);
       std::optional<Time> repair_for;
       try {
         co_await out_->put(*item);

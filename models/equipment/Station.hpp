@@ -13,6 +13,7 @@
 #include "models/equipment/BreakdownSpec.hpp"
 #include "models/equipment/FlowStats.hpp"
 #include "models/equipment/Item.hpp"
+#include "models/equipment/MachineState.hpp"
 #include "models/equipment/ShiftCalendar.hpp"
 #include "models/line/ComponentKind.hpp"
 #include "models/line/ComponentSpec.hpp"
@@ -61,9 +62,15 @@ class Station final : public LineComponent {
     double working_to_failure = 0;  // seconds of work left before the next failure
     engine::Process process;
     engine::Process breakdowns;
+    MachineState actual = MachineState::starved;  // what it does, shown idle when off shift
+    bool off_shift = false;
   };
 
   engine::Process serve(Server& s);
+  // Records what a server does, as idle when it waits outside working hours.
+  void show(Server& s, MachineState state);
+  // Marks the servers off shift and back at the calendar's boundaries.
+  engine::Process follow_shifts();
   engine::Process calendar_failures(Server& s);
   // Processes `work` seconds with failures counted in working time; false if scrapped.
   engine::Process work_with_failures(Server& s, engine::Time work, bool& scrapped);
@@ -73,6 +80,7 @@ class Station final : public LineComponent {
   Spec spec_;
   FlowStats& flow_;
   std::vector<Server> servers_;
+  engine::Process shift_follower_;
   engine::Store<Item>* in_ = nullptr;
   Outlet* out_ = nullptr;
   engine::Counter completed_;

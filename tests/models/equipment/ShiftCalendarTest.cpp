@@ -29,6 +29,16 @@ TEST(ShiftCalendar, WorkingAndNextStart) {
   EXPECT_DOUBLE_EQ(c.working_share(), 16.0 / 24.0);
 }
 
+TEST(ShiftCalendar, AdjacentWindowsEndTogether) {
+  const ShiftCalendar c = two_shifts();
+  EXPECT_EQ(c.next_end(7_h), 22_h);   // the 6-14 and 14-22 shifts are one stretch
+  EXPECT_EQ(c.next_end(22_h), 46_h);  // off shift: the end of the next stretch
+  EXPECT_EQ(c.next_end(3_h), 22_h);
+  const ShiftCalendar wrap(24_h, {{0_h, 6_h}, {18_h, 24_h}});
+  EXPECT_EQ(wrap.next_end(20_h), 30_h);  // runs on into the next day's first window
+  EXPECT_EQ(ShiftCalendar(24_h, {{0_h, 24_h}}).next_end(5_h), Time::max());
+}
+
 TEST(ShiftCalendar, BadWindowsAreRefused) {
   try {
     ShiftCalendar(24_h, {{6_h, 14_h}, {13_h, 20_h}});

@@ -305,6 +305,31 @@ TEST(Line, BernoulliFeedbackIsAnMM1QueueAtTheInflatedRate) {
   expect_covers(ConfidenceInterval::student_t(rate, 0.99), 0.5);
 }
 
+// Two stations on the same 8-hour shift in series: outside it the downstream one waits for
+// parts the upstream one does not make, and that time is idle (off shift), not starved.
+TEST(Line, OffShiftTimeIsIdleEvenWhileWaitingForParts) {
+  using engine::Time;
+  const ShiftCalendar day(Time::seconds(24 * 3600),
+                          {{Time::seconds(6 * 3600), Time::seconds(14 * 3600)}});
+  LineSpec s;
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+                  Station::Spec{"a", engine::in_seconds(Distribution::constant(1.0)), 1, {}, {}},
+                  Station::Spec{"b", engine::in_seconds(Distribution::constant(1.0)), 1, {}, {}},
+                  Sink::Spec{"out"}};
+  s.transfers = {{"feed", "a"}, {"a", "b"}, {"b", "out"}};
+  s.shifts = day;
+  Simulation sim(1);
+  Line line(sim, s);
+  const LineResult r = line.run({0_s, Time::seconds(3 * 24 * 3600), std::nullopt});
+  // Three shifts of 28800 s. b waits 1 s for its very first part; a finishes the part in hand
+  // as each shift closes, which b then holds for the next shift's first second.
+  EXPECT_EQ(r.completed, 3u * 28800 - 1);
+  EXPECT_NEAR(share_of(r, "b", MachineState::idle), 2.0 / 3, 1e-4);
+  EXPECT_NEAR(share_of(r, "b", MachineState::starved), 1.0 / (3 * 24 * 3600), 1e-12);
+  EXPECT_NEAR(share_of(r, "b", MachineState::busy), 1.0 / 3, 1e-4);
+  EXPECT_NEAR(share_of(r, "a", MachineState::idle), 2.0 / 3, 1e-4);
+}
+
 TEST(Line, DeterministicLineIsExact) {
   LineSpec s;
   s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
