@@ -18,6 +18,16 @@ void Resource::release() {
   }
   --in_use_;
   grant();
+  changed();
+}
+
+void Resource::observe(TimeWeighted* in_use) {
+  observed_ = in_use;
+  changed();
+}
+
+void Resource::changed() {
+  if (observed_ != nullptr) observed_->set(sim_.now(), static_cast<double>(in_use_));
 }
 
 void Resource::grant() {
@@ -31,6 +41,7 @@ void Resource::grant() {
 bool Resource::AcquireAwaiter::await_ready() noexcept {
   if (resource_.in_use_ < resource_.capacity_ && resource_.queue_.empty()) {
     ++resource_.in_use_;
+    resource_.changed();
     return true;
   }
   return false;

@@ -6,6 +6,7 @@
 
 #include "engine/Lease.hpp"
 #include "engine/Process.hpp"
+#include "engine/TimeWeighted.hpp"
 #include "engine/detail/IntrusiveList.hpp"
 #include "engine/detail/WaitBase.hpp"
 
@@ -36,15 +37,20 @@ class Resource {
 
   // Returns one unit; the longest-waiting (or most urgent) waiter gets it. Called by Lease.
   void release();
+  // Follows the number of units in use over time, for a component that reports it; nullptr
+  // (the default) follows nothing.
+  void observe(TimeWeighted* in_use);
 
  private:
   void grant();
+  void changed();
 
   Simulation& sim_;
   std::string name_;
   std::size_t capacity_;
   Discipline discipline_;
   std::size_t in_use_ = 0;
+  TimeWeighted* observed_ = nullptr;
   detail::IntrusiveList<AcquireAwaiter> queue_;
 };
 

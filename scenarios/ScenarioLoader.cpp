@@ -66,6 +66,13 @@ class Loader {
         for (const toml::node& t : *n->as_array()) read_transfer(*t.as_table(), s.line);
       }
     }
+    if (const toml::node* n = top.node("crew")) {
+      if (!n->is_array_of_tables()) {
+        top.error_at(*n, "'crew' must be an array of tables, written [[crew]]");
+      } else {
+        for (const toml::node& c : *n->as_array()) read_crew(*c.as_table(), s.line);
+      }
+    }
     if (const toml::table* t = top.table("shifts", Need::optional)) read_shifts(*t, s.line);
     if (const toml::table* t = top.table("output", Need::optional)) read_output(*t, s);
     top.finish();
@@ -185,6 +192,21 @@ class Loader {
     }
     line.transfers.push_back(
         {from.value_or(""), to.value_or(""), weight.value_or(1.0), int(priority.value_or(0))});
+  }
+
+  void read_crew(const toml::table& t, LineSpec& line) {
+    TableReader r(t, fmt::format("crew {}", line.crews.size() + 1), out_, path_);
+    const auto name = r.name("name", Need::required);
+    const auto size = r.integer("size", Need::required, 1, models::Limits::kServers);
+    r.finish();
+    if (!name || !size) return;
+    for (const LineSpec::Crew& c : line.crews) {
+      if (c.name == *name) {
+        r.error_at(*t.get("name"), fmt::format("crew '{}' is declared twice", *name));
+        return;
+      }
+    }
+    line.crews.push_back({*name, std::size_t(*size)});
   }
 
   void read_shifts(const toml::table& t, LineSpec& line) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "engine/QuantityDistribution.hpp"
 
@@ -21,6 +22,9 @@ struct BreakdownSpec {
   engine::TimeDistribution time_to_repair;
   Clock clock = Clock::working;
   AfterRepair after_repair = AfterRepair::resume;
+  // The crew whose people repair it: a repair starts when one of them is free. Empty: the
+  // repair starts at once.
+  std::string repair_crew = {};
 
   // Reads a `breakdowns` table; nullopt when it has a problem (reported through the reader).
   static std::optional<BreakdownSpec> read(ParameterReader& r);

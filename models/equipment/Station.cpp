@@ -27,6 +27,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   if (auto n = r.integer("servers", Need::optional, 1, Limits::kServers))
     m.servers = std::size_t(*n);
   if (auto b = r.table("breakdowns", Need::optional)) m.breakdowns = BreakdownSpec::read(*b);
+  if (auto crew = r.string("operator_crew", Need::optional)) m.operator_crew = *crew;
   if (r.failed()) return nullptr;
   return make_spec<Station>(std::move(m));
 }
@@ -37,7 +38,12 @@ std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) 
   Station::Spec s = *LineSpec::get<Station>(spec);
   if (!s.shifts) s.shifts = c.shifts;
   if (c.options.deterministic) s.breakdowns.reset();
-  return std::make_unique<Station>(c.sim, std::move(s), c.flow);
+  auto crew = [&](const std::string& name) -> engine::Resource* {
+    return name.empty() ? nullptr : c.crews.at(name).get();
+  };
+  engine::Resource* operators = crew(s.operator_crew);
+  engine::Resource* technicians = s.breakdowns ? crew(s.breakdowns->repair_crew) : nullptr;
+  return std::make_unique<Station>(c.sim, std::move(s), c.flow, operators, technicians);
 }
 
 // What a calendar-time breakdown tells the server it interrupts.
@@ -55,8 +61,13 @@ const ComponentKind& Station::kind() {
   return k;
 }
 
-Station::Station(engine::Simulation& sim, Spec spec, FlowStats& flow)
-    : sim_(sim), spec_(std::move(spec)), flow_(flow) {
+Station::Station(engine::Simulation& sim, Spec spec, FlowStats& flow, engine::Resource* operators,
+                 engine::Resource* technicians)
+    : sim_(sim),
+      spec_(std::move(spec)),
+      flow_(flow),
+      operators_(operators),
+      technicians_(technicians) {
   if (spec_.servers == 0) {
     throw std::invalid_argument(fmt::format("station '{}' needs at least one server", spec_.name));
   }
@@ -137,10 +148,12 @@ engine::Process Station::calendar_failures(Server& s) {
   }
 }
 
-engine::Simulation::DelayAwaiter Station::begin_repair(Server& s, Time duration) {
+engine::Process Station::repair(Server& s, Time duration) {
   failures_.add();
-  show(s, MachineState::failed);
-  return sim_.delay(duration);
+  show(s, MachineState::failed);  // also while it waits for a technician
+  std::optional<engine::Lease> technician;
+  if (technicians_ != nullptr) technician.emplace(co_await technicians_->acquire());
+  co_await sim_.delay(duration);
 }
 
 engine::Process Station::work_with_failures(Server& s, Time work, bool& scrapped) {
@@ -155,7 +168,7 @@ engine::Process Station::work_with_failures(Server& s, Time work, bool& scrapped
     }
     co_await sim_.delay(to_failure);
     work -= to_failure;
-    co_await begin_repair(s, b.time_to_repair.sample_time(s.failure_rng));
+    co_await repair(s, b.time_to_repair.sample_time(s.failure_rng));
     s.working_to_failure = b.time_to_failure.sample(s.failure_rng);
     if (b.after_repair == BreakdownSpec::AfterRepair::scrap) {
       scrapped = true;
@@ -180,7 +193,7 @@ engine::Process Station::serve(Server& s) {
       } catch (const engine::Interrupt& i) {
         repair_for = i.cause_as<Breakdown>()->repair;
       }
-      if (repair_for) co_await begin_repair(s, *repair_for);
+      if (repair_for) co_await repair(s, *repair_for);
     }
 
     // Outside working hours the part waits on the machine until the next shift starts.
@@ -192,7 +205,19 @@ engine::Process Station::serve(Server& s) {
       } catch (const engine::Interrupt& i) {
         repair_for = i.cause_as<Breakdown>()->repair;
       }
-      if (repair_for) co_await begin_repair(s, *repair_for);
+      if (repair_for) co_await repair(s, *repair_for);
+    }
+
+    // Waiting for an operator counts as starved: the machine lacks what it needs to work.
+    std::optional<engine::Lease> operator_lease;
+    while (operators_ != nullptr && !operator_lease) {
+      std::optional<Time> repair_for;
+      try {
+        operator_lease.emplace(co_await operators_->acquire());
+      } catch (const engine::Interrupt& i) {
+        repair_for = i.cause_as<Breakdown>()->repair;
+      }
+      if (repair_for) co_await repair(s, *repair_for);
     }
 
     show(s, MachineState::busy);
@@ -211,7 +236,7 @@ engine::Process Station::serve(Server& s) {
           left -= sim_.now() - began;
         }
         if (repair_for) {
-          co_await begin_repair(s, *repair_for);
+          co_await repair(s, *repair_for);
           const auto after = spec_.breakdowns->after_repair;
           if (after == BreakdownSpec::AfterRepair::scrap) scrapped = true;
           if (after == BreakdownSpec::AfterRepair::restart) left = full;
@@ -224,6 +249,7 @@ engine::Process Station::serve(Server& s) {
       co_await sim_.delay(full);
     }
 
+    operator_lease.reset();  // the operator goes on to the next machine
     if (scrapped) {
       flow_.scrapped.add();
       flow_.wip.add(sim_.now(), -1);
@@ -241,7 +267,7 @@ engine::Process Station::serve(Server& s) {
       } catch (const engine::Interrupt& i) {
         repair_for = i.cause_as<Breakdown>()->repair;
       }
-      if (repair_for) co_await begin_repair(s, *repair_for);
+      if (repair_for) co_await repair(s, *repair_for);
     }
   }
 }

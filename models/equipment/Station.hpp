@@ -7,6 +7,7 @@
 
 #include "engine/Counter.hpp"
 #include "engine/QuantityDistribution.hpp"
+#include "engine/Resource.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/StateTimer.hpp"
 #include "engine/Store.hpp"
@@ -33,13 +34,17 @@ class Station final : public LineComponent {
     std::size_t servers = 1;
     std::optional<BreakdownSpec> breakdowns;
     std::optional<ShiftCalendar> shifts;  // none: always working
+    // The crew one of whose people must run each operation; empty: none needed.
+    std::string operator_crew = {};
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };
 
   static const ComponentKind& kind();
 
-  Station(engine::Simulation& sim, Spec spec, FlowStats& flow);
+  // `operators` and `technicians` are the crews the spec names (nullptr for none).
+  Station(engine::Simulation& sim, Spec spec, FlowStats& flow,
+          engine::Resource* operators = nullptr, engine::Resource* technicians = nullptr);
 
   void take_from(engine::Store<Item>& in) override { in_ = &in; }
   void send_to(Outlet& out) override { out_ = &out; }
@@ -74,11 +79,14 @@ class Station final : public LineComponent {
   engine::Process calendar_failures(Server& s);
   // Processes `work` seconds with failures counted in working time; false if scrapped.
   engine::Process work_with_failures(Server& s, engine::Time work, bool& scrapped);
-  engine::Simulation::DelayAwaiter begin_repair(Server& s, engine::Time duration);
+  // Down for `duration` once a technician, when the station has a repair crew, is free.
+  engine::Process repair(Server& s, engine::Time duration);
 
   engine::Simulation& sim_;
   Spec spec_;
   FlowStats& flow_;
+  engine::Resource* operators_;
+  engine::Resource* technicians_;
   std::vector<Server> servers_;
   engine::Process shift_follower_;
   engine::Store<Item>* in_ = nullptr;

@@ -13,7 +13,7 @@ namespace {
 using Scope = KpiDefinition::Scope;
 using Kind = KpiDefinition::Kind;
 
-constexpr std::array<KpiDefinition, 12> kKpis = {{
+constexpr std::array<KpiDefinition, 13> kKpis = {{
     {kpi::throughput_per_h, "items/h",
      "items that reached a sink, per hour of the observation window (after the warm-up)",
      Scope::every_line, Kind::level},
@@ -57,6 +57,10 @@ constexpr std::array<KpiDefinition, 12> kKpis = {{
      "machine feeding it blocks; a conveyor's items are those aboard, from loading to the "
      "hand-over at its end)",
      Scope::every_line, Kind::level, true},
+    {kpi::crew, "share",
+     "each crew's utilisation (crew.<name>.utilisation: the time-average share of its people "
+     "at work, running a station's operation or repairing it)",
+     Scope::every_line, Kind::share, true},
 }};
 
 }  // namespace
@@ -144,6 +148,11 @@ std::vector<std::pair<std::string, double>> KpiVocabulary::values(
         add(fmt::format("{}.{}.mean_content", k.name, name), c.mean);
         add(fmt::format("{}.{}.max_content", k.name, name), c.max);
         add(fmt::format("{}.{}.full_share", k.name, name), c.full_share);
+      }
+    }
+    if (k.name == kpi::crew) {
+      for (const auto& [name, used] : r.crews) {
+        add(fmt::format("{}.{}.utilisation", k.name, name), used);
       }
     }
   }

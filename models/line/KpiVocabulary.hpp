@@ -26,6 +26,7 @@ inline constexpr std::string_view cycle_time_s = "cycle_time_s";
 inline constexpr std::string_view failures = "failures";  // failures.<kind>
 inline constexpr std::string_view quality = "quality";    // quality.<outcome>
 inline constexpr std::string_view buffer = "buffer";      // buffer.<name>.<statistic>
+inline constexpr std::string_view crew = "crew";          // crew.<name>.utilisation
 }  // namespace kpi
 
 // One KPI (or family of KPIs, such as failures.<kind>) as the results carry it.

@@ -11,9 +11,18 @@
 namespace cropline::models {
 
 Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
-    : sim_(sim), graph_(spec), options_(options), parameters_(sim, options) {
+    : sim_(sim),
+      graph_(spec),
+      options_(options),
+      parameters_(sim, options),
+      spec_crews_(spec.crews) {
   const std::size_t n = spec.components.size();
-  LineContext context{sim, flow_, options_, parameters_, spec.shifts};
+  for (const LineSpec::Crew& crew : spec.crews) {
+    auto& r = crews_[crew.name] = std::make_unique<engine::Resource>(sim, crew.name, crew.size);
+    auto& in_use = crew_in_use_.emplace(crew.name, engine::TimeWeighted(sim.now())).first->second;
+    r->observe(&in_use);
+  }
+  LineContext context{sim, flow_, options_, parameters_, spec.shifts, crews_};
   for (const ComponentSpecPtr& c : spec.components) {
     components_.push_back(c->kind().build(*c, context));
   }
@@ -81,6 +90,7 @@ LineResult Line::run(const RunControl& control) {
     const engine::Time now = sim_.now();
     flow_.reset(now);
     for (auto& c : components_) c->reset(now);
+    for (auto& [name, in_use] : crew_in_use_) in_use.reset(now);
     warm = true;
   };
   if (!warm) sim_.schedule(warmup_end, reset, engine::priority::late);
@@ -116,6 +126,15 @@ LineResult Line::run(const RunControl& control) {
   for (auto& c : components_) {
     if (auto shares = c->state_shares(now)) r.machines.push_back({c->name(), std::move(*shares)});
     if (auto held = c->content(now)) r.buffers[c->name()] = *held;
+  }
+  // A crew's row in the state table: the share of its people at work (busy) and not (idle).
+  for (const LineSpec::Crew& crew : spec_crews_) {
+    const double used = crew_in_use_.at(crew.name).mean(now) / double(crew.size);
+    std::vector<double> shares(kMachineStateNames.size(), 0.0);
+    shares[MachineState::busy] = used;
+    shares[MachineState::idle] = 1.0 - used;
+    r.machines.push_back({crew.name, std::move(shares)});
+    r.crews[crew.name] = used;
   }
   r.attempts = flow_.attempts.value();
   r.attempt_span_s = r.attempts > 0 ? (flow_.last_attempt - flow_.first_attempt).to_seconds() : 0;

@@ -1,11 +1,15 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
+#include "engine/Resource.hpp"
 #include "engine/Simulation.hpp"
+#include "engine/TimeWeighted.hpp"
 #include "models/calibration/ReplicationParameters.hpp"
 #include "models/equipment/FlowStats.hpp"
 #include "models/line/LineComponent.hpp"
@@ -40,6 +44,10 @@ class Line {
   RunOptions options_;
   FlowStats flow_;
   ReplicationParameters parameters_;
+  std::vector<LineSpec::Crew> spec_crews_;
+  // Crews before components: stations hold leases on them.
+  std::map<std::string, std::unique_ptr<engine::Resource>> crews_;
+  std::map<std::string, engine::TimeWeighted> crew_in_use_;
   std::vector<std::unique_ptr<LineComponent>> components_;  // in the spec's order
   std::vector<std::unique_ptr<engine::Store<Item>>> handovers_;
   std::vector<std::unique_ptr<Outlet>> outlets_;

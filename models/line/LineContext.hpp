@@ -1,7 +1,11 @@
 #pragma once
 
+#include <map>
+#include <memory>
 #include <optional>
+#include <string>
 
+#include "engine/Resource.hpp"
 #include "engine/Simulation.hpp"
 #include "models/calibration/ReplicationParameters.hpp"
 #include "models/equipment/FlowStats.hpp"
@@ -19,6 +23,8 @@ struct LineContext {
   const RunOptions& options;
   ReplicationParameters& parameters;
   const std::optional<ShiftCalendar>& shifts;
+  // The line's crews by name (empty when it has none).
+  const std::map<std::string, std::unique_ptr<engine::Resource>>& crews;
 };
 
 }  // namespace cropline::models

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "models/equipment/Station.hpp"
 #include "models/line/LineError.hpp"
 
 namespace cropline::models {
@@ -162,6 +163,7 @@ LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components
 
   check_routes();
   check_loops();
+  check_crews();
 
   try {
     std::vector<std::size_t> reversed;
@@ -169,6 +171,26 @@ LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components
     order_.assign(reversed.rbegin(), reversed.rend());
   } catch (const boost::not_a_dag&) {
     order_.clear();  // loops are allowed (a recirculating conveyor); no flow order then
+  }
+}
+
+void LineGraph::check_crews() const {
+  auto declared = [&](const std::string& crew) {
+    return std::any_of(spec_.crews.begin(), spec_.crews.end(),
+                       [&](const LineSpec::Crew& c) { return c.name == crew; });
+  };
+  for (std::size_t i = 0; i < spec_.components.size(); ++i) {
+    const auto* s = LineSpec::get<Station>(spec_.components[i]);
+    if (s == nullptr) continue;
+    for (const std::string* crew :
+         {&s->operator_crew, s->breakdowns ? &s->breakdowns->repair_crew : nullptr}) {
+      if (crew != nullptr && !crew->empty() && !declared(*crew)) {
+        throw LineError(fmt::format("station '{}' names crew '{}', which is not among the "
+                                    "line's [[crew]] tables",
+                                    s->name, *crew),
+                        i, {});
+      }
+    }
   }
 }
 

@@ -44,6 +44,8 @@ class LineGraph {
   void check_routes() const;
   // Refuses a loop that can deadlock when full, naming its circuit.
   void check_loops() const;
+  // Every crew a station names is declared.
+  void check_crews() const;
 
   const LineSpec& spec_;
   Graph graph_;

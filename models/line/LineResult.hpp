@@ -27,6 +27,8 @@ struct LineResult {
     double mean = 0, max = 0, full_share = 0;
   };
   std::map<std::string, Content> buffers;
+  // Each crew's utilisation: the time-average share of its people at work.
+  std::map<std::string, double> crews;
   // Crop cells only (attempts == 0 elsewhere).
   std::uint64_t attempts = 0;
   std::uint64_t good = 0;

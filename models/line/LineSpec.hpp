@@ -23,6 +23,12 @@ struct LineSpec {
 
   std::vector<ComponentSpecPtr> components;
   std::vector<Transfer> transfers;
+  // A pool of people (operators, technicians) that stations share.
+  struct Crew {
+    std::string name;
+    std::size_t size = 1;
+  };
+  std::vector<Crew> crews;
   // How each component with several transfers out chooses between them, by name.
   std::map<std::string, RouteRule> routes;
   // Working hours of every station that has none of its own.

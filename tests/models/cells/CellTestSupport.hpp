@@ -42,7 +42,8 @@ struct Harness {
   RunOptions options;
   ReplicationParameters parameters;
   std::optional<ShiftCalendar> shifts;
-  LineContext context{sim, flow, options, parameters, shifts};
+  const std::map<std::string, std::unique_ptr<engine::Resource>> crews;
+  LineContext context{sim, flow, options, parameters, shifts, crews};
 };
 
 inline double success_rate(const std::vector<LineResult>& rs) {

@@ -330,6 +330,73 @@ TEST(Line, OffShiftTimeIsIdleEvenWhileWaitingForParts) {
   EXPECT_NEAR(share_of(r, "a", MachineState::idle), 2.0 / 3, 1e-4);
 }
 
+// M/M/2 through a crew: a station of 5 servers, each needing one of 2 operators for each
+// exponential operation (1 s), fed by Poisson arrivals at 1.5 per s, is an M/M/2 queue: the
+// servers without an operator only hold items that wait anyway. Erlang C with a = 1.5 and
+// rho = 0.75: P0 = 1/7, Lq = P0 a^2 rho / (2 (1 - rho)^2) = 27/14, and L = Lq + a = 48/14.
+// The crew is at work rho of the time. The time average of the number in the system has
+// asymptotic variance near that of an M/M/1 queue at the same rho served at 2 per s,
+// 2 rho (1 + rho) / (2 (1 - rho)^4) = 336 per s: 2e5 s give a standard deviation of 0.041
+// per replication, and the 99 % interval of 10 is 1.3 % of L.
+TEST(Line, AStationThatNeedsOneOfTwoOperatorsIsAnMM2Queue) {
+  LineSpec s;
+  Station::Spec m{"cut", engine::in_seconds(Distribution::exponential(1.0)), 5, {}, {}};
+  m.operator_crew = "operators";
+  s.components = {Source::Spec{"arrivals",
+                               Source::Mode::interarrival,
+                               engine::in_seconds(Distribution::exponential(1 / 1.5)),
+                               {},
+                               {}},
+                  Buffer::Spec{"queue", Buffer::unbounded}, m, Sink::Spec{"out"}};
+  s.transfers = {{"arrivals", "queue"}, {"queue", "cut"}, {"cut", "out"}};
+  s.crews = {{"operators", 2}};
+  std::vector<double> wip, used;
+  for (const auto& r : replicate(s, 10, 1000_s, 200000_s)) {
+    wip.push_back(r.wip);
+    used.push_back(r.crews.at("operators"));
+    EXPECT_DOUBLE_EQ(share_of(r, "operators", MachineState::busy), r.crews.at("operators"));
+  }
+  expect_covers(ConfidenceInterval::student_t(wip, 0.99), 48.0 / 14);
+  expect_covers(ConfidenceInterval::student_t(used, 0.99), 0.75);
+}
+
+// The machine-repairman model: three saturated machines, each failing after Exp(100 s) of
+// work, repaired in Exp(20 s) by the one technician they share. The number down is a birth-
+// death chain with failure rate (3 - k) / 100 and repair rate 1 / 20, so
+// pi_k ~ 3! / (3 - k)! 0.2^k: (1, 0.6, 0.24, 0.048) / 1.888, and each machine is down (failed,
+// or waiting for the technician) E[k] / 3 = 0.2161 of the time, against 20 / 120 = 0.1667
+// were each repaired at once.
+TEST(Line, MachinesSharingOneTechnicianMatchTheMachineRepairmanChain) {
+  LineSpec s;
+  BreakdownSpec b{engine::in_seconds(Distribution::exponential(100)),
+                  engine::in_seconds(Distribution::exponential(20)), BreakdownSpec::Clock::working,
+                  BreakdownSpec::AfterRepair::resume, "technician"};
+  for (int i = 0; i < 3; ++i) {
+    const std::string m = fmt::format("m{}", i);
+    s.components.push_back(
+        Source::Spec{fmt::format("feed{}", i), Source::Mode::saturated, {}, {}, {}});
+    s.components.push_back(
+        Station::Spec{m, engine::in_seconds(Distribution::constant(1.0)), 1, b, {}});
+    s.components.push_back(Sink::Spec{fmt::format("out{}", i)});
+    s.transfers.push_back({fmt::format("feed{}", i), m});
+    s.transfers.push_back({m, fmt::format("out{}", i)});
+  }
+  s.crews = {{"technician", 1}};
+  const double expected_down = (0.6 + 2 * 0.24 + 3 * 0.048) / 1.888 / 3;
+  std::vector<double> down, used;
+  for (const auto& r : replicate(s, 10, 1000_s, 200000_s)) {
+    double sum = 0;
+    for (int i = 0; i < 3; ++i) sum += share_of(r, fmt::format("m{}", i), MachineState::failed);
+    down.push_back(sum / 3);
+    used.push_back(r.crews.at("technician"));
+  }
+  const ConfidenceInterval ci = ConfidenceInterval::student_t(down, 0.99);
+  expect_covers(ci, expected_down);
+  EXPECT_FALSE(ci.contains(20.0 / 120));  // the wait for the technician is seen
+  // The technician works whenever a machine is down: 1 - pi_0.
+  expect_covers(ConfidenceInterval::student_t(used, 0.99), 1 - 1 / 1.888);
+}
+
 TEST(Line, DeterministicLineIsExact) {
   LineSpec s;
   s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
