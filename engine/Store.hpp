@@ -57,9 +57,10 @@ class Store {
   // Follows the store's content over time, and whether it is full (1) or not (0), for a
   // component that reports them; nullptr (the default) follows nothing, at the cost of one
   // test per change.
-  void observe(TimeWeighted* content, TimeWeighted* full) {
+  void observe(TimeWeighted* content, TimeWeighted* full, TimeWeighted* empty = nullptr) {
     content_ = content;
     full_ = full;
+    empty_ = empty;
     changed();
   }
 
@@ -205,6 +206,7 @@ class Store {
     if (content_ == nullptr) return;
     content_->set(sim_.now(), static_cast<double>(items_.size()));
     full_->set(sim_.now(), full() ? 1.0 : 0.0);
+    if (empty_ != nullptr) empty_->set(sim_.now(), items_.empty() ? 1.0 : 0.0);
   }
 
   Simulation& sim_;
@@ -212,6 +214,7 @@ class Store {
   std::size_t capacity_;
   TimeWeighted* content_ = nullptr;
   TimeWeighted* full_ = nullptr;
+  TimeWeighted* empty_ = nullptr;
   detail::Ring<T> items_;
   detail::IntrusiveList<PutLeg> putters_;
   detail::IntrusiveList<GetAwaiter> getters_;

@@ -31,8 +31,9 @@ class Buffer final : public LineComponent {
       : spec_(std::move(spec)),
         store_(sim, spec_.name, spec_.capacity),
         content_(sim.now()),
-        full_(sim.now()) {
-    store_.observe(&content_, &full_);
+        full_(sim.now()),
+        empty_(sim.now(), 1.0) {
+    store_.observe(&content_, &full_, &empty_);
   }
 
   const std::string& name() const override { return spec_.name; }
@@ -41,15 +42,17 @@ class Buffer final : public LineComponent {
   void reset(engine::Time now) override {
     content_.reset(now);
     full_.reset(now);
+    empty_.reset(now);
   }
   std::optional<LineResult::Content> content(engine::Time now) const override {
-    return LineResult::Content{content_.mean(now), content_.max(), full_.mean(now)};
+    return LineResult::Content{content_.mean(now), content_.max(), full_.mean(now),
+                               empty_.mean(now)};
   }
 
  private:
   Spec spec_;
   engine::Store<Item> store_;
-  engine::TimeWeighted content_, full_;
+  engine::TimeWeighted content_, full_, empty_;
 };
 
 inline Buffer::Spec::operator ComponentSpecPtr() const {

@@ -104,6 +104,7 @@ Conveyor::Conveyor(engine::Simulation& sim, Spec spec)
   restarted_ = sim.event();
   content_.reset(sim.now());
   full_.reset(sim.now());
+  empty_.reset(sim.now());
 }
 
 Time Conveyor::transit_time() const {

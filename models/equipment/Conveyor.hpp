@@ -55,19 +55,23 @@ class Conveyor final : public LineComponent {
   std::optional<int> start_order() const override { return 1; }
   void start() override;
   const std::string& name() const override { return spec_.name; }
-  // Items aboard, from loading to handing over at the end: time-average, most, share full.
+  // Items aboard, from loading to handing over at the end: time-average, most, shares of the
+  // time full and empty.
   void reset(engine::Time now) override {
     content_.reset(now);
     full_.reset(now);
+    empty_.reset(now);
   }
   std::optional<LineResult::Content> content(engine::Time now) const override {
-    return LineResult::Content{content_.mean(now), content_.max(), full_.mean(now)};
+    return LineResult::Content{content_.mean(now), content_.max(), full_.mean(now),
+                               empty_.mean(now)};
   }
 
  private:
   void count_aboard(engine::Time now, int delta) {
     content_.add(now, delta);
     full_.set(now, content_.current() >= static_cast<double>(capacity_) ? 1.0 : 0.0);
+    empty_.set(now, content_.current() == 0 ? 1.0 : 0.0);
   }
 
   struct Carried {
@@ -91,7 +95,7 @@ class Conveyor final : public LineComponent {
   engine::Store<Carried> carried_;
   engine::Container free_;
   Outlet* out_ = nullptr;
-  engine::TimeWeighted content_, full_;
+  engine::TimeWeighted content_, full_, empty_{engine::Time::zero(), 1.0};
   bool running_ = true;
   double position_at_change_ = 0;
   engine::Time changed_at_;

@@ -37,6 +37,7 @@ engine::Process Sink::run() {
     flow_.wip.add(sim_.now(), -1);
     flow_.time_in_system.add((sim_.now() - item.created).to_seconds());
     flow_.completed.add();
+    received_.add();
     if (on_item_) on_item_();
   }
 }

@@ -1,8 +1,10 @@
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 
+#include "engine/Counter.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/Store.hpp"
 #include "models/equipment/FlowStats.hpp"
@@ -31,6 +33,8 @@ class Sink final : public LineComponent {
   std::optional<int> start_order() const override { return 2; }
   void start() override;
   void on_item(const std::function<void()>& fn) override { on_item_ = fn; }
+  std::optional<std::uint64_t> count() const override { return received_.value(); }
+  void reset(engine::Time /*now*/) override { received_.reset(); }
 
  private:
   engine::Process run();
@@ -40,6 +44,7 @@ class Sink final : public LineComponent {
   FlowStats& flow_;
   engine::Store<Item> in_;
   std::function<void()> on_item_;
+  engine::Counter received_;
   engine::Process process_;
 };
 

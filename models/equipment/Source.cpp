@@ -93,6 +93,7 @@ engine::Process Source::run() {
     states_.set(sim_.now(), MachineState::blocked);
     co_await out_->put_made([this] {
       flow_.wip.add(sim_.now(), 1);
+      made_.add();
       return Item{flow_.next_id++, sim_.now()};
     });
     if (flow_.wip.current() > double(Limits::kWorkInProcess)) [[unlikely]] {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/Counter.hpp"
 #include "engine/QuantityDistribution.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/StateTimer.hpp"
@@ -41,7 +42,11 @@ class Source final : public LineComponent {
   void send_to(Outlet& out) override { out_ = &out; }
   std::optional<int> start_order() const override { return 4; }
   void start() override;
-  void reset(engine::Time now) override { states_.reset(now); }
+  void reset(engine::Time now) override {
+    states_.reset(now);
+    made_.reset();
+  }
+  std::optional<std::uint64_t> count() const override { return made_.value(); }
   std::optional<std::vector<double>> state_shares(engine::Time now) const override;
 
   const engine::StateTimer& states() const { return states_; }
@@ -51,6 +56,7 @@ class Source final : public LineComponent {
 
   engine::Simulation& sim_;
   Spec spec_;
+  engine::Counter made_;
   FlowStats& flow_;
   engine::RandomStream rng_;
   engine::StateTimer states_;

@@ -13,7 +13,7 @@ namespace {
 using Scope = KpiDefinition::Scope;
 using Kind = KpiDefinition::Kind;
 
-constexpr std::array<KpiDefinition, 13> kKpis = {{
+constexpr std::array<KpiDefinition, 14> kKpis = {{
     {kpi::throughput_per_h, "items/h",
      "items that reached a sink, per hour of the observation window (after the warm-up)",
      Scope::every_line, Kind::level},
@@ -54,13 +54,18 @@ constexpr std::array<KpiDefinition, 13> kKpis = {{
      "what each buffer and conveyor held over the window (buffer.<name>.mean_content: "
      "time-average items; "
      ".max_content: the most it held; .full_share: share of the time it was full, when the "
-     "machine feeding it blocks; a conveyor's items are those aboard, from loading to the "
+     "machine feeding it blocks; .empty_share: share of the time it was empty, when the "
+     "machines it feeds starve; a conveyor's items are those aboard, from loading to the "
      "hand-over at its end)",
      Scope::every_line, Kind::level, true},
     {kpi::crew, "share",
      "each crew's utilisation (crew.<name>.utilisation: the time-average share of its people "
      "at work, running a station's operation or repairing it)",
      Scope::every_line, Kind::share, true},
+    {kpi::items, "items",
+     "items each source made and each sink received over the window (items.<name>), so that "
+     "a line with several sources or sinks shows each",
+     Scope::every_line, Kind::level, true},
 }};
 
 }  // namespace
@@ -148,7 +153,11 @@ std::vector<std::pair<std::string, double>> KpiVocabulary::values(
         add(fmt::format("{}.{}.mean_content", k.name, name), c.mean);
         add(fmt::format("{}.{}.max_content", k.name, name), c.max);
         add(fmt::format("{}.{}.full_share", k.name, name), c.full_share);
+        add(fmt::format("{}.{}.empty_share", k.name, name), c.empty_share);
       }
+    }
+    if (k.name == kpi::items) {
+      for (const auto& [name, n] : r.counts) add(fmt::format("{}.{}", k.name, name), double(n));
     }
     if (k.name == kpi::crew) {
       for (const auto& [name, used] : r.crews) {

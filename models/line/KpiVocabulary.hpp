@@ -27,6 +27,7 @@ inline constexpr std::string_view failures = "failures";  // failures.<kind>
 inline constexpr std::string_view quality = "quality";    // quality.<outcome>
 inline constexpr std::string_view buffer = "buffer";      // buffer.<name>.<statistic>
 inline constexpr std::string_view crew = "crew";          // crew.<name>.utilisation
+inline constexpr std::string_view items = "items";        // items.<source or sink>
 }  // namespace kpi
 
 // One KPI (or family of KPIs, such as failures.<kind>) as the results carry it.

@@ -126,6 +126,7 @@ LineResult Line::run(const RunControl& control) {
   for (auto& c : components_) {
     if (auto shares = c->state_shares(now)) r.machines.push_back({c->name(), std::move(*shares)});
     if (auto held = c->content(now)) r.buffers[c->name()] = *held;
+    if (auto n = c->count()) r.counts[c->name()] = *n;
   }
   // A crew's row in the state table: the share of its people at work (busy) and not (idle).
   for (const LineSpec::Crew& crew : spec_crews_) {

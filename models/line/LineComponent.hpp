@@ -42,6 +42,8 @@ class LineComponent {
   virtual std::optional<LineResult::Content> content(engine::Time /*now*/) const {
     return std::nullopt;
   }
+  // For sources and sinks: the items made or received over the window.
+  virtual std::optional<std::uint64_t> count() const { return std::nullopt; }
   // For sinks: called on every item received (a run by item count stops there).
   virtual void on_item(const std::function<void()>& /*fn*/) {}
 };

@@ -24,9 +24,11 @@ struct LineResult {
   // What a buffer held over the window: its time-average and largest content, and the share
   // of the time it was full.
   struct Content {
-    double mean = 0, max = 0, full_share = 0;
+    double mean = 0, max = 0, full_share = 0, empty_share = 0;
   };
   std::map<std::string, Content> buffers;
+  // Items each source made and each sink received over the window.
+  std::map<std::string, std::uint64_t> counts;
   // Each crew's utilisation: the time-average share of its people at work.
   std::map<std::string, double> crews;
   // Crop cells only (attempts == 0 elsewhere).

@@ -17,9 +17,9 @@ rows() {
 "$cropline" batch "$sweep" --db "$work/s2.db" --shard 2/2 2>/dev/null
 "$cropline" merge "$work/merged.db" "$work/s1.db" "$work/s2.db"
 rows "$work/j1.db" > "$work/j1.txt"
-# 12 runs of the three-station line (5 KPIs and 3 for each of its two buffers) and 12 of the
-# unreliable machine (5).
-[[ $(wc -l < "$work/j1.txt") == 192 ]] || { echo "FAIL: expected 192 KPI rows"; exit 1; }
+# 12 runs of the three-station line (5 KPIs, the items of its source and sink, and 4 for each
+# of its two buffers) and 12 of the unreliable machine (5, and its source's and sink's items).
+[[ $(wc -l < "$work/j1.txt") == 264 ]] || { echo "FAIL: expected 264 KPI rows"; exit 1; }
 for other in j2 merged; do
   rows "$work/$other.db" | diff -q "$work/j1.txt" - >/dev/null || { echo "FAIL: $other differs"; exit 1; }
 done

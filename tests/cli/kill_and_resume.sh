@@ -22,9 +22,9 @@ before=$(sqlite3 "$db" "SELECT COUNT(*) FROM runs")
 echo "killed with $before of 120 runs stored"
 [[ "$before" -ge 10 && "$before" -lt 120 ]] || { echo "FAIL: the kill did not land mid-batch"; exit 1; }
 [[ "$(sqlite3 "$db" "PRAGMA integrity_check")" == "ok" ]] || { echo "FAIL: integrity"; exit 1; }
-# Every stored run is complete: its KPIs are there (five of the line, three of each of its
-# two buffers).
-partial=$(sqlite3 "$db" "SELECT COUNT(*) FROM runs r WHERE (SELECT COUNT(*) FROM kpis k WHERE k.run_id = r.id) != 11")
+# Every stored run is complete: its KPIs are there (five of the line, the items of its source
+# and its sink, four of each of its two buffers).
+partial=$(sqlite3 "$db" "SELECT COUNT(*) FROM runs r WHERE (SELECT COUNT(*) FROM kpis k WHERE k.run_id = r.id) != 15")
 [[ "$partial" == 0 ]] || { echo "FAIL: $partial half-written runs"; exit 1; }
 
 "$cropline" batch "$here/data/slow_sweep.toml" --db "$db" --jobs 2 2>/dev/null

@@ -64,8 +64,9 @@ TEST(ResultStore, OneAndTwoThreadsStoreTheSameValues) {
   EXPECT_EQ(batch(a, 1).ran, 24u);
   EXPECT_EQ(batch(b, 2).ran, 24u);
   const auto rows = kpi_rows(a);
-  // Five line KPIs a run, and three for each of the three-station line's two buffers.
-  EXPECT_EQ(rows.size(), 12u * (5 + 2 * 3) + 12u * 5);
+  // Five line KPIs a run, the items of its source and its sink, and four for each of the
+  // three-station line's two buffers.
+  EXPECT_EQ(rows.size(), 12u * (5 + 2 + 2 * 4) + 12u * (5 + 2));
   EXPECT_EQ(rows, kpi_rows(b));
   // Five states for each machine: 4 in the three-station line (feed and three stations), 2 for
   // the unreliable machine (feed and press), 12 runs each.
@@ -241,7 +242,7 @@ TEST(ResultStore, SchemaVersionIntegrityAndSummaries) {
     EXPECT_LE(q.getColumn(3).getDouble(), q.getColumn(0).getDouble());
     EXPECT_GE(q.getColumn(4).getDouble(), q.getColumn(0).getDouble());
   }
-  EXPECT_EQ(rows, 3 * (5 + 2 * 3) + 3 * 5);
+  EXPECT_EQ(rows, 3 * (5 + 2 + 2 * 4) + 3 * (5 + 2));
 }
 
 // The three-station line at two buffer sizes, in rounds of 4 replications until the 95 %

@@ -8,6 +8,7 @@
 // = 1.13 / T per part^2/s^2, so T = 5e4 s gives 1 % per replication.
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <fmt/format.h>
@@ -108,14 +109,20 @@ TEST(Line, ABuffersMeanContentIsTheQueueLength) {
       Station::Spec{"server", engine::in_seconds(Distribution::exponential(1.0)), 1, {}, {}},
       Sink::Spec{"out"}};
   s.transfers = {{"arrivals", "queue"}, {"queue", "server"}, {"server", "out"}};
-  std::vector<double> mean, full;
+  std::vector<double> mean, full, empty;
   for (const auto& r : replicate(s, 10, 1000_s, 200000_s)) {
     const LineResult::Content& c = r.buffers.at("queue");
     mean.push_back(c.mean);
     full.push_back(c.full_share);
+    empty.push_back(c.empty_share);
+    // Poisson arrivals at 0.5 per s: 1e5 in the window, within 4 standard deviations.
+    EXPECT_NEAR(double(r.counts.at("arrivals")), 1e5, 4 * std::sqrt(1e5));
+    EXPECT_EQ(r.counts.at("out"), r.completed);
     EXPECT_GE(c.max, 10.0);  // an unbounded queue at rho 0.5 reaches 10 in 2e5 s
   }
   expect_covers(ConfidenceInterval::student_t(mean, 0.99), 0.5);
+  // The queue is empty while at most one item is in the system: 1 - rho^2 = 0.75.
+  expect_covers(ConfidenceInterval::student_t(empty, 0.99), 0.75);
   EXPECT_EQ(*std::max_element(full.begin(), full.end()), 0.0);  // never full: unbounded
 }
 
