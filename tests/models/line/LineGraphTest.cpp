@@ -5,6 +5,7 @@
 #include "models/line/Components.hpp"
 #include "models/line/LineError.hpp"
 #include "models/line/LineGraph.hpp"
+#include "tests/models/line/LineTestSupport.hpp"
 
 namespace cropline::models {
 namespace {
@@ -107,26 +108,8 @@ TEST(LineGraph, ErrorsPointAtTheComponentOrTransfer) {
   }
 }
 
-// Two packers behind a split, and a rework loop through an inspection.
-LineSpec split_line(RouteRule rule) {
-  LineSpec s;
-  s.components = {
-      Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
-      Station::Spec{"wash", engine::in_seconds(Distribution::constant(1.0)), 1, {}, {}},
-      Station::Spec{"pack_a", engine::in_seconds(Distribution::constant(2.0)), 1, {}, {}},
-      Station::Spec{"pack_b", engine::in_seconds(Distribution::constant(3.0)), 1, {}, {}},
-      Sink::Spec{"out"}};
-  s.transfers = {{"feed", "wash"},
-                 {"wash", "pack_a"},
-                 {"wash", "pack_b"},
-                 {"pack_a", "out"},
-                 {"pack_b", "out"}};
-  s.routes["wash"] = rule;
-  return s;
-}
-
 TEST(LineGraph, ASplitNeedsARouteAndARouteNeedsASplit) {
-  LineSpec s = split_line(RouteRule::round_robin);
+  LineSpec s = split_line(RouteRule::round_robin, 1.0);
   const LineGraph g(s);
   ASSERT_EQ(g.downstreams(1).size(), 2u);
   EXPECT_EQ(g.downstreams(1)[1].component, 3u);
@@ -138,7 +121,7 @@ TEST(LineGraph, ASplitNeedsARouteAndARouteNeedsASplit) {
             "station 'pack_a' has a route rule but 1 transfer out: a route chooses between "
             "several");
 
-  s = split_line(RouteRule::round_robin);
+  s = split_line(RouteRule::round_robin, 1.0);
   s.transfers[1].weight = 0.7;
   EXPECT_EQ(error_of(s),
             "the transfer from 'wash' to 'pack_a' has a weight, which only a route by "
@@ -146,7 +129,7 @@ TEST(LineGraph, ASplitNeedsARouteAndARouteNeedsASplit) {
   s.routes["wash"] = RouteRule::probability;
   EXPECT_EQ(error_of(s), "no error");
 
-  s = split_line(RouteRule::first_available);
+  s = split_line(RouteRule::first_available, 1.0);
   s.transfers[2].priority = 2;
   EXPECT_EQ(error_of(s),
             "the transfer from 'wash' to 'pack_b' has a priority, which only a route by "

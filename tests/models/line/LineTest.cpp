@@ -19,6 +19,7 @@
 #include "models/equipment/MachineState.hpp"
 #include "models/line/Components.hpp"
 #include "models/line/Line.hpp"
+#include "tests/models/line/LineTestSupport.hpp"
 
 namespace cropline::models {
 namespace {
@@ -74,6 +75,24 @@ void expect_covers(const ConfidenceInterval& ci, double exact) {
   EXPECT_LT(ci.half_width, 0.03 * exact);
 }
 
+// Poisson arrivals (mean interarrival in s) -> an unbounded queue -> `server` -> a sink.
+LineSpec poisson_queue(double interarrival, Station::Spec server) {
+  LineSpec s;
+  const std::string name = server.name;
+  s.components = {Source::Spec{"arrivals",
+                               Source::Mode::interarrival,
+                               engine::in_seconds(Distribution::exponential(interarrival)),
+                               {},
+                               {}},
+                  Buffer::Spec{"queue", Buffer::unbounded}, std::move(server), Sink::Spec{"out"}};
+  s.transfers = {{"arrivals", "queue"}, {"queue", name}, {name, "out"}};
+  return s;
+}
+
+Station::Spec exponential_server(const std::string& name, double mean, std::size_t servers = 1) {
+  return Station::Spec{name, engine::in_seconds(Distribution::exponential(mean)), servers, {}, {}};
+}
+
 TEST(Line, TwoMachinesWithAFiniteBufferMatchTheMarkovChain) {
   const MarkovLine exact({1.0, 1.2}, {2});
   const auto results = replicate(exponential_line({1.0, 1.2}, {2}), 10, 1000_s, 20000_s);
@@ -98,17 +117,7 @@ TEST(Line, ThreeStationsWithBuffersMatchTheMarkovChain) {
 // give a standard deviation of about 0.011 per replication: the 99 % interval of 10 is
 // about 2 % of Lq.
 TEST(Line, ABuffersMeanContentIsTheQueueLength) {
-  LineSpec s;
-  s.components = {
-      Source::Spec{"arrivals",
-                   Source::Mode::interarrival,
-                   engine::in_seconds(Distribution::exponential(2.0)),
-                   {},
-                   {}},
-      Buffer::Spec{"queue", Buffer::unbounded},
-      Station::Spec{"server", engine::in_seconds(Distribution::exponential(1.0)), 1, {}, {}},
-      Sink::Spec{"out"}};
-  s.transfers = {{"arrivals", "queue"}, {"queue", "server"}, {"server", "out"}};
+  const LineSpec s = poisson_queue(2.0, exponential_server("server", 1.0));
   std::vector<double> mean, full, empty;
   for (const auto& r : replicate(s, 10, 1000_s, 200000_s)) {
     const LineResult::Content& c = r.buffers.at("queue");
@@ -205,19 +214,7 @@ double share_of(const LineResult& r, const std::string& name, MachineState state
 // moment it frees, the washer having one ready: both stay busy, 1/2 + 1/3 = 5/6 items per s.
 TEST(Line, RoutesShareTheWorkAsTheirRulesSay) {
   auto run = [](RouteRule rule) {
-    LineSpec s;
-    s.components = {
-        Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
-        Station::Spec{"wash", engine::in_seconds(Distribution::constant(0.5)), 1, {}, {}},
-        Station::Spec{"pack_a", engine::in_seconds(Distribution::constant(2.0)), 1, {}, {}},
-        Station::Spec{"pack_b", engine::in_seconds(Distribution::constant(3.0)), 1, {}, {}},
-        Sink::Spec{"out"}};
-    s.transfers = {{"feed", "wash"},
-                   {"wash", "pack_a"},
-                   {"wash", "pack_b"},
-                   {"pack_a", "out"},
-                   {"pack_b", "out"}};
-    s.routes["wash"] = rule;
+    LineSpec s = split_line(rule, 0.5);
     if (rule == RouteRule::priority) s.transfers[2].priority = 1;
     Simulation sim(3);
     Line line(sim, s);
@@ -284,20 +281,9 @@ TEST(Line, ASplitByProbabilityMakesTwoMM1Queues) {
 // give a standard deviation of 0.024 per replication, and the 99 % interval of 10 is 1.9 %
 // of Lq.
 TEST(Line, BernoulliFeedbackIsAnMM1QueueAtTheInflatedRate) {
-  LineSpec s;
-  s.components = {
-      Source::Spec{"arrivals",
-                   Source::Mode::interarrival,
-                   engine::in_seconds(Distribution::exponential(2.0)),
-                   {},
-                   {}},
-      Buffer::Spec{"queue", Buffer::unbounded},
-      Station::Spec{"server", engine::in_seconds(Distribution::exponential(1.0)), 1, {}, {}},
-      Sink::Spec{"out"}};
-  s.transfers = {{"arrivals", "queue"},
-                 {"queue", "server"},
-                 {"server", "out", 0.75},
-                 {"server", "queue", 0.25}};
+  LineSpec s = poisson_queue(2.0, exponential_server("server", 1.0));
+  s.transfers.back().weight = 0.75;
+  s.transfers.push_back({"server", "queue", 0.25});
   s.routes["server"] = RouteRule::probability;
   std::vector<double> lq, busy, sojourn, rate;
   for (const auto& r : replicate(s, 10, 1000_s, 400000_s)) {
@@ -346,16 +332,9 @@ TEST(Line, OffShiftTimeIsIdleEvenWhileWaitingForParts) {
 // 2 rho (1 + rho) / (2 (1 - rho)^4) = 336 per s: 2e5 s give a standard deviation of 0.041
 // per replication, and the 99 % interval of 10 is 1.3 % of L.
 TEST(Line, AStationThatNeedsOneOfTwoOperatorsIsAnMM2Queue) {
-  LineSpec s;
-  Station::Spec m{"cut", engine::in_seconds(Distribution::exponential(1.0)), 5, {}, {}};
+  Station::Spec m = exponential_server("cut", 1.0, 5);
   m.operator_crew = "operators";
-  s.components = {Source::Spec{"arrivals",
-                               Source::Mode::interarrival,
-                               engine::in_seconds(Distribution::exponential(1 / 1.5)),
-                               {},
-                               {}},
-                  Buffer::Spec{"queue", Buffer::unbounded}, m, Sink::Spec{"out"}};
-  s.transfers = {{"arrivals", "queue"}, {"queue", "cut"}, {"cut", "out"}};
+  LineSpec s = poisson_queue(1 / 1.5, m);
   s.crews = {{"operators", 2}};
   std::vector<double> wip, used;
   for (const auto& r : replicate(s, 10, 1000_s, 200000_s)) {
