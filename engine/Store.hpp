@@ -129,7 +129,9 @@ class Store {
     // The item, as `into` takes it; a put waiting in other stores' queues leaves them.
     T take(Store& into) {
       chosen_ = &into;
-      if (waiting_) leave();
+      // A put into one store has already left its only queue (the store popped it).
+      if (waiting_ && !others_.empty()) leave();
+      waiting_ = false;
       return make_ ? make_() : std::move(*item_);
     }
 
