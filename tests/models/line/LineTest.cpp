@@ -234,6 +234,30 @@ TEST(Line, RoutesShareTheWorkAsTheirRulesSay) {
   }
 }
 
+// The same washer and packers with a buffer of 3 in front of each packer. Shortest queue sends
+// each item to the emptier buffer, so neither packer runs dry while the washer (twice as fast
+// as both together need) keeps up: 5/6 items per s, as first available. Round robin still lets
+// the slower packer pace every pair, 2/3 per s, however large the buffers.
+TEST(Line, ShortestQueueKeepsBothBufferedPackersBusy) {
+  auto run = [](RouteRule rule) {
+    LineSpec s = split_line(rule, 0.5);
+    s.components.push_back(Buffer::Spec{"queue_a", 3});
+    s.components.push_back(Buffer::Spec{"queue_b", 3});
+    s.transfers = {{"feed", "wash"},      {"wash", "queue_a"},   {"wash", "queue_b"},
+                   {"queue_a", "pack_a"}, {"queue_b", "pack_b"}, {"pack_a", "out"},
+                   {"pack_b", "out"}};
+    Simulation sim(3);
+    Line line(sim, s);
+    return line.run({60_s, 6000_s, std::nullopt});
+  };
+  const LineResult sq = run(RouteRule::shortest_queue);
+  EXPECT_NEAR(double(sq.completed), 6000.0 * 5 / 6, 2);
+  EXPECT_NEAR(share_of(sq, "pack_a", MachineState::busy), 1.0, 1e-3);
+  EXPECT_NEAR(share_of(sq, "pack_b", MachineState::busy), 1.0, 1e-3);
+  const LineResult rr = run(RouteRule::round_robin);
+  EXPECT_NEAR(double(rr.completed), 6000.0 * 2 / 3, 2);
+}
+
 // Poisson arrivals at 1 per s split by probability 0.3 / 0.7 into two M/M/1 queues (service
 // rates 0.6 and 1.0 per s): thinning a Poisson stream leaves each queue M/M/1 at the thinned
 // rate, so the servers are busy 0.5 and 0.7 of the time and the second queue holds
