@@ -11,11 +11,7 @@
 namespace cropline::models {
 
 Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
-    : sim_(sim),
-      graph_(spec),
-      options_(options),
-      parameters_(sim, options),
-      spec_crews_(spec.crews) {
+    : sim_(sim), graph_(spec), options_(options), parameters_(sim, options) {
   const std::size_t n = spec.components.size();
   for (const LineSpec::Crew& crew : spec.crews) {
     auto& r = crews_[crew.name] = std::make_unique<engine::Resource>(sim, crew.name, crew.size);
@@ -129,13 +125,13 @@ LineResult Line::run(const RunControl& control) {
     if (auto n = c->count()) r.counts[c->name()] = *n;
   }
   // A crew's row in the state table: the share of its people at work (busy) and not (idle).
-  for (const LineSpec::Crew& crew : spec_crews_) {
-    const double used = crew_in_use_.at(crew.name).mean(now) / double(crew.size);
+  for (const auto& [name, crew] : crews_) {
+    const double used = crew_in_use_.at(name).mean(now) / double(crew->capacity());
     std::vector<double> shares(kMachineStateNames.size(), 0.0);
     shares[MachineState::busy] = used;
     shares[MachineState::idle] = 1.0 - used;
-    r.machines.push_back({crew.name, std::move(shares)});
-    r.crews[crew.name] = used;
+    r.machines.push_back({name, std::move(shares)});
+    r.crews[name] = used;
   }
   r.attempts = flow_.attempts.value();
   r.attempt_span_s = r.attempts > 0 ? (flow_.last_attempt - flow_.first_attempt).to_seconds() : 0;

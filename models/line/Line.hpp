@@ -44,7 +44,6 @@ class Line {
   RunOptions options_;
   FlowStats flow_;
   ReplicationParameters parameters_;
-  std::vector<LineSpec::Crew> spec_crews_;
   // Crews before components: stations hold leases on them.
   std::map<std::string, std::unique_ptr<engine::Resource>> crews_;
   std::map<std::string, engine::TimeWeighted> crew_in_use_;

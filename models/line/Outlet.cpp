@@ -1,31 +1,27 @@
 #include "models/line/Outlet.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 namespace cropline::models {
 
-Outlet::Outlet(ItemStore& store) : destinations_{{&store, 1.0, 0}}, stores_{&store} {}
+Outlet::Outlet(ItemStore& store) : stores_{&store} {}
 
 Outlet::Outlet(RouteRule rule, std::vector<Destination> destinations, engine::RandomStream rng)
-    : rule_(rule), destinations_(std::move(destinations)), rng_(std::move(rng)) {
-  for (const Destination& d : destinations_) stores_.push_back(d.store);
-  if (rule_ == RouteRule::priority) {
-    // Highest priority first; equal priorities keep the transfers' order.
-    std::vector<std::size_t> order(destinations_.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      return destinations_[a].priority > destinations_[b].priority;
-    });
-    for (std::size_t i = 0; i < order.size(); ++i) stores_[i] = destinations_[order[i]].store;
-  }
+    : rule_(rule), rng_(std::move(rng)) {
   double total = 0;
-  for (const Destination& d : destinations_) total += d.weight;
+  for (const Destination& d : destinations) total += d.weight;
   double sum = 0;
-  for (const Destination& d : destinations_) {
+  for (const Destination& d : destinations) {
     sum += d.weight;
     cumulative_.push_back(sum / total);
   }
+  if (rule_ == RouteRule::priority) {
+    // Tried highest priority first; equal priorities keep the transfers' order.
+    std::stable_sort(
+        destinations.begin(), destinations.end(),
+        [](const Destination& a, const Destination& b) { return a.priority > b.priority; });
+  }
+  for (const Destination& d : destinations) stores_.push_back(d.store);
 }
 
 std::size_t Outlet::choose() {
@@ -58,24 +54,28 @@ std::size_t Outlet::choose() {
   return 0;
 }
 
+bool Outlet::waits_on_all() const {
+  return rule_ == RouteRule::first_available || rule_ == RouteRule::priority;
+}
+
+Outlet::ItemStore& Outlet::next() {
+  const std::size_t i = pending_ ? *pending_ : choose();
+  pending_.reset();
+  return *stores_[i];
+}
+
 Outlet::ItemStore::PutAwaiter Outlet::put(Item item) {
   if (stores_.size() == 1) return stores_.front()->put(item);
-  if (rule_ == RouteRule::first_available || rule_ == RouteRule::priority) {
-    return ItemStore::PutAwaiter(std::span<ItemStore* const>(stores_), item);
-  }
-  std::size_t i = pending_ ? *pending_ : choose();
-  pending_.reset();
-  return stores_[i]->put(item);
+  if (waits_on_all()) return ItemStore::PutAwaiter(std::span<ItemStore* const>(stores_), item);
+  return next().put(item);
 }
 
 Outlet::ItemStore::PutAwaiter Outlet::put_made(std::function<Item()> make) {
   if (stores_.size() == 1) return stores_.front()->put_made(std::move(make));
-  if (rule_ == RouteRule::first_available || rule_ == RouteRule::priority) {
+  if (waits_on_all()) {
     return ItemStore::PutAwaiter(std::span<ItemStore* const>(stores_), std::move(make));
   }
-  std::size_t i = pending_ ? *pending_ : choose();
-  pending_.reset();
-  return stores_[i]->put_made(std::move(make));
+  return next().put_made(std::move(make));
 }
 
 bool Outlet::accepts_now() {

@@ -40,9 +40,12 @@ class Outlet {
 
  private:
   std::size_t choose();
+  // Whether a put waits on every destination at once (first_available, priority).
+  bool waits_on_all() const;
+  // The destination a rule that picks one chose for this put.
+  ItemStore& next();
 
   RouteRule rule_ = RouteRule::round_robin;
-  std::vector<Destination> destinations_;
   // The destinations' stores in the order a put tries them.
   std::vector<ItemStore*> stores_;
   std::vector<double> cumulative_;  // normalised weights, for RouteRule::probability
