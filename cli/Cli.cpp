@@ -34,6 +34,7 @@
 #include "engine/Trace.hpp"
 #include "models/analysis/MarkovLine.hpp"
 #include "models/calibration/CalibrationReport.hpp"
+#include "models/calibration/CalibrationSet.hpp"
 #include "models/line/Limits.hpp"
 #include "reports/Export.hpp"
 #include "reports/GanttSvg.hpp"
@@ -233,13 +234,31 @@ void add_schedule(CLI::App& app, Context& context) {
 
 void add_calibrate(CLI::App& app, Context& context) {
   auto json = std::make_shared<bool>(false);
+  auto file = std::make_shared<std::string>();
   CLI::App* cmd =
       app.add_subcommand("calibrate", "Print every calibrated model beside the papers' numbers");
+  cmd->add_option("scenario", *file,
+                  "a scenario whose [calibration] names your own trials: their fit is shown "
+                  "beside the papers'");
   cmd->add_flag("--json", *json, "print the calibration as one JSON object");
-  cmd->callback([json, &context] {
+  cmd->callback([json, file, &context] {
+    std::shared_ptr<const models::CalibrationSet> trials;
+    if (!file->empty()) {
+      trials = scenarios::ScenarioLoader::load_file(*file).run.calibrations;
+      if (!trials) {
+        throw scenarios::ScenarioError({scenarios::Diagnostic{
+            *file, 1, 1,
+            "the scenario names no trials of its own: give a [calibration] table (see "
+            "docs/scenario-format.md)"}});
+      }
+    }
     if (*json) {
-      fmt::print("{}\n", models::CalibrationReport::json().dump(2));
+      nlohmann::json out = models::CalibrationReport::json();
+      if (trials)
+        out = {{"paper", out}, {"trials", models::CalibrationReport::trials_json(*trials)}};
+      fmt::print("{}\n", out.dump(2));
     } else {
+      if (trials) fmt::print("{}\n", models::CalibrationReport::trials_text(*trials));
       fmt::print("{}", models::CalibrationReport::text());
     }
     context.status = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <sstream>
 
@@ -86,7 +87,8 @@ Sensitivity Sensitivity::run(const Scenario& s, const std::string& kpi, unsigned
         try {
           scenarios.push_back(scenarios::ScenarioLoader::load_string(
               with_value(s.text, c->name(), a.key, alt),
-              fmt::format("{} with {} = {}", s.name, a.key, alt)));
+              fmt::format("{} with {} = {}", s.name, a.key, alt),
+              std::filesystem::path(s.path).parent_path().string()));
           scenario_of.push_back(scenarios.size() - 1);
         } catch (const scenarios::ScenarioError& e) {
           const auto& d = e.diagnostics();

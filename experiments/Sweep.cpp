@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "engine/RandomStream.hpp"
+#include "models/calibration/CalibrationSet.hpp"
 #include "models/line/KpiVocabulary.hpp"
 #include "models/line/Limits.hpp"
 #include "scenarios/InputFile.hpp"
@@ -348,12 +349,16 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
       std::ostringstream text_out;
       text_out << toml::toml_formatter(t);
       point.resolved_text = text_out.str();
-      // Two studies may produce the same scenario: each keeps a point of its own.
-      point.hash = hash_text(study_name + "\n" + point.resolved_text);
       std::string label = study_name;
       for (const auto& [k, v] : point.values) label += fmt::format(" {}={}", k, v);
       try {
-        point.scenario = ScenarioLoader::load_string(point.resolved_text, label);
+        point.scenario = ScenarioLoader::load_string(point.resolved_text, label,
+                                                     fs::path(base_path).parent_path().string());
+        // Two studies may produce the same scenario: each keeps a point of its own. The
+        // user's trial data are part of what the point is.
+        const auto& cal = point.scenario.run.calibrations;
+        point.hash = hash_text(study_name + "\n" + point.resolved_text +
+                               (cal ? cal->data().fingerprint() : std::string()));
         point.scenario.run.replications = sweep.replications;
         // A point under parameter uncertainty runs its replications at every posterior draw.
         nested_runs += static_cast<double>(point.scenario.run.runs(std::max(

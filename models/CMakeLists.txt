@@ -14,10 +14,13 @@ add_library(cropline_models
   calibration/AssumptionLedger.cpp
   calibration/BroccoliCalibration.cpp
   calibration/CalibrationReport.cpp
+  calibration/CalibrationSet.cpp
   calibration/CsvTable.cpp
   calibration/KaleCalibration.cpp
   calibration/ReplicationParameters.cpp
   calibration/SeedlingCalibration.cpp
+  calibration/TrialData.cpp
+  calibration/TrialSchema.cpp
   analysis/MarkovLine.cpp
   cells/BroccoliPicker.cpp
   cells/CropCell.cpp

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 #include "engine/Time.hpp"
@@ -24,6 +25,8 @@ struct RunSpec {
   // Every crop cell succeeds at every attempt and no machine breaks down, so that a cell's
   // run can be checked against its analytic cycle (see scheduling/).
   bool deterministic = false;
+  // Fitted from the user's own trials ([calibration]); the papers' when null.
+  std::shared_ptr<const models::CalibrationSet> calibrations;
 
   // How many runs `replications` replications are: one each, or one at every posterior draw.
   std::uint64_t runs(std::uint64_t replications_per_draw) const {
@@ -34,7 +37,7 @@ struct RunSpec {
   models::RunOptions options(std::uint64_t run = 0, models::ParameterGroups groups =
                                                         models::ParameterGroups::all()) const {
     return {deterministic, parameter_uncertainty, parameter_uncertainty ? run % outer_draws : 0,
-            groups};
+            groups, calibrations};
   }
 };
 

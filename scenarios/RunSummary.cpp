@@ -75,6 +75,8 @@ nlohmann::json RunSummary::to_json() const {
     }
   }
   j["warnings"] = warnings;
+  for (const auto& [table, file] : trials)
+    j["trials"].push_back({{"table", table}, {"file", file}});
   j["machines"] = nlohmann::json::object();
   for (const Machine& m : machines) {
     nlohmann::json& mj = j["machines"][m.name];
@@ -97,6 +99,9 @@ std::string RunSummary::to_table() const {
         scenario, replications, replications / outer_draws, outer_draws, seed);
   }
   for (const std::string& w : warnings) out += "  WARNING: " + w + "\n";
+  for (const auto& [table, file] : trials) {
+    out += fmt::format("  calibrated from your trials: {} <- {}\n", table, file);
+  }
   for (const Kpi& k : kpis) {
     out += fmt::format("  {:<34} {:>24}", k.name, cell(k.ci, 4));
     if (k.uncertainty) {

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -34,10 +35,14 @@ struct RunSummary {
   std::vector<Kpi> kpis;
   std::vector<Machine> machines;
   std::vector<std::string> warnings;
+  // The papers' tables the scenario replaced by the user's own trials: (table, file).
+  std::vector<std::pair<std::string, std::string>> trials;
 
   const engine::ConfidenceInterval& kpi(const std::string& name) const;
   // {"scenario", "replications", "kpis": {name: {"mean", "ci95": [lo, hi], "half_width"}},
-  //  "machines": {name: {state: {...}}}, "warnings": [...]}; an undefined interval is null.
+  //  "machines": {name: {state: {...}}}, "warnings": [...], and, where the scenario
+  //  calibrates from the user's trials, "trials": [{"table", "file"}]}; an undefined interval
+  //  is null.
   // A KPI named "group.name" (failures.not_picked) nests as kpis.group.name. Under parameter
   // uncertainty, "outer_draws" and each KPI's "uncertainty": {"interval95", "half_width",
   // "parameter_share", "noise_share", "groups": {name: {"share", "half_width_if_repeated"}}}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -10,6 +11,9 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "models/calibration/CalibrationSet.hpp"
+#include "models/calibration/CsvError.hpp"
+#include "models/calibration/TrialSchema.hpp"
 #include "models/line/ComponentKind.hpp"
 #include "models/line/KpiVocabulary.hpp"
 #include "models/line/Limits.hpp"
@@ -31,7 +35,8 @@ using Need = TableReader::Need;
 
 class Loader {
  public:
-  Loader(std::string path, std::vector<Diagnostic>& out) : path_(std::move(path)), out_(out) {}
+  Loader(std::string path, std::string base_dir, std::vector<Diagnostic>& out)
+      : path_(std::move(path)), base_dir_(std::move(base_dir)), out_(out) {}
 
   void load(const toml::table& root, Scenario& s) {
     TableReader top(root, "the scenario", out_, path_);
@@ -75,6 +80,9 @@ class Loader {
     }
     if (const toml::table* t = top.table("shifts", Need::optional)) read_shifts(*t, s.line);
     if (const toml::table* t = top.table("output", Need::optional)) read_output(*t, s);
+    if (const toml::table* t = top.table("calibration", Need::optional)) {
+      read_calibration(*t, s.run);
+    }
     top.finish();
     if (out_.empty()) check_graph(s.line);
   }
@@ -259,6 +267,48 @@ class Loader {
     r.finish();
   }
 
+  // Tables of the user's own trials, each in place of the paper's table of the same name. A
+  // path is relative to the scenario file's folder.
+  void read_calibration(const toml::table& t, RunSpec& run) {
+    TableReader r(t, "[calibration]", out_, path_);
+    models::TrialData data;
+    const std::size_t before = out_.size();
+    for (const std::string& table : models::TrialSchema::tables()) {
+      const auto file = r.string(table, Need::optional);
+      if (!file) continue;
+      const toml::source_region where = r.node(table)->source();
+      const std::string resolved = (std::filesystem::path(base_dir_) / *file).string();
+      std::string text;
+      try {
+        text = InputFile::read(resolved);
+      } catch (const ScenarioError& e) {
+        r.error_at(where, fmt::format("[calibration] {}: cannot read '{}': {}", table, resolved,
+                                      e.diagnostics().front().message));
+        continue;
+      }
+      try {
+        data.replace(table, resolved, std::move(text));
+      } catch (const models::CsvError& e) {
+        out_.push_back({resolved, static_cast<std::uint32_t>(e.line()),
+                        static_cast<std::uint32_t>(e.column()),
+                        fmt::format("trials for {}: {}", table, e.what())});
+      }
+    }
+    if (const toml::node* n = r.node("broccoli_cycle_time_by_arm_speed")) {
+      r.error_at(*n,
+                 "[calibration]: broccoli_cycle_time_by_arm_speed is the machine's time table, "
+                 "not trials of outcomes; a machine of your own is given by its equipment's "
+                 "times in its [[component]]");
+    }
+    r.finish();
+    if (out_.size() != before || data.empty()) return;
+    try {
+      run.calibrations = std::make_shared<const models::CalibrationSet>(std::move(data));
+    } catch (const std::exception& e) {
+      r.error_here(fmt::format("[calibration]: the trials could not be fitted: {}", e.what()));
+    }
+  }
+
   void check_graph(const LineSpec& line) {
     try {
       const models::LineGraph graph(line);
@@ -276,6 +326,7 @@ class Loader {
   }
 
   std::string path_;
+  std::string base_dir_;
   std::vector<Diagnostic>& out_;
 
  public:
@@ -290,7 +341,8 @@ class Loader {
 
 }  // namespace
 
-Scenario ScenarioLoader::load_string(std::string_view text, const std::string& path) {
+Scenario ScenarioLoader::load_string(std::string_view text, const std::string& path,
+                                     const std::optional<std::string>& base_dir) {
   std::vector<Diagnostic> out;
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) {
     out.push_back({path, 1, 1,
@@ -320,7 +372,8 @@ Scenario ScenarioLoader::load_string(std::string_view text, const std::string& p
   Scenario s;
   s.path = path;
   s.text = std::string(text);
-  Loader loader(path, out);
+  Loader loader(path, base_dir ? *base_dir : std::filesystem::path(path).parent_path().string(),
+                out);
   loader.load(root, s);
   s.warnings = loader.warnings_;
   if (!out.empty()) throw ScenarioError(std::move(out));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -16,8 +17,10 @@ namespace cropline::scenarios {
 class ScenarioLoader {
  public:
   static Scenario load_file(const std::string& path);
-  // `path` is only used in messages.
-  static Scenario load_string(std::string_view text, const std::string& path);
+  // `path` is used in messages, and its folder is where the files a scenario names (its
+  // trial data) are looked for, unless `base_dir` says where.
+  static Scenario load_string(std::string_view text, const std::string& path,
+                              const std::optional<std::string>& base_dir = std::nullopt);
 };
 
 }  // namespace cropline::scenarios

@@ -7,6 +7,7 @@
 
 #include "engine/InputUncertainty.hpp"
 #include "engine/Simulation.hpp"
+#include "models/calibration/CalibrationSet.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "models/line/KpiVocabulary.hpp"
 #include "models/line/Line.hpp"
@@ -52,6 +53,10 @@ RunSummary ScenarioRunner::summarize(const Scenario& s,
   out.outer_draws = s.run.parameter_uncertainty ? s.run.outer_draws : 0;
   out.seed = s.run.seed;
   out.warnings = s.warnings;
+  if (s.run.calibrations) {
+    for (const auto& t : s.run.calibrations->data().replaced())
+      out.trials.emplace_back(t.name, t.source);
+  }
   if (results.empty()) return out;
   // Each KPI over the runs in which it is defined, in the order the KPIs first appear (the
   // vocabulary's).

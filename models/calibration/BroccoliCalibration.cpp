@@ -9,7 +9,6 @@
 
 #include "engine/Quantiles.hpp"
 #include "models/calibration/CsvTable.hpp"
-#include "models/calibration/EmbeddedData.hpp"
 
 namespace cropline::models {
 namespace {
@@ -33,9 +32,9 @@ BroccoliCalibration::Line least_squares(const std::vector<double>& v, const std:
 
 }  // namespace
 
-BroccoliCalibration BroccoliCalibration::fit() {
-  const CsvTable groups(EmbeddedData::file("broccoli_success_by_diameter.csv"), "diameter");
-  const CsvTable times(EmbeddedData::file("broccoli_cycle_time_by_arm_speed.csv"), "speed");
+BroccoliCalibration BroccoliCalibration::fit(const TrialData& data) {
+  const CsvTable groups(data.text("broccoli_success_by_diameter"), "diameter");
+  const CsvTable times(data.text("broccoli_cycle_time_by_arm_speed"), "speed");
   BroccoliCalibration b;
   for (std::size_t r = 0; r < groups.rows(); ++r) {
     b.groups_.push_back({groups.number(r, "diameter_min_mm"), groups.number(r, "diameter_max_mm"),

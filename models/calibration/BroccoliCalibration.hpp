@@ -8,6 +8,7 @@
 
 #include "engine/RandomStream.hpp"
 #include "models/calibration/ParameterGroups.hpp"
+#include "models/calibration/TrialData.hpp"
 
 namespace cropline::models {
 
@@ -50,7 +51,7 @@ class BroccoliCalibration {
     double fit_total, loo_total;  // fitted total, and its prediction with the row left out
   };
 
-  static BroccoliCalibration fit();
+  static BroccoliCalibration fit(const TrialData& data = {});
 
   const std::vector<Group>& groups() const { return groups_; }
   // The group of a diameter; nullopt-like index groups().size() when outside 135..185 mm.

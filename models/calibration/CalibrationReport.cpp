@@ -5,6 +5,7 @@
 #include "models/calibration/AssumptionLedger.hpp"
 #include "models/calibration/BinomialInterval.hpp"
 #include "models/calibration/BroccoliCalibration.hpp"
+#include "models/calibration/CalibrationSet.hpp"
 #include "models/calibration/Fitted.hpp"
 #include "models/calibration/KaleCalibration.hpp"
 #include "models/calibration/SeedlingCalibration.hpp"
@@ -197,6 +198,164 @@ std::string CalibrationReport::text() {
   }
   out += '\n';
   out += AssumptionLedger::text();
+  return out;
+}
+
+namespace {
+
+// Success over the balanced design (every position and inclination alike) at a finger speed:
+// one number that two kale fits can be compared by.
+double balanced_success(const KaleCalibration& k, double speed) {
+  double sum = 0;
+  for (std::size_t p = 0; p < KaleCalibration::kPositions; ++p) {
+    for (std::size_t i = 0; i < KaleCalibration::kInclinations; ++i) sum += k.success(p, i, speed);
+  }
+  return sum / double(KaleCalibration::kPositions * KaleCalibration::kInclinations);
+}
+
+double seedling_success(const SeedlingCalibration& s, int cells, const std::string& crop) {
+  double fail = 0;
+  for (double x : s.failure_probabilities(cells, crop, 15, 1.2, 35)) fail += x;
+  return 1 - fail;
+}
+
+}  // namespace
+
+nlohmann::json CalibrationReport::trials_json(const CalibrationSet& trials) {
+  const CalibrationSet paper{TrialData{}};
+  const TrialData& data = trials.data();
+  nlohmann::json j;
+  for (const auto& t : data.replaced())
+    j["tables"].push_back({{"table", t.name}, {"file", t.source}});
+  if (data.replaces_any("kale")) {
+    auto& k = j["kale"];
+    const auto& mine = trials.kale().marginals();
+    const auto& theirs = paper.kale().marginals();
+    for (std::size_t m = 0; m < mine.size(); ++m) {
+      const auto ci = BinomialInterval::clopper_pearson(mine[m].calibrated_rate * mine[m].trials,
+                                                        mine[m].trials);
+      const char* table = mine[m].factor == "position"      ? "kale_grab_success_by_position"
+                          : mine[m].factor == "inclination" ? "kale_grab_success_by_inclination"
+                                                            : "kale_grab_success_by_finger_speed";
+      k["marginals"].push_back(
+          {{"factor", mine[m].factor},
+           {"from_trials", data.replaces(table)},
+           {"level", mine[m].level},
+           {"paper_measured", theirs[m].calibrated_rate},
+           {"paper_fitted", theirs[m].fitted_rate},
+           {"trials", mine[m].trials},
+           {"measured", mine[m].calibrated_rate},
+           {"fitted", mine[m].fitted_rate},
+           {"binomial_ci95", {ci.lower, ci.upper}},
+           {"inside", ci.lower <= mine[m].fitted_rate && mine[m].fitted_rate <= ci.upper}});
+    }
+    for (double v : KaleCalibration::kSpeedLevels) {
+      k["balanced_success"].push_back({{"finger_speed_deg_s", v},
+                                       {"paper", balanced_success(paper.kale(), v)},
+                                       {"trials", balanced_success(trials.kale(), v)}});
+    }
+  }
+  if (data.replaces_any("broccoli")) {
+    auto& b = j["broccoli"];
+    const auto& mine = trials.broccoli().groups();
+    const auto& theirs = paper.broccoli().groups();
+    for (std::size_t g = 0; g < mine.size(); ++g) {
+      b["groups"].push_back({{"diameter_mm", {mine[g].diameter_min_mm, mine[g].diameter_max_mm}},
+                             {"paper_picks", theirs[g].picks},
+                             {"paper_successes", theirs[g].successes},
+                             {"picks", mine[g].picks},
+                             {"successes", mine[g].successes}});
+    }
+    const auto low = [](const BroccoliCalibration& c) {
+      return c.cut_too_low_count() / c.cut_too_low_heads();
+    };
+    b["cut_too_low"] = {{"paper", low(paper.broccoli())}, {"trials", low(trials.broccoli())}};
+  }
+  if (data.replaces_any("seedling")) {
+    auto& sj = j["seedling"];
+    for (const auto& p : trials.seedling().table()) {
+      sj["performance"].push_back(
+          {{"tray_cells", p.tray_cells},
+           {"crop", p.crop},
+           {"fed", p.fed},
+           {"paper_success", seedling_success(paper.seedling(), p.tray_cells, p.crop)},
+           {"success", seedling_success(trials.seedling(), p.tray_cells, p.crop)}});
+    }
+    for (std::size_t f = 0; f < 3; ++f) {
+      sj["integrity_main_effects"].push_back({{"factor", trials.seedling().factors()[f].name},
+                                              {"levels", trials.seedling().factors()[f].levels},
+                                              {"paper", paper.seedling().factors()[f].means},
+                                              {"trials", trials.seedling().factors()[f].means}});
+    }
+  }
+  return j;
+}
+
+std::string CalibrationReport::trials_text(const CalibrationSet& trials) {
+  const nlohmann::json j = trials_json(trials);
+  std::string out = "Your trials, in place of the papers' tables:\n";
+  for (const auto& t : j["tables"]) {
+    out += fmt::format("  {} <- {}\n", t["table"].get<std::string>(), t["file"].get<std::string>());
+  }
+  auto pct = [](const nlohmann::json& v) { return 100 * v.get<double>(); };
+  if (j.contains("kale")) {
+    out += "\nKale grab success, each marginal: paper (measured, fitted) beside yours\n";
+    out += fmt::format("  {:<13}{:<12}{:>9}{:>9}{:>8}{:>10}{:>9}   {:<15}{}\n", "factor", "level",
+                       "paper", "fitted", "trials", "yours", "fitted", "binomial 95 %", "fit");
+    for (const auto& m : j["kale"]["marginals"]) {
+      if (!m["from_trials"].get<bool>()) {
+        out += fmt::format("  {:<13}{:<12}{:>8.2f}%{:>8.2f}%   (the paper's table: not replaced)\n",
+                           m["factor"].get<std::string>(), m["level"].get<std::string>(),
+                           pct(m["paper_measured"]), pct(m["paper_fitted"]));
+        continue;
+      }
+      out += fmt::format(
+          "  {:<13}{:<12}{:>8.2f}%{:>8.2f}%{:>8.0f}{:>9.2f}%{:>8.2f}%   {:<15}{}\n",
+          m["factor"].get<std::string>(), m["level"].get<std::string>(), pct(m["paper_measured"]),
+          pct(m["paper_fitted"]), m["trials"].get<double>(), pct(m["measured"]), pct(m["fitted"]),
+          fmt::format("{:.1f}..{:.1f} %", pct(m["binomial_ci95"][0]), pct(m["binomial_ci95"][1])),
+          m["inside"].get<bool>() ? "inside" : "OUTSIDE");
+    }
+    out += "  success over every position and inclination alike:";
+    for (const auto& b : j["kale"]["balanced_success"]) {
+      out += fmt::format(" {:.0f} deg/s {:.2f} % (paper {:.2f} %);",
+                         b["finger_speed_deg_s"].get<double>(), pct(b["trials"]), pct(b["paper"]));
+    }
+    out.back() = '\n';
+  }
+  if (j.contains("broccoli")) {
+    out += "\nBroccoli picking success by diameter: paper beside yours\n";
+    for (const auto& g : j["broccoli"]["groups"]) {
+      out += fmt::format(
+          "  {:.0f}..{:.0f} mm: paper {:.0f} of {:.0f}, yours {:.0f} of {:.0f} "
+          "({:.1f} %)\n",
+          g["diameter_mm"][0].get<double>(), g["diameter_mm"][1].get<double>(),
+          g["paper_successes"].get<double>(), g["paper_picks"].get<double>(),
+          g["successes"].get<double>(), g["picks"].get<double>(),
+          100 * g["successes"].get<double>() / g["picks"].get<double>());
+    }
+    out += fmt::format("  cut at 12 cm or less: paper {:.1f} %, yours {:.1f} %\n",
+                       pct(j["broccoli"]["cut_too_low"]["paper"]),
+                       pct(j["broccoli"]["cut_too_low"]["trials"]));
+  }
+  if (j.contains("seedling")) {
+    out +=
+        "\nSeedling transplanting success at 15 plants/min, 1.2 N, 35 mm: paper's model "
+        "beside yours\n";
+    for (const auto& p : j["seedling"]["performance"]) {
+      out += fmt::format("  {:>3}-cell {:<9} paper {:.2f} %, yours {:.2f} % ({:.0f} fed)\n",
+                         p["tray_cells"].get<int>(), p["crop"].get<std::string>(),
+                         pct(p["paper_success"]), pct(p["success"]), p["fed"].get<double>());
+    }
+    for (const auto& f : j["seedling"]["integrity_main_effects"]) {
+      out += fmt::format(
+          "  integrity by {}: paper {:.2f} / {:.2f} / {:.2f} %, yours {:.2f} / "
+          "{:.2f} / {:.2f} %\n",
+          f["factor"].get<std::string>(), f["paper"][0].get<double>(), f["paper"][1].get<double>(),
+          f["paper"][2].get<double>(), f["trials"][0].get<double>(), f["trials"][1].get<double>(),
+          f["trials"][2].get<double>());
+    }
+  }
   return out;
 }
 

@@ -8,10 +8,10 @@
 namespace cropline::models {
 
 // A small comma-separated table as the data files hold them: '#' lines are comments (the
-// source and notes), the first other line names the columns.
+// source and notes), the first other line names the columns. Fields are not quoted.
 class CsvTable {
  public:
-  // Throws std::invalid_argument naming the table, line and problem.
+  // Throws CsvError at the line and column of the problem.
   CsvTable(std::string_view text, std::string name);
 
   std::size_t rows() const { return cells_.size(); }
@@ -20,6 +20,11 @@ class CsvTable {
   const std::string& text(std::size_t row, std::string_view column) const;
   double number(std::size_t row, std::string_view column) const;
   std::vector<double> numbers(std::string_view column) const;
+  // Where a row, and a field of it, are in the text (from 1).
+  std::size_t line_of(std::size_t row) const { return line_of_row_.at(row); }
+  std::size_t column_of(std::size_t row, std::string_view column) const;
+  std::size_t header_line() const { return header_line_; }
+  std::size_t header_column(std::size_t index) const { return header_columns_.at(index); }
 
  private:
   std::size_t index(std::string_view column) const;
@@ -28,6 +33,9 @@ class CsvTable {
   std::vector<std::string> comments_;
   std::vector<std::vector<std::string>> cells_;
   std::vector<std::size_t> line_of_row_;
+  std::vector<std::vector<std::size_t>> column_of_field_;
+  std::size_t header_line_ = 0;
+  std::vector<std::size_t> header_columns_;
 };
 
 }  // namespace cropline::models

@@ -11,7 +11,6 @@
 
 #include "engine/Quantiles.hpp"
 #include "models/calibration/CsvTable.hpp"
-#include "models/calibration/EmbeddedData.hpp"
 
 namespace cropline::models {
 namespace {
@@ -62,10 +61,10 @@ std::string KaleCalibration::reconciliation() {
          "is binomial data with half a success and half a failure added (Jeffreys)";
 }
 
-KaleCalibration KaleCalibration::fit() {
-  const CsvTable pos(EmbeddedData::file("kale_grab_success_by_position.csv"), "position");
-  const CsvTable inc(EmbeddedData::file("kale_grab_success_by_inclination.csv"), "inclination");
-  const CsvTable spd(EmbeddedData::file("kale_grab_success_by_finger_speed.csv"), "speed");
+KaleCalibration KaleCalibration::fit(const TrialData& data) {
+  const CsvTable pos(data.text("kale_grab_success_by_position"), "position");
+  const CsvTable inc(data.text("kale_grab_success_by_inclination"), "inclination");
+  const CsvTable spd(data.text("kale_grab_success_by_finger_speed"), "speed");
   if (pos.rows() != P || inc.rows() != I || spd.rows() != S) {
     throw std::invalid_argument("kale tables do not have 8 positions, 4 inclinations, 5 speeds");
   }

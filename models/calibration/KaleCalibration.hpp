@@ -9,6 +9,7 @@
 
 #include "engine/RandomStream.hpp"
 #include "models/calibration/ParameterGroups.hpp"
+#include "models/calibration/TrialData.hpp"
 
 namespace cropline::models {
 
@@ -54,7 +55,7 @@ class KaleCalibration {
   };
 
   // Fits the model to the embedded tables.
-  static KaleCalibration fit();
+  static KaleCalibration fit(const TrialData& data = {});
 
   // Success probability; finger speed interpolated on the logit scale between measured levels.
   // Throws std::invalid_argument outside 20..100 deg/s unless `allow_extrapolation`.

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "engine/Quantiles.hpp"
+#include "models/calibration/CalibrationSet.hpp"
 #include "models/calibration/Fitted.hpp"
 #include "models/crops/BroccoliCrop.hpp"
 
@@ -12,14 +13,26 @@ engine::RandomStream ReplicationParameters::stream(const char* crop) const {
   return engine::RandomStream(seed_, draw_, fmt::format("parameters/{}", crop));
 }
 
+const KaleCalibration& ReplicationParameters::base_kale() const {
+  return calibrations_ ? calibrations_->kale() : fitted<KaleCalibration>();
+}
+
+const SeedlingCalibration& ReplicationParameters::base_seedling() const {
+  return calibrations_ ? calibrations_->seedling() : fitted<SeedlingCalibration>();
+}
+
+const BroccoliCalibration& ReplicationParameters::base_broccoli() const {
+  return calibrations_ ? calibrations_->broccoli() : fitted<BroccoliCalibration>();
+}
+
 const KaleCalibration& ReplicationParameters::kale() {
   used_ = used_ | ParameterGroups::only(ParameterGroup::kale_position) |
           ParameterGroups::only(ParameterGroup::kale_inclination) |
           ParameterGroups::only(ParameterGroup::kale_finger_speed);
-  if (!uncertain_) return fitted<KaleCalibration>();
+  if (!uncertain_) return base_kale();
   if (!kale_) {
     engine::RandomStream rng = stream("kale");
-    kale_ = fitted<KaleCalibration>().draw(rng, groups_);
+    kale_ = base_kale().draw(rng, groups_);
   }
   return *kale_;
 }
@@ -27,10 +40,10 @@ const KaleCalibration& ReplicationParameters::kale() {
 const SeedlingCalibration& ReplicationParameters::seedling() {
   used_ = used_ | ParameterGroups::only(ParameterGroup::seedling_failure_modes) |
           ParameterGroups::only(ParameterGroup::seedling_integrity);
-  if (!uncertain_) return fitted<SeedlingCalibration>();
+  if (!uncertain_) return base_seedling();
   if (!seedling_) {
     engine::RandomStream rng = stream("seedling");
-    seedling_ = fitted<SeedlingCalibration>().draw(rng, groups_);
+    seedling_ = base_seedling().draw(rng, groups_);
   }
   return *seedling_;
 }
@@ -38,7 +51,7 @@ const SeedlingCalibration& ReplicationParameters::seedling() {
 void ReplicationParameters::draw_broccoli() {
   if (broccoli_) return;
   engine::RandomStream rng = stream("broccoli");
-  broccoli_ = fitted<BroccoliCalibration>().draw(rng, groups_);
+  broccoli_ = base_broccoli().draw(rng, groups_);
   // Drawn whether or not the group is uncertain, so that the stream stays in step.
   const double u = rng.uniform_open01();
   damage_ = groups_.has(ParameterGroup::broccoli_damage)
@@ -50,7 +63,7 @@ const BroccoliCalibration& ReplicationParameters::broccoli() {
   used_ = used_ | ParameterGroups::only(ParameterGroup::broccoli_diameter) |
           ParameterGroups::only(ParameterGroup::broccoli_cut_height) |
           ParameterGroups::only(ParameterGroup::broccoli_damage);
-  if (!uncertain_) return fitted<BroccoliCalibration>();
+  if (!uncertain_) return base_broccoli();
   draw_broccoli();
   return *broccoli_;
 }

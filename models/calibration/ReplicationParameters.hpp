@@ -21,7 +21,8 @@ class ReplicationParameters {
       : seed_(sim.seed()),
         uncertain_(options.parameter_uncertainty),
         draw_(options.parameter_draw),
-        groups_(options.uncertain_groups) {}
+        groups_(options.uncertain_groups),
+        calibrations_(options.calibrations) {}
 
   const KaleCalibration& kale();
   const SeedlingCalibration& seedling();
@@ -36,12 +37,17 @@ class ReplicationParameters {
  private:
   engine::RandomStream stream(const char* crop) const;
   void draw_broccoli();
+  // The fits this replication starts from: the scenario's, or the papers'.
+  const KaleCalibration& base_kale() const;
+  const SeedlingCalibration& base_seedling() const;
+  const BroccoliCalibration& base_broccoli() const;
 
   std::uint64_t seed_;
   bool uncertain_;
   std::uint64_t draw_;
   ParameterGroups groups_;
   ParameterGroups used_;
+  std::shared_ptr<const CalibrationSet> calibrations_;
   std::optional<KaleCalibration> kale_;
   std::optional<SeedlingCalibration> seedling_;
   std::optional<BroccoliCalibration> broccoli_;

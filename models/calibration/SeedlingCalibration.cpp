@@ -8,13 +8,12 @@
 
 #include "engine/Quantiles.hpp"
 #include "models/calibration/CsvTable.hpp"
-#include "models/calibration/EmbeddedData.hpp"
 
 namespace cropline::models {
 
-SeedlingCalibration SeedlingCalibration::fit() {
-  const CsvTable perf(EmbeddedData::file("seedling_transplant_performance.csv"), "performance");
-  const CsvTable l9(EmbeddedData::file("seedling_orthogonal_L9.csv"), "L9");
+SeedlingCalibration SeedlingCalibration::fit(const TrialData& data) {
+  const CsvTable perf(data.text("seedling_transplant_performance"), "performance");
+  const CsvTable l9(data.text("seedling_orthogonal_L9"), "L9");
   SeedlingCalibration c;
   const char* columns[] = {"pickup_failures", "soil_lump_breakage", "seedling_damage",
                            "discharge_failures"};

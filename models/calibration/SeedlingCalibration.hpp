@@ -8,6 +8,7 @@
 
 #include "engine/RandomStream.hpp"
 #include "models/calibration/ParameterGroups.hpp"
+#include "models/calibration/TrialData.hpp"
 
 namespace cropline::models {
 
@@ -53,7 +54,7 @@ class SeedlingCalibration {
     std::array<double, 3> means;  // K1..K3 / 3
   };
 
-  static SeedlingCalibration fit();
+  static SeedlingCalibration fit(const TrialData& data = {});
 
   const Performance& performance(int tray_cells, const std::string& crop) const;
   const std::vector<Performance>& table() const { return table_; }

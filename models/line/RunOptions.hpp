@@ -1,10 +1,13 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include "models/calibration/ParameterGroups.hpp"
 
 namespace cropline::models {
+
+class CalibrationSet;
 
 // How every component of a line is run.
 struct RunOptions {
@@ -18,6 +21,8 @@ struct RunOptions {
   bool parameter_uncertainty = false;
   std::uint64_t parameter_draw = 0;
   ParameterGroups uncertain_groups = ParameterGroups::all();
+  // Fitted from the user's own trials where the scenario names them; the papers' when null.
+  std::shared_ptr<const CalibrationSet> calibrations;
 };
 
 }  // namespace cropline::models

@@ -1,7 +1,9 @@
 add_cropline_test(models_tests
   SOURCES
     analysis/MarkovLineTest.cpp
+    calibration/CalibrationSetTest.cpp
     calibration/CalibrationTest.cpp
+    calibration/TrialSchemaTest.cpp
     cells/BroccoliPickerTest.cpp
     cells/KaleHarvesterTest.cpp
     cells/SeedlingTransplanterTest.cpp

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "models/calibration/CalibrationSet.hpp"
 #include "models/line/Components.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
@@ -81,6 +82,79 @@ TEST(ScenarioLoader, MissingFileIsReported) {
     FAIL();
   } catch (const ScenarioError& e) {
     EXPECT_STREQ(e.what(), "/nonexistent/line.toml:1:1: error: cannot open the file");
+  }
+}
+
+// A scenario with [calibration] naming `csv` (written beside it as trials.csv), in a folder
+// of its own; returns the scenario's path.
+std::string scenario_with_trials(const std::string& folder, const std::string& key,
+                                 const std::string& csv) {
+  const fs::path dir = fs::temp_directory_path() / folder;
+  fs::create_directories(dir);
+  std::ofstream(dir / "trials.csv") << csv;
+  std::string text = read(fs::path(CROPLINE_SCENARIOS_DIR) / "kale_pipeline.toml");
+  text += fmt::format("\n[calibration]\n{} = \"trials.csv\"\n", key);
+  std::ofstream(dir / "line.toml") << text;
+  return (dir / "line.toml").string();
+}
+
+TEST(ScenarioLoader, TrialDataAreReadBesideTheScenario) {
+  const std::string path = scenario_with_trials(
+      "cropline_trials_ok", "kale_grab_success_by_finger_speed",
+      "finger_speed_deg_s,success_rate_pct,trials,successes\n20,93.75,96,90\n40,93.75,96,90\n"
+      "60,93.75,96,90\n80,93.75,96,90\n100,93.75,96,90\n");
+  const Scenario s = ScenarioLoader::load_file(path);
+  ASSERT_TRUE(s.run.calibrations);
+  const auto& replaced = s.run.calibrations->data().replaced();
+  ASSERT_EQ(replaced.size(), 1u);
+  EXPECT_EQ(replaced[0].source, (fs::path(path).parent_path() / "trials.csv").string());
+  EXPECT_EQ(s.run.options().calibrations, s.run.calibrations);
+  const auto& k = s.run.calibrations->kale();
+  EXPECT_NEAR(k.success(0, 0, 20), k.success(0, 0, 100), 1e-9);
+}
+
+TEST(ScenarioLoader, MalformedTrialDataAreReportedInTheirFile) {
+  const std::string path = scenario_with_trials(
+      "cropline_trials_bad", "kale_grab_success_by_finger_speed",
+      "finger_speed_deg_s,success_rate_pct,trials,successes\n20,93.75,96,90\n40,93.75,96,90\n"
+      "60,93.75,96,90\n80,93.75,96,90\n100,93.75,ninety-six,90\n");
+  try {
+    (void)ScenarioLoader::load_file(path);
+    FAIL();
+  } catch (const ScenarioError& e) {
+    const std::string csv = (fs::path(path).parent_path() / "trials.csv").string();
+    EXPECT_EQ(std::string(e.what()),
+              csv +
+                  ":6:11: error: trials for kale_grab_success_by_finger_speed: column 'trials' "
+                  "holds 'ninety-six', not a number");
+  }
+}
+
+TEST(ScenarioLoader, CalibrationKeysAreCheckedAtTheScenario) {
+  const std::string path =
+      scenario_with_trials("cropline_trials_keys", "kale_grab_success_by_finger_sped", "x\n");
+  try {
+    (void)ScenarioLoader::load_file(path);
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path +
+                  ":58:1: error: unknown key 'kale_grab_success_by_finger_sped' in "
+                  "[calibration]; did you mean 'kale_grab_success_by_finger_speed'?");
+  }
+  const std::string missing = fs::path(path).parent_path() / "nowhere.csv";
+  std::string text = read(path);
+  text.replace(text.find("trials.csv"), 10, "nowhere.csv");
+  text.replace(text.find("finger_sped"), 11, "finger_speed");
+  try {
+    (void)ScenarioLoader::load_string(text, path);
+    FAIL();
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path +
+                  ":58:37: error: [calibration] kale_grab_success_by_finger_speed: cannot "
+                  "read '" +
+                  missing + "': cannot open the file");
   }
 }
 

@@ -10,6 +10,7 @@
 #include "models/calibration/BinomialInterval.hpp"
 #include "models/calibration/BroccoliCalibration.hpp"
 #include "models/calibration/CalibrationReport.hpp"
+#include "models/calibration/CsvError.hpp"
 #include "models/calibration/CsvTable.hpp"
 #include "models/calibration/EmbeddedData.hpp"
 #include "models/calibration/KaleCalibration.hpp"
@@ -27,8 +28,10 @@ TEST(CsvTable, ReadsCommentsHeaderAndNumbers) {
   try {
     (void)t.number(0, "b");
     FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "t:3: column 'b' holds 'x', not a number");
+  } catch (const CsvError& e) {
+    EXPECT_EQ(e.line(), 3u);
+    EXPECT_EQ(e.column(), 3u);
+    EXPECT_STREQ(e.what(), "column 'b' holds 'x', not a number");
   }
   EXPECT_THROW(CsvTable("a,b\n1\n", "bad"), std::invalid_argument);
 }

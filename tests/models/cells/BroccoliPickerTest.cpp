@@ -107,8 +107,9 @@ TEST(BroccoliPicker, ParameterUncertaintyWidensTheSpreadBetweenReplications) {
   // 39 degrees of freedom).
   const BroccoliCalibration cal = BroccoliCalibration::fit();
   auto spread = [&](bool on) {
-    const auto r =
-        testing::run_cell<BroccoliPicker>(spec(3.4), 40, 0_s, 2_h, 99, RunOptions{false, on});
+    RunOptions options;
+    options.parameter_uncertainty = on;
+    const auto r = testing::run_cell<BroccoliPicker>(spec(3.4), 40, 0_s, 2_h, 99, options);
     engine::Tally t;
     for (const auto& x : r) t.add(double(x.good) / double(x.attempts));
     return std::pair{t.stddev(), testing::attempts(r) / 40};
