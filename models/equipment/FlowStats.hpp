@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/Counter.hpp"
+#include "engine/OnlineRegression.hpp"
 #include "engine/Tally.hpp"
 #include "engine/Time.hpp"
 #include "engine/TimeWeighted.hpp"
@@ -22,19 +23,15 @@ struct FlowStats {
   // Cells that handle crops: attempts, good items, failures by kind, quality outcomes.
   engine::Counter attempts;
   engine::Counter good;
-  // When the window's first and last attempts ended, and the attempts after the first
-  // instant: attempts over that span is a rate without the window's part-cycles at its ends,
-  // exact for a fixed cycle (one attempt, or K at one instant, a cycle).
-  engine::Time first_attempt, last_attempt;
-  std::uint64_t attempts_after_first = 0;
+  // The time each attempt of the window ended against its index: the fit's slope is the time
+  // per attempt, exact for evenly spaced attempts and within O(1/n^2) of a periodic pattern's
+  // (see engine::OnlineRegression). Times from the window's first attempt, for precision.
+  engine::OnlineRegression attempt_times;
+  engine::Time first_attempt;
 
   void attempt(engine::Time now) {
-    if (attempts.value() == 0) {
-      first_attempt = now;
-    } else if (now > first_attempt) {
-      ++attempts_after_first;
-    }
-    last_attempt = now;
+    if (attempts.value() == 0) first_attempt = now;
+    attempt_times.add(double(attempts.value()), (now - first_attempt).to_seconds());
     attempts.add();
   }
   std::map<std::string, engine::Counter> failures;
@@ -47,7 +44,7 @@ struct FlowStats {
     scrapped.reset();
     attempts.reset();
     good.reset();
-    attempts_after_first = 0;
+    attempt_times.reset();
     for (auto& [k, c] : failures) c.reset();
     for (auto& [k, t] : quality) t.reset();
   }

@@ -13,7 +13,7 @@ namespace {
 using Scope = KpiDefinition::Scope;
 using Kind = KpiDefinition::Kind;
 
-constexpr std::array<KpiDefinition, 14> kKpis = {{
+constexpr std::array<KpiDefinition, 15> kKpis = {{
     {kpi::throughput_per_h, "items/h",
      "items that reached a sink, per hour of the observation window (after the warm-up)",
      Scope::every_line, Kind::level},
@@ -36,9 +36,10 @@ constexpr std::array<KpiDefinition, 14> kKpis = {{
      Scope::crop_cells, Kind::level},
     {kpi::success_rate, "share", "good items over attempts", Scope::crop_cells, Kind::share},
     {kpi::cycle_time_s, "s",
-     "the time per attempt: from the window's first attempt to its last, over the attempts "
-     "after the first instant (exact for a fixed cycle, without the part-cycles at the "
-     "window's ends)",
+     "the time per attempt: the least-squares slope of the attempts' times against their "
+     "count (exact for evenly spaced attempts; for a fixed cycle of several attempts, such as "
+     "staggered arms, within O(1/n^2) of it for n attempts, where the span over the attempts "
+     "errs by O(1/n))",
      Scope::crop_cells, Kind::level},
     {kpi::failures, "share of attempts",
      "attempts that failed in each way (failures.<kind>: not_grasped, stalk_stuck, only_leaves "
@@ -66,6 +67,13 @@ constexpr std::array<KpiDefinition, 14> kKpis = {{
      "items each source made and each sink received over the window (items.<name>), so that "
      "a line with several sources or sinks shows each",
      Scope::every_line, Kind::level, true},
+    {kpi::resolution, "as the KPI",
+     "how finely the window resolves a KPI fitted to the attempts' times "
+     "(resolution.cycle_time_s, .attempts_per_h, .good_per_h): the slope's standard error, "
+     "carried to the rates; each of those KPIs' intervals is widened by twice its mean, so "
+     "that a fixed cycle, whose replications all agree, still has an interval that holds the "
+     "exact value",
+     Scope::crop_cells, Kind::level, true},
 }};
 
 }  // namespace
@@ -113,15 +121,20 @@ std::vector<std::pair<std::string, double>> KpiVocabulary::values(
   std::vector<std::pair<std::string, double>> out;
   const bool crop = r.attempts + r.failures.size() > 0;
   const double attempts = double(r.attempts);
-  // The time per attempt over the span from the first attempt to the last, which a fixed cycle
-  // divides exactly; with fewer than two instants, the window over the attempts.
-  const double cycle = r.attempts_after_first > 0 && r.attempt_span_s > 0
-                           ? r.attempt_span_s / double(r.attempts_after_first)
-                           : (attempts > 0 ? r.window_s / attempts : 0.0);
+  // The time per attempt fitted to the attempts' times, which converges to a fixed cycle's as
+  // O(1/n^2); with fewer than two instants, the window over the attempts.
+  const double cycle = r.time_per_attempt_s > 0 ? r.time_per_attempt_s
+                                                : (attempts > 0 ? r.window_s / attempts : 0.0);
   auto per_attempt = [&](double n) { return attempts > 0 ? n / attempts : 0.0; };
+  auto asked = [&](std::string_view name) {
+    return wanted.empty() || std::find(wanted.begin(), wanted.end(), name) != wanted.end();
+  };
   for (const KpiDefinition& k : kKpis) {
     if (k.scope == Scope::crop_cells && !crop) continue;
-    if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), k.name) == wanted.end()) {
+    // The resolutions go with the KPIs they widen.
+    if (k.name == kpi::resolution ? !asked(kpi::resolution) && !asked(kpi::cycle_time_s) &&
+                                        !asked(kpi::attempts_per_h) && !asked(kpi::good_per_h)
+                                  : !asked(k.name)) {
       continue;
     }
     // A KPI without a value in this run (the time in system when no item reached a sink, the
@@ -164,8 +177,25 @@ std::vector<std::pair<std::string, double>> KpiVocabulary::values(
         add(fmt::format("{}.{}.utilisation", k.name, name), used);
       }
     }
+    if (k.name == kpi::resolution && r.time_per_attempt_s > 0) {
+      // d(3600 / c) = 3600 / c^2 dc.
+      const double se = r.time_per_attempt_se_s;
+      const double rate_se = 3600 * se / (cycle * cycle);
+      add(fmt::format("{}.{}", k.name, kpi::cycle_time_s), se);
+      add(fmt::format("{}.{}", k.name, kpi::attempts_per_h), rate_se);
+      add(fmt::format("{}.{}", k.name, kpi::good_per_h), rate_se * per_attempt(double(r.good)));
+    }
   }
   return out;
+}
+
+engine::ConfidenceInterval KpiVocabulary::resolved(engine::ConfidenceInterval ci,
+                                                   std::span<const double> resolutions) {
+  if (resolutions.empty()) return ci;
+  double sum = 0;
+  for (double r : resolutions) sum += r;
+  ci.half_width += 2 * sum / double(resolutions.size());
+  return ci;
 }
 
 std::string KpiVocabulary::markdown() {

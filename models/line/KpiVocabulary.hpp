@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "engine/ConfidenceInterval.hpp"
 #include "models/line/LineResult.hpp"
 
 namespace cropline::models {
@@ -23,11 +24,12 @@ inline constexpr std::string_view attempts_per_h = "attempts_per_h";
 inline constexpr std::string_view good_per_h = "good_per_h";
 inline constexpr std::string_view success_rate = "success_rate";
 inline constexpr std::string_view cycle_time_s = "cycle_time_s";
-inline constexpr std::string_view failures = "failures";  // failures.<kind>
-inline constexpr std::string_view quality = "quality";    // quality.<outcome>
-inline constexpr std::string_view buffer = "buffer";      // buffer.<name>.<statistic>
-inline constexpr std::string_view crew = "crew";          // crew.<name>.utilisation
-inline constexpr std::string_view items = "items";        // items.<source or sink>
+inline constexpr std::string_view failures = "failures";      // failures.<kind>
+inline constexpr std::string_view quality = "quality";        // quality.<outcome>
+inline constexpr std::string_view buffer = "buffer";          // buffer.<name>.<statistic>
+inline constexpr std::string_view crew = "crew";              // crew.<name>.utilisation
+inline constexpr std::string_view items = "items";            // items.<source or sink>
+inline constexpr std::string_view resolution = "resolution";  // resolution.<fitted KPI>
 }  // namespace kpi
 
 // One KPI (or family of KPIs, such as failures.<kind>) as the results carry it.
@@ -67,6 +69,12 @@ class KpiVocabulary {
   // The values a KPI can take: every KPI is at least 0; a share (and a quality outcome that is
   // one) at most 1, a percentage at most 100. Intervals are clipped to it.
   static std::pair<double, double> range(std::string_view name);
+
+  // A KPI's interval over runs, widened by twice the mean of its runs' resolutions (the
+  // standard errors of the fit it comes from, resolution.<name>) where it has them: the window
+  // resolves a fixed cycle only so finely, and the interval must hold the exact value.
+  static engine::ConfidenceInterval resolved(engine::ConfidenceInterval ci,
+                                             std::span<const double> resolutions);
 
   // The glossary as Markdown (docs/kpis.md is this text; a test keeps them equal).
   static std::string markdown();

@@ -134,8 +134,12 @@ LineResult Line::run(const RunControl& control) {
     r.crews[name] = used;
   }
   r.attempts = flow_.attempts.value();
-  r.attempt_span_s = r.attempts > 0 ? (flow_.last_attempt - flow_.first_attempt).to_seconds() : 0;
-  r.attempts_after_first = flow_.attempts_after_first;
+  if (flow_.attempt_times.defined() && flow_.attempt_times.slope() > 0) {
+    r.time_per_attempt_s = flow_.attempt_times.slope();
+    // At least the fit's own rounding, so that evenly spaced attempts keep an interval.
+    r.time_per_attempt_se_s =
+        std::max(flow_.attempt_times.slope_se(), 1e-12 * r.time_per_attempt_s);
+  }
   r.good = flow_.good.value();
   for (const auto& [kind, count] : flow_.failures) r.failures[kind] = count.value();
   for (const auto& [name, tally] : flow_.quality) r.quality[name] = tally.mean();

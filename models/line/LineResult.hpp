@@ -34,9 +34,10 @@ struct LineResult {
   // Crop cells only (attempts == 0 elsewhere).
   std::uint64_t attempts = 0;
   std::uint64_t good = 0;
-  // From the window's first attempt to its last, and the attempts after the first instant.
-  double attempt_span_s = 0;
-  std::uint64_t attempts_after_first = 0;
+  // The time per attempt, fitted to the attempts' times (0 with fewer than two instants), and
+  // the fit's standard error: how finely the window resolves it.
+  double time_per_attempt_s = 0;
+  double time_per_attempt_se_s = 0;
   std::map<std::string, std::uint64_t> failures;
   std::map<std::string, double> quality;  // mean of each quality outcome
   // The calibrated parameter groups the line's crops use (a ParameterGroups set).

@@ -6,6 +6,7 @@ add_cropline_test(engine_tests
     DistributionTest.cpp
     EventListTest.cpp
     InputUncertaintyTest.cpp
+    OnlineRegressionTest.cpp
     ProcessTest.cpp
     QuantilesTest.cpp
     QueueingTheoryTest.cpp

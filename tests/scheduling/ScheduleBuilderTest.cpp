@@ -131,6 +131,26 @@ TEST(ScheduleBuilder, TwoArmsShareThePipelineAndTheBelt) {
   EXPECT_EQ(cell.items_per_cycle(), 4u);
 }
 
+TEST(ScheduleBuilder, DeterministicRunsIntervalsHoldTheScheduledTimePerItem) {
+  // Every replication of a deterministic run is the same, so the Student t interval has no
+  // width: what holds the exact value is the fitted slope's resolution. The staggered arms
+  // and grippers make cycles of 2 to 4 attempts, which the span over the attempts resolved
+  // only to O(1/n) (1.9052 s against 1.906112 s for the two arms).
+  for (const char* file :
+       {"kale_pipeline.toml", "kale_pipeline_k2.toml", "kale_pipeline_k4.toml",
+        "kale_pipeline_two_arms.toml", "broccoli_row.toml", "seedling_transplanter.toml"}) {
+    SCOPED_TRACE(file);
+    scenarios::Scenario s = reference(file);
+    s.make_deterministic();
+    s.run.replications = 2;
+    const double exact = ScheduleBuilder::build(s.line).front().time_per_item();
+    const auto ci = scenarios::ScenarioRunner::run(s).kpi("cycle_time_s");
+    EXPECT_TRUE(ci.contains(exact)) << ci.lower() << " .. " << ci.upper() << " against " << exact;
+    EXPECT_NEAR(ci.mean, exact, 1e-5);
+    EXPECT_LT(ci.half_width, 2e-4);
+  }
+}
+
 TEST(ScheduleBuilder, SlowPipelineBecomesTheBottleneck) {
   scenarios::Scenario s = reference("kale_pipeline_two_arms.toml");
   s.line.update_all<models::KaleHarvester>(

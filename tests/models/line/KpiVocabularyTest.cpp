@@ -19,6 +19,29 @@ TEST(KpiVocabulary, FindsKpisAndFamilyMembers) {
   EXPECT_FALSE(KpiVocabulary::member("failuresx", kpi::failures));
 }
 
+TEST(KpiVocabulary, FittedRatesCarryTheirResolution) {
+  LineResult r;
+  r.window_s = 7200;
+  r.attempts = 240;
+  r.good = 180;
+  r.time_per_attempt_s = 30;
+  r.time_per_attempt_se_s = 0.01;
+  const auto some = KpiVocabulary::values(r, {"cycle_time_s"});
+  ASSERT_EQ(some.size(), 4u);
+  EXPECT_EQ(some[0], (std::pair<std::string, double>{"cycle_time_s", 30}));
+  EXPECT_EQ(some[1], (std::pair<std::string, double>{"resolution.cycle_time_s", 0.01}));
+  // 3600 / c^2 x se = 0.04 attempts/h, and 3/4 of that for the good ones.
+  EXPECT_NEAR(some[2].second, 0.04, 1e-15);
+  EXPECT_EQ(some[2].first, "resolution.attempts_per_h");
+  EXPECT_NEAR(some[3].second, 0.03, 1e-15);
+  engine::ConfidenceInterval ci;
+  ci.mean = 30;
+  ci.half_width = 0.1;
+  const double res[] = {0.01, 0.03};
+  EXPECT_NEAR(KpiVocabulary::resolved(ci, res).half_width, 0.14, 1e-15);
+  EXPECT_EQ(KpiVocabulary::resolved(ci, {}).half_width, 0.1);
+}
+
 TEST(KpiVocabulary, ValuesOfARun) {
   LineResult r;
   r.window_s = 7200;
