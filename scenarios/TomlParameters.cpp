@@ -107,6 +107,36 @@ std::optional<std::vector<engine::Time>> TomlParameters::times(std::string_view 
   return out;
 }
 
+std::optional<std::array<double, 3>> TomlParameters::point(std::string_view key, Need need) {
+  const toml::array* a = reader_.array(key, need_of(need));
+  if (a == nullptr) return std::nullopt;
+  if (a->size() != 3) {
+    reader_.error_at(*a, fmt::format("'{}' of {} is a point of three lengths (x, y, z), such as "
+                                     "[\"0.55 m\", \"0.35 m\", \"-0.1 m\"]; found {} values",
+                                     key, reader_.context(), a->size()));
+    return std::nullopt;
+  }
+  std::array<double, 3> out{};
+  bool ok = true;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const toml::node& n = *a->get(i);
+    std::optional<double> v;
+    if (n.is_string()) {
+      v = reader_.quantity_of(n, key, Dimension::length, TableReader::Sign::any);
+    } else {
+      reader_.error_at(
+          n, fmt::format("'{}' of {} holds lengths such as \"0.55 m\"", key, reader_.context()));
+    }
+    if (v) {
+      out[i] = *v;
+    } else {
+      ok = false;
+    }
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
 std::optional<std::string> TomlParameters::string_if_any(std::string_view key) {
   const toml::node* n = reader_.node(key);
   if (n == nullptr || !n->is_string()) return std::nullopt;

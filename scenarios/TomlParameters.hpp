@@ -31,6 +31,7 @@ class TomlParameters final : public models::ParameterReader {
   std::optional<std::vector<double>> numbers(std::string_view key, Need need, double min) override;
   std::optional<engine::Time> time(std::string_view key, Need need, Bound bound) override;
   std::optional<std::vector<engine::Time>> times(std::string_view key, Need need) override;
+  std::optional<std::array<double, 3>> point(std::string_view key, Need need) override;
   std::optional<std::string> string_if_any(std::string_view key) override;
   bool has(std::string_view key) override;
   std::unique_ptr<ParameterReader> table(std::string_view key, Need need) override;

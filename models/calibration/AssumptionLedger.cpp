@@ -61,6 +61,66 @@ std::vector<Assumption> make() {
        "\"500 m/s^3\"",
        {"\"250 m/s^3\"", "\"1000 m/s^3\""},
        "the belt axes' jerk limit of the S-curve, not in the paper"},
+      {"kale_harvester",
+       "belt_point",
+       "[\"0 m\", \"0.6 m\", \"0.05 m\"]",
+       {"[\"0 m\", \"0.45 m\", \"0.05 m\"]", "[\"0 m\", \"0.75 m\", \"0.05 m\"]"},
+       "where the arm releases over the belt, in the arm's frame: the paper shows the belt "
+       "beside the pipe (Fig. 3) without its distance; a belt 0.15 m nearer or farther"},
+      {"kale_harvester",
+       "grasp_point",
+       "[\"0.55 m\", \"0.35 m\", \"-0.10 m\"]",
+       {"[\"0.50 m\", \"0.30 m\", \"-0.10 m\"]", "[\"0.60 m\", \"0.40 m\", \"-0.10 m\"]"},
+       "the stalk of the middle hole in the arm's frame: the paper gives the arm's reach "
+       "(0..1000 mm) but not where the pipe runs; the pipe 7 cm nearer or farther"},
+      {"kale_harvester",
+       "link1",
+       "\"0.5 m\"",
+       {"\"0.45 m\"", "\"0.55 m\""},
+       "the arm's first link: the kale paper's 1000 mm reach split evenly between the two links"},
+      {"kale_harvester",
+       "draw_out",
+       "\"0.15 m\"",
+       {"\"0.10 m\"", "\"0.20 m\""},
+       "how far the arm lifts the kale out of its hole before swinging: enough to clear a stalk "
+       "and root ball, not given in the paper"},
+      {"kale_harvester",
+       "approach",
+       "\"0.10 m\"",
+       {"\"0.05 m\"", "\"0.15 m\""},
+       "how far beside the pipe the fingers start their reach in to the stalk, not given in "
+       "the paper"},
+      {"seedling_transplanter",
+       "hover",
+       "\"0.20 m\"",
+       {"\"0.15 m\"", "\"0.25 m\""},
+       "the gripper's clearance over trays and pots while it moves: the seedling paper's tallest "
+       "seedlings, close to 200 mm (section 2, actuator sizing), with no margin given"},
+      {"seedling_transplanter",
+       "transfer_distance",
+       "\"0.40 m\"",
+       {"\"0.30 m\"", "\"0.50 m\""},
+       "from the plug tray's far edge to the destination row: the seedling paper sizes the "
+       "horizontal actuator for two 200 mm pots beside the 280 mm tray (section 2), 0.40 m; "
+       "where in that span the destination row sits is not given"},
+      {"seedling_transplanter",
+       "cell_depth",
+       "\"0.05 m\"",
+       {"\"0.045 m\"", "\"0.055 m\""},
+       "how deep the gripper goes into the plug cell: about the 128-cell tray's 48 mm cell "
+       "height (the 72-cell tray's is 45 mm; seedling paper, section 2); the pins' own 35 mm "
+       "penetration is a separate key"},
+      {"seedling_transplanter",
+       "pot_depth",
+       "\"0.05 m\"",
+       {"\"0.03 m\"", "\"0.07 m\""},
+       "how deep the gripper goes into the destination cell to plant, not given in the paper"},
+      {"seedling_transplanter",
+       "pin_time",
+       "\"0.15 s\"",
+       {"\"0.10 s\"", "\"0.25 s\""},
+       "the pins' stroke in or out of the root lump, each way; the paper's gripper is "
+       "cylinder-driven and its stroke time is not printed"},
       {"broccoli_picker",
        "time_model",
        "\"table\"",
@@ -84,14 +144,10 @@ const std::vector<std::string>& AssumptionLedger::fixed() {
       "kale: the three figures' experiment effects enter the forecast at their mean",
       "kale: a retried grasp is independent of the failed one and costs the whole "
       "reach-grasp-draw cycle again",
-      "kale: the arm's geometry (approach and draw-out points, the belt "
-      "beside the pipe)",
       "broccoli: success by diameter group was measured at 2.8 m/s in the laboratory on "
       "leafless heads: it is used at every arm speed and in the field",
       "broccoli: a head cut at 12 cm or less has the same probability at every speed and "
       "diameter",
-      "seedling: the gantry geometry (0.20 m hover, 0.05 m depths, 0.40 m transfer, 0.28 m "
-      "tray step) and the 0.15 s pin time",
       "seedling: the integrity effects' residual variance is taken as known (two degrees of "
       "freedom)",
   };
@@ -120,7 +176,7 @@ std::string AssumptionLedger::text() {
     out += fmt::format("  {}.{} = {} (alternatives {})\n    {}\n", a.kind, a.key, a.default_value,
                        alts, a.source);
   }
-  out += "  without a key:\n";
+  out += "  modelling choices (not numbers, so without a key):\n";
   for (const std::string& f : fixed()) out += "    " + f + "\n";
   return out;
 }
@@ -143,7 +199,10 @@ std::string AssumptionLedger::markdown() {
     out += fmt::format("| `{}` | `{}` | `{}` | {} | {} |\n", a.kind, a.key, a.default_value, alts,
                        a.source);
   }
-  out += "\n## Without a key (yet)\n\n";
+  out +=
+      "\n## Modelling choices\n\n"
+      "Not numbers, so without a key; each is stated where it is made and by `cropline "
+      "calibrate`.\n\n";
   for (const std::string& f : fixed()) out += "- " + f + "\n";
   return out;
 }

@@ -1,5 +1,6 @@
 #include "models/cells/KaleHarvester.hpp"
 
+#include <cmath>
 #include <numbers>
 #include <stdexcept>
 
@@ -63,6 +64,18 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   }
   if (auto m = r.distribution<Dimension::mass>("mass", Need::optional)) k.crop.mass = *m;
   k.crop.allow_extrapolation = r.boolean("allow_extrapolation", Need::optional).value_or(false);
+  // The arm's geometry (an assumption: the paper gives the reach, not the layout).
+  if (auto l = r.quantity<Dimension::length>("link1", Need::optional)) k.link1 = *l;
+  if (auto l = r.quantity<Dimension::length>("link2", Need::optional)) k.link2 = *l;
+  if (auto p = r.point("grasp_point", Need::optional)) k.grasp_point = {(*p)[0], (*p)[1], (*p)[2]};
+  if (auto p = r.point("belt_point", Need::optional)) k.belt_point = {(*p)[0], (*p)[1], (*p)[2]};
+  if (auto l = r.quantity<Dimension::length>("approach", Need::optional, Bound::non_negative)) {
+    k.approach = *l;
+  }
+  if (auto l = r.quantity<Dimension::length>("draw_out", Need::optional, Bound::non_negative)) {
+    k.draw_out = *l;
+  }
+  if (r.failed()) return nullptr;
   for (const auto& [key, message] : KaleHarvester::problems(k)) r.error(key, message);
   if (r.failed()) return nullptr;
   if (k.crop.allow_extrapolation && !KaleCrop::measured(k.crop.finger_speed)) {
@@ -134,6 +147,32 @@ std::optional<double> KaleHarvester::calibrate_override(const Spec& spec) {
 
 std::vector<std::pair<std::string, std::string>> KaleHarvester::problems(const Spec& spec) {
   std::vector<std::pair<std::string, std::string>> out;
+  // Every point of the cycle within the arm's horizontal reach, before any move is timed.
+  const double outer = spec.link1.m() + spec.link2.m();
+  const double inner = std::abs(spec.link1.m() - spec.link2.m());
+  const Eigen::Vector3d grasp = spec.grasp_point;
+  const std::pair<const char*, Eigen::Vector3d> points[] = {
+      {"grasp_point", grasp},
+      {"approach", grasp - Eigen::Vector3d(0, spec.approach.m(), 0)},
+      {"draw_out", grasp + Eigen::Vector3d(0, 0, spec.draw_out.m())},
+      {"belt_point", spec.belt_point}};
+  for (const auto& [key, p] : points) {
+    const double r = std::hypot(p.x(), p.y());
+    if (r > outer + 1e-12 || r < inner - 1e-12) {
+      out.emplace_back(key,
+                       fmt::format("kale harvester '{}': the {} ({:.3f}, {:.3f}, {:.3f}) m "
+                                   "is {:.3f} m from the arm's axis, outside its reach of "
+                                   "{:.3f} to {:.3f} m",
+                                   spec.name,
+                                   std::string_view(key) == "approach"   ? "point beside the pipe"
+                                   : std::string_view(key) == "draw_out" ? "lifted point"
+                                                                         : key,
+                                   p.x(), p.y(), p.z(), r, inner, outer));
+      // The points beside and above follow the stalk's: one error for it is enough.
+      if (std::string_view(key) == "grasp_point") break;
+    }
+  }
+  if (!out.empty()) return out;
   if (spec.speed_override && !(*spec.speed_override > 0 && *spec.speed_override <= 1)) {
     out.emplace_back("arm_speed",
                      fmt::format("'arm_speed' of kale_harvester '{}' is a share of the arm's 300 "

@@ -72,6 +72,19 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
       s.crop.failure_scaling = static_cast<SeedlingCalibration::FailureScaling>(at);
     }
   }
+  // The cell's geometry and pin time (assumptions: the paper gives neither).
+  if (auto l = r.quantity<Dimension::length>("hover", Need::optional)) s.hover = *l;
+  if (auto l = r.quantity<Dimension::length>("cell_depth", Need::optional, Bound::non_negative)) {
+    s.cell_depth = *l;
+  }
+  if (auto l = r.quantity<Dimension::length>("pot_depth", Need::optional, Bound::non_negative)) {
+    s.pot_depth = *l;
+  }
+  if (auto l =
+          r.quantity<Dimension::length>("transfer_distance", Need::optional, Bound::non_negative)) {
+    s.transfer = *l;
+  }
+  if (auto t = r.time("pin_time", Need::optional, Bound::non_negative)) s.pin_time = *t;
   if (auto v = r.quantity<Dimension::speed>("gantry_speed", Need::optional)) {
     s.x.max_speed = s.y.max_speed = *v;
   }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -41,6 +42,8 @@ class ParameterReader {
   virtual std::optional<engine::Time> time(std::string_view key, Need need, Bound bound) = 0;
   // A list of durations, such as a schedule of arrivals.
   virtual std::optional<std::vector<engine::Time>> times(std::string_view key, Need need) = 0;
+  // A point: three lengths of any sign, in metres, such as ["0.55 m", "0.35 m", "-0.1 m"].
+  virtual std::optional<std::array<double, 3>> point(std::string_view key, Need need) = 0;
   // The string a key holds, if it holds one; reports nothing (for keys that take either a
   // word or a quantity, such as arm_speed = "calibrated").
   virtual std::optional<std::string> string_if_any(std::string_view key) = 0;

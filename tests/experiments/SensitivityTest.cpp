@@ -24,7 +24,8 @@ scenarios::Scenario seedlings_at_25() {
 
 TEST(Sensitivity, TheFailureScalingsMoveGoodItemsAsTheyShould) {
   const Sensitivity s = Sensitivity::run(seedlings_at_25(), "good_per_h", 2);
-  ASSERT_EQ(s.variants.size(), 8u);  // failure scaling and the three gantry limits, two each
+  // Failure scaling, the three gantry limits and the five geometry keys, two alternatives each.
+  ASSERT_EQ(s.variants.size(), 18u);
   // 1500 attempts an hour; Table 6's 128-cell tomato fails 4.53 % at 15 /min, by a factor of
   // 1.528 at 25 /min under "integrity", 1 under "none" and 25/15 under "frequency".
   const auto& cal = models::fitted<models::SeedlingCalibration>();
@@ -47,7 +48,7 @@ TEST(Sensitivity, TheFailureScalingsMoveGoodItemsAsTheyShould) {
             "gantry needs 2.431 s a seedling");
   EXPECT_LT(std::abs(s.variants[3].difference.mean), 1e-4 * s.base.mean);
   // Widest first; the refused alternatives counted.
-  ASSERT_EQ(s.bars.size(), 4u);
+  ASSERT_EQ(s.bars.size(), 9u);
   EXPECT_EQ(s.bars[0].key, "failure_scaling");
   EXPECT_NEAR(s.bars[0].high, s.variants[0].difference.mean, 1e-12);
   EXPECT_NEAR(s.bars[0].low, s.variants[1].difference.mean, 1e-12);

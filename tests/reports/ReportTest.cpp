@@ -2,6 +2,7 @@
 // stored, whatever today's binary would compute.
 
 #include <filesystem>
+#include <set>
 #include <string>
 
 #include "experiments/BatchRunner.hpp"
@@ -58,10 +59,14 @@ TEST(Report, EveryPointCarriesWhatTheReportShows) {
     EXPECT_EQ(p.artifacts.size(), 4u) << p.study;
     EXPECT_TRUE(nlohmann::json::parse(p.artifacts.at("components")).is_array());
   }
-  // The kale arm's speed moves good items most; the station line has no named assumption.
+  // The kale arm's speed moves good items most, and so does its draw-out, which the calibrated
+  // arm speed follows (a shorter lift slows the arm to keep the paper's 3 s); the station line
+  // has no named assumption.
   const auto kale_sensitivity = nlohmann::json::parse(points[0].artifacts.at("sensitivity"));
   EXPECT_EQ(kale_sensitivity["kpi"], "good_per_h");
-  EXPECT_EQ(kale_sensitivity["tornado"][0]["key"], "arm_speed");
+  const std::set<std::string> top = {kale_sensitivity["tornado"][0]["key"].get<std::string>(),
+                                     kale_sensitivity["tornado"][1]["key"].get<std::string>()};
+  EXPECT_EQ(top, (std::set<std::string>{"arm_speed", "draw_out"}));
   EXPECT_TRUE(nlohmann::json::parse(points[1].artifacts.at("sensitivity"))["tornado"].empty());
   const std::string html = Report::html(db);
   EXPECT_NE(html.find("<h2>Assumptions</h2>"), std::string::npos);
