@@ -121,6 +121,26 @@ std::vector<Assumption> make() {
        {"\"0.10 s\"", "\"0.25 s\""},
        "the pins' stroke in or out of the root lump, each way; the paper's gripper is "
        "cylinder-driven and its stroke time is not printed"},
+      {"kale_harvester",
+       "retry_failure_factor",
+       "1.0",
+       {"1.5", "2.0"},
+       "with failure_policy = \"retry\", a retried grasp's failure probabilities against the "
+       "first's: 1 treats it as independent of the failed one; a kale that failed once (leaning, "
+       "stuck) may fail more often again. The kale paper measured no retries"},
+      {"kale_harvester",
+       "retry_time",
+       "\"0 s\"",
+       {"\"0.5 s\"", "\"1.5 s\""},
+       "what a retry round adds beyond closing the fingers again (re-opening, re-positioning); "
+       "not measured"},
+      {"broccoli_picker",
+       "field_failure_factor",
+       "1.0",
+       {"1.5", "2.0"},
+       "Table 3 was measured in the laboratory on heads with their leaves removed: in the field "
+       "(leaves, uneven ridges) the failure probabilities are the laboratory's times this; the "
+       "broccoli paper has no field trial"},
       {"broccoli_picker",
        "time_model",
        "\"table\"",
@@ -142,10 +162,8 @@ const std::vector<std::string>& AssumptionLedger::fixed() {
       "kale: the failure kinds split the excess failure over the best cell by logit deficit "
       "(the paper names the kinds without counts)",
       "kale: the three figures' experiment effects enter the forecast at their mean",
-      "kale: a retried grasp is independent of the failed one and costs the whole "
-      "reach-grasp-draw cycle again",
-      "broccoli: success by diameter group was measured at 2.8 m/s in the laboratory on "
-      "leafless heads: it is used at every arm speed and in the field",
+      "broccoli: success by diameter group was measured at 2.8 m/s only: it is used at every arm "
+      "speed",
       "broccoli: a head cut at 12 cm or less has the same probability at every speed and "
       "diameter",
       "seedling: the integrity effects' residual variance is taken as known (two degrees of "

@@ -31,6 +31,15 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   if (auto d = r.distribution<Dimension::length>("ball_diameter", Need::optional)) {
     b.diameter = *d;
   }
+  if (auto f = r.number("field_failure_factor", Need::optional)) {
+    if (!(*f >= 0 && *f <= 100)) {
+      r.error("field_failure_factor",
+              fmt::format("'field_failure_factor' of {} must be from 0 to 100, found {}",
+                          r.context(), *f));
+    } else {
+      b.field_failure_factor = *f;
+    }
+  }
   if (r.failed()) return nullptr;
   for (const auto& [key, message] : BroccoliPicker::problems(b)) r.error(key, message);
   if (r.failed()) return nullptr;
@@ -78,7 +87,8 @@ BroccoliPicker::BroccoliPicker(LineContext& context, Spec spec)
     : CropCell(context, spec.name),
       spec_(std::move(spec)),
       calibration_(context.parameters.broccoli()),
-      crop_(spec_.diameter.in(1000), calibration_, context.parameters.broccoli_damage()),
+      crop_(spec_.diameter.in(1000), calibration_, context.parameters.broccoli_damage(),
+            spec_.field_failure_factor),
       reach_(calibration_.reach_time(spec_.arm_speed.m_per_s(), spec_.time_model,
                                      spec_.allow_extrapolation)),
       pick_(calibration_.pick_time()),

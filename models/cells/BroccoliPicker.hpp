@@ -26,6 +26,8 @@ class BroccoliPicker final : public CropCell {
     BroccoliCalibration::TimeModel time_model = BroccoliCalibration::TimeModel::table;
     bool allow_extrapolation = false;
     engine::LengthDistribution diameter = BroccoliCrop::paper_diameters();
+    // The laboratory's failure probabilities times this in the field (an assumption).
+    double field_failure_factor = 1.0;
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };

@@ -49,6 +49,16 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   if (auto n = r.integer("max_retries", Need::optional, 0, Limits::kRetries)) {
     k.max_retries = std::size_t(*n);
   }
+  if (auto f = r.number("retry_failure_factor", Need::optional)) {
+    if (!(*f >= 0 && *f <= 100)) {
+      r.error("retry_failure_factor",
+              fmt::format("'retry_failure_factor' of {} must be from 0 to 100, found {}",
+                          r.context(), *f));
+    } else {
+      k.retry_failure_factor = *f;
+    }
+  }
+  if (auto t = r.time("retry_time", Need::optional, Bound::non_negative)) k.retry_time = *t;
   if (auto w = r.numbers("inclination_weights", Need::optional, 0)) {
     if (w->size() != 4) {
       r.error("inclination_weights",
@@ -216,7 +226,7 @@ KaleHarvester::KaleHarvester(LineContext& context, Spec spec)
           {spec_.name, spec_.grippers, KaleCrop::kHolePitchM,
            engine::Time::seconds(spec_.finger_rotation.deg() / spec_.crop.finger_speed.deg_per_s()),
            engine::Time::seconds(spec_.finger_rotation.deg() / spec_.crop.finger_speed.deg_per_s()),
-           spec_.policy, spec_.max_retries, engine::Time::zero()}),
+           spec_.policy, spec_.max_retries, engine::Time::zero(), spec_.retry_time}),
       plants_(sim_.random_stream(spec_.name + "/plants")),
       grabs_(sim_.random_stream(spec_.name + "/grabs")),
       drawn_(sim_, spec_.name + "/drawn",
@@ -280,9 +290,9 @@ engine::Process KaleHarvester::arm(std::size_t index) {
     t0 = sim_.now();
     head_.grasp_into(
         batch.size(),
-        [&](std::size_t k, std::size_t, engine::RandomStream& rng) -> std::size_t {
+        [&](std::size_t k, std::size_t attempt, engine::RandomStream& rng) -> std::size_t {
           if (ideal_) return 0;
-          return crop_.grab(plants[k], rng);
+          return crop_.grab(plants[k], rng, attempt > 0 ? spec_.retry_failure_factor : 1.0);
         },
         grabs_, g);
     co_await sim_.delay(g.duration);

@@ -38,6 +38,10 @@ class KaleHarvester final : public CropCell {
     KaleCrop::Spec crop;
     GripperHead::FailurePolicy policy = GripperHead::FailurePolicy::skip;
     std::size_t max_retries = 0;
+    // A retry's failure probabilities are this times the first grasp's (1: independent), and
+    // each retry round takes retry_time beyond closing the fingers again (assumptions).
+    double retry_failure_factor = 1.0;
+    engine::Time retry_time;
     std::optional<double> speed_override;  // share (0, 1] of the joint limits; none: calibrated
     std::size_t arms = 1;
     engine::Time pipeline_index;  // the pipeline advancing arms x K holes

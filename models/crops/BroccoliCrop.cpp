@@ -1,14 +1,17 @@
 #include "models/crops/BroccoliCrop.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace cropline::models {
 
 BroccoliCrop::BroccoliCrop(engine::Distribution diameter_mm, BroccoliCalibration calibration,
-                           double damage_probability)
+                           double damage_probability, double field_failure_factor)
     : diameter_(std::move(diameter_mm)),
       calibration_(std::move(calibration)),
-      damage_(damage_probability) {
+      damage_(damage_probability),
+      field_(field_failure_factor) {
   if (auto p = diameter_problem(diameter_, calibration_)) throw std::invalid_argument(*p);
 }
 
@@ -35,9 +38,16 @@ BroccoliCrop::Pick BroccoliCrop::pick(const Plant& p, engine::RandomStream& rng)
     throw std::invalid_argument(
         fmt::format("flower ball of {} mm is outside the measured groups", p.diameter_mm));
   }
-  const double success = calibration_.success(p.diameter_mm);
+  double success = calibration_.success(p.diameter_mm);
+  double low = calibration_.cut_too_low(p.diameter_mm);
+  if (field_ != 1.0 && success < 1) {
+    // Both ways of failing scaled alike, together at most certain failure.
+    const double fail = std::min(1.0, field_ * (1 - success));
+    low *= fail / (1 - success);
+    success = 1 - fail;
+  }
   if (u_pick < success) return {picked, u_damage < damage_};
-  if (u_pick < success + calibration_.cut_too_low(p.diameter_mm)) return {cut_too_low, false};
+  if (u_pick < success + low) return {cut_too_low, false};
   return {not_picked, false};
 }
 

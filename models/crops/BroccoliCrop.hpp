@@ -31,8 +31,10 @@ class BroccoliCrop {
     bool damaged;
   };
 
+  // `field_failure_factor` scales the laboratory's failure probabilities (together at most 1):
+  // the step from Table 3's leafless heads to the field.
   BroccoliCrop(engine::Distribution diameter_mm, BroccoliCalibration calibration,
-               double damage_probability = 0.0);
+               double damage_probability = 0.0, double field_failure_factor = 1.0);
 
   // The paper's balls, 135..185 mm, in mm.
   static engine::LengthDistribution paper_diameters() {
@@ -49,6 +51,7 @@ class BroccoliCrop {
   engine::Distribution diameter_;
   BroccoliCalibration calibration_;
   double damage_;
+  double field_;
 };
 
 }  // namespace cropline::models

@@ -93,12 +93,19 @@ double KaleCrop::success_probability(const Plant& p) const {
   return calibration_.success(p.position, p.inclination, finger_speed_, spec_.allow_extrapolation);
 }
 
-KaleCrop::Outcome KaleCrop::grab(const Plant& p, engine::RandomStream& rng) const {
+KaleCrop::Outcome KaleCrop::grab(const Plant& p, engine::RandomStream& rng,
+                                 double failure_factor) const {
   const double u = rng.uniform01();
   const double r = p.stalk_diameter_mm / 2;
   if (r < kDesignRadiusMinMm || r > kDesignRadiusMaxMm) return 1;  // not grasped
-  const auto f =
+  auto f =
       calibration_.failures(p.position, p.inclination, finger_speed_, spec_.allow_extrapolation);
+  if (failure_factor != 1.0) {
+    double total = 0;
+    for (double x : f) total += x;
+    const double scale = total > 0 ? std::min(failure_factor, 1.0 / total) : 0.0;
+    for (double& x : f) x *= scale;
+  }
   double acc = 0;
   for (std::size_t k = 0; k < f.size(); ++k) {
     acc += f[k];

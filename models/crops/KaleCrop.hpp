@@ -57,7 +57,8 @@ class KaleCrop {
   KaleCrop(Spec spec, KaleCalibration calibration);
 
   Plant draw(engine::RandomStream& rng) const;
-  Outcome grab(const Plant& p, engine::RandomStream& rng) const;
+  // With `failure_factor` the failure probabilities are scaled (together at most 1): a retry's.
+  Outcome grab(const Plant& p, engine::RandomStream& rng, double failure_factor = 1.0) const;
   double success_probability(const Plant& p) const;
   const Spec& spec() const { return spec_; }
 

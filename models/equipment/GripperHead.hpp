@@ -14,7 +14,7 @@ namespace cropline::models {
 // proposes several at the 100 mm hole pitch). All grippers close together; each gripper's
 // outcome is drawn from the item's outcome model. What happens after a failed grasp:
 // - retry: the failed grippers grasp again, up to max_retries more rounds, each round taking
-//   the grasp time;
+//   the grasp time and the retry time (re-opening, re-positioning);
 // - skip: the failed items are left where they are;
 // - stop_for_clearing: the head stops for the clearing time, once per grasp that failed, and
 //   the failed items are removed.
@@ -31,6 +31,7 @@ class GripperHead {
     FailurePolicy policy = FailurePolicy::skip;
     std::size_t max_retries = 0;
     engine::Time clearing_time;
+    engine::Time retry_time;  // added to each round after the first
   };
 
   // Outcome of one gripper's attempt: 0 for success, else a failure kind (1, 2, ...).
@@ -77,6 +78,7 @@ class GripperHead {
       if (!any) break;
       ++g.rounds;
       g.duration += spec_.grasp_time;
+      if (round > 0) g.duration += spec_.retry_time;
     }
     if (spec_.policy == FailurePolicy::stop_for_clearing && g.successes() < items) {
       g.cleared = true;

@@ -72,6 +72,22 @@ TEST(BroccoliPicker, LosslessAndCutTooLowIsAFailure) {
   EXPECT_NEAR(good / attempts, 0.84, 4 * std::sqrt(0.84 * 0.16 / attempts));
 }
 
+TEST(BroccoliPicker, TheFieldFactorScalesBothWaysOfFailing) {
+  // In the laboratory 84 % are picked and 8 % each cut too low and not picked; at twice the
+  // failure probabilities in the field, 68 % are picked and 16 % fail each way.
+  BroccoliPicker::Spec s = spec(3.4);
+  s.field_failure_factor = 2.0;
+  const auto r = testing::run_cell<BroccoliPicker>(s, 5, 0_s, 2_h);
+  double attempts = 0, low = 0, good = 0;
+  for (const auto& x : r) {
+    attempts += double(x.attempts);
+    low += double(x.failures.at("cut_too_low"));
+    good += double(x.good);
+  }
+  EXPECT_NEAR(low / attempts, 0.16, 4 * std::sqrt(0.16 * 0.84 / attempts));
+  EXPECT_NEAR(good / attempts, 0.68, 4 * std::sqrt(0.68 * 0.32 / attempts));
+}
+
 TEST(BroccoliPicker, TooWideBallsAreRefused) {
   BroccoliPicker::Spec s = spec(3.4);
   s.diameter = engine::LengthDistribution::in_units(engine::Distribution::constant(215), 1000);

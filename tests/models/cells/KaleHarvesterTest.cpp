@@ -7,6 +7,7 @@
 
 #include "engine/ConfidenceInterval.hpp"
 #include "models/calibration/BinomialInterval.hpp"
+#include "models/calibration/Fitted.hpp"
 #include "models/cells/KaleHarvester.hpp"
 #include "tests/models/cells/CellTestSupport.hpp"
 
@@ -131,6 +132,42 @@ TEST(KaleHarvester, StalksOutsideTheFingersRangeAreNotGrasped) {
   const auto results = testing::run_cell<KaleHarvester>(s, 1, 0_s, 10_min);
   EXPECT_EQ(results[0].good, 0u);
   EXPECT_EQ(results[0].failures.at("not_grasped"), results[0].attempts);
+}
+
+TEST(KaleHarvester, ARetryFailsByItsFactorAndTakesItsTime) {
+  // Every kale at P1, 30-45 deg, 40 deg/s: failure probability q. One retry whose failures are
+  // twice as likely gives success 1 - q x min(1, 2 q); each retry round costs the fingers'
+  // closing time and the retry time.
+  const KaleCalibration& cal = fitted<KaleCalibration>();
+  const double q = 1 - cal.success(0, 0, 40);
+  KaleCrop::Spec crop;
+  crop.inclination_weights = {1, 0, 0, 0};
+  crop.finger_speed = engine::units::deg_per_s(40);
+  const KaleCrop kale(crop, cal);
+  const KaleCrop::Plant plant{0, 0, 11.06, 65.7};
+  engine::RandomStream rng(7, 0, "grabs");
+  const int n = 40000;
+  int good = 0;
+  for (int i = 0; i < n; ++i) {
+    if (kale.grab(plant, rng) == 0 || kale.grab(plant, rng, 2.0) == 0) ++good;
+  }
+  const double p = 1 - q * std::min(1.0, 2 * q);
+  EXPECT_NEAR(good / double(n), p, 4 * std::sqrt(p * (1 - p) / n));
+
+  // In a run, a retried grasp adds the fingers' 0.75 s closing (30 deg at 40 deg/s) and the
+  // 2 s retry time to its cycle: the time per attempt grows by 2.75 s times the share of first
+  // grasps that fail, 1 - the skipping cell's success (4 standard errors of that share).
+  KaleHarvester::Spec s = spec(40);
+  s.policy = GripperHead::FailurePolicy::retry;
+  s.max_retries = 1;
+  s.retry_time = 2_s;
+  s.retry_failure_factor = 2.0;
+  const auto r = testing::run_cell<KaleHarvester>(s, 1, 0_s, 8_h);
+  const auto base = testing::run_cell<KaleHarvester>(spec(40), 1, 0_s, 8_h);
+  const double attempts = double(base[0].attempts);
+  const double failed = 1 - double(base[0].good) / attempts;
+  EXPECT_NEAR(r[0].time_per_attempt_s, base[0].time_per_attempt_s + 2.75 * failed,
+              2.75 * 4 * std::sqrt(2 * failed * (1 - failed) / attempts));
 }
 
 TEST(KaleHarvester, SeveralGrippersShareOneArmCycle) {

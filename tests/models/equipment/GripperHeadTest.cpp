@@ -1,4 +1,5 @@
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -10,8 +11,9 @@ namespace {
 
 using namespace engine::literals;
 
-GripperHead head(std::size_t k, GripperHead::FailurePolicy policy, std::size_t retries = 0) {
-  return GripperHead({"head", k, 0.1, 2_s, 1_s, policy, retries, 10_s});
+GripperHead head(std::size_t k, GripperHead::FailurePolicy policy, std::size_t retries = 0,
+                 engine::Time retry_time = engine::Time::zero()) {
+  return GripperHead({"head", k, 0.1, 2_s, 1_s, policy, retries, 10_s, retry_time});
 }
 
 TEST(GripperHead, RetriesRaiseSuccessToOneMinusQToTheRPlusOne) {
@@ -36,6 +38,23 @@ TEST(GripperHead, RetriesRaiseSuccessToOneMinusQToTheRPlusOne) {
   // Five standard errors of each mean (per-grasp success share has variance <= ps(1-ps)/k).
   EXPECT_NEAR(success.mean(), ps, 5 * std::sqrt(ps * (1 - ps) / k / n));
   EXPECT_NEAR(rounds.mean(), er, 5 * rounds.stddev() / std::sqrt(double(n)));
+}
+
+TEST(GripperHead, EachRetryRoundAddsTheRetryTime) {
+  // Fails at the first two attempts, then succeeds: three rounds of 2 s and two retries of
+  // 0.5 s. The model sees each attempt's index, so that a retry may fail differently.
+  engine::RandomStream rng(4, 0, "grasp");
+  std::vector<std::size_t> seen;
+  const auto model = [&](std::size_t, std::size_t attempt, engine::RandomStream&) {
+    seen.push_back(attempt);
+    return attempt < 2 ? std::size_t{1} : std::size_t{0};
+  };
+  GripperHead::Grasp g;
+  head(1, GripperHead::FailurePolicy::retry, 3, 500_ms).grasp_into(1, model, rng, g);
+  EXPECT_EQ(g.rounds, 3u);
+  EXPECT_EQ(g.duration, 7_s);
+  EXPECT_EQ(g.successes(), 1u);
+  EXPECT_EQ(seen, (std::vector<std::size_t>{0, 1, 2}));
 }
 
 TEST(GripperHead, SkipTakesOneRoundAndClearingAddsItsTime) {
