@@ -26,6 +26,8 @@ add_library(cropline_models
   cells/CropCell.cpp
   cells/KaleHarvester.cpp
   cells/SeedlingTransplanter.cpp
+  cells/Workcell.cpp
+  cells/WorkcellPlan.cpp
   crops/BroccoliCrop.cpp
   crops/KaleCrop.cpp
   crops/SeedlingCrop.cpp

@@ -154,6 +154,51 @@ std::unique_ptr<models::ParameterReader> TomlParameters::table(std::string_view 
                                           reader_.diagnostics(), reader_.file(), warnings_);
 }
 
+std::vector<std::unique_ptr<models::ParameterReader>> TomlParameters::tables(std::string_view key,
+                                                                             Need need) {
+  std::vector<std::unique_ptr<models::ParameterReader>> out;
+  const toml::node* n = reader_.node(key);
+  if (n == nullptr) {
+    if (need == Need::required) {
+      reader_.error_here(
+          fmt::format("{} needs '{}', written [[component.{}]]", reader_.context(), key, key));
+    }
+    return out;
+  }
+  if (!n->is_array_of_tables()) {
+    reader_.error_at(*n, fmt::format("'{}' of {} must be an array of tables, written "
+                                     "[[component.{}]]",
+                                     key, reader_.context(), key));
+    return out;
+  }
+  std::size_t i = 0;
+  for (const toml::node& t : *n->as_array()) {
+    ++i;
+    out.push_back(std::make_unique<TomlParameters>(
+        *t.as_table(), fmt::format("{} {} of {}", key, i, reader_.context()), reader_.diagnostics(),
+        reader_.file(), warnings_));
+  }
+  return out;
+}
+
+std::optional<std::vector<std::string>> TomlParameters::strings(std::string_view key, Need need) {
+  const toml::array* a = reader_.array(key, need_of(need));
+  if (a == nullptr) return std::nullopt;
+  std::vector<std::string> out;
+  bool ok = true;
+  for (const toml::node& n : *a) {
+    if (const auto* s = n.as_string()) {
+      out.push_back(s->get());
+    } else {
+      reader_.error_at(
+          n, fmt::format("'{}' of {} holds names, written as strings", key, reader_.context()));
+      ok = false;
+    }
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
 void TomlParameters::error(std::string_view key, std::string message) {
   if (const toml::node* n = reader_.node(key)) {
     reader_.error_at(*n, std::move(message));

@@ -35,6 +35,8 @@ class TomlParameters final : public models::ParameterReader {
   std::optional<std::string> string_if_any(std::string_view key) override;
   bool has(std::string_view key) override;
   std::unique_ptr<ParameterReader> table(std::string_view key, Need need) override;
+  std::vector<std::unique_ptr<ParameterReader>> tables(std::string_view key, Need need) override;
+  std::optional<std::vector<std::string>> strings(std::string_view key, Need need) override;
 
   void error(std::string_view key, std::string message) override;
   void error_at_element(std::string_view key, std::size_t index, std::string message) override;

@@ -239,6 +239,38 @@ void ScheduleBuilder::check_belt(const CellSchedule& schedule, const Belt& belt)
   }
 }
 
+EventGraph ScheduleBuilder::workcell(const models::WorkcellSpec& spec,
+                                     const std::optional<Belt>& belt) {
+  const models::WorkcellPlan plan(spec);
+  EventGraph g;
+  Delivery delivery(g, belt);
+  const auto& instances = plan.instances();
+  // Each run's vertex, and the vertex after which its resource goes on: its hand-over where
+  // it delivers (the simulator's resource waits for the put).
+  std::vector<std::size_t> vertex(instances.size()), exit(instances.size());
+  for (std::size_t i = 0; i < instances.size(); ++i) {
+    const auto& o = spec.operations[instances[i].operation];
+    const auto d = o.duration.canonical();
+    if (d.min() != d.max()) {
+      throw SchedulingError(fmt::format(
+          "workcell '{}': operation '{}' has a random duration ({}): the scheduler needs fixed "
+          "durations; simulate the cell, or give the operation a constant",
+          spec.name, o.name, d.describe()));
+    }
+    const std::string detail =
+        plan.cycles() == 1 ? std::string() : fmt::format("cycle {}", instances[i].cycle + 1);
+    vertex[i] = g.add(op(o.name, spec.resources[o.resource], tick(d.mean()), true, detail));
+    exit[i] = vertex[i];
+    if (o.delivers) {
+      exit[i] = delivery.hand_over(spec.resources[o.resource], detail);
+      g.arc(vertex[i], exit[i]);
+    }
+  }
+  for (const auto& a : plan.arcs()) g.arc(exit[a.from], vertex[a.to], a.tokens);
+  delivery.close();
+  return g;
+}
+
 namespace {
 
 // The cells with a fixed cycle, by kind: one line each to register a new one.
@@ -263,6 +295,12 @@ const std::map<std::string_view, CellGraph>& cell_graphs() {
         [](const models::ComponentSpec& c, const std::optional<ScheduleBuilder::Belt>& belt) {
           return std::pair{ScheduleBuilder::broccoli(*LineSpec::get<BroccoliPicker>(c), belt),
                            std::size_t{1}};
+        }}},
+      {models::Workcell::kind().name,
+       {"item",
+        [](const models::ComponentSpec& c, const std::optional<ScheduleBuilder::Belt>& belt) {
+          const auto& w = *LineSpec::get<models::Workcell>(c);
+          return std::pair{ScheduleBuilder::workcell(w, belt), models::WorkcellPlan(w).items()};
         }}},
       {SeedlingTransplanter::kind().name,
        {"seedling",
@@ -296,7 +334,7 @@ std::vector<CellSchedule> ScheduleBuilder::build(const LineSpec& line) {
       if (c->kind().role == models::Role::machine || c->kind().role == models::Role::buffer) {
         throw SchedulingError(fmt::format(
             "{} '{}' is not a crop cell: the scheduler computes the cycles of kale_harvester, "
-            "broccoli_picker and seedling_transplanter cells",
+            "broccoli_picker, seedling_transplanter and workcell cells",
             LineSpec::kind_of(c), LineSpec::name_of(c)));
       }
       continue;

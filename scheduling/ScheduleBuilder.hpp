@@ -7,6 +7,7 @@
 #include "models/cells/BroccoliPicker.hpp"
 #include "models/cells/KaleHarvester.hpp"
 #include "models/cells/SeedlingTransplanter.hpp"
+#include "models/cells/Workcell.hpp"
 #include "models/line/LineSpec.hpp"
 #include "scheduling/CellSchedule.hpp"
 #include "scheduling/EventGraph.hpp"
@@ -41,6 +42,10 @@ class ScheduleBuilder {
   // conveyors could reach, which sets the fastest feasible frequency.
   static EventGraph seedling(const models::SeedlingTransplanter::Spec& spec,
                              const std::optional<Belt>& belt, bool paced = true);
+  // A described workcell: its plan's operation runs as vertices, each resource's sequence and
+  // the described waits as arcs (models::WorkcellPlan), a hand-over after each delivery.
+  // Throws SchedulingError for an operation with a random duration.
+  static EventGraph workcell(const models::WorkcellSpec& spec, const std::optional<Belt>& belt);
 
   // Whether, on the graph's earliest firing, a belt ever holds more items than it can.
   static void check_belt(const CellSchedule& schedule, const Belt& belt);

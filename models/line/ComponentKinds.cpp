@@ -6,11 +6,12 @@ namespace cropline::models {
 
 // The registration of every component kind: one line each.
 std::span<const ComponentKind* const> ComponentKinds::all() {
-  static const std::array<const ComponentKind*, 8> kinds = {
+  static const std::array<const ComponentKind*, 9> kinds = {
       &Source::kind(),         &Buffer::kind(),
       &Station::kind(),        &Conveyor::kind(),
       &Sink::kind(),           &KaleHarvester::kind(),
-      &BroccoliPicker::kind(), &SeedlingTransplanter::kind()};
+      &BroccoliPicker::kind(), &SeedlingTransplanter::kind(),
+      &Workcell::kind()};
   return kinds;
 }
 

@@ -5,6 +5,7 @@
 #include "models/cells/BroccoliPicker.hpp"
 #include "models/cells/KaleHarvester.hpp"
 #include "models/cells/SeedlingTransplanter.hpp"
+#include "models/cells/Workcell.hpp"
 #include "models/equipment/Buffer.hpp"
 #include "models/equipment/Conveyor.hpp"
 #include "models/equipment/Sink.hpp"

@@ -68,6 +68,11 @@ class ParameterReader {
   // The sub-table at `key` (such as a station's breakdowns), or nullptr; its unknown keys are
   // reported when the returned reader is destroyed.
   virtual std::unique_ptr<ParameterReader> table(std::string_view key, Need need) = 0;
+  // Each table of the array of tables at `key` (written [[component.KEY]]), in order; empty
+  // when absent (and reported when required).
+  virtual std::vector<std::unique_ptr<ParameterReader>> tables(std::string_view key, Need need) = 0;
+  // A list of strings, such as the operations one waits for.
+  virtual std::optional<std::vector<std::string>> strings(std::string_view key, Need need) = 0;
 
   // A problem with the value at `key` (or, when the key is absent, with the table).
   virtual void error(std::string_view key, std::string message) = 0;

@@ -1,0 +1,224 @@
+#include "models/cells/Workcell.hpp"
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "models/equipment/MachineState.hpp"
+#include "models/line/LineSpec.hpp"
+#include "models/line/ParameterReader.hpp"
+
+namespace cropline::models {
+namespace {
+
+using Need = ParameterReader::Need;
+using engine::Dimension;
+
+constexpr std::size_t kMaxResources = 100, kMaxOperations = 1000;
+
+// "grasp" or "grasp@2": the operation and how many cycles back.
+std::optional<WorkcellSpec::Wait> parse_wait(const std::string& text,
+                                             const std::map<std::string, std::size_t>& ops,
+                                             std::string& problem) {
+  const auto at = text.find('@');
+  const std::string name = text.substr(0, at);
+  WorkcellSpec::Wait w;
+  if (at != std::string::npos) {
+    const std::string back = text.substr(at + 1);
+    if (back.empty() || back.size() > 4 ||
+        back.find_first_not_of("0123456789") != std::string::npos) {
+      problem = fmt::format(
+          "'{}': after '@' comes how many cycles back, a whole number up to "
+          "9999",
+          text);
+      return std::nullopt;
+    }
+    w.cycles_back = static_cast<std::uint32_t>(std::stoul(back));
+  }
+  const auto it = ops.find(name);
+  if (it == ops.end()) {
+    problem = fmt::format("'{}' is not an operation of this workcell", name);
+    return std::nullopt;
+  }
+  w.operation = it->second;
+  return w;
+}
+
+ComponentSpecPtr read(std::string name, ParameterReader& r) {
+  WorkcellSpec s;
+  s.name = std::move(name);
+  std::map<std::string, std::size_t> resources, ops;
+  auto res = r.tables("resource", Need::required);
+  if (res.size() > kMaxResources) {
+    r.error("resource", fmt::format("{} has {} resources; a workcell takes at most {}", r.context(),
+                                    res.size(), kMaxResources));
+    return nullptr;
+  }
+  for (auto& t : res) {
+    const auto n = t->string("name", Need::required);
+    if (!n) continue;
+    if (!resources.emplace(*n, s.resources.size()).second) {
+      t->error("name", fmt::format("{} has two resources named '{}'", r.context(), *n));
+    }
+    s.resources.push_back(*n);
+  }
+  auto op_tables = r.tables("operation", Need::required);
+  if (op_tables.size() > kMaxOperations) {
+    r.error("operation", fmt::format("{} has {} operations; a workcell takes at most {}",
+                                     r.context(), op_tables.size(), kMaxOperations));
+    return nullptr;
+  }
+  // Names first, so that an operation may wait for one written after it.
+  for (std::size_t i = 0; i < op_tables.size(); ++i) {
+    if (const auto n = op_tables[i]->string("name", Need::required)) {
+      if (!ops.emplace(*n, i).second) {
+        op_tables[i]->error("name",
+                            fmt::format("{} has two operations named '{}'", r.context(), *n));
+      }
+    }
+  }
+  std::vector<std::vector<std::string>> holds(op_tables.size());
+  for (std::size_t i = 0; i < op_tables.size(); ++i) {
+    ParameterReader& t = *op_tables[i];
+    WorkcellSpec::Operation op;
+    op.name = t.string("name", Need::optional).value_or("");
+    if (const auto by = t.string("by", Need::required)) {
+      if (const auto it = resources.find(*by); it != resources.end()) {
+        op.resource = it->second;
+      } else {
+        t.error("by", fmt::format("'{}' is not a resource of {}", *by, r.context()));
+      }
+    }
+    if (auto d = t.distribution<Dimension::time>("duration", Need::required)) {
+      if (d->min() < 0) {
+        t.error("duration", fmt::format("the duration of operation '{}' can be negative", op.name));
+      }
+      op.duration = *d;
+    }
+    if (auto e = t.integer("every", Need::optional, 1, WorkcellPlan::kMaxCycles)) {
+      op.every = static_cast<std::uint32_t>(*e);
+    }
+    op.takes = t.boolean("takes", Need::optional).value_or(false);
+    op.delivers = t.boolean("delivers", Need::optional).value_or(false);
+    if (const auto after = t.strings("after", Need::optional)) {
+      for (std::size_t k = 0; k < after->size(); ++k) {
+        std::string problem;
+        if (auto w = parse_wait((*after)[k], ops, problem)) {
+          op.after.push_back(*w);
+        } else {
+          t.error_at_element("after", k,
+                             fmt::format("'after' of operation '{}': {}", op.name, problem));
+        }
+      }
+    }
+    if (const auto h = t.strings("holds", Need::optional)) {
+      for (std::size_t k = 0; k < h->size(); ++k) {
+        if (!ops.contains((*h)[k])) {
+          t.error_at_element("holds", k,
+                             fmt::format("'holds' of operation '{}': '{}' is not an operation "
+                                         "of this workcell",
+                                         op.name, (*h)[k]));
+        } else {
+          holds[i].push_back((*h)[k]);
+        }
+      }
+    }
+    s.operations.push_back(std::move(op));
+  }
+  if (r.failed()) return nullptr;
+  // `holds = ["x"]`: the next cycle's x waits for this operation.
+  for (std::size_t i = 0; i < holds.size(); ++i) {
+    for (const std::string& h : holds[i]) s.operations[ops.at(h)].after.push_back({i, 1});
+  }
+  try {
+    (void)WorkcellPlan(s);
+  } catch (const std::invalid_argument& e) {
+    r.error_here(e.what());
+    return nullptr;
+  }
+  return make_spec<Workcell>(std::move(s));
+}
+
+std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+  return std::make_unique<Workcell>(c, *LineSpec::get<Workcell>(spec));
+}
+
+}  // namespace
+
+const ComponentKind& Workcell::kind() {
+  static const ComponentKind k{
+      "workcell",
+      "a machine described as data: its resources and the operations each performs every "
+      "cycle, with the waits between them (docs/workcells.md)",
+      Role::machine, &read, &build};
+  return k;
+}
+
+Workcell::Workcell(LineContext& context, Spec spec)
+    : CropCell(context, spec.name),
+      spec_(std::move(spec)),
+      plan_(spec_),
+      waits_in_(plan_.instances().size()),
+      waits_out_(plan_.instances().size()),
+      holding_(sim_, spec_.name + "/holding") {
+  for (std::size_t a = 0; a < plan_.waits().size(); ++a) {
+    const auto& w = plan_.waits()[a];
+    // Never full: a wait counts the awaited runs not yet used.
+    waits_.push_back(std::make_unique<engine::Container>(
+        sim_, fmt::format("{}/wait{}", spec_.name, a), 1e18, double(w.tokens)));
+    waits_out_[w.from].push_back(a);
+    waits_in_[w.to].push_back(a);
+  }
+  for (const auto& op : spec_.operations) {
+    durations_.push_back(sim_.random_stream(spec_.name + "/" + op.name));
+  }
+}
+
+engine::Process Workcell::run() {
+  for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
+    processes_.push_back(perform(r));
+    sim_.start(processes_.back(), spec_.name + "/" + spec_.resources[r]);
+  }
+  co_return;
+}
+
+engine::Process Workcell::perform(std::size_t resource) {
+  using engine::Time;
+  const std::vector<std::size_t>& sequence = plan_.sequence()[resource];
+  const std::string& who = spec_.resources[resource];
+  // The cell's machine state follows its first resource.
+  auto state = [&](std::size_t s) {
+    if (resource == 0) set_state(s);
+  };
+  for (std::uint64_t cycle = 0;; ++cycle) {
+    for (const std::size_t v : sequence) {
+      const WorkcellPlan::Instance& in = plan_.instances()[v];
+      const WorkcellSpec::Operation& op = spec_.operations[in.operation];
+      for (const std::size_t a : waits_in_[v]) co_await waits_[a]->get(1);
+      std::uint64_t id = cycle * plan_.cycles() + in.cycle;
+      if (op.takes) {
+        state(MachineState::starved);
+        const Item item = co_await take();
+        id = item.id;
+        co_await holding_.put(item);
+      }
+      state(MachineState::busy);
+      const Time t0 = sim_.now();
+      co_await sim_.delay(op.duration.sample_time(durations_[in.operation]));
+      trace(who, t0, op.name.c_str(), id);
+      if (op.delivers) {
+        const Item item = co_await holding_.get();
+        count_attempt();
+        count_good();
+        state(MachineState::blocked);
+        co_await out_->put(item);
+        state(MachineState::busy);
+      }
+      for (const std::size_t a : waits_out_[v]) co_await waits_[a]->put(1);
+    }
+  }
+}
+
+}  // namespace cropline::models

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "engine/Container.hpp"
+#include "engine/RandomStream.hpp"
+#include "engine/Store.hpp"
+#include "models/cells/CropCell.hpp"
+#include "models/cells/WorkcellPlan.hpp"
+#include "models/cells/WorkcellSpec.hpp"
+#include "models/line/ComponentKind.hpp"
+#include "models/line/ComponentSpec.hpp"
+
+namespace cropline::models {
+
+// A workcell built from its description (WorkcellSpec): one process per resource, each
+// performing its operations of the plan in order, forever. A wait between operations is a
+// level that the awaited operation raises by one as it ends and the waiting one lowers by one
+// as it starts, holding as many units at the start as the plan cycles it reaches back: the
+// timed event graph's tokens, so that run deterministic the cell follows its graph exactly.
+class Workcell final : public CropCell {
+ public:
+  using Spec = WorkcellSpec;
+  static const ComponentKind& kind();
+
+  Workcell(LineContext& context, Spec spec);
+  const WorkcellPlan& plan() const { return plan_; }
+
+ private:
+  engine::Process run() override;
+  engine::Process perform(std::size_t resource);
+
+  Spec spec_;
+  WorkcellPlan plan_;
+  std::vector<std::unique_ptr<engine::Container>> waits_;       // one per plan wait
+  std::vector<std::vector<std::size_t>> waits_in_, waits_out_;  // per instance
+  engine::Store<Item> holding_;                  // items taken and not yet delivered, oldest first
+  std::vector<engine::RandomStream> durations_;  // per operation
+  std::vector<engine::Process> processes_;
+};
+
+}  // namespace cropline::models

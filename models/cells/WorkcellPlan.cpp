@@ -1,0 +1,136 @@
+#include "models/cells/WorkcellPlan.hpp"
+
+#include <numeric>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace cropline::models {
+
+WorkcellPlan::WorkcellPlan(const WorkcellSpec& spec) : sequence_(spec.resources.size()) {
+  const std::string who = fmt::format("workcell '{}'", spec.name);
+  std::uint64_t h = 1;
+  for (const auto& op : spec.operations) {
+    h = std::lcm(h, std::uint64_t{op.every});
+    if (h > kMaxCycles) {
+      throw std::invalid_argument(fmt::format(
+          "{}: the operations' 'every' repeat together only after {} cycles; a workcell's "
+          "pattern may span at most {}",
+          who, h, kMaxCycles));
+    }
+  }
+  cycles_ = static_cast<std::uint32_t>(h);
+  // instance_of[op][cycle], or npos where the operation does not run.
+  constexpr std::size_t npos = static_cast<std::size_t>(-1);
+  std::vector<std::vector<std::size_t>> instance_of(spec.operations.size(),
+                                                    std::vector<std::size_t>(cycles_, npos));
+  std::size_t takes = 0;
+  for (std::uint32_t c = 0; c < cycles_; ++c) {
+    for (std::size_t o = 0; o < spec.operations.size(); ++o) {
+      const auto& op = spec.operations[o];
+      if (!runs(op, c)) continue;
+      if (instances_.size() == kMaxInstances) {
+        throw std::invalid_argument(
+            fmt::format("{}: a plan of {} cycles has more than {} operation runs", who, cycles_,
+                        kMaxInstances));
+      }
+      instance_of[o][c] = instances_.size();
+      sequence_[op.resource].push_back(instances_.size());
+      instances_.push_back({o, c});
+      takes += op.takes ? 1 : 0;
+      items_ += op.delivers ? 1 : 0;
+    }
+  }
+  for (std::size_t r = 0; r < sequence_.size(); ++r) {
+    if (sequence_[r].empty()) {
+      throw std::invalid_argument(
+          fmt::format("{}: resource '{}' performs no operation", who, spec.resources[r]));
+    }
+  }
+  if (items_ == 0 || takes != items_) {
+    throw std::invalid_argument(fmt::format(
+        "{}: over its {} cycle{} the cell takes {} item{} and delivers {}; a workcell must "
+        "deliver every item it takes, and at least one",
+        who, cycles_, cycles_ == 1 ? "" : "s", takes, takes == 1 ? "" : "s", items_));
+  }
+  for (std::size_t v = 0; v < instances_.size(); ++v) {
+    const auto& op = spec.operations[instances_[v].operation];
+    for (const auto& w : op.after) {
+      // The cycle waited on, counted back into earlier plan cycles.
+      std::int64_t c = std::int64_t{instances_[v].cycle} - std::int64_t{w.cycles_back};
+      int back = 0;
+      while (c < 0) {
+        c += cycles_;
+        ++back;
+      }
+      const std::size_t u = instance_of[w.operation][static_cast<std::size_t>(c)];
+      if (u != npos) waits_.push_back({u, v, back});
+    }
+  }
+  check_circles(spec);
+}
+
+std::vector<WorkcellPlan::Arc> WorkcellPlan::arcs() const {
+  std::vector<Arc> out = waits_;
+  for (const auto& seq : sequence_) {
+    for (std::size_t i = 0; i + 1 < seq.size(); ++i) out.push_back({seq[i], seq[i + 1], 0});
+    out.push_back({seq.back(), seq.front(), 1});
+  }
+  return out;
+}
+
+void WorkcellPlan::check_circles(const WorkcellSpec& spec) const {
+  // Within one plan cycle the arcs without tokens must order the instances: Kahn's algorithm
+  // removes every instance that waits on nothing left; what remains waits in a circle.
+  const std::vector<Arc> all = arcs();
+  const std::size_t n = instances_.size();
+  std::vector<std::vector<std::size_t>> next(n);
+  std::vector<std::size_t> waiting(n, 0);
+  for (const Arc& a : all) {
+    if (a.tokens != 0) continue;
+    next[a.from].push_back(a.to);
+    ++waiting[a.to];
+  }
+  std::vector<std::size_t> ready;
+  for (std::size_t v = 0; v < n; ++v) {
+    if (waiting[v] == 0) ready.push_back(v);
+  }
+  std::size_t done = 0;
+  while (!ready.empty()) {
+    const std::size_t v = ready.back();
+    ready.pop_back();
+    ++done;
+    for (std::size_t w : next[v]) {
+      if (--waiting[w] == 0) ready.push_back(w);
+    }
+  }
+  if (done == n) return;
+  // Walk back along waits among the instances left until one repeats: that is a circle.
+  std::vector<std::vector<std::size_t>> before(n);
+  for (const Arc& a : all) {
+    if (a.tokens == 0 && waiting[a.from] > 0 && waiting[a.to] > 0) before[a.to].push_back(a.from);
+  }
+  std::size_t v = 0;
+  while (waiting[v] == 0) ++v;
+  std::vector<std::size_t> path, seen_at(n, static_cast<std::size_t>(-1));
+  while (seen_at[v] == static_cast<std::size_t>(-1)) {
+    seen_at[v] = path.size();
+    path.push_back(v);
+    v = before[v].front();
+  }
+  std::vector<std::string> names;
+  for (std::size_t i = path.size(); i-- > seen_at[v];) {
+    const Instance& in = instances_[path[i]];
+    names.push_back(cycles_ == 1 ? spec.operations[in.operation].name
+                                 : fmt::format("{} (cycle {})", spec.operations[in.operation].name,
+                                               in.cycle + 1));
+  }
+  names.push_back(names.front());
+  throw std::invalid_argument(fmt::format(
+      "workcell '{}': these operations wait for each other in a circle, none of them on an "
+      "earlier cycle, so none can start: {}",
+      spec.name, fmt::join(names, " -> ")));
+}
+
+}  // namespace cropline::models

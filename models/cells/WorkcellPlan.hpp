@@ -1,0 +1,62 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "models/cells/WorkcellSpec.hpp"
+
+namespace cropline::models {
+
+// A workcell's cycle unrolled over the least number of the cell's cycles after which every
+// operation's pattern repeats (the lcm of their `every`): each run of an operation in it is
+// an instance, and the waits between instances are arcs with the number of plan cycles they
+// reach back (tokens). Each resource performs its instances in order, the last followed by the
+// first of the next plan cycle. The simulation and the event graph are both built from this
+// one plan, so that a deterministic run follows the graph's earliest firing exactly.
+class WorkcellPlan {
+ public:
+  static constexpr std::uint32_t kMaxCycles = 1000;      // the lcm of the operations' every
+  static constexpr std::size_t kMaxInstances = 100'000;  // operation runs in a plan cycle
+
+  struct Instance {
+    std::size_t operation;
+    std::uint32_t cycle;  // of the cell, within the plan cycle
+  };
+  struct Arc {
+    std::size_t from, to;  // instances
+    int tokens;            // plan cycles back
+  };
+
+  // Throws std::invalid_argument with the reason for a description that cannot run: a
+  // pattern longer than kMaxCycles, a resource without operations, takes and deliveries that
+  // do not balance, or waits in a circle (the circle named).
+  explicit WorkcellPlan(const WorkcellSpec& spec);
+
+  std::uint32_t cycles() const { return cycles_; }
+  const std::vector<Instance>& instances() const { return instances_; }
+  // Per resource, its instances in the order it performs them.
+  const std::vector<std::vector<std::size_t>>& sequence() const { return sequence_; }
+  // The waits the description names (the resources' own sequences are not among them).
+  const std::vector<Arc>& waits() const { return waits_; }
+  // Every precedence: the waits and each resource's sequence (last to first with one token).
+  std::vector<Arc> arcs() const;
+  // Items delivered in a plan cycle.
+  std::size_t items() const { return items_; }
+
+  static bool runs(const WorkcellSpec::Operation& op, std::uint32_t cycle) {
+    return (cycle + 1) % op.every == 0;
+  }
+
+ private:
+  void check_circles(const WorkcellSpec& spec) const;
+
+  std::uint32_t cycles_ = 1;
+  std::vector<Instance> instances_;
+  std::vector<std::vector<std::size_t>> sequence_;
+  std::vector<Arc> waits_;
+  std::size_t items_ = 0;
+};
+
+}  // namespace cropline::models

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "engine/QuantityDistribution.hpp"
+
+namespace cropline::models {
+
+// A workcell described as data: the equipment it owns (resources) and its cycle, the
+// operations each resource performs, in order, every cycle or every N-th, with what each
+// waits for. One description gives both the simulation (one process per resource) and the
+// timed event graph of `cropline schedule` (see WorkcellPlan, which unrolls it).
+struct WorkcellSpec {
+  // An operation waits for the end of another's run `cycles_back` cycles before this one (0:
+  // in this cycle); a wait on a cycle in which that operation does not run is no wait.
+  struct Wait {
+    std::size_t operation = 0;
+    std::uint32_t cycles_back = 0;
+  };
+  struct Operation {
+    std::string name;
+    std::size_t resource = 0;
+    // Constant for a cell that can be scheduled; any distribution for the simulation.
+    engine::TimeDistribution duration =
+        engine::TimeDistribution::canonical(engine::Distribution::constant(0));
+    // Runs in cycles every-1, 2 every-1, ...: after every `every` cycles of the cell.
+    std::uint32_t every = 1;
+    bool takes = false;     // takes an item from the cell's input as it starts
+    bool delivers = false;  // hands the oldest item the cell holds to its output as it ends
+    std::vector<Wait> after;
+  };
+
+  std::string name;
+  std::vector<std::string> resources;
+  std::vector<Operation> operations;  // each resource's in the order it performs them
+};
+
+}  // namespace cropline::models
