@@ -7,6 +7,7 @@ add_cropline_test(models_tests
     cells/BroccoliPickerTest.cpp
     cells/KaleHarvesterTest.cpp
     cells/SeedlingTransplanterTest.cpp
+    cells/WorkcellPlanTest.cpp
     equipment/ArmModelTest.cpp
     equipment/ConveyorTest.cpp
     equipment/GripperHeadTest.cpp

@@ -2,6 +2,7 @@
 // start and end exactly where the event graph's earliest firing puts them, from the first
 // cycle to the periodic regime. Also the shapes the scheduler refuses.
 
+#include <algorithm>
 #include <map>
 
 #include <fmt/format.h>
@@ -151,6 +152,57 @@ TEST(ScheduleBuilder, DeterministicRunsIntervalsHoldTheScheduledTimePerItem) {
   }
 }
 
+TEST(ScheduleBuilder, AWorkcellGivenByDurationsFollowsItsGraph) {
+  // The gantry's cycle is 0.6 + 0.5 + 1.2 + 0.4 + 1.0 = 3.7 s. The tray indexes for 1.5 s
+  // once the 8th seedling's transfer ends; the gantry needs 0.4 + 1.0 s for plant and return:
+  // holding the next approach, the index delays it by 0.1 s every 8 seedlings (29.7 s); holding
+  // only the grasp, the 0.6 s approach covers it (29.6 s). The pot conveyor's 0.8 s index
+  // after every 2 plants is covered by the 3.3 s from one plant to the next.
+  for (const auto& [file, cycle] :
+       {std::pair{"examples/workcell_by_durations.toml", 29.7},
+        std::pair{"examples/workcell_by_durations_grasp_hold.toml", 29.6}}) {
+    SCOPED_TRACE(file);
+    const scenarios::Scenario s = reference(file);
+    const Agreement a = agree(s, 12);
+    EXPECT_NEAR(a.cycle_time, cycle, 1e-9);
+    EXPECT_GE(a.compared, 12u * 45 - 10);
+    EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
+    EXPECT_EQ(ScheduleBuilder::build(s.line).front().items_per_cycle(), 8u);
+  }
+  // A pot conveyor of 3.5 s binds: plants 3, 5, 7 and 9 wait 3.5 - 3.3 = 0.2 s each, and the
+  // tray index (holding the grasp) still does not: 29.6 + 4 x 0.2 = 30.4 s.
+  scenarios::Scenario s = reference("examples/workcell_by_durations_grasp_hold.toml");
+  s.line.update_all<models::Workcell>([](models::WorkcellSpec& w) {
+    for (auto& op : w.operations) {
+      if (op.name == "pot_index") {
+        op.duration = engine::TimeDistribution::canonical(engine::Distribution::constant(3.5));
+      }
+    }
+  });
+  const Agreement a = agree(s, 12);
+  EXPECT_NEAR(a.cycle_time, 30.4, 1e-9);
+  EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
+  const auto bottleneck = ScheduleBuilder::build(s.line).front().bottleneck();
+  EXPECT_NE(std::find(bottleneck.begin(), bottleneck.end(), "pot_conveyor"), bottleneck.end());
+}
+
+TEST(ScheduleBuilder, AWorkcellWithARandomDurationIsSimulatedNotScheduled) {
+  scenarios::Scenario s = reference("examples/workcell_by_durations.toml");
+  s.line.update_all<models::Workcell>([](models::WorkcellSpec& w) {
+    w.operations[2].duration =
+        engine::TimeDistribution::canonical(engine::Distribution::uniform(1.0, 1.4));
+  });
+  try {
+    (void)ScheduleBuilder::build(s.line);
+    FAIL();
+  } catch (const SchedulingError& e) {
+    EXPECT_STREQ(e.what(),
+                 "workcell 'cell': operation 'transfer' has a random duration (uniform(1, 1.4)): "
+                 "the scheduler needs fixed durations; simulate the cell, or give the operation "
+                 "a constant");
+  }
+}
+
 TEST(ScheduleBuilder, SlowPipelineBecomesTheBottleneck) {
   scenarios::Scenario s = reference("kale_pipeline_two_arms.toml");
   s.line.update_all<models::KaleHarvester>(
@@ -214,7 +266,7 @@ TEST(ScheduleBuilder, RefusesLinesWithoutAFixedCycle) {
   };
   EXPECT_EQ(message("/examples/three_station_line.toml"),
             "station 'cut' is not a crop cell: the scheduler computes the cycles of "
-            "kale_harvester, broccoli_picker and seedling_transplanter cells");
+            "kale_harvester, broccoli_picker, seedling_transplanter and workcell cells");
 }
 
 TEST(ScheduleBuilder, RefusesABeltThatWouldFill) {
