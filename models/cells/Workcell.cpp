@@ -1,11 +1,13 @@
 #include "models/cells/Workcell.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "models/equipment/Gantry.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "models/line/LineSpec.hpp"
 #include "models/line/ParameterReader.hpp"
@@ -56,6 +58,9 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
                                     res.size(), kMaxResources));
     return nullptr;
   }
+  // A gantry's axes, by resource; nullopt for a resource given by durations alone.
+  std::vector<std::optional<Gantry>> gantries;
+  std::vector<std::optional<std::array<double, 3>>> travels;
   for (auto& t : res) {
     const auto n = t->string("name", Need::required);
     if (!n) continue;
@@ -63,6 +68,41 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
       t->error("name", fmt::format("{} has two resources named '{}'", r.context(), *n));
     }
     s.resources.push_back(*n);
+    gantries.emplace_back();
+    travels.emplace_back();
+    if (t->choice("kind", {"generic", "gantry"}, Need::optional).value_or("generic") != "gantry") {
+      continue;
+    }
+    const auto v = t->quantity<Dimension::speed>("speed", Need::required);
+    const auto a = t->quantity<Dimension::acceleration>("acceleration", Need::required);
+    const auto j = t->quantity<Dimension::jerk>("jerk", Need::optional);
+    const bool sequential =
+        t->choice("coordination", {"simultaneous", "sequential"}, Need::optional) == "sequential";
+    travels.back() = t->point("travel", Need::optional);
+    if (!v || !a) continue;
+    const AxisLimits axis{v->m_per_s(), a->m_per_s2(),
+                          j ? j->m_per_s3() : std::numeric_limits<double>::infinity()};
+    gantries.back().emplace(
+        *n, std::vector<AxisLimits>(3, axis),
+        sequential ? Gantry::Coordination::sequential : Gantry::Coordination::simultaneous);
+  }
+  std::map<std::string, std::size_t> places, zones;
+  for (auto& t : r.tables("place", Need::optional)) {
+    const auto n = t->string("name", Need::required);
+    const auto at = t->point("at", Need::required);
+    if (!n || !at) continue;
+    if (!places.emplace(*n, s.places.size()).second) {
+      t->error("name", fmt::format("{} has two places named '{}'", r.context(), *n));
+    }
+    s.places.push_back({*n, *at});
+  }
+  for (auto& t : r.tables("zone", Need::optional)) {
+    const auto n = t->string("name", Need::required);
+    if (!n) continue;
+    if (!zones.emplace(*n, s.zones.size()).second) {
+      t->error("name", fmt::format("{} has two zones named '{}'", r.context(), *n));
+    }
+    s.zones.push_back(*n);
   }
   auto op_tables = r.tables("operation", Need::required);
   if (op_tables.size() > kMaxOperations) {
@@ -91,11 +131,75 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
         t.error("by", fmt::format("'{}' is not a resource of {}", *by, r.context()));
       }
     }
-    if (auto d = t.distribution<Dimension::time>("duration", Need::required)) {
-      if (d->min() < 0) {
-        t.error("duration", fmt::format("the duration of operation '{}' can be negative", op.name));
+    if (t.has("move") == t.has("duration")) {
+      t.error_here(
+          fmt::format("operation '{}' of {} needs either 'duration' or 'move' (from one "
+                      "place to another, by a gantry)",
+                      op.name, r.context()));
+    } else if (t.has("duration")) {
+      if (auto d = t.distribution<Dimension::time>("duration", Need::required)) {
+        if (d->min() < 0) {
+          t.error("duration",
+                  fmt::format("the duration of operation '{}' can be negative", op.name));
+        }
+        op.duration = *d;
       }
-      op.duration = *d;
+    } else if (const auto m = t.strings("move", Need::required)) {
+      const auto by = t.string("by", Need::optional);
+      const auto who = by ? resources.find(*by) : resources.end();
+      if (m->size() != 2) {
+        t.error("move", fmt::format("'move' of operation '{}' names two places, from and to; "
+                                    "found {}",
+                                    op.name, m->size()));
+      } else if (who != resources.end() && !gantries[who->second]) {
+        t.error("move", fmt::format("operation '{}' moves, but resource '{}' is not a gantry "
+                                    "(kind = \"gantry\" with its speed and acceleration): it "
+                                    "cannot move between places",
+                                    op.name, who->first));
+      } else if (who != resources.end()) {
+        std::array<std::size_t, 2> ends{};
+        bool ok = true;
+        for (std::size_t e = 0; e < 2; ++e) {
+          const auto it = places.find((*m)[e]);
+          if (it == places.end()) {
+            t.error_at_element("move", e,
+                               fmt::format("'{}' is not a place of {}", (*m)[e], r.context()));
+            ok = false;
+            continue;
+          }
+          ends[e] = it->second;
+          const auto& p = s.places[it->second].at;
+          if (const auto& travel = travels[who->second]) {
+            for (std::size_t axis = 0; axis < 3; ++axis) {
+              if (p[axis] < -1e-12 || p[axis] > (*travel)[axis] + 1e-12) {
+                t.error_at_element(
+                    "move", e,
+                    fmt::format("place '{}' is at {:.3f} m in {}, outside gantry '{}''s travel "
+                                "of 0 to {:.3f} m",
+                                (*m)[e], p[axis], "xyz"[axis], who -> first, (*travel)[axis]));
+                ok = false;
+              }
+            }
+          }
+        }
+        if (ok) {
+          op.move = ends;
+          const auto& g = *gantries[who->second];
+          const auto& a = s.places[ends[0]].at;
+          const auto& b = s.places[ends[1]].at;
+          op.duration = engine::TimeDistribution::canonical(engine::Distribution::constant(
+              g.move_time(Eigen::Vector3d(a[0], a[1], a[2]), Eigen::Vector3d(b[0], b[1], b[2]))));
+        }
+      }
+    }
+    for (const char* key : {"enters", "leaves"}) {
+      if (const auto z = t.string(key, Need::optional)) {
+        if (const auto it = zones.find(*z); it != zones.end()) {
+          (std::string_view(key) == "enters" ? op.enters : op.leaves) = it->second;
+        } else {
+          t.error(key, fmt::format("'{}' is not a zone of {}", *z, r.context()));
+        }
+      }
     }
     if (auto e = t.integer("every", Need::optional, 1, WorkcellPlan::kMaxCycles)) {
       op.every = static_cast<std::uint32_t>(*e);

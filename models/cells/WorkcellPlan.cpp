@@ -1,5 +1,6 @@
 #include "models/cells/WorkcellPlan.hpp"
 
+#include <algorithm>
 #include <numeric>
 #include <stdexcept>
 
@@ -68,7 +69,40 @@ WorkcellPlan::WorkcellPlan(const WorkcellSpec& spec) : sequence_(spec.resources.
       if (u != npos) waits_.push_back({u, v, back});
     }
   }
+  add_zones(spec);
   check_circles(spec);
+}
+
+void WorkcellPlan::add_zones(const WorkcellSpec& spec) {
+  for (std::size_t z = 0; z < spec.zones.size(); ++z) {
+    // The zone's occupations in plan order: (entering run, leaving run).
+    std::vector<std::pair<std::size_t, std::size_t>> held;
+    for (std::size_t v = 0; v < instances_.size(); ++v) {
+      const auto& op = spec.operations[instances_[v].operation];
+      if (op.enters != z) continue;
+      // The resource leaves at its first run from this one on, round its sequence, that leaves.
+      const auto& seq = sequence_[op.resource];
+      const std::size_t at = std::find(seq.begin(), seq.end(), v) - seq.begin();
+      std::optional<std::size_t> leave;
+      for (std::size_t k = 0; k < seq.size() && !leave; ++k) {
+        const std::size_t u = seq[(at + k) % seq.size()];
+        if (spec.operations[instances_[u].operation].leaves == z) leave = u;
+      }
+      if (!leave) {
+        throw std::invalid_argument(fmt::format(
+            "workcell '{}': resource '{}' enters zone '{}' with operation '{}' and never "
+            "leaves it",
+            spec.name, spec.resources[op.resource], spec.zones[z], op.name));
+      }
+      held.emplace_back(v, *leave);
+    }
+    // Each occupation waits for the one before it to leave; the first for the last of the
+    // plan cycle before.
+    for (std::size_t j = 0; j < held.size(); ++j) {
+      const auto& prev = held[(j + held.size() - 1) % held.size()];
+      waits_.push_back({prev.second, held[j].first, j == 0 ? 1 : 0});
+    }
+  }
 }
 
 std::vector<WorkcellPlan::Arc> WorkcellPlan::arcs() const {

@@ -50,6 +50,7 @@ class WorkcellPlan {
   }
 
  private:
+  void add_zones(const WorkcellSpec& spec);
   void check_circles(const WorkcellSpec& spec) const;
 
   std::uint32_t cycles_ = 1;

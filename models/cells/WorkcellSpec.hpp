@@ -1,6 +1,8 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,10 +32,22 @@ struct WorkcellSpec {
     bool takes = false;     // takes an item from the cell's input as it starts
     bool delivers = false;  // hands the oldest item the cell holds to its output as it ends
     std::vector<Wait> after;
+    // A move of a gantry between two places (their indices): the duration is the gantry's.
+    std::optional<std::array<std::size_t, 2>> move;
+    // Zones (their indices) the resource holds from the start of `enters` to the end of the
+    // next operation of it that `leaves`.
+    std::optional<std::size_t> enters, leaves;
+  };
+  struct Place {
+    std::string name;
+    std::array<double, 3> at{};  // metres
   };
 
   std::string name;
   std::vector<std::string> resources;
+  std::vector<Place> places;
+  // Space that one resource at a time may occupy; occupations take turns in the plan's order.
+  std::vector<std::string> zones;
   std::vector<Operation> operations;  // each resource's in the order it performs them
 };
 

@@ -186,6 +186,24 @@ TEST(ScheduleBuilder, AWorkcellGivenByDurationsFollowsItsGraph) {
   EXPECT_NE(std::find(bottleneck.begin(), bottleneck.end(), "pot_conveyor"), bottleneck.end());
 }
 
+TEST(ScheduleBuilder, TwoGantriesTakeTurnsOverOneTray) {
+  // A 0.5 m move at 1 m/s and 2 m/s^2 (trapezoidal) takes 0.5 / 1 + 1 / 2 = 1.0 s. Each
+  // gantry's cycle is move in 1.0, pick 0.8, move out 1.0, place 0.4: 3.2 s. The tray zone is
+  // held from move in to move out, 2.8 s, by each gantry in turn: 5.6 s for 2 seedlings. Without
+  // the zone the gantries work side by side: 3.2 s for 2.
+  scenarios::Scenario s = reference("examples/two_gantries_one_tray.toml");
+  const Agreement a = agree(s, 20);
+  EXPECT_NEAR(a.cycle_time, 5.6, 1e-9);
+  EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
+  EXPECT_GE(a.compared, 20u * 8 - 4);
+  s.line.update_all<models::Workcell>([](models::WorkcellSpec& w) {
+    for (auto& op : w.operations) op.enters = op.leaves = std::nullopt;
+  });
+  const Agreement free = agree(s, 20);
+  EXPECT_NEAR(free.cycle_time, 3.2, 1e-9);
+  EXPECT_NEAR(free.sim_steady, free.cycle_time, 1e-9);
+}
+
 TEST(ScheduleBuilder, AWorkcellWithARandomDurationIsSimulatedNotScheduled) {
   scenarios::Scenario s = reference("examples/workcell_by_durations.toml");
   s.line.update_all<models::Workcell>([](models::WorkcellSpec& w) {
