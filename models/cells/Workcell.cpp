@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "models/calibration/Fitted.hpp"
 #include "models/equipment/Gantry.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "models/line/LineSpec.hpp"
@@ -21,6 +22,66 @@ using engine::Dimension;
 constexpr std::size_t kMaxResources = 100, kMaxOperations = 1000;
 
 // "grasp" or "grasp@2": the operation and how many cycles back.
+using Crop = WorkcellSpec::Crop;
+
+// The crop model's parameters, by the keys its own cell kind takes.
+void read_crop(ParameterReader& t, Crop& c) {
+  const auto kind = t.choice("kind", {"kale", "broccoli", "seedling"}, Need::required);
+  if (kind == "kale") {
+    c.kind = Crop::Kind::kale;
+    if (auto w = t.quantity<Dimension::angular_speed>("finger_speed", Need::required)) {
+      c.kale.finger_speed = *w;
+    }
+    if (auto w = t.numbers("inclination_weights", Need::optional, 0)) {
+      if (w->size() != 4) {
+        t.error("inclination_weights",
+                fmt::format("'inclination_weights' of {} needs 4 weights, found {}", t.context(),
+                            w->size()));
+      } else {
+        for (std::size_t i = 0; i < 4; ++i) c.kale.inclination_weights[i] = (*w)[i];
+      }
+    }
+    if (auto d = t.distribution<Dimension::length>("stalk_diameter", Need::optional)) {
+      c.kale.stalk_diameter = *d;
+    }
+    c.kale.allow_extrapolation = t.boolean("allow_extrapolation", Need::optional).value_or(false);
+    for (const auto& [key, message] : KaleCrop::problems(c.kale)) t.error(key, message);
+  } else if (kind == "broccoli") {
+    c.kind = Crop::Kind::broccoli;
+    if (auto d = t.distribution<Dimension::length>("ball_diameter", Need::optional)) {
+      c.ball_diameter = *d;
+    }
+    if (auto f = t.number("field_failure_factor", Need::optional)) c.field_failure_factor = *f;
+    if (auto p = BroccoliCrop::diameter_problem(c.ball_diameter.in(1000),
+                                                fitted<BroccoliCalibration>())) {
+      t.error("ball_diameter", *p);
+    }
+  } else if (kind == "seedling") {
+    c.kind = Crop::Kind::seedling;
+    if (auto k = t.choice("crop", {"tomato", "cucumber", "pepper"}, Need::required)) {
+      c.seedling.crop = *k;
+    }
+    if (auto n = t.choice("tray_cells", {"128", "72"}, Need::optional)) {
+      c.seedling.tray_cells = std::stoi(*n);
+    }
+    if (auto f = t.quantity<Dimension::frequency>("frequency", Need::required)) {
+      c.seedling.frequency = *f;
+    }
+    if (auto f = t.quantity<Dimension::force>("spring_force", Need::optional)) {
+      c.seedling.spring_force = *f;
+    }
+    if (auto d = t.quantity<Dimension::length>("penetration_depth", Need::optional)) {
+      c.seedling.depth = *d;
+    }
+    c.seedling.allow_extrapolation =
+        t.boolean("allow_extrapolation", Need::optional).value_or(false);
+    for (const auto& [key, message] :
+         SeedlingCrop::problems(c.seedling, fitted<SeedlingCalibration>())) {
+      t.error(key, message);
+    }
+  }
+}
+
 std::optional<WorkcellSpec::Wait> parse_wait(const std::string& text,
                                              const std::map<std::string, std::size_t>& ops,
                                              std::string& problem) {
@@ -104,6 +165,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
     }
     s.zones.push_back(*n);
   }
+  if (auto crop = r.table("crop", Need::optional)) read_crop(*crop, s.crop);
   auto op_tables = r.tables("operation", Need::required);
   if (op_tables.size() > kMaxOperations) {
     r.error("operation", fmt::format("{} has {} operations; a workcell takes at most {}",
@@ -205,6 +267,12 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
       op.every = static_cast<std::uint32_t>(*e);
     }
     op.takes = t.boolean("takes", Need::optional).value_or(false);
+    op.outcome = t.boolean("outcome", Need::optional).value_or(false);
+    if (op.outcome && s.crop.kind == Crop::Kind::none) {
+      t.error("outcome", fmt::format("operation '{}' decides an outcome, but {} has no "
+                                     "[component.crop] to draw it from",
+                                     op.name, r.context()));
+    }
     op.delivers = t.boolean("delivers", Need::optional).value_or(false);
     if (const auto after = t.strings("after", Need::optional)) {
       for (std::size_t k = 0; k < after->size(); ++k) {
@@ -266,7 +334,9 @@ Workcell::Workcell(LineContext& context, Spec spec)
       plan_(spec_),
       waits_in_(plan_.instances().size()),
       waits_out_(plan_.instances().size()),
-      holding_(sim_, spec_.name + "/holding") {
+      holding_(sim_, spec_.name + "/holding"),
+      plants_(sim_.random_stream(spec_.name + "/plants")),
+      outcomes_(sim_.random_stream(spec_.name + "/outcomes")) {
   for (std::size_t a = 0; a < plan_.waits().size(); ++a) {
     const auto& w = plan_.waits()[a];
     // Never full: a wait counts the awaited runs not yet used.
@@ -278,6 +348,35 @@ Workcell::Workcell(LineContext& context, Spec spec)
   for (const auto& op : spec_.operations) {
     durations_.push_back(sim_.random_stream(spec_.name + "/" + op.name));
   }
+  for (const auto& op : spec_.operations) decides_ = decides_ || op.outcome;
+  switch (spec_.crop.kind) {
+    case Crop::Kind::kale:
+      kale_.emplace(spec_.crop.kale, context.parameters.kale());
+      declare_failures(KaleCalibration::kFailureKinds);
+      break;
+    case Crop::Kind::broccoli: {
+      broccoli_.emplace(spec_.crop.ball_diameter.in(1000), context.parameters.broccoli(),
+                        context.parameters.broccoli_damage(), spec_.crop.field_failure_factor);
+      static constexpr std::array<const char*, 3> kinds = {"not_picked", "cut_too_low",
+                                                           "refused_too_wide"};
+      declare_failures(kinds);
+      break;
+    }
+    case Crop::Kind::seedling:
+      seedling_.emplace(spec_.crop.seedling, context.parameters.seedling());
+      declare_failures(SeedlingCalibration::kFailureModes);
+      break;
+    case Crop::Kind::none:
+      break;
+  }
+}
+
+std::size_t Workcell::decide() {
+  if (ideal_) return 0;
+  if (kale_) return kale_->grab(kale_->draw(plants_), outcomes_);
+  if (broccoli_) return broccoli_->pick(broccoli_->draw(plants_), outcomes_).outcome;
+  if (seedling_) return seedling_->transplant(outcomes_);
+  return 0;
 }
 
 engine::Process Workcell::run() {
@@ -312,13 +411,28 @@ engine::Process Workcell::perform(std::size_t resource) {
       const Time t0 = sim_.now();
       co_await sim_.delay(op.duration.sample_time(durations_[in.operation]));
       trace(who, t0, op.name.c_str(), id);
+      if (op.outcome) {
+        const std::size_t verdict = decide();
+        count_attempt();
+        if (verdict != 0) count_failure(verdict - 1);
+        verdicts_.push_back(verdict);
+      }
       if (op.delivers) {
         const Item item = co_await holding_.get();
-        count_attempt();
-        count_good();
-        state(MachineState::blocked);
-        co_await out_->put(item);
-        state(MachineState::busy);
+        // Without an outcome operation every item is good, and counted as it is delivered.
+        std::size_t verdict = 0;
+        if (!decides_) {
+          count_attempt();
+        } else if (!verdicts_.empty()) {
+          verdict = verdicts_.front();
+          verdicts_.pop_front();
+        }
+        if (verdict == 0) {
+          count_good();
+          state(MachineState::blocked);
+          co_await out_->put(item);
+          state(MachineState::busy);
+        }
       }
       for (const std::size_t a : waits_out_[v]) co_await waits_[a]->put(1);
     }

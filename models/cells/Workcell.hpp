@@ -1,6 +1,8 @@
 #pragma once
 
+#include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "engine/Container.hpp"
@@ -38,6 +40,16 @@ class Workcell final : public CropCell {
   engine::Store<Item> holding_;                  // items taken and not yet delivered, oldest first
   std::vector<engine::RandomStream> durations_;  // per operation
   std::vector<engine::Process> processes_;
+  // The crop model, and the outcomes decided for items not yet delivered, oldest first.
+  std::optional<KaleCrop> kale_;
+  std::optional<BroccoliCrop> broccoli_;
+  std::optional<SeedlingCrop> seedling_;
+  engine::RandomStream plants_, outcomes_;
+  std::deque<std::size_t> verdicts_;
+  bool decides_ = false;  // whether any operation decides outcomes
+
+  // 0 for a good item, else 1 + the failure kind, from the crop model.
+  std::size_t decide();
 };
 
 }  // namespace cropline::models

@@ -26,7 +26,7 @@ WorkcellPlan::WorkcellPlan(const WorkcellSpec& spec) : sequence_(spec.resources.
   constexpr std::size_t npos = static_cast<std::size_t>(-1);
   std::vector<std::vector<std::size_t>> instance_of(spec.operations.size(),
                                                     std::vector<std::size_t>(cycles_, npos));
-  std::size_t takes = 0;
+  std::size_t takes = 0, decided = 0;
   for (std::uint32_t c = 0; c < cycles_; ++c) {
     for (std::size_t o = 0; o < spec.operations.size(); ++o) {
       const auto& op = spec.operations[o];
@@ -40,6 +40,7 @@ WorkcellPlan::WorkcellPlan(const WorkcellSpec& spec) : sequence_(spec.resources.
       sequence_[op.resource].push_back(instances_.size());
       instances_.push_back({o, c});
       takes += op.takes ? 1 : 0;
+      decided += op.outcome ? 1 : 0;
       items_ += op.delivers ? 1 : 0;
     }
   }
@@ -54,6 +55,12 @@ WorkcellPlan::WorkcellPlan(const WorkcellSpec& spec) : sequence_(spec.resources.
         "{}: over its {} cycle{} the cell takes {} item{} and delivers {}; a workcell must "
         "deliver every item it takes, and at least one",
         who, cycles_, cycles_ == 1 ? "" : "s", takes, takes == 1 ? "" : "s", items_));
+  }
+  if (decided != 0 && decided != items_) {
+    throw std::invalid_argument(fmt::format(
+        "{}: over its {} cycle{} the cell decides {} outcome{} for {} items; each item needs "
+        "one outcome operation",
+        who, cycles_, cycles_ == 1 ? "" : "s", decided, decided == 1 ? "" : "s", items_));
   }
   for (std::size_t v = 0; v < instances_.size(); ++v) {
     const auto& op = spec.operations[instances_[v].operation];

@@ -7,6 +7,9 @@
 #include <vector>
 
 #include "engine/QuantityDistribution.hpp"
+#include "models/crops/BroccoliCrop.hpp"
+#include "models/crops/KaleCrop.hpp"
+#include "models/crops/SeedlingCrop.hpp"
 
 namespace cropline::models {
 
@@ -37,6 +40,18 @@ struct WorkcellSpec {
     // Zones (their indices) the resource holds from the start of `enters` to the end of the
     // next operation of it that `leaves`.
     std::optional<std::size_t> enters, leaves;
+    // The operation whose end decides the outcome of the oldest undecided item the cell holds,
+    // drawn from the cell's crop model; a failed item is not delivered.
+    bool outcome = false;
+  };
+  // The calibrated crop model bound to the outcome operations, if any.
+  struct Crop {
+    enum class Kind { none, kale, broccoli, seedling };
+    Kind kind = Kind::none;
+    KaleCrop::Spec kale = KaleCrop::mature_greenhouse();
+    engine::LengthDistribution ball_diameter = BroccoliCrop::paper_diameters();
+    double field_failure_factor = 1.0;
+    SeedlingCrop::Spec seedling;
   };
   struct Place {
     std::string name;
@@ -48,6 +63,7 @@ struct WorkcellSpec {
   std::vector<Place> places;
   // Space that one resource at a time may occupy; occupations take turns in the plan's order.
   std::vector<std::string> zones;
+  Crop crop;
   std::vector<Operation> operations;  // each resource's in the order it performs them
 };
 

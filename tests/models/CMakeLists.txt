@@ -8,6 +8,7 @@ add_cropline_test(models_tests
     cells/KaleHarvesterTest.cpp
     cells/SeedlingTransplanterTest.cpp
     cells/WorkcellPlanTest.cpp
+    cells/WorkcellTest.cpp
     equipment/ArmModelTest.cpp
     equipment/ConveyorTest.cpp
     equipment/GripperHeadTest.cpp

@@ -1,0 +1,83 @@
+// Described workcells in the simulator: outcomes from the bound crop model, and random
+// durations against the rates they imply.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "models/calibration/Fitted.hpp"
+#include "models/cells/Workcell.hpp"
+#include "tests/models/cells/CellTestSupport.hpp"
+
+namespace cropline::models {
+namespace {
+
+using namespace engine::literals;
+
+WorkcellSpec::Operation op(std::string name, std::size_t resource, engine::Distribution d) {
+  WorkcellSpec::Operation o;
+  o.name = std::move(name);
+  o.resource = resource;
+  o.duration = engine::TimeDistribution::canonical(std::move(d));
+  return o;
+}
+
+// One gantry: grasp (taking a seedling), transfer, plant (deciding and delivering), return.
+WorkcellSpec transplanter(engine::Distribution transfer) {
+  WorkcellSpec s;
+  s.name = "cell";
+  s.resources = {"gantry"};
+  s.operations = {op("grasp", 0, engine::Distribution::constant(0.5)),
+                  op("transfer", 0, std::move(transfer)),
+                  op("plant", 0, engine::Distribution::constant(0.4)),
+                  op("return", 0, engine::Distribution::constant(1.0))};
+  s.operations[0].takes = true;
+  s.operations[2].outcome = true;
+  s.operations[2].delivers = true;
+  s.crop.kind = WorkcellSpec::Crop::Kind::seedling;
+  s.crop.seedling.frequency = engine::units::per_min(20);
+  return s;
+}
+
+TEST(Workcell, OutcomesComeFromTheBoundCropModel) {
+  // 128-cell tomato at 20 /min: each failure mode of Table 6 scaled by the loss of integrity.
+  const SeedlingCrop crop(transplanter(engine::Distribution::constant(1.2)).crop.seedling,
+                          fitted<SeedlingCalibration>());
+  double fail = 0;
+  for (double p : crop.failure_probabilities()) fail += p;
+  const auto r =
+      testing::run_cell<Workcell>(transplanter(engine::Distribution::constant(1.2)), 4, 0_s, 2_h);
+  const double n = testing::attempts(r);
+  EXPECT_NEAR(testing::success_rate(r), 1 - fail, 4 * std::sqrt(fail * (1 - fail) / n));
+  // A failed seedling is counted by its mode and not delivered.
+  for (const auto& x : r) {
+    std::uint64_t failed = 0;
+    for (const auto& [kind, count] : x.failures) failed += count;
+    EXPECT_EQ(x.good + failed, x.attempts);
+    EXPECT_EQ(x.failures.size(), 4u);
+  }
+  // Run deterministic, every seedling is planted.
+  RunOptions ideal;
+  ideal.deterministic = true;
+  const auto d = testing::run_cell<Workcell>(transplanter(engine::Distribution::constant(1.2)), 1,
+                                             0_s, 1_h, 1, ideal);
+  EXPECT_EQ(d[0].good, d[0].attempts);
+}
+
+TEST(Workcell, ARandomDurationGivesItsMeanCycle) {
+  // Transfer uniform on 0.8..1.6 s: the cycle is 0.5 + 1.2 + 0.4 + 1.0 = 3.1 s on average,
+  // with the transfer's variance s2 = 0.8^2 / 12 per item. The time per item is the slope of
+  // the items' times, a random walk, whose least-squares slope has variance 6 s2 / (5 m) over
+  // m items; pooled over n items of 4 runs, within 4 standard errors sqrt(6 s2 / (5 n)).
+  const auto r = testing::run_cell<Workcell>(transplanter(engine::Distribution::uniform(0.8, 1.6)),
+                                             4, 0_s, 4_h);
+  double cycle = 0, n = 0;
+  for (const auto& x : r) {
+    cycle += x.time_per_attempt_s * double(x.attempts);
+    n += double(x.attempts);
+  }
+  EXPECT_NEAR(cycle / n, 3.1, 4 * std::sqrt(6.0 * 0.64 / 12 / (5 * n)));
+}
+
+}  // namespace
+}  // namespace cropline::models
