@@ -129,6 +129,22 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
       t->error("name", fmt::format("{} has two resources named '{}'", r.context(), *n));
     }
     s.resources.push_back(*n);
+    s.breakdowns.emplace_back();
+    if (auto b = t->table("breakdowns", Need::optional)) {
+      if (auto spec = BreakdownSpec::read(*b)) {
+        if (spec->clock != BreakdownSpec::Clock::working ||
+            spec->after_repair != BreakdownSpec::AfterRepair::resume ||
+            !spec->repair_crew.empty()) {
+          t->error("breakdowns",
+                   fmt::format("resource '{}' of {}: a workcell's resources fail in their "
+                               "working time and resume after the repair; clock = "
+                               "\"calendar\", after_repair and repair_crew are for stations",
+                               *n, r.context()));
+        } else {
+          s.breakdowns.back() = std::move(spec);
+        }
+      }
+    }
     gantries.emplace_back();
     travels.emplace_back();
     if (t->choice("kind", {"generic", "gantry"}, Need::optional).value_or("generic") != "gantry") {
@@ -349,6 +365,14 @@ Workcell::Workcell(LineContext& context, Spec spec)
     durations_.push_back(sim_.random_stream(spec_.name + "/" + op.name));
   }
   for (const auto& op : spec_.operations) decides_ = decides_ || op.outcome;
+  for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
+    const std::string base = spec_.name + "/" + spec_.resources[r];
+    failure_rng_.push_back(sim_.random_stream(base + "/failures"));
+    repair_rng_.push_back(sim_.random_stream(base + "/repairs"));
+    const auto& b = r < spec_.breakdowns.size() ? spec_.breakdowns[r] : std::nullopt;
+    until_failure_.push_back(b && !ideal_ ? b->time_to_failure.sample_time(failure_rng_.back())
+                                          : engine::Time::max());
+  }
   switch (spec_.crop.kind) {
     case Crop::Kind::kale:
       kale_.emplace(spec_.crop.kale, context.parameters.kale());
@@ -409,7 +433,20 @@ engine::Process Workcell::perform(std::size_t resource) {
       }
       state(MachineState::busy);
       const Time t0 = sim_.now();
-      co_await sim_.delay(op.duration.sample_time(durations_[in.operation]));
+      Time left = op.duration.sample_time(durations_[in.operation]);
+      // A failure within the operation's working time stops it for the repair; it then
+      // resumes, and the next failure counts from the repair's end.
+      while (left >= until_failure_[resource]) {
+        const BreakdownSpec& b = *spec_.breakdowns[resource];
+        co_await sim_.delay(until_failure_[resource]);
+        left -= until_failure_[resource];
+        state(MachineState::failed);
+        co_await sim_.delay(b.time_to_repair.sample_time(repair_rng_[resource]));
+        state(MachineState::busy);
+        until_failure_[resource] = b.time_to_failure.sample_time(failure_rng_[resource]);
+      }
+      if (until_failure_[resource] != Time::max()) until_failure_[resource] -= left;
+      co_await sim_.delay(left);
       trace(who, t0, op.name.c_str(), id);
       if (op.outcome) {
         const std::size_t verdict = decide();

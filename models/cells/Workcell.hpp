@@ -46,6 +46,10 @@ class Workcell final : public CropCell {
   std::optional<SeedlingCrop> seedling_;
   engine::RandomStream plants_, outcomes_;
   std::deque<std::size_t> verdicts_;
+  // Per resource: its failure and repair streams, and its working time left to the next
+  // failure (Time::max() for one that does not fail).
+  std::vector<engine::RandomStream> failure_rng_, repair_rng_;
+  std::vector<engine::Time> until_failure_;
   bool decides_ = false;  // whether any operation decides outcomes
 
   // 0 for a good item, else 1 + the failure kind, from the crop model.

@@ -10,6 +10,7 @@
 #include "models/crops/BroccoliCrop.hpp"
 #include "models/crops/KaleCrop.hpp"
 #include "models/crops/SeedlingCrop.hpp"
+#include "models/equipment/BreakdownSpec.hpp"
 
 namespace cropline::models {
 
@@ -60,6 +61,9 @@ struct WorkcellSpec {
 
   std::string name;
   std::vector<std::string> resources;
+  // Each resource's failures, counted in its working time; an operation a failure interrupts
+  // resumes after the repair.
+  std::vector<std::optional<BreakdownSpec>> breakdowns;
   std::vector<Place> places;
   // Space that one resource at a time may occupy; occupations take turns in the plan's order.
   std::vector<std::string> zones;

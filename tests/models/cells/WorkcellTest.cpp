@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "models/calibration/Fitted.hpp"
+#include "models/equipment/MachineState.hpp"
 #include "models/cells/Workcell.hpp"
 #include "tests/models/cells/CellTestSupport.hpp"
 
@@ -77,6 +78,40 @@ TEST(Workcell, ARandomDurationGivesItsMeanCycle) {
     n += double(x.attempts);
   }
   EXPECT_NEAR(cycle / n, 3.1, 4 * std::sqrt(6.0 * 0.64 / 12 / (5 * n)));
+}
+
+TEST(Workcell, AResourceThatFailsStopsForItsRepairsAndResumes) {
+  // A press working 1 s an item fails every Exp(100 s) of work and is repaired in Exp(10 s):
+  // each item takes 1 s plus the repairs of the Poisson(1 / 100) failures in it, 1.1 s on
+  // average, with variance 0.01 x E[R^2] = 0.01 x 200 = 2 s^2. As above, the slope over m items
+  // has variance 6 x 2 / (5 m).
+  WorkcellSpec s;
+  s.name = "cell";
+  s.resources = {"press"};
+  s.operations = {op("press", 0, engine::Distribution::constant(1.0))};
+  s.operations[0].takes = s.operations[0].delivers = true;
+  s.breakdowns = {BreakdownSpec{
+      engine::TimeDistribution::canonical(engine::Distribution::exponential(100)),
+      engine::TimeDistribution::canonical(engine::Distribution::exponential(10))}};
+  const auto r = testing::run_cell<Workcell>(s, 4, 0_s, 8_h);
+  double cycle = 0, n = 0, failed = 0;
+  for (const auto& x : r) {
+    cycle += x.time_per_attempt_s * double(x.attempts);
+    n += double(x.attempts);
+    for (const auto& m : x.machines) {
+      if (m.name == "cell") failed += m.shares[MachineState::failed];
+    }
+  }
+  EXPECT_NEAR(cycle / n, 1.1, 4 * std::sqrt(6.0 * 2 / (5 * n)));
+  // Down 10 of every 110 s: the share is 1 - 1 s / cycle, so its error is the cycle's over
+  // 1.1^2.
+  EXPECT_NEAR(failed / 4, 10.0 / 110, 4 * std::sqrt(6.0 * 2 / (5 * n)) / (1.1 * 1.1));
+  // Run deterministic, nothing fails.
+  RunOptions ideal;
+  ideal.deterministic = true;
+  const auto d = testing::run_cell<Workcell>(s, 1, 0_s, 1_h, 1, ideal);
+  for (const auto& m : d[0].machines) EXPECT_EQ(m.shares[MachineState::failed], 0.0);
+  EXPECT_NEAR(d[0].time_per_attempt_s, 1.0, 1e-9);
 }
 
 }  // namespace
