@@ -1,15 +1,19 @@
 #include "models/cells/Workcell.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "models/calibration/Fitted.hpp"
 #include "models/equipment/Gantry.hpp"
+#include "models/equipment/JointArm.hpp"
 #include "models/equipment/MachineState.hpp"
+#include "models/equipment/ToolSpeedArm.hpp"
 #include "models/line/LineSpec.hpp"
 #include "models/line/ParameterReader.hpp"
 
@@ -120,7 +124,8 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
     return nullptr;
   }
   // A gantry's axes, by resource; nullopt for a resource given by durations alone.
-  std::vector<std::optional<Gantry>> gantries;
+  using Mover = std::function<double(const Eigen::Vector3d&, const Eigen::Vector3d&)>;
+  std::vector<Mover> gantries;  // each resource's move time, empty where it cannot move
   std::vector<std::optional<std::array<double, 3>>> travels;
   for (auto& t : res) {
     const auto n = t->string("name", Need::required);
@@ -147,9 +152,44 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
     }
     gantries.emplace_back();
     travels.emplace_back();
-    if (t->choice("kind", {"generic", "gantry"}, Need::optional).value_or("generic") != "gantry") {
+    const std::string kind =
+        t->choice("kind", {"generic", "gantry", "tool_arm", "joint_arm"}, Need::optional)
+            .value_or("generic");
+    if (kind == "tool_arm") {
+      // Straight-line tool moves (the broccoli paper's six-axis arm).
+      const auto v = t->quantity<Dimension::speed>("speed", Need::required);
+      const auto a = t->quantity<Dimension::acceleration>("acceleration", Need::required);
+      const auto j = t->quantity<Dimension::jerk>("jerk", Need::optional);
+      if (!v || !a) continue;
+      auto arm = std::make_shared<ToolSpeedArm>(
+          AxisLimits{v->m_per_s(), a->m_per_s2(),
+                     j ? j->m_per_s3() : std::numeric_limits<double>::infinity()});
+      gantries.back() = [arm](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+        return arm->move_time(p, q);
+      };
       continue;
     }
+    if (kind == "joint_arm") {
+      // Two revolute joints in the horizontal plane and a vertical axis (the kale paper's arm).
+      const auto l1 = t->quantity<Dimension::length>("link1", Need::required);
+      const auto l2 = t->quantity<Dimension::length>("link2", Need::required);
+      const auto w = t->quantity<Dimension::angular_speed>("joint_speed", Need::required);
+      const auto wa =
+          t->quantity<Dimension::angular_acceleration>("joint_acceleration", Need::required);
+      const auto vz = t->quantity<Dimension::speed>("vertical_speed", Need::required);
+      const auto az = t->quantity<Dimension::acceleration>("vertical_acceleration", Need::required);
+      if (!l1 || !l2 || !w || !wa || !vz || !az) continue;
+      constexpr double rad = std::numbers::pi / 180;  // the angles are held in degrees
+      const AxisLimits joint{w->deg_per_s() * rad, wa->canonical() * rad};
+      auto arm = std::make_shared<JointArm>(
+          l1->m(), l2->m(),
+          std::array<AxisLimits, 3>{joint, joint, {vz->m_per_s(), az->m_per_s2()}});
+      gantries.back() = [arm](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+        return arm->move_time(p, q);
+      };
+      continue;
+    }
+    if (kind != "gantry") continue;
     const auto v = t->quantity<Dimension::speed>("speed", Need::required);
     const auto a = t->quantity<Dimension::acceleration>("acceleration", Need::required);
     const auto j = t->quantity<Dimension::jerk>("jerk", Need::optional);
@@ -159,9 +199,12 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
     if (!v || !a) continue;
     const AxisLimits axis{v->m_per_s(), a->m_per_s2(),
                           j ? j->m_per_s3() : std::numeric_limits<double>::infinity()};
-    gantries.back().emplace(
+    auto g = std::make_shared<Gantry>(
         *n, std::vector<AxisLimits>(3, axis),
         sequential ? Gantry::Coordination::sequential : Gantry::Coordination::simultaneous);
+    gantries.back() = [g](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+      return g->move_time(p, q);
+    };
   }
   std::map<std::string, std::size_t> places, zones;
   for (auto& t : r.tables("place", Need::optional)) {
@@ -230,9 +273,9 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
                                     "found {}",
                                     op.name, m->size()));
       } else if (who != resources.end() && !gantries[who->second]) {
-        t.error("move", fmt::format("operation '{}' moves, but resource '{}' is not a gantry "
-                                    "(kind = \"gantry\" with its speed and acceleration): it "
-                                    "cannot move between places",
+        t.error("move", fmt::format("operation '{}' moves, but resource '{}' is neither a "
+                                    "gantry nor an arm (kind = \"gantry\", \"tool_arm\" or "
+                                    "\"joint_arm\"): it cannot move between places",
                                     op.name, who->first));
       } else if (who != resources.end()) {
         std::array<std::size_t, 2> ends{};
@@ -262,11 +305,16 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
         }
         if (ok) {
           op.move = ends;
-          const auto& g = *gantries[who->second];
           const auto& a = s.places[ends[0]].at;
           const auto& b = s.places[ends[1]].at;
-          op.duration = engine::TimeDistribution::canonical(engine::Distribution::constant(
-              g.move_time(Eigen::Vector3d(a[0], a[1], a[2]), Eigen::Vector3d(b[0], b[1], b[2]))));
+          try {
+            op.duration = engine::TimeDistribution::canonical(
+                engine::Distribution::constant(gantries[who->second](
+                    Eigen::Vector3d(a[0], a[1], a[2]), Eigen::Vector3d(b[0], b[1], b[2]))));
+          } catch (const std::domain_error& e) {
+            t.error("move", fmt::format("operation '{}': resource '{}' cannot make this move: {}",
+                                        op.name, who->first, e.what()));
+          }
         }
       }
     }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "models/calibration/CalibrationSet.hpp"
+#include "models/equipment/JointArm.hpp"
 #include "models/line/Components.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
@@ -156,6 +157,30 @@ TEST(ScenarioLoader, CalibrationKeysAreCheckedAtTheScenario) {
                   "read '" +
                   missing + "': cannot open the file");
   }
+}
+
+TEST(ScenarioLoader, AWorkcellsArmMovesTakeTheArmsTimes) {
+  // robot_a as the kale paper's kind of arm (two 0.5 m links, joints at 180 deg/s and
+  // 900 deg/s^2, the vertical axis at 0.5 m/s and 2 m/s^2); its reach from the belt to the hole
+  // takes what the arm model says, and robot_b's straight-line move 0.5 / 1 + 1 / 4 s.
+  std::string text =
+      read(fs::path(CROPLINE_MALFORMED_DIR) / "89_workcell_place_out_of_an_arms_reach.toml");
+  for (const char* l : {"link1 = \"0.2 m\"", "link2 = \"0.2 m\""}) {
+    text.replace(text.find(l), std::string(l).size(), std::string(l, 8) + "\"0.5 m\"");
+  }
+  const Scenario s = ScenarioLoader::load_string(text, "arms.toml");
+  const auto& w = *s.line.first<models::Workcell>();
+  constexpr double rad = 3.141592653589793 / 180;
+  const models::JointArm arm(
+      0.5, 0.5,
+      {models::AxisLimits{180 * rad, 900 * rad}, models::AxisLimits{180 * rad, 900 * rad},
+       models::AxisLimits{0.5, 2.0}});
+  EXPECT_DOUBLE_EQ(w.operations[0].duration.canonical().mean(),
+                   arm.move_time({0.4, 0.5, 0}, {0.4, 0, 0}));
+  EXPECT_DOUBLE_EQ(w.operations[4].duration.canonical().mean(), 0.75);
+  EXPECT_EQ(w.places.size(), 4u);
+  ASSERT_TRUE(w.operations[0].move.has_value());
+  EXPECT_EQ(w.places[(*w.operations[0].move)[1]].name, "hole_a");
 }
 
 }  // namespace

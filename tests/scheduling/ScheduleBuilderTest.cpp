@@ -204,6 +204,26 @@ TEST(ScheduleBuilder, TwoGantriesTakeTurnsOverOneTray) {
   EXPECT_NEAR(free.sim_steady, free.cycle_time, 1e-9);
 }
 
+TEST(ScheduleBuilder, TwoRobotsShareOnePipelineAndOneBelt) {
+  // A 0.5 m tool move at 1 m/s and 4 m/s^2 takes 0.5 / 1 + 1 / 4 = 0.75 s. Each robot: reach
+  // 0.75, grasp 0.6, carry 0.75, release 0.3: 2.4 s for the two robots' two kale. The index
+  // (0.8 s after both grasps) is covered by the 1.05 s of carry and release.
+  const Agreement free = agree(reference("examples/two_robots_one_pipeline.toml"), 20);
+  EXPECT_NEAR(free.cycle_time, 2.4, 1e-9);
+  EXPECT_NEAR(free.sim_steady, free.cycle_time, 1e-9);
+  // With the belt a zone held from carry to release, robot b's carry waits for robot a's
+  // release, and robot a's next reach for the index after robot b's next grasp: a's carry and
+  // release, b's carry and release, b's reach and grasp, the index, a's reach and grasp, back
+  // to a's carry two cycles on: 1.05 + 1.05 + 1.35 + 0.8 + 1.35 = 5.6 s over 2 cycles.
+  const scenarios::Scenario zoned = reference("examples/two_robots_shared_belt.toml");
+  const Agreement a = agree(zoned, 20);
+  EXPECT_NEAR(a.cycle_time, 2.8, 1e-9);
+  EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
+  const CellSchedule cell = ScheduleBuilder::build(zoned.line).front();
+  EXPECT_EQ(cell.critical().tokens, 2);
+  EXPECT_EQ(cell.bottleneck(), (std::vector<std::string>{"robot_b", "pipeline", "robot_a"}));
+}
+
 TEST(ScheduleBuilder, AWorkcellWithARandomDurationIsSimulatedNotScheduled) {
   scenarios::Scenario s = reference("examples/workcell_by_durations.toml");
   s.line.update_all<models::Workcell>([](models::WorkcellSpec& w) {
