@@ -5,6 +5,7 @@
 #include <map>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "engine/Time.hpp"
 #include "models/equipment/Conveyor.hpp"
@@ -250,20 +251,27 @@ EventGraph ScheduleBuilder::workcell(const models::WorkcellSpec& spec,
   std::vector<std::size_t> vertex(instances.size()), exit(instances.size());
   for (std::size_t i = 0; i < instances.size(); ++i) {
     const auto& o = spec.operations[instances[i].operation];
-    const auto d = o.duration.canonical();
+    const auto d = instances[i].shift ? o.shift.canonical() : o.duration.canonical();
     if (d.min() != d.max()) {
       throw SchedulingError(fmt::format(
           "workcell '{}': operation '{}' has a random duration ({}): the scheduler needs fixed "
           "durations; simulate the cell, or give the operation a constant",
           spec.name, o.name, d.describe()));
     }
-    const std::string detail =
-        plan.cycles() == 1 ? std::string() : fmt::format("cycle {}", instances[i].cycle + 1);
-    vertex[i] = g.add(op(o.name, spec.resources[o.resource], tick(d.mean()), true, detail));
+    std::vector<std::string> where;
+    if (o.repeat > 1) where.push_back(fmt::format("slot {}", instances[i].repetition + 1));
+    if (plan.cycles() > 1) where.push_back(fmt::format("cycle {}", instances[i].cycle + 1));
+    const std::string detail = fmt::format("{}", fmt::join(where, ", "));
+    vertex[i] = g.add(op(instances[i].shift ? o.name + " shift" : o.name,
+                         spec.resources[o.resource], tick(d.mean()), true, detail));
     exit[i] = vertex[i];
-    if (o.delivers) {
-      exit[i] = delivery.hand_over(spec.resources[o.resource], detail);
-      g.arc(vertex[i], exit[i]);
+    if (o.delivers && !instances[i].shift) {
+      // One hand-over an item, in turn.
+      for (std::uint32_t k = 0; k < o.items; ++k) {
+        const std::size_t h = delivery.hand_over(spec.resources[o.resource], detail);
+        g.arc(exit[i], h);
+        exit[i] = h;
+      }
     }
   }
   for (const auto& a : plan.arcs()) g.arc(exit[a.from], vertex[a.to], a.tokens);

@@ -24,6 +24,7 @@ using Need = ParameterReader::Need;
 using engine::Dimension;
 
 constexpr std::size_t kMaxResources = 100, kMaxOperations = 1000;
+constexpr std::int64_t kMaxItemsAtOnce = 64;  // a head's slots, as a gripper head's
 
 // "grasp" or "grasp@2": the operation and how many cycles back.
 using Crop = WorkcellSpec::Crop;
@@ -331,6 +332,20 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
       op.every = static_cast<std::uint32_t>(*e);
     }
     op.takes = t.boolean("takes", Need::optional).value_or(false);
+    if (auto n = t.integer("items", Need::optional, 1, kMaxItemsAtOnce)) {
+      op.items = static_cast<std::uint32_t>(*n);
+    }
+    if (auto n = t.integer("repeat", Need::optional, 1, kMaxItemsAtOnce)) {
+      op.repeat = static_cast<std::uint32_t>(*n);
+    }
+    if (auto d = t.distribution<Dimension::time>("shift", Need::optional)) {
+      if (op.repeat == 1) {
+        t.error("shift", fmt::format("operation '{}' has a 'shift' between repetitions but no "
+                                     "'repeat'",
+                                     op.name));
+      }
+      op.shift = *d;
+    }
     op.outcome = t.boolean("outcome", Need::optional).value_or(false);
     if (op.outcome && s.crop.kind == Crop::Kind::none) {
       t.error("outcome", fmt::format("operation '{}' decides an outcome, but {} has no "
@@ -411,6 +426,7 @@ Workcell::Workcell(LineContext& context, Spec spec)
   }
   for (const auto& op : spec_.operations) {
     durations_.push_back(sim_.random_stream(spec_.name + "/" + op.name));
+    shift_names_.push_back(op.name + " shift");
   }
   for (const auto& op : spec_.operations) decides_ = decides_ || op.outcome;
   for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
@@ -473,15 +489,20 @@ engine::Process Workcell::perform(std::size_t resource) {
       const WorkcellSpec::Operation& op = spec_.operations[in.operation];
       for (const std::size_t a : waits_in_[v]) co_await waits_[a]->get(1);
       std::uint64_t id = cycle * plan_.cycles() + in.cycle;
-      if (op.takes) {
+      // A shift between repetitions moves the resource and handles no item.
+      const bool work = !in.shift;
+      if (work && op.takes) {
         state(MachineState::starved);
-        const Item item = co_await take();
-        id = item.id;
-        co_await holding_.put(item);
+        for (std::uint32_t k = 0; k < op.items; ++k) {
+          const Item item = co_await take();
+          if (k == 0) id = item.id;
+          co_await holding_.put(item);
+        }
       }
       state(MachineState::busy);
       const Time t0 = sim_.now();
-      Time left = op.duration.sample_time(durations_[in.operation]);
+      Time left = work ? op.duration.sample_time(durations_[in.operation])
+                       : op.shift.sample_time(durations_[in.operation]);
       // A failure within the operation's working time stops it for the repair; it then
       // resumes, and the next failure counts from the repair's end.
       while (left >= until_failure_[resource]) {
@@ -495,28 +516,32 @@ engine::Process Workcell::perform(std::size_t resource) {
       }
       if (until_failure_[resource] != Time::max()) until_failure_[resource] -= left;
       co_await sim_.delay(left);
-      trace(who, t0, op.name.c_str(), id);
-      if (op.outcome) {
-        const std::size_t verdict = decide();
-        count_attempt();
-        if (verdict != 0) count_failure(verdict - 1);
-        verdicts_.push_back(verdict);
-      }
-      if (op.delivers) {
-        const Item item = co_await holding_.get();
-        // Without an outcome operation every item is good, and counted as it is delivered.
-        std::size_t verdict = 0;
-        if (!decides_) {
+      trace(who, t0, work ? op.name.c_str() : shift_names_[in.operation].c_str(), id);
+      if (work && op.outcome) {
+        for (std::uint32_t k = 0; k < op.items; ++k) {
+          const std::size_t verdict = decide();
           count_attempt();
-        } else if (!verdicts_.empty()) {
-          verdict = verdicts_.front();
-          verdicts_.pop_front();
+          if (verdict != 0) count_failure(verdict - 1);
+          verdicts_.push_back(verdict);
         }
-        if (verdict == 0) {
-          count_good();
-          state(MachineState::blocked);
-          co_await out_->put(item);
-          state(MachineState::busy);
+      }
+      if (work && op.delivers) {
+        for (std::uint32_t k = 0; k < op.items; ++k) {
+          const Item item = co_await holding_.get();
+          // Without an outcome operation every item is good, and counted as it is delivered.
+          std::size_t verdict = 0;
+          if (!decides_) {
+            count_attempt();
+          } else if (!verdicts_.empty()) {
+            verdict = verdicts_.front();
+            verdicts_.pop_front();
+          }
+          if (verdict == 0) {
+            count_good();
+            state(MachineState::blocked);
+            co_await out_->put(item);
+            state(MachineState::busy);
+          }
         }
       }
       for (const std::size_t a : waits_out_[v]) co_await waits_[a]->put(1);

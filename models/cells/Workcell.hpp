@@ -39,6 +39,7 @@ class Workcell final : public CropCell {
   std::vector<std::vector<std::size_t>> waits_in_, waits_out_;  // per instance
   engine::Store<Item> holding_;                  // items taken and not yet delivered, oldest first
   std::vector<engine::RandomStream> durations_;  // per operation
+  std::vector<std::string> shift_names_;         // per operation, as traced
   std::vector<engine::Process> processes_;
   // The crop model, and the outcomes decided for items not yet delivered, oldest first.
   std::optional<KaleCrop> kale_;

@@ -24,24 +24,34 @@ WorkcellPlan::WorkcellPlan(const WorkcellSpec& spec) : sequence_(spec.resources.
   cycles_ = static_cast<std::uint32_t>(h);
   // instance_of[op][cycle], or npos where the operation does not run.
   constexpr std::size_t npos = static_cast<std::size_t>(-1);
+  // The first and last instance of each operation's run in each cycle (its repetitions and
+  // the shifts between them lie in between).
   std::vector<std::vector<std::size_t>> instance_of(spec.operations.size(),
                                                     std::vector<std::size_t>(cycles_, npos));
+  std::vector<std::vector<std::size_t>> last_of = instance_of;
   std::size_t takes = 0, decided = 0;
   for (std::uint32_t c = 0; c < cycles_; ++c) {
     for (std::size_t o = 0; o < spec.operations.size(); ++o) {
       const auto& op = spec.operations[o];
       if (!runs(op, c)) continue;
-      if (instances_.size() == kMaxInstances) {
+      if (instances_.size() + 2 * op.repeat > kMaxInstances) {
         throw std::invalid_argument(
             fmt::format("{}: a plan of {} cycles has more than {} operation runs", who, cycles_,
                         kMaxInstances));
       }
       instance_of[o][c] = instances_.size();
-      sequence_[op.resource].push_back(instances_.size());
-      instances_.push_back({o, c});
-      takes += op.takes ? 1 : 0;
-      decided += op.outcome ? 1 : 0;
-      items_ += op.delivers ? 1 : 0;
+      for (std::uint32_t k = 0; k < op.repeat; ++k) {
+        for (const bool shift : {false, true}) {
+          if (shift && k + 1 == op.repeat) break;
+          sequence_[op.resource].push_back(instances_.size());
+          instances_.push_back({o, c, k, shift});
+        }
+      }
+      last_of[o][c] = instances_.size() - 1;
+      const std::size_t n = std::size_t{op.repeat} * op.items;
+      takes += op.takes ? n : 0;
+      decided += op.outcome ? n : 0;
+      items_ += op.delivers ? n : 0;
     }
   }
   for (std::size_t r = 0; r < sequence_.size(); ++r) {
@@ -63,6 +73,7 @@ WorkcellPlan::WorkcellPlan(const WorkcellSpec& spec) : sequence_(spec.resources.
         who, cycles_, cycles_ == 1 ? "" : "s", decided, decided == 1 ? "" : "s", items_));
   }
   for (std::size_t v = 0; v < instances_.size(); ++v) {
+    if (!begins_run(v)) continue;
     const auto& op = spec.operations[instances_[v].operation];
     for (const auto& w : op.after) {
       // The cycle waited on, counted back into earlier plan cycles.
@@ -72,7 +83,7 @@ WorkcellPlan::WorkcellPlan(const WorkcellSpec& spec) : sequence_(spec.resources.
         c += cycles_;
         ++back;
       }
-      const std::size_t u = instance_of[w.operation][static_cast<std::size_t>(c)];
+      const std::size_t u = last_of[w.operation][static_cast<std::size_t>(c)];
       if (u != npos) waits_.push_back({u, v, back});
     }
   }
@@ -86,14 +97,14 @@ void WorkcellPlan::add_zones(const WorkcellSpec& spec) {
     std::vector<std::pair<std::size_t, std::size_t>> held;
     for (std::size_t v = 0; v < instances_.size(); ++v) {
       const auto& op = spec.operations[instances_[v].operation];
-      if (op.enters != z) continue;
+      if (op.enters != z || !begins_run(v)) continue;
       // The resource leaves at its first run from this one on, round its sequence, that leaves.
       const auto& seq = sequence_[op.resource];
       const std::size_t at = std::find(seq.begin(), seq.end(), v) - seq.begin();
       std::optional<std::size_t> leave;
       for (std::size_t k = 0; k < seq.size() && !leave; ++k) {
         const std::size_t u = seq[(at + k) % seq.size()];
-        if (spec.operations[instances_[u].operation].leaves == z) leave = u;
+        if (spec.operations[instances_[u].operation].leaves == z && ends_run(spec, u)) leave = u;
       }
       if (!leave) {
         throw std::invalid_argument(fmt::format(
@@ -110,6 +121,16 @@ void WorkcellPlan::add_zones(const WorkcellSpec& spec) {
       waits_.push_back({prev.second, held[j].first, j == 0 ? 1 : 0});
     }
   }
+}
+
+std::string WorkcellPlan::describe(const WorkcellSpec& spec, std::size_t instance) const {
+  const Instance& in = instances_[instance];
+  const auto& op = spec.operations[in.operation];
+  std::vector<std::string> where;
+  if (op.repeat > 1) where.push_back(fmt::format("slot {}", in.repetition + 1));
+  if (cycles_ > 1) where.push_back(fmt::format("cycle {}", in.cycle + 1));
+  return fmt::format("{}{}{}", op.name, in.shift ? " shift" : "",
+                     where.empty() ? "" : fmt::format(" ({})", fmt::join(where, ", ")));
 }
 
 std::vector<WorkcellPlan::Arc> WorkcellPlan::arcs() const {
@@ -162,10 +183,7 @@ void WorkcellPlan::check_circles(const WorkcellSpec& spec) const {
   }
   std::vector<std::string> names;
   for (std::size_t i = path.size(); i-- > seen_at[v];) {
-    const Instance& in = instances_[path[i]];
-    names.push_back(cycles_ == 1 ? spec.operations[in.operation].name
-                                 : fmt::format("{} (cycle {})", spec.operations[in.operation].name,
-                                               in.cycle + 1));
+    names.push_back(describe(spec, path[i]));
   }
   names.push_back(names.front());
   throw std::invalid_argument(fmt::format(

@@ -22,7 +22,9 @@ class WorkcellPlan {
 
   struct Instance {
     std::size_t operation;
-    std::uint32_t cycle;  // of the cell, within the plan cycle
+    std::uint32_t cycle;           // of the cell, within the plan cycle
+    std::uint32_t repetition = 0;  // of an operation performed several times in a row
+    bool shift = false;            // the shift after that repetition, not the operation
   };
   struct Arc {
     std::size_t from, to;  // instances
@@ -35,6 +37,14 @@ class WorkcellPlan {
   explicit WorkcellPlan(const WorkcellSpec& spec);
 
   std::uint32_t cycles() const { return cycles_; }
+  // Whether an instance begins or ends its operation's run (its first or last repetition).
+  bool begins_run(std::size_t instance) const {
+    return instances_[instance].repetition == 0 && !instances_[instance].shift;
+  }
+  bool ends_run(const WorkcellSpec& spec, std::size_t instance) const {
+    const Instance& in = instances_[instance];
+    return !in.shift && in.repetition + 1 == spec.operations[in.operation].repeat;
+  }
   const std::vector<Instance>& instances() const { return instances_; }
   // Per resource, its instances in the order it performs them.
   const std::vector<std::vector<std::size_t>>& sequence() const { return sequence_; }
@@ -42,6 +52,8 @@ class WorkcellPlan {
   const std::vector<Arc>& waits() const { return waits_; }
   // Every precedence: the waits and each resource's sequence (last to first with one token).
   std::vector<Arc> arcs() const;
+  // An instance for people: "grasp", "grasp shift (slot 2, cycle 3)".
+  std::string describe(const WorkcellSpec& spec, std::size_t instance) const;
   // Items delivered in a plan cycle.
   std::size_t items() const { return items_; }
 

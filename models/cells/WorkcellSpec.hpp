@@ -33,8 +33,16 @@ struct WorkcellSpec {
         engine::TimeDistribution::canonical(engine::Distribution::constant(0));
     // Runs in cycles every-1, 2 every-1, ...: after every `every` cycles of the cell.
     std::uint32_t every = 1;
-    bool takes = false;     // takes an item from the cell's input as it starts
-    bool delivers = false;  // hands the oldest item the cell holds to its output as it ends
+    bool takes = false;  // takes `items` items from the cell's input as it starts
+    bool delivers =
+        false;  // hands the oldest `items` items the cell holds to its output as it ends
+    // Items taken, delivered or decided at once (K slots of a head acting together).
+    std::uint32_t items = 1;
+    // Performed `repeat` times in a row each time it runs (K slots one after another), each
+    // repetition on its own items, with a `shift` of the resource between repetitions.
+    std::uint32_t repeat = 1;
+    engine::TimeDistribution shift =
+        engine::TimeDistribution::canonical(engine::Distribution::constant(0));
     std::vector<Wait> after;
     // A move of a gantry between two places (their indices): the duration is the gantry's.
     std::optional<std::array<std::size_t, 2>> move;

@@ -224,6 +224,25 @@ TEST(ScheduleBuilder, TwoRobotsShareOnePipelineAndOneBelt) {
   EXPECT_EQ(cell.bottleneck(), (std::vector<std::string>{"robot_b", "pipeline", "robot_a"}));
 }
 
+TEST(ScheduleBuilder, AHeadWhoseSlotsGraspOneAfterAnother) {
+  // Approach 0.5, K grasps of 0.4 with K - 1 shifts of 0.2, carry 1.0, release of all K 0.3,
+  // return 1.0: 2.6 + 0.6 K s for K plants.
+  for (const std::uint32_t k : {1u, 2u, 4u}) {
+    SCOPED_TRACE(k);
+    scenarios::Scenario s = reference("examples/k_slot_head.toml");
+    s.line.update_all<models::Workcell>([&](models::WorkcellSpec& w) {
+      w.operations[1].repeat = k;
+      w.operations[3].items = k;
+    });
+    const Agreement a = agree(s, 20);
+    EXPECT_NEAR(a.cycle_time, 2.6 + 0.6 * k, 1e-9);
+    EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
+    EXPECT_GE(a.compared, 20u * (2 * k + 3) - (2 * k + 3));
+    const CellSchedule cell = ScheduleBuilder::build(s.line).front();
+    EXPECT_EQ(cell.items_per_cycle(), k);
+  }
+}
+
 TEST(ScheduleBuilder, AWorkcellWithARandomDurationIsSimulatedNotScheduled) {
   scenarios::Scenario s = reference("examples/workcell_by_durations.toml");
   s.line.update_all<models::Workcell>([](models::WorkcellSpec& w) {
