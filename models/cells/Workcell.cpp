@@ -26,7 +26,6 @@ using engine::Dimension;
 constexpr std::size_t kMaxResources = 100, kMaxOperations = 1000;
 constexpr std::int64_t kMaxItemsAtOnce = 64;  // a head's slots, as a gripper head's
 
-// "grasp" or "grasp@2": the operation and how many cycles back.
 using Crop = WorkcellSpec::Crop;
 
 // The crop model's parameters, by the keys its own cell kind takes.
@@ -56,7 +55,14 @@ void read_crop(ParameterReader& t, Crop& c) {
     if (auto d = t.distribution<Dimension::length>("ball_diameter", Need::optional)) {
       c.ball_diameter = *d;
     }
-    if (auto f = t.number("field_failure_factor", Need::optional)) c.field_failure_factor = *f;
+    if (auto f = t.number("field_failure_factor", Need::optional)) {
+      if (!(*f >= 0 && *f <= 100)) {
+        t.error("field_failure_factor",
+                fmt::format("'field_failure_factor' of {} must be from 0 to 100, found {}",
+                            t.context(), *f));
+      }
+      c.field_failure_factor = *f;
+    }
     if (auto p = BroccoliCrop::diameter_problem(c.ball_diameter.in(1000),
                                                 fitted<BroccoliCalibration>())) {
       t.error("ball_diameter", *p);
@@ -87,6 +93,7 @@ void read_crop(ParameterReader& t, Crop& c) {
   }
 }
 
+// "grasp" or "grasp@2": the operation and how many cycles back.
 std::optional<WorkcellSpec::Wait> parse_wait(const std::string& text,
                                              const std::map<std::string, std::size_t>& ops,
                                              std::string& problem) {
