@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "engine/ConfidenceInterval.hpp"
 #include "engine/Quantiles.hpp"
 #include "models/calibration/BroccoliCalibration.hpp"
 #include "models/calibration/Fitted.hpp"
@@ -255,6 +256,26 @@ TEST(ScenarioRunner, AKpiWithoutAValueInARunIsLeftOut) {
   EXPECT_EQ(r.kpi("completed").mean, 0.0);
   s.run.horizon = engine::Time::seconds(600);
   EXPECT_EQ(ScenarioRunner::run(s).kpi("time_in_system_s").n, 2u);
+}
+
+TEST(ScenarioRunner, TheDescribedBroccoliPickerForecastsWhatThePickerDoes) {
+  // The same machine, written as a workcell, draws its heads from other streams: each KPI's
+  // two means differ by less than 4 standard errors of their difference (10 replications
+  // each, Student t half-widths turned back into standard errors).
+  const RunSummary picker = ScenarioRunner::run(
+      ScenarioLoader::load_file(fmt::format("{}/broccoli_row.toml", CROPLINE_SCENARIOS_DIR)));
+  const RunSummary described = ScenarioRunner::run(ScenarioLoader::load_file(
+      fmt::format("{}/broccoli_row_described.toml", CROPLINE_EXAMPLES_DIR)));
+  for (const char* k : {"success_rate", "good_per_h", "failures.cut_too_low", "failures.not_picked",
+                        "throughput_per_h"}) {
+    SCOPED_TRACE(k);
+    const auto& a = picker.kpi(k);
+    const auto& b = described.kpi(k);
+    const double t = engine::ConfidenceInterval::t_quantile(0.95, a.n - 1);
+    const double se = std::hypot(a.half_width / t, b.half_width / t);
+    EXPECT_LT(std::abs(a.mean - b.mean), 4 * se);
+  }
+  EXPECT_NEAR(described.kpi("cycle_time_s").mean, 11.37, 1e-9);
 }
 
 }  // namespace

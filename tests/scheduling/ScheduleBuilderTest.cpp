@@ -243,6 +243,21 @@ TEST(ScheduleBuilder, AHeadWhoseSlotsGraspOneAfterAnother) {
   }
 }
 
+TEST(ScheduleBuilder, TheBroccoliPickerDescribedHasThePickersCycle) {
+  // Table 4 at 3.4 m/s: 2.27 + 2.02 + 7.08 = 11.37 s, the picker's class and its description
+  // alike. With a two-gripper head, a second clamp and cut after a 0.5 s shift, both released
+  // together: 2.27 + 2 x 2.02 + 0.5 + 7.08 = 13.89 s for two heads.
+  const double picker =
+      ScheduleBuilder::build(reference("broccoli_row.toml").line).front().cycle_time();
+  const Agreement described = agree(reference("examples/broccoli_row_described.toml"), 20);
+  EXPECT_NEAR(described.cycle_time, picker, 1e-9);
+  EXPECT_NEAR(described.cycle_time, 11.37, 1e-9);
+  EXPECT_NEAR(described.sim_steady, described.cycle_time, 1e-9);
+  const Agreement two = agree(reference("examples/broccoli_two_gripper_head.toml"), 20);
+  EXPECT_NEAR(two.cycle_time, 13.89, 1e-9);
+  EXPECT_NEAR(two.sim_steady, two.cycle_time, 1e-9);
+}
+
 TEST(ScheduleBuilder, AWorkcellWithARandomDurationIsSimulatedNotScheduled) {
   scenarios::Scenario s = reference("examples/workcell_by_durations.toml");
   s.line.update_all<models::Workcell>([](models::WorkcellSpec& w) {

@@ -44,7 +44,8 @@ TEST(CalibrationSet, ThePapersOwnTableGivesThePapersFit) {
 TEST(CalibrationSet, TrialsWithoutASpeedEffectGiveNone) {
   // The same 90 of 96 at every speed: by the design's symmetry every speed's effect is equal,
   // so success no longer depends on finger speed, at any cell.
-  const KaleCalibration& k = with("kale_grab_success_by_finger_speed", flat_speeds(90, 96)).kale();
+  const CalibrationSet set = with("kale_grab_success_by_finger_speed", flat_speeds(90, 96));
+  const KaleCalibration& k = set.kale();
   for (std::size_t p = 0; p < KaleCalibration::kPositions; ++p) {
     for (std::size_t i = 0; i < KaleCalibration::kInclinations; ++i) {
       EXPECT_NEAR(k.success(p, i, 20), k.success(p, i, 100), 1e-9);
@@ -67,7 +68,8 @@ TEST(CalibrationSet, FourTimesTheTrialsNarrowTheSpeedEffect) {
   for (const auto& [v, s] : {std::pair{20, 89}, {40, 95}, {60, 93}, {80, 91}, {100, 92}}) {
     t += fmt::format("{},{:.2f},{},{}\n", v, 100.0 * s / 96, 4 * 96, 4 * s);
   }
-  const KaleCalibration& k = with("kale_grab_success_by_finger_speed", t).kale();
+  const CalibrationSet set = with("kale_grab_success_by_finger_speed", t);
+  const KaleCalibration& k = set.kale();
   const KaleCalibration& paper = fitted<KaleCalibration>();
   // Coefficient 14 is the 100 deg/s effect against 20 deg/s (after mu, 7 positions and 3
   // inclinations; the experiments' effects follow it).
@@ -86,7 +88,8 @@ TEST(CalibrationSet, SeedlingAndBroccoliTrialsReplaceTheirTables) {
     l9 += fmt::format("{},{},{},{},90\n", r + 1, design[r][0], force[design[r][1]], design[r][2]);
   }
   // Integrity the same at every setting: the failure modes no longer scale with frequency.
-  const SeedlingCalibration& s = with("seedling_orthogonal_L9", l9).seedling();
+  const CalibrationSet seedlings = with("seedling_orthogonal_L9", l9);
+  const SeedlingCalibration& s = seedlings.seedling();
   EXPECT_DOUBLE_EQ(s.grand_mean(), 90.0);
   EXPECT_NEAR(s.damage_factor(25, 1.2, 35), 1.0, 1e-12);
   EXPECT_GT(fitted<SeedlingCalibration>().damage_factor(25, 1.2, 35), 1.0);
@@ -95,7 +98,8 @@ TEST(CalibrationSet, SeedlingAndBroccoliTrialsReplaceTheirTables) {
       "group,diameter_min_mm,diameter_max_mm,picks,successes,failures,success_rate_pct,height_"
       "over_12cm\n1,135,145,20,20,0,100,20\n2,145,155,10,9,1,90,10\n3,155,165,10,9,1,90,9\n4,"
       "165,175,10,8,2,80,10\n5,175,185,10,8,2,80,8\n";
-  const BroccoliCalibration& b = with("broccoli_success_by_diameter", broccoli).broccoli();
+  const CalibrationSet heads = with("broccoli_success_by_diameter", broccoli);
+  const BroccoliCalibration& b = heads.broccoli();
   EXPECT_DOUBLE_EQ(b.groups()[0].rate(), 1.0);
   EXPECT_DOUBLE_EQ(b.groups()[0].picks, 20.0);
   EXPECT_DOUBLE_EQ(fitted<BroccoliCalibration>().groups()[0].rate(), 0.8);
