@@ -31,14 +31,8 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   if (auto d = r.distribution<Dimension::length>("ball_diameter", Need::optional)) {
     b.diameter = *d;
   }
-  if (auto f = r.number("field_failure_factor", Need::optional)) {
-    if (!(*f >= 0 && *f <= 100)) {
-      r.error("field_failure_factor",
-              fmt::format("'field_failure_factor' of {} must be from 0 to 100, found {}",
-                          r.context(), *f));
-    } else {
-      b.field_failure_factor = *f;
-    }
+  if (auto f = r.number_between("field_failure_factor", Need::optional, 0, 100)) {
+    b.field_failure_factor = *f;
   }
   if (r.failed()) return nullptr;
   for (const auto& [key, message] : BroccoliPicker::problems(b)) r.error(key, message);

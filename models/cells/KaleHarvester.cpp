@@ -49,14 +49,8 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   if (auto n = r.integer("max_retries", Need::optional, 0, Limits::kRetries)) {
     k.max_retries = std::size_t(*n);
   }
-  if (auto f = r.number("retry_failure_factor", Need::optional)) {
-    if (!(*f >= 0 && *f <= 100)) {
-      r.error("retry_failure_factor",
-              fmt::format("'retry_failure_factor' of {} must be from 0 to 100, found {}",
-                          r.context(), *f));
-    } else {
-      k.retry_failure_factor = *f;
-    }
+  if (auto f = r.number_between("retry_failure_factor", Need::optional, 0, 100)) {
+    k.retry_failure_factor = *f;
   }
   if (auto t = r.time("retry_time", Need::optional, Bound::non_negative)) k.retry_time = *t;
   if (auto w = r.numbers("inclination_weights", Need::optional, 0)) {

@@ -55,12 +55,7 @@ void read_crop(ParameterReader& t, Crop& c) {
     if (auto d = t.distribution<Dimension::length>("ball_diameter", Need::optional)) {
       c.ball_diameter = *d;
     }
-    if (auto f = t.number("field_failure_factor", Need::optional)) {
-      if (!(*f >= 0 && *f <= 100)) {
-        t.error("field_failure_factor",
-                fmt::format("'field_failure_factor' of {} must be from 0 to 100, found {}",
-                            t.context(), *f));
-      }
+    if (auto f = t.number_between("field_failure_factor", Need::optional, 0, 100)) {
       c.field_failure_factor = *f;
     }
     if (auto p = BroccoliCrop::diameter_problem(c.ball_diameter.in(1000),

@@ -8,6 +8,8 @@
 #include <string_view>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "engine/Quantity.hpp"
 #include "engine/QuantityDistribution.hpp"
 #include "engine/Time.hpp"
@@ -48,6 +50,17 @@ class ParameterReader {
   // word or a quantity, such as arm_speed = "calibrated").
   virtual std::optional<std::string> string_if_any(std::string_view key) = 0;
   virtual bool has(std::string_view key) = 0;
+
+  // A number from `low` to `high`, such as a factor; reported at the key outside them.
+  std::optional<double> number_between(std::string_view key, Need need, double low, double high) {
+    const std::optional<double> v = number(key, need);
+    if (v && !(*v >= low && *v <= high)) {
+      error(key, fmt::format("'{}' of {} must be from {} to {}, found {}", key, context(), low,
+                             high, *v));
+      return std::nullopt;
+    }
+    return v;
+  }
 
   template <engine::Dimension D>
   std::optional<engine::Quantity<D>> quantity(std::string_view key, Need need,
