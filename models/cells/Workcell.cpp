@@ -432,6 +432,7 @@ Workcell::Workcell(LineContext& context, Spec spec)
   }
   for (const auto& op : spec_.operations) decides_ = decides_ || op.outcome;
   for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
+    resource_states_.emplace_back(machine_state_names(), MachineState::starved, sim_.now());
     const std::string base = spec_.name + "/" + spec_.resources[r];
     failure_rng_.push_back(sim_.random_stream(base + "/failures"));
     repair_rng_.push_back(sim_.random_stream(base + "/repairs"));
@@ -469,6 +470,31 @@ std::size_t Workcell::decide() {
   return 0;
 }
 
+std::optional<std::vector<double>> Workcell::state_shares(engine::Time now) const {
+  std::vector<double> shares;
+  for (std::size_t k = 0; k < kMachineStateNames.size(); ++k) {
+    shares.push_back(resource_states_.front().share(k, now));
+  }
+  return shares;
+}
+
+std::vector<LineResult::Machine> Workcell::part_states(engine::Time now) const {
+  std::vector<LineResult::Machine> out;
+  for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
+    std::vector<double> shares;
+    for (std::size_t k = 0; k < kMachineStateNames.size(); ++k) {
+      shares.push_back(resource_states_[r].share(k, now));
+    }
+    out.push_back({spec_.name + "/" + spec_.resources[r], std::move(shares)});
+  }
+  return out;
+}
+
+void Workcell::reset(engine::Time now) {
+  CropCell::reset(now);
+  for (auto& s : resource_states_) s.reset(now);
+}
+
 engine::Process Workcell::run() {
   for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
     processes_.push_back(perform(r));
@@ -481,14 +507,16 @@ engine::Process Workcell::perform(std::size_t resource) {
   using engine::Time;
   const std::vector<std::size_t>& sequence = plan_.sequence()[resource];
   const std::string& who = spec_.resources[resource];
-  // The cell's machine state follows its first resource.
+  // The cell's machine state follows its first resource; each resource has its own row.
   auto state = [&](std::size_t s) {
+    resource_states_[resource].set(sim_.now(), s);
     if (resource == 0) set_state(s);
   };
   for (std::uint64_t cycle = 0;; ++cycle) {
     for (const std::size_t v : sequence) {
       const WorkcellPlan::Instance& in = plan_.instances()[v];
       const WorkcellSpec::Operation& op = spec_.operations[in.operation];
+      if (!waits_in_[v].empty()) state(MachineState::starved);
       for (const std::size_t a : waits_in_[v]) co_await waits_[a]->get(1);
       std::uint64_t id = cycle * plan_.cycles() + in.cycle;
       // A shift between repetitions moves the resource and handles no item.

@@ -7,6 +7,7 @@
 
 #include "engine/Container.hpp"
 #include "engine/RandomStream.hpp"
+#include "engine/StateTimer.hpp"
 #include "engine/Store.hpp"
 #include "models/cells/CropCell.hpp"
 #include "models/cells/WorkcellPlan.hpp"
@@ -28,6 +29,11 @@ class Workcell final : public CropCell {
 
   Workcell(LineContext& context, Spec spec);
   const WorkcellPlan& plan() const { return plan_; }
+  // The cell's own row is its first resource's: every resource takes from the cell's input,
+  // so the crop cell's own timer would mix them.
+  std::optional<std::vector<double>> state_shares(engine::Time now) const override;
+  std::vector<LineResult::Machine> part_states(engine::Time now) const override;
+  void reset(engine::Time now) override;
 
  private:
   engine::Process run() override;
@@ -51,6 +57,9 @@ class Workcell final : public CropCell {
   // failure (Time::max() for one that does not fail).
   std::vector<engine::RandomStream> failure_rng_, repair_rng_;
   std::vector<engine::Time> until_failure_;
+  // Each resource's own state: busy, failed, starved (waiting for an item or for another
+  // resource), blocked (waiting to deliver).
+  std::vector<engine::StateTimer> resource_states_;
   bool decides_ = false;  // whether any operation decides outcomes
 
   // 0 for a good item, else 1 + the failure kind, from the crop model.

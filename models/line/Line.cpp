@@ -121,6 +121,7 @@ LineResult Line::run(const RunControl& control) {
   r.parameter_groups = parameters_.used().bits();
   for (auto& c : components_) {
     if (auto shares = c->state_shares(now)) r.machines.push_back({c->name(), std::move(*shares)});
+    for (auto& part : c->part_states(now)) r.machines.push_back(std::move(part));
     if (auto held = c->content(now)) r.buffers[c->name()] = *held;
     if (auto n = c->count()) r.counts[c->name()] = *n;
   }

@@ -38,6 +38,9 @@ class LineComponent {
   virtual std::optional<std::vector<double>> state_shares(engine::Time /*now*/) const {
     return std::nullopt;
   }
+  // Rows of its own equipment in the machine-state table (a workcell's resources, named
+  // "cell/resource"), after the component's own row.
+  virtual std::vector<LineResult::Machine> part_states(engine::Time /*now*/) const { return {}; }
   // For buffers: what the component held over the window.
   virtual std::optional<LineResult::Content> content(engine::Time /*now*/) const {
     return std::nullopt;

@@ -2,6 +2,7 @@
 // durations against the rates they imply.
 
 #include <cmath>
+#include <map>
 
 #include <gtest/gtest.h>
 
@@ -112,6 +113,31 @@ TEST(Workcell, AResourceThatFailsStopsForItsRepairsAndResumes) {
   const auto d = testing::run_cell<Workcell>(s, 1, 0_s, 1_h, 1, ideal);
   for (const auto& m : d[0].machines) EXPECT_EQ(m.shares[MachineState::failed], 0.0);
   EXPECT_NEAR(d[0].time_per_attempt_s, 1.0, 1e-9);
+}
+
+TEST(Workcell, EachResourceHasItsOwnRowInTheMachineTable) {
+  // A gantry grasping (1 s) and placing (1 s) without pause, and a conveyor indexing 0.5 s
+  // after every second place: the gantry is busy all the time, the conveyor 0.5 of every 4 s
+  // and waiting the rest. The cell's own row is its first resource's.
+  WorkcellSpec s;
+  s.name = "cell";
+  s.resources = {"gantry", "conveyor"};
+  s.operations = {op("grasp", 0, engine::Distribution::constant(1)),
+                  op("place", 0, engine::Distribution::constant(1)),
+                  op("index", 1, engine::Distribution::constant(0.5))};
+  s.operations[0].takes = true;
+  s.operations[1].delivers = true;
+  s.operations[2].every = 2;
+  s.operations[2].after = {{1, 0}};
+  const auto r = testing::run_cell<Workcell>(s, 1, 1_min, 1_h);
+  std::map<std::string, std::vector<double>> rows;
+  for (const auto& m : r[0].machines) rows[m.name] = m.shares;
+  ASSERT_TRUE(rows.contains("cell/gantry") && rows.contains("cell/conveyor"));
+  EXPECT_NEAR(rows["cell/gantry"][MachineState::busy], 1.0, 1e-9);
+  // Over the 3600 s window the conveyor's share is within one index of 0.125.
+  EXPECT_NEAR(rows["cell/conveyor"][MachineState::busy], 0.125, 0.5 / 3600);
+  EXPECT_NEAR(rows["cell/conveyor"][MachineState::starved], 0.875, 0.5 / 3600);
+  EXPECT_EQ(rows["cell"], rows["cell/gantry"]);
 }
 
 }  // namespace
