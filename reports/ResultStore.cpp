@@ -426,14 +426,9 @@ void ResultStore::summarize(std::int64_t sid) {
     const auto [lowest, highest] = models::KpiVocabulary::range(name);
     // The nested design's runs: run r at draw r mod outer_draws.
     const auto outer = static_cast<std::uint64_t>(draws);
-    std::vector<double> resolutions;
-    if (const auto it = by_name.find(fmt::format("{}.{}", models::kpi::resolution, name));
-        it != by_name.end()) {
-      for (const auto& [run, v] : it->second) resolutions.push_back(v);
-    }
     const engine::ConfidenceInterval ci =
         models::KpiVocabulary::resolved(engine::InputUncertainty::mean_interval(values, outer),
-                                        resolutions)
+                                        name, by_name)
             .within(lowest, highest);
     std::optional<engine::InputUncertainty> u;
     if (draws > 0) u = engine::InputUncertainty::of(values, outer, lowest, highest);

@@ -71,15 +71,10 @@ RunSummary ScenarioRunner::summarize(const Scenario& s,
   }
   for (const std::string& name : names) {
     const auto range = models::KpiVocabulary::range(name);
-    std::vector<double> resolutions;
-    if (const auto it = by_name.find(fmt::format("{}.{}", models::kpi::resolution, name));
-        it != by_name.end()) {
-      for (const auto& [run, v] : it->second) resolutions.push_back(v);
-    }
     RunSummary::Kpi k{
         name,
         models::KpiVocabulary::resolved(
-            engine::InputUncertainty::mean_interval(by_name[name], draws_of(s)), resolutions)
+            engine::InputUncertainty::mean_interval(by_name[name], draws_of(s)), name, by_name)
             .within(range.first, range.second),
         std::nullopt};
     if (s.run.parameter_uncertainty) {

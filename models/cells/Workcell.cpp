@@ -128,7 +128,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   }
   // A gantry's axes, by resource; nullopt for a resource given by durations alone.
   using Mover = std::function<double(const Eigen::Vector3d&, const Eigen::Vector3d&)>;
-  std::vector<Mover> gantries;  // each resource's move time, empty where it cannot move
+  std::vector<Mover> movers;  // each resource's move time, empty where it cannot move
   std::vector<std::optional<std::array<double, 3>>> travels;
   for (auto& t : res) {
     const auto n = t->string("name", Need::required);
@@ -153,7 +153,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
         }
       }
     }
-    gantries.emplace_back();
+    movers.emplace_back();
     travels.emplace_back();
     const std::string kind =
         t->choice("kind", {"generic", "gantry", "tool_arm", "joint_arm"}, Need::optional)
@@ -167,7 +167,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
       auto arm = std::make_shared<ToolSpeedArm>(
           AxisLimits{v->m_per_s(), a->m_per_s2(),
                      j ? j->m_per_s3() : std::numeric_limits<double>::infinity()});
-      gantries.back() = [arm](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+      movers.back() = [arm](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
         return arm->move_time(p, q);
       };
       continue;
@@ -187,7 +187,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
       auto arm = std::make_shared<JointArm>(
           l1->m(), l2->m(),
           std::array<AxisLimits, 3>{joint, joint, {vz->m_per_s(), az->m_per_s2()}});
-      gantries.back() = [arm](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+      movers.back() = [arm](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
         return arm->move_time(p, q);
       };
       continue;
@@ -205,7 +205,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
     auto g = std::make_shared<Gantry>(
         *n, std::vector<AxisLimits>(3, axis),
         sequential ? Gantry::Coordination::sequential : Gantry::Coordination::simultaneous);
-    gantries.back() = [g](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+    movers.back() = [g](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
       return g->move_time(p, q);
     };
   }
@@ -275,7 +275,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
         t.error("move", fmt::format("'move' of operation '{}' names two places, from and to; "
                                     "found {}",
                                     op.name, m->size()));
-      } else if (who != resources.end() && !gantries[who->second]) {
+      } else if (who != resources.end() && !movers[who->second]) {
         t.error("move", fmt::format("operation '{}' moves, but resource '{}' is neither a "
                                     "gantry nor an arm (kind = \"gantry\", \"tool_arm\" or "
                                     "\"joint_arm\"): it cannot move between places",
@@ -312,7 +312,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
           const auto& b = s.places[ends[1]].at;
           try {
             op.duration = engine::TimeDistribution::canonical(
-                engine::Distribution::constant(gantries[who->second](
+                engine::Distribution::constant(movers[who->second](
                     Eigen::Vector3d(a[0], a[1], a[2]), Eigen::Vector3d(b[0], b[1], b[2]))));
           } catch (const std::domain_error& e) {
             t.error("move", fmt::format("operation '{}': resource '{}' cannot make this move: {}",

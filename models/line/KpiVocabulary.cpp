@@ -189,6 +189,16 @@ std::vector<std::pair<std::string, double>> KpiVocabulary::values(
   return out;
 }
 
+engine::ConfidenceInterval KpiVocabulary::resolved(
+    engine::ConfidenceInterval ci, const std::string& name,
+    const std::map<std::string, std::vector<std::pair<std::uint64_t, double>>>& by_name) {
+  const auto it = by_name.find(fmt::format("{}.{}", kpi::resolution, name));
+  if (it == by_name.end()) return ci;
+  std::vector<double> resolutions;
+  for (const auto& [run, v] : it->second) resolutions.push_back(v);
+  return resolved(ci, resolutions);
+}
+
 engine::ConfidenceInterval KpiVocabulary::resolved(engine::ConfidenceInterval ci,
                                                    std::span<const double> resolutions) {
   if (resolutions.empty()) return ci;

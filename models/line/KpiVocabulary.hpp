@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -75,6 +77,10 @@ class KpiVocabulary {
   // resolves a fixed cycle only so finely, and the interval must hold the exact value.
   static engine::ConfidenceInterval resolved(engine::ConfidenceInterval ci,
                                              std::span<const double> resolutions);
+  // The same for KPI `name`, its resolutions looked up among every KPI's values by run.
+  static engine::ConfidenceInterval resolved(
+      engine::ConfidenceInterval ci, const std::string& name,
+      const std::map<std::string, std::vector<std::pair<std::uint64_t, double>>>& by_name);
 
   // The glossary as Markdown (docs/kpis.md is this text; a test keeps them equal).
   static std::string markdown();

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "models/calibration/Fitted.hpp"
-#include "models/equipment/MachineState.hpp"
 #include "models/cells/Workcell.hpp"
+#include "models/equipment/MachineState.hpp"
 #include "tests/models/cells/CellTestSupport.hpp"
 
 namespace cropline::models {
@@ -91,9 +91,9 @@ TEST(Workcell, AResourceThatFailsStopsForItsRepairsAndResumes) {
   s.resources = {"press"};
   s.operations = {op("press", 0, engine::Distribution::constant(1.0))};
   s.operations[0].takes = s.operations[0].delivers = true;
-  s.breakdowns = {BreakdownSpec{
-      engine::TimeDistribution::canonical(engine::Distribution::exponential(100)),
-      engine::TimeDistribution::canonical(engine::Distribution::exponential(10))}};
+  s.breakdowns = {
+      BreakdownSpec{engine::TimeDistribution::canonical(engine::Distribution::exponential(100)),
+                    engine::TimeDistribution::canonical(engine::Distribution::exponential(10))}};
   const auto r = testing::run_cell<Workcell>(s, 4, 0_s, 8_h);
   double cycle = 0, n = 0, failed = 0;
   for (const auto& x : r) {
