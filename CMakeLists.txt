@@ -14,6 +14,28 @@ option(CROPLINE_BENCH "Build the Google Benchmark programs" ON)
 option(CROPLINE_DEBUG_CHECKS "Check the kernel's preconditions and invariants (debug and asan presets)"
        OFF)
 
+# Unity builds: each target compiles its sources in batches of eight. Most of a file's compile
+# time is code generation for the inline functions it uses (GoogleTest's assertions, the JSON and
+# TOML libraries, the sanitizers' instrumentation of them); a batch generates each once. A file
+# whose helpers must stay private keeps them in a named namespace or marks them static.
+option(CROPLINE_UNITY "Compile each target's sources in batches (faster clean builds)" ON)
+if(CROPLINE_UNITY)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+  # GCC places a coroutine's locals in a frame type of no linkage and, once the .cpp is not the
+  # main file, warns that the frame "has a field whose type has no linkage": a false alarm here.
+  add_compile_options(-Wno-subobject-linkage)
+endif()
+
+# The simulation's hot paths (engine, models) compile file by file in optimised builds: a batch
+# shares GCC's inlining budget across its files, and the seedling cell's loop lost its inlined
+# clock and statistics calls (1.16x its CPU, farm-bench). The sanitizer build batches them too.
+function(cropline_hot_path target)
+  if(NOT CROPLINE_SANITIZE)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD OFF)
+  endif()
+endfunction()
+
 # ccache, when setup installed it, keeps rebuilds after a checkout switch short.
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)

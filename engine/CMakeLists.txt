@@ -15,6 +15,7 @@ add_library(cropline_engine
   Time.cpp
 )
 add_library(cropline::engine ALIAS cropline_engine)
+cropline_hot_path(cropline_engine)
 target_include_directories(cropline_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cropline_engine
   PUBLIC cropline_fmt pcg Boost::headers

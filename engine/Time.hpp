@@ -88,13 +88,15 @@ class Time {
   rep ticks_ = 0;
 };
 
-namespace literals {
+// Outside `literals`: a `using namespace literals` must bring in the literals only.
 namespace detail {
 constexpr Time::rep round_ticks(long double v, long double scale) {
   const long double t = v * scale;
   return static_cast<Time::rep>(t >= 0 ? t + 0.5L : t - 0.5L);
 }
 }  // namespace detail
+
+namespace literals {
 
 constexpr Time operator""_ns(unsigned long long v) {
   return Time::from_ticks(static_cast<Time::rep>(v));

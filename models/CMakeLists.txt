@@ -52,6 +52,7 @@ add_library(cropline_models
   line/RouteRules.cpp
 )
 add_library(cropline::models ALIAS cropline_models)
+cropline_hot_path(cropline_models)
 target_link_libraries(cropline_models
   PUBLIC cropline::engine Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE cropline_warnings)

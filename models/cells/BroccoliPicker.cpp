@@ -20,7 +20,7 @@ using engine::Dimension;
 constexpr std::array<const char*, 3> kFailures = {"not_picked", "cut_too_low", "refused_too_wide"};
 constexpr std::array<const char*, 1> kQuality = {"lossless"};
 
-ComponentSpecPtr read(std::string name, ParameterReader& r) {
+ComponentSpecPtr read_broccoli_picker(std::string name, ParameterReader& r) {
   BroccoliPicker::Spec b;
   b.name = std::move(name);
   if (auto v = r.quantity<Dimension::speed>("arm_speed", Need::required)) b.arm_speed = *v;
@@ -48,7 +48,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   return make_spec<BroccoliPicker>(std::move(b));
 }
 
-std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+std::unique_ptr<LineComponent> build_broccoli_picker(const ComponentSpec& spec, LineContext& c) {
   return std::make_unique<BroccoliPicker>(c, *LineSpec::get<BroccoliPicker>(spec));
 }
 
@@ -59,7 +59,7 @@ const ComponentKind& BroccoliPicker::kind() {
       "broccoli_picker",
       "the broccoli paper's picker: a six-axis arm with the clamp-and-cut manipulator over a "
       "ridge",
-      Role::machine, &read, &build};
+      Role::machine, &read_broccoli_picker, &build_broccoli_picker};
   return k;
 }
 

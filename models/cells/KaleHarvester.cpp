@@ -22,7 +22,7 @@ constexpr double kDeg = std::numbers::pi / 180;
 constexpr double kJointLimitDegS = 300;  // the kale paper's arm
 constexpr double kPaperTime = 3.0, kPaperFingerSpeed = 50;
 
-ComponentSpecPtr read(std::string name, ParameterReader& r) {
+ComponentSpecPtr read_kale_harvester(std::string name, ParameterReader& r) {
   KaleHarvester::Spec k;
   k.name = std::move(name);
   k.crop = KaleCrop::mature_greenhouse();
@@ -92,7 +92,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   return make_spec<KaleHarvester>(std::move(k));
 }
 
-std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+std::unique_ptr<LineComponent> build_kale_harvester(const ComponentSpec& spec, LineContext& c) {
   return std::make_unique<KaleHarvester>(c, *LineSpec::get<KaleHarvester>(spec));
 }
 
@@ -103,7 +103,7 @@ const ComponentKind& KaleHarvester::kind() {
       "kale_harvester",
       "the kale paper's harvester: three-axis arms with K grabbing mechanisms over a "
       "cultivation pipeline",
-      Role::machine, &read, &build};
+      Role::machine, &read_kale_harvester, &build_kale_harvester};
   return k;
 }
 

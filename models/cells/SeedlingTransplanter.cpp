@@ -28,7 +28,7 @@ using Need = ParameterReader::Need;
 using Bound = ParameterReader::Bound;
 using engine::Dimension;
 
-ComponentSpecPtr read(std::string name, ParameterReader& r) {
+ComponentSpecPtr read_seedling_transplanter(std::string name, ParameterReader& r) {
   SeedlingTransplanter::Spec s;
   s.name = std::move(name);
   if (r.has("tray_cells")) {
@@ -100,7 +100,8 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   return make_spec<SeedlingTransplanter>(std::move(s));
 }
 
-std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+std::unique_ptr<LineComponent> build_seedling_transplanter(const ComponentSpec& spec,
+                                                           LineContext& c) {
   return std::make_unique<SeedlingTransplanter>(c, *LineSpec::get<SeedlingTransplanter>(spec));
 }
 
@@ -111,7 +112,7 @@ const ComponentKind& SeedlingTransplanter::kind() {
       "seedling_transplanter",
       "the seedling paper's workcell: an X-Y gantry with a four-pin gripper between a plug-tray "
       "conveyor and a pot conveyor",
-      Role::machine, &read, &build};
+      Role::machine, &read_seedling_transplanter, &build_seedling_transplanter};
   return k;
 }
 

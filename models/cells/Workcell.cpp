@@ -116,7 +116,7 @@ std::optional<WorkcellSpec::Wait> parse_wait(const std::string& text,
   return w;
 }
 
-ComponentSpecPtr read(std::string name, ParameterReader& r) {
+ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
   WorkcellSpec s;
   s.name = std::move(name);
   std::map<std::string, std::size_t> resources, ops;
@@ -394,7 +394,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   return make_spec<Workcell>(std::move(s));
 }
 
-std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+std::unique_ptr<LineComponent> build_workcell(const ComponentSpec& spec, LineContext& c) {
   return std::make_unique<Workcell>(c, *LineSpec::get<Workcell>(spec));
 }
 
@@ -405,7 +405,7 @@ const ComponentKind& Workcell::kind() {
       "workcell",
       "a machine described as data: its resources and the operations each performs every "
       "cycle, with the waits between them (docs/workcells.md)",
-      Role::machine, &read, &build};
+      Role::machine, &read_workcell, &build_workcell};
   return k;
 }
 

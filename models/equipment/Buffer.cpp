@@ -12,7 +12,7 @@ namespace {
 
 using Need = ParameterReader::Need;
 
-ComponentSpecPtr read(std::string name, ParameterReader& r) {
+ComponentSpecPtr read_buffer(std::string name, ParameterReader& r) {
   Buffer::Spec b{std::move(name), Buffer::unbounded};
   if (!r.has("capacity")) {
     r.error_here(fmt::format("{} is missing 'capacity' (a whole number of parts, or \"unbounded\")",
@@ -25,7 +25,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   return make_spec<Buffer>(std::move(b));
 }
 
-std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+std::unique_ptr<LineComponent> build_buffer(const ComponentSpec& spec, LineContext& c) {
   return std::make_unique<Buffer>(c.sim, *LineSpec::get<Buffer>(spec));
 }
 
@@ -35,7 +35,7 @@ const ComponentKind& Buffer::kind() {
   static const ComponentKind k{"buffer",
                                "a first-in, first-out store of items between machines, of a "
                                "capacity or unbounded",
-                               Role::buffer, &read, &build};
+                               Role::buffer, &read_buffer, &build_buffer};
   return k;
 }
 

@@ -19,7 +19,7 @@ using engine::Time;
 using Need = ParameterReader::Need;
 using Bound = ParameterReader::Bound;
 
-ComponentSpecPtr read(std::string name, ParameterReader& r) {
+ComponentSpecPtr read_conveyor(std::string name, ParameterReader& r) {
   Conveyor::Spec c{std::move(name),           Conveyor::Kind::accumulating, engine::units::m(1),
                    engine::units::m_per_s(1), engine::units::m(1),          {}};
   const auto kind =
@@ -54,7 +54,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   return make_spec<Conveyor>(std::move(c));
 }
 
-std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+std::unique_ptr<LineComponent> build_conveyor(const ComponentSpec& spec, LineContext& c) {
   return std::make_unique<Conveyor>(c.sim, *LineSpec::get<Conveyor>(spec));
 }
 
@@ -67,7 +67,7 @@ const ComponentKind& Conveyor::kind() {
       "conveyor",
       "an accumulating or non-accumulating belt, or an indexing chain with pushers, of a length "
       "and pitch",
-      Role::conveyor, &read, &build};
+      Role::conveyor, &read_conveyor, &build_conveyor};
   return k;
 }
 

@@ -7,11 +7,11 @@
 namespace cropline::models {
 namespace {
 
-ComponentSpecPtr read(std::string name, ParameterReader&) {
+ComponentSpecPtr read_sink(std::string name, ParameterReader&) {
   return make_spec<Sink>(Sink::Spec{std::move(name)});
 }
 
-std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+std::unique_ptr<LineComponent> build_sink(const ComponentSpec& spec, LineContext& c) {
   return std::make_unique<Sink>(c.sim, *LineSpec::get<Sink>(spec), c.flow);
 }
 
@@ -19,7 +19,7 @@ std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) 
 
 const ComponentKind& Sink::kind() {
   static const ComponentKind k{"sink", "where items leave the line; records time in system",
-                               Role::sink, &read, &build};
+                               Role::sink, &read_sink, &build_sink};
   return k;
 }
 

@@ -14,7 +14,7 @@ namespace {
 
 using Need = ParameterReader::Need;
 
-ComponentSpecPtr read(std::string name, ParameterReader& r) {
+ComponentSpecPtr read_source(std::string name, ParameterReader& r) {
   Source::Spec s{std::move(name), Source::Mode::saturated, {}, {}, {}};
   const bool has_ia = r.has("interarrival");
   const bool has_schedule = r.has("schedule");
@@ -45,7 +45,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
   return make_spec<Source>(std::move(s));
 }
 
-std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+std::unique_ptr<LineComponent> build_source(const ComponentSpec& spec, LineContext& c) {
   return std::make_unique<Source>(c.sim, *LineSpec::get<Source>(spec), c.flow);
 }
 
@@ -54,7 +54,7 @@ std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) 
 const ComponentKind& Source::kind() {
   static const ComponentKind k{
       "source", "where items enter: by interarrival distribution, at scheduled times, or saturated",
-      Role::source, &read, &build};
+      Role::source, &read_source, &build_source};
   return k;
 }
 

@@ -15,7 +15,7 @@ namespace {
 using engine::Time;
 using Need = ParameterReader::Need;
 
-ComponentSpecPtr read(std::string name, ParameterReader& r) {
+ComponentSpecPtr read_station(std::string name, ParameterReader& r) {
   Station::Spec m{std::move(name),
                   engine::TimeDistribution::canonical(engine::Distribution::constant(1.0)),
                   1,
@@ -34,7 +34,7 @@ ComponentSpecPtr read(std::string name, ParameterReader& r) {
 
 // Breakdowns are off in a deterministic run; working hours come from the line's [shifts] when
 // the station has none of its own.
-std::unique_ptr<LineComponent> build(const ComponentSpec& spec, LineContext& c) {
+std::unique_ptr<LineComponent> build_station(const ComponentSpec& spec, LineContext& c) {
   Station::Spec s = *LineSpec::get<Station>(spec);
   if (!s.shifts) s.shifts = c.shifts;
   if (c.options.deterministic) s.breakdowns.reset();
@@ -57,7 +57,7 @@ const ComponentKind& Station::kind() {
   static const ComponentKind k{
       "station",
       "a machine of N identical servers with a process-time distribution, breakdowns and shifts",
-      Role::machine, &read, &build};
+      Role::machine, &read_station, &build_station};
   return k;
 }
 

@@ -14,7 +14,7 @@ namespace {
 
 using namespace engine::literals;
 
-BroccoliPicker::Spec spec(double speed) {
+BroccoliPicker::Spec picker_spec(double speed) {
   BroccoliPicker::Spec s;
   s.name = "picker";
   s.arm_speed = engine::units::m_per_s(speed);
@@ -25,7 +25,7 @@ TEST(BroccoliPicker, TimePerHeadWithinTwoPercentOfTable4) {
   const double table[] = {15.11, 13.91, 12.90, 11.51, 11.37};
   const double speeds[] = {2.2, 2.5, 2.8, 3.1, 3.4};
   for (int i = 0; i < 5; ++i) {
-    const auto r = testing::run_cell<BroccoliPicker>(spec(speeds[i]), 1, 0_s, 2_h);
+    const auto r = testing::run_cell<BroccoliPicker>(picker_spec(speeds[i]), 1, 0_s, 2_h);
     const double per_head = r[0].window_s / static_cast<double>(r[0].attempts);
     // The window holds a whole number of cycles plus a part: at most one cycle of slack.
     EXPECT_NEAR(per_head, table[i], 0.02 * table[i]) << speeds[i] << " m/s";
@@ -35,14 +35,14 @@ TEST(BroccoliPicker, TimePerHeadWithinTwoPercentOfTable4) {
 
 TEST(BroccoliPicker, SuccessEightyFourPercentAndEachGroupWithinItsInterval) {
   // Overall: 20 replications of 2 h, about 12600 heads, against the exact interval of 42/50.
-  const auto all = testing::run_cell<BroccoliPicker>(spec(2.8), 20, 0_s, 2_h);
+  const auto all = testing::run_cell<BroccoliPicker>(picker_spec(2.8), 20, 0_s, 2_h);
   const double rate = testing::success_rate(all);
   EXPECT_TRUE(BinomialInterval::clopper_pearson(42, 50).contains(rate)) << rate;
   EXPECT_NEAR(rate, 0.84, 4 * std::sqrt(0.84 * 0.16 / testing::attempts(all)));
   // Each group: balls drawn within the group only, against the exact interval of its 10 picks.
   const BroccoliCalibration cal = BroccoliCalibration::fit();
   for (const auto& g : cal.groups()) {
-    BroccoliPicker::Spec s = spec(2.8);
+    BroccoliPicker::Spec s = picker_spec(2.8);
     s.diameter = engine::LengthDistribution::in_units(
         engine::Distribution::uniform(g.diameter_min_mm, g.diameter_max_mm - 1e-6), 1000);
     const auto r = testing::run_cell<BroccoliPicker>(s, 4, 0_s, 2_h);
@@ -54,7 +54,7 @@ TEST(BroccoliPicker, SuccessEightyFourPercentAndEachGroupWithinItsInterval) {
 }
 
 TEST(BroccoliPicker, LosslessAndCutTooLowIsAFailure) {
-  const auto r = testing::run_cell<BroccoliPicker>(spec(3.4), 5, 0_s, 2_h);
+  const auto r = testing::run_cell<BroccoliPicker>(picker_spec(3.4), 5, 0_s, 2_h);
   for (const auto& x : r) EXPECT_EQ(x.quality.at("lossless"), 1.0);
   // A head left at 12 cm or less fails by the paper's criteria: 8 of 100 heads (Tables 3 and
   // 4), the rest of the failures not picked. Every good head is above 12 cm.
@@ -75,7 +75,7 @@ TEST(BroccoliPicker, LosslessAndCutTooLowIsAFailure) {
 TEST(BroccoliPicker, TheFieldFactorScalesBothWaysOfFailing) {
   // In the laboratory 84 % are picked and 8 % each cut too low and not picked; at twice the
   // failure probabilities in the field, 68 % are picked and 16 % fail each way.
-  BroccoliPicker::Spec s = spec(3.4);
+  BroccoliPicker::Spec s = picker_spec(3.4);
   s.field_failure_factor = 2.0;
   const auto r = testing::run_cell<BroccoliPicker>(s, 5, 0_s, 2_h);
   double attempts = 0, low = 0, good = 0;
@@ -89,7 +89,7 @@ TEST(BroccoliPicker, TheFieldFactorScalesBothWaysOfFailing) {
 }
 
 TEST(BroccoliPicker, TooWideBallsAreRefused) {
-  BroccoliPicker::Spec s = spec(3.4);
+  BroccoliPicker::Spec s = picker_spec(3.4);
   s.diameter = engine::LengthDistribution::in_units(engine::Distribution::constant(215), 1000);
   const auto r = testing::run_cell<BroccoliPicker>(s, 1, 0_s, 10_min);
   EXPECT_EQ(r[0].good, 0u);
@@ -99,14 +99,14 @@ TEST(BroccoliPicker, TooWideBallsAreRefused) {
 TEST(BroccoliPicker, SpeedsOutsideTheDataAreRefusedUnlessAllowed) {
   testing::Harness h;
   try {
-    BroccoliPicker p(h.context, spec(3.8));
+    BroccoliPicker p(h.context, picker_spec(3.8));
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
                  "arm speed 3.8 m/s is outside the measured 2.2..3.4 m/s (above 3.4 m/s the test "
                  "stand shook); allow extrapolation to use it");
   }
-  BroccoliPicker::Spec s = spec(3.8);
+  BroccoliPicker::Spec s = picker_spec(3.8);
   s.allow_extrapolation = true;
   s.time_model = BroccoliCalibration::TimeModel::fit;
   testing::Harness h2;
@@ -125,7 +125,7 @@ TEST(BroccoliPicker, ParameterUncertaintyWidensTheSpreadBetweenReplications) {
   auto spread = [&](bool on) {
     RunOptions options;
     options.parameter_uncertainty = on;
-    const auto r = testing::run_cell<BroccoliPicker>(spec(3.4), 40, 0_s, 2_h, 99, options);
+    const auto r = testing::run_cell<BroccoliPicker>(picker_spec(3.4), 40, 0_s, 2_h, 99, options);
     engine::Tally t;
     for (const auto& x : r) t.add(double(x.good) / double(x.attempts));
     return std::pair{t.stddev(), testing::attempts(r) / 40};

@@ -16,7 +16,7 @@ namespace {
 
 using namespace engine::literals;
 
-KaleHarvester::Spec spec(double finger_speed, std::size_t k = 1) {
+KaleHarvester::Spec harvester_spec(double finger_speed, std::size_t k = 1) {
   KaleHarvester::Spec s;
   s.name = "harvester";
   s.grippers = k;
@@ -27,7 +27,7 @@ KaleHarvester::Spec spec(double finger_speed, std::size_t k = 1) {
 
 double reach_grasp_draw(double finger_speed) {
   testing::Harness harness;
-  const KaleHarvester h(harness.context, spec(finger_speed));
+  const KaleHarvester h(harness.context, harvester_spec(finger_speed));
   const auto s = h.segments();
   return s.reach_in + s.grasp + s.draw_out;
 }
@@ -37,7 +37,7 @@ TEST(KaleHarvester, ReachGraspAndDrawOutTakeAboutThreeSeconds) {
   EXPECT_NEAR(reach_grasp_draw(50), 3.0, 1e-6);
   EXPECT_NEAR(reach_grasp_draw(40), 3.0 + 30.0 / 40 - 30.0 / 50, 1e-6);
   EXPECT_NEAR(reach_grasp_draw(60), 3.0 + 30.0 / 60 - 30.0 / 50, 1e-6);
-  const double override = KaleHarvester::calibrate_override(spec(40)).value();
+  const double override = KaleHarvester::calibrate_override(harvester_spec(40)).value();
   EXPECT_GT(override, 0.0);
   EXPECT_LT(override, 1.0);
 }
@@ -115,7 +115,7 @@ TEST(KaleHarvester, MatureKaleAtFortyToSixtyDegreesPerSecondSucceedsAboveNinetyF
   // Mature kale: inclination 60..90 deg only. 10 replications of 2 h (about 950 grabs each):
   // the 95 % interval of the success rate must lie above 95 %.
   for (const double speed : {40.0, 60.0}) {
-    KaleHarvester::Spec s = spec(speed);
+    KaleHarvester::Spec s = harvester_spec(speed);
     s.crop.inclination_weights = {0, 0, 0.5, 0.5};
     const auto results = testing::run_cell<KaleHarvester>(s, 10, 2_min, 2_h);
     std::vector<double> rates;
@@ -126,7 +126,7 @@ TEST(KaleHarvester, MatureKaleAtFortyToSixtyDegreesPerSecondSucceedsAboveNinetyF
 }
 
 TEST(KaleHarvester, StalksOutsideTheFingersRangeAreNotGrasped) {
-  KaleHarvester::Spec s = spec(40);
+  KaleHarvester::Spec s = harvester_spec(40);
   s.crop.stalk_diameter = engine::LengthDistribution::in_units(engine::Distribution::constant(20.0),
                                                                1000);  // radius 10 mm > 8.30 mm
   const auto results = testing::run_cell<KaleHarvester>(s, 1, 0_s, 10_min);
@@ -157,13 +157,13 @@ TEST(KaleHarvester, ARetryFailsByItsFactorAndTakesItsTime) {
   // In a run, a retried grasp adds the fingers' 0.75 s closing (30 deg at 40 deg/s) and the
   // 2 s retry time to its cycle: the time per attempt grows by 2.75 s times the share of first
   // grasps that fail, 1 - the skipping cell's success (4 standard errors of that share).
-  KaleHarvester::Spec s = spec(40);
+  KaleHarvester::Spec s = harvester_spec(40);
   s.policy = GripperHead::FailurePolicy::retry;
   s.max_retries = 1;
   s.retry_time = 2_s;
   s.retry_failure_factor = 2.0;
   const auto r = testing::run_cell<KaleHarvester>(s, 1, 0_s, 8_h);
-  const auto base = testing::run_cell<KaleHarvester>(spec(40), 1, 0_s, 8_h);
+  const auto base = testing::run_cell<KaleHarvester>(harvester_spec(40), 1, 0_s, 8_h);
   const double attempts = double(base[0].attempts);
   const double failed = 1 - double(base[0].good) / attempts;
   EXPECT_NEAR(r[0].time_per_attempt_s, base[0].time_per_attempt_s + 2.75 * failed,
@@ -173,10 +173,10 @@ TEST(KaleHarvester, ARetryFailsByItsFactorAndTakesItsTime) {
 TEST(KaleHarvester, SeveralGrippersShareOneArmCycle) {
   // K grippers grab K neighbouring holes in one cycle: the cycle is the same arm motion, so
   // attempts per hour scale by K when nothing downstream limits them.
-  const auto one = testing::run_cell<KaleHarvester>(spec(40, 1), 1, 0_s, 1_h);
-  const auto two = testing::run_cell<KaleHarvester>(spec(40, 2), 1, 0_s, 1_h);
+  const auto one = testing::run_cell<KaleHarvester>(harvester_spec(40, 1), 1, 0_s, 1_h);
+  const auto two = testing::run_cell<KaleHarvester>(harvester_spec(40, 2), 1, 0_s, 1_h);
   testing::Harness harness;
-  const double cycle = KaleHarvester(harness.context, spec(40)).segments().total();
+  const double cycle = KaleHarvester(harness.context, harvester_spec(40)).segments().total();
   EXPECT_NEAR(static_cast<double>(one[0].attempts), std::floor(3600 / cycle), 1);
   EXPECT_NEAR(static_cast<double>(two[0].attempts), 2 * std::floor(3600 / cycle), 2);
 }
@@ -184,7 +184,7 @@ TEST(KaleHarvester, SeveralGrippersShareOneArmCycle) {
 TEST(KaleHarvester, UnmeasuredFingerSpeedIsRefused) {
   testing::Harness harness;
   try {
-    KaleHarvester h(harness.context, spec(120));
+    KaleHarvester h(harness.context, harvester_spec(120));
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),

@@ -13,7 +13,8 @@ namespace {
 
 using namespace engine::literals;
 
-SeedlingTransplanter::Spec spec(int cells, const std::string& crop, double frequency = 15) {
+SeedlingTransplanter::Spec transplanter_spec(int cells, const std::string& crop,
+                                             double frequency = 15) {
   SeedlingTransplanter::Spec s;
   s.name = "workcell";
   s.crop.tray_cells = cells;
@@ -23,7 +24,8 @@ SeedlingTransplanter::Spec spec(int cells, const std::string& crop, double frequ
 }
 
 TEST(SeedlingTransplanter, CycleIsFourSecondsAtFifteenPlantsPerMinute) {
-  const auto r = testing::run_cell<SeedlingTransplanter>(spec(128, "tomato"), 1, 0_s, 1_h);
+  const auto r =
+      testing::run_cell<SeedlingTransplanter>(transplanter_spec(128, "tomato"), 1, 0_s, 1_h);
   EXPECT_EQ(r[0].attempts, 900u);  // 3600 s / 4 s, the conveyors' indexing fully overlapped
   EXPECT_DOUBLE_EQ(r[0].window_s / static_cast<double>(r[0].attempts), 4.0);
 }
@@ -34,8 +36,8 @@ TEST(SeedlingTransplanter, EveryTrayAndCropMatchesTable6) {
   const SeedlingCalibration cal = SeedlingCalibration::fit();
   for (const auto& p : cal.table()) {
     const auto window = engine::Time::seconds(20 * p.fed * 4.0);
-    const auto r =
-        testing::run_cell<SeedlingTransplanter>(spec(p.tray_cells, p.crop), 1, 0_s, window);
+    const auto r = testing::run_cell<SeedlingTransplanter>(transplanter_spec(p.tray_cells, p.crop),
+                                                           1, 0_s, window);
     const double n = static_cast<double>(r[0].attempts);
     const double success = static_cast<double>(r[0].good) / n;
     const double published_success =
@@ -53,8 +55,10 @@ TEST(SeedlingTransplanter, EveryTrayAndCropMatchesTable6) {
 
 TEST(SeedlingTransplanter, FasterFrequencyLosesIntegrityAndSeedlings) {
   const SeedlingCalibration cal = SeedlingCalibration::fit();
-  const auto slow = testing::run_cell<SeedlingTransplanter>(spec(72, "tomato", 15), 1, 0_s, 4_h);
-  const auto fast = testing::run_cell<SeedlingTransplanter>(spec(72, "tomato", 25), 1, 0_s, 4_h);
+  const auto slow =
+      testing::run_cell<SeedlingTransplanter>(transplanter_spec(72, "tomato", 15), 1, 0_s, 4_h);
+  const auto fast =
+      testing::run_cell<SeedlingTransplanter>(transplanter_spec(72, "tomato", 25), 1, 0_s, 4_h);
   EXPECT_NEAR(slow[0].quality.at("integrity_pct") - fast[0].quality.at("integrity_pct"),
               92.18 - 88.81, 0.01);
   const double p15 = 1 - testing::success_rate(slow), p25 = 1 - testing::success_rate(fast);
@@ -69,7 +73,7 @@ TEST(SeedlingTransplanter, ASlowTrayConveyorDelaysEveryRow) {
   // A 5 s tray index starts when the row's last cell has been grasped; the next approach
   // waits for it. The extra time per row is then (grasp of the last cell + 5 s - 4 s) plus
   // whatever the first cycle of the new row overruns its 4 s.
-  SeedlingTransplanter::Spec s = spec(128, "tomato");
+  SeedlingTransplanter::Spec s = transplanter_spec(128, "tomato");
   s.tray_index = 5_s;
   testing::Harness h;
   const SeedlingTransplanter cell(h.context, s);
@@ -83,7 +87,7 @@ TEST(SeedlingTransplanter, ASlowTrayConveyorDelaysEveryRow) {
 
 TEST(SeedlingTransplanter, AnUnreachableFrequencyIsRefused) {
   testing::Harness h;
-  SeedlingTransplanter::Spec s = spec(128, "tomato", 50);
+  SeedlingTransplanter::Spec s = transplanter_spec(128, "tomato", 50);
   s.crop.allow_extrapolation = true;  // past the measured 25 plants/min, to reach the gantry check
   try {
     SeedlingTransplanter t(h.context, s);
