@@ -149,6 +149,83 @@ std::optional<double> KaleHarvester::calibrate_override(const Spec& spec) {
   return 0.5 * (lo + hi);
 }
 
+WorkcellSpec KaleHarvester::describe(const Spec& spec) {
+  using Op = WorkcellSpec::Operation;
+  const Segments seg = segments_of(spec);
+  const auto k = static_cast<std::uint32_t>(spec.grippers);
+  WorkcellSpec w;
+  w.name = spec.name;
+  const Eigen::Vector3d grasp = spec.grasp_point;
+  const Eigen::Vector3d beside = grasp - Eigen::Vector3d(0, spec.approach.m(), 0);
+  const Eigen::Vector3d lifted = grasp + Eigen::Vector3d(0, 0, spec.draw_out.m());
+  constexpr std::size_t kBeside = 0, kStalk = 1, kLifted = 2, kBelt = 3;
+  for (const auto& [name, p] : {std::pair{"beside the pipe", beside}, std::pair{"stalk", grasp},
+                                std::pair{"lifted", lifted}, std::pair{"belt", spec.belt_point}}) {
+    w.places.push_back({name, {p.x(), p.y(), p.z()}});
+  }
+  w.crop.kind = WorkcellSpec::Crop::Kind::kale;
+  w.crop.kale = spec.crop;
+  w.crop.retry_failure_factor = spec.retry_failure_factor;
+  auto constant = [](double s) {
+    return engine::TimeDistribution::canonical(engine::Distribution::constant(s));
+  };
+  const std::size_t pipeline = spec.arms;
+  for (std::size_t a = 0; a < spec.arms; ++a) {
+    w.resources.push_back(spec.arms == 1 ? "arm" : fmt::format("arm{}", a + 1));
+  }
+  w.resources.push_back("pipeline");
+  w.breakdowns.resize(w.resources.size());
+  // Each arm's operations, then the pipeline's index; `first` is each arm's reach in.
+  std::vector<std::size_t> first, drawn, handed;
+  for (std::size_t a = 0; a < spec.arms; ++a) {
+    auto add = [&](const char* name, double seconds,
+                   std::optional<std::array<std::size_t, 2>> move) {
+      Op op;
+      op.name = spec.arms == 1 ? name : fmt::format("{} {}", name, a + 1);
+      op.resource = a;
+      op.duration = constant(seconds);
+      op.items = k;
+      op.move = move;
+      w.operations.push_back(std::move(op));
+      return w.operations.size() - 1;
+    };
+    first.push_back(
+        add(Activity::reach_in, seg.reach_in, std::array<std::size_t, 2>{kBeside, kStalk}));
+    w.operations.back().takes = true;
+    add(Activity::grasp, seg.grasp, std::nullopt);
+    w.operations.back().outcome = true;
+    if (spec.policy == GripperHead::FailurePolicy::retry) {
+      w.operations.back().retries = static_cast<std::uint32_t>(spec.max_retries);
+      w.operations.back().retry_time = spec.retry_time;
+    }
+    drawn.push_back(
+        add(Activity::draw_out, seg.draw_out, std::array<std::size_t, 2>{kStalk, kLifted}));
+    add(Activity::swing, seg.swing, std::array<std::size_t, 2>{kLifted, kBelt});
+    add(Activity::release, seg.release, std::nullopt);
+    if (spec.arms > 1) {
+      // Several arms hand their kale to the one belt in turn, arm 1 first.
+      handed.push_back(add("hand over", 0, std::nullopt));
+    }
+    w.operations.back().delivers = true;
+    add(Activity::back, seg.back, std::array<std::size_t, 2>{kBelt, kBeside});
+  }
+  for (std::size_t a = 0; a < handed.size(); ++a) {
+    if (a == 0) {
+      w.operations[handed[0]].after.push_back({handed.back(), 1});
+    } else {
+      w.operations[handed[a]].after.push_back({handed[a - 1], 0});
+    }
+  }
+  Op index;
+  index.name = Activity::index;
+  index.resource = pipeline;
+  index.duration = constant(spec.pipeline_index.to_seconds());
+  for (const std::size_t d : drawn) index.after.push_back({d, 0});
+  w.operations.push_back(std::move(index));
+  for (const std::size_t f : first) w.operations[f].after.push_back({w.operations.size() - 1, 1});
+  return w;
+}
+
 std::vector<std::pair<std::string, std::string>> KaleHarvester::problems(const Spec& spec) {
   std::vector<std::pair<std::string, std::string>> out;
   // Every point of the cycle within the arm's horizontal reach, before any move is timed.

@@ -10,6 +10,7 @@
 #include "engine/Container.hpp"
 #include "engine/Quantity.hpp"
 #include "models/cells/CropCell.hpp"
+#include "models/cells/WorkcellSpec.hpp"
 #include "models/crops/KaleCrop.hpp"
 #include "models/equipment/GripperHead.hpp"
 #include "models/equipment/JointArm.hpp"
@@ -88,6 +89,12 @@ class KaleHarvester final : public CropCell {
   // The override giving reach-in + grasp + draw-out = 3 s at 50 deg/s; nullopt when even
   // the full joint speed is too slow for that.
   static std::optional<double> calibrate_override(const Spec& spec);
+  // The machine as a workcell description: per arm, reach in (taking K kale), grasp (their
+  // outcomes, with the retries), draw out, swing to the belt, release, a hand-over in the
+  // arms' turn when there are several, and return; the pipeline indexes once every arm has
+  // drawn out and holds each arm's next reach. The moves are the arm's, between the places
+  // beside, at and above the stalk and over the belt.
+  static WorkcellSpec describe(const Spec& spec);
   // What the cell cannot run with, by the scenario key at fault; empty for a valid spec.
   static std::vector<std::pair<std::string, std::string>> problems(const Spec& spec);
 

@@ -14,6 +14,7 @@
 #include "models/equipment/JointArm.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "models/equipment/ToolSpeedArm.hpp"
+#include "models/line/Limits.hpp"
 #include "models/line/LineSpec.hpp"
 #include "models/line/ParameterReader.hpp"
 
@@ -49,6 +50,9 @@ void read_crop(ParameterReader& t, Crop& c) {
       c.kale.stalk_diameter = *d;
     }
     c.kale.allow_extrapolation = t.boolean("allow_extrapolation", Need::optional).value_or(false);
+    if (auto f = t.number_between("retry_failure_factor", Need::optional, 0, 100)) {
+      c.retry_failure_factor = *f;
+    }
     for (const auto& [key, message] : KaleCrop::problems(c.kale)) t.error(key, message);
   } else if (kind == "broccoli") {
     c.kind = Crop::Kind::broccoli;
@@ -354,6 +358,25 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
                                      "[component.crop] to draw it from",
                                      op.name, r.context()));
     }
+    if (auto n = t.integer("retries", Need::optional, 0, Limits::kRetries)) {
+      op.retries = static_cast<std::uint32_t>(*n);
+      if (!op.outcome) {
+        t.error("retries", fmt::format("operation '{}' retries failed items, but decides no "
+                                       "outcome (outcome = true)",
+                                       op.name));
+      } else if (s.crop.kind == Crop::Kind::seedling && op.retries > 0) {
+        t.error("retries", fmt::format("operation '{}': a transplant's failures (a damaged or "
+                                       "dropped seedling) cannot be retried",
+                                       op.name));
+      }
+    }
+    if (auto d = t.time("retry_time", Need::optional, ParameterReader::Bound::non_negative)) {
+      op.retry_time = *d;
+      if (op.retries == 0) {
+        t.error("retry_time",
+                fmt::format("operation '{}' has a 'retry_time' but no 'retries'", op.name));
+      }
+    }
     op.delivers = t.boolean("delivers", Need::optional).value_or(false);
     if (const auto after = t.strings("after", Need::optional)) {
       for (std::size_t k = 0; k < after->size(); ++k) {
@@ -429,6 +452,12 @@ Workcell::Workcell(LineContext& context, Spec spec)
   for (const auto& op : spec_.operations) {
     durations_.push_back(sim_.random_stream(spec_.name + "/" + op.name));
     shift_names_.push_back(op.name + " shift");
+    // A constant is drawn once: most described cycles are moves and fixed times.
+    auto fixed = [&](const engine::TimeDistribution& d) -> std::optional<engine::Time> {
+      if (d.min() != d.max()) return std::nullopt;
+      return d.sample_time(durations_.back());
+    };
+    fixed_.push_back({fixed(op.duration), fixed(op.shift)});
   }
   for (const auto& op : spec_.operations) decides_ = decides_ || op.outcome;
   for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
@@ -462,12 +491,27 @@ Workcell::Workcell(LineContext& context, Spec spec)
   }
 }
 
-std::size_t Workcell::decide() {
-  if (ideal_) return 0;
-  if (kale_) return kale_->grab(kale_->draw(plants_), outcomes_);
-  if (broccoli_) return broccoli_->pick(broccoli_->draw(plants_), outcomes_).outcome;
-  if (seedling_) return seedling_->transplant(outcomes_);
-  return 0;
+std::uint32_t Workcell::decide(std::uint32_t retries, std::size_t& verdict) {
+  verdict = 0;
+  if (ideal_) return 1;
+  if (kale_) {
+    const KaleCrop::Plant plant = kale_->draw(plants_);
+    for (std::uint32_t round = 0; round <= retries; ++round) {
+      verdict = kale_->grab(plant, outcomes_, round > 0 ? spec_.crop.retry_failure_factor : 1.0);
+      if (verdict == 0) return round + 1;
+    }
+    return retries + 1;
+  }
+  if (broccoli_) {
+    const auto plant = broccoli_->draw(plants_);
+    for (std::uint32_t round = 0; round <= retries; ++round) {
+      verdict = broccoli_->pick(plant, outcomes_).outcome;
+      if (verdict == 0) return round + 1;
+    }
+    return retries + 1;
+  }
+  if (seedling_) verdict = seedling_->transplant(outcomes_);
+  return 1;
 }
 
 std::optional<std::vector<double>> Workcell::state_shares(engine::Time now) const {
@@ -508,10 +552,14 @@ engine::Process Workcell::perform(std::size_t resource) {
   const std::vector<std::size_t>& sequence = plan_.sequence()[resource];
   const std::string& who = spec_.resources[resource];
   // The cell's machine state follows its first resource; each resource has its own row.
-  auto state = [&](std::size_t s) {
-    resource_states_[resource].set(sim_.now(), s);
+  engine::StateTimer& timer = resource_states_[resource];
+  auto state = [&](std::size_t s) __attribute__((always_inline)) {
+    if (timer.current() == s) return;
+    timer.set(sim_.now(), s);
     if (resource == 0) set_state(s);
   };
+  std::vector<std::size_t> decided;  // kept from run to run: a cycle allocates nothing
+  decided.reserve(kMaxItemsAtOnce);
   for (std::uint64_t cycle = 0;; ++cycle) {
     for (const std::size_t v : sequence) {
       const WorkcellPlan::Instance& in = plan_.instances()[v];
@@ -531,8 +579,27 @@ engine::Process Workcell::perform(std::size_t resource) {
       }
       state(MachineState::busy);
       const Time t0 = sim_.now();
-      Time left = work ? op.duration.sample_time(durations_[in.operation])
-                       : op.shift.sample_time(durations_[in.operation]);
+      const auto& [fixed_duration, fixed_shift] = fixed_[in.operation];
+      Time left = work          ? fixed_duration ? *fixed_duration
+                                                 : op.duration.sample_time(durations_[in.operation])
+                           : fixed_shift ? *fixed_shift
+                                : op.shift.sample_time(durations_[in.operation]);
+      if (work && op.outcome) {
+        // The items' outcomes, drawn now: the failed ones' retries lengthen the operation.
+        // The slots act together, so it takes as many rounds as its most tried item.
+        std::uint32_t rounds = 1;
+        decided.clear();
+        for (std::uint32_t k = 0; k < op.items; ++k) {
+          std::size_t verdict = 0;
+          rounds = std::max(rounds, decide(op.retries, verdict));
+          decided.push_back(verdict);
+        }
+        for (std::uint32_t r = 1; r < rounds; ++r) {
+          left +=
+              op.retry_time + (fixed_duration ? *fixed_duration
+                                              : op.duration.sample_time(durations_[in.operation]));
+        }
+      }
       // A failure within the operation's working time stops it for the repair; it then
       // resumes, and the next failure counts from the repair's end.
       while (left >= until_failure_[resource]) {
@@ -548,8 +615,7 @@ engine::Process Workcell::perform(std::size_t resource) {
       co_await sim_.delay(left);
       trace(who, t0, work ? op.name.c_str() : shift_names_[in.operation].c_str(), id);
       if (work && op.outcome) {
-        for (std::uint32_t k = 0; k < op.items; ++k) {
-          const std::size_t verdict = decide();
+        for (const std::size_t verdict : decided) {
           count_attempt();
           if (verdict != 0) count_failure(verdict - 1);
           verdicts_.push_back(verdict);

@@ -45,7 +45,9 @@ class Workcell final : public CropCell {
   std::vector<std::vector<std::size_t>> waits_in_, waits_out_;  // per instance
   engine::Store<Item> holding_;                  // items taken and not yet delivered, oldest first
   std::vector<engine::RandomStream> durations_;  // per operation
-  std::vector<std::string> shift_names_;         // per operation, as traced
+  // Per operation, its duration and its shift when they are constants.
+  std::vector<std::pair<std::optional<engine::Time>, std::optional<engine::Time>>> fixed_;
+  std::vector<std::string> shift_names_;  // per operation, as traced
   std::vector<engine::Process> processes_;
   // The crop model, and the outcomes decided for items not yet delivered, oldest first.
   std::optional<KaleCrop> kale_;
@@ -62,8 +64,9 @@ class Workcell final : public CropCell {
   std::vector<engine::StateTimer> resource_states_;
   bool decides_ = false;  // whether any operation decides outcomes
 
-  // 0 for a good item, else 1 + the failure kind, from the crop model.
-  std::size_t decide();
+  // An item's outcome from the crop model, tried up to 1 + `retries` times: sets `verdict` to
+  // 0 for a good item, else 1 + the last failure kind, and returns the rounds it took.
+  std::uint32_t decide(std::uint32_t retries, std::size_t& verdict);
 };
 
 }  // namespace cropline::models

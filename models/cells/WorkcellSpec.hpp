@@ -52,12 +52,19 @@ struct WorkcellSpec {
     // The operation whose end decides the outcome of the oldest undecided item the cell holds,
     // drawn from the cell's crop model; a failed item is not delivered.
     bool outcome = false;
+    // A grasp's failure policy: failed items are grasped again, up to `retries` more rounds,
+    // each round taking the operation's duration again and `retry_time` (re-opening,
+    // re-positioning). The outcomes are drawn as the operation starts, since they set its length.
+    std::uint32_t retries = 0;
+    engine::Time retry_time;
   };
   // The calibrated crop model bound to the outcome operations, if any.
   struct Crop {
     enum class Kind { none, kale, broccoli, seedling };
     Kind kind = Kind::none;
     KaleCrop::Spec kale = KaleCrop::mature_greenhouse();
+    // A kale retry's failure probabilities are this times the first grasp's (1: independent).
+    double retry_failure_factor = 1.0;
     engine::LengthDistribution ball_diameter = BroccoliCrop::paper_diameters();
     double field_failure_factor = 1.0;
     SeedlingCrop::Spec seedling;
