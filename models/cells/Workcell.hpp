@@ -1,6 +1,5 @@
 #pragma once
 
-#include <deque>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -9,6 +8,7 @@
 #include "engine/RandomStream.hpp"
 #include "engine/StateTimer.hpp"
 #include "engine/Store.hpp"
+#include "engine/detail/Ring.hpp"
 #include "models/cells/CropCell.hpp"
 #include "models/cells/WorkcellPlan.hpp"
 #include "models/cells/WorkcellSpec.hpp"
@@ -54,7 +54,7 @@ class Workcell final : public CropCell {
   std::optional<BroccoliCrop> broccoli_;
   std::optional<SeedlingCrop> seedling_;
   engine::RandomStream plants_, outcomes_;
-  std::deque<std::size_t> verdicts_;
+  engine::detail::Ring<std::size_t> verdicts_;  // never shrinks: a cycle allocates nothing
   // Per resource: its failure and repair streams, and its working time left to the next
   // failure (Time::max() for one that does not fail).
   std::vector<engine::RandomStream> failure_rng_, repair_rng_;
