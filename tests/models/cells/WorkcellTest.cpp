@@ -1,6 +1,7 @@
 // Described workcells in the simulator: outcomes from the bound crop model, and random
 // durations against the rates they imply.
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -79,6 +80,42 @@ TEST(Workcell, ARandomDurationGivesItsMeanCycle) {
     n += double(x.attempts);
   }
   EXPECT_NEAR(cycle / n, 3.1, 4 * std::sqrt(6.0 * 0.64 / 12 / (5 * n)));
+}
+
+TEST(Workcell, ARetriedGraspTakesItsRoundsAndFailsLess) {
+  // A kale arm: reach (taking a kale), grasp (0.75 s, deciding), carry (delivering), return.
+  // With one retry whose failures are twice as likely, a failed first grasp costs another
+  // 0.75 s and the 2 s retry time, so the time per attempt grows by 2.75 s times the share q of
+  // first grasps that fail; the success becomes 1 - q min(1, 2 q). Tolerances: 4 standard
+  // errors of the share (8 h, about 6800 attempts) and of the success.
+  WorkcellSpec s;
+  s.name = "cell";
+  s.resources = {"arm"};
+  s.operations = {op("reach", 0, engine::Distribution::constant(1.0)),
+                  op("grasp", 0, engine::Distribution::constant(0.75)),
+                  op("carry", 0, engine::Distribution::constant(1.5)),
+                  op("return", 0, engine::Distribution::constant(1.0))};
+  s.operations[0].takes = true;
+  s.operations[1].outcome = true;
+  s.operations[2].delivers = true;
+  s.crop.kind = WorkcellSpec::Crop::Kind::kale;
+  // Stalks at 30-45 deg under the fastest measured fingers: a mix that fails often.
+  s.crop.kale.finger_speed = engine::units::deg_per_s(100);
+  s.crop.kale.inclination_weights = {1, 0, 0, 0};
+  const auto base = testing::run_cell<Workcell>(s, 1, 0_s, 8_h);
+  s.operations[1].retries = 1;
+  s.operations[1].retry_time = 2_s;
+  s.crop.retry_failure_factor = 2.0;
+  const auto retried = testing::run_cell<Workcell>(s, 1, 0_s, 8_h);
+  const double n = double(base[0].attempts);
+  const double q = 1 - double(base[0].good) / n;
+  EXPECT_NEAR(base[0].time_per_attempt_s, 4.25, 1e-6);
+  EXPECT_NEAR(retried[0].time_per_attempt_s, 4.25 + 2.75 * q,
+              2.75 * 4 * std::sqrt(2 * q * (1 - q) / n));
+  const double p = 1 - q * std::min(1.0, 2 * q);
+  const double m = double(retried[0].attempts);
+  EXPECT_NEAR(double(retried[0].good) / m, p, 4 * std::sqrt(p * (1 - p) / m + q * (1 - q) / n));
+  EXPECT_GT(q, 0.05);  // the kale mix fails often enough for the retry to show
 }
 
 TEST(Workcell, AResourceThatFailsStopsForItsRepairsAndResumes) {
