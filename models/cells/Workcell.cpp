@@ -572,7 +572,8 @@ engine::Process Workcell::perform(std::size_t resource) {
       if (work && op.takes) {
         state(MachineState::starved);
         for (std::uint32_t k = 0; k < op.items; ++k) {
-          const Item item = co_await take();
+          // The input directly: each resource keeps its own state (take() sets the cell's).
+          const Item item = co_await in_->get();
           if (k == 0) id = item.id;
           co_await holding_.put(item);
         }

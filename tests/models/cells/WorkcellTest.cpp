@@ -177,5 +177,26 @@ TEST(Workcell, EachResourceHasItsOwnRowInTheMachineTable) {
   EXPECT_EQ(rows["cell"], rows["cell/gantry"]);
 }
 
+TEST(Workcell, AnotherResourceTakingLeavesTheCellsRowToTheFirst) {
+  // Two robots each grasping (1 s, taking) and placing (1 s, delivering) from a saturated feed:
+  // both are busy all the time, and so is the cell's row, the first robot's, however often the
+  // second takes.
+  WorkcellSpec s;
+  s.name = "cell";
+  s.resources = {"robot_a", "robot_b"};
+  s.operations = {op("grasp_a", 0, engine::Distribution::constant(1)),
+                  op("place_a", 0, engine::Distribution::constant(1)),
+                  op("grasp_b", 1, engine::Distribution::constant(1)),
+                  op("place_b", 1, engine::Distribution::constant(1))};
+  s.operations[0].takes = s.operations[2].takes = true;
+  s.operations[1].delivers = s.operations[3].delivers = true;
+  const auto r = testing::run_cell<Workcell>(s, 1, 1_min, 1_h);
+  std::map<std::string, std::vector<double>> rows;
+  for (const auto& m : r[0].machines) rows[m.name] = m.shares;
+  EXPECT_NEAR(rows["cell/robot_b"][MachineState::busy], 1.0, 1e-9);
+  EXPECT_NEAR(rows["cell"][MachineState::busy], 1.0, 1e-9);
+  EXPECT_EQ(rows["cell"], rows["cell/robot_a"]);
+}
+
 }  // namespace
 }  // namespace cropline::models
