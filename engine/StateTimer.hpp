@@ -25,7 +25,8 @@ class StateTimer {
     check(initial);
   }
 
-  void set(Time now, std::size_t state) {
+  // Inlined even into large coroutines: cells call it at every change of state.
+  [[gnu::always_inline]] void set(Time now, std::size_t state) {
     check(state);
     totals_[state_] += now - since_;
     since_ = now;

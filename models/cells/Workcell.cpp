@@ -438,7 +438,7 @@ Workcell::Workcell(LineContext& context, Spec spec)
       plan_(spec_),
       waits_in_(plan_.instances().size()),
       waits_out_(plan_.instances().size()),
-      holding_(sim_, spec_.name + "/holding"),
+      arrived_(sim_, spec_.name + "/arrived", 1e18),
       plants_(sim_.random_stream(spec_.name + "/plants")),
       outcomes_(sim_.random_stream(spec_.name + "/outcomes")) {
   for (std::size_t a = 0; a < plan_.waits().size(); ++a) {
@@ -558,24 +558,29 @@ engine::Process Workcell::perform(std::size_t resource) {
     timer.set(sim_.now(), s);
     if (resource == 0) set_state(s);
   };
+  std::uint32_t instant_ops = 0;
   std::vector<std::size_t> decided;  // kept from run to run: a cycle allocates nothing
   decided.reserve(kMaxItemsAtOnce);
   for (std::uint64_t cycle = 0;; ++cycle) {
     for (const std::size_t v : sequence) {
       const WorkcellPlan::Instance& in = plan_.instances()[v];
       const WorkcellSpec::Operation& op = spec_.operations[in.operation];
-      if (!waits_in_[v].empty()) state(MachineState::starved);
-      for (const std::size_t a : waits_in_[v]) co_await waits_[a]->get(1);
+      // Starved only for a wait that has to wait: no time passes at one that does not.
+      for (const std::size_t a : waits_in_[v]) {
+        if (waits_[a]->level() < 1) state(MachineState::starved);
+        co_await waits_[a]->get(1);
+      }
       std::uint64_t id = cycle * plan_.cycles() + in.cycle;
       // A shift between repetitions moves the resource and handles no item.
       const bool work = !in.shift;
       if (work && op.takes) {
-        state(MachineState::starved);
         for (std::uint32_t k = 0; k < op.items; ++k) {
           // The input directly: each resource keeps its own state (take() sets the cell's).
+          if (in_->empty() && in_->waiting_putters() == 0) state(MachineState::starved);
           const Item item = co_await in_->get();
           if (k == 0) id = item.id;
-          co_await holding_.put(item);
+          held_.push_back(item);
+          if (awaiting_items_ > 0) co_await arrived_.put(1);
         }
       }
       state(MachineState::busy);
@@ -613,7 +618,12 @@ engine::Process Workcell::perform(std::size_t resource) {
         until_failure_[resource] = b.time_to_failure.sample_time(failure_rng_[resource]);
       }
       if (until_failure_[resource] != Time::max()) until_failure_[resource] -= left;
-      co_await sim_.delay(left);
+      // An operation of no duration (a hand-over in turn) is no kernel event; every 1024th in a
+      // row still is, so that a circle of them meets the kernel's check for time standing still.
+      if (left != Time::zero() || ++instant_ops == 1024) {
+        instant_ops = 0;
+        co_await sim_.delay(left);
+      }
       trace(who, t0, work ? op.name.c_str() : shift_names_[in.operation].c_str(), id);
       if (work && op.outcome) {
         for (const std::size_t verdict : decided) {
@@ -623,8 +633,16 @@ engine::Process Workcell::perform(std::size_t resource) {
         }
       }
       if (work && op.delivers) {
+        bool blocked = false;
         for (std::uint32_t k = 0; k < op.items; ++k) {
-          const Item item = co_await holding_.get();
+          // An item taken by another resource that has not taken it yet: wait for a take.
+          while (held_.empty()) {
+            ++awaiting_items_;
+            co_await arrived_.get(1);
+            --awaiting_items_;
+          }
+          const Item item = held_.front();
+          held_.pop_front();
           // Without an outcome operation every item is good, and counted as it is delivered.
           std::size_t verdict = 0;
           if (!decides_) {
@@ -635,11 +653,16 @@ engine::Process Workcell::perform(std::size_t resource) {
           }
           if (verdict == 0) {
             count_good();
-            state(MachineState::blocked);
+            // Blocked from the first put that waits to the end of the deliveries: no time
+            // passes at a put that does not.
+            if (!blocked && !out_->accepts_now()) {
+              state(MachineState::blocked);
+              blocked = true;
+            }
             co_await out_->put(item);
-            state(MachineState::busy);
           }
         }
+        if (blocked) state(MachineState::busy);
       }
       for (const std::size_t a : waits_out_[v]) co_await waits_[a]->put(1);
     }

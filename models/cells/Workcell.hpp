@@ -43,7 +43,11 @@ class Workcell final : public CropCell {
   WorkcellPlan plan_;
   std::vector<std::unique_ptr<engine::Container>> waits_;       // one per plan wait
   std::vector<std::vector<std::size_t>> waits_in_, waits_out_;  // per instance
-  engine::Store<Item> holding_;                  // items taken and not yet delivered, oldest first
+  // Items taken and not yet delivered, oldest first; a delivery that finds none waits for the
+  // next take on `arrived_`, which takes raise only while someone waits.
+  engine::detail::Ring<Item> held_;
+  engine::Container arrived_;
+  std::size_t awaiting_items_ = 0;
   std::vector<engine::RandomStream> durations_;  // per operation
   // Per operation, its duration and its shift when they are constants.
   std::vector<std::pair<std::optional<engine::Time>, std::optional<engine::Time>>> fixed_;

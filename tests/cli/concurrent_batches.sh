@@ -7,16 +7,22 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 db="$work/results.db"
 
-"$cropline" batch "$here/data/slow_sweep.toml" --db "$db" --jobs 1 2>/dev/null &
+"$cropline" batch "$here/data/slow_sweep.toml" --db "$db" --jobs 1 2>"$work/a.err" &
 a=$!
-"$cropline" batch "$here/../../experiments/sweeps/examples.toml" --db "$db" --jobs 1 2>/dev/null &
+"$cropline" batch "$here/../../experiments/sweeps/examples.toml" --db "$db" --jobs 1 2>"$work/b.err" &
 b=$!
 # The same sweep twice at once: the second stores only what the first has not.
-"$cropline" batch "$here/../../experiments/sweeps/examples.toml" --db "$db" --jobs 1 2>/dev/null &
+"$cropline" batch "$here/../../experiments/sweeps/examples.toml" --db "$db" --jobs 1 2>"$work/c.err" &
 c=$!
-wait "$a"
-wait "$b"
-wait "$c"
+# A batch that fails says why: its exit status and the end of what it wrote to stderr.
+for p in a b c; do
+  wait "${!p}" || {
+    rc=$?
+    echo "FAIL: batch $p exited with $rc"
+    tail -5 "$work/$p.err"
+    exit 1
+  }
+done
 runs=$(sqlite3 "$db" "SELECT COUNT(*) FROM runs")
 distinct=$(sqlite3 "$db" "SELECT COUNT(*) FROM (SELECT scenario_id, replication FROM runs GROUP BY 1, 2)")
 finished=$(sqlite3 "$db" "SELECT COUNT(*) FROM batches WHERE finished IS NOT NULL")
