@@ -436,28 +436,54 @@ Workcell::Workcell(LineContext& context, Spec spec)
     : CropCell(context, spec.name),
       spec_(std::move(spec)),
       plan_(spec_),
-      waits_in_(plan_.instances().size()),
-      waits_out_(plan_.instances().size()),
       arrived_(sim_, spec_.name + "/arrived", 1e18),
       plants_(sim_.random_stream(spec_.name + "/plants")),
       outcomes_(sim_.random_stream(spec_.name + "/outcomes")) {
+  std::vector<std::vector<std::size_t>> waits_in(plan_.instances().size()),
+      waits_out(plan_.instances().size());
   for (std::size_t a = 0; a < plan_.waits().size(); ++a) {
     const auto& w = plan_.waits()[a];
     // Never full: a wait counts the awaited runs not yet used.
     waits_.push_back(std::make_unique<engine::Container>(
         sim_, fmt::format("{}/wait{}", spec_.name, a), 1e18, double(w.tokens)));
-    waits_out_[w.from].push_back(a);
-    waits_in_[w.to].push_back(a);
+    waits_out[w.from].push_back(a);
+    waits_in[w.to].push_back(a);
   }
+  durations_.reserve(spec_.operations.size());  // the steps point into it
   for (const auto& op : spec_.operations) {
     durations_.push_back(sim_.random_stream(spec_.name + "/" + op.name));
     shift_names_.push_back(op.name + " shift");
-    // A constant is drawn once: most described cycles are moves and fixed times.
-    auto fixed = [&](const engine::TimeDistribution& d) -> std::optional<engine::Time> {
-      if (d.min() != d.max()) return std::nullopt;
-      return d.sample_time(durations_.back());
-    };
-    fixed_.push_back({fixed(op.duration), fixed(op.shift)});
+  }
+  // A constant is drawn once: most described cycles are moves and fixed times.
+  auto fixed = [&](const engine::TimeDistribution& d,
+                   engine::RandomStream& rng) -> std::optional<engine::Time> {
+    if (d.min() != d.max()) return std::nullopt;
+    return d.sample_time(rng);
+  };
+  for (const auto& sequence : plan_.sequence()) {
+    steps_.emplace_back();
+    for (const std::size_t v : sequence) {
+      const WorkcellPlan::Instance& in = plan_.instances()[v];
+      const WorkcellSpec::Operation& op = spec_.operations[in.operation];
+      Step st{&op,
+              in.shift ? &op.shift : &op.duration,
+              &durations_[in.operation],
+              std::nullopt,
+              in.shift ? shift_names_[in.operation].c_str() : op.name.c_str(),
+              in.cycle,
+              !in.shift,
+              0,
+              0,
+              0,
+              0};
+      st.fixed = fixed(*st.duration, *st.stream);
+      st.waits_begin = static_cast<std::uint32_t>(wait_refs_.size());
+      for (const std::size_t a : waits_in[v]) wait_refs_.push_back(waits_[a].get());
+      st.waits_end = st.raises_begin = static_cast<std::uint32_t>(wait_refs_.size());
+      for (const std::size_t a : waits_out[v]) wait_refs_.push_back(waits_[a].get());
+      st.raises_end = static_cast<std::uint32_t>(wait_refs_.size());
+      steps_.back().push_back(st);
+    }
   }
   for (const auto& op : spec_.operations) decides_ = decides_ || op.outcome;
   for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
@@ -549,7 +575,6 @@ engine::Process Workcell::run() {
 
 engine::Process Workcell::perform(std::size_t resource) {
   using engine::Time;
-  const std::vector<std::size_t>& sequence = plan_.sequence()[resource];
   const std::string& who = spec_.resources[resource];
   // The cell's machine state follows its first resource; each resource has its own row.
   engine::StateTimer& timer = resource_states_[resource];
@@ -561,18 +586,20 @@ engine::Process Workcell::perform(std::size_t resource) {
   std::uint32_t instant_ops = 0;
   std::vector<std::size_t> decided;  // kept from run to run: a cycle allocates nothing
   decided.reserve(kMaxItemsAtOnce);
+  const std::vector<Step>& steps = steps_[resource];
+  const std::uint64_t plan_cycles = plan_.cycles();
   for (std::uint64_t cycle = 0;; ++cycle) {
-    for (const std::size_t v : sequence) {
-      const WorkcellPlan::Instance& in = plan_.instances()[v];
-      const WorkcellSpec::Operation& op = spec_.operations[in.operation];
+    for (const Step& st : steps) {
+      const WorkcellSpec::Operation& op = *st.op;
       // Starved only for a wait that has to wait: no time passes at one that does not.
-      for (const std::size_t a : waits_in_[v]) {
-        if (waits_[a]->level() < 1) state(MachineState::starved);
-        co_await waits_[a]->get(1);
+      for (std::uint32_t i = st.waits_begin; i < st.waits_end; ++i) {
+        engine::Container& w = *wait_refs_[i];
+        if (w.level() < 1) state(MachineState::starved);
+        co_await w.get(1);
       }
-      std::uint64_t id = cycle * plan_.cycles() + in.cycle;
+      std::uint64_t id = cycle * plan_cycles + st.cycle;
       // A shift between repetitions moves the resource and handles no item.
-      const bool work = !in.shift;
+      const bool work = st.work;
       if (work && op.takes) {
         for (std::uint32_t k = 0; k < op.items; ++k) {
           // The input directly: each resource keeps its own state (take() sets the cell's).
@@ -585,11 +612,7 @@ engine::Process Workcell::perform(std::size_t resource) {
       }
       state(MachineState::busy);
       const Time t0 = sim_.now();
-      const auto& [fixed_duration, fixed_shift] = fixed_[in.operation];
-      Time left = work          ? fixed_duration ? *fixed_duration
-                                                 : op.duration.sample_time(durations_[in.operation])
-                           : fixed_shift ? *fixed_shift
-                                : op.shift.sample_time(durations_[in.operation]);
+      Time left = st.fixed ? *st.fixed : st.duration->sample_time(*st.stream);
       if (work && op.outcome) {
         // The items' outcomes, drawn now: the failed ones' retries lengthen the operation.
         // The slots act together, so it takes as many rounds as its most tried item.
@@ -601,9 +624,7 @@ engine::Process Workcell::perform(std::size_t resource) {
           decided.push_back(verdict);
         }
         for (std::uint32_t r = 1; r < rounds; ++r) {
-          left +=
-              op.retry_time + (fixed_duration ? *fixed_duration
-                                              : op.duration.sample_time(durations_[in.operation]));
+          left += op.retry_time + (st.fixed ? *st.fixed : st.duration->sample_time(*st.stream));
         }
       }
       // A failure within the operation's working time stops it for the repair; it then
@@ -624,7 +645,7 @@ engine::Process Workcell::perform(std::size_t resource) {
         instant_ops = 0;
         co_await sim_.delay(left);
       }
-      trace(who, t0, work ? op.name.c_str() : shift_names_[in.operation].c_str(), id);
+      trace(who, t0, st.activity, id);
       if (work && op.outcome) {
         for (const std::size_t verdict : decided) {
           count_attempt();
@@ -664,7 +685,9 @@ engine::Process Workcell::perform(std::size_t resource) {
         }
         if (blocked) state(MachineState::busy);
       }
-      for (const std::size_t a : waits_out_[v]) co_await waits_[a]->put(1);
+      for (std::uint32_t i = st.raises_begin; i < st.raises_end; ++i) {
+        co_await wait_refs_[i]->put(1);
+      }
     }
   }
 }

@@ -41,17 +41,28 @@ class Workcell final : public CropCell {
 
   Spec spec_;
   WorkcellPlan plan_;
-  std::vector<std::unique_ptr<engine::Container>> waits_;       // one per plan wait
-  std::vector<std::vector<std::size_t>> waits_in_, waits_out_;  // per instance
+  std::vector<std::unique_ptr<engine::Container>> waits_;  // one per plan wait
+  // One resource's run of one instance of the plan, with everything its loop reads: the
+  // resources' loops walk these instead of the plan, the spec and the waits' tables.
+  struct Step {
+    const WorkcellSpec::Operation* op;
+    const engine::TimeDistribution* duration;  // the operation's, or its shift's
+    engine::RandomStream* stream;
+    std::optional<engine::Time> fixed;  // the duration when it is a constant
+    const char* activity;               // as traced
+    std::uint32_t cycle;                // of the cell within the plan cycle
+    bool work;                          // the operation itself, not a shift between repetitions
+    std::uint32_t waits_begin, waits_end, raises_begin, raises_end;  // into wait_refs_
+  };
+  std::vector<std::vector<Step>> steps_;  // per resource, in its order
+  std::vector<engine::Container*> wait_refs_;
   // Items taken and not yet delivered, oldest first; a delivery that finds none waits for the
   // next take on `arrived_`, which takes raise only while someone waits.
   engine::detail::Ring<Item> held_;
   engine::Container arrived_;
   std::size_t awaiting_items_ = 0;
   std::vector<engine::RandomStream> durations_;  // per operation
-  // Per operation, its duration and its shift when they are constants.
-  std::vector<std::pair<std::optional<engine::Time>, std::optional<engine::Time>>> fixed_;
-  std::vector<std::string> shift_names_;  // per operation, as traced
+  std::vector<std::string> shift_names_;         // per operation, as traced
   std::vector<engine::Process> processes_;
   // The crop model, and the outcomes decided for items not yet delivered, oldest first.
   std::optional<KaleCrop> kale_;
