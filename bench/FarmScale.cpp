@@ -18,18 +18,13 @@
 #include <unistd.h>
 
 #include "bench/Farm.hpp"
+#include "bench/ThreadCpu.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 
 namespace {
 
 using namespace cropline;
-
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 struct Measured {
   unsigned long long events = 0, completed = 0;
@@ -40,10 +35,10 @@ struct Measured {
 Measured run(std::size_t cells, std::uint64_t items) {
   const scenarios::Scenario s =
       scenarios::ScenarioLoader::load_string(bench::Farm::scenario(cells, items), "farm.toml");
-  const double start = thread_cpu_s();
+  const double start = bench::thread_cpu_s();
   const models::LineResult r = scenarios::ScenarioRunner::run_replication(s, 0);
   Measured out;
-  out.cpu_s = thread_cpu_s() - start;
+  out.cpu_s = bench::thread_cpu_s() - start;
   out.events = r.events;
   out.completed = r.completed;
   return out;

@@ -10,11 +10,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <exception>
 #include <string>
 #include <vector>
 
+#include "bench/ThreadCpu.hpp"
 #include "models/cells/KaleHarvester.hpp"
 #include "models/cells/Workcell.hpp"
 #include "scenarios/ScenarioLoader.hpp"
@@ -24,17 +24,11 @@ namespace {
 
 using namespace cropline;
 
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
 // Attempts per CPU-second of one replication.
 double rate(const scenarios::Scenario& s) {
-  const double start = thread_cpu_s();
+  const double start = bench::thread_cpu_s();
   const models::LineResult r = scenarios::ScenarioRunner::run_replication(s, 0);
-  return static_cast<double>(r.attempts) / (thread_cpu_s() - start);
+  return static_cast<double>(r.attempts) / (bench::thread_cpu_s() - start);
 }
 
 // The same scenario with each kale harvester replaced by its description.

@@ -16,22 +16,18 @@
 #include <vector>
 
 #include "bench/BenchModels.hpp"
+#include "bench/ThreadCpu.hpp"
 
 namespace {
 
 using cropline::bench::BenchModels;
-
-double cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
+using cropline::bench::thread_cpu_s;
 
 // Events per CPU-second of one run.
 double rate(const std::function<std::uint64_t()>& run) {
-  const double start = cpu_seconds();
+  const double start = thread_cpu_s();
   const auto events = static_cast<double>(run());
-  return events / (cpu_seconds() - start);
+  return events / (thread_cpu_s() - start);
 }
 
 void summary(const char* what, std::vector<double> ratios) {
