@@ -47,6 +47,14 @@ class StateTimer {
     return span > Time::zero() ? time_in(state, now) / span : 0.0;
   }
 
+  // Every state's share, in the order of the names.
+  std::vector<double> shares(Time now) const {
+    std::vector<double> out;
+    out.reserve(names_.size());
+    for (std::size_t k = 0; k < names_.size(); ++k) out.push_back(share(k, now));
+    return out;
+  }
+
   // Starts a new observation window at `now` in the current state.
   void reset(Time now) {
     for (Time& t : totals_) t = Time::zero();

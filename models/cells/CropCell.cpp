@@ -18,10 +18,7 @@ void CropCell::start() {
 }
 
 std::optional<std::vector<double>> CropCell::state_shares(engine::Time now) const {
-  std::vector<double> shares;
-  for (std::size_t k = 0; k < kMachineStateNames.size(); ++k)
-    shares.push_back(states_.share(k, now));
-  return shares;
+  return states_.shares(now);
 }
 
 engine::Store<Item>::GetAwaiter CropCell::take() {

@@ -541,21 +541,13 @@ std::uint32_t Workcell::decide(std::uint32_t retries, std::size_t& verdict) {
 }
 
 std::optional<std::vector<double>> Workcell::state_shares(engine::Time now) const {
-  std::vector<double> shares;
-  for (std::size_t k = 0; k < kMachineStateNames.size(); ++k) {
-    shares.push_back(resource_states_.front().share(k, now));
-  }
-  return shares;
+  return resource_states_.front().shares(now);
 }
 
 std::vector<LineResult::Machine> Workcell::part_states(engine::Time now) const {
   std::vector<LineResult::Machine> out;
   for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
-    std::vector<double> shares;
-    for (std::size_t k = 0; k < kMachineStateNames.size(); ++k) {
-      shares.push_back(resource_states_[r].share(k, now));
-    }
-    out.push_back({spec_.name + "/" + spec_.resources[r], std::move(shares)});
+    out.push_back({spec_.name + "/" + spec_.resources[r], resource_states_[r].shares(now)});
   }
   return out;
 }
@@ -576,12 +568,10 @@ engine::Process Workcell::run() {
 engine::Process Workcell::perform(std::size_t resource) {
   using engine::Time;
   const std::string& who = spec_.resources[resource];
-  // The cell's machine state follows its first resource; each resource has its own row.
+  // Each resource has its own row; the cell's row is its first resource's (state_shares).
   engine::StateTimer& timer = resource_states_[resource];
   auto state = [&](std::size_t s) __attribute__((always_inline)) {
-    if (timer.current() == s) return;
-    timer.set(sim_.now(), s);
-    if (resource == 0) set_state(s);
+    if (timer.current() != s) timer.set(sim_.now(), s);
   };
   std::uint32_t instant_ops = 0;
   std::vector<std::size_t> decided;  // kept from run to run: a cycle allocates nothing
@@ -602,7 +592,8 @@ engine::Process Workcell::perform(std::size_t resource) {
       const bool work = st.work;
       if (work && op.takes) {
         for (std::uint32_t k = 0; k < op.items; ++k) {
-          // The input directly: each resource keeps its own state (take() sets the cell's).
+          // The input directly: take() would set the crop cell's own timer, which a workcell
+          // does not report.
           if (in_->empty() && in_->waiting_putters() == 0) state(MachineState::starved);
           const Item item = co_await in_->get();
           if (k == 0) id = item.id;

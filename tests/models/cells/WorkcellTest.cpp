@@ -25,6 +25,13 @@ WorkcellSpec::Operation op(std::string name, std::size_t resource, engine::Distr
   return o;
 }
 
+// The machine-state table of a run, by row name.
+std::map<std::string, std::vector<double>> machine_rows(const LineResult& r) {
+  std::map<std::string, std::vector<double>> rows;
+  for (const auto& m : r.machines) rows[m.name] = m.shares;
+  return rows;
+}
+
 // One gantry: grasp (taking a seedling), transfer, plant (deciding and delivering), return.
 WorkcellSpec transplanter(engine::Distribution transfer) {
   WorkcellSpec s;
@@ -167,8 +174,7 @@ TEST(Workcell, EachResourceHasItsOwnRowInTheMachineTable) {
   s.operations[2].every = 2;
   s.operations[2].after = {{1, 0}};
   const auto r = testing::run_cell<Workcell>(s, 1, 1_min, 1_h);
-  std::map<std::string, std::vector<double>> rows;
-  for (const auto& m : r[0].machines) rows[m.name] = m.shares;
+  auto rows = machine_rows(r[0]);
   ASSERT_TRUE(rows.contains("cell/gantry") && rows.contains("cell/conveyor"));
   EXPECT_NEAR(rows["cell/gantry"][MachineState::busy], 1.0, 1e-9);
   // Over the 3600 s window the conveyor's share is within one index of 0.125.
@@ -191,8 +197,7 @@ TEST(Workcell, AnotherResourceTakingLeavesTheCellsRowToTheFirst) {
   s.operations[0].takes = s.operations[2].takes = true;
   s.operations[1].delivers = s.operations[3].delivers = true;
   const auto r = testing::run_cell<Workcell>(s, 1, 1_min, 1_h);
-  std::map<std::string, std::vector<double>> rows;
-  for (const auto& m : r[0].machines) rows[m.name] = m.shares;
+  auto rows = machine_rows(r[0]);
   EXPECT_NEAR(rows["cell/robot_b"][MachineState::busy], 1.0, 1e-9);
   EXPECT_NEAR(rows["cell"][MachineState::busy], 1.0, 1e-9);
   EXPECT_EQ(rows["cell"], rows["cell/robot_a"]);
