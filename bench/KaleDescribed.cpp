@@ -4,7 +4,9 @@
 // (this thread's CPU, loading excluded) of each and the median of the per-pair ratios,
 // described / hand-written, with their range.
 //
-// Usage: kale_described [PAIRS] [HOURS]   (defaults 11 and 200)
+// Usage: kale_described [PAIRS] [HOURS] [SCENARIO [hand|described]]   (defaults 11 and 200)
+// With a scenario and a side, runs only that side of that scenario PAIRS times: one cell's
+// cost alone, for a profiler.
 
 #include <algorithm>
 #include <cmath>
@@ -51,14 +53,29 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) try {
   const int pairs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 11;
   const double hours = argc > 2 ? std::max(1.0, std::atof(argv[2])) : 200;
+  const std::string only = argc > 3 ? argv[3] : "";
+  const std::string side = argc > 4 ? argv[4] : "";
+  if (!side.empty() && side != "hand" && side != "described") {
+    std::fprintf(stderr, "kale_described: the side is 'hand' or 'described', not '%s'\n",
+                 side.c_str());
+    return 2;
+  }
   for (const char* name :
        {"kale_pipeline.toml", "kale_pipeline_k4.toml", "kale_pipeline_two_arms.toml"}) {
+    if (!only.empty() && only != name) continue;
     scenarios::Scenario hand =
         scenarios::ScenarioLoader::load_file(std::string(CROPLINE_SCENARIOS_DIR) + "/" + name);
     hand.run.warmup = engine::Time::zero();
     hand.run.horizon = engine::Time::seconds(hours * 3600);
     hand.run.items.reset();
     const scenarios::Scenario desc = described(hand);
+    if (!side.empty()) {
+      for (int p = 0; p < pairs; ++p) {
+        std::printf("%s %s: %.2f M attempts/CPU-s\n", name, side.c_str(),
+                    rate(side == "hand" ? hand : desc) / 1e6);
+      }
+      continue;
+    }
     // The two must be the same cell: run deterministic, the same attempts to within one
     // cycle's (they count an attempt at different points of it).
     scenarios::Scenario hand_ideal = hand, desc_ideal = desc;

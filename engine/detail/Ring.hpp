@@ -44,7 +44,7 @@ class Ring {
   };
   T* slot(std::size_t i) const { return std::launder(reinterpret_cast<T*>(&cells_[i])); }
 
-  void grow() {
+  [[gnu::noinline]] void grow() {
     const std::size_t capacity = capacity_ ? 2 * capacity_ : 8;  // a power of two
     auto cells = std::make_unique<Cell[]>(capacity);
     for (std::size_t i = 0; i < size_; ++i) {

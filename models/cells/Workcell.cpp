@@ -436,16 +436,16 @@ Workcell::Workcell(LineContext& context, Spec spec)
     : CropCell(context, spec.name),
       spec_(std::move(spec)),
       plan_(spec_),
-      arrived_(sim_, spec_.name + "/arrived", 1e18),
+      arrived_(spec_.name + "/arrived"),
       plants_(sim_.random_stream(spec_.name + "/plants")),
       outcomes_(sim_.random_stream(spec_.name + "/outcomes")) {
   std::vector<std::vector<std::size_t>> waits_in(plan_.instances().size()),
       waits_out(plan_.instances().size());
   for (std::size_t a = 0; a < plan_.waits().size(); ++a) {
     const auto& w = plan_.waits()[a];
-    // Never full: a wait counts the awaited runs not yet used.
-    waits_.push_back(std::make_unique<engine::Container>(
-        sim_, fmt::format("{}/wait{}", spec_.name, a), 1e18, double(w.tokens)));
+    // A wait counts the awaited runs not yet used.
+    waits_.push_back(
+        std::make_unique<engine::Tokens>(fmt::format("{}/wait{}", spec_.name, a), static_cast<std::uint64_t>(w.tokens)));
     waits_out[w.from].push_back(a);
     waits_in[w.to].push_back(a);
   }
@@ -465,13 +465,17 @@ Workcell::Workcell(LineContext& context, Spec spec)
     for (const std::size_t v : sequence) {
       const WorkcellPlan::Instance& in = plan_.instances()[v];
       const WorkcellSpec::Operation& op = spec_.operations[in.operation];
+      const bool work = !in.shift;
       Step st{&op,
               in.shift ? &op.shift : &op.duration,
               &durations_[in.operation],
               std::nullopt,
               in.shift ? shift_names_[in.operation].c_str() : op.name.c_str(),
               in.cycle,
-              !in.shift,
+              op.items,
+              work && op.takes,
+              work && op.outcome,
+              work && op.delivers,
               0,
               0,
               0,
@@ -573,85 +577,85 @@ engine::Process Workcell::perform(std::size_t resource) {
   auto state = [&](std::size_t s) __attribute__((always_inline)) {
     if (timer.current() != s) timer.set(sim_.now(), s);
   };
+  const bool fails = until_failure_[resource] != Time::max();
   std::uint32_t instant_ops = 0;
-  std::vector<std::size_t> decided;  // kept from run to run: a cycle allocates nothing
-  decided.reserve(kMaxItemsAtOnce);
+  // The outcomes an operation decided, for as many items as it handles.
+  std::array<std::uint32_t, kMaxItemsAtOnce> decided{};
   const std::vector<Step>& steps = steps_[resource];
   const std::uint64_t plan_cycles = plan_.cycles();
   for (std::uint64_t cycle = 0;; ++cycle) {
     for (const Step& st : steps) {
-      const WorkcellSpec::Operation& op = *st.op;
       // Starved only for a wait that has to wait: no time passes at one that does not.
       for (std::uint32_t i = st.waits_begin; i < st.waits_end; ++i) {
-        engine::Container& w = *wait_refs_[i];
-        if (w.level() < 1) state(MachineState::starved);
-        co_await w.get(1);
+        engine::Tokens& w = *wait_refs_[i];
+        if (w.count() == 0) state(MachineState::starved);
+        co_await w.take();
       }
-      std::uint64_t id = cycle * plan_cycles + st.cycle;
-      // A shift between repetitions moves the resource and handles no item.
-      const bool work = st.work;
-      if (work && op.takes) {
-        for (std::uint32_t k = 0; k < op.items; ++k) {
+      std::uint64_t first_item = 0;  // traced as the item when the operation takes any
+      if (st.takes) {
+        for (std::uint32_t k = 0; k < st.items; ++k) {
           // The input directly: take() would set the crop cell's own timer, which a workcell
           // does not report.
           if (in_->empty() && in_->waiting_putters() == 0) state(MachineState::starved);
           const Item item = co_await in_->get();
-          if (k == 0) id = item.id;
+          if (k == 0) first_item = item.id;
           held_.push_back(item);
-          if (awaiting_items_ > 0) co_await arrived_.put(1);
+          if (arrived_.awaited()) arrived_.give();
         }
       }
       state(MachineState::busy);
       const Time t0 = sim_.now();
       Time left = st.fixed ? *st.fixed : st.duration->sample_time(*st.stream);
-      if (work && op.outcome) {
+      if (st.outcome) {
         // The items' outcomes, drawn now: the failed ones' retries lengthen the operation.
         // The slots act together, so it takes as many rounds as its most tried item.
+        const WorkcellSpec::Operation& op = *st.op;
         std::uint32_t rounds = 1;
-        decided.clear();
-        for (std::uint32_t k = 0; k < op.items; ++k) {
+        for (std::uint32_t k = 0; k < st.items; ++k) {
           std::size_t verdict = 0;
           rounds = std::max(rounds, decide(op.retries, verdict));
-          decided.push_back(verdict);
+          decided[k] = static_cast<std::uint32_t>(verdict);
         }
         for (std::uint32_t r = 1; r < rounds; ++r) {
           left += op.retry_time + (st.fixed ? *st.fixed : st.duration->sample_time(*st.stream));
         }
       }
-      // A failure within the operation's working time stops it for the repair; it then
-      // resumes, and the next failure counts from the repair's end.
-      while (left >= until_failure_[resource]) {
-        const BreakdownSpec& b = *spec_.breakdowns[resource];
-        co_await sim_.delay(until_failure_[resource]);
-        left -= until_failure_[resource];
-        state(MachineState::failed);
-        co_await sim_.delay(b.time_to_repair.sample_time(repair_rng_[resource]));
-        state(MachineState::busy);
-        until_failure_[resource] = b.time_to_failure.sample_time(failure_rng_[resource]);
+      if (fails) {
+        // A failure within the operation's working time stops it for the repair; it then
+        // resumes, and the next failure counts from the repair's end.
+        while (left >= until_failure_[resource]) {
+          const BreakdownSpec& b = *spec_.breakdowns[resource];
+          co_await sim_.delay(until_failure_[resource]);
+          left -= until_failure_[resource];
+          state(MachineState::failed);
+          co_await sim_.delay(b.time_to_repair.sample_time(repair_rng_[resource]));
+          state(MachineState::busy);
+          until_failure_[resource] = b.time_to_failure.sample_time(failure_rng_[resource]);
+        }
+        until_failure_[resource] -= left;
       }
-      if (until_failure_[resource] != Time::max()) until_failure_[resource] -= left;
       // An operation of no duration (a hand-over in turn) is no kernel event; every 1024th in a
       // row still is, so that a circle of them meets the kernel's check for time standing still.
       if (left != Time::zero() || ++instant_ops == 1024) {
         instant_ops = 0;
         co_await sim_.delay(left);
       }
-      trace(who, t0, st.activity, id);
-      if (work && op.outcome) {
-        for (const std::size_t verdict : decided) {
+      if (sim_.trace()) {
+        record_trace(who, t0, st.activity, st.takes ? first_item : cycle * plan_cycles + st.cycle);
+      }
+      if (st.outcome) {
+        for (std::uint32_t k = 0; k < st.items; ++k) {
           count_attempt();
-          if (verdict != 0) count_failure(verdict - 1);
-          verdicts_.push_back(verdict);
+          if (decided[k] != 0) count_failure(decided[k] - 1);
+          verdicts_.push_back(decided[k]);
         }
       }
-      if (work && op.delivers) {
+      if (st.delivers) {
         bool blocked = false;
-        for (std::uint32_t k = 0; k < op.items; ++k) {
+        for (std::uint32_t k = 0; k < st.items; ++k) {
           // An item taken by another resource that has not taken it yet: wait for a take.
           while (held_.empty()) {
-            ++awaiting_items_;
-            co_await arrived_.get(1);
-            --awaiting_items_;
+            co_await arrived_.take();
           }
           const Item item = held_.front();
           held_.pop_front();
@@ -677,7 +681,7 @@ engine::Process Workcell::perform(std::size_t resource) {
         if (blocked) state(MachineState::busy);
       }
       for (std::uint32_t i = st.raises_begin; i < st.raises_end; ++i) {
-        co_await wait_refs_[i]->put(1);
+        wait_refs_[i]->give();
       }
     }
   }

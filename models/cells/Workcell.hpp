@@ -4,10 +4,10 @@
 #include <optional>
 #include <vector>
 
-#include "engine/Container.hpp"
 #include "engine/RandomStream.hpp"
 #include "engine/StateTimer.hpp"
 #include "engine/Store.hpp"
+#include "engine/Tokens.hpp"
 #include "engine/detail/Ring.hpp"
 #include "models/cells/CropCell.hpp"
 #include "models/cells/WorkcellPlan.hpp"
@@ -19,9 +19,10 @@ namespace cropline::models {
 
 // A workcell built from its description (WorkcellSpec): one process per resource, each
 // performing its operations of the plan in order, forever. A wait between operations is a
-// level that the awaited operation raises by one as it ends and the waiting one lowers by one
-// as it starts, holding as many units at the start as the plan cycles it reaches back: the
-// timed event graph's tokens, so that run deterministic the cell follows its graph exactly.
+// count of tokens that the awaited operation gives one to as it ends and the waiting one
+// takes one from as it starts, holding at the start as many as the plan cycles it reaches
+// back: the timed event graph's tokens, so that run deterministic the cell follows its graph
+// exactly.
 class Workcell final : public CropCell {
  public:
   using Spec = WorkcellSpec;
@@ -41,7 +42,7 @@ class Workcell final : public CropCell {
 
   Spec spec_;
   WorkcellPlan plan_;
-  std::vector<std::unique_ptr<engine::Container>> waits_;  // one per plan wait
+  std::vector<std::unique_ptr<engine::Tokens>> waits_;  // one per plan wait
   // One resource's run of one instance of the plan, with everything its loop reads: the
   // resources' loops walk these instead of the plan, the spec and the waits' tables.
   struct Step {
@@ -51,16 +52,18 @@ class Workcell final : public CropCell {
     std::optional<engine::Time> fixed;  // the duration when it is a constant
     const char* activity;               // as traced
     std::uint32_t cycle;                // of the cell within the plan cycle
-    bool work;                          // the operation itself, not a shift between repetitions
+    std::uint32_t items;                // taken, decided or delivered at once
+    // What the operation does besides taking its time; all false for a shift between
+    // repetitions, which moves the resource and handles no item.
+    bool takes, outcome, delivers;
     std::uint32_t waits_begin, waits_end, raises_begin, raises_end;  // into wait_refs_
   };
   std::vector<std::vector<Step>> steps_;  // per resource, in its order
-  std::vector<engine::Container*> wait_refs_;
+  std::vector<engine::Tokens*> wait_refs_;
   // Items taken and not yet delivered, oldest first; a delivery that finds none waits for the
-  // next take on `arrived_`, which takes raise only while someone waits.
+  // next take on `arrived_`, which takes give to only while someone waits.
   engine::detail::Ring<Item> held_;
-  engine::Container arrived_;
-  std::size_t awaiting_items_ = 0;
+  engine::Tokens arrived_;
   std::vector<engine::RandomStream> durations_;  // per operation
   std::vector<std::string> shift_names_;         // per operation, as traced
   std::vector<engine::Process> processes_;

@@ -64,8 +64,7 @@ Outlet::ItemStore& Outlet::next() {
   return *stores_[i];
 }
 
-Outlet::ItemStore::PutAwaiter Outlet::put(Item item) {
-  if (stores_.size() == 1) return stores_.front()->put(item);
+Outlet::ItemStore::PutAwaiter Outlet::routed_put(Item item) {
   if (waits_on_all()) return ItemStore::PutAwaiter(std::span<ItemStore* const>(stores_), item);
   return next().put(item);
 }
@@ -78,8 +77,8 @@ Outlet::ItemStore::PutAwaiter Outlet::put_made(std::function<Item()> make) {
   return next().put_made(std::move(make));
 }
 
-bool Outlet::accepts_now() {
-  if (stores_.size() == 1 || rule_ == RouteRule::first_available || rule_ == RouteRule::priority) {
+bool Outlet::routed_accepts_now() {
+  if (rule_ == RouteRule::first_available || rule_ == RouteRule::priority) {
     return std::any_of(stores_.begin(), stores_.end(),
                        [](const ItemStore* s) { return s->accepts_now(); });
   }

@@ -30,16 +30,22 @@ class Outlet {
   // Several, in the order of the line's transfers; `rng` draws for RouteRule::probability.
   Outlet(RouteRule rule, std::vector<Destination> destinations, engine::RandomStream rng);
 
-  ItemStore::PutAwaiter put(Item item);
+  ItemStore::PutAwaiter put(Item item) {
+    return stores_.size() == 1 ? stores_.front()->put(item) : routed_put(item);
+  }
   // Puts an item made at the moment a destination accepts it (Store::put_made).
   ItemStore::PutAwaiter put_made(std::function<Item()> make);
   // Whether a put now would complete without waiting (for a belt that stops when its
   // destination is busy). A rule that picks one destination picks it here for the next put.
-  bool accepts_now();
+  bool accepts_now() {
+    return stores_.size() == 1 ? stores_.front()->accepts_now() : routed_accepts_now();
+  }
   std::size_t size() const { return stores_.size(); }
 
  private:
   std::size_t choose();
+  bool routed_accepts_now();
+  ItemStore::PutAwaiter routed_put(Item item);
   // Whether a put waits on every destination at once (first_available, priority).
   bool waits_on_all() const;
   // The destination a rule that picks one chose for this put.

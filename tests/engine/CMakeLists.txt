@@ -17,5 +17,6 @@ add_cropline_test(engine_tests
     StatisticsTest.cpp
     StoreTest.cpp
     TimeTest.cpp
+    TokensTest.cpp
     TraceTest.cpp
   LIBRARIES cropline::engine)
