@@ -262,13 +262,15 @@ EventGraph ScheduleBuilder::workcell(const models::WorkcellSpec& spec,
     if (o.repeat > 1) where.push_back(fmt::format("slot {}", instances[i].repetition + 1));
     if (plan.cycles() > 1) where.push_back(fmt::format("cycle {}", instances[i].cycle + 1));
     const std::string detail = fmt::format("{}", fmt::join(where, ", "));
-    vertex[i] = g.add(op(instances[i].shift ? o.name + " shift" : o.name,
-                         spec.resources[o.resource], tick(d.mean()), true, detail));
+    // Named as the simulator traces the resource.
+    const std::string who = spec.name + "/" + spec.resources[o.resource];
+    vertex[i] =
+        g.add(op(instances[i].shift ? o.name + " shift" : o.name, who, tick(d.mean()), true, detail));
     exit[i] = vertex[i];
     if (o.delivers && !instances[i].shift) {
       // One hand-over an item, in turn.
       for (std::uint32_t k = 0; k < o.items; ++k) {
-        const std::size_t h = delivery.hand_over(spec.resources[o.resource], detail);
+        const std::size_t h = delivery.hand_over(who, detail);
         g.arc(exit[i], h);
         exit[i] = h;
       }

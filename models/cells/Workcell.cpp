@@ -492,7 +492,8 @@ Workcell::Workcell(LineContext& context, Spec spec)
   for (const auto& op : spec_.operations) decides_ = decides_ || op.outcome;
   for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
     resource_states_.emplace_back(machine_state_names(), MachineState::starved, sim_.now());
-    const std::string base = spec_.name + "/" + spec_.resources[r];
+    resource_names_.push_back(spec_.name + "/" + spec_.resources[r]);
+    const std::string& base = resource_names_.back();
     failure_rng_.push_back(sim_.random_stream(base + "/failures"));
     repair_rng_.push_back(sim_.random_stream(base + "/repairs"));
     const auto& b = r < spec_.breakdowns.size() ? spec_.breakdowns[r] : std::nullopt;
@@ -551,7 +552,7 @@ std::optional<std::vector<double>> Workcell::state_shares(engine::Time now) cons
 std::vector<LineResult::Machine> Workcell::part_states(engine::Time now) const {
   std::vector<LineResult::Machine> out;
   for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
-    out.push_back({spec_.name + "/" + spec_.resources[r], resource_states_[r].shares(now)});
+    out.push_back({resource_names_[r], resource_states_[r].shares(now)});
   }
   return out;
 }
@@ -564,14 +565,14 @@ void Workcell::reset(engine::Time now) {
 engine::Process Workcell::run() {
   for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
     processes_.push_back(perform(r));
-    sim_.start(processes_.back(), spec_.name + "/" + spec_.resources[r]);
+    sim_.start(processes_.back(), resource_names_[r]);
   }
   co_return;
 }
 
 engine::Process Workcell::perform(std::size_t resource) {
   using engine::Time;
-  const std::string& who = spec_.resources[resource];
+  const std::string& who = resource_names_[resource];
   // Each resource has its own row; the cell's row is its first resource's (state_shares).
   engine::StateTimer& timer = resource_states_[resource];
   auto state = [&](std::size_t s) __attribute__((always_inline)) {

@@ -66,6 +66,7 @@ class Workcell final : public CropCell {
   engine::Tokens arrived_;
   std::vector<engine::RandomStream> durations_;  // per operation
   std::vector<std::string> shift_names_;         // per operation, as traced
+  std::vector<std::string> resource_names_;      // per resource: the cell's name/the resource's
   std::vector<engine::Process> processes_;
   // The crop model, and the outcomes decided for items not yet delivered, oldest first.
   std::optional<KaleCrop> kale_;

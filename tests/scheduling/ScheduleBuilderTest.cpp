@@ -219,7 +219,7 @@ TEST(ScheduleBuilder, AWorkcellGivenByDurationsFollowsItsGraph) {
   EXPECT_NEAR(a.cycle_time, 30.4, 1e-9);
   EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
   const auto bottleneck = ScheduleBuilder::build(s.line).front().bottleneck();
-  EXPECT_NE(std::find(bottleneck.begin(), bottleneck.end(), "pot_conveyor"), bottleneck.end());
+  EXPECT_NE(std::find(bottleneck.begin(), bottleneck.end(), "cell/pot_conveyor"), bottleneck.end());
 }
 
 TEST(ScheduleBuilder, TwoGantriesTakeTurnsOverOneTray) {
@@ -257,7 +257,8 @@ TEST(ScheduleBuilder, TwoRobotsShareOnePipelineAndOneBelt) {
   EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
   const CellSchedule cell = ScheduleBuilder::build(zoned.line).front();
   EXPECT_EQ(cell.critical().tokens, 2);
-  EXPECT_EQ(cell.bottleneck(), (std::vector<std::string>{"robot_b", "pipeline", "robot_a"}));
+  EXPECT_EQ(cell.bottleneck(),
+            (std::vector<std::string>{"cell/robot_b", "cell/pipeline", "cell/robot_a"}));
 }
 
 TEST(ScheduleBuilder, AHeadWhoseSlotsGraspOneAfterAnother) {
