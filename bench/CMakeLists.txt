@@ -12,7 +12,3 @@ add_executable(startup_cost StartupCost.cpp)
 target_link_libraries(startup_cost PRIVATE cropline_warnings)
 add_executable(farm_scale FarmScale.cpp Farm.cpp)
 target_link_libraries(farm_scale PRIVATE cropline::scenarios cropline_warnings)
-add_executable(kale_described KaleDescribed.cpp)
-target_link_libraries(kale_described PRIVATE cropline::scenarios cropline_warnings)
-target_compile_definitions(kale_described PRIVATE
-                           CROPLINE_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")

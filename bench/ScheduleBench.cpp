@@ -41,7 +41,8 @@ void BM_KaleSchedule(benchmark::State& state) {
   const scheduling::ScheduleBuilder::Belt belt{"belt", 0.2, 30, 6.0};
   for (auto _ : state) {
     const scheduling::CellSchedule c("harvester", "kale_harvester", "kale",
-                                     scheduling::ScheduleBuilder::kale(spec, belt),
+                                     scheduling::ScheduleBuilder::workcell(
+                                         models::KaleHarvester::describe(spec), belt),
                                      2 * spec.grippers);
     benchmark::DoNotOptimize(c.cycle_time());
   }

@@ -24,7 +24,7 @@ add_library(cropline_models
   analysis/MarkovLine.cpp
   cells/BroccoliPicker.cpp
   cells/CropCell.cpp
-  cells/KaleHarvester.cpp
+  presets/KaleHarvester.cpp
   cells/SeedlingTransplanter.cpp
   cells/Workcell.cpp
   cells/WorkcellPlan.cpp

@@ -94,45 +94,6 @@ std::optional<ScheduleBuilder::Belt> belt_after(const LineSpec& line,
 
 }  // namespace
 
-EventGraph ScheduleBuilder::kale(const models::KaleHarvester::Spec& spec,
-                                 const std::optional<Belt>& belt) {
-  using models::KaleHarvester;
-  using A = KaleHarvester::Activity;
-  const KaleHarvester::Segments seg = KaleHarvester::segments_of(spec);
-  EventGraph g;
-  Delivery delivery(g, belt);
-  const std::size_t index =
-      g.add(op(A::index, KaleHarvester::pipeline_name(spec), spec.pipeline_index.to_seconds(), true,
-               fmt::format("{} hole{}", spec.arms * spec.grippers,
-                           spec.arms * spec.grippers == 1 ? "" : "s")));
-  for (std::size_t a = 0; a < spec.arms; ++a) {
-    const std::string who = KaleHarvester::arm_name(spec, a);
-    const std::size_t reach = g.add(op(A::reach_in, who, tick(seg.reach_in)));
-    const std::size_t grasp = g.add(op(A::grasp, who, tick(seg.grasp)));
-    const std::size_t draw = g.add(op(A::draw_out, who, tick(seg.draw_out)));
-    const std::size_t swing = g.add(op(A::swing, who, tick(seg.swing)));
-    const std::size_t release = g.add(op(A::release, who, tick(seg.release)));
-    g.arc(reach, grasp);
-    g.arc(grasp, draw);
-    g.arc(draw, swing);
-    g.arc(swing, release);
-    // The pipeline indexes once every arm has drawn its kale out; the arms wait for it.
-    g.arc(draw, index);
-    g.arc(index, reach, 1);
-    std::size_t last = release;
-    for (std::size_t k = 0; k < spec.grippers; ++k) {
-      const std::size_t h = delivery.hand_over(who, fmt::format("kale {}", k + 1));
-      g.arc(last, h);
-      last = h;
-    }
-    const std::size_t back = g.add(op(A::back, who, tick(seg.back)));
-    g.arc(last, back);
-    g.arc(back, reach, 1);
-  }
-  delivery.close();
-  return g;
-}
-
 EventGraph ScheduleBuilder::broccoli(const models::BroccoliPicker::Spec& spec,
                                      const std::optional<Belt>& belt) {
   using A = models::BroccoliPicker::Activity;
@@ -298,7 +259,8 @@ const std::map<std::string_view, CellGraph>& cell_graphs() {
        {"kale",
         [](const models::ComponentSpec& c, const std::optional<ScheduleBuilder::Belt>& belt) {
           const auto& k = *LineSpec::get<KaleHarvester>(c);
-          return std::pair{ScheduleBuilder::kale(k, belt), k.arms * k.grippers};
+          return std::pair{ScheduleBuilder::workcell(KaleHarvester::describe(k), belt),
+                           k.arms * k.grippers};
         }}},
       {BroccoliPicker::kind().name,
        {"head",

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-#include "models/cells/KaleHarvester.hpp"
+#include "models/presets/KaleHarvester.hpp"
 
 namespace cropline::models {
 namespace {

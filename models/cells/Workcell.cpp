@@ -120,6 +120,22 @@ std::optional<WorkcellSpec::Wait> parse_wait(const std::string& text,
   return w;
 }
 
+// The outcomes' stream, by crop: named as the papers' cells named theirs, so that a preset's
+// description draws what the cell it replaced drew.
+const char* outcome_stream(Crop::Kind kind) {
+  switch (kind) {
+    case Crop::Kind::kale:
+      return "grabs";
+    case Crop::Kind::broccoli:
+      return "picks";
+    case Crop::Kind::seedling:
+      return "seedlings";
+    case Crop::Kind::none:
+      break;
+  }
+  return "outcomes";
+}
+
 ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
   WorkcellSpec s;
   s.name = std::move(name);
@@ -438,7 +454,7 @@ Workcell::Workcell(LineContext& context, Spec spec)
       plan_(spec_),
       arrived_(spec_.name + "/arrived"),
       plants_(sim_.random_stream(spec_.name + "/plants")),
-      outcomes_(sim_.random_stream(spec_.name + "/outcomes")) {
+      outcomes_(sim_.random_stream(spec_.name + "/" + outcome_stream(spec_.crop.kind))) {
   std::vector<std::vector<std::size_t>> waits_in(plan_.instances().size()),
       waits_out(plan_.instances().size());
   for (std::size_t a = 0; a < plan_.waits().size(); ++a) {
@@ -644,12 +660,10 @@ engine::Process Workcell::perform(std::size_t resource) {
       if (sim_.trace()) {
         record_trace(who, t0, st.activity, st.takes ? first_item : cycle * plan_cycles + st.cycle);
       }
+      // Counted as they are delivered, good or not: an attempt, a failure and a good item are
+      // one item leaving the cell, at one moment.
       if (st.outcome) {
-        for (std::uint32_t k = 0; k < st.items; ++k) {
-          count_attempt();
-          if (decided[k] != 0) count_failure(decided[k] - 1);
-          verdicts_.push_back(decided[k]);
-        }
+        for (std::uint32_t k = 0; k < st.items; ++k) verdicts_.push_back(decided[k]);
       }
       if (st.delivers) {
         bool blocked = false;
@@ -660,15 +674,16 @@ engine::Process Workcell::perform(std::size_t resource) {
           }
           const Item item = held_.front();
           held_.pop_front();
-          // Without an outcome operation every item is good, and counted as it is delivered.
+          // Without an outcome operation every item is good.
           std::size_t verdict = 0;
-          if (!decides_) {
-            count_attempt();
-          } else if (!verdicts_.empty()) {
+          if (decides_ && !verdicts_.empty()) {
             verdict = verdicts_.front();
             verdicts_.pop_front();
           }
-          if (verdict == 0) {
+          count_attempt();
+          if (verdict != 0) {
+            count_failure(verdict - 1);
+          } else {
             count_good();
             // Blocked from the first put that waits to the end of the deliveries: no time
             // passes at a put that does not.

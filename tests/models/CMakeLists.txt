@@ -5,7 +5,7 @@ add_cropline_test(models_tests
     calibration/CalibrationTest.cpp
     calibration/TrialSchemaTest.cpp
     cells/BroccoliPickerTest.cpp
-    cells/KaleHarvesterTest.cpp
+    presets/KaleHarvesterTest.cpp
     cells/SeedlingTransplanterTest.cpp
     cells/WorkcellPlanTest.cpp
     cells/WorkcellTest.cpp

@@ -27,7 +27,8 @@ TEST(GanttSvg, OneBarPerTimedOperationCriticalInRed) {
   spec.crop.finger_speed = engine::units::deg_per_s(40);
   spec.pipeline_index = engine::Time::seconds(0.5);
   const ScheduleBuilder::Belt belt{"belt", 0.2, 30, 6.0};
-  const CellSchedule c("harvester", "kale_harvester", "kale", ScheduleBuilder::kale(spec, belt), 1);
+  const CellSchedule c("harvester", "kale_harvester", "kale",
+                       ScheduleBuilder::workcell(models::KaleHarvester::describe(spec), belt), 1);
   const std::string svg = GanttSvg::render({c});
   EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
   EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");

@@ -130,42 +130,12 @@ TEST(ScheduleBuilder, TwoArmsShareThePipelineAndTheBelt) {
   EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
   const CellSchedule cell = ScheduleBuilder::build(s.line).front();
   EXPECT_EQ(cell.items_per_cycle(), 4u);
-}
-
-// The same scenario with its kale harvester written as a workcell description.
-scenarios::Scenario described(scenarios::Scenario s) {
-  for (models::ComponentSpecPtr& c : s.line.components) {
-    if (const auto* k = models::LineSpec::get<models::KaleHarvester>(c)) {
-      c = models::make_spec<models::Workcell>(models::KaleHarvester::describe(*k));
-    }
-  }
-  return s;
-}
-
-TEST(ScheduleBuilder, TheKaleHarvestersDescriptionIsTheSameMachine) {
-  // One arm, four grippers with a pipeline index that binds, two arms, and two arms behind a
-  // slow pipeline: the description's cycle is the hand-written cell's to the nanosecond, and
-  // its deterministic run follows its graph.
-  std::vector<scenarios::Scenario> cases = {reference("kale_pipeline.toml"),
-                                            reference("kale_pipeline_k4.toml"),
-                                            reference("kale_pipeline_two_arms.toml")};
-  cases.push_back(cases[1]);
-  cases.back().line.update_all<models::KaleHarvester>(
-      [](models::KaleHarvester::Spec& k) { k.pipeline_index = Time::seconds(4.5); });
-  cases.push_back(cases[2]);
-  cases.back().line.update_all<models::KaleHarvester>(
-      [](models::KaleHarvester::Spec& k) { k.pipeline_index = Time::seconds(6.0); });
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    SCOPED_TRACE(i);
-    const CellSchedule hand = ScheduleBuilder::build(cases[i].line).front();
-    const scenarios::Scenario d = described(cases[i]);
-    const CellSchedule desc = ScheduleBuilder::build(d.line).front();
-    EXPECT_NEAR(desc.cycle_time(), hand.cycle_time(), 1e-9);
-    EXPECT_EQ(desc.items_per_cycle(), hand.items_per_cycle());
-    const Agreement a = agree(d, 30);
-    EXPECT_GT(a.compared, 30u * 6);
-    EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
-  }
+  // Each arm's own cycle binds: its six operations and, with two kale to hand to a belt that
+  // takes one every 0.2 s, one headway; the arms hand over in turn within it.
+  const auto seg = models::KaleHarvester::segments_of(cell_of<models::KaleHarvester>(s));
+  EXPECT_NEAR(a.cycle_time, seg.total() + 0.2, 1e-8);
+  const auto b = cell.bottleneck();
+  EXPECT_NE(std::find(b.begin(), b.end(), "harvester/arm2"), b.end());
 }
 
 TEST(ScheduleBuilder, DeterministicRunsIntervalsHoldTheScheduledTimePerItem) {

@@ -1,15 +1,12 @@
 #pragma once
 
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
-#include "engine/Container.hpp"
 #include "engine/Quantity.hpp"
-#include "models/cells/CropCell.hpp"
 #include "models/cells/WorkcellSpec.hpp"
 #include "models/crops/KaleCrop.hpp"
 #include "models/equipment/GripperHead.hpp"
@@ -19,18 +16,20 @@
 
 namespace cropline::models {
 
-// The kale harvester: one or more three-axis arms, each with K double-finger grabbing
-// mechanisms at the 100 mm hole pitch, over one cultivation pipeline. A cycle of an arm: reach
-// in from beside the pipe, close the fingers through 30 deg at the finger speed, draw the kale
-// out upwards, swing to the belt conveyor, open the fingers, hand the kale to the belt, return
-// beside the next holes. The pipeline indexes arms x K holes once every arm has drawn its kale
-// out, and the arms wait for it before reaching in again. Arms hand over to the shared belt in
-// turn, arm 1 first, so the order on the belt is fixed.
+// The kale paper's harvester, as a preset: the parameters a `kale_harvester` component takes,
+// and the workcell description (describe) that the line builds and the scheduler analyses
+// from them. One or more three-axis arms, each with K double-finger grabbing mechanisms at the
+// 100 mm hole pitch, over one cultivation pipeline. A cycle of an arm: reach in from beside
+// the pipe, close the fingers through 30 deg at the finger speed, draw the kale out upwards,
+// swing to the belt conveyor, open the fingers, hand the kale to the belt, return beside the
+// next holes. The pipeline indexes arms x K holes once every arm has drawn its kale out, and
+// the arms wait for it before reaching in again. Arms hand over to the shared belt in turn,
+// arm 1 first, so the order on the belt is fixed.
 //
 // The arm's programmed speed (a fraction of its 300 deg/s joint limit) is not in the paper.
 // Unless the scenario gives it, it is calibrated here from the paper's one timing statement:
 // reach-in + grasp + draw-out take about 3 s at 40..60 deg/s, taken as exactly 3 s at 50 deg/s.
-class KaleHarvester final : public CropCell {
+class KaleHarvester final {
  public:
   struct Spec {
     std::string name;
@@ -55,10 +54,10 @@ class KaleHarvester final : public CropCell {
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };
+  // Builds a Workcell from describe(spec).
   static const ComponentKind& kind();
 
-  // The names of the activities an arm and the pipeline trace, shared with the cell's event
-  // graph (scheduling/ScheduleBuilder.cpp), so that the two always match.
+  // The names of the activities the arms and the pipeline perform.
   struct Activity {
     static constexpr const char* reach_in = "reach in";
     static constexpr const char* grasp = "grasp";
@@ -69,23 +68,13 @@ class KaleHarvester final : public CropCell {
     static constexpr const char* index = "index";
   };
 
-  KaleHarvester(LineContext& context, Spec spec);
-
-  // Times of one cycle's segments at the cell's arm speed and finger speed.
+  // Times of one cycle's segments at the arm speed (calibrated when the spec has none) and
+  // the finger speed.
   struct Segments {
     double reach_in, grasp, draw_out, swing, release, back;
     double total() const { return reach_in + grasp + draw_out + swing + release + back; }
   };
-  Segments segments() const {
-    return segments_at(spec_, override_, spec_.crop.finger_speed.deg_per_s());
-  }
-  // The same, from a specification alone (calibrating the arm speed when the spec has none).
   static Segments segments_of(const Spec& spec);
-  // The name under which arm `arm` (from 0) records its activities.
-  static std::string arm_name(const Spec& spec, std::size_t arm);
-  // The resource name of the pipeline's index.
-  static std::string pipeline_name(const Spec& spec) { return spec.name + "/pipeline"; }
-  double speed_override() const { return override_; }
   // The override giving reach-in + grasp + draw-out = 3 s at 50 deg/s; nullopt when even
   // the full joint speed is too slow for that.
   static std::optional<double> calibrate_override(const Spec& spec);
@@ -93,25 +82,15 @@ class KaleHarvester final : public CropCell {
   // outcomes, with the retries), draw out, swing to the belt, release, a hand-over in the
   // arms' turn when there are several, and return; the pipeline indexes once every arm has
   // drawn out and holds each arm's next reach. The moves are the arm's, between the places
-  // beside, at and above the stalk and over the belt.
+  // beside, at and above the stalk and over the belt. Throws std::invalid_argument for a spec
+  // with problems.
   static WorkcellSpec describe(const Spec& spec);
   // What the cell cannot run with, by the scenario key at fault; empty for a valid spec.
   static std::vector<std::pair<std::string, std::string>> problems(const Spec& spec);
 
  private:
-  engine::Process run() override;  // the pipeline
-  engine::Process arm(std::size_t index);
   static Segments segments_at(const Spec& spec, double override, double finger_speed);
   static JointArm arm_for(const Spec& spec, double override);
-
-  Spec spec_;
-  double override_;
-  KaleCrop crop_;
-  GripperHead head_;
-  engine::RandomStream plants_, grabs_;
-  engine::Container drawn_;  // one unit per arm that has drawn its kale out
-  std::vector<std::unique_ptr<engine::Container>> indexed_, turn_;  // per arm
-  std::vector<engine::Process> arms_;
 };
 
 inline KaleHarvester::Spec::operator ComponentSpecPtr() const {

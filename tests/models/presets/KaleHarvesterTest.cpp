@@ -8,7 +8,7 @@
 #include "engine/ConfidenceInterval.hpp"
 #include "models/calibration/BinomialInterval.hpp"
 #include "models/calibration/Fitted.hpp"
-#include "models/cells/KaleHarvester.hpp"
+#include "models/presets/KaleHarvester.hpp"
 #include "tests/models/cells/CellTestSupport.hpp"
 
 namespace cropline::models {
@@ -26,9 +26,7 @@ KaleHarvester::Spec harvester_spec(double finger_speed, std::size_t k = 1) {
 }
 
 double reach_grasp_draw(double finger_speed) {
-  testing::Harness harness;
-  const KaleHarvester h(harness.context, harvester_spec(finger_speed));
-  const auto s = h.segments();
+  const auto s = KaleHarvester::segments_of(harvester_spec(finger_speed));
   return s.reach_in + s.grasp + s.draw_out;
 }
 
@@ -175,21 +173,19 @@ TEST(KaleHarvester, SeveralGrippersShareOneArmCycle) {
   // attempts per hour scale by K when nothing downstream limits them.
   const auto one = testing::run_cell<KaleHarvester>(harvester_spec(40, 1), 1, 0_s, 1_h);
   const auto two = testing::run_cell<KaleHarvester>(harvester_spec(40, 2), 1, 0_s, 1_h);
-  testing::Harness harness;
-  const double cycle = KaleHarvester(harness.context, harvester_spec(40)).segments().total();
+  const double cycle = KaleHarvester::segments_of(harvester_spec(40)).total();
   EXPECT_NEAR(static_cast<double>(one[0].attempts), std::floor(3600 / cycle), 1);
   EXPECT_NEAR(static_cast<double>(two[0].attempts), 2 * std::floor(3600 / cycle), 2);
 }
 
 TEST(KaleHarvester, UnmeasuredFingerSpeedIsRefused) {
-  testing::Harness harness;
   try {
-    KaleHarvester h(harness.context, harvester_spec(120));
+    (void)KaleHarvester::describe(harvester_spec(120));
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
-                 "finger speed 120 deg/s is outside the measured 20..100 deg/s; allow "
-                 "extrapolation to use it");
+                 "kale_harvester 'harvester': finger speed 120 deg/s is outside the measured "
+                 "20..100 deg/s; allow extrapolation to use it");
   }
 }
 

@@ -1,4 +1,4 @@
-#include "models/cells/KaleHarvester.hpp"
+#include "models/presets/KaleHarvester.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "models/equipment/MachineState.hpp"
+#include "models/cells/Workcell.hpp"
 #include "models/line/Limits.hpp"
 #include "models/line/LineSpec.hpp"
 #include "models/line/ParameterReader.hpp"
@@ -93,7 +93,7 @@ ComponentSpecPtr read_kale_harvester(std::string name, ParameterReader& r) {
 }
 
 std::unique_ptr<LineComponent> build_kale_harvester(const ComponentSpec& spec, LineContext& c) {
-  return std::make_unique<KaleHarvester>(c, *LineSpec::get<KaleHarvester>(spec));
+  return std::make_unique<Workcell>(c, KaleHarvester::describe(*LineSpec::get<KaleHarvester>(spec)));
 }
 
 }  // namespace
@@ -130,10 +130,6 @@ KaleHarvester::Segments KaleHarvester::segments_of(const Spec& spec) {
   return segments_at(spec, override, spec.crop.finger_speed.deg_per_s());
 }
 
-std::string KaleHarvester::arm_name(const Spec& spec, std::size_t arm) {
-  return spec.arms == 1 ? spec.name : fmt::format("{}/arm{}", spec.name, arm + 1);
-}
-
 std::optional<double> KaleHarvester::calibrate_override(const Spec& spec) {
   // Bisection: the three segments shrink monotonically as the arm gets faster.
   auto time_at = [&](double override) {
@@ -151,6 +147,7 @@ std::optional<double> KaleHarvester::calibrate_override(const Spec& spec) {
 
 WorkcellSpec KaleHarvester::describe(const Spec& spec) {
   using Op = WorkcellSpec::Operation;
+  if (const auto p = problems(spec); !p.empty()) throw std::invalid_argument(p.front().second);
   const Segments seg = segments_of(spec);
   const auto k = static_cast<std::uint32_t>(spec.grippers);
   WorkcellSpec w;
@@ -285,118 +282,6 @@ std::vector<std::pair<std::string, std::string>> KaleHarvester::problems(const S
     out.emplace_back(key, fmt::format("kale_harvester '{}': {}", spec.name, message));
   }
   return out;
-}
-
-KaleHarvester::KaleHarvester(LineContext& context, Spec spec)
-    : CropCell(context, spec.name),
-      spec_(std::move(spec)),
-      override_(spec_.speed_override ? *spec_.speed_override
-                                     : calibrate_override(spec_).value_or(0.0)),
-      crop_(spec_.crop, context.parameters.kale()),
-      head_(
-          {spec_.name, spec_.grippers, KaleCrop::kHolePitchM,
-           engine::Time::seconds(spec_.finger_rotation.deg() / spec_.crop.finger_speed.deg_per_s()),
-           engine::Time::seconds(spec_.finger_rotation.deg() / spec_.crop.finger_speed.deg_per_s()),
-           spec_.policy, spec_.max_retries, engine::Time::zero(), spec_.retry_time}),
-      plants_(sim_.random_stream(spec_.name + "/plants")),
-      grabs_(sim_.random_stream(spec_.name + "/grabs")),
-      drawn_(sim_, spec_.name + "/drawn",
-             static_cast<double>(std::max<std::size_t>(spec_.arms, 1))) {
-  if (const auto p = problems(spec_); !p.empty()) throw std::invalid_argument(p.front().second);
-  for (std::size_t a = 0; a < spec_.arms; ++a) {
-    const double room = static_cast<double>(spec_.arms);
-    indexed_.push_back(
-        std::make_unique<engine::Container>(sim_, arm_name(spec_, a) + "/indexed", room));
-    turn_.push_back(std::make_unique<engine::Container>(sim_, arm_name(spec_, a) + "/turn", room));
-  }
-  declare_failures(KaleCalibration::kFailureKinds);
-}
-
-engine::Process KaleHarvester::run() {
-  for (std::size_t a = 0; a < spec_.arms; ++a) {
-    arms_.push_back(arm(a));
-    sim_.start(arms_.back(), arm_name(spec_, a));
-  }
-  const std::string pipeline = pipeline_name(spec_);
-  for (std::uint64_t cycle = 0;; ++cycle) {
-    for (std::size_t a = 0; a < spec_.arms; ++a) co_await drawn_.get(1);
-    const engine::Time t0 = sim_.now();
-    co_await sim_.delay(spec_.pipeline_index);
-    trace(pipeline, t0, Activity::index, cycle);
-    for (std::size_t a = 0; a < spec_.arms; ++a) co_await indexed_[a]->put(1);
-  }
-}
-
-engine::Process KaleHarvester::arm(std::size_t index) {
-  const Segments seg = segments();
-  const std::string who = arm_name(spec_, index);
-  // The cell's machine state follows the first arm.
-  auto state = [&](std::size_t s) {
-    if (index == 0) set_state(s);
-  };
-  using engine::Time;
-  if (index == 0) co_await turn_[0]->put(1);
-  // Kept from cycle to cycle, so that a cycle allocates nothing.
-  std::vector<Item> batch;
-  std::vector<KaleCrop::Plant> plants;
-  GripperHead::Grasp g;
-  for (std::uint64_t cycle = 0;; ++cycle) {
-    if (cycle > 0) co_await indexed_[index]->get(1);  // the pipeline is in place at first
-    // K neighbouring holes come under the head together.
-    batch.clear();
-    plants.clear();
-    for (std::size_t k = 0; k < spec_.grippers; ++k) {
-      if (index == 0) {
-        batch.push_back(co_await take());
-      } else {
-        batch.push_back(co_await in_->get());
-      }
-    }
-    for (std::size_t k = 0; k < batch.size(); ++k) plants.push_back(crop_.draw(plants_));
-
-    state(MachineState::busy);
-    Time t0 = sim_.now();
-    co_await sim_.delay(Time::seconds(seg.reach_in));
-    trace(who, t0, Activity::reach_in, batch.front().id);
-    t0 = sim_.now();
-    head_.grasp_into(
-        batch.size(),
-        [&](std::size_t k, std::size_t attempt, engine::RandomStream& rng) -> std::size_t {
-          if (ideal_) return 0;
-          return crop_.grab(plants[k], rng, attempt > 0 ? spec_.retry_failure_factor : 1.0);
-        },
-        grabs_, g);
-    co_await sim_.delay(g.duration);
-    trace(who, t0, Activity::grasp, batch.front().id);
-    t0 = sim_.now();
-    co_await sim_.delay(Time::seconds(seg.draw_out));
-    trace(who, t0, Activity::draw_out, batch.front().id);
-    co_await drawn_.put(1);
-    t0 = sim_.now();
-    co_await sim_.delay(Time::seconds(seg.swing));
-    trace(who, t0, Activity::swing, batch.front().id);
-    t0 = sim_.now();
-    co_await sim_.delay(Time::seconds(seg.release));
-    trace(who, t0, Activity::release, batch.front().id);
-
-    // Good kale drop onto the belt in the arms' turn; the arm waits while the belt has no room.
-    state(MachineState::blocked);
-    co_await turn_[index]->get(1);
-    for (std::size_t k = 0; k < batch.size(); ++k) {
-      count_attempt();
-      if (g.outcome[k] == 0) {
-        count_good();
-        co_await out_->put(batch[k]);
-      } else {
-        count_failure(g.outcome[k] - 1);
-      }
-    }
-    co_await turn_[(index + 1) % spec_.arms]->put(1);
-    state(MachineState::busy);
-    t0 = sim_.now();
-    co_await sim_.delay(Time::seconds(seg.back));
-    trace(who, t0, Activity::back, batch.front().id);
-  }
 }
 
 }  // namespace cropline::models
