@@ -22,7 +22,7 @@ add_library(cropline_models
   calibration/TrialData.cpp
   calibration/TrialSchema.cpp
   analysis/MarkovLine.cpp
-  cells/BroccoliPicker.cpp
+  presets/BroccoliPicker.cpp
   cells/CropCell.cpp
   presets/KaleHarvester.cpp
   cells/SeedlingTransplanter.cpp

@@ -94,24 +94,6 @@ std::optional<ScheduleBuilder::Belt> belt_after(const LineSpec& line,
 
 }  // namespace
 
-EventGraph ScheduleBuilder::broccoli(const models::BroccoliPicker::Spec& spec,
-                                     const std::optional<Belt>& belt) {
-  using A = models::BroccoliPicker::Activity;
-  const auto seg = models::BroccoliPicker::segments_of(spec);
-  EventGraph g;
-  Delivery delivery(g, belt);
-  const std::size_t reach = g.add(op(A::reach, spec.name, tick(seg.reach)));
-  const std::size_t cut = g.add(op(A::cut, spec.name, tick(seg.pick)));
-  const std::size_t release = g.add(op(A::release, spec.name, tick(seg.release)));
-  g.arc(reach, cut);
-  g.arc(cut, release);
-  const std::size_t h = delivery.hand_over(spec.name, "head");
-  g.arc(release, h);
-  g.arc(h, reach, 1);
-  delivery.close();
-  return g;
-}
-
 EventGraph ScheduleBuilder::seedling(const models::SeedlingTransplanter::Spec& spec,
                                      const std::optional<Belt>& belt, bool paced) {
   using models::SeedlingTransplanter;
@@ -265,7 +247,8 @@ const std::map<std::string_view, CellGraph>& cell_graphs() {
       {BroccoliPicker::kind().name,
        {"head",
         [](const models::ComponentSpec& c, const std::optional<ScheduleBuilder::Belt>& belt) {
-          return std::pair{ScheduleBuilder::broccoli(*LineSpec::get<BroccoliPicker>(c), belt),
+          const auto& b = *LineSpec::get<BroccoliPicker>(c);
+          return std::pair{ScheduleBuilder::workcell(BroccoliPicker::describe(b), belt),
                            std::size_t{1}};
         }}},
       {models::Workcell::kind().name,

@@ -527,6 +527,8 @@ Workcell::Workcell(LineContext& context, Spec spec)
       static constexpr std::array<const char*, 3> kinds = {"not_picked", "cut_too_low",
                                                            "refused_too_wide"};
       declare_failures(kinds);
+      static constexpr std::array<const char*, 1> quality = {"lossless"};
+      declare_quality(quality);
       break;
     }
     case Crop::Kind::seedling:
@@ -538,26 +540,28 @@ Workcell::Workcell(LineContext& context, Spec spec)
   }
 }
 
-std::uint32_t Workcell::decide(std::uint32_t retries, std::size_t& verdict) {
-  verdict = 0;
+std::uint32_t Workcell::decide(std::uint32_t retries, Verdict& verdict) {
+  verdict = {};
   if (ideal_) return 1;
   if (kale_) {
     const KaleCrop::Plant plant = kale_->draw(plants_);
     for (std::uint32_t round = 0; round <= retries; ++round) {
-      verdict = kale_->grab(plant, outcomes_, round > 0 ? spec_.crop.retry_failure_factor : 1.0);
-      if (verdict == 0) return round + 1;
+      verdict.failure = static_cast<std::uint32_t>(
+          kale_->grab(plant, outcomes_, round > 0 ? spec_.crop.retry_failure_factor : 1.0));
+      if (verdict.failure == 0) return round + 1;
     }
     return retries + 1;
   }
   if (broccoli_) {
     const auto plant = broccoli_->draw(plants_);
     for (std::uint32_t round = 0; round <= retries; ++round) {
-      verdict = broccoli_->pick(plant, outcomes_).outcome;
-      if (verdict == 0) return round + 1;
+      const BroccoliCrop::Pick p = broccoli_->pick(plant, outcomes_);
+      verdict = {static_cast<std::uint32_t>(p.outcome), p.damaged};
+      if (verdict.failure == 0) return round + 1;
     }
     return retries + 1;
   }
-  if (seedling_) verdict = seedling_->transplant(outcomes_);
+  if (seedling_) verdict.failure = static_cast<std::uint32_t>(seedling_->transplant(outcomes_));
   return 1;
 }
 
@@ -597,7 +601,7 @@ engine::Process Workcell::perform(std::size_t resource) {
   const bool fails = until_failure_[resource] != Time::max();
   std::uint32_t instant_ops = 0;
   // The outcomes an operation decided, for as many items as it handles.
-  std::array<std::uint32_t, kMaxItemsAtOnce> decided{};
+  std::array<Verdict, kMaxItemsAtOnce> decided{};
   const std::vector<Step>& steps = steps_[resource];
   const std::uint64_t plan_cycles = plan_.cycles();
   for (std::uint64_t cycle = 0;; ++cycle) {
@@ -629,9 +633,7 @@ engine::Process Workcell::perform(std::size_t resource) {
         const WorkcellSpec::Operation& op = *st.op;
         std::uint32_t rounds = 1;
         for (std::uint32_t k = 0; k < st.items; ++k) {
-          std::size_t verdict = 0;
-          rounds = std::max(rounds, decide(op.retries, verdict));
-          decided[k] = static_cast<std::uint32_t>(verdict);
+          rounds = std::max(rounds, decide(op.retries, decided[k]));
         }
         for (std::uint32_t r = 1; r < rounds; ++r) {
           left += op.retry_time + (st.fixed ? *st.fixed : st.duration->sample_time(*st.stream));
@@ -675,16 +677,17 @@ engine::Process Workcell::perform(std::size_t resource) {
           const Item item = held_.front();
           held_.pop_front();
           // Without an outcome operation every item is good.
-          std::size_t verdict = 0;
+          Verdict verdict;
           if (decides_ && !verdicts_.empty()) {
             verdict = verdicts_.front();
             verdicts_.pop_front();
           }
           count_attempt();
-          if (verdict != 0) {
-            count_failure(verdict - 1);
+          if (verdict.failure != 0) {
+            count_failure(verdict.failure - 1);
           } else {
             count_good();
+            if (broccoli_) record_quality(0, verdict.damaged ? 0.0 : 1.0);
             // Blocked from the first put that waits to the end of the deliveries: no time
             // passes at a put that does not.
             if (!blocked && !out_->accepts_now()) {

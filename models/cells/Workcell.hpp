@@ -73,7 +73,13 @@ class Workcell final : public CropCell {
   std::optional<BroccoliCrop> broccoli_;
   std::optional<SeedlingCrop> seedling_;
   engine::RandomStream plants_, outcomes_;
-  engine::detail::Ring<std::size_t> verdicts_;  // never shrinks: a cycle allocates nothing
+  // An item's outcome: 0 for a good item, else 1 + its failure kind; and for a good broccoli
+  // head, whether it was damaged (the "lossless" quality outcome).
+  struct Verdict {
+    std::uint32_t failure = 0;
+    bool damaged = false;
+  };
+  engine::detail::Ring<Verdict> verdicts_;  // never shrinks: a cycle allocates nothing
   // Per resource: its failure and repair streams, and its working time left to the next
   // failure (Time::max() for one that does not fail).
   std::vector<engine::RandomStream> failure_rng_, repair_rng_;
@@ -83,9 +89,9 @@ class Workcell final : public CropCell {
   std::vector<engine::StateTimer> resource_states_;
   bool decides_ = false;  // whether any operation decides outcomes
 
-  // An item's outcome from the crop model, tried up to 1 + `retries` times: sets `verdict` to
-  // 0 for a good item, else 1 + the last failure kind, and returns the rounds it took.
-  std::uint32_t decide(std::uint32_t retries, std::size_t& verdict);
+  // An item's outcome from the crop model, tried up to 1 + `retries` times (the last try's
+  // outcome); returns the rounds it took.
+  std::uint32_t decide(std::uint32_t retries, Verdict& verdict);
 };
 
 }  // namespace cropline::models

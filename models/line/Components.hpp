@@ -2,7 +2,7 @@
 
 // Every component kind's header, for code that builds lines of any kind (tests, benchmarks,
 // tools); ComponentKinds.cpp registers the same list.
-#include "models/cells/BroccoliPicker.hpp"
+#include "models/presets/BroccoliPicker.hpp"
 #include "models/presets/KaleHarvester.hpp"
 #include "models/cells/SeedlingTransplanter.hpp"
 #include "models/cells/Workcell.hpp"

@@ -4,7 +4,7 @@ add_cropline_test(models_tests
     calibration/CalibrationSetTest.cpp
     calibration/CalibrationTest.cpp
     calibration/TrialSchemaTest.cpp
-    cells/BroccoliPickerTest.cpp
+    presets/BroccoliPickerTest.cpp
     presets/KaleHarvesterTest.cpp
     cells/SeedlingTransplanterTest.cpp
     cells/WorkcellPlanTest.cpp

@@ -259,21 +259,18 @@ TEST(ScenarioRunner, AKpiWithoutAValueInARunIsLeftOut) {
 }
 
 TEST(ScenarioRunner, TheDescribedBroccoliPickerForecastsWhatThePickerDoes) {
-  // The same machine, written as a workcell, draws its heads from other streams: each KPI's
-  // two means differ by less than 4 standard errors of their difference (10 replications
-  // each, Student t half-widths turned back into standard errors).
+  // The same machine, written out as a workcell in the scenario: it draws from the streams the
+  // broccoli_picker preset's workcell draws from (the cell's name and the crop's), so every
+  // KPI is the same number.
   const RunSummary picker = ScenarioRunner::run(
       ScenarioLoader::load_file(fmt::format("{}/broccoli_row.toml", CROPLINE_SCENARIOS_DIR)));
   const RunSummary described = ScenarioRunner::run(ScenarioLoader::load_file(
       fmt::format("{}/broccoli_row_described.toml", CROPLINE_EXAMPLES_DIR)));
   for (const char* k : {"success_rate", "good_per_h", "failures.cut_too_low", "failures.not_picked",
-                        "throughput_per_h"}) {
+                        "throughput_per_h", "quality.lossless", "cycle_time_s"}) {
     SCOPED_TRACE(k);
-    const auto& a = picker.kpi(k);
-    const auto& b = described.kpi(k);
-    const double t = engine::ConfidenceInterval::t_quantile(0.95, a.n - 1);
-    const double se = std::hypot(a.half_width / t, b.half_width / t);
-    EXPECT_LT(std::abs(a.mean - b.mean), 4 * se);
+    EXPECT_DOUBLE_EQ(described.kpi(k).mean, picker.kpi(k).mean);
+    EXPECT_DOUBLE_EQ(described.kpi(k).half_width, picker.kpi(k).half_width);
   }
   EXPECT_NEAR(described.kpi("cycle_time_s").mean, 11.37, 1e-9);
 }

@@ -13,14 +13,15 @@ CellSchedule broccoli(double speed) {
   models::BroccoliPicker::Spec spec;
   spec.name = "picker";
   spec.arm_speed = engine::units::m_per_s(speed);
-  return {"picker", "broccoli_picker", "head", ScheduleBuilder::broccoli(spec, std::nullopt), 1};
+  return {"picker", "broccoli_picker", "head",
+          ScheduleBuilder::workcell(models::BroccoliPicker::describe(spec), std::nullopt), 1};
 }
 
 TEST(CellSchedule, BroccoliCycleIsTable4sTimePerHead) {
   const CellSchedule c = broccoli(3.4);
   EXPECT_NEAR(c.cycle_time(), 11.37, 1e-12);
   EXPECT_NEAR(c.items_per_hour(), 3600 / 11.37, 1e-9);
-  EXPECT_EQ(c.bottleneck(), (std::vector<std::string>{"picker"}));
+  EXPECT_EQ(c.bottleneck(), (std::vector<std::string>{"picker/arm"}));
   EXPECT_EQ(c.regime().transient, 0u);
   EXPECT_EQ(c.regime().cyclicity, 1u);
   // Reach at 0, clamp and cut after the reach, release after the cut.
@@ -40,7 +41,7 @@ TEST(CellSchedule, TextAndJson) {
   const std::string text = c.text();
   EXPECT_NE(text.find(fmt::format("  cycle time      {:.9f} s", c.cycle_time())),
             std::string::npos);
-  EXPECT_NE(text.find("  bottleneck      picker\n"), std::string::npos);
+  EXPECT_NE(text.find("  bottleneck      picker/arm\n"), std::string::npos);
   EXPECT_NE(text.find("periodic from cycle 0, repeating every 1 cycle"), std::string::npos);
 }
 

@@ -251,9 +251,9 @@ TEST(ScheduleBuilder, AHeadWhoseSlotsGraspOneAfterAnother) {
 }
 
 TEST(ScheduleBuilder, TheBroccoliPickerDescribedHasThePickersCycle) {
-  // Table 4 at 3.4 m/s: 2.27 + 2.02 + 7.08 = 11.37 s, the picker's class and its description
-  // alike. With a two-gripper head, a second clamp and cut after a 0.5 s shift, both released
-  // together: 2.27 + 2 x 2.02 + 0.5 + 7.08 = 13.89 s for two heads.
+  // Table 4 at 3.4 m/s: 2.27 + 2.02 + 7.08 = 11.37 s, the preset's description and the one
+  // written out alike. With a two-gripper head, a second clamp and cut after a 0.5 s shift, both
+  // released together: 2.27 + 2 x 2.02 + 0.5 + 7.08 = 13.89 s for two heads.
   const double picker =
       ScheduleBuilder::build(reference("broccoli_row.toml").line).front().cycle_time();
   const Agreement described = agree(reference("examples/broccoli_row_described.toml"), 20);

@@ -6,7 +6,7 @@
 
 #include "engine/Tally.hpp"
 #include "models/calibration/BinomialInterval.hpp"
-#include "models/cells/BroccoliPicker.hpp"
+#include "models/presets/BroccoliPicker.hpp"
 #include "tests/models/cells/CellTestSupport.hpp"
 
 namespace cropline::models {
@@ -97,22 +97,19 @@ TEST(BroccoliPicker, TooWideBallsAreRefused) {
 }
 
 TEST(BroccoliPicker, SpeedsOutsideTheDataAreRefusedUnlessAllowed) {
-  testing::Harness h;
   try {
-    BroccoliPicker p(h.context, picker_spec(3.8));
+    (void)BroccoliPicker::describe(picker_spec(3.8));
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
-                 "arm speed 3.8 m/s is outside the measured 2.2..3.4 m/s (above 3.4 m/s the test "
-                 "stand shook); allow extrapolation to use it");
+                 "broccoli_picker 'picker': arm speed 3.8 m/s is outside the measured 2.2..3.4 "
+                 "m/s (above 3.4 m/s the test stand shook); allow extrapolation to use it");
   }
   BroccoliPicker::Spec s = picker_spec(3.8);
   s.allow_extrapolation = true;
   s.time_model = BroccoliCalibration::TimeModel::fit;
-  testing::Harness h2;
-  const BroccoliPicker fast(h2.context, s);
-  EXPECT_TRUE(fast.extrapolated());
-  EXPECT_LT(fast.cycle_time(), 11.37);
+  EXPECT_TRUE(BroccoliPicker::extrapolated(s));
+  EXPECT_LT(BroccoliPicker::segments_of(s).total(), 11.37);
 }
 
 TEST(BroccoliPicker, ParameterUncertaintyWidensTheSpreadBetweenReplications) {

@@ -1,4 +1,4 @@
-#include "models/cells/BroccoliPicker.hpp"
+#include "models/presets/BroccoliPicker.hpp"
 
 #include <array>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "models/calibration/Fitted.hpp"
-#include "models/equipment/MachineState.hpp"
+#include "models/cells/Workcell.hpp"
 #include "models/line/LineSpec.hpp"
 #include "models/line/ParameterReader.hpp"
 
@@ -15,10 +15,6 @@ namespace {
 
 using Need = ParameterReader::Need;
 using engine::Dimension;
-
-// In the order of BroccoliCrop's outcomes after `picked`, and of the quality outcomes.
-constexpr std::array<const char*, 3> kFailures = {"not_picked", "cut_too_low", "refused_too_wide"};
-constexpr std::array<const char*, 1> kQuality = {"lossless"};
 
 ComponentSpecPtr read_broccoli_picker(std::string name, ParameterReader& r) {
   BroccoliPicker::Spec b;
@@ -49,7 +45,8 @@ ComponentSpecPtr read_broccoli_picker(std::string name, ParameterReader& r) {
 }
 
 std::unique_ptr<LineComponent> build_broccoli_picker(const ComponentSpec& spec, LineContext& c) {
-  return std::make_unique<BroccoliPicker>(c, *LineSpec::get<BroccoliPicker>(spec));
+  return std::make_unique<Workcell>(
+      c, BroccoliPicker::describe(*LineSpec::get<BroccoliPicker>(spec), c.parameters.broccoli()));
 }
 
 }  // namespace
@@ -77,62 +74,49 @@ std::vector<std::pair<std::string, std::string>> BroccoliPicker::problems(const 
   return out;
 }
 
-BroccoliPicker::BroccoliPicker(LineContext& context, Spec spec)
-    : CropCell(context, spec.name),
-      spec_(std::move(spec)),
-      calibration_(context.parameters.broccoli()),
-      crop_(spec_.diameter.in(1000), calibration_, context.parameters.broccoli_damage(),
-            spec_.field_failure_factor),
-      reach_(calibration_.reach_time(spec_.arm_speed.m_per_s(), spec_.time_model,
-                                     spec_.allow_extrapolation)),
-      pick_(calibration_.pick_time()),
-      release_(calibration_.release_time(spec_.arm_speed.m_per_s(), spec_.time_model,
-                                         spec_.allow_extrapolation)),
-      plants_(sim_.random_stream(spec_.name + "/plants")),
-      picks_(sim_.random_stream(spec_.name + "/picks")) {
-  declare_failures(kFailures);
-  declare_quality(kQuality);
+BroccoliPicker::Segments BroccoliPicker::segments_of(const Spec& spec) {
+  return segments_of(spec, fitted<BroccoliCalibration>());
 }
 
-BroccoliPicker::Segments BroccoliPicker::segments_of(const Spec& spec) {
-  const BroccoliCalibration& c = fitted<BroccoliCalibration>();
+BroccoliPicker::Segments BroccoliPicker::segments_of(const Spec& spec,
+                                                     const BroccoliCalibration& c) {
   const double v = spec.arm_speed.m_per_s();
   return {c.reach_time(v, spec.time_model, spec.allow_extrapolation), c.pick_time(),
           c.release_time(v, spec.time_model, spec.allow_extrapolation)};
 }
 
-bool BroccoliPicker::extrapolated() const {
-  const double v = spec_.arm_speed.m_per_s();
-  return v < calibration_.min_speed() - 1e-12 || v > calibration_.max_speed() + 1e-12;
+bool BroccoliPicker::extrapolated(const Spec& spec) {
+  const auto& c = fitted<BroccoliCalibration>();
+  const double v = spec.arm_speed.m_per_s();
+  return v < c.min_speed() - 1e-12 || v > c.max_speed() + 1e-12;
 }
 
-engine::Process BroccoliPicker::run() {
-  using engine::Time;
-  for (;;) {
-    const Item item = co_await take();
-    const BroccoliCrop::Plant plant = crop_.draw(plants_);
-    set_state(MachineState::busy);
-    Time t0 = sim_.now();
-    co_await sim_.delay(Time::seconds(reach_));
-    trace(t0, Activity::reach, item.id);
-    t0 = sim_.now();
-    BroccoliCrop::Pick p = crop_.pick(plant, picks_);
-    if (ideal_) p = {BroccoliCrop::picked, false};
-    co_await sim_.delay(Time::seconds(pick_));
-    trace(t0, Activity::cut, item.id);
-    t0 = sim_.now();
-    co_await sim_.delay(Time::seconds(release_));
-    trace(t0, Activity::release, item.id);
-    count_attempt();
-    if (p.outcome == BroccoliCrop::picked) {
-      count_good();
-      record_quality(0, p.damaged ? 0.0 : 1.0);
-      set_state(MachineState::blocked);
-      co_await out_->put(item);
-    } else {
-      count_failure(p.outcome - 1);
-    }
-  }
+WorkcellSpec BroccoliPicker::describe(const Spec& spec) {
+  return describe(spec, fitted<BroccoliCalibration>());
+}
+
+WorkcellSpec BroccoliPicker::describe(const Spec& spec, const BroccoliCalibration& calibration) {
+  if (const auto p = problems(spec); !p.empty()) throw std::invalid_argument(p.front().second);
+  const Segments seg = segments_of(spec, calibration);
+  WorkcellSpec w;
+  w.name = spec.name;
+  w.resources = {"arm"};
+  w.breakdowns.resize(1);
+  w.crop.kind = WorkcellSpec::Crop::Kind::broccoli;
+  w.crop.ball_diameter = spec.diameter;
+  w.crop.field_failure_factor = spec.field_failure_factor;
+  auto add = [&](const char* name, double seconds) {
+    WorkcellSpec::Operation op;
+    op.name = name;
+    op.resource = 0;
+    op.duration = engine::TimeDistribution::canonical(engine::Distribution::constant(seconds));
+    w.operations.push_back(std::move(op));
+    return &w.operations.back();
+  };
+  add(Activity::reach, seg.reach)->takes = true;
+  add(Activity::cut, seg.pick)->outcome = true;
+  add(Activity::release, seg.release)->delivers = true;
+  return w;
 }
 
 }  // namespace cropline::models
