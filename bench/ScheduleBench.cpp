@@ -23,7 +23,10 @@ void BM_SeedlingSchedule(benchmark::State& state) {
   std::size_t ops = 0;
   for (auto _ : state) {
     const scheduling::CellSchedule c("workcell", "seedling_transplanter", "seedling",
-                                     scheduling::ScheduleBuilder::seedling(spec, std::nullopt), 40);
+                                     scheduling::ScheduleBuilder::workcell(
+                                         models::SeedlingTransplanter::describe(spec),
+                                         std::nullopt),
+                                     40);
     ops = c.graph().operations().size();
     benchmark::DoNotOptimize(c.cycle_time());
   }

@@ -25,7 +25,7 @@ add_library(cropline_models
   presets/BroccoliPicker.cpp
   cells/CropCell.cpp
   presets/KaleHarvester.cpp
-  cells/SeedlingTransplanter.cpp
+  presets/SeedlingTransplanter.cpp
   cells/Workcell.cpp
   cells/WorkcellPlan.cpp
   crops/BroccoliCrop.cpp

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "models/cells/SeedlingTransplanter.hpp"
+#include "models/presets/SeedlingTransplanter.hpp"
 #include "models/line/LineSpec.hpp"
 #include "scheduling/CellSchedule.hpp"
 #include "scheduling/PickingOrders.hpp"

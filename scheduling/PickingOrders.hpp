@@ -5,7 +5,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "models/cells/SeedlingTransplanter.hpp"
+#include "models/presets/SeedlingTransplanter.hpp"
 
 namespace cropline::scheduling {
 

@@ -94,70 +94,6 @@ std::optional<ScheduleBuilder::Belt> belt_after(const LineSpec& line,
 
 }  // namespace
 
-EventGraph ScheduleBuilder::seedling(const models::SeedlingTransplanter::Spec& spec,
-                                     const std::optional<Belt>& belt, bool paced) {
-  using models::SeedlingTransplanter;
-  using A = SeedlingTransplanter::Activity;
-  const std::vector<int> plan = SeedlingTransplanter::picking_plan(spec);
-  const std::vector<SeedlingTransplanter::Segments> segments =
-      SeedlingTransplanter::plan_segments(spec, plan);
-  const std::size_t n = plan.size();
-  const auto cells = static_cast<std::size_t>(SeedlingTransplanter::cells_per_row(spec));
-  const auto pots = static_cast<std::size_t>(spec.destination_per_row);
-  const double period = tick(SeedlingTransplanter::period_of(spec));
-  EventGraph g;
-  Delivery delivery(g, belt);
-  struct Seedling {
-    std::size_t pace, approach, transfer, plant, back;
-  };
-  std::vector<Seedling> s(n);
-  std::vector<std::size_t> tray, pot;
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& seg = segments[i];
-    const std::string at =
-        fmt::format("seedling {}, column {}, pot {}", i + 1, plan[i] + 1, i % pots + 1);
-    if (paced) {
-      s[i].pace = g.add(op("pace", spec.name + "/controller", period, false, at));
-    }
-    s[i].approach = g.add(op(A::approach, spec.name, tick(seg.approach_grasp), true, at));
-    s[i].transfer = g.add(op(A::transfer, spec.name, tick(seg.transfer), true, at));
-    s[i].plant = g.add(op(A::plant, spec.name, tick(seg.plant), true, at));
-    g.arc(s[i].approach, s[i].transfer);
-    g.arc(s[i].transfer, s[i].plant);
-    const std::size_t h = delivery.hand_over(spec.name, at);
-    g.arc(s[i].plant, h);
-    s[i].back = g.add(op(A::back, spec.name, tick(seg.back), true, at));
-    g.arc(h, s[i].back);
-    // The tray indexes after the last cell of a row is grasped; the pots after the last pot of
-    // a destination row is planted.
-    if ((i + 1) % cells == 0) {
-      tray.push_back(g.add(op("index", spec.name + "/tray conveyor", spec.tray_index.to_seconds(),
-                              false, fmt::format("after tray row {}", (i + 1) / cells))));
-      g.arc(s[i].approach, tray.back());
-    }
-    if ((i + 1) % pots == 0) {
-      pot.push_back(g.add(op("index", spec.name + "/pot conveyor", spec.pot_index.to_seconds(),
-                             false, fmt::format("after destination row {}", (i + 1) / pots))));
-      g.arc(s[i].plant, pot.back());
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    // The next seedling starts when the gantry is back and, paced, one period after this one.
-    const std::size_t next = (i + 1) % n;
-    const int wrap = next == 0 ? 1 : 0;
-    g.arc(s[i].back, s[next].approach, wrap);
-    if (paced) {
-      g.arc(s[i].back, s[next].pace, wrap);
-      g.arc(s[i].pace, s[next].pace, wrap);
-      g.arc(s[i].pace, s[next].approach, wrap);
-    }
-    if ((i + 1) % cells == 0) g.arc(tray[i / cells], s[next].approach, wrap);
-    if ((i + 1) % pots == 0) g.arc(pot[i / pots], s[next].plant, wrap);
-  }
-  delivery.close();
-  return g;
-}
-
 void ScheduleBuilder::check_belt(const CellSchedule& schedule, const Belt& belt) {
   const auto& ops = schedule.graph().operations();
   std::vector<double> entries;
@@ -219,7 +155,18 @@ EventGraph ScheduleBuilder::workcell(const models::WorkcellSpec& spec,
       }
     }
   }
-  for (const auto& a : plan.arcs()) g.arc(exit[a.from], vertex[a.to], a.tokens);
+  for (const auto& a : plan.arcs()) {
+    if (a.lag == engine::Time::zero()) {
+      g.arc(exit[a.from], vertex[a.to], a.tokens);
+      continue;
+    }
+    // A lag is a timed vertex of its own between the two, untraced, its tokens after it so
+    // that a wait on an earlier cycle is free from the start, as in the simulation.
+    const std::size_t lag = g.add(op("lag", spec.name + "/" + a.lag_by, a.lag.to_seconds(), false,
+                                     fmt::format("after {}", plan.describe(spec, a.from))));
+    g.arc(exit[a.from], lag);
+    g.arc(lag, vertex[a.to], a.tokens);
+  }
   delivery.close();
   return g;
 }
@@ -261,7 +208,7 @@ const std::map<std::string_view, CellGraph>& cell_graphs() {
        {"seedling",
         [](const models::ComponentSpec& c, const std::optional<ScheduleBuilder::Belt>& belt) {
           const auto& s = *LineSpec::get<SeedlingTransplanter>(c);
-          return std::pair{ScheduleBuilder::seedling(s, belt),
+          return std::pair{ScheduleBuilder::workcell(SeedlingTransplanter::describe(s), belt),
                            SeedlingTransplanter::picking_plan(s).size()};
         }}},
   };

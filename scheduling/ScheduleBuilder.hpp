@@ -6,7 +6,7 @@
 
 #include "models/presets/BroccoliPicker.hpp"
 #include "models/presets/KaleHarvester.hpp"
-#include "models/cells/SeedlingTransplanter.hpp"
+#include "models/presets/SeedlingTransplanter.hpp"
 #include "models/cells/Workcell.hpp"
 #include "models/line/LineSpec.hpp"
 #include "scheduling/CellSchedule.hpp"
@@ -35,14 +35,10 @@ class ScheduleBuilder {
 
   static std::vector<CellSchedule> build(const models::LineSpec& line);
 
-  // With `paced` false the controller's pacing is left out: the cycle the gantry and the
-  // conveyors could reach, which sets the fastest feasible frequency.
-  static EventGraph seedling(const models::SeedlingTransplanter::Spec& spec,
-                             const std::optional<Belt>& belt, bool paced = true);
-  // A described workcell (the kale harvester and the broccoli picker are their presets'
-  // descriptions): its plan's operation runs as vertices, each resource's sequence and the
-  // described waits as arcs (models::WorkcellPlan), a hand-over after each delivery. Throws
-  // SchedulingError for an operation with a random duration.
+  // A described workcell (the papers' three machines are their presets' descriptions): its
+  // plan's operation runs as vertices, each resource's sequence and the described waits as
+  // arcs (models::WorkcellPlan), a hand-over after each delivery. Throws SchedulingError for an
+  // operation with a random duration.
   static EventGraph workcell(const models::WorkcellSpec& spec, const std::optional<Belt>& belt);
 
   // Whether, on the graph's earliest firing, a belt ever holds more items than it can.

@@ -460,8 +460,14 @@ Workcell::Workcell(LineContext& context, Spec spec)
   for (std::size_t a = 0; a < plan_.waits().size(); ++a) {
     const auto& w = plan_.waits()[a];
     // A wait counts the awaited runs not yet used.
-    waits_.push_back(
-        std::make_unique<engine::Tokens>(fmt::format("{}/wait{}", spec_.name, a), static_cast<std::uint64_t>(w.tokens)));
+    waits_.push_back(std::make_unique<engine::Tokens>(fmt::format("{}/wait{}", spec_.name, a),
+                                                      static_cast<std::uint64_t>(w.tokens)));
+    ready_.emplace_back();
+    if (w.lag > engine::Time::zero()) {
+      // The initial tokens may be used at once.
+      ready_.back() = std::make_unique<engine::detail::Ring<engine::Time>>();
+      for (int k = 0; k < w.tokens; ++k) ready_.back()->push_back(engine::Time::zero());
+    }
     waits_out[w.from].push_back(a);
     waits_in[w.to].push_back(a);
   }
@@ -498,9 +504,12 @@ Workcell::Workcell(LineContext& context, Spec spec)
               0};
       st.fixed = fixed(*st.duration, *st.stream);
       st.waits_begin = static_cast<std::uint32_t>(wait_refs_.size());
-      for (const std::size_t a : waits_in[v]) wait_refs_.push_back(waits_[a].get());
+      auto ref = [&](std::size_t a) {
+        return WaitRef{waits_[a].get(), ready_[a].get(), plan_.waits()[a].lag};
+      };
+      for (const std::size_t a : waits_in[v]) wait_refs_.push_back(ref(a));
       st.waits_end = st.raises_begin = static_cast<std::uint32_t>(wait_refs_.size());
-      for (const std::size_t a : waits_out[v]) wait_refs_.push_back(waits_[a].get());
+      for (const std::size_t a : waits_out[v]) wait_refs_.push_back(ref(a));
       st.raises_end = static_cast<std::uint32_t>(wait_refs_.size());
       steps_.back().push_back(st);
     }
@@ -534,6 +543,8 @@ Workcell::Workcell(LineContext& context, Spec spec)
     case Crop::Kind::seedling:
       seedling_.emplace(spec_.crop.seedling, context.parameters.seedling());
       declare_failures(SeedlingCalibration::kFailureModes);
+      static constexpr std::array<const char*, 1> integrity = {"integrity_pct"};
+      declare_quality(integrity);
       break;
     case Crop::Kind::none:
       break;
@@ -602,24 +613,34 @@ engine::Process Workcell::perform(std::size_t resource) {
   std::uint32_t instant_ops = 0;
   // The outcomes an operation decided, for as many items as it handles.
   std::array<Verdict, kMaxItemsAtOnce> decided{};
+  // Traced as the item of each operation: the first item this resource last took; the plan
+  // cycle for a resource that takes none (a conveyor's index).
+  std::optional<std::uint64_t> holding;
   const std::vector<Step>& steps = steps_[resource];
   const std::uint64_t plan_cycles = plan_.cycles();
   for (std::uint64_t cycle = 0;; ++cycle) {
     for (const Step& st : steps) {
       // Starved only for a wait that has to wait: no time passes at one that does not.
       for (std::uint32_t i = st.waits_begin; i < st.waits_end; ++i) {
-        engine::Tokens& w = *wait_refs_[i];
-        if (w.count() == 0) state(MachineState::starved);
-        co_await w.take();
+        const WaitRef& w = wait_refs_[i];
+        if (w.tokens->count() == 0) state(MachineState::starved);
+        co_await w.tokens->take();
+        if (w.ready) {
+          const Time ready = w.ready->front();
+          w.ready->pop_front();
+          if (ready > sim_.now()) {
+            state(MachineState::starved);
+            co_await sim_.delay(ready - sim_.now());
+          }
+        }
       }
-      std::uint64_t first_item = 0;  // traced as the item when the operation takes any
       if (st.takes) {
         for (std::uint32_t k = 0; k < st.items; ++k) {
           // The input directly: take() would set the crop cell's own timer, which a workcell
           // does not report.
           if (in_->empty() && in_->waiting_putters() == 0) state(MachineState::starved);
           const Item item = co_await in_->get();
-          if (k == 0) first_item = item.id;
+          if (k == 0) holding = item.id;
           held_.push_back(item);
           if (arrived_.awaited()) arrived_.give();
         }
@@ -660,7 +681,7 @@ engine::Process Workcell::perform(std::size_t resource) {
         co_await sim_.delay(left);
       }
       if (sim_.trace()) {
-        record_trace(who, t0, st.activity, st.takes ? first_item : cycle * plan_cycles + st.cycle);
+        record_trace(who, t0, st.activity, holding ? *holding : cycle * plan_cycles + st.cycle);
       }
       // Counted as they are delivered, good or not: an attempt, a failure and a good item are
       // one item leaving the cell, at one moment.
@@ -683,6 +704,8 @@ engine::Process Workcell::perform(std::size_t resource) {
             verdicts_.pop_front();
           }
           count_attempt();
+          // The root lumps' integrity is the crop's, at the cell's pace, for every transplant.
+          if (seedling_) record_quality(0, seedling_->integrity_pct());
           if (verdict.failure != 0) {
             count_failure(verdict.failure - 1);
           } else {
@@ -700,7 +723,9 @@ engine::Process Workcell::perform(std::size_t resource) {
         if (blocked) state(MachineState::busy);
       }
       for (std::uint32_t i = st.raises_begin; i < st.raises_end; ++i) {
-        wait_refs_[i]->give();
+        const WaitRef& w = wait_refs_[i];
+        if (w.ready) w.ready->push_back(sim_.now() + w.lag);
+        w.tokens->give();
       }
     }
   }

@@ -59,7 +59,15 @@ class Workcell final : public CropCell {
     std::uint32_t waits_begin, waits_end, raises_begin, raises_end;  // into wait_refs_
   };
   std::vector<std::vector<Step>> steps_;  // per resource, in its order
-  std::vector<engine::Tokens*> wait_refs_;
+  // A wait as a step reads it: its tokens, and for a wait with a lag the times from which its
+  // tokens may be used, oldest first, and the lag.
+  struct WaitRef {
+    engine::Tokens* tokens;
+    engine::detail::Ring<engine::Time>* ready;
+    engine::Time lag;
+  };
+  std::vector<WaitRef> wait_refs_;
+  std::vector<std::unique_ptr<engine::detail::Ring<engine::Time>>> ready_;  // per plan wait
   // Items taken and not yet delivered, oldest first; a delivery that finds none waits for the
   // next take on `arrived_`, which takes give to only while someone waits.
   engine::detail::Ring<Item> held_;

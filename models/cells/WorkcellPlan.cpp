@@ -84,7 +84,7 @@ WorkcellPlan::WorkcellPlan(const WorkcellSpec& spec) : sequence_(spec.resources.
         ++back;
       }
       const std::size_t u = last_of[w.operation][static_cast<std::size_t>(c)];
-      if (u != npos) waits_.push_back({u, v, back});
+      if (u != npos) waits_.push_back({u, v, back, w.lag, w.lag_by});
     }
   }
   add_zones(spec);
@@ -118,7 +118,7 @@ void WorkcellPlan::add_zones(const WorkcellSpec& spec) {
     // plan cycle before.
     for (std::size_t j = 0; j < held.size(); ++j) {
       const auto& prev = held[(j + held.size() - 1) % held.size()];
-      waits_.push_back({prev.second, held[j].first, j == 0 ? 1 : 0});
+      waits_.push_back({prev.second, held[j].first, j == 0 ? 1 : 0, {}, {}});
     }
   }
 }
@@ -136,8 +136,10 @@ std::string WorkcellPlan::describe(const WorkcellSpec& spec, std::size_t instanc
 std::vector<WorkcellPlan::Arc> WorkcellPlan::arcs() const {
   std::vector<Arc> out = waits_;
   for (const auto& seq : sequence_) {
-    for (std::size_t i = 0; i + 1 < seq.size(); ++i) out.push_back({seq[i], seq[i + 1], 0});
-    out.push_back({seq.back(), seq.front(), 1});
+    for (std::size_t i = 0; i + 1 < seq.size(); ++i) {
+      out.push_back({seq[i], seq[i + 1], 0, {}, {}});
+    }
+    out.push_back({seq.back(), seq.front(), 1, {}, {}});
   }
   return out;
 }

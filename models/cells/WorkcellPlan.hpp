@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/Time.hpp"
 #include "models/cells/WorkcellSpec.hpp"
 
 namespace cropline::models {
@@ -29,6 +30,8 @@ class WorkcellPlan {
   struct Arc {
     std::size_t from, to;  // instances
     int tokens;            // plan cycles back
+    engine::Time lag{};    // the least time from the end of `from` to the start of `to`
+    std::string lag_by{};  // who keeps it
   };
 
   // Throws std::invalid_argument with the reason for a description that cannot run: a

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/QuantityDistribution.hpp"
+#include "engine/Time.hpp"
 #include "models/crops/BroccoliCrop.hpp"
 #include "models/crops/KaleCrop.hpp"
 #include "models/crops/SeedlingCrop.hpp"
@@ -22,8 +23,16 @@ struct WorkcellSpec {
   // An operation waits for the end of another's run `cycles_back` cycles before this one (0:
   // in this cycle); a wait on a cycle in which that operation does not run is no wait.
   struct Wait {
-    std::size_t operation = 0;
-    std::uint32_t cycles_back = 0;
+    Wait(std::size_t op = 0, std::uint32_t back = 0, engine::Time lag_time = {},
+         std::string by = "lag")
+        : operation(op), cycles_back(back), lag(lag_time), lag_by(std::move(by)) {}
+    std::size_t operation;
+    std::uint32_t cycles_back;
+    // The waiting operation starts no sooner than this after the awaited one ends (a
+    // controller's pace: the next cycle's start a period after this one's), and who keeps
+    // that time, as the schedule names it.
+    engine::Time lag;
+    std::string lag_by;
   };
   struct Operation {
     std::string name;

@@ -4,7 +4,7 @@
 // tools); ComponentKinds.cpp registers the same list.
 #include "models/presets/BroccoliPicker.hpp"
 #include "models/presets/KaleHarvester.hpp"
-#include "models/cells/SeedlingTransplanter.hpp"
+#include "models/presets/SeedlingTransplanter.hpp"
 #include "models/cells/Workcell.hpp"
 #include "models/equipment/Buffer.hpp"
 #include "models/equipment/Conveyor.hpp"

@@ -39,7 +39,7 @@ add_test(NAME cli.run_reference_json COMMAND ${CROPLINE_BIN} run ${PROJECT_SOURC
 set_tests_properties(cli.run_reference_json PROPERTIES PASS_REGULAR_EXPRESSION "\"not_picked\": {")
 add_test(NAME cli.run_trace COMMAND ${CROPLINE_BIN} run ${PROJECT_SOURCE_DIR}/scenarios/seedling_transplanter.toml --replications 2 --horizon "2 min" --trace ${CMAKE_CURRENT_BINARY_DIR}/seedling.trace.csv)
 add_test(NAME cli.run_trace_written COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/seedling.trace.csv)
-set_tests_properties(cli.run_trace_written PROPERTIES DEPENDS cli.run_trace PASS_REGULAR_EXPRESSION "workcell,approach and grasp,")
+set_tests_properties(cli.run_trace_written PROPERTIES DEPENDS cli.run_trace PASS_REGULAR_EXPRESSION "workcell/gantry,approach and grasp 1,")
 add_test(NAME cli.schedule_broccoli COMMAND ${CROPLINE_BIN} schedule ${PROJECT_SOURCE_DIR}/scenarios/broccoli_row.toml --gantt ${CMAKE_CURRENT_BINARY_DIR}/broccoli.svg)
 set_tests_properties(cli.schedule_broccoli PROPERTIES PASS_REGULAR_EXPRESSION "cycle time      11.370000000 s")
 add_test(NAME cli.schedule_gantt_written COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/broccoli.svg)

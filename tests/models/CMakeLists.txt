@@ -6,7 +6,7 @@ add_cropline_test(models_tests
     calibration/TrialSchemaTest.cpp
     presets/BroccoliPickerTest.cpp
     presets/KaleHarvesterTest.cpp
-    cells/SeedlingTransplanterTest.cpp
+    presets/SeedlingTransplanterTest.cpp
     cells/WorkcellPlanTest.cpp
     cells/WorkcellTest.cpp
     equipment/ArmModelTest.cpp

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "engine/Quantity.hpp"
-#include "models/cells/CropCell.hpp"
+#include "models/cells/WorkcellSpec.hpp"
 #include "models/crops/SeedlingCrop.hpp"
 #include "models/equipment/Gantry.hpp"
 #include "models/equipment/LinearAxis.hpp"
@@ -15,7 +15,9 @@
 
 namespace cropline::models {
 
-// The seedling transplanting workcell: an X-Y gantry of belt actuators with the four-pin
+// The seedling paper's transplanting workcell, as a preset: the parameters a
+// `seedling_transplanter` component takes, and the workcell description (describe) that the
+// line builds and the scheduler analyses from them. An X-Y gantry of belt actuators with the four-pin
 // gripper, a chain conveyor that brings plug trays row by row and one that brings the
 // destination trays (50-cell, 10 x 5) row by row. A cycle per seedling: approach and grasp
 // (down into the cell, pins in, up), transfer, plant (down, release, up), return over the next
@@ -28,7 +30,7 @@ namespace cropline::models {
 // The cells of a tray row are picked in a picking order; pots of a destination row sit one
 // pot pitch apart along the transfer direction and are planted in turn. Which cell goes to
 // which pot therefore depends on the order, and so do the gantry's moves.
-class SeedlingTransplanter final : public CropCell {
+class SeedlingTransplanter final {
  public:
   enum class PickingOrder { row_major, serpentine, optimized };
   static constexpr std::array kPickingOrders = {PickingOrder::row_major, PickingOrder::serpentine,
@@ -54,26 +56,23 @@ class SeedlingTransplanter final : public CropCell {
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };
+  // Builds a Workcell from describe(spec).
   static const ComponentKind& kind();
 
   struct Activity {
+    static constexpr const char* start = "cycle start";
+    static constexpr const char* index = "index";
     static constexpr const char* approach = "approach and grasp";
     static constexpr const char* transfer = "transfer";
     static constexpr const char* plant = "plant";
     static constexpr const char* back = "return";
   };
 
-  SeedlingTransplanter(LineContext& context, Spec spec);
-
   static double period_of(const Spec& spec) { return 60.0 / spec.crop.frequency.per_min(); }
-  double period() const { return period_of(spec_); }
   struct Segments {
     double approach_grasp, transfer, plant, back;
     double total() const { return approach_grasp + transfer + plant + back; }
   };
-  // Segment times of the i-th seedling (i counts from 0 over the whole run).
-  const Segments& segments(std::uint64_t i) const { return segments_[i % segments_.size()]; }
-  const SeedlingCrop& crop() const { return crop_; }
 
   // The picking plan: the tray column of each seedling over whole rows, repeating after
   // plan.size() seedlings, a whole number of tray rows and of destination rows.
@@ -84,19 +83,21 @@ class SeedlingTransplanter final : public CropCell {
   static int cells_per_row(const Spec& spec) {
     return SeedlingCrop::cells_per_row(spec.crop.tray_cells);
   }
-  const std::vector<int>& plan() const { return plan_; }
   static const char* order_name(PickingOrder order);
-  // What the cell cannot run with, by scenario key; empty for a valid spec.
-  static std::vector<std::pair<std::string, std::string>> problems(const Spec& spec);
-
- private:
-  engine::Process run() override;
-
-  Spec spec_;
-  SeedlingCrop crop_;
-  std::vector<int> plan_;
-  std::vector<Segments> segments_;  // of each seedling of the plan
-  engine::RandomStream outcomes_;
+  // The machine as a workcell description, the picking plan unrolled: for each seedling of
+  // the plan the gantry starts a cycle (taking the plant, as the controller starts its period),
+  // approaches and grasps, transfers, plants (the outcome, delivering a good seedling) and
+  // returns over the next cell; the controller paces a period from each start to the next, a
+  // lag on the next start's wait (left out with `paced` false: the cycle the gantry and the
+  // conveyors could reach); the
+  // tray conveyor indexes after each tray row's last grasp and holds the next approach, the pot
+  // conveyor after each destination row's last plant and holds the next plant. Throws
+  // std::invalid_argument for a spec with problems.
+  static WorkcellSpec describe(const Spec& spec, bool paced = true);
+  // What the cell cannot run with, by scenario key; empty for a valid spec. With `paced`
+  // false, whether the gantry keeps the controller's pace is not asked.
+  static std::vector<std::pair<std::string, std::string>> problems(const Spec& spec,
+                                                                   bool paced = true);
 };
 
 inline SeedlingTransplanter::Spec::operator ComponentSpecPtr() const {

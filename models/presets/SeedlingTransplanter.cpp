@@ -1,4 +1,4 @@
-#include "models/cells/SeedlingTransplanter.hpp"
+#include "models/presets/SeedlingTransplanter.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 
 #include "models/calibration/Fitted.hpp"
-#include "models/equipment/MachineState.hpp"
+#include "models/cells/Workcell.hpp"
 #include "models/line/Limits.hpp"
 #include "models/line/LineSpec.hpp"
 #include "models/line/ParameterReader.hpp"
@@ -16,7 +16,6 @@ namespace cropline::models {
 namespace {
 
 constexpr double kTrayWidthM = 0.280;
-constexpr std::array<const char*, 1> kQuality = {"integrity_pct"};
 
 Eigen::VectorXd at(double x, double y) {
   Eigen::VectorXd p(2);
@@ -102,7 +101,8 @@ ComponentSpecPtr read_seedling_transplanter(std::string name, ParameterReader& r
 
 std::unique_ptr<LineComponent> build_seedling_transplanter(const ComponentSpec& spec,
                                                            LineContext& c) {
-  return std::make_unique<SeedlingTransplanter>(c, *LineSpec::get<SeedlingTransplanter>(spec));
+  return std::make_unique<Workcell>(
+      c, SeedlingTransplanter::describe(*LineSpec::get<SeedlingTransplanter>(spec)));
 }
 
 }  // namespace
@@ -116,7 +116,8 @@ const ComponentKind& SeedlingTransplanter::kind() {
   return k;
 }
 
-std::vector<std::pair<std::string, std::string>> SeedlingTransplanter::problems(const Spec& spec) {
+std::vector<std::pair<std::string, std::string>> SeedlingTransplanter::problems(const Spec& spec,
+                                                                              bool paced) {
   std::vector<std::pair<std::string, std::string>> out;
   const std::string who = fmt::format("seedling_transplanter '{}'", spec.name);
   for (auto& [key, message] : SeedlingCrop::problems(spec.crop, fitted<SeedlingCalibration>())) {
@@ -133,7 +134,7 @@ std::vector<std::pair<std::string, std::string>> SeedlingTransplanter::problems(
                                  "least 1",
                                  spec.name));
   }
-  if (!out.empty()) return out;
+  if (!out.empty() || !paced) return out;
   double slowest = 0;
   for (const Segments& s : plan_segments(spec, picking_plan(spec))) {
     slowest = std::max(slowest, s.total());
@@ -146,18 +147,6 @@ std::vector<std::pair<std::string, std::string>> SeedlingTransplanter::problems(
                     spec.name, spec.crop.frequency.per_min(), period_of(spec), slowest));
   }
   return out;
-}
-
-SeedlingTransplanter::SeedlingTransplanter(LineContext& context, Spec spec)
-    : CropCell(context, spec.name),
-      spec_(std::move(spec)),
-      crop_(spec_.crop, context.parameters.seedling()),
-      plan_(picking_plan(spec_)),
-      segments_(plan_segments(spec_, plan_)),
-      outcomes_(sim_.random_stream(spec_.name + "/seedlings")) {
-  if (const auto p = problems(spec_); !p.empty()) throw std::invalid_argument(p.front().second);
-  declare_failures(SeedlingCalibration::kFailureModes);
-  declare_quality(kQuality);
 }
 
 const char* SeedlingTransplanter::order_name(PickingOrder order) {
@@ -245,52 +234,91 @@ std::vector<int> SeedlingTransplanter::picking_plan(const Spec& spec) {
   return plan;
 }
 
-engine::Process SeedlingTransplanter::run() {
-  using engine::Time;
-  const Time period = Time::seconds(this->period());
-  Time tray_ready, pots_ready;  // when the conveyors are in place again
-  std::uint64_t grasped = 0, planted = 0;
-  for (;;) {
-    const Item item = co_await take();
-    const Time cycle_start = sim_.now();
-    const Segments& seg = segments(grasped);
-    set_state(MachineState::busy);
-    if (sim_.now() < tray_ready) co_await sim_.delay(tray_ready - sim_.now());
-    Time t0 = sim_.now();
-    co_await sim_.delay(Time::seconds(seg.approach_grasp));
-    trace(t0, Activity::approach, item.id);
-    if (++grasped % static_cast<std::uint64_t>(cells_per_row(spec_)) == 0) {
-      tray_ready = sim_.now() + spec_.tray_index;
+WorkcellSpec SeedlingTransplanter::describe(const Spec& spec, bool paced) {
+  using Op = WorkcellSpec::Operation;
+  if (const auto p = problems(spec, paced); !p.empty()) {
+    throw std::invalid_argument(p.front().second);
+  }
+  const std::vector<int> plan = picking_plan(spec);
+  const std::vector<Segments> segments = plan_segments(spec, plan);
+  const std::size_t n = plan.size();
+  const auto cells = static_cast<std::size_t>(cells_per_row(spec));
+  const auto pots = static_cast<std::size_t>(spec.destination_per_row);
+  WorkcellSpec w;
+  w.name = spec.name;
+  w.crop.kind = WorkcellSpec::Crop::Kind::seedling;
+  w.crop.seedling = spec.crop;
+  constexpr std::size_t kGantry = 0, kTray = 1, kPots = 2;
+  w.resources = {"gantry", "tray conveyor", "pot conveyor"};
+  w.breakdowns.resize(w.resources.size());
+  // The gantry's places above each tray column and each pot, as plan_segments times its moves.
+  const double pitch = kTrayWidthM / static_cast<double>(cells);
+  const double h = spec.hover.m();
+  for (std::size_t c = 0; c < cells; ++c) {
+    w.places.push_back(
+        {fmt::format("over cell {}", c + 1), {(static_cast<double>(c) + 0.5) * pitch, 0, h}});
+  }
+  for (std::size_t p = 0; p < pots; ++p) {
+    const double x = kTrayWidthM + spec.transfer.m() + static_cast<double>(p) * spec.pot_pitch.m();
+    w.places.push_back({fmt::format("over pot {}", p + 1), {x, 0, h}});
+  }
+  auto add = [&](std::string name, std::size_t resource, double seconds) {
+    Op op;
+    op.name = std::move(name);
+    op.resource = resource;
+    op.duration = engine::TimeDistribution::canonical(engine::Distribution::constant(seconds));
+    w.operations.push_back(std::move(op));
+    return w.operations.size() - 1;
+  };
+  struct Seedling {
+    std::size_t start, approach, plant;
+  };
+  std::vector<Seedling> sd(n);
+  std::vector<std::size_t> tray, pot;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t column = static_cast<std::size_t>(plan[i]);
+    const std::size_t next = static_cast<std::size_t>(plan[(i + 1) % n]);
+    const std::size_t at_pot = cells + i % pots;
+    const auto& seg = segments[i];
+    const std::size_t k = i + 1;
+    sd[i].start = add(fmt::format("{} {}", Activity::start, k), kGantry, 0);
+    w.operations.back().takes = true;
+    sd[i].approach =
+        add(fmt::format("{} {}", Activity::approach, k), kGantry, seg.approach_grasp);
+    add(fmt::format("{} {}", Activity::transfer, k), kGantry, seg.transfer);
+    w.operations.back().move = std::array<std::size_t, 2>{column, at_pot};
+    sd[i].plant = add(fmt::format("{} {}", Activity::plant, k), kGantry, seg.plant);
+    w.operations.back().outcome = true;
+    w.operations.back().delivers = true;
+    add(fmt::format("{} {}", Activity::back, k), kGantry, seg.back);
+    w.operations.back().move = std::array<std::size_t, 2>{at_pot, next};
+    if (k % cells == 0) {
+      tray.push_back(add(fmt::format("{} after tray row {}", Activity::index, k / cells), kTray,
+                         spec.tray_index.to_seconds()));
+      w.operations.back().after.push_back({sd[i].approach, 0});
     }
-    t0 = sim_.now();
-    co_await sim_.delay(Time::seconds(seg.transfer));
-    trace(t0, Activity::transfer, item.id);
-    if (sim_.now() < pots_ready) co_await sim_.delay(pots_ready - sim_.now());
-    t0 = sim_.now();
-    co_await sim_.delay(Time::seconds(seg.plant));
-    trace(t0, Activity::plant, item.id);
-    if (++planted % static_cast<std::uint64_t>(spec_.destination_per_row) == 0) {
-      pots_ready = sim_.now() + spec_.pot_index;
-    }
-    const std::size_t outcome = ideal_ ? 0 : crop_.transplant(outcomes_);
-    count_attempt();
-    record_quality(0, crop_.integrity_pct());
-    if (outcome == 0) {
-      count_good();
-      set_state(MachineState::blocked);
-      co_await out_->put(item);
-      set_state(MachineState::busy);
-    } else {
-      count_failure(outcome - 1);
-    }
-    t0 = sim_.now();
-    co_await sim_.delay(Time::seconds(seg.back));
-    trace(t0, Activity::back, item.id);
-    // The controller starts the next seedling one period after this one started.
-    if (sim_.now() < cycle_start + period) {
-      co_await sim_.delay(cycle_start + period - sim_.now());
+    if (k % pots == 0) {
+      pot.push_back(add(fmt::format("{} after destination row {}", Activity::index, k / pots),
+                        kPots, spec.pot_index.to_seconds()));
+      w.operations.back().after.push_back({sd[i].plant, 0});
     }
   }
+  // The next seedling starts one period after this one started (the controller's pace, a lag
+  // on the wait); its approach waits for the tray index after a row's last grasp, its plant for
+  // the pot index after a row's last plant.
+  const engine::Time period = engine::Time::seconds(period_of(spec));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t next = (i + 1) % n;
+    const std::uint32_t wrap = next == 0 ? 1 : 0;
+    if (paced) {
+      w.operations[sd[next].start].after.push_back({sd[i].start, wrap, period, "controller"});
+    }
+    if ((i + 1) % cells == 0) {
+      w.operations[sd[next].approach].after.push_back({tray[i / cells], wrap});
+    }
+    if ((i + 1) % pots == 0) w.operations[sd[next].plant].after.push_back({pot[i / pots], wrap});
+  }
+  return w;
 }
 
 }  // namespace cropline::models

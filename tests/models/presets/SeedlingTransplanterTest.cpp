@@ -1,11 +1,15 @@
 // Seedling workcell predictions against the seedling paper.
 
 #include <cmath>
+#include <map>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "models/calibration/BinomialInterval.hpp"
-#include "models/cells/SeedlingTransplanter.hpp"
+#include "models/equipment/MachineState.hpp"
+#include "models/presets/SeedlingTransplanter.hpp"
 #include "tests/models/cells/CellTestSupport.hpp"
 
 namespace cropline::models {
@@ -28,6 +32,29 @@ TEST(SeedlingTransplanter, CycleIsFourSecondsAtFifteenPlantsPerMinute) {
       testing::run_cell<SeedlingTransplanter>(transplanter_spec(128, "tomato"), 1, 0_s, 1_h);
   EXPECT_EQ(r[0].attempts, 900u);  // 3600 s / 4 s, the conveyors' indexing fully overlapped
   EXPECT_DOUBLE_EQ(r[0].window_s / static_cast<double>(r[0].attempts), 4.0);
+}
+
+TEST(SeedlingTransplanter, TheGantryIsBusyWithItsMovesAndWaitsForTheControllersPace) {
+  // Run deterministic, the gantry works its four segments a seedling and waits the rest of
+  // each 4 s period for the controller: its busy share is the plan's mean cycle over 4 s, the
+  // rest starved (it waits for the controller's pace).
+  const SeedlingTransplanter::Spec s = transplanter_spec(128, "tomato");
+  const auto plan = SeedlingTransplanter::picking_plan(s);
+  double work = 0;
+  for (const auto& seg : SeedlingTransplanter::plan_segments(s, plan)) work += seg.total();
+  const double busy = work / static_cast<double>(plan.size()) / 4.0;
+  RunOptions options;
+  options.deterministic = true;
+  // Whole plan cycles of 160 s, so that the shares are exact.
+  const auto r = testing::run_cell<SeedlingTransplanter>(s, 1, 0_s, 16000_s, 99, options);
+  std::map<std::string, std::vector<double>> shares;
+  for (const auto& m : r[0].machines) shares[m.name] = m.shares;
+  ASSERT_TRUE(shares.contains("workcell/gantry"));
+  EXPECT_NEAR(shares.at("workcell/gantry")[MachineState::busy], busy, 1e-9);
+  EXPECT_NEAR(shares.at("workcell/gantry")[MachineState::starved], 1 - busy, 1e-9);
+  EXPECT_NEAR(shares.at("workcell")[MachineState::busy], busy, 1e-9);  // the cell's own row
+  EXPECT_GT(busy, 0.5);
+  EXPECT_LT(busy, 0.55);
 }
 
 TEST(SeedlingTransplanter, EveryTrayAndCropMatchesTable6) {
@@ -75,10 +102,9 @@ TEST(SeedlingTransplanter, ASlowTrayConveyorDelaysEveryRow) {
   // whatever the first cycle of the new row overruns its 4 s.
   SeedlingTransplanter::Spec s = transplanter_spec(128, "tomato");
   s.tray_index = 5_s;
-  testing::Harness h;
-  const SeedlingTransplanter cell(h.context, s);
-  const double wait = cell.segments(7).approach_grasp + 5.0 - 4.0;
-  const double first = wait + cell.segments(0).total();
+  const auto seg = SeedlingTransplanter::plan_segments(s, SeedlingTransplanter::picking_plan(s));
+  const double wait = seg[7].approach_grasp + 5.0 - 4.0;
+  const double first = wait + seg[0].total();
   const double row = 7 * 4.0 + std::max(4.0, first);
   const auto r =
       testing::run_cell<SeedlingTransplanter>(s, 1, 0_s, engine::Time::seconds(row * 100));
@@ -86,11 +112,10 @@ TEST(SeedlingTransplanter, ASlowTrayConveyorDelaysEveryRow) {
 }
 
 TEST(SeedlingTransplanter, AnUnreachableFrequencyIsRefused) {
-  testing::Harness h;
   SeedlingTransplanter::Spec s = transplanter_spec(128, "tomato", 50);
   s.crop.allow_extrapolation = true;  // past the measured 25 plants/min, to reach the gantry check
   try {
-    SeedlingTransplanter t(h.context, s);
+    (void)SeedlingTransplanter::describe(s);
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(
