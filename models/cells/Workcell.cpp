@@ -280,6 +280,12 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
           fmt::format("operation '{}' of {} needs either 'duration' or 'move' (from one "
                       "place to another, by a gantry)",
                       op.name, r.context()));
+    } else if (t.string_if_any("duration")) {
+      // A plain time may be zero: an instant step such as a cycle start or a hand-over.
+      if (auto d = t.time("duration", Need::required, ParameterReader::Bound::non_negative)) {
+        op.duration =
+            engine::TimeDistribution::canonical(engine::Distribution::constant(d->to_seconds()));
+      }
     } else if (t.has("duration")) {
       if (auto d = t.distribution<Dimension::time>("duration", Need::required)) {
         if (d->min() < 0) {
@@ -405,6 +411,22 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
         }
       }
     }
+    // `[[component.operation.lag]]`: a wait that also keeps a time after the awaited end.
+    for (auto& l : t.tables("lag", Need::optional)) {
+      const auto after = l->string("after", Need::required);
+      const auto lag =
+          l->time("time", Need::required, ParameterReader::Bound::non_negative);
+      const auto by = l->string("by", Need::optional);
+      if (!after || !lag) continue;
+      std::string problem;
+      if (auto w = parse_wait(*after, ops, problem)) {
+        w->lag = *lag;
+        w->lag_by = by.value_or("lag");
+        op.after.push_back(*w);
+      } else {
+        l->error("after", fmt::format("'after' of a lag of operation '{}': {}", op.name, problem));
+      }
+    }
     if (const auto h = t.strings("holds", Need::optional)) {
       for (std::size_t k = 0; k < h->size(); ++k) {
         if (!ops.contains((*h)[k])) {
@@ -418,6 +440,21 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
       }
     }
     s.operations.push_back(std::move(op));
+  }
+  if (r.failed()) return nullptr;
+  // A resource whose every operation is instant would turn its cycle at one instant forever.
+  for (std::size_t which = 0; which < s.resources.size(); ++which) {
+    bool performs = false, takes_time = false;
+    for (const auto& op : s.operations) {
+      if (op.resource != which) continue;
+      performs = true;
+      takes_time = takes_time || op.duration.max() > 0 || op.shift.max() > 0;
+    }
+    if (performs && !takes_time) {
+      r.error("resource", fmt::format("resource '{}' of {}: every operation it performs takes no "
+                                      "time, so its cycle would never let time pass",
+                                      s.resources[which], r.context()));
+    }
   }
   if (r.failed()) return nullptr;
   // `holds = ["x"]`: the next cycle's x waits for this operation.

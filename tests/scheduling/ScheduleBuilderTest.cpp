@@ -192,6 +192,25 @@ TEST(ScheduleBuilder, AWorkcellGivenByDurationsFollowsItsGraph) {
   EXPECT_NE(std::find(bottleneck.begin(), bottleneck.end(), "cell/pot_conveyor"), bottleneck.end());
 }
 
+TEST(ScheduleBuilder, AControllersPaceIsALagFromOneCycleStartToTheNext) {
+  // The gantry's cycle is 0.6 + 0.5 + 1.2 + 0.4 + 1.0 = 3.7 s; the controller starts one every
+  // 4 s, so the pace binds: 4 s a seedling, the gantry waiting 0.3 s. At a 3 s pace the
+  // gantry's own 3.7 s binds instead.
+  scenarios::Scenario s = reference("examples/paced_workcell.toml");
+  const Agreement a = agree(s, 30);
+  EXPECT_NEAR(a.cycle_time, 4.0, 1e-9);
+  EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
+  EXPECT_GE(a.compared, 30u * 6 - 6);
+  EXPECT_EQ(ScheduleBuilder::build(s.line).front().bottleneck(),
+            (std::vector<std::string>{"cell/gantry", "cell/controller"}));
+  s.line.update_all<models::Workcell>([](models::WorkcellSpec& w) {
+    w.operations[0].after[0].lag = Time::seconds(3.0);
+  });
+  const Agreement fast = agree(s, 30);
+  EXPECT_NEAR(fast.cycle_time, 3.7, 1e-9);
+  EXPECT_NEAR(fast.sim_steady, fast.cycle_time, 1e-9);
+}
+
 TEST(ScheduleBuilder, TwoGantriesTakeTurnsOverOneTray) {
   // A 0.5 m move at 1 m/s and 2 m/s^2 (trapezoidal) takes 0.5 / 1 + 1 / 2 = 1.0 s. Each
   // gantry's cycle is move in 1.0, pick 0.8, move out 1.0, place 0.4: 3.2 s. The tray zone is
