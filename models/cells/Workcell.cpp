@@ -399,6 +399,14 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
                 fmt::format("operation '{}' has a 'retry_time' but no 'retries'", op.name));
       }
     }
+    if (auto d = t.time("clearing_time", Need::optional, ParameterReader::Bound::non_negative)) {
+      op.clearing_time = *d;
+      if (!op.outcome) {
+        t.error("clearing_time", fmt::format("operation '{}' stops to clear failed items, but "
+                                             "decides no outcome (outcome = true)",
+                                             op.name));
+      }
+    }
     op.delivers = t.boolean("delivers", Need::optional).value_or(false);
     if (const auto after = t.strings("after", Need::optional)) {
       for (std::size_t k = 0; k < after->size(); ++k) {
@@ -695,6 +703,14 @@ engine::Process Workcell::perform(std::size_t resource) {
         }
         for (std::uint32_t r = 1; r < rounds; ++r) {
           left += op.retry_time + (st.fixed ? *st.fixed : st.duration->sample_time(*st.stream));
+        }
+        if (op.clearing_time) {
+          for (std::uint32_t k = 0; k < st.items; ++k) {
+            if (decided[k].failure != 0) {
+              left += *op.clearing_time;
+              break;
+            }
+          }
         }
       }
       if (fails) {

@@ -66,6 +66,9 @@ struct WorkcellSpec {
     // re-positioning). The outcomes are drawn as the operation starts, since they set its length.
     std::uint32_t retries = 0;
     engine::Time retry_time;
+    // Stop for clearing: when any of the operation's items has failed (after its retries), the
+    // cell stops this long to clear it, and the operation ends that much later.
+    std::optional<engine::Time> clearing_time;
   };
   // The calibrated crop model bound to the outcome operations, if any.
   struct Crop {

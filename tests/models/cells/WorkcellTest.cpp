@@ -125,6 +125,38 @@ TEST(Workcell, ARetriedGraspTakesItsRoundsAndFailsLess) {
   EXPECT_GT(q, 0.05);  // the kale mix fails often enough for the retry to show
 }
 
+TEST(Workcell, AFailedGraspStopsTheCellForClearing) {
+  // The kale arm above, stopping 5 s to clear each failed grasp: the time per attempt grows
+  // by 5 s times the share q of grasps that fail, and the success is unchanged (a cleared kale
+  // is still lost). Tolerance: 4 standard errors of the increments' mean, whose variance is
+  // 25 q (1 - q), through the slope (6 / 5 of it) and through q's own estimate.
+  WorkcellSpec s;
+  s.name = "cell";
+  s.resources = {"arm"};
+  s.operations = {op("reach", 0, engine::Distribution::constant(1.0)),
+                  op("grasp", 0, engine::Distribution::constant(0.75)),
+                  op("carry", 0, engine::Distribution::constant(1.5)),
+                  op("return", 0, engine::Distribution::constant(1.0))};
+  s.operations[0].takes = true;
+  s.operations[1].outcome = true;
+  s.operations[1].clearing_time = 5_s;
+  s.operations[2].delivers = true;
+  s.crop.kind = WorkcellSpec::Crop::Kind::kale;
+  s.crop.kale.finger_speed = engine::units::deg_per_s(100);
+  s.crop.kale.inclination_weights = {1, 0, 0, 0};
+  const auto r = testing::run_cell<Workcell>(s, 1, 0_s, 8_h);
+  const double n = double(r[0].attempts);
+  const double q = 1 - double(r[0].good) / n;
+  EXPECT_GT(q, 0.05);
+  EXPECT_NEAR(r[0].time_per_attempt_s, 4.25 + 5 * q,
+              4 * std::sqrt((6.0 / 5 + 1) * 25 * q * (1 - q) / n));
+  // Run deterministic nothing fails, and nothing is cleared.
+  RunOptions ideal;
+  ideal.deterministic = true;
+  EXPECT_NEAR(testing::run_cell<Workcell>(s, 1, 0_s, 1_h, 99, ideal)[0].time_per_attempt_s, 4.25,
+              1e-6);
+}
+
 TEST(Workcell, AResourceThatFailsStopsForItsRepairsAndResumes) {
   // A press working 1 s an item fails every Exp(100 s) of work and is repaired in Exp(10 s):
   // each item takes 1 s plus the repairs of the Poisson(1 / 100) failures in it, 1.1 s on
