@@ -4,6 +4,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "models/presets/KaleHarvester.hpp"
+#include "models/presets/SeedlingTransplanter.hpp"
 #include "scheduling/CellSchedule.hpp"
 #include "scheduling/ScheduleBuilder.hpp"
 

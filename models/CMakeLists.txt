@@ -25,6 +25,7 @@ add_library(cropline_models
   presets/BroccoliPicker.cpp
   cells/CropCell.cpp
   presets/KaleHarvester.cpp
+  presets/Presets.cpp
   presets/SeedlingTransplanter.cpp
   cells/Workcell.cpp
   cells/WorkcellPlan.cpp

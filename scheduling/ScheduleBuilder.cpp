@@ -1,8 +1,6 @@
 #include "scheduling/ScheduleBuilder.hpp"
 
 #include <algorithm>
-#include <functional>
-#include <map>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -11,6 +9,7 @@
 #include "models/equipment/Conveyor.hpp"
 #include "models/equipment/Sink.hpp"
 #include "models/line/LineGraph.hpp"
+#include "models/presets/Presets.hpp"
 #include "scheduling/SchedulingError.hpp"
 
 namespace cropline::scheduling {
@@ -171,52 +170,6 @@ EventGraph ScheduleBuilder::workcell(const models::WorkcellSpec& spec,
   return g;
 }
 
-namespace {
-
-// The cells with a fixed cycle, by kind: one line each to register a new one.
-struct CellGraph {
-  const char* item;
-  std::function<std::pair<EventGraph, std::size_t>(const models::ComponentSpec&,
-                                                   const std::optional<ScheduleBuilder::Belt>&)>
-      build;
-};
-
-const std::map<std::string_view, CellGraph>& cell_graphs() {
-  using models::BroccoliPicker, models::KaleHarvester, models::SeedlingTransplanter;
-  static const std::map<std::string_view, CellGraph> graphs = {
-      {KaleHarvester::kind().name,
-       {"kale",
-        [](const models::ComponentSpec& c, const std::optional<ScheduleBuilder::Belt>& belt) {
-          const auto& k = *LineSpec::get<KaleHarvester>(c);
-          return std::pair{ScheduleBuilder::workcell(KaleHarvester::describe(k), belt),
-                           k.arms * k.grippers};
-        }}},
-      {BroccoliPicker::kind().name,
-       {"head",
-        [](const models::ComponentSpec& c, const std::optional<ScheduleBuilder::Belt>& belt) {
-          const auto& b = *LineSpec::get<BroccoliPicker>(c);
-          return std::pair{ScheduleBuilder::workcell(BroccoliPicker::describe(b), belt),
-                           std::size_t{1}};
-        }}},
-      {models::Workcell::kind().name,
-       {"item",
-        [](const models::ComponentSpec& c, const std::optional<ScheduleBuilder::Belt>& belt) {
-          const auto& w = *LineSpec::get<models::Workcell>(c);
-          return std::pair{ScheduleBuilder::workcell(w, belt), models::WorkcellPlan(w).items()};
-        }}},
-      {SeedlingTransplanter::kind().name,
-       {"seedling",
-        [](const models::ComponentSpec& c, const std::optional<ScheduleBuilder::Belt>& belt) {
-          const auto& s = *LineSpec::get<SeedlingTransplanter>(c);
-          return std::pair{ScheduleBuilder::workcell(SeedlingTransplanter::describe(s), belt),
-                           SeedlingTransplanter::picking_plan(s).size()};
-        }}},
-  };
-  return graphs;
-}
-
-}  // namespace
-
 std::vector<CellSchedule> ScheduleBuilder::build(const LineSpec& line) {
   const models::LineGraph graph(line);
   for (std::size_t i = 0; i < line.components.size(); ++i) {
@@ -231,8 +184,10 @@ std::vector<CellSchedule> ScheduleBuilder::build(const LineSpec& line) {
   std::vector<CellSchedule> out;
   for (std::size_t i = 0; i < line.components.size(); ++i) {
     const auto& c = line.components[i];
-    const auto cell = cell_graphs().find(c->kind().name);
-    if (cell == cell_graphs().end()) {
+    // A workcell as written, or a preset's description of its machine.
+    const auto* written = LineSpec::get<models::Workcell>(c);
+    const models::Presets::Preset* preset = models::Presets::find(c->kind().name);
+    if (!written && !preset) {
       if (c->kind().role == models::Role::machine || c->kind().role == models::Role::buffer) {
         throw SchedulingError(fmt::format(
             "{} '{}' is not a crop cell: the scheduler computes the cycles of kale_harvester, "
@@ -252,8 +207,9 @@ std::vector<CellSchedule> ScheduleBuilder::build(const LineSpec& line) {
       }
     }
     const std::optional<Belt> belt = belt_after(line, graph, i);
-    auto [g, items] = cell->second.build(*c, belt);
-    out.emplace_back(name, std::string(c->kind().name), cell->second.item, std::move(g), items);
+    const models::WorkcellSpec spec = written ? *written : preset->describe(*c);
+    out.emplace_back(name, std::string(c->kind().name), preset ? preset->item : "item",
+                     workcell(spec, belt), models::WorkcellPlan(spec).items());
     if (belt) check_belt(out.back(), *belt);
   }
   if (out.empty()) {

@@ -4,9 +4,6 @@
 #include <string>
 #include <vector>
 
-#include "models/presets/BroccoliPicker.hpp"
-#include "models/presets/KaleHarvester.hpp"
-#include "models/presets/SeedlingTransplanter.hpp"
 #include "models/cells/Workcell.hpp"
 #include "models/line/LineSpec.hpp"
 #include "scheduling/CellSchedule.hpp"

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "models/presets/KaleHarvester.hpp"
 #include "reports/GanttSvg.hpp"
 #include "scheduling/ScheduleBuilder.hpp"
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "models/presets/BroccoliPicker.hpp"
 #include "scheduling/CellSchedule.hpp"
 #include "scheduling/ScheduleBuilder.hpp"
 
