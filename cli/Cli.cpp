@@ -44,6 +44,7 @@
 #include "reports/TornadoSvg.hpp"
 #include "scenarios/InputFile.hpp"
 #include "scenarios/QuantityParser.hpp"
+#include "scenarios/ScenarioDescription.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
@@ -227,6 +228,30 @@ void add_schedule(CLI::App& app, Context& context) {
       fmt::print("{}\n", schedule.json(s.name).dump(2));
     } else {
       fmt::print("{}", schedule.text(s.name));
+    }
+    context.status = 0;
+  });
+}
+
+void add_describe(CLI::App& app, Context& context) {
+  struct Options {
+    std::string file;
+    std::optional<std::string> out;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "describe",
+      "The scenario with each paper's machine (kale_harvester, broccoli_picker, "
+      "seedling_transplanter) written out as the workcell it is, to start a new machine from");
+  cmd->add_option("scenario", o->file, "scenario file (TOML)")->required();
+  cmd->add_option("-o,--output", o->out, "write it to this file instead of printing it");
+  cmd->callback([o, &context] {
+    const scenarios::Scenario s = scenarios::ScenarioLoader::load_file(o->file);
+    const std::string text = scenarios::ScenarioDescription::expand(s);
+    if (o->out) {
+      reports::OutputFile::write(*o->out, text, {o->file});
+    } else {
+      fmt::print("{}", text);
     }
     context.status = 0;
   });
@@ -536,6 +561,7 @@ int run(int argc, char** argv, const ClusterFactory& cluster) {
   add_run(app, context);
   add_analyze(app, context);
   add_schedule(app, context);
+  add_describe(app, context);
   add_optimize(app, context);
   add_batch(app, context);
   add_merge(app, context);

@@ -1,6 +1,7 @@
 #include "models/cells/Workcell.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <functional>
 #include <limits>
 #include <map>
@@ -49,6 +50,7 @@ void read_crop(ParameterReader& t, Crop& c) {
     if (auto d = t.distribution<Dimension::length>("stalk_diameter", Need::optional)) {
       c.kale.stalk_diameter = *d;
     }
+    if (auto m = t.distribution<Dimension::mass>("mass", Need::optional)) c.kale.mass = *m;
     c.kale.allow_extrapolation = t.boolean("allow_extrapolation", Need::optional).value_or(false);
     if (auto f = t.number_between("retry_failure_factor", Need::optional, 0, 100)) {
       c.retry_failure_factor = *f;
@@ -71,8 +73,13 @@ void read_crop(ParameterReader& t, Crop& c) {
     if (auto k = t.choice("crop", {"tomato", "cucumber", "pepper"}, Need::required)) {
       c.seedling.crop = *k;
     }
-    if (auto n = t.choice("tray_cells", {"128", "72"}, Need::optional)) {
-      c.seedling.tray_cells = std::stoi(*n);
+    // A number, as the seedling_transplanter takes it.
+    if (auto n = t.integer("tray_cells", Need::optional, 1, INT32_MAX)) {
+      if (*n != 128 && *n != 72) {
+        t.error("tray_cells",
+                fmt::format("'tray_cells' of {} must be 128 or 72, found {}", t.context(), *n));
+      }
+      c.seedling.tray_cells = static_cast<int>(*n);
     }
     if (auto f = t.quantity<Dimension::frequency>("frequency", Need::required)) {
       c.seedling.frequency = *f;
@@ -85,6 +92,14 @@ void read_crop(ParameterReader& t, Crop& c) {
     }
     c.seedling.allow_extrapolation =
         t.boolean("allow_extrapolation", Need::optional).value_or(false);
+    {
+      const auto& names = SeedlingCalibration::kFailureScalings;
+      if (const auto v =
+              t.choice("failure_scaling", {names.begin(), names.end()}, Need::optional)) {
+        const auto at = std::find(names.begin(), names.end(), *v) - names.begin();
+        c.seedling.failure_scaling = static_cast<SeedlingCalibration::FailureScaling>(at);
+      }
+    }
     for (const auto& [key, message] :
          SeedlingCrop::problems(c.seedling, fitted<SeedlingCalibration>())) {
       t.error(key, message);
@@ -450,25 +465,31 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
     s.operations.push_back(std::move(op));
   }
   if (r.failed()) return nullptr;
-  // A resource whose every operation is instant would turn its cycle at one instant forever.
-  for (std::size_t which = 0; which < s.resources.size(); ++which) {
-    bool performs = false, takes_time = false;
-    for (const auto& op : s.operations) {
-      if (op.resource != which) continue;
-      performs = true;
-      takes_time = takes_time || op.duration.max() > 0 || op.shift.max() > 0;
-    }
-    if (performs && !takes_time) {
-      r.error("resource", fmt::format("resource '{}' of {}: every operation it performs takes no "
-                                      "time, so its cycle would never let time pass",
-                                      s.resources[which], r.context()));
-    }
-  }
-  if (r.failed()) return nullptr;
   // `holds = ["x"]`: the next cycle's x waits for this operation.
   for (std::size_t i = 0; i < holds.size(); ++i) {
     for (const std::string& h : holds[i]) s.operations[ops.at(h)].after.push_back({i, 1});
   }
+  // A resource whose every operation is instant, and that waits for no other resource, would
+  // turn its cycle at one instant forever.
+  for (std::size_t which = 0; which < s.resources.size(); ++which) {
+    bool performs = false, paced = false;
+    for (const auto& op : s.operations) {
+      if (op.resource != which) continue;
+      performs = true;
+      paced = paced || op.duration.max() > 0 || op.shift.max() > 0;
+      for (const auto& w : op.after) {
+        paced = paced || w.lag > engine::Time::zero() ||
+                s.operations[w.operation].resource != which;
+      }
+    }
+    if (performs && !paced) {
+      r.error("resource", fmt::format("resource '{}' of {}: every operation it performs takes no "
+                                      "time and waits for no other resource, so its cycle would "
+                                      "never let time pass",
+                                      s.resources[which], r.context()));
+    }
+  }
+  if (r.failed()) return nullptr;
   try {
     (void)WorkcellPlan(s);
   } catch (const std::invalid_argument& e) {

@@ -63,3 +63,9 @@ add_test(NAME cli.hardening COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hardening.s
 set_tests_properties(cli.hardening PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 300)
 add_test(NAME cli.loads_only_the_c_library COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/linkage.sh ${CROPLINE_BIN})
 set_tests_properties(cli.loads_only_the_c_library PROPERTIES PASS_REGULAR_EXPRESSION "PASS")
+# `describe` writes a paper's machine out as a workcell, which then schedules to the same cycle.
+add_test(NAME cli.describe_kale COMMAND ${CROPLINE_BIN} describe ${PROJECT_SOURCE_DIR}/scenarios/kale_pipeline_two_arms.toml -o ${CMAKE_CURRENT_BINARY_DIR}/kale_described.toml)
+add_test(NAME cli.describe_schedules_the_same COMMAND ${CROPLINE_BIN} schedule ${CMAKE_CURRENT_BINARY_DIR}/kale_described.toml)
+set_tests_properties(cli.describe_schedules_the_same PROPERTIES DEPENDS cli.describe_kale PASS_REGULAR_EXPRESSION "cell 'harvester' \\(workcell\\): 4 items per cycle of its event graph\n  cycle time      7.624447994 s")
+add_test(NAME cli.describe_refuses_to_write_over_its_input COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=describe|${EXAMPLES}/broccoli_row_described.toml|-o|${EXAMPLES}/broccoli_row_described.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.describe_bad_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=describe|${MALFORMED}/15_wrong_dimension_horizon.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
