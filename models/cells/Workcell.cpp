@@ -135,6 +135,41 @@ std::optional<WorkcellSpec::Wait> parse_wait(const std::string& text,
   return w;
 }
 
+using Mover = std::function<double(const Eigen::Vector3d&, const Eigen::Vector3d&)>;
+
+// A resource's move time between two points, from its kinematics.
+Mover mover_of(const std::string& name, const WorkcellSpec::Kinematics& k) {
+  using K = WorkcellSpec::Kinematics;
+  const AxisLimits tool{k.speed, k.acceleration, k.jerk};
+  switch (k.kind) {
+    case K::Kind::tool_arm: {
+      auto arm = std::make_shared<ToolSpeedArm>(tool);
+      return [arm](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+        return arm->move_time(p, q);
+      };
+    }
+    case K::Kind::joint_arm: {
+      constexpr double rad = std::numbers::pi / 180;  // the angles are held in degrees
+      const AxisLimits joint{k.joint_speed_deg * rad, k.joint_acceleration_deg * rad};
+      auto arm = std::make_shared<JointArm>(
+          k.link1, k.link2,
+          std::array<AxisLimits, 3>{joint, joint, {k.vertical_speed, k.vertical_acceleration}});
+      return [arm](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+        return arm->move_time(p, q);
+      };
+    }
+    case K::Kind::gantry: {
+      auto g = std::make_shared<Gantry>(
+          name, std::vector<AxisLimits>(3, tool),
+          k.sequential ? Gantry::Coordination::sequential : Gantry::Coordination::simultaneous);
+      return [g](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
+        return g->move_time(p, q);
+      };
+    }
+  }
+  return {};
+}
+
 // The outcomes' stream, by crop: named as the papers' cells named theirs, so that a preset's
 // description draws what the cell it replaced drew.
 const char* outcome_stream(Crop::Kind kind) {
@@ -161,10 +196,7 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
                                     res.size(), kMaxResources));
     return nullptr;
   }
-  // A gantry's axes, by resource; nullopt for a resource given by durations alone.
-  using Mover = std::function<double(const Eigen::Vector3d&, const Eigen::Vector3d&)>;
   std::vector<Mover> movers;  // each resource's move time, empty where it cannot move
-  std::vector<std::optional<std::array<double, 3>>> travels;
   for (auto& t : res) {
     const auto n = t->string("name", Need::required);
     if (!n) continue;
@@ -188,61 +220,54 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
         }
       }
     }
-    movers.emplace_back();
-    travels.emplace_back();
+    s.kinematics.emplace_back();
     const std::string kind =
         t->choice("kind", {"generic", "gantry", "tool_arm", "joint_arm"}, Need::optional)
             .value_or("generic");
-    if (kind == "tool_arm") {
-      // Straight-line tool moves (the broccoli paper's six-axis arm).
-      const auto v = t->quantity<Dimension::speed>("speed", Need::required);
-      const auto a = t->quantity<Dimension::acceleration>("acceleration", Need::required);
-      const auto j = t->quantity<Dimension::jerk>("jerk", Need::optional);
-      if (!v || !a) continue;
-      auto arm = std::make_shared<ToolSpeedArm>(
-          AxisLimits{v->m_per_s(), a->m_per_s2(),
-                     j ? j->m_per_s3() : std::numeric_limits<double>::infinity()});
-      movers.back() = [arm](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
-        return arm->move_time(p, q);
-      };
-      continue;
-    }
-    if (kind == "joint_arm") {
-      // Two revolute joints in the horizontal plane and a vertical axis (the kale paper's arm).
-      const auto l1 = t->quantity<Dimension::length>("link1", Need::required);
-      const auto l2 = t->quantity<Dimension::length>("link2", Need::required);
-      const auto w = t->quantity<Dimension::angular_speed>("joint_speed", Need::required);
-      const auto wa =
-          t->quantity<Dimension::angular_acceleration>("joint_acceleration", Need::required);
-      const auto vz = t->quantity<Dimension::speed>("vertical_speed", Need::required);
-      const auto az = t->quantity<Dimension::acceleration>("vertical_acceleration", Need::required);
-      if (!l1 || !l2 || !w || !wa || !vz || !az) continue;
-      constexpr double rad = std::numbers::pi / 180;  // the angles are held in degrees
-      const AxisLimits joint{w->deg_per_s() * rad, wa->canonical() * rad};
-      auto arm = std::make_shared<JointArm>(
-          l1->m(), l2->m(),
-          std::array<AxisLimits, 3>{joint, joint, {vz->m_per_s(), az->m_per_s2()}});
-      movers.back() = [arm](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
-        return arm->move_time(p, q);
-      };
-      continue;
-    }
-    if (kind != "gantry") continue;
-    const auto v = t->quantity<Dimension::speed>("speed", Need::required);
-    const auto a = t->quantity<Dimension::acceleration>("acceleration", Need::required);
-    const auto j = t->quantity<Dimension::jerk>("jerk", Need::optional);
-    const bool sequential =
-        t->choice("coordination", {"simultaneous", "sequential"}, Need::optional) == "sequential";
-    travels.back() = t->point("travel", Need::optional);
-    if (!v || !a) continue;
-    const AxisLimits axis{v->m_per_s(), a->m_per_s2(),
-                          j ? j->m_per_s3() : std::numeric_limits<double>::infinity()};
-    auto g = std::make_shared<Gantry>(
-        *n, std::vector<AxisLimits>(3, axis),
-        sequential ? Gantry::Coordination::sequential : Gantry::Coordination::simultaneous);
-    movers.back() = [g](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
-      return g->move_time(p, q);
+    using K = WorkcellSpec::Kinematics;
+    K k;
+    bool complete = true;
+    auto need = [&](auto q, double& into, auto unit) {
+      if (q) {
+        into = unit(*q);
+      } else {
+        complete = false;
+      }
     };
+    if (kind == "tool_arm" || kind == "gantry") {
+      // Straight-line tool moves (the broccoli paper's six-axis arm), or Cartesian axes.
+      k.kind = kind == "gantry" ? K::Kind::gantry : K::Kind::tool_arm;
+      need(t->quantity<Dimension::speed>("speed", Need::required), k.speed,
+           [](auto q) { return q.m_per_s(); });
+      need(t->quantity<Dimension::acceleration>("acceleration", Need::required), k.acceleration,
+           [](auto q) { return q.m_per_s2(); });
+      if (const auto j = t->quantity<Dimension::jerk>("jerk", Need::optional)) {
+        k.jerk = j->m_per_s3();
+      }
+      if (kind == "gantry") {
+        k.sequential = t->choice("coordination", {"simultaneous", "sequential"},
+                                 Need::optional) == "sequential";
+        k.travel = t->point("travel", Need::optional);
+      }
+    } else if (kind == "joint_arm") {
+      // Two revolute joints in the horizontal plane and a vertical axis (the kale paper's arm).
+      k.kind = K::Kind::joint_arm;
+      auto metres = [](auto q) { return q.m(); };
+      need(t->quantity<Dimension::length>("link1", Need::required), k.link1, metres);
+      need(t->quantity<Dimension::length>("link2", Need::required), k.link2, metres);
+      need(t->quantity<Dimension::angular_speed>("joint_speed", Need::required), k.joint_speed_deg,
+           [](auto q) { return q.deg_per_s(); });
+      need(t->quantity<Dimension::angular_acceleration>("joint_acceleration", Need::required),
+           k.joint_acceleration_deg, [](auto q) { return q.canonical(); });
+      need(t->quantity<Dimension::speed>("vertical_speed", Need::required), k.vertical_speed,
+           [](auto q) { return q.m_per_s(); });
+      need(t->quantity<Dimension::acceleration>("vertical_acceleration", Need::required),
+           k.vertical_acceleration, [](auto q) { return q.m_per_s2(); });
+    } else {
+      complete = false;  // generic: durations alone
+    }
+    if (complete) s.kinematics.back() = k;
+    movers.push_back(complete ? mover_of(*n, k) : Mover{});
   }
   std::map<std::string, std::size_t> places, zones;
   for (auto& t : r.tables("place", Need::optional)) {
@@ -334,7 +359,8 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
           }
           ends[e] = it->second;
           const auto& p = s.places[it->second].at;
-          if (const auto& travel = travels[who->second]) {
+          const auto& kin = s.kinematics[who->second];
+          if (const auto& travel = kin ? kin->travel : std::nullopt) {
             for (std::size_t axis = 0; axis < 3; ++axis) {
               if (p[axis] < -1e-12 || p[axis] > (*travel)[axis] + 1e-12) {
                 t.error_at_element(

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -85,12 +86,26 @@ struct WorkcellSpec {
     std::string name;
     std::array<double, 3> at{};  // metres
   };
+  // How a resource moves between places, for the operations that are moves (SI units, angles
+  // in degrees as a scenario gives them). A resource without is given by durations alone.
+  struct Kinematics {
+    enum class Kind { tool_arm, joint_arm, gantry };
+    Kind kind = Kind::gantry;
+    // tool_arm and gantry: the tool's or each axis's limits; an infinite jerk is trapezoidal.
+    double speed = 0, acceleration = 0, jerk = std::numeric_limits<double>::infinity();
+    bool sequential = false;                     // gantry: one axis after another
+    std::optional<std::array<double, 3>> travel;  // gantry: the axes' lengths
+    // joint_arm: two revolute joints in the horizontal plane and a vertical axis.
+    double link1 = 0, link2 = 0, joint_speed_deg = 0, joint_acceleration_deg = 0,
+           vertical_speed = 0, vertical_acceleration = 0;
+  };
 
   std::string name;
   std::vector<std::string> resources;
   // Each resource's failures, counted in its working time; an operation a failure interrupts
   // resumes after the repair.
   std::vector<std::optional<BreakdownSpec>> breakdowns;
+  std::vector<std::optional<Kinematics>> kinematics;  // per resource, or none for any
   std::vector<Place> places;
   // Space that one resource at a time may occupy; occupations take turns in the plan's order.
   std::vector<std::string> zones;
