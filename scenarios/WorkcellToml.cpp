@@ -1,5 +1,6 @@
 #include "scenarios/WorkcellToml.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -20,6 +21,38 @@ std::string constant_seconds(const models::WorkcellSpec& spec, const std::string
         spec.name, op));
   }
   return seconds(d.min());
+}
+
+// A resource's kind and limits, as the workcell's reader takes them.
+std::string kinematics(const models::WorkcellSpec::Kinematics& k) {
+  using K = models::WorkcellSpec::Kinematics;
+  auto limits = [&] {
+    std::string out = fmt::format("speed = \"{} m/s\"\nacceleration = \"{} m/s^2\"\n", k.speed,
+                                  k.acceleration);
+    if (std::isfinite(k.jerk)) out += fmt::format("jerk = \"{} m/s^3\"\n", k.jerk);
+    return out;
+  };
+  switch (k.kind) {
+    case K::Kind::tool_arm:
+      return "kind = \"tool_arm\"\n" + limits();
+    case K::Kind::gantry: {
+      std::string out = "kind = \"gantry\"\n" + limits();
+      if (k.sequential) out += "coordination = \"sequential\"\n";
+      if (k.travel) {
+        out += fmt::format("travel = [\"{} m\", \"{} m\", \"{} m\"]\n", (*k.travel)[0],
+                           (*k.travel)[1], (*k.travel)[2]);
+      }
+      return out;
+    }
+    case K::Kind::joint_arm:
+      return fmt::format(
+          "kind = \"joint_arm\"\nlink1 = \"{} m\"\nlink2 = \"{} m\"\njoint_speed = \"{} deg/s\"\n"
+          "joint_acceleration = \"{} deg/s^2\"\nvertical_speed = \"{} m/s\"\n"
+          "vertical_acceleration = \"{} m/s^2\"\n",
+          k.link1, k.link2, k.joint_speed_deg, k.joint_acceleration_deg, k.vertical_speed,
+          k.vertical_acceleration);
+  }
+  return {};
 }
 
 }  // namespace
@@ -50,10 +83,11 @@ std::string WorkcellToml::write(const models::WorkcellSpec& spec, std::string_vi
           spec.resources[r]));
     }
     out += fmt::format("\n[[component.resource]]\nname = {}\n", quoted(spec.resources[r]));
+    if (r < spec.kinematics.size() && spec.kinematics[r]) out += kinematics(*spec.kinematics[r]);
   }
   for (const auto& p : spec.places) {
-    // Places only document the moves here: nine digits are plenty.
-    out += fmt::format("\n[[component.place]]\nname = {}\nat = [\"{:.9g} m\", \"{:.9g} m\", \"{:.9g} m\"]\n",
+    // To the bit: the moves between them are timed from them again.
+    out += fmt::format("\n[[component.place]]\nname = {}\nat = [\"{} m\", \"{} m\", \"{} m\"]\n",
                        quoted(p.name), p.at[0], p.at[1], p.at[2]);
   }
   for (const auto& z : spec.zones) {
@@ -66,11 +100,17 @@ std::string WorkcellToml::write(const models::WorkcellSpec& spec, std::string_vi
   for (const auto& op : spec.operations) {
     out += fmt::format("\n[[component.operation]]\nname = {}\nby = {}\n", quoted(op.name),
                        quoted(spec.resources.at(op.resource)));
-    if (op.move) {
-      out += fmt::format("# a move from {} to {}\n", quoted(spec.places.at((*op.move)[0]).name),
+    const bool moves = op.resource < spec.kinematics.size() && spec.kinematics[op.resource];
+    if (op.move && moves) {
+      out += fmt::format("move = [{}, {}]\n", quoted(spec.places.at((*op.move)[0]).name),
                          quoted(spec.places.at((*op.move)[1]).name));
+    } else {
+      if (op.move) {
+        out += fmt::format("# a move from {} to {}\n", quoted(spec.places.at((*op.move)[0]).name),
+                           quoted(spec.places.at((*op.move)[1]).name));
+      }
+      out += fmt::format("duration = {}\n", constant_seconds(spec, op.name, op.duration));
     }
-    out += fmt::format("duration = {}\n", constant_seconds(spec, op.name, op.duration));
     if (op.every != 1) out += fmt::format("every = {}\n", op.every);
     if (op.takes) out += "takes = true\n";
     if (op.items != 1) out += fmt::format("items = {}\n", op.items);

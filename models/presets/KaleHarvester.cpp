@@ -108,7 +108,8 @@ const ComponentKind& KaleHarvester::kind() {
 }
 
 JointArm KaleHarvester::arm_for(const Spec& s, double override) {
-  const AxisLimits joint{override * kJointLimitDegS * kDeg, 5 * kJointLimitDegS * kDeg};
+  // As describe() gives the arm's kinematics: the same products, so the same times to the bit.
+  const AxisLimits joint{(override * kJointLimitDegS) * kDeg, (5 * kJointLimitDegS) * kDeg};
   const AxisLimits z{override * 0.5, 2.0};
   return JointArm(s.link1.m(), s.link2.m(), {joint, joint, z});
 }
@@ -172,6 +173,22 @@ WorkcellSpec KaleHarvester::describe(const Spec& spec) {
   }
   w.resources.push_back("pipeline");
   w.breakdowns.resize(w.resources.size());
+  // Each arm as the joint arm that times its moves (arm_for), so that a description written
+  // out moves its arms as the preset does.
+  {
+    const double override =
+        spec.speed_override ? *spec.speed_override : calibrate_override(spec).value_or(1.0);
+    WorkcellSpec::Kinematics arm;
+    arm.kind = WorkcellSpec::Kinematics::Kind::joint_arm;
+    arm.link1 = spec.link1.m();
+    arm.link2 = spec.link2.m();
+    arm.joint_speed_deg = override * kJointLimitDegS;
+    arm.joint_acceleration_deg = 5 * kJointLimitDegS;
+    arm.vertical_speed = override * 0.5;
+    arm.vertical_acceleration = 2.0;
+    w.kinematics.assign(w.resources.size(), std::nullopt);
+    for (std::size_t a = 0; a < spec.arms; ++a) w.kinematics[a] = arm;
+  }
   // Each arm's operations, then the pipeline's index; `first` is each arm's reach in.
   std::vector<std::size_t> first, drawn, handed;
   for (std::size_t a = 0; a < spec.arms; ++a) {

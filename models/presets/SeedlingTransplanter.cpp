@@ -251,6 +251,19 @@ WorkcellSpec SeedlingTransplanter::describe(const Spec& spec, bool paced) {
   constexpr std::size_t kGantry = 0, kTray = 1, kPots = 2;
   w.resources = {"gantry", "tray conveyor", "pot conveyor"};
   w.breakdowns.resize(w.resources.size());
+  w.kinematics.resize(w.resources.size());
+  // The gantry's axes, when both have the same limits (a workcell's gantry has one set): its
+  // transfers and returns are then moves between the places below.
+  if (const AxisLimits x = spec.x.limits(), y = spec.y.limits();
+      x.max_speed == y.max_speed && x.max_acceleration == y.max_acceleration &&
+      x.max_jerk == y.max_jerk) {
+    WorkcellSpec::Kinematics g;
+    g.kind = WorkcellSpec::Kinematics::Kind::gantry;
+    g.speed = x.max_speed;
+    g.acceleration = x.max_acceleration;
+    g.jerk = x.max_jerk;
+    w.kinematics[kGantry] = g;
+  }
   // The gantry's places above each tray column and each pot, as plan_segments times its moves.
   const double pitch = kTrayWidthM / static_cast<double>(cells);
   const double h = spec.hover.m();

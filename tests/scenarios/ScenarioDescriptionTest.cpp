@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "models/cells/Workcell.hpp"
+#include "models/presets/KaleHarvester.hpp"
 #include "scenarios/ScenarioDescription.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
@@ -60,6 +61,27 @@ TEST(ScenarioDescription, EachPapersMachineWrittenOutRunsAsThePresetDoes) {
     written.make_deterministic();
     expect_same(ScenarioRunner::run(preset), ScenarioRunner::run(written));
   }
+}
+
+TEST(ScenarioDescription, AWrittenOutArmMovesToWhereItsPlacesAre) {
+  // The kale arm written out is a joint arm moving between places: moving the belt's place
+  // 0.3 m away retimes the swing and the return as the preset does with its belt_point moved.
+  Scenario preset = reference("kale_pipeline.toml");
+  std::string text = ScenarioDescription::expand(preset);
+  const std::string belt = "name = \"belt\"\nat = [\"0 m\", \"0.6 m\", \"0.05 m\"]";
+  const auto at = text.find(belt);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, belt.size(), "name = \"belt\"\nat = [\"-0.3 m\", \"0.6 m\", \"0.05 m\"]");
+  Scenario written = ScenarioLoader::load_string(text, preset.path);
+  preset.line.update_all<models::KaleHarvester>(
+      [](models::KaleHarvester::Spec& k) { k.belt_point = {-0.3, 0.6, 0.05}; });
+  for (Scenario* s : {&preset, &written}) {
+    s->make_deterministic();
+    s->run.replications = 2;
+  }
+  const double moved = ScenarioRunner::run(written).kpi("cycle_time_s").mean;
+  EXPECT_NEAR(moved, ScenarioRunner::run(preset).kpi("cycle_time_s").mean, 1e-9);
+  EXPECT_GT(moved, ScenarioRunner::run(reference("kale_pipeline.toml")).kpi("cycle_time_s").mean);
 }
 
 TEST(ScenarioDescription, AScenarioWithoutAPresetIsItsOwnText) {
