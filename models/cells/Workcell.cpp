@@ -208,12 +208,11 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
     if (auto b = t->table("breakdowns", Need::optional)) {
       if (auto spec = BreakdownSpec::read(*b)) {
         if (spec->clock != BreakdownSpec::Clock::working ||
-            spec->after_repair != BreakdownSpec::AfterRepair::resume ||
-            !spec->repair_crew.empty()) {
+            spec->after_repair != BreakdownSpec::AfterRepair::resume) {
           t->error("breakdowns",
                    fmt::format("resource '{}' of {}: a workcell's resources fail in their "
                                "working time and resume after the repair; clock = "
-                               "\"calendar\", after_repair and repair_crew are for stations",
+                               "\"calendar\" and after_repair are for stations",
                                *n, r.context()));
         } else {
           s.breakdowns.back() = std::move(spec);
@@ -616,6 +615,8 @@ Workcell::Workcell(LineContext& context, Spec spec)
     const auto& b = r < spec_.breakdowns.size() ? spec_.breakdowns[r] : std::nullopt;
     until_failure_.push_back(b && !ideal_ ? b->time_to_failure.sample_time(failure_rng_.back())
                                           : engine::Time::max());
+    technicians_.push_back(b && !b->repair_crew.empty() ? context.crews.at(b->repair_crew).get()
+                                                        : nullptr);
   }
   switch (spec_.crop.kind) {
     case Crop::Kind::kale:
@@ -767,8 +768,12 @@ engine::Process Workcell::perform(std::size_t resource) {
           const BreakdownSpec& b = *spec_.breakdowns[resource];
           co_await sim_.delay(until_failure_[resource]);
           left -= until_failure_[resource];
+          // Failed from the failure on, also while it waits for a technician of its crew.
           state(MachineState::failed);
+          std::optional<engine::Lease> technician;
+          if (technicians_[resource]) technician.emplace(co_await technicians_[resource]->acquire());
           co_await sim_.delay(b.time_to_repair.sample_time(repair_rng_[resource]));
+          technician.reset();
           state(MachineState::busy);
           until_failure_[resource] = b.time_to_failure.sample_time(failure_rng_[resource]);
         }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/RandomStream.hpp"
+#include "engine/Resource.hpp"
 #include "engine/StateTimer.hpp"
 #include "engine/Store.hpp"
 #include "engine/Tokens.hpp"
@@ -92,6 +93,7 @@ class Workcell final : public CropCell {
   // failure (Time::max() for one that does not fail).
   std::vector<engine::RandomStream> failure_rng_, repair_rng_;
   std::vector<engine::Time> until_failure_;
+  std::vector<engine::Resource*> technicians_;  // the crew repairing each, if it needs one
   // Each resource's own state: busy, failed, starved (waiting for an item or for another
   // resource), blocked (waiting to deliver).
   std::vector<engine::StateTimer> resource_states_;

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "models/cells/Workcell.hpp"
 #include "models/equipment/Station.hpp"
 #include "models/line/LineError.hpp"
 
@@ -180,6 +181,17 @@ void LineGraph::check_crews() const {
                        [&](const LineSpec::Crew& c) { return c.name == crew; });
   };
   for (std::size_t i = 0; i < spec_.components.size(); ++i) {
+    if (const auto* w = LineSpec::get<Workcell>(spec_.components[i])) {
+      for (std::size_t r = 0; r < w->breakdowns.size(); ++r) {
+        const auto& b = w->breakdowns[r];
+        if (b && !b->repair_crew.empty() && !declared(b->repair_crew)) {
+          throw LineError(fmt::format("resource '{}' of workcell '{}' names crew '{}', which is "
+                                      "not among the line's [[crew]] tables",
+                                      w->resources[r], w->name, b->repair_crew),
+                          i, {});
+        }
+      }
+    }
     const auto* s = LineSpec::get<Station>(spec_.components[i]);
     if (s == nullptr) continue;
     for (const std::string* crew :

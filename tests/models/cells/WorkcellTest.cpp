@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/ConfidenceInterval.hpp"
+#include "models/equipment/Sink.hpp"
+#include "models/equipment/Source.hpp"
+#include "models/line/Line.hpp"
 #include "models/calibration/Fitted.hpp"
 #include "models/cells/Workcell.hpp"
 #include "models/equipment/MachineState.hpp"
@@ -155,6 +159,52 @@ TEST(Workcell, AFailedGraspStopsTheCellForClearing) {
   ideal.deterministic = true;
   EXPECT_NEAR(testing::run_cell<Workcell>(s, 1, 0_s, 1_h, 99, ideal)[0].time_per_attempt_s, 4.25,
               1e-6);
+}
+
+TEST(Workcell, TwoResourcesWaitForTheirCrewsOneTechnician) {
+  // Two presses, each always at work, failing every Exp(50 s) of work and repaired in
+  // Exp(10 s) by the one technician of their crew: the machine-repairman model with 2 machines
+  // and 1 repairer. With rho = 10 / 50 the chain of how many are down has
+  // pi = (1, 2 rho, 2 rho^2) / (1 + 2 rho + 2 rho^2), so each press is failed (down or waiting)
+  // (pi_1 + 2 pi_2) / 2 = 0.189 of the time, against rho / (1 + rho) = 0.167 with a technician
+  // each. Tolerance: 4 standard errors of the mean over 10 replications of 20 h.
+  WorkcellSpec w;
+  w.name = "cell";
+  w.resources = {"press a", "press b"};
+  w.operations = {op("press a", 0, engine::Distribution::constant(1.0)),
+                  op("press b", 1, engine::Distribution::constant(1.0))};
+  for (auto& o : w.operations) o.takes = o.delivers = true;
+  BreakdownSpec b{engine::TimeDistribution::canonical(engine::Distribution::exponential(50)),
+                  engine::TimeDistribution::canonical(engine::Distribution::exponential(10))};
+  b.repair_crew = "technicians";
+  w.breakdowns = {b, b};
+  LineSpec line;
+  line.add<Source>({"feed", Source::Mode::saturated, {}, {}, {}});
+  line.add<Workcell>(w);
+  line.add<Sink>({"out"});
+  line.connect("feed", "cell").connect("cell", "out");
+  line.crews.push_back({"technicians", 1});
+  std::vector<double> shares;
+  for (std::uint64_t r = 0; r < 10; ++r) {
+    engine::Simulation sim(5, r);
+    Line l(sim, line, {});
+    const LineResult res = l.run({engine::Time::seconds(600), 20_h, std::nullopt});
+    for (const auto& m : res.machines) {
+      if (m.name == "cell/press a" || m.name == "cell/press b") {
+        shares.push_back(m.shares[MachineState::failed]);
+      }
+    }
+  }
+  ASSERT_EQ(shares.size(), 20u);
+  const double rho = 10.0 / 50, norm = 1 + 2 * rho + 2 * rho * rho;
+  const double exact = (2 * rho + 2 * 2 * rho * rho) / norm / 2;
+  // The two presses of one replication share its technician: their mean is one observation.
+  std::vector<double> per_run;
+  for (std::size_t i = 0; i < shares.size(); i += 2) per_run.push_back((shares[i] + shares[i + 1]) / 2);
+  const auto ci = engine::ConfidenceInterval::student_t(per_run);
+  const double se = ci.half_width / engine::ConfidenceInterval::t_quantile(0.95, 9);
+  EXPECT_NEAR(ci.mean, exact, 4 * se);
+  EXPECT_GT(ci.mean, rho / (1 + rho) + 2 * se);  // the shared technician makes them wait
 }
 
 TEST(Workcell, AResourceThatFailsStopsForItsRepairsAndResumes) {
