@@ -207,12 +207,10 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
     s.breakdowns.emplace_back();
     if (auto b = t->table("breakdowns", Need::optional)) {
       if (auto spec = BreakdownSpec::read(*b)) {
-        if (spec->clock != BreakdownSpec::Clock::working ||
-            spec->after_repair != BreakdownSpec::AfterRepair::resume) {
+        if (spec->after_repair != BreakdownSpec::AfterRepair::resume) {
           t->error("breakdowns",
-                   fmt::format("resource '{}' of {}: a workcell's resources fail in their "
-                               "working time and resume after the repair; clock = "
-                               "\"calendar\" and after_repair are for stations",
+                   fmt::format("resource '{}' of {}: a workcell's operation resumes after the "
+                               "repair; after_repair is for stations",
                                *n, r.context()));
         } else {
           s.breakdowns.back() = std::move(spec);
@@ -617,6 +615,12 @@ Workcell::Workcell(LineContext& context, Spec spec)
                                           : engine::Time::max());
     technicians_.push_back(b && !b->repair_crew.empty() ? context.crews.at(b->repair_crew).get()
                                                         : nullptr);
+    calendar_.push_back(b && !ideal_ && b->clock == BreakdownSpec::Clock::calendar);
+    // In calendar time the first failure is at its time to failure from the start.
+    failure_at_.push_back(calendar_.back() ? sim_.now() + until_failure_.back() : engine::Time::max());
+    down_until_.push_back(engine::Time::zero());
+    working_.push_back(false);
+    wanted_.push_back(MachineState::starved);
   }
   switch (spec_.crop.kind) {
     case Crop::Kind::kale:
@@ -686,8 +690,28 @@ void Workcell::reset(engine::Time now) {
   for (auto& s : resource_states_) s.reset(now);
 }
 
+void Workcell::watch(std::size_t r) {
+  const engine::Time at = failure_at_[r];
+  sim_.schedule(at, [this, r, at] {
+    // An operation in progress meets the failure itself; a later time supersedes this one.
+    if (failure_at_[r] != at || working_[r]) return;
+    // A failure while the resource waits: down from now, whatever it waits for, and its next
+    // operation starts only once it is repaired.
+    const BreakdownSpec& b = *spec_.breakdowns[r];
+    const engine::Time back = sim_.now() + b.time_to_repair.sample_time(repair_rng_[r]);
+    down_until_[r] = back;
+    resource_states_[r].set(sim_.now(), MachineState::failed);
+    failure_at_[r] = back + b.time_to_failure.sample_time(failure_rng_[r]);
+    watch(r);
+    sim_.schedule(back, [this, r, back] {
+      if (down_until_[r] == back && !working_[r]) resource_states_[r].set(sim_.now(), wanted_[r]);
+    });
+  });
+}
+
 engine::Process Workcell::run() {
   for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
+    if (calendar_[r]) watch(r);
     processes_.push_back(perform(r));
     sim_.start(processes_.back(), resource_names_[r]);
   }
@@ -699,10 +723,17 @@ engine::Process Workcell::perform(std::size_t resource) {
   const std::string& who = resource_names_[resource];
   // Each resource has its own row; the cell's row is its first resource's (state_shares).
   engine::StateTimer& timer = resource_states_[resource];
+  const bool calendar = calendar_[resource];
+  const bool fails = until_failure_[resource] != Time::max() && !calendar;
   auto state = [&](std::size_t s) __attribute__((always_inline)) {
+    if (calendar) {
+      // Down in calendar time while it waited: failed until the repair's end, then what it
+      // waits for.
+      wanted_[resource] = s;
+      if (s != MachineState::failed && sim_.now() < down_until_[resource]) return;
+    }
     if (timer.current() != s) timer.set(sim_.now(), s);
   };
-  const bool fails = until_failure_[resource] != Time::max();
   std::uint32_t instant_ops = 0;
   // The outcomes an operation decided, for as many items as it handles.
   std::array<Verdict, kMaxItemsAtOnce> decided{};
@@ -737,6 +768,9 @@ engine::Process Workcell::perform(std::size_t resource) {
           held_.push_back(item);
           if (arrived_.awaited()) arrived_.give();
         }
+      }
+      if (calendar && sim_.now() < down_until_[resource]) {
+        co_await sim_.delay(down_until_[resource] - sim_.now());
       }
       state(MachineState::busy);
       const Time t0 = sim_.now();
@@ -779,12 +813,30 @@ engine::Process Workcell::perform(std::size_t resource) {
         }
         until_failure_[resource] -= left;
       }
+      if (calendar) {
+        // Failures at their calendar times, as the work meets them; each resumes the work
+        // after its repair, and the next counts from the repair's end.
+        working_[resource] = true;
+        while (sim_.now() + left >= failure_at_[resource]) {
+          const BreakdownSpec& b = *spec_.breakdowns[resource];
+          const Time until = failure_at_[resource] - sim_.now();
+          co_await sim_.delay(until);
+          left -= until;
+          state(MachineState::failed);
+          co_await sim_.delay(b.time_to_repair.sample_time(repair_rng_[resource]));
+          state(MachineState::busy);
+          failure_at_[resource] =
+              sim_.now() + b.time_to_failure.sample_time(failure_rng_[resource]);
+          watch(resource);
+        }
+      }
       // An operation of no duration (a hand-over in turn) is no kernel event; every 1024th in a
       // row still is, so that a circle of them meets the kernel's check for time standing still.
       if (left != Time::zero() || ++instant_ops == 1024) {
         instant_ops = 0;
         co_await sim_.delay(left);
       }
+      if (calendar) working_[resource] = false;
       if (sim_.trace()) {
         record_trace(who, t0, st.activity, holding ? *holding : cycle * plan_cycles + st.cycle);
       }

@@ -94,6 +94,14 @@ class Workcell final : public CropCell {
   std::vector<engine::RandomStream> failure_rng_, repair_rng_;
   std::vector<engine::Time> until_failure_;
   std::vector<engine::Resource*> technicians_;  // the crew repairing each, if it needs one
+  // Failures in calendar time, per resource: whether it has them, when the next is, until when
+  // a failure that found it waiting keeps it down, whether an operation is at work (and meets
+  // the failures itself), and the state it would be in but for such a failure.
+  std::vector<bool> calendar_, working_;
+  std::vector<engine::Time> failure_at_, down_until_;
+  std::vector<std::size_t> wanted_;
+  // Meets the next calendar failure of resource `r` if it finds the resource waiting.
+  void watch(std::size_t r);
   // Each resource's own state: busy, failed, starved (waiting for an item or for another
   // resource), blocked (waiting to deliver).
   std::vector<engine::StateTimer> resource_states_;

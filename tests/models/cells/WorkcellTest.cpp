@@ -207,6 +207,39 @@ TEST(Workcell, TwoResourcesWaitForTheirCrewsOneTechnician) {
   EXPECT_GT(ci.mean, rho / (1 + rho) + 2 * se);  // the shared technician makes them wait
 }
 
+TEST(Workcell, ACalendarClockFailsTheResourceWhileItWaitsToo) {
+  // A press works 1 s after each 3 s tick of a timer, so it waits 2 s of every 3. Failing in
+  // calendar time, every Exp(30 s) from the last repair's end whatever it is doing, and
+  // repaired in Exp(2 s), it alternates up and down: failed 2 / 32 of the time (renewal
+  // reward), against about 1 / 3 x 2 / 30 when only its working time counts. Tolerance: 4
+  // standard errors of the mean over 10 replications of 20 h.
+  WorkcellSpec w;
+  w.name = "cell";
+  w.resources = {"press", "timer"};
+  w.operations = {op("work", 0, engine::Distribution::constant(1.0)),
+                  op("tick", 1, engine::Distribution::constant(3.0))};
+  w.operations[0].takes = w.operations[0].delivers = true;
+  w.operations[0].after.push_back({1, 0});
+  BreakdownSpec b{engine::TimeDistribution::canonical(engine::Distribution::exponential(30)),
+                  engine::TimeDistribution::canonical(engine::Distribution::exponential(2))};
+  b.clock = BreakdownSpec::Clock::calendar;
+  w.breakdowns = {b, std::nullopt};
+  auto failed_share = [&](const WorkcellSpec& spec) {
+    std::vector<double> shares;
+    for (const auto& r : testing::run_cell<Workcell>(spec, 10, engine::Time::seconds(600), 20_h)) {
+      for (const auto& m : r.machines) {
+        if (m.name == "cell/press") shares.push_back(m.shares[MachineState::failed]);
+      }
+    }
+    return engine::ConfidenceInterval::student_t(shares);
+  };
+  const auto calendar = failed_share(w);
+  const double se = calendar.half_width / engine::ConfidenceInterval::t_quantile(0.95, 9);
+  EXPECT_NEAR(calendar.mean, 2.0 / 32, 4 * se);
+  w.breakdowns[0]->clock = BreakdownSpec::Clock::working;
+  EXPECT_LT(failed_share(w).mean, 0.03);
+}
+
 TEST(Workcell, AResourceThatFailsStopsForItsRepairsAndResumes) {
   // A press working 1 s an item fails every Exp(100 s) of work and is repaired in Exp(10 s):
   // each item takes 1 s plus the repairs of the Poisson(1 / 100) failures in it, 1.1 s on
