@@ -24,11 +24,11 @@ void BM_SeedlingSchedule(benchmark::State& state) {
   const auto spec = seedling(models::SeedlingTransplanter::PickingOrder::row_major);
   std::size_t ops = 0;
   for (auto _ : state) {
-    const scheduling::CellSchedule c("workcell", "seedling_transplanter", "seedling",
-                                     scheduling::ScheduleBuilder::workcell(
-                                         models::SeedlingTransplanter::describe(spec),
-                                         std::nullopt),
-                                     40);
+    const scheduling::CellSchedule c(
+        "workcell", "seedling_transplanter", "seedling",
+        scheduling::ScheduleBuilder::workcell(models::SeedlingTransplanter::describe(spec),
+                                              std::nullopt),
+        40);
     ops = c.graph().operations().size();
     benchmark::DoNotOptimize(c.cycle_time());
   }
@@ -45,10 +45,10 @@ void BM_KaleSchedule(benchmark::State& state) {
   spec.pipeline_index = engine::Time::seconds(1.5);
   const scheduling::ScheduleBuilder::Belt belt{"belt", 0.2, 30, 6.0};
   for (auto _ : state) {
-    const scheduling::CellSchedule c("harvester", "kale_harvester", "kale",
-                                     scheduling::ScheduleBuilder::workcell(
-                                         models::KaleHarvester::describe(spec), belt),
-                                     2 * spec.grippers);
+    const scheduling::CellSchedule c(
+        "harvester", "kale_harvester", "kale",
+        scheduling::ScheduleBuilder::workcell(models::KaleHarvester::describe(spec), belt),
+        2 * spec.grippers);
     benchmark::DoNotOptimize(c.cycle_time());
   }
 }

@@ -64,7 +64,9 @@ class Tokens::Awaiter : public detail::IntrusiveListNode, detail::WaitBase {
   Tokens& t_;
 };
 
-inline Tokens::Awaiter Tokens::take() { return Awaiter(*this); }
+inline Tokens::Awaiter Tokens::take() {
+  return Awaiter(*this);
+}
 
 inline void Tokens::give() {
   if (Awaiter* head = takers_.front()) {

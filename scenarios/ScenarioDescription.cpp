@@ -102,12 +102,12 @@ std::string ScenarioDescription::expand(const Scenario& scenario) {
     const models::Presets::Preset* preset = type ? models::Presets::find(*type) : nullptr;
     if (!preset) continue;
     const auto name = (*t)["name"].value<std::string>();
-    const auto spec = std::find_if(
-        scenario.line.components.begin(), scenario.line.components.end(),
-        [&](const models::ComponentSpecPtr& c) { return name && c->name() == *name; });
+    const auto spec =
+        std::find_if(scenario.line.components.begin(), scenario.line.components.end(),
+                     [&](const models::ComponentSpecPtr& c) { return name && c->name() == *name; });
     if (spec == scenario.line.components.end()) {
-      throw std::invalid_argument(
-          fmt::format("{}: no component '{}' in the loaded line", scenario.path, name.value_or("")));
+      throw std::invalid_argument(fmt::format("{}: no component '{}' in the loaded line",
+                                              scenario.path, name.value_or("")));
     }
     std::string crop = fmt::format("kind = \"{}\"\n", crop_keys().at(preset->kind).kind);
     for (const char* key : crop_keys().at(preset->kind).keys) {
@@ -120,11 +120,11 @@ std::string ScenarioDescription::expand(const Scenario& scenario) {
     std::size_t last = next == starts.end() ? lines.size() : *next - 1;
     // Comments just before the next table belong to it.
     while (last > first && blank_or_comment(lines[last - 1])) --last;
-    out.push_back({first, last,
-                   fmt::format("# {} '{}', written out as the workcell it is (cropline "
-                               "describe)\n{}",
-                               preset->kind, *name,
-                               WorkcellToml::write(preset->describe(**spec), crop))});
+    out.push_back(
+        {first, last,
+         fmt::format("# {} '{}', written out as the workcell it is (cropline "
+                     "describe)\n{}",
+                     preset->kind, *name, WorkcellToml::write(preset->describe(**spec), crop))});
   }
   std::string text;
   std::size_t r = 0;

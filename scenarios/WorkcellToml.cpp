@@ -27,8 +27,8 @@ std::string constant_seconds(const models::WorkcellSpec& spec, const std::string
 std::string kinematics(const models::WorkcellSpec::Kinematics& k) {
   using K = models::WorkcellSpec::Kinematics;
   auto limits = [&] {
-    std::string out = fmt::format("speed = \"{} m/s\"\nacceleration = \"{} m/s^2\"\n", k.speed,
-                                  k.acceleration);
+    std::string out =
+        fmt::format("speed = \"{} m/s\"\nacceleration = \"{} m/s^2\"\n", k.speed, k.acceleration);
     if (std::isfinite(k.jerk)) out += fmt::format("jerk = \"{} m/s^3\"\n", k.jerk);
     return out;
   };
@@ -73,14 +73,14 @@ std::string WorkcellToml::quoted(std::string_view text) {
 }
 
 std::string WorkcellToml::write(const models::WorkcellSpec& spec, std::string_view crop) {
-  std::string out = fmt::format("[[component]]\ntype = \"workcell\"\nname = {}\n",
-                                quoted(spec.name));
+  std::string out =
+      fmt::format("[[component]]\ntype = \"workcell\"\nname = {}\n", quoted(spec.name));
   if (!crop.empty()) out += fmt::format("\n[component.crop]\n{}", crop);
   for (std::size_t r = 0; r < spec.resources.size(); ++r) {
     if (r < spec.breakdowns.size() && spec.breakdowns[r]) {
-      throw std::invalid_argument(fmt::format(
-          "workcell '{}': resource '{}' breaks down; breakdowns are not written", spec.name,
-          spec.resources[r]));
+      throw std::invalid_argument(
+          fmt::format("workcell '{}': resource '{}' breaks down; breakdowns are not written",
+                      spec.name, spec.resources[r]));
     }
     out += fmt::format("\n[[component.resource]]\nname = {}\n", quoted(spec.resources[r]));
     if (r < spec.kinematics.size() && spec.kinematics[r]) out += kinematics(*spec.kinematics[r]);

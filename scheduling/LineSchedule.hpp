@@ -6,8 +6,8 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "models/presets/SeedlingTransplanter.hpp"
 #include "models/line/LineSpec.hpp"
+#include "models/presets/SeedlingTransplanter.hpp"
 #include "scheduling/CellSchedule.hpp"
 #include "scheduling/PickingOrders.hpp"
 

@@ -15,10 +15,10 @@ std::vector<PickingOrders::Entry> PickingOrders::compare(
     models::SeedlingTransplanter::Spec s = spec;
     s.picking_order = order;
     const std::vector<int> plan = models::SeedlingTransplanter::picking_plan(s);
-    const CellSchedule c(s.name, "seedling_transplanter", "seedling",
-                         ScheduleBuilder::workcell(
-                             models::SeedlingTransplanter::describe(s, false), std::nullopt),
-                         plan.size());
+    const CellSchedule c(
+        s.name, "seedling_transplanter", "seedling",
+        ScheduleBuilder::workcell(models::SeedlingTransplanter::describe(s, false), std::nullopt),
+        plan.size());
     out.push_back({models::SeedlingTransplanter::order_name(order), plan, c.time_per_item(),
                    60.0 / c.time_per_item(), c.bottleneck()});
   }

@@ -142,8 +142,8 @@ EventGraph ScheduleBuilder::workcell(const models::WorkcellSpec& spec,
     const std::string detail = fmt::format("{}", fmt::join(where, ", "));
     // Named as the simulator traces the resource.
     const std::string who = spec.name + "/" + spec.resources[o.resource];
-    vertex[i] =
-        g.add(op(instances[i].shift ? o.name + " shift" : o.name, who, tick(d.mean()), true, detail));
+    vertex[i] = g.add(
+        op(instances[i].shift ? o.name + " shift" : o.name, who, tick(d.mean()), true, detail));
     exit[i] = vertex[i];
     if (o.delivers && !instances[i].shift) {
       // One hand-over an item, in turn.

@@ -162,9 +162,7 @@ Mover mover_of(const std::string& name, const WorkcellSpec::Kinematics& k) {
       auto g = std::make_shared<Gantry>(
           name, std::vector<AxisLimits>(3, tool),
           k.sequential ? Gantry::Coordination::sequential : Gantry::Coordination::simultaneous);
-      return [g](const Eigen::Vector3d& p, const Eigen::Vector3d& q) {
-        return g->move_time(p, q);
-      };
+      return [g](const Eigen::Vector3d& p, const Eigen::Vector3d& q) { return g->move_time(p, q); };
     }
   }
   return {};
@@ -242,8 +240,8 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
         k.jerk = j->m_per_s3();
       }
       if (kind == "gantry") {
-        k.sequential = t->choice("coordination", {"simultaneous", "sequential"},
-                                 Need::optional) == "sequential";
+        k.sequential = t->choice("coordination", {"simultaneous", "sequential"}, Need::optional) ==
+                       "sequential";
         k.travel = t->point("travel", Need::optional);
       }
     } else if (kind == "joint_arm") {
@@ -460,8 +458,7 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
     // `[[component.operation.lag]]`: a wait that also keeps a time after the awaited end.
     for (auto& l : t.tables("lag", Need::optional)) {
       const auto after = l->string("after", Need::required);
-      const auto lag =
-          l->time("time", Need::required, ParameterReader::Bound::non_negative);
+      const auto lag = l->time("time", Need::required, ParameterReader::Bound::non_negative);
       const auto by = l->string("by", Need::optional);
       if (!after || !lag) continue;
       std::string problem;
@@ -501,8 +498,8 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
       performs = true;
       paced = paced || op.duration.max() > 0 || op.shift.max() > 0;
       for (const auto& w : op.after) {
-        paced = paced || w.lag > engine::Time::zero() ||
-                s.operations[w.operation].resource != which;
+        paced =
+            paced || w.lag > engine::Time::zero() || s.operations[w.operation].resource != which;
       }
     }
     if (performs && !paced) {
@@ -617,7 +614,8 @@ Workcell::Workcell(LineContext& context, Spec spec)
                                                         : nullptr);
     calendar_.push_back(b && !ideal_ && b->clock == BreakdownSpec::Clock::calendar);
     // In calendar time the first failure is at its time to failure from the start.
-    failure_at_.push_back(calendar_.back() ? sim_.now() + until_failure_.back() : engine::Time::max());
+    failure_at_.push_back(calendar_.back() ? sim_.now() + until_failure_.back()
+                                           : engine::Time::max());
     down_until_.push_back(engine::Time::zero());
     working_.push_back(false);
     wanted_.push_back(MachineState::starved);
@@ -805,7 +803,8 @@ engine::Process Workcell::perform(std::size_t resource) {
           // Failed from the failure on, also while it waits for a technician of its crew.
           state(MachineState::failed);
           std::optional<engine::Lease> technician;
-          if (technicians_[resource]) technician.emplace(co_await technicians_[resource]->acquire());
+          if (technicians_[resource])
+            technician.emplace(co_await technicians_[resource]->acquire());
           co_await sim_.delay(b.time_to_repair.sample_time(repair_rng_[resource]));
           technician.reset();
           state(MachineState::busy);

@@ -93,7 +93,7 @@ struct WorkcellSpec {
     Kind kind = Kind::gantry;
     // tool_arm and gantry: the tool's or each axis's limits; an infinite jerk is trapezoidal.
     double speed = 0, acceleration = 0, jerk = std::numeric_limits<double>::infinity();
-    bool sequential = false;                     // gantry: one axis after another
+    bool sequential = false;                      // gantry: one axis after another
     std::optional<std::array<double, 3>> travel;  // gantry: the axes' lengths
     // joint_arm: two revolute joints in the horizontal plane and a vertical axis.
     double link1 = 0, link2 = 0, joint_speed_deg = 0, joint_acceleration_deg = 0,

@@ -93,7 +93,8 @@ ComponentSpecPtr read_kale_harvester(std::string name, ParameterReader& r) {
 }
 
 std::unique_ptr<LineComponent> build_kale_harvester(const ComponentSpec& spec, LineContext& c) {
-  return std::make_unique<Workcell>(c, KaleHarvester::describe(*LineSpec::get<KaleHarvester>(spec)));
+  return std::make_unique<Workcell>(c,
+                                    KaleHarvester::describe(*LineSpec::get<KaleHarvester>(spec)));
 }
 
 }  // namespace

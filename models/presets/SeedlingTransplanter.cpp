@@ -117,7 +117,7 @@ const ComponentKind& SeedlingTransplanter::kind() {
 }
 
 std::vector<std::pair<std::string, std::string>> SeedlingTransplanter::problems(const Spec& spec,
-                                                                              bool paced) {
+                                                                                bool paced) {
   std::vector<std::pair<std::string, std::string>> out;
   const std::string who = fmt::format("seedling_transplanter '{}'", spec.name);
   for (auto& [key, message] : SeedlingCrop::problems(spec.crop, fitted<SeedlingCalibration>())) {
@@ -296,8 +296,7 @@ WorkcellSpec SeedlingTransplanter::describe(const Spec& spec, bool paced) {
     const std::size_t k = i + 1;
     sd[i].start = add(fmt::format("{} {}", Activity::start, k), kGantry, 0);
     w.operations.back().takes = true;
-    sd[i].approach =
-        add(fmt::format("{} {}", Activity::approach, k), kGantry, seg.approach_grasp);
+    sd[i].approach = add(fmt::format("{} {}", Activity::approach, k), kGantry, seg.approach_grasp);
     add(fmt::format("{} {}", Activity::transfer, k), kGantry, seg.transfer);
     w.operations.back().move = std::array<std::size_t, 2>{column, at_pot};
     sd[i].plant = add(fmt::format("{} {}", Activity::plant, k), kGantry, seg.plant);

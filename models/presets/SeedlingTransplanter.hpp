@@ -17,8 +17,8 @@ namespace cropline::models {
 
 // The seedling paper's transplanting workcell, as a preset: the parameters a
 // `seedling_transplanter` component takes, and the workcell description (describe) that the
-// line builds and the scheduler analyses from them. An X-Y gantry of belt actuators with the four-pin
-// gripper, a chain conveyor that brings plug trays row by row and one that brings the
+// line builds and the scheduler analyses from them. An X-Y gantry of belt actuators with the
+// four-pin gripper, a chain conveyor that brings plug trays row by row and one that brings the
 // destination trays (50-cell, 10 x 5) row by row. A cycle per seedling: approach and grasp
 // (down into the cell, pins in, up), transfer, plant (down, release, up), return over the next
 // cell. The controller paces cycles at 60 / frequency s; the gantry must fit its moves into

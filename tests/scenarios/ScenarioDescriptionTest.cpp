@@ -73,8 +73,9 @@ TEST(ScenarioDescription, AWrittenOutArmMovesToWhereItsPlacesAre) {
   ASSERT_NE(at, std::string::npos);
   text.replace(at, belt.size(), "name = \"belt\"\nat = [\"-0.3 m\", \"0.6 m\", \"0.05 m\"]");
   Scenario written = ScenarioLoader::load_string(text, preset.path);
-  preset.line.update_all<models::KaleHarvester>(
-      [](models::KaleHarvester::Spec& k) { k.belt_point = {-0.3, 0.6, 0.05}; });
+  preset.line.update_all<models::KaleHarvester>([](models::KaleHarvester::Spec& k) {
+    k.belt_point = {-0.3, 0.6, 0.05};
+  });
   for (Scenario* s : {&preset, &written}) {
     s->make_deterministic();
     s->run.replications = 2;

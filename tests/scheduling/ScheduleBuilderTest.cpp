@@ -203,9 +203,8 @@ TEST(ScheduleBuilder, AControllersPaceIsALagFromOneCycleStartToTheNext) {
   EXPECT_GE(a.compared, 30u * 6 - 6);
   EXPECT_EQ(ScheduleBuilder::build(s.line).front().bottleneck(),
             (std::vector<std::string>{"cell/gantry", "cell/controller"}));
-  s.line.update_all<models::Workcell>([](models::WorkcellSpec& w) {
-    w.operations[0].after[0].lag = Time::seconds(3.0);
-  });
+  s.line.update_all<models::Workcell>(
+      [](models::WorkcellSpec& w) { w.operations[0].after[0].lag = Time::seconds(3.0); });
   const Agreement fast = agree(s, 30);
   EXPECT_NEAR(fast.cycle_time, 3.7, 1e-9);
   EXPECT_NEAR(fast.sim_steady, fast.cycle_time, 1e-9);

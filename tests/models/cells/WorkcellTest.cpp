@@ -8,12 +8,12 @@
 #include <gtest/gtest.h>
 
 #include "engine/ConfidenceInterval.hpp"
-#include "models/equipment/Sink.hpp"
-#include "models/equipment/Source.hpp"
-#include "models/line/Line.hpp"
 #include "models/calibration/Fitted.hpp"
 #include "models/cells/Workcell.hpp"
 #include "models/equipment/MachineState.hpp"
+#include "models/equipment/Sink.hpp"
+#include "models/equipment/Source.hpp"
+#include "models/line/Line.hpp"
 #include "tests/models/cells/CellTestSupport.hpp"
 
 namespace cropline::models {
@@ -200,7 +200,8 @@ TEST(Workcell, TwoResourcesWaitForTheirCrewsOneTechnician) {
   const double exact = (2 * rho + 2 * 2 * rho * rho) / norm / 2;
   // The two presses of one replication share its technician: their mean is one observation.
   std::vector<double> per_run;
-  for (std::size_t i = 0; i < shares.size(); i += 2) per_run.push_back((shares[i] + shares[i + 1]) / 2);
+  for (std::size_t i = 0; i < shares.size(); i += 2)
+    per_run.push_back((shares[i] + shares[i + 1]) / 2);
   const auto ci = engine::ConfidenceInterval::student_t(per_run);
   const double se = ci.half_width / engine::ConfidenceInterval::t_quantile(0.95, 9);
   EXPECT_NEAR(ci.mean, exact, 4 * se);
