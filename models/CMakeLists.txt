@@ -10,8 +10,9 @@ configure_file(calibration/EmbeddedData.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/Embed
 
 add_library(cropline_models
   ${CMAKE_CURRENT_BINARY_DIR}/EmbeddedData.cpp
-  calibration/BinomialInterval.cpp
+  analysis/MarkovLine.cpp
   calibration/AssumptionLedger.cpp
+  calibration/BinomialInterval.cpp
   calibration/BroccoliCalibration.cpp
   calibration/CalibrationReport.cpp
   calibration/CalibrationSet.cpp
@@ -21,12 +22,7 @@ add_library(cropline_models
   calibration/SeedlingCalibration.cpp
   calibration/TrialData.cpp
   calibration/TrialSchema.cpp
-  analysis/MarkovLine.cpp
-  presets/BroccoliPicker.cpp
   cells/CropCell.cpp
-  presets/KaleHarvester.cpp
-  presets/Presets.cpp
-  presets/SeedlingTransplanter.cpp
   cells/Workcell.cpp
   cells/WorkcellPlan.cpp
   crops/BroccoliCrop.cpp
@@ -51,6 +47,10 @@ add_library(cropline_models
   line/LineGraph.cpp
   line/Outlet.cpp
   line/RouteRules.cpp
+  presets/BroccoliPicker.cpp
+  presets/KaleHarvester.cpp
+  presets/Presets.cpp
+  presets/SeedlingTransplanter.cpp
 )
 add_library(cropline::models ALIAS cropline_models)
 cropline_hot_path(cropline_models)
