@@ -101,6 +101,22 @@ TEST(ScheduleBuilder, KaleReferenceCellFollowsItsGraph) {
   EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
 }
 
+TEST(ScheduleBuilder, AKaleCellWithItsBeltOnTheOtherSide) {
+  // The reference cell written out and its belt moved behind the arm: the arm alone still sets
+  // the cycle, its six operations with the swing and the return retimed from the joint limits
+  // the preset calibrated, as the preset retimes them with its belt point there.
+  const Agreement a = agree(reference("examples/kale_belt_other_side.toml"), 30);
+  EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
+  scenarios::Scenario preset = reference("kale_pipeline.toml");
+  preset.line.update_all<models::KaleHarvester>(
+      [](models::KaleHarvester::Spec& k) { k.belt_point = {0.0, -0.6, 0.05}; });
+  const auto seg = models::KaleHarvester::segments_of(cell_of<models::KaleHarvester>(preset));
+  EXPECT_NEAR(a.cycle_time, seg.total(), 1e-9);
+  const auto paper = models::KaleHarvester::segments_of(
+      cell_of<models::KaleHarvester>(reference("kale_pipeline.toml")));
+  EXPECT_GT(seg.swing, paper.swing + 0.5);  // the long way round
+}
+
 TEST(ScheduleBuilder, KaleWithOneToEightGrippers) {
   for (const std::size_t k : {1u, 2u, 4u, 8u}) {
     scenarios::Scenario s = reference("kale_pipeline.toml");
