@@ -93,12 +93,10 @@ TEST(Workcell, ARandomDurationGivesItsMeanCycle) {
   EXPECT_NEAR(cycle / n, 3.1, 4 * std::sqrt(6.0 * 0.64 / 12 / (5 * n)));
 }
 
-TEST(Workcell, ARetriedGraspTakesItsRoundsAndFailsLess) {
-  // A kale arm: reach (taking a kale), grasp (0.75 s, deciding), carry (delivering), return.
-  // With one retry whose failures are twice as likely, a failed first grasp costs another
-  // 0.75 s and the 2 s retry time, so the time per attempt grows by 2.75 s times the share q of
-  // first grasps that fail; the success becomes 1 - q min(1, 2 q). Tolerances: 4 standard
-  // errors of the share (8 h, about 6800 attempts) and of the success.
+// A kale arm: reach (taking a kale), grasp (0.75 s, deciding), carry (delivering), return,
+// 4.25 s a kale, over stalks at 30-45 deg under the fastest measured fingers: a mix that fails
+// often.
+WorkcellSpec failing_kale_arm() {
   WorkcellSpec s;
   s.name = "cell";
   s.resources = {"arm"};
@@ -110,9 +108,17 @@ TEST(Workcell, ARetriedGraspTakesItsRoundsAndFailsLess) {
   s.operations[1].outcome = true;
   s.operations[2].delivers = true;
   s.crop.kind = WorkcellSpec::Crop::Kind::kale;
-  // Stalks at 30-45 deg under the fastest measured fingers: a mix that fails often.
   s.crop.kale.finger_speed = engine::units::deg_per_s(100);
   s.crop.kale.inclination_weights = {1, 0, 0, 0};
+  return s;
+}
+
+TEST(Workcell, ARetriedGraspTakesItsRoundsAndFailsLess) {
+  // The kale arm. With one retry whose failures are twice as likely, a failed first grasp costs
+  // another 0.75 s and the 2 s retry time, so the time per attempt grows by 2.75 s times the share
+  // q of first grasps that fail; the success becomes 1 - q min(1, 2 q). Tolerances: 4 standard
+  // errors of the share (8 h, about 6800 attempts) and of the success.
+  WorkcellSpec s = failing_kale_arm();
   const auto base = testing::run_cell<Workcell>(s, 1, 0_s, 8_h);
   s.operations[1].retries = 1;
   s.operations[1].retry_time = 2_s;
@@ -134,20 +140,8 @@ TEST(Workcell, AFailedGraspStopsTheCellForClearing) {
   // by 5 s times the share q of grasps that fail, and the success is unchanged (a cleared kale
   // is still lost). Tolerance: 4 standard errors of the increments' mean, whose variance is
   // 25 q (1 - q), through the slope (6 / 5 of it) and through q's own estimate.
-  WorkcellSpec s;
-  s.name = "cell";
-  s.resources = {"arm"};
-  s.operations = {op("reach", 0, engine::Distribution::constant(1.0)),
-                  op("grasp", 0, engine::Distribution::constant(0.75)),
-                  op("carry", 0, engine::Distribution::constant(1.5)),
-                  op("return", 0, engine::Distribution::constant(1.0))};
-  s.operations[0].takes = true;
-  s.operations[1].outcome = true;
+  WorkcellSpec s = failing_kale_arm();
   s.operations[1].clearing_time = 5_s;
-  s.operations[2].delivers = true;
-  s.crop.kind = WorkcellSpec::Crop::Kind::kale;
-  s.crop.kale.finger_speed = engine::units::deg_per_s(100);
-  s.crop.kale.inclination_weights = {1, 0, 0, 0};
   const auto r = testing::run_cell<Workcell>(s, 1, 0_s, 8_h);
   const double n = double(r[0].attempts);
   const double q = 1 - double(r[0].good) / n;
