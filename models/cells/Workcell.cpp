@@ -557,16 +557,21 @@ Workcell::Workcell(LineContext& context, Spec spec)
     waits_out[w.from].push_back(a);
     waits_in[w.to].push_back(a);
   }
-  durations_.reserve(spec_.operations.size());  // the steps point into it
-  for (const auto& op : spec_.operations) {
-    durations_.push_back(sim_.random_stream(spec_.name + "/" + op.name));
-    shift_names_.push_back(op.name + " shift");
+  // A constant is no draw: most described cycles are moves and fixed times, and only an
+  // operation with a random duration or shift has a stream (named after it, so that which
+  // others have one changes none of its draws).
+  auto constant = [](const engine::TimeDistribution& d) { return d.min() == d.max(); };
+  durations_.resize(spec_.operations.size());  // the steps point into it
+  for (std::size_t o = 0; o < spec_.operations.size(); ++o) {
+    const auto& op = spec_.operations[o];
+    if (!constant(op.duration) || (op.repeat > 1 && !constant(op.shift))) {
+      durations_[o].emplace(sim_.random_stream(spec_.name + "/" + op.name));
+    }
+    shift_names_.push_back(op.repeat > 1 ? op.name + " shift" : std::string());
   }
-  // A constant is drawn once: most described cycles are moves and fixed times.
-  auto fixed = [&](const engine::TimeDistribution& d,
-                   engine::RandomStream& rng) -> std::optional<engine::Time> {
-    if (d.min() != d.max()) return std::nullopt;
-    return d.sample_time(rng);
+  auto fixed = [&](const engine::TimeDistribution& d) -> std::optional<engine::Time> {
+    if (!constant(d)) return std::nullopt;
+    return engine::Time::seconds(d.min());
   };
   for (const auto& sequence : plan_.sequence()) {
     steps_.emplace_back();
@@ -576,7 +581,7 @@ Workcell::Workcell(LineContext& context, Spec spec)
       const bool work = !in.shift;
       Step st{&op,
               in.shift ? &op.shift : &op.duration,
-              &durations_[in.operation],
+              durations_[in.operation] ? &*durations_[in.operation] : nullptr,
               std::nullopt,
               in.shift ? shift_names_[in.operation].c_str() : op.name.c_str(),
               in.cycle,
@@ -588,7 +593,7 @@ Workcell::Workcell(LineContext& context, Spec spec)
               0,
               0,
               0};
-      st.fixed = fixed(*st.duration, *st.stream);
+      st.fixed = fixed(*st.duration);
       st.waits_begin = static_cast<std::uint32_t>(wait_refs_.size());
       auto ref = [&](std::size_t a) {
         return WaitRef{waits_[a].get(), ready_[a].get(), plan_.waits()[a].lag};

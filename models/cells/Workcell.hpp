@@ -49,11 +49,11 @@ class Workcell final : public CropCell {
   struct Step {
     const WorkcellSpec::Operation* op;
     const engine::TimeDistribution* duration;  // the operation's, or its shift's
-    engine::RandomStream* stream;
-    std::optional<engine::Time> fixed;  // the duration when it is a constant
-    const char* activity;               // as traced
-    std::uint32_t cycle;                // of the cell within the plan cycle
-    std::uint32_t items;                // taken, decided or delivered at once
+    engine::RandomStream* stream;              // the operation's, when its time is drawn
+    std::optional<engine::Time> fixed;         // the duration when it is a constant
+    const char* activity;                      // as traced
+    std::uint32_t cycle;                       // of the cell within the plan cycle
+    std::uint32_t items;                       // taken, decided or delivered at once
     // What the operation does besides taking its time; all false for a shift between
     // repetitions, which moves the resource and handles no item.
     bool takes, outcome, delivers;
@@ -73,9 +73,9 @@ class Workcell final : public CropCell {
   // next take on `arrived_`, which takes give to only while someone waits.
   engine::detail::Ring<Item> held_;
   engine::Tokens arrived_;
-  std::vector<engine::RandomStream> durations_;  // per operation
-  std::vector<std::string> shift_names_;         // per operation, as traced
-  std::vector<std::string> resource_names_;      // per resource: the cell's name/the resource's
+  std::vector<std::optional<engine::RandomStream>> durations_;  // per operation that draws
+  std::vector<std::string> shift_names_;                        // per operation, as traced
+  std::vector<std::string> resource_names_;  // per resource: the cell's name/the resource's
   std::vector<engine::Process> processes_;
   // The crop model, and the outcomes decided for items not yet delivered, oldest first.
   std::optional<KaleCrop> kale_;
