@@ -108,8 +108,9 @@ TEST(ScheduleBuilder, AKaleCellWithItsBeltOnTheOtherSide) {
   const Agreement a = agree(reference("examples/kale_belt_other_side.toml"), 30);
   EXPECT_NEAR(a.sim_steady, a.cycle_time, 1e-9);
   scenarios::Scenario preset = reference("kale_pipeline.toml");
-  preset.line.update_all<models::KaleHarvester>(
-      [](models::KaleHarvester::Spec& k) { k.belt_point = {0.0, -0.6, 0.05}; });
+  preset.line.update_all<models::KaleHarvester>([](models::KaleHarvester::Spec& k) {
+    k.belt_point = {0.0, -0.6, 0.05};
+  });
   const auto seg = models::KaleHarvester::segments_of(cell_of<models::KaleHarvester>(preset));
   EXPECT_NEAR(a.cycle_time, seg.total(), 1e-9);
   const auto paper = models::KaleHarvester::segments_of(
