@@ -633,9 +633,7 @@ Workcell::Workcell(LineContext& context, Spec spec)
     case Crop::Kind::broccoli: {
       broccoli_.emplace(spec_.crop.ball_diameter.in(1000), context.parameters.broccoli(),
                         context.parameters.broccoli_damage(), spec_.crop.field_failure_factor);
-      static constexpr std::array<const char*, 3> kinds = {"not_picked", "cut_too_low",
-                                                           "refused_too_wide"};
-      declare_failures(kinds);
+      declare_failures(BroccoliCrop::kFailureKinds);
       static constexpr std::array<const char*, 1> quality = {"lossless"};
       declare_quality(quality);
       break;
@@ -727,7 +725,7 @@ engine::Process Workcell::perform(std::size_t resource) {
   // Each resource has its own row; the cell's row is its first resource's (state_shares).
   engine::StateTimer& timer = resource_states_[resource];
   const bool calendar = calendar_[resource];
-  const bool fails = until_failure_[resource] != Time::max() && !calendar;
+  const bool breaks = until_failure_[resource] != Time::max();
   auto state = [&](std::size_t s) __attribute__((always_inline)) {
     if (calendar) {
       // Down in calendar time while it waited: failed until the repair's end, then what it
@@ -798,41 +796,36 @@ engine::Process Workcell::perform(std::size_t resource) {
           }
         }
       }
-      if (fails) {
-        // A failure within the operation's working time stops it for the repair; it then
-        // resumes, and the next failure counts from the repair's end.
-        while (left >= until_failure_[resource]) {
+      if (breaks) {
+        // A failure within the operation stops it for the repair; it then resumes, and the next
+        // failure counts from the repair's end. In working time the clock is the work left to
+        // the failure; in calendar time the failure's date (the same while at work).
+        if (calendar) working_[resource] = true;
+        for (;;) {
+          const Time until =
+              calendar ? failure_at_[resource] - sim_.now() : until_failure_[resource];
+          if (left < until) break;
           const BreakdownSpec& b = *spec_.breakdowns[resource];
-          co_await sim_.delay(until_failure_[resource]);
-          left -= until_failure_[resource];
+          co_await sim_.delay(until);
+          left -= until;
           // Failed from the failure on, also while it waits for a technician of its crew.
           state(MachineState::failed);
           std::optional<engine::Lease> technician;
-          if (technicians_[resource])
+          if (technicians_[resource]) {
             technician.emplace(co_await technicians_[resource]->acquire());
+          }
           co_await sim_.delay(b.time_to_repair.sample_time(repair_rng_[resource]));
           technician.reset();
           state(MachineState::busy);
-          until_failure_[resource] = b.time_to_failure.sample_time(failure_rng_[resource]);
+          const Time next = b.time_to_failure.sample_time(failure_rng_[resource]);
+          if (calendar) {
+            failure_at_[resource] = sim_.now() + next;
+            watch(resource);
+          } else {
+            until_failure_[resource] = next;
+          }
         }
-        until_failure_[resource] -= left;
-      }
-      if (calendar) {
-        // Failures at their calendar times, as the work meets them; each resumes the work
-        // after its repair, and the next counts from the repair's end.
-        working_[resource] = true;
-        while (sim_.now() + left >= failure_at_[resource]) {
-          const BreakdownSpec& b = *spec_.breakdowns[resource];
-          const Time until = failure_at_[resource] - sim_.now();
-          co_await sim_.delay(until);
-          left -= until;
-          state(MachineState::failed);
-          co_await sim_.delay(b.time_to_repair.sample_time(repair_rng_[resource]));
-          state(MachineState::busy);
-          failure_at_[resource] =
-              sim_.now() + b.time_to_failure.sample_time(failure_rng_[resource]);
-          watch(resource);
-        }
+        if (!calendar) until_failure_[resource] -= left;
       }
       // An operation of no duration (a hand-over in turn) is no kernel event; every 1024th in a
       // row still is, so that a circle of them meets the kernel's check for time standing still.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -20,6 +21,9 @@ namespace cropline::models {
 class BroccoliCrop {
  public:
   enum Outcome : std::size_t { picked = 0, not_picked = 1, cut_too_low = 2, refused_too_wide = 3 };
+  // The failures' names, in the order of the outcomes after `picked`.
+  static constexpr std::array<const char*, 3> kFailureKinds = {"not_picked", "cut_too_low",
+                                                               "refused_too_wide"};
   static constexpr double kPlantSpacingM = 0.400;
   static constexpr double kLosslessTrials = 100;
 

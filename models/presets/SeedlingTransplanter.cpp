@@ -135,18 +135,22 @@ std::vector<std::pair<std::string, std::string>> SeedlingTransplanter::problems(
                                  spec.name));
   }
   if (!out.empty() || !paced) return out;
-  double slowest = 0;
-  for (const Segments& s : plan_segments(spec, picking_plan(spec))) {
-    slowest = std::max(slowest, s.total());
-  }
-  if (slowest > period_of(spec) + 1e-9) {
-    out.emplace_back(
-        "frequency",
-        fmt::format("seedling transplanter '{}': {} plants/min needs a cycle of {:.3f} s, but the "
-                    "gantry needs {:.3f} s a seedling",
-                    spec.name, spec.crop.frequency.per_min(), period_of(spec), slowest));
+  if (auto p = pace_problem(spec, plan_segments(spec, picking_plan(spec)))) {
+    out.push_back(std::move(*p));
   }
   return out;
+}
+
+std::optional<std::pair<std::string, std::string>> SeedlingTransplanter::pace_problem(
+    const Spec& spec, const std::vector<Segments>& segments) {
+  double slowest = 0;
+  for (const Segments& s : segments) slowest = std::max(slowest, s.total());
+  if (slowest <= period_of(spec) + 1e-9) return std::nullopt;
+  return std::pair{
+      std::string("frequency"),
+      fmt::format("seedling transplanter '{}': {} plants/min needs a cycle of {:.3f} s, but the "
+                  "gantry needs {:.3f} s a seedling",
+                  spec.name, spec.crop.frequency.per_min(), period_of(spec), slowest)};
 }
 
 const char* SeedlingTransplanter::order_name(PickingOrder order) {
@@ -236,11 +240,15 @@ std::vector<int> SeedlingTransplanter::picking_plan(const Spec& spec) {
 
 WorkcellSpec SeedlingTransplanter::describe(const Spec& spec, bool paced) {
   using Op = WorkcellSpec::Operation;
-  if (const auto p = problems(spec, paced); !p.empty()) {
+  // The plan (an optimised order's search) and its times once, for the checks and the cycle.
+  if (const auto p = problems(spec, false); !p.empty()) {
     throw std::invalid_argument(p.front().second);
   }
   const std::vector<int> plan = picking_plan(spec);
   const std::vector<Segments> segments = plan_segments(spec, plan);
+  if (const auto p = paced ? pace_problem(spec, segments) : std::nullopt) {
+    throw std::invalid_argument(p->second);
+  }
   const std::size_t n = plan.size();
   const auto cells = static_cast<std::size_t>(cells_per_row(spec));
   const auto pots = static_cast<std::size_t>(spec.destination_per_row);

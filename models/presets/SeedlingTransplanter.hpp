@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -98,6 +99,11 @@ class SeedlingTransplanter final {
   // false, whether the gantry keeps the controller's pace is not asked.
   static std::vector<std::pair<std::string, std::string>> problems(const Spec& spec,
                                                                    bool paced = true);
+
+ private:
+  // Whether the gantry, at its plan's segment times, keeps the controller's pace.
+  static std::optional<std::pair<std::string, std::string>> pace_problem(
+      const Spec& spec, const std::vector<Segments>& segments);
 };
 
 inline SeedlingTransplanter::Spec::operator ComponentSpecPtr() const {
