@@ -160,10 +160,16 @@ ResultStore::ResultStore(const std::string& path, Access access) : db_(open_stor
 
 void ResultStore::check(const std::string& path, Access access) {
   db_->setBusyTimeout(60000);
-  // A store with a damaged page is refused before anything is read from or added to it.
-  const std::string health = db_->execAndGet("PRAGMA quick_check").getString();
+  // A store with a damaged page is refused before anything is read from or added to it. Another
+  // batch opening the same new store may be making it a WAL store meanwhile: SQLite does not
+  // always wait for that, so these first reads wait for it here.
+  std::string health;
+  int version = 0;
+  when_free([&] {
+    health = db_->execAndGet("PRAGMA quick_check").getString();
+    version = db_->execAndGet("PRAGMA user_version").getInt();
+  });
   if (health != "ok") throw StoreError(fmt::format("{} is damaged: {}", path, health));
-  const int version = db_->execAndGet("PRAGMA user_version").getInt();
   if (version > kSchemaVersion) {
     throw StoreError(fmt::format("{} has schema version {}, newer than this cropline's {}", path,
                                  version, kSchemaVersion));
@@ -172,7 +178,8 @@ void ResultStore::check(const std::string& path, Access access) {
     schema_ = version;
     return;
   }
-  db_->exec("PRAGMA journal_mode = WAL");
+  // Switching a new store to WAL takes the file for itself: the same wait.
+  when_free([&] { db_->exec("PRAGMA journal_mode = WAL"); });
   db_->exec("PRAGMA foreign_keys = ON");
   db_->exec("PRAGMA synchronous = NORMAL");
   write([&] {
@@ -201,12 +208,10 @@ ResultStore::~ResultStore() {
 }
 
 template <class F>
-void ResultStore::write(F&& body) {
+void ResultStore::when_free(F&& body) {
   for (int attempt = 0;; ++attempt) {
     try {
-      SQLite::Transaction t(*db_, SQLite::TransactionBehavior::IMMEDIATE);
       body();
-      t.commit();
       return;
     } catch (const SQLite::Exception& e) {
       const int code = e.getErrorCode();
@@ -214,6 +219,15 @@ void ResultStore::write(F&& body) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50 * (attempt + 1)));
     }
   }
+}
+
+template <class F>
+void ResultStore::write(F&& body) {
+  when_free([&] {
+    SQLite::Transaction t(*db_, SQLite::TransactionBehavior::IMMEDIATE);
+    body();
+    t.commit();
+  });
 }
 
 std::int64_t ResultStore::begin_batch(const experiments::Sweep& sweep) {

@@ -120,6 +120,8 @@ class ResultStore final : public experiments::RunSink {
   std::int64_t scenario_id(const experiments::SweepPoint& point);
   void summarize(std::int64_t scenario_id);
   template <class F>
+  void when_free(F&& body);  // `body`, retried while another process holds the file
+  template <class F>
   void write(F&& body);  // one IMMEDIATE transaction, retried while the file is busy
   void check(const std::string& path, Access access);
   void flush();  // commits the queued runs, in one transaction
