@@ -214,7 +214,9 @@ void add_schedule(CLI::App& app, Context& context) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
-      "schedule", "Cycle time, bottleneck and periodic schedule of each crop cell (event graph)");
+      "schedule",
+      "Cycle time, bottleneck and periodic schedule of each crop cell, or of a whole "
+      "deterministic line (event graph)");
   cmd->add_option("scenario", o->file, "scenario file (TOML)")->required();
   cmd->add_flag("--json", o->json, "print the schedules as one JSON object");
   cmd->add_option("--gantt", o->gantt, "write the periodic Gantt chart to this SVG");

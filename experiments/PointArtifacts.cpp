@@ -61,7 +61,9 @@ json cycle(const scenarios::Scenario& point, double cycle_hint_s) {
     out["rows"].push_back({{"resource", r.resource},
                            {"activity", r.activity},
                            {"start", from - starts[1]},
-                           {"end", to - starts[1]},
+                           // Cut at the cycle's end: a station's random process time
+                           // can run past it.
+                           {"end", std::min(to, starts[2]) - starts[1]},
                            {"item", r.item}});
   }
   return out;

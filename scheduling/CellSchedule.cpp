@@ -23,8 +23,11 @@ CellSchedule::CellSchedule(std::string cell, std::string kind, std::string item,
       graph_(std::move(graph)),
       items_per_cycle_(items_per_cycle),
       critical_(graph_.critical_cycle()),
-      // Enough cycles for the transient of a graph this size to die out several times over.
-      firing_(graph_.earliest_starts(std::max<std::size_t>(64, 4 * graph_.operations().size()))),
+      // Enough cycles for the transient of a graph this size to die out several times over,
+      // within four million starts for the largest (a whole line's).
+      firing_(graph_.earliest_starts(std::max<std::size_t>(
+          64, std::min(4 * graph_.operations().size(),
+                       4'000'000 / std::max<std::size_t>(1, graph_.operations().size()))))),
       regime_(EventGraph::regime_of(firing_, critical_.cycle_time)) {
   if (regime_.cyclicity == 1) {
     // The schedule the line settles into: the earliest firing's first periodic cycle.
@@ -39,6 +42,10 @@ CellSchedule::CellSchedule(std::string cell, std::string kind, std::string item,
 std::vector<std::string> CellSchedule::bottleneck() const {
   std::vector<std::string> out;
   for (const std::size_t v : critical_.operations) {
+    // A whole line's hand-overs take no time: its bottleneck is what does, and the buffers
+    // whose places the circuit waits for.
+    const auto& o = graph_.operations()[v];
+    if (kind_ == "line" && o.duration == 0 && o.name != "room") continue;
     const std::string& r = graph_.operations()[v].resource;
     if (std::find(out.begin(), out.end(), r) == out.end()) out.push_back(r);
   }
@@ -47,8 +54,12 @@ std::vector<std::string> CellSchedule::bottleneck() const {
 
 std::string CellSchedule::text() const {
   const auto& ops = graph_.operations();
-  std::string out = fmt::format("cell '{}' ({}): {} {}{} per cycle of its event graph\n", cell_,
-                                kind_, items_per_cycle_, item_, items_per_cycle_ == 1 ? "" : "s");
+  std::string out =
+      kind_ == "line"
+          ? fmt::format("line {}: {} {}{} per cycle of its event graph\n", cell_, items_per_cycle_,
+                        item_, items_per_cycle_ == 1 ? "" : "s")
+          : fmt::format("cell '{}' ({}): {} {}{} per cycle of its event graph\n", cell_, kind_,
+                        items_per_cycle_, item_, items_per_cycle_ == 1 ? "" : "s");
   out += fmt::format("  cycle time      {:.9f} s  ({:.9f} s per {}, {:.2f} per hour)\n",
                      cycle_time(), time_per_item(), item_, items_per_hour());
   out += fmt::format("  bottleneck      {}\n", fmt::join(bottleneck(), ", "));

@@ -10,10 +10,10 @@
 
 namespace cropline::scheduling {
 
-// One crop cell of a line as a timed event graph, and what its analysis says: the cycle
-// time, the critical circuit, where the earliest firing becomes periodic and the periodic
-// schedule. A cycle of the graph may cover several items (K kale per arm and cycle, or a
-// whole picking plan of seedlings).
+// One crop cell of a line (or, of kind "line", a whole line: WholeLine) as a timed event graph, and
+// what its analysis says: the cycle time, the critical circuit, where the earliest firing becomes
+// periodic and the periodic schedule. A cycle of the graph may cover several items (K kale per arm
+// and cycle, or a whole picking plan of seedlings).
 class CellSchedule {
  public:
   CellSchedule(std::string cell, std::string kind, std::string item, EventGraph graph,

@@ -11,11 +11,13 @@
 #include "models/line/LineGraph.hpp"
 #include "models/presets/Presets.hpp"
 #include "scheduling/SchedulingError.hpp"
+#include "scheduling/WholeLine.hpp"
 
 namespace cropline::scheduling {
 namespace {
 
 using models::LineSpec;
+using models::Presets;
 
 EventGraph::Operation op(std::string name, std::string resource, double duration,
                          bool traced = true, std::string detail = {}) {
@@ -59,41 +61,38 @@ class Delivery {
   std::vector<std::size_t> handovers_, headways_;
 };
 
+// The belt between a cell and its sink, if there is one (cell_alone).
 std::optional<ScheduleBuilder::Belt> belt_after(const LineSpec& line,
-                                                const models::LineGraph& graph, std::size_t cell) {
-  const std::string& name = LineSpec::name_of(line.components[cell]);
-  const std::size_t next = *graph.downstream(cell);
-  const auto& c = line.components[next];
-  const std::string& next_name = LineSpec::name_of(c);
-  if (LineSpec::get<models::Sink>(c)) return std::nullopt;
+                                                const std::vector<std::size_t>& chain) {
+  if (chain.size() != 4) return std::nullopt;
+  const auto& c = line.components[chain[2]];
   const auto* belt = LineSpec::get<models::Conveyor>(c);
-  if (!belt || belt->kind == models::Conveyor::Kind::indexing) {
-    throw SchedulingError(fmt::format(
-        "cell '{}' delivers to {} '{}': the scheduler models a cell delivering to a sink, "
-        "directly or over one belt conveyor",
-        name, belt ? "indexing conveyor" : LineSpec::kind_of(c), next_name));
-  }
-  if (graph.upstream(next).size() != 1) {
-    throw SchedulingError(fmt::format(
-        "belt '{}' is fed by {} components: the order in which they would take turns on it is "
-        "not fixed, so the line has no fixed cycle (give one kale_harvester several arms "
-        "instead, which hand over in turn)",
-        next_name, graph.upstream(next).size()));
-  }
-  const std::size_t after = *graph.downstream(next);
-  if (!LineSpec::get<models::Sink>(line.components[after])) {
-    throw SchedulingError(fmt::format(
-        "belt '{}' delivers to {} '{}': the scheduler needs it to end at a sink", next_name,
-        LineSpec::kind_of(line.components[after]), LineSpec::name_of(line.components[after])));
-  }
-  return ScheduleBuilder::Belt{next_name, belt->pitch.m() / belt->speed.m_per_s(),
+  return ScheduleBuilder::Belt{LineSpec::name_of(c), belt->pitch.m() / belt->speed.m_per_s(),
                                models::Conveyor::capacity_of(*belt),
                                belt->length.m() / belt->speed.m_per_s()};
 }
 
+// The crop cell of a chain that is a saturated source, the cell and a sink, over one belt or
+// not: scheduled as the cell alone, the source always ready and the sink never full.
+std::optional<std::size_t> cell_alone(const LineSpec& line, const std::vector<std::size_t>& chain) {
+  if (chain.size() != 3 && chain.size() != 4) return std::nullopt;
+  const auto& source = line.components[chain.front()];
+  const auto& cell = line.components[chain[1]];
+  if (source->kind().role != models::Role::source || !source->endless()) return std::nullopt;
+  if (!LineSpec::get<models::Workcell>(cell) && !Presets::find(cell->kind().name)) {
+    return std::nullopt;
+  }
+  if (!LineSpec::get<models::Sink>(line.components[chain.back()])) return std::nullopt;
+  if (chain.size() == 4) {
+    const auto* belt = LineSpec::get<models::Conveyor>(line.components[chain[2]]);
+    if (!belt || belt->kind == models::Conveyor::Kind::indexing) return std::nullopt;
+  }
+  return chain[1];
+}
+
 }  // namespace
 
-void ScheduleBuilder::check_belt(const CellSchedule& schedule, const Belt& belt) {
+bool ScheduleBuilder::would_fill(const CellSchedule& schedule, const Belt& belt) {
   const auto& ops = schedule.graph().operations();
   std::vector<double> entries;
   for (const auto& cycle : schedule.firing()) {
@@ -109,17 +108,13 @@ void ScheduleBuilder::check_belt(const CellSchedule& schedule, const Belt& belt)
   std::size_t first = 0;
   for (std::size_t last = 0; last < entries.size(); ++last) {
     while (entries[first] + belt.transit_s + 1e-9 < entries[last]) ++first;
-    if (last - first + 1 > belt.capacity) {
-      throw SchedulingError(fmt::format(
-          "belt '{}' would hold {} items at {:.3f} s but has room for {}: the scheduler does not "
-          "model a full belt; make it longer or faster",
-          belt.name, last - first + 1, entries[last], belt.capacity));
-    }
+    if (last - first + 1 > belt.capacity) return true;
   }
+  return false;
 }
 
 EventGraph ScheduleBuilder::workcell(const models::WorkcellSpec& spec,
-                                     const std::optional<Belt>& belt) {
+                                     const std::optional<Belt>& belt, Ports* ports) {
   const models::WorkcellPlan plan(spec);
   EventGraph g;
   Delivery delivery(g, belt);
@@ -127,6 +122,8 @@ EventGraph ScheduleBuilder::workcell(const models::WorkcellSpec& spec,
   // Each run's vertex, and the vertex after which its resource goes on: its hand-over where
   // it delivers (the simulator's resource waits for the put).
   std::vector<std::size_t> vertex(instances.size()), exit(instances.size());
+  // The vertex the instance's own waits lead to: its first take, where it takes items in a line.
+  std::vector<std::size_t> entry(instances.size());
   for (std::size_t i = 0; i < instances.size(); ++i) {
     const auto& o = spec.operations[instances[i].operation];
     const auto d = instances[i].shift ? o.shift.canonical() : o.duration.canonical();
@@ -145,18 +142,34 @@ EventGraph ScheduleBuilder::workcell(const models::WorkcellSpec& spec,
     vertex[i] = g.add(
         op(instances[i].shift ? o.name + " shift" : o.name, who, tick(d.mean()), true, detail));
     exit[i] = vertex[i];
+    entry[i] = vertex[i];
+    if (ports && o.takes && !instances[i].shift) {
+      // The resource takes its items one by one, then starts the operation.
+      std::optional<std::size_t> last;
+      for (std::uint32_t k = 0; k < o.items; ++k) {
+        const std::size_t t = g.add(op("take", who, 0.0, false, detail));
+        if (last)
+          g.arc(*last, t);
+        else
+          entry[i] = t;
+        ports->takes.push_back(t);
+        last = t;
+      }
+      g.arc(*last, vertex[i]);
+    }
     if (o.delivers && !instances[i].shift) {
       // One hand-over an item, in turn.
       for (std::uint32_t k = 0; k < o.items; ++k) {
         const std::size_t h = delivery.hand_over(who, detail);
         g.arc(exit[i], h);
         exit[i] = h;
+        if (ports) ports->gives.push_back(h);
       }
     }
   }
   for (const auto& a : plan.arcs()) {
     if (a.lag == engine::Time::zero()) {
-      g.arc(exit[a.from], vertex[a.to], a.tokens);
+      g.arc(exit[a.from], entry[a.to], a.tokens);
       continue;
     }
     // A lag is a timed vertex of its own between the two, untraced, its tokens after it so
@@ -164,7 +177,7 @@ EventGraph ScheduleBuilder::workcell(const models::WorkcellSpec& spec,
     const std::size_t lag = g.add(op("lag", spec.name + "/" + a.lag_by, a.lag.to_seconds(), false,
                                      fmt::format("after {}", plan.describe(spec, a.from))));
     g.arc(exit[a.from], lag);
-    g.arc(lag, vertex[a.to], a.tokens);
+    g.arc(lag, entry[a.to], a.tokens);
   }
   delivery.close();
   return g;
@@ -173,48 +186,48 @@ EventGraph ScheduleBuilder::workcell(const models::WorkcellSpec& spec,
 std::vector<CellSchedule> ScheduleBuilder::build(const LineSpec& line) {
   const models::LineGraph graph(line);
   for (std::size_t i = 0; i < line.components.size(); ++i) {
+    const auto& c = line.components[i];
     if (const std::size_t n = graph.downstreams(i).size(); n > 1) {
-      const auto& c = line.components[i];
       throw SchedulingError(fmt::format(
           "{} '{}' splits its items between {} places: the scheduler needs each item's path "
           "fixed, so a line with a split has no fixed cycle",
           LineSpec::kind_of(c), LineSpec::name_of(c), n));
     }
+    if (const std::size_t n = graph.upstream(i).size(); n > 1) {
+      throw SchedulingError(fmt::format(
+          "{} '{}' is fed by {} components: the order in which they would take turns is not "
+          "fixed, so a line with a merge has no fixed cycle{}",
+          LineSpec::kind_of(c), LineSpec::name_of(c), n,
+          LineSpec::get<models::Conveyor>(c)
+              ? " (give one workcell several arms instead, which hand over in turn)"
+              : ""));
+    }
   }
   std::vector<CellSchedule> out;
-  for (std::size_t i = 0; i < line.components.size(); ++i) {
-    const auto& c = line.components[i];
-    // A workcell as written, or a preset's description of its machine.
-    const auto* written = LineSpec::get<models::Workcell>(c);
-    const models::Presets::Preset* preset = models::Presets::find(c->kind().name);
-    if (!written && !preset) {
-      if (c->kind().role == models::Role::machine || c->kind().role == models::Role::buffer) {
-        throw SchedulingError(fmt::format(
-            "{} '{}' is not a crop cell: the scheduler computes the cycles of kale_harvester, "
-            "broccoli_picker, seedling_transplanter and workcell cells",
-            LineSpec::kind_of(c), LineSpec::name_of(c)));
-      }
-      continue;
-    }
-    const std::string& name = LineSpec::name_of(c);
-    for (const std::size_t u : graph.upstream(i)) {
-      const auto& up = line.components[u];
-      if (up->kind().role != models::Role::source || !up->endless()) {
-        throw SchedulingError(fmt::format(
-            "cell '{}' is fed by {} '{}': the scheduler needs a saturated source without a limit "
-            "in front of each cell, so that a plant is always there",
-            name, LineSpec::kind_of(up), LineSpec::name_of(up)));
+  // Without splits and merges, each part of the line is a chain from its source to its sink.
+  for (const std::size_t first : graph.topological_order()) {
+    if (line.components[first]->kind().role != models::Role::source) continue;
+    std::vector<std::size_t> chain{first};
+    while (const auto next = graph.downstream(chain.back())) chain.push_back(*next);
+    if (const auto cell = cell_alone(line, chain)) {
+      const auto& c = line.components[*cell];
+      const std::optional<Belt> belt = belt_after(line, chain);
+      const Presets::Preset* preset = Presets::find(c->kind().name);
+      const auto* written = LineSpec::get<models::Workcell>(c);
+      const models::WorkcellSpec spec = written ? *written : preset->describe(*c);
+      CellSchedule alone(LineSpec::name_of(c), std::string(c->kind().name),
+                         preset ? preset->item : "item", workcell(spec, belt),
+                         models::WorkcellPlan(spec).items());
+      // A belt that would fill holds the cell back: then only the whole line's graph, which
+      // counts the belt's places, has its cycle.
+      if (!belt || !would_fill(alone, *belt)) {
+        out.push_back(std::move(alone));
+        continue;
       }
     }
-    const std::optional<Belt> belt = belt_after(line, graph, i);
-    const models::WorkcellSpec spec = written ? *written : preset->describe(*c);
-    out.emplace_back(name, std::string(c->kind().name), preset ? preset->item : "item",
-                     workcell(spec, belt), models::WorkcellPlan(spec).items());
-    if (belt) check_belt(out.back(), *belt);
+    out.push_back(WholeLine::build(line, chain));
   }
-  if (out.empty()) {
-    throw SchedulingError("the line has no crop cell: nothing in it repeats a fixed cycle");
-  }
+  if (out.empty()) throw SchedulingError("the line has no source: nothing in it repeats a cycle");
   return out;
 }
 

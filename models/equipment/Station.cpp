@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "engine/Interrupt.hpp"
+#include "engine/Trace.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "models/line/Limits.hpp"
 #include "models/line/LineContext.hpp"
@@ -75,7 +76,8 @@ Station::Station(engine::Simulation& sim, Spec spec, FlowStats& flow, engine::Re
   for (std::size_t k = 0; k < spec_.servers; ++k) {
     const std::string tag = spec_.servers == 1 ? spec_.name : fmt::format("{}#{}", spec_.name, k);
     servers_.push_back(
-        Server{engine::StateTimer(machine_state_names(), MachineState::starved, sim.now()),
+        Server{tag,
+               engine::StateTimer(machine_state_names(), MachineState::starved, sim.now()),
                sim.random_stream(tag),
                sim.random_stream(tag + "/failures"),
                0.0,
@@ -221,6 +223,7 @@ engine::Process Station::serve(Server& s) {
     }
 
     show(s, MachineState::busy);
+    const Time work_began = sim_.now();
     const Time full = spec_.process_time.sample_time(s.work_rng);
     bool scrapped = false;
     if (calendar) {
@@ -250,6 +253,10 @@ engine::Process Station::serve(Server& s) {
     }
 
     operator_lease.reset();  // the operator goes on to the next machine
+    if (engine::Trace* trace = sim_.trace()) {
+      trace->record(work_began, sim_.now(), s.tag, scrapped ? "process (scrapped)" : "process",
+                    item->id);
+    }
     if (scrapped) {
       flow_.scrapped.add();
       flow_.wip.add(sim_.now(), -1);

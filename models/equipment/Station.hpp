@@ -61,6 +61,7 @@ class Station final : public LineComponent {
 
  private:
   struct Server {
+    std::string tag;  // its name in the trace and its random streams: "name", or "name#k"
     engine::StateTimer states;
     engine::RandomStream work_rng;
     engine::RandomStream failure_rng;

@@ -44,6 +44,8 @@ add_test(NAME cli.schedule_broccoli COMMAND ${CROPLINE_BIN} schedule ${PROJECT_S
 set_tests_properties(cli.schedule_broccoli PROPERTIES PASS_REGULAR_EXPRESSION "cycle time      11.370000000 s")
 add_test(NAME cli.schedule_gantt_written COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/broccoli.svg)
 set_tests_properties(cli.schedule_gantt_written PROPERTIES DEPENDS cli.schedule_broccoli PASS_REGULAR_EXPRESSION "<title>clamp and cut: 2.020000 s from 2.270000 s, critical</title>")
+add_test(NAME cli.schedule_whole_line COMMAND ${CROPLINE_BIN} schedule ${EXAMPLES}/cell_to_packer.toml)
+set_tests_properties(cli.schedule_whole_line PROPERTIES PASS_REGULAR_EXPRESSION "line plants -> picker -> bin -> packer -> packed: 4 items per cycle of its event graph\n  cycle time      11.600000000 s  \\(2.900000000 s per item, 1241.38 per hour\\)\n  bottleneck      picker/head, packer, bin")
 add_test(NAME cli.schedule_refuses_station_line COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=schedule|${EXAMPLES}/three_station_line.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.optimize_bad_constraint_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=optimize|${PROJECT_SOURCE_DIR}/scenarios/kale_pipeline.toml|--vary|component.harvester.grippers=1,2|--constraint|success_rate>0.9 -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.batch_killed_and_resumed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_and_resume.sh ${CROPLINE_BIN})

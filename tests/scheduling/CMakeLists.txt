@@ -1,3 +1,3 @@
 add_cropline_test(scheduling_tests
-  SOURCES CellScheduleTest.cpp EventGraphTest.cpp ScheduleBuilderTest.cpp
+  SOURCES CellScheduleTest.cpp EventGraphTest.cpp ScheduleBuilderTest.cpp WholeLineTest.cpp
   LIBRARIES cropline::scheduling cropline::scenarios)

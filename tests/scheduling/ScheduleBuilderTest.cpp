@@ -14,6 +14,7 @@
 #include "scenarios/ScenarioRunner.hpp"
 #include "scheduling/ScheduleBuilder.hpp"
 #include "scheduling/SchedulingError.hpp"
+#include "tests/scheduling/Agreement.hpp"
 
 namespace cropline::scheduling {
 namespace {
@@ -28,67 +29,6 @@ template <class Cell>
 const typename Cell::Spec& cell_of(const scenarios::Scenario& s) {
   if (const auto* spec = s.line.first<Cell>()) return *spec;
   throw std::logic_error("no such cell");
-}
-
-struct Agreement {
-  std::size_t compared = 0;  // traced operation runs compared
-  double cycle_time = 0;     // of the graph
-  double sim_steady = 0;     // the simulator's time between the last two compared cycles
-  std::size_t transient = 0;
-};
-
-// Runs the scenario deterministic for `cycles` cycles of its one cell's graph and compares
-// every traced operation run that ended within the horizon.
-Agreement agree(scenarios::Scenario s, std::size_t cycles) {
-  s.make_deterministic();
-  const std::vector<CellSchedule> cells = ScheduleBuilder::build(s.line);
-  EXPECT_EQ(cells.size(), 1u);
-  const CellSchedule& cell = cells.front();
-  const auto& ops = cell.graph().operations();
-  s.run.warmup = Time::zero();
-  s.run.items.reset();
-  s.run.horizon = Time::seconds(cell.cycle_time() * static_cast<double>(cycles));
-  engine::Trace trace;
-  (void)scenarios::ScenarioRunner::run_replication(s, 0, &trace);
-
-  std::map<std::pair<std::string, std::string>, std::vector<const engine::TraceRecord*>> runs;
-  for (const engine::TraceRecord& r : trace.records()) runs[{r.resource, r.activity}].push_back(&r);
-  std::map<std::pair<std::string, std::string>, std::size_t> seen;
-  const auto x = cell.graph().earliest_starts(cycles);
-  Agreement out{0, cell.cycle_time(), 0, cell.regime().transient};
-  const std::size_t c = cell.regime().cyclicity;
-  std::size_t first = 0;  // the first traced operation, and how many runs of its kind a cycle has
-  while (!ops[first].traced) ++first;
-  std::size_t per_cycle = 0;
-  for (const auto& op : ops) {
-    per_cycle += op.resource == ops[first].resource && op.name == ops[first].name ? 1 : 0;
-  }
-  for (std::size_t k = 0; k < cycles; ++k) {
-    for (std::size_t v = 0; v < ops.size(); ++v) {
-      if (!ops[v].traced) continue;
-      const Time start = x[k][v], end = start + Time::seconds(ops[v].duration);
-      const auto key = std::pair{ops[v].resource, ops[v].name};
-      const std::size_t j = seen[key]++;
-      if (end >= *s.run.horizon) continue;  // the run stops at the horizon
-      const auto& list = runs[key];
-      if (j >= list.size()) {
-        ADD_FAILURE() << ops[v].resource << " " << ops[v].name << " run " << j
-                      << " missing from the trace";
-        return out;
-      }
-      EXPECT_NEAR(list[j]->start.to_seconds(), start.to_seconds(), 1e-9)
-          << ops[v].resource << " " << ops[v].name << " [" << ops[v].detail << "] cycle " << k;
-      EXPECT_NEAR(list[j]->end.to_seconds(), end.to_seconds(), 1e-9)
-          << ops[v].resource << " " << ops[v].name << " [" << ops[v].detail << "] cycle " << k;
-      ++out.compared;
-      // The steady state, measured on the simulator's own records of the first operation.
-      if (v == first && k >= c) {
-        out.sim_steady =
-            (list[j]->start - list[j - c * per_cycle]->start).to_seconds() / static_cast<double>(c);
-      }
-    }
-  }
-  return out;
 }
 
 TEST(ScheduleBuilder, KaleReferenceCellFollowsItsGraph) {
@@ -367,35 +307,24 @@ TEST(ScheduleBuilder, SeedlingCellWhereTheConveyorsBind) {
   }
 }
 
-TEST(ScheduleBuilder, RefusesLinesWithoutAFixedCycle) {
-  const auto message = [](const std::string& file) {
-    try {
-      (void)ScheduleBuilder::build(
-          scenarios::ScenarioLoader::load_file(fmt::format("{}{}", CROPLINE_SCENARIOS_DIR, file))
-              .line);
-    } catch (const SchedulingError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_EQ(message("/examples/three_station_line.toml"),
-            "station 'cut' is not a crop cell: the scheduler computes the cycles of "
-            "kale_harvester, broccoli_picker, seedling_transplanter and workcell cells");
-}
-
-TEST(ScheduleBuilder, RefusesABeltThatWouldFill) {
+TEST(ScheduleBuilder, ABeltThatWouldFillHoldsTheCellBack) {
+  // Eight kale handed over at once to a belt of five places that takes one every 0.2 s: the
+  // cell's own graph, which does not count the belt's places, would have six aboard at a time,
+  // so the whole line's graph, which does, schedules it, and the deterministic run follows it.
   scenarios::Scenario s = reference("kale_pipeline.toml");
   s.line.update_all<models::KaleHarvester>([](models::KaleHarvester::Spec& k) { k.grippers = 8; });
+  const double roomy = ScheduleBuilder::build(s.line).front().cycle_time();
   s.line.update_all<models::Conveyor>(
       [](models::Conveyor::Spec& belt) { belt.length = engine::units::m(0.5); });  // 5 kale
-  try {
-    (void)ScheduleBuilder::build(s.line);
-    FAIL() << "a full belt went unnoticed";
-  } catch (const SchedulingError& e) {
-    EXPECT_STREQ(e.what(),
-                 "belt 'belt' would hold 6 items at 6.222 s but has room for 5: the scheduler "
-                 "does not model a full belt; make it longer or faster");
-  }
+  const CellSchedule line = ScheduleBuilder::build(s.line).front();
+  EXPECT_EQ(line.kind(), "line");
+  EXPECT_EQ(line.items_per_cycle(), 8u);
+  // The belt lets a kale off its end as the sixth comes on, each 0.2 s after the last: five
+  // places are just enough, and the cycle is the roomy belt's.
+  EXPECT_NEAR(line.cycle_time(), roomy, 1e-9);
+  const Agreement a = agree(s, 30);
+  EXPECT_GT(a.compared, 30u * 7 - 7);
+  EXPECT_NEAR(a.sim_steady, line.cycle_time(), 1e-9);
 }
 
 }  // namespace
