@@ -24,6 +24,7 @@ add_library(cropline_models
   calibration/TrialSchema.cpp
   cells/CropCell.cpp
   cells/Workcell.cpp
+  cells/WorkcellLoops.cpp
   cells/WorkcellPlan.cpp
   crops/BroccoliCrop.cpp
   crops/KaleCrop.cpp

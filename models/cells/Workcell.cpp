@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <map>
@@ -11,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "models/calibration/Fitted.hpp"
+#include "models/cells/WorkcellLoops.hpp"
 #include "models/equipment/Gantry.hpp"
 #include "models/equipment/JointArm.hpp"
 #include "models/equipment/MachineState.hpp"
@@ -184,6 +186,164 @@ const char* outcome_stream(Crop::Kind kind) {
   return "outcomes";
 }
 
+// `[[component.pattern]]`: a grid (a plug tray: rows x columns from an origin, a step between
+// columns and one between rows) or a line (a pipeline's holes, a ridge's plants: a count of
+// points a step apart). Each point is a place, "name[k]" from 1, row by row.
+void read_patterns(ParameterReader& r, WorkcellSpec& s, std::map<std::string, std::size_t>& places,
+                   std::map<std::string, std::size_t>& patterns, WorkcellLoops& loops) {
+  constexpr auto kMax = static_cast<std::int64_t>(WorkcellLoops::kMaxPoints);
+  for (auto& t : r.tables("pattern", Need::optional)) {
+    const auto n = t->string("name", Need::required);
+    const auto kind = t->choice("kind", {"grid", "line"}, Need::required);
+    const auto origin = t->point("origin", Need::required);
+    WorkcellLoops::Pattern p;
+    std::array<double, 3> across{}, down{};  // from one point to the next, and to the next row
+    if (kind == "grid") {
+      const auto rows = t->integer("rows", Need::required, 1, kMax);
+      const auto columns = t->integer("columns", Need::required, 1, kMax);
+      const auto cs = t->point("column_step", Need::required);
+      const auto rs = t->point("row_step", Need::required);
+      if (!rows || !columns || !cs || !rs) continue;
+      if (*rows * *columns > kMax) {
+        t->error("rows", fmt::format("pattern '{}' of {} has {} points; a pattern has at most {}",
+                                     n.value_or(""), r.context(), *rows * *columns, kMax));
+        continue;
+      }
+      p.rows = std::size_t(*rows);
+      p.columns = std::size_t(*columns);
+      across = *cs;
+      down = *rs;
+    } else if (kind == "line") {
+      const auto count = t->integer("count", Need::required, 1, kMax);
+      const auto step = t->point("step", Need::required);
+      if (!count || !step) continue;
+      p.columns = std::size_t(*count);
+      across = *step;
+    }
+    if (!n || !kind || !origin) continue;
+    if (places.contains(*n) || patterns.contains(*n)) {
+      t->error("name", fmt::format("{} has two places or patterns named '{}'", r.context(), *n));
+      continue;
+    }
+    p.name = *n;
+    p.first_place = s.places.size();
+    for (std::size_t row = 0; row < p.rows; ++row) {
+      for (std::size_t col = 0; col < p.columns; ++col) {
+        std::array<double, 3> at = *origin;
+        for (std::size_t a = 0; a < 3; ++a) {
+          at[a] += static_cast<double>(col) * across[a] + static_cast<double>(row) * down[a];
+        }
+        const std::string point = fmt::format("{}[{}]", *n, row * p.columns + col + 1);
+        places.emplace(point, s.places.size());
+        s.places.push_back({point, at});
+      }
+    }
+    patterns.emplace(*n, loops.patterns.size());
+    loops.patterns.push_back(std::move(p));
+  }
+}
+
+// `[[component.loop]]`: the pattern it goes `over`, the `order` it visits the points in (a
+// named order, or the points' numbers), and the `operations` done at each point, written one
+// after another. Returns the loops' tables, where problems found later are reported.
+std::vector<std::unique_ptr<ParameterReader>> read_loops(
+    ParameterReader& r, const std::map<std::string, std::size_t>& patterns,
+    const std::map<std::string, std::size_t>& ops, WorkcellLoops& loops) {
+  auto tables = r.tables("loop", Need::optional);
+  std::map<std::size_t, std::size_t> looped;  // operation -> its loop
+  for (std::size_t l = 0; l < tables.size(); ++l) {
+    ParameterReader& t = *tables[l];
+    WorkcellLoops::Loop loop;
+    const auto over = t.string("over", Need::required);
+    const auto p = over ? patterns.find(*over) : patterns.end();
+    if (over && p == patterns.end()) {
+      t.error("over", fmt::format("'{}' is not a pattern of {}", *over, r.context()));
+    }
+    const auto names = t.strings("operations", Need::required);
+    if (names && names->empty()) {
+      t.error("operations", "a loop needs at least one operation");
+    }
+    if (names) {
+      for (std::size_t k = 0; k < names->size(); ++k) {
+        const auto it = ops.find((*names)[k]);
+        if (it == ops.end()) {
+          t.error_at_element(
+              "operations", k,
+              fmt::format("'{}' is not an operation of {}", (*names)[k], r.context()));
+        } else if (!looped.emplace(it->second, l).second) {
+          t.error_at_element("operations", k,
+                             fmt::format("operation '{}' is in two loops", (*names)[k]));
+        } else {
+          // Kept in the loop even when out of order, so that its moves are read as a loop's.
+          if (!loop.operations.empty() && it->second != loop.operations.back() + 1) {
+            t.error_at_element("operations", k,
+                               fmt::format("the operations of a loop are written one after "
+                                           "another, in their order: '{}' does not follow '{}'",
+                                           (*names)[k], (*names)[k - 1]));
+          }
+          loop.operations.push_back(it->second);
+        }
+      }
+    }
+    if (p == patterns.end()) {
+      // Read, so that it is not reported as unknown besides.
+      if (t.string_if_any("order")) {
+        (void)t.string("order", Need::optional);
+      } else if (t.has("order")) {
+        (void)t.numbers("order", Need::optional, 1);
+      }
+      loops.loops.push_back(std::move(loop));
+      continue;
+    }
+    loop.pattern = p->second;
+    const auto& pattern = loops.patterns[loop.pattern];
+    const std::size_t count = pattern.rows * pattern.columns;
+    if (const auto order = t.string_if_any("order")) {
+      if (const auto o =
+              t.choice("order", {"row_major", "column_major", "serpentine"}, Need::required)) {
+        loop.order = WorkcellLoops::order_of(*o, pattern.rows, pattern.columns);
+      }
+    } else if (t.has("order")) {
+      // The points' numbers, each once: a picking order of one's own, or a part of the pattern.
+      if (const auto nums = t.numbers("order", Need::required, 1)) {
+        std::vector<bool> seen(count, false);
+        for (std::size_t k = 0; k < nums->size(); ++k) {
+          const double x = (*nums)[k];
+          if (x != std::floor(x) || x > static_cast<double>(count)) {
+            t.error_at_element("order", k,
+                               fmt::format("'order' names points of pattern '{}' by their "
+                                           "numbers, 1 to {}",
+                                           pattern.name, count));
+          } else if (seen[std::size_t(x) - 1]) {
+            t.error_at_element(
+                "order", k,
+                fmt::format("point {} of pattern '{}' is visited twice", x, pattern.name));
+          } else {
+            seen[std::size_t(x) - 1] = true;
+            loop.order.push_back(std::size_t(x) - 1);
+          }
+        }
+      }
+    } else {
+      loop.order = WorkcellLoops::order_of("row_major", pattern.rows, pattern.columns);
+    }
+    loops.loops.push_back(std::move(loop));
+  }
+  return tables;
+}
+
+// Whether a move names a pattern (or a pattern's next point, "name+1").
+bool names_pattern(const std::vector<std::string>& ends,
+                   const std::map<std::string, std::size_t>& patterns) {
+  for (const std::string& e : ends) {
+    if (patterns.contains(e)) return true;
+    if (e.size() > 2 && e.ends_with("+1") && patterns.contains(e.substr(0, e.size() - 2))) {
+      return true;
+    }
+  }
+  return false;
+}
+
 ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
   WorkcellSpec s;
   s.name = std::move(name);
@@ -282,6 +442,9 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
     }
     s.zones.push_back(*n);
   }
+  WorkcellLoops loops;
+  std::map<std::string, std::size_t> patterns;
+  read_patterns(r, s, places, patterns, loops);
   if (auto crop = r.table("crop", Need::optional)) read_crop(*crop, s.crop);
   auto op_tables = r.tables("operation", Need::required);
   if (op_tables.size() > kMaxOperations) {
@@ -298,9 +461,11 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
       }
     }
   }
+  const auto loop_tables = read_loops(r, patterns, ops, loops);
   std::vector<std::vector<std::string>> holds(op_tables.size());
   for (std::size_t i = 0; i < op_tables.size(); ++i) {
     ParameterReader& t = *op_tables[i];
+    const bool looped = loops.loop_of(i).has_value();
     WorkcellSpec::Operation op;
     op.name = t.string("name", Need::optional).value_or("");
     if (const auto by = t.string("by", Need::required)) {
@@ -341,14 +506,41 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
                                     "gantry nor an arm (kind = \"gantry\", \"tool_arm\" or "
                                     "\"joint_arm\"): it cannot move between places",
                                     op.name, who->first));
+      } else if (who != resources.end() && looped && names_pattern(*m, patterns)) {
+        // Timed per iteration, as the loop is written out.
+        WorkcellLoops::Move lm{i, {}};
+        for (std::size_t e = 0; e < 2; ++e) {
+          std::string end = (*m)[e];
+          const bool next = end.size() > 2 && end.ends_with("+1") &&
+                            patterns.contains(end.substr(0, end.size() - 2));
+          if (next) end.resize(end.size() - 2);
+          if (const auto p = patterns.find(end); p != patterns.end()) {
+            lm.ends[e] = {p->second, true, next};
+          } else if (const auto it = places.find(end); it != places.end()) {
+            lm.ends[e] = {it->second, false, false};
+          } else {
+            t.error_at_element(
+                "move", e,
+                fmt::format("'{}' is not a place or pattern of {}", (*m)[e], r.context()));
+          }
+        }
+        loops.moves.push_back(lm);
       } else if (who != resources.end()) {
         std::array<std::size_t, 2> ends{};
         bool ok = true;
         for (std::size_t e = 0; e < 2; ++e) {
           const auto it = places.find((*m)[e]);
           if (it == places.end()) {
-            t.error_at_element("move", e,
-                               fmt::format("'{}' is not a place of {}", (*m)[e], r.context()));
+            t.error_at_element(
+                "move", e,
+                names_pattern({(*m)[e]}, patterns)
+                    ? fmt::format(
+                          "'{}' names a pattern of {}: a move to a pattern's point of "
+                          "the iteration is made only inside a [[component.loop]] (or "
+                          "name one point, '{}[1]')",
+                          (*m)[e], r.context(),
+                          (*m)[e].ends_with("+1") ? (*m)[e].substr(0, (*m)[e].size() - 2) : (*m)[e])
+                    : fmt::format("'{}' is not a place of {}", (*m)[e], r.context()));
             ok = false;
             continue;
           }
@@ -485,9 +677,52 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
     s.operations.push_back(std::move(op));
   }
   if (r.failed()) return nullptr;
-  // `holds = ["x"]`: the next cycle's x waits for this operation.
-  for (std::size_t i = 0; i < holds.size(); ++i) {
-    for (const std::string& h : holds[i]) s.operations[ops.at(h)].after.push_back({i, 1});
+  if (loops.loops.empty()) {
+    // `holds = ["x"]`: the next cycle's x waits for this operation.
+    for (std::size_t i = 0; i < holds.size(); ++i) {
+      for (const std::string& h : holds[i]) s.operations[ops.at(h)].after.push_back({i, 1});
+    }
+  } else {
+    std::vector<std::vector<std::size_t>> held(holds.size());
+    for (std::size_t i = 0; i < holds.size(); ++i) {
+      for (const std::string& h : holds[i]) held[i].push_back(ops.at(h));
+    }
+    // A move to a pattern's point, checked against the travel and timed as any other move.
+    auto mover = [&](std::size_t resource, std::size_t from, std::size_t to) {
+      const auto& kin = s.kinematics[resource];
+      for (const std::size_t place : {from, to}) {
+        const auto& p = s.places[place].at;
+        if (const auto& travel = kin ? kin->travel : std::nullopt) {
+          for (std::size_t axis = 0; axis < 3; ++axis) {
+            if (p[axis] < -1e-12 || p[axis] > (*travel)[axis] + 1e-12) {
+              throw std::invalid_argument(fmt::format(
+                  "place '{}' is at {:.3f} m in {}, outside gantry '{}''s travel of 0 to {:.3f} m",
+                  s.places[place].name, p[axis], "xyz"[axis], s.resources[resource],
+                  (*travel)[axis]));
+            }
+          }
+        }
+      }
+      const auto& a = s.places[from].at;
+      const auto& b = s.places[to].at;
+      try {
+        return movers[resource](Eigen::Vector3d(a[0], a[1], a[2]),
+                                Eigen::Vector3d(b[0], b[1], b[2]));
+      } catch (const std::domain_error& e) {
+        throw std::invalid_argument(fmt::format("resource '{}' cannot make this move: {}",
+                                                s.resources[resource], e.what()));
+      }
+    };
+    try {
+      s = loops.expand(s, held, mover);
+    } catch (const WorkcellLoops::Error& e) {
+      if (e.operation) {
+        op_tables[*e.operation]->error("move", e.what());
+      } else {
+        loop_tables[e.loop]->error_here(fmt::format("loop of {}: {}", r.context(), e.what()));
+      }
+      return nullptr;
+    }
   }
   // A resource whose every operation is instant, and that waits for no other resource, would
   // turn its cycle at one instant forever.

@@ -7,6 +7,7 @@ add_cropline_test(models_tests
     presets/BroccoliPickerTest.cpp
     presets/KaleHarvesterTest.cpp
     presets/SeedlingTransplanterTest.cpp
+    cells/WorkcellLoopsTest.cpp
     cells/WorkcellPlanTest.cpp
     cells/WorkcellTest.cpp
     equipment/ArmModelTest.cpp

@@ -3,13 +3,16 @@
 // cycle to the periodic regime. Also the shapes the scheduler refuses.
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <gtest/gtest.h>
 
 #include "engine/Trace.hpp"
 #include "models/line/Components.hpp"
+#include "scenarios/InputFile.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 #include "scheduling/ScheduleBuilder.hpp"
@@ -223,6 +226,46 @@ TEST(ScheduleBuilder, AHeadWhoseSlotsGraspOneAfterAnother) {
     const CellSchedule cell = ScheduleBuilder::build(s.line).front();
     EXPECT_EQ(cell.items_per_cycle(), k);
   }
+}
+
+// A straight move of d m by a tool-speed arm of 1 m/s and 2 m/s^2: trapezoidal from 0.5 m.
+double straight(double d) {
+  return d >= 0.5 ? d + 0.5 : 2 * std::sqrt(d / 2);
+}
+
+TEST(ScheduleBuilder, APipelineSectionWrittenAsALoop) {
+  // Four holes 0.1 m apart, the belt 0.5 m from the first: at each hole a 0.5 s grasp, the
+  // carry to the belt, a 0.3 s release and the return to the next hole in the order; the
+  // pipeline's 1.5 s index follows the last carry and holds the next section's first grasp.
+  const std::string file =
+      fmt::format("{}/examples/pipeline_section_loop.toml", CROPLINE_SCENARIOS_DIR);
+  const double x[] = {0.0, 0.1, 0.2, 0.3};
+  for (const auto& order :
+       std::vector<std::vector<int>>{{1, 2, 3, 4}, {4, 3, 2, 1}, {2, 4, 1, 3}}) {
+    SCOPED_TRACE(order[0]);
+    std::string text = scenarios::InputFile::read(file);
+    const std::string named = "order = \"row_major\"";
+    text.replace(text.find(named), named.size(),
+                 fmt::format("order = [{}]", fmt::join(order, ", ")));
+    const scenarios::Scenario s = scenarios::ScenarioLoader::load_string(text, file);
+    double cycle = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const double here = x[order[k] - 1], next = x[order[(k + 1) % 4] - 1];
+      cycle += 0.5 + straight(0.5 - here) + 0.3 + straight(0.5 - next);
+    }
+    // After the last carry the robot releases and returns; the index may outlast them.
+    const double tail = 0.3 + straight(0.5 - x[order[0] - 1]);
+    cycle += std::max(0.0, 1.5 - tail);
+    const Agreement a = agree(s, 20);
+    EXPECT_NEAR(a.cycle_time, cycle, 1e-9);
+    EXPECT_NEAR(a.sim_steady, cycle, 1e-9);
+    EXPECT_GE(a.compared, 20u * 17 - 17);
+  }
+  // The file's own order, row by row: 9.803 s of work and a 0.2 s wait for the index.
+  EXPECT_NEAR(ScheduleBuilder::build(reference("examples/pipeline_section_loop.toml").line)
+                  .front()
+                  .cycle_time(),
+              2 * (1 + std::sqrt(0.8) + std::sqrt(0.6) + std::sqrt(0.4)) + 3.2 + 0.2, 1e-9);
 }
 
 TEST(ScheduleBuilder, TheBroccoliPickerDescribedHasThePickersCycle) {
