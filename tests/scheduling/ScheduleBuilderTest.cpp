@@ -268,6 +268,86 @@ TEST(ScheduleBuilder, APipelineSectionWrittenAsALoop) {
               2 * (1 + std::sqrt(0.8) + std::sqrt(0.6) + std::sqrt(0.4)) + 3.2 + 0.2, 1e-9);
 }
 
+TEST(ScheduleBuilder, AGantryOverATrayGridInAPickingOrder) {
+  // A 2 x 3 tray, columns 0.1 m apart in x and rows 0.1 m apart in y, and a drop 0.5 m along x
+  // from the first column: each move's slowest axis is x (the axes move together, 1 m/s and
+  // 2 m/s^2), so carries take 0.5, 0.4, 0.3 m of x in each row and the returns the same
+  // distances again (every move starts or ends at the drop), whatever the order: twice each
+  // of 0.5, 0.4 and 0.3 m out and back; picks 0.4 s, places 0.3 s.
+  const std::string toml = R"(
+[scenario]
+name = "tray grid"
+[run]
+horizon = "1 h"
+[[component]]
+type = "source"
+name = "trays"
+saturated = true
+[[component]]
+type = "workcell"
+name = "cell"
+[[component.resource]]
+name = "gantry"
+kind = "gantry"
+speed = "1 m/s"
+acceleration = "2 m/s^2"
+travel = ["0.6 m", "0.2 m", "0.1 m"]
+[[component.pattern]]
+name = "tray"
+kind = "grid"
+origin = ["0 m", "0 m", "0 m"]
+rows = 2
+columns = 3
+column_step = ["0.1 m", "0 m", "0 m"]
+row_step = ["0 m", "0.1 m", "0 m"]
+[[component.place]]
+name = "drop"
+at = ["0.5 m", "0 m", "0 m"]
+[[component.loop]]
+over = "tray"
+order = "ORDER"
+operations = ["pick", "carry", "place", "back"]
+[[component.operation]]
+name = "pick"
+by = "gantry"
+duration = "0.4 s"
+takes = true
+[[component.operation]]
+name = "carry"
+by = "gantry"
+move = ["tray", "drop"]
+[[component.operation]]
+name = "place"
+by = "gantry"
+duration = "0.3 s"
+delivers = true
+[[component.operation]]
+name = "back"
+by = "gantry"
+move = ["drop", "tray+1"]
+[[component]]
+type = "sink"
+name = "out"
+[[transfer]]
+from = "trays"
+to = "cell"
+[[transfer]]
+from = "cell"
+to = "out"
+)";
+  const double cycle = 4 * (straight(0.5) + straight(0.4) + straight(0.3)) + 6 * 0.7;
+  for (const std::string order : {"row_major", "serpentine", "column_major"}) {
+    SCOPED_TRACE(order);
+    std::string text = toml;
+    text.replace(text.find("ORDER"), 5, order);
+    const scenarios::Scenario s = scenarios::ScenarioLoader::load_string(text, "tray.toml");
+    const Agreement a = agree(s, 20);
+    EXPECT_EQ(ScheduleBuilder::build(s.line).front().items_per_cycle(), 6u);
+    EXPECT_NEAR(a.cycle_time, cycle, 1e-9);
+    EXPECT_NEAR(a.sim_steady, cycle, 1e-9);
+  }
+}
+
 TEST(ScheduleBuilder, TheBroccoliPickerDescribedHasThePickersCycle) {
   // Table 4 at 3.4 m/s: 2.27 + 2.02 + 7.08 = 11.37 s, the preset's description and the one
   // written out alike. With a two-gripper head, a second clamp and cut after a 0.5 s shift, both
