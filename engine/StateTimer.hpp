@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "engine/Time.hpp"
+#include "engine/Trace.hpp"
 
 namespace cropline::engine {
 
@@ -30,7 +31,17 @@ class StateTimer {
     check(state);
     totals_[state_] += now - since_;
     since_ = now;
+    if (trace_ != nullptr && state != state_) [[unlikely]]
+      mark(now, state);
     state_ = state;
+  }
+
+  // Records each change of state in `trace` from now on, as an instant "state NAME" of
+  // `resource`, starting with the current state.
+  void trace_as(Trace* trace, std::string resource, Time now) {
+    trace_ = trace;
+    resource_ = std::move(resource);
+    if (trace_ != nullptr) mark(now, state_);
   }
 
   std::size_t current() const { return state_; }
@@ -69,8 +80,14 @@ class StateTimer {
     }
   }
 
+  [[gnu::noinline]] void mark(Time now, std::size_t state) {
+    trace_->record(now, now, resource_, "state " + names_[state], 0);
+  }
+
   std::vector<std::string> names_;
   std::vector<Time> totals_;
+  Trace* trace_ = nullptr;
+  std::string resource_;
   std::size_t state_;
   Time since_, start_;
 };

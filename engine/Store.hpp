@@ -14,6 +14,7 @@
 #include "engine/Process.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/TimeWeighted.hpp"
+#include "engine/Trace.hpp"
 #include "engine/detail/IntrusiveList.hpp"
 #include "engine/detail/Ring.hpp"
 
@@ -207,6 +208,10 @@ class Store {
   void changed() {
     if (content_ == nullptr) return;
     content_->set(sim_.now(), static_cast<double>(items_.size()));
+    // An observed store is a buffer of the line: its level is part of a replay.
+    if (Trace* t = sim_.trace()) [[unlikely]] {
+      t->record(sim_.now(), sim_.now(), name_, "level", items_.size());
+    }
     full_->set(sim_.now(), full() ? 1.0 : 0.0);
     if (empty_ != nullptr) empty_->set(sim_.now(), items_.empty() ? 1.0 : 0.0);
   }

@@ -1,6 +1,7 @@
 #include "experiments/PointArtifacts.hpp"
 
 #include <algorithm>
+#include <set>
 #include <vector>
 
 #include "experiments/Sensitivity.hpp"
@@ -42,20 +43,32 @@ json cycle(const scenarios::Scenario& point, double cycle_hint_s) {
   s.run.warmup = engine::Time::zero();
   s.run.items.reset();
   s.run.horizon = engine::Time::seconds(std::max(120.0, 4 * cycle_hint_s));
-  engine::Trace trace;
+  // The machines' activities only: not the instants of a replay (states, levels, items out)
+  // nor the items riding belts.
+  std::set<std::string> belts;
+  for (const auto& c : s.line.components) {
+    if (c->kind().role == models::Role::conveyor) belts.insert(c->name());
+  }
+  std::vector<engine::TraceRecord> records;
+  const auto instant = [](const std::string& a) {
+    return a.starts_with("state ") || a.starts_with("failed: ") || a == "level" || a == "out";
+  };
+  engine::Trace trace([&](const engine::TraceRecord& r) {
+    if (!instant(r.activity) && !belts.contains(r.resource)) records.push_back(r);
+  });
   (void)scenarios::ScenarioRunner::run_replication(s, 0, &trace);
   json out = {{"rows", json::array()}};
-  if (trace.records().empty()) return out;
-  const std::string first = trace.records().front().activity;
-  const std::string who = trace.records().front().resource;
+  if (records.empty()) return out;
+  const std::string first = records.front().activity;
+  const std::string who = records.front().resource;
   std::vector<double> starts;
-  for (const auto& r : trace.records()) {
+  for (const auto& r : records) {
     if (r.activity == first && r.resource == who) starts.push_back(r.start.to_seconds());
   }
   if (starts.size() < 3) return out;
   out["from_s"] = starts[1];
   out["length_s"] = starts[2] - starts[1];
-  for (const auto& r : trace.records()) {
+  for (const auto& r : records) {
     const double from = r.start.to_seconds(), to = r.end.to_seconds();
     if (from + 1e-9 < starts[1] || from >= starts[2] - 1e-9) continue;
     out["rows"].push_back({{"resource", r.resource},

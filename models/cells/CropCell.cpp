@@ -33,7 +33,10 @@ void CropCell::count_failure(std::size_t index) {
 
 // The flow's maps hold their entries where they are: the pointers stay valid for the run.
 void CropCell::declare_failures(std::span<const char* const> kinds) {
-  for (const char* k : kinds) failures_.push_back(&flow_.failures[k]);
+  for (const char* k : kinds) {
+    failures_.push_back(&flow_.failures[k]);
+    failure_names_.push_back(k);
+  }
 }
 
 void CropCell::declare_quality(std::span<const char* const> names) {

@@ -41,6 +41,7 @@ class CropCell : public LineComponent {
   void count_attempt() { flow_.attempt(sim_.now()); }
   // A failure of the kind at `index` among those declared.
   void count_failure(std::size_t index);
+  const char* failure_name(std::size_t index) const { return failure_names_[index]; }
   void count_good() { flow_.good.add(); }
   // A quality outcome of the kind at `index` among those declared.
   void record_quality(std::size_t index, double value) { quality_[index]->add(value); }
@@ -70,6 +71,7 @@ class CropCell : public LineComponent {
 
  private:
   std::vector<engine::Counter*> failures_;
+  std::vector<const char*> failure_names_;
   std::vector<engine::Tally*> quality_;
   engine::Process process_;
 };

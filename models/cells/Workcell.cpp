@@ -845,6 +845,7 @@ Workcell::Workcell(LineContext& context, Spec spec)
     resource_states_.emplace_back(machine_state_names(), MachineState::starved, sim_.now());
     resource_names_.push_back(spec_.name + "/" + spec_.resources[r]);
     const std::string& base = resource_names_.back();
+    resource_states_.back().trace_as(sim_.trace(), base, sim_.now());
     failure_rng_.push_back(sim_.random_stream(base + "/failures"));
     repair_rng_.push_back(sim_.random_stream(base + "/repairs"));
     const auto& b = r < spec_.breakdowns.size() ? spec_.breakdowns[r] : std::nullopt;
@@ -1097,6 +1098,10 @@ engine::Process Workcell::perform(std::size_t resource) {
           if (seedling_) record_quality(0, seedling_->integrity_pct());
           if (verdict.failure != 0) {
             count_failure(verdict.failure - 1);
+            if (engine::Trace* t = sim_.trace()) {
+              t->record(sim_.now(), sim_.now(), who,
+                        std::string("failed: ") + failure_name(verdict.failure - 1), item.id);
+            }
           } else {
             count_good();
             if (broccoli_) record_quality(0, verdict.damaged ? 0.0 : 1.0);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/Store.hpp"
+#include "engine/Trace.hpp"
 #include "models/equipment/Item.hpp"
 #include "models/line/ComponentKind.hpp"
 #include "models/line/ComponentSpec.hpp"
@@ -34,6 +35,7 @@ class Buffer final : public LineComponent {
         full_(sim.now()),
         empty_(sim.now(), 1.0) {
     store_.observe(&content_, &full_, &empty_);
+    if (engine::Trace* t = sim.trace()) t->record(sim.now(), sim.now(), spec_.name, "level", 0);
   }
 
   const std::string& name() const override { return spec_.name; }

@@ -1,12 +1,14 @@
 #include "models/equipment/Conveyor.hpp"
 
 #include <cmath>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <vector>
 
 #include <fmt/format.h>
 
+#include "engine/Trace.hpp"
 #include "models/line/Limits.hpp"
 #include "models/line/LineContext.hpp"
 #include "models/line/LineSpec.hpp"
@@ -164,7 +166,7 @@ engine::Process Conveyor::load_belt() {
     count_aboard(sim_.now(), +1);
     const double at = belt_position();
     last_entry_ = at;
-    co_await carried_.put(Carried{item, at + spec_.length.m()});
+    co_await carried_.put(Carried{item, at + spec_.length.m(), sim_.now()});
   }
 }
 
@@ -173,6 +175,7 @@ engine::Process Conveyor::unload_belt() {
   for (;;) {
     Carried c = co_await carried_.get();
     co_await wait_for_belt(c.exit_at);
+    const Time reached = sim_.now();
     if (spec_.kind == Kind::accumulating && sim_.now() < last_exit_ + headway) {
       co_await sim_.delay(last_exit_ + headway - sim_.now());  // queued items leave a pitch apart
     }
@@ -185,18 +188,26 @@ engine::Process Conveyor::unload_belt() {
     }
     last_exit_ = sim_.now();
     count_aboard(sim_.now(), -1);
+    // For a replay: the ride to the end, and the wait there for the next component.
+    if (engine::Trace* t = sim_.trace()) {
+      t->record(c.entered, reached, spec_.name, "ride", c.item.id);
+      if (sim_.now() > reached)
+        t->record(reached, sim_.now(), spec_.name, "wait at end", c.item.id);
+    }
     co_await free_.put(1.0);
   }
 }
 
 engine::Process Conveyor::run_chain() {
   std::vector<std::optional<Item>> slots(capacity_);
+  std::map<std::uint64_t, Time> entered;  // when tracing: each item's time on
   std::size_t aboard = 0;
   for (;;) {
     // Load the entry position when it is free: wait for an item only if the chain is empty,
     // otherwise take one only if it is already offered.
     if (!slots.front() && (aboard == 0 || in_->waiting_putters() > 0 || !in_->empty())) {
       slots.front() = co_await in_->get();
+      if (sim_.trace()) entered[slots.front()->id] = sim_.now();
       ++aboard;
       count_aboard(sim_.now(), +1);
     }
@@ -204,7 +215,16 @@ engine::Process Conveyor::run_chain() {
     // waits until the next component takes it.
     co_await sim_.delay(spec_.index_time);
     if (slots.back()) {
+      const Time reached = sim_.now();
       co_await out_->put(*slots.back());
+      if (engine::Trace* t = sim_.trace()) {
+        const auto it = entered.find(slots.back()->id);
+        t->record(it->second, reached, spec_.name, "ride", slots.back()->id);
+        if (sim_.now() > reached) {
+          t->record(reached, sim_.now(), spec_.name, "wait at end", slots.back()->id);
+        }
+        entered.erase(it);
+      }
       --aboard;
       count_aboard(sim_.now(), -1);
     }

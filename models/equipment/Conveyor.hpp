@@ -77,6 +77,7 @@ class Conveyor final : public LineComponent {
   struct Carried {
     Item item;
     double exit_at;  // belt position (m) or index count at which the item reaches the end
+    engine::Time entered;
   };
 
   engine::Process load_belt();

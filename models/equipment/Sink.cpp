@@ -1,5 +1,6 @@
 #include "models/equipment/Sink.hpp"
 
+#include "engine/Trace.hpp"
 #include "models/line/LineContext.hpp"
 #include "models/line/LineSpec.hpp"
 #include "models/line/ParameterReader.hpp"
@@ -38,6 +39,8 @@ engine::Process Sink::run() {
     flow_.time_in_system.add((sim_.now() - item.created).to_seconds());
     flow_.completed.add();
     received_.add();
+    if (engine::Trace* t = sim_.trace())
+      t->record(sim_.now(), sim_.now(), spec_.name, "out", item.id);
     if (on_item_) on_item_();
   }
 }

@@ -63,7 +63,9 @@ Source::Source(engine::Simulation& sim, Spec spec, FlowStats& flow)
       spec_(std::move(spec)),
       flow_(flow),
       rng_(sim.random_stream(spec_.name)),
-      states_(machine_state_names(), MachineState::busy, sim.now()) {}
+      states_(machine_state_names(), MachineState::busy, sim.now()) {
+  states_.trace_as(sim.trace(), spec_.name, sim.now());
+}
 
 void Source::start() {
   process_ = run();

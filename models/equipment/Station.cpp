@@ -85,6 +85,7 @@ Station::Station(engine::Simulation& sim, Spec spec, FlowStats& flow, engine::Re
                {},
                MachineState::starved,
                false});
+    servers_.back().states.trace_as(sim.trace(), tag, sim.now());
   }
 }
 
