@@ -36,6 +36,7 @@
 #include "models/calibration/CalibrationReport.hpp"
 #include "models/calibration/CalibrationSet.hpp"
 #include "models/line/Limits.hpp"
+#include "reports/Animation.hpp"
 #include "reports/Export.hpp"
 #include "reports/GanttSvg.hpp"
 #include "reports/OutputFile.hpp"
@@ -185,6 +186,48 @@ void add_run(CLI::App& app, Context& context) {
     } else {
       fmt::print("{}", summary.to_table());
     }
+    context.status = 0;
+  });
+}
+
+// A time given on the command line, such as "90 s" or "2 min".
+engine::Time time_option(const char* option, const std::string& text) {
+  std::string problem;
+  const auto t = scenarios::QuantityParser::parse(text, scenarios::Dimension::time, problem);
+  if (!t || *t < 0) {
+    throw InputError(
+        fmt::format("{}: {}", option, problem.empty() ? "must not be negative" : problem));
+  }
+  return engine::Time::seconds(*t);
+}
+
+void add_animate(CLI::App& app, Context& context) {
+  struct Options {
+    RunOptions run;
+    std::string out;
+    std::uint64_t replication = 0;
+    std::optional<std::string> from, to;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "animate", "Replay one replication of a scenario in a self-contained HTML page");
+  cmd->add_option("scenario", o->run.file, "scenario file (TOML)")->required();
+  cmd->add_option("-o,--output", o->out, "the HTML file to write")->required();
+  cmd->add_option("--replication", o->replication, "which replication (default 0)")
+      ->check(whole_number(0, models::Limits::kReplications));
+  cmd->add_option("--from", o->from, "start of the replayed window, e.g. \"5 min\" (default 0)");
+  cmd->add_option("--to", o->to,
+                  "end of the window (default: the horizon, at most 10 min after --from)");
+  cmd->add_flag("--deterministic", o->run.deterministic,
+                "every crop cell succeeds at every attempt and nothing breaks down");
+  cmd->callback([o, &context] {
+    const scenarios::Scenario s = load(o->run);
+    reports::Animation::Options a;
+    a.replication = o->replication;
+    if (o->from) a.from = time_option("--from", *o->from);
+    if (o->to) a.to = time_option("--to", *o->to);
+    reports::Animation::write(s, a, o->out, {o->run.file});
+    fmt::print("{}: replay of '{}' written\n", o->out, s.name);
     context.status = 0;
   });
 }
@@ -563,6 +606,7 @@ int run(int argc, char** argv, const ClusterFactory& cluster) {
   add_run(app, context);
   add_analyze(app, context);
   add_schedule(app, context);
+  add_animate(app, context);
   add_describe(app, context);
   add_optimize(app, context);
   add_batch(app, context);

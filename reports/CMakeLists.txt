@@ -31,16 +31,22 @@ endforeach()
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/report.html CROPLINE_REPORT_HTML)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/report.css CROPLINE_REPORT_CSS)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/report.js CROPLINE_REPORT_JS)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/animation.html CROPLINE_REPLAY_HTML)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/animation.css CROPLINE_REPLAY_CSS)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/web/animation.js CROPLINE_REPLAY_JS)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${CMAKE_CURRENT_SOURCE_DIR}/web/report.html ${CMAKE_CURRENT_SOURCE_DIR}/web/report.css
-             ${CMAKE_CURRENT_SOURCE_DIR}/web/report.js)
+             ${CMAKE_CURRENT_SOURCE_DIR}/web/report.js ${CMAKE_CURRENT_SOURCE_DIR}/web/animation.html
+             ${CMAKE_CURRENT_SOURCE_DIR}/web/animation.css ${CMAKE_CURRENT_SOURCE_DIR}/web/animation.js)
 configure_file(ReportAssets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/ReportAssets.cpp @ONLY)
 
 add_library(cropline_reports
   ${CMAKE_CURRENT_BINARY_DIR}/ReportAssets.cpp
+  Animation.cpp
   CsvWriter.cpp
   Export.cpp
   GanttSvg.cpp
+  LineLayout.cpp
   TornadoSvg.cpp
   Markup.cpp
   OutputFile.cpp

@@ -40,6 +40,11 @@ bool OutputFile::is_sqlite(const std::string& path) {
 
 void OutputFile::write(const std::string& path, std::string_view content,
                        const std::vector<std::string>& inputs) {
+  stream(path, inputs, [&](const Writer& put) { put(content); });
+}
+
+void OutputFile::stream(const std::string& path, const std::vector<std::string>& inputs,
+                        const std::function<void(const Writer&)>& produce) {
   if (path.empty()) throw InputError("the output file has no name");
   for (const std::string& in : inputs) {
     if (same_file(path, in)) {
@@ -59,17 +64,23 @@ void OutputFile::write(const std::string& path, std::string_view content,
   std::string temp = (dir / fmt::format(".{}.XXXXXX", target.filename().string())).string();
   const int fd = ::mkstemp(temp.data());
   if (fd < 0) fail(path, errno);
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int error = errno;
-      ::close(fd);
-      ::unlink(temp.c_str());
-      fail(path, error);
+  const Writer put = [&](std::string_view content) {
+    std::size_t done = 0;
+    while (done < content.size()) {
+      const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        fail(path, errno);
+      }
+      done += static_cast<std::size_t>(n);
     }
-    done += static_cast<std::size_t>(n);
+  };
+  try {
+    produce(put);
+  } catch (...) {
+    ::close(fd);
+    ::unlink(temp.c_str());
+    throw;
   }
   // The content must be on disk before it replaces anything; the file gets the usual mode.
   const mode_t mask = ::umask(0);

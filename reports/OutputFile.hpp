@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,6 +16,12 @@ class OutputFile {
  public:
   static void write(const std::string& path, std::string_view content,
                     const std::vector<std::string>& inputs);
+  // The same, for content produced piece by piece: `produce` hands each piece to the writer
+  // it is given, so that a large output is never whole in memory. If it throws, nothing is
+  // written.
+  using Writer = std::function<void(std::string_view)>;
+  static void stream(const std::string& path, const std::vector<std::string>& inputs,
+                     const std::function<void(const Writer&)>& produce);
   // Whether two paths name the same existing file (by device and inode).
   static bool same_file(const std::string& a, const std::string& b);
   // Whether a file starts with SQLite's header.

@@ -20,6 +20,7 @@
 #include "reports/Markup.hpp"
 #include "reports/ReportAssets.hpp"
 #include "reports/ResultStore.hpp"
+#include "reports/StateColours.hpp"
 #include "reports/TornadoSvg.hpp"
 #include "scenarios/KpiUncertainty.hpp"
 
@@ -575,7 +576,9 @@ std::string machine_section(ResultStore& store, const Batch& b, Charts& charts) 
                {"color",
                 {{"field", "state"},
                  {"type", "nominal"},
-                 {"scale", {{"domain", {"busy", "blocked", "starved", "failed", "idle"}}}}}},
+                 {"scale",
+                  {{"domain", {"busy", "blocked", "starved", "failed", "idle"}},
+                   {"range", StateColours::kColours}}}}},
                {"tooltip", json::array({{{"field", "point"}},
                                         {{"field", "state"}},
                                         {{"field", "share"}, {"format", ".1%"}}})}}}}}});

@@ -17,6 +17,10 @@ class ReportAssets {
   static std::string_view page();
   static std::string_view style();
   static std::string_view script();
+  // The replay of `cropline animate` (reports/web/animation.html, .css, .js).
+  static std::string_view replay_page();
+  static std::string_view replay_style();
+  static std::string_view replay_script();
 };
 
 }  // namespace cropline::reports

@@ -170,6 +170,9 @@ class Loader {
     const std::optional<std::string> route =
         r.choice("route", rules, models::ParameterReader::Need::optional);
     if (route) line.routes[*name] = *models::RouteRules::parse(*route);
+    if (const auto at = r.point("position", models::ParameterReader::Need::optional)) {
+      line.positions[*name] = *at;
+    }
     // A component whose parameters have a problem is left out; the line is not checked then.
     if (models::ComponentSpecPtr spec = models::ComponentKinds::find(*type)->read(*name, r)) {
       line.components.push_back(std::move(spec));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -31,6 +32,9 @@ struct LineSpec {
   std::vector<Crew> crews;
   // How each component with several transfers out chooses between them, by name.
   std::map<std::string, RouteRule> routes;
+  // Where components stand in a replay (`position`, metres; x along the line, y across), by
+  // name; the others are laid out along the line's graph.
+  std::map<std::string, std::array<double, 3>> positions;
   // Working hours of every station that has none of its own.
   std::optional<ShiftCalendar> shifts;
 

@@ -71,3 +71,8 @@ add_test(NAME cli.describe_schedules_the_same COMMAND ${CROPLINE_BIN} schedule $
 set_tests_properties(cli.describe_schedules_the_same PROPERTIES DEPENDS cli.describe_kale PASS_REGULAR_EXPRESSION "cell 'harvester' \\(workcell\\): 4 items per cycle of its event graph\n  cycle time      7.624447994 s")
 add_test(NAME cli.describe_refuses_to_write_over_its_input COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=describe|${EXAMPLES}/broccoli_row_described.toml|-o|${EXAMPLES}/broccoli_row_described.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.describe_bad_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=describe|${MALFORMED}/15_wrong_dimension_horizon.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# `animate` writes a replay; refuses an empty window and to write over its input.
+add_test(NAME cli.animate_writes_a_replay COMMAND ${CROPLINE_BIN} animate ${EXAMPLES}/cell_to_packer.toml -o ${CMAKE_CURRENT_BINARY_DIR}/packer_replay.html --from "1 min" --to "2 min")
+set_tests_properties(cli.animate_writes_a_replay PROPERTIES PASS_REGULAR_EXPRESSION "packer_replay.html: replay of 'picking head to packer' written")
+add_test(NAME cli.animate_refuses_an_empty_window COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} "-DARGS=animate|${EXAMPLES}/cell_to_packer.toml|-o|${CMAKE_CURRENT_BINARY_DIR}/empty.html|--from|2 min|--to|1 min" -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.animate_refuses_to_write_over_its_input COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=animate|${EXAMPLES}/cell_to_packer.toml|-o|${EXAMPLES}/cell_to_packer.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
