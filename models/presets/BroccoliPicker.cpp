@@ -113,9 +113,14 @@ WorkcellSpec BroccoliPicker::describe(const Spec& spec, const BroccoliCalibratio
     w.operations.push_back(std::move(op));
     return &w.operations.back();
   };
+  // Where a replay draws the arm: over the plant and over the basket beside the ridge. The
+  // paper gives no layout and the times are its time model's, so these points time nothing.
+  w.places = {{"over the plant", {0.0, 0.0, 0.0}}, {"over the basket", {0.4, 0.6, 0.0}}};
   add(Activity::reach, seg.reach)->takes = true;
+  w.operations.back().move = std::array<std::size_t, 2>{1, 0};
   add(Activity::cut, seg.pick)->outcome = true;
   add(Activity::release, seg.release)->delivers = true;
+  w.operations.back().move = std::array<std::size_t, 2>{0, 1};
   return w;
 }
 
