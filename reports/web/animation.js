@@ -121,7 +121,20 @@
       });
     } else if (b.places) {
       el("rect", { class: "cell", x: b.x, y: b.y, width: b.w, height: b.h, rx: 6 }, g);
-      for (const p of b.places) el("circle", { class: "place", cx: p.x, cy: p.y, r: 2.5 }, g);
+      // Places seen from above: those above one another share a dot and a label, named where
+      // there are few enough to read.
+      const spots = new Map();
+      for (const p of b.places) {
+        const key = Math.round(p.x) + "," + Math.round(p.y);
+        if (!spots.has(key)) spots.set(key, { x: p.x, y: p.y, names: [] });
+        spots.get(key).names.push(p.name);
+      }
+      for (const p of spots.values()) {
+        el("circle", { class: "place", cx: p.x, cy: p.y, r: 2.5 }, g);
+        if (spots.size <= 12) {
+          el("text", { class: "place-name", x: p.x + 4, y: p.y + 12 }, g).textContent = p.names.join(", ");
+        }
+      }
       let row = 0;
       for (const res of b.resources) {
         const ops = records(res.name, "op"), fails = records(res.name, "failed");
