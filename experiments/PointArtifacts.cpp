@@ -1,6 +1,7 @@
 #include "experiments/PointArtifacts.hpp"
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <vector>
 
@@ -10,6 +11,7 @@
 #include "engine/InputError.hpp"
 #include "engine/Trace.hpp"
 #include "models/line/ComponentKind.hpp"
+#include "models/presets/Presets.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 #include "scheduling/LineSchedule.hpp"
 
@@ -36,9 +38,54 @@ json schedule(const scenarios::Scenario& s) {
   }
 }
 
+// The trace of a window for a replay beside the cycle's Gantt chart: every record in it, and
+// of the time before it what still shows in it (each machine's last state, each buffer's
+// last level, each mover's last move), with the names and activities as tables.
+json replay_of(const scenarios::Scenario& s, const std::vector<engine::TraceRecord>& all,
+               double from, double to) {
+  std::set<std::pair<std::string, std::string>> moves;
+  for (const auto& c : s.line.components) {
+    if (const auto w = models::Presets::workcell_of(c)) {
+      for (const auto& op : w->operations) {
+        if (op.move) moves.emplace(w->name + "/" + w->resources[op.resource], op.name);
+      }
+    }
+  }
+  std::map<std::pair<std::string, std::string>, const engine::TraceRecord*> before;
+  std::vector<const engine::TraceRecord*> kept;
+  for (const auto& r : all) {
+    const double start = r.start.to_seconds(), end = r.end.to_seconds();
+    if (end < from || (start == end && start < from)) {
+      const bool state = r.activity.starts_with("state ");
+      if (state || r.activity == "level") {
+        before[{r.resource, state ? "state" : "level"}] = &r;
+      } else if (moves.contains({r.resource, r.activity})) {
+        before[{r.resource, "move"}] = &r;
+      }
+    } else if (start <= to) {
+      kept.push_back(&r);
+    }
+  }
+  for (const auto& [key, r] : before) kept.push_back(r);
+  std::map<std::string, std::size_t> names, activities;
+  json records = json::array();
+  for (const engine::TraceRecord* r : kept) {
+    const auto n = names.emplace(r->resource, names.size()).first->second;
+    const auto a = activities.emplace(r->activity, activities.size()).first->second;
+    records.push_back({r->start.to_seconds(), r->end.to_seconds(), n, a, r->item});
+  }
+  json n = json::array(), a = json::array();
+  n.get_ref<json::array_t&>().resize(names.size());
+  a.get_ref<json::array_t&>().resize(activities.size());
+  for (const auto& [name, k] : names) n[k] = name;
+  for (const auto& [act, k] : activities) a[k] = act;
+  return {{"from", from}, {"to", to}, {"names", n}, {"activities", a}, {"records", records}};
+}
+
 // The second cycle of the first activity traced: from its second start to its third. The run
-// is replication 0 of the point itself, from time zero, long enough for three cycles.
-json cycle(const scenarios::Scenario& point, double cycle_hint_s) {
+// is replication 0 of the point itself, from time zero, long enough for three cycles. With
+// `replay`, also the trace of that cycle for a replay (replay_of).
+json cycle(const scenarios::Scenario& point, double cycle_hint_s, json* replay = nullptr) {
   scenarios::Scenario s = point;
   s.run.warmup = engine::Time::zero();
   s.run.items.reset();
@@ -49,12 +96,13 @@ json cycle(const scenarios::Scenario& point, double cycle_hint_s) {
   for (const auto& c : s.line.components) {
     if (c->kind().role == models::Role::conveyor) belts.insert(c->name());
   }
-  std::vector<engine::TraceRecord> records;
+  std::vector<engine::TraceRecord> records, all;
   const auto instant = [](const std::string& a) {
     return a.starts_with("state ") || a.starts_with("failed: ") || a == "level" || a == "out";
   };
   engine::Trace trace([&](const engine::TraceRecord& r) {
     if (!instant(r.activity) && !belts.contains(r.resource)) records.push_back(r);
+    if (replay) all.push_back(r);
   });
   (void)scenarios::ScenarioRunner::run_replication(s, 0, &trace);
   json out = {{"rows", json::array()}};
@@ -79,6 +127,7 @@ json cycle(const scenarios::Scenario& point, double cycle_hint_s) {
                            {"end", std::min(to, starts[2]) - starts[1]},
                            {"item", r.item}});
   }
+  if (replay) *replay = replay_of(s, all, starts[1], starts[2]);
   return out;
 }
 
@@ -101,9 +150,12 @@ std::map<std::string, std::string> PointArtifacts::compute(const SweepPoint& poi
   if (sched.contains("cells")) {
     for (const auto& c : sched["cells"]) hint = std::max(hint, c.value("cycle_time_s", 0.0));
   }
+  json replay;
+  const json traced = cycle(point.scenario, hint, first_of_study ? &replay : nullptr);
   std::map<std::string, std::string> out = {{"components", components(point.scenario).dump()},
                                             {"schedule", sched.dump()},
-                                            {"cycle", cycle(point.scenario, hint).dump()}};
+                                            {"cycle", traced.dump()}};
+  if (first_of_study && !replay.is_null()) out["replay"] = replay.dump();
   if (point.scenario.run.parameter_uncertainty) {
     out["uncertainty"] = uncertainty(point.scenario).dump();
   }

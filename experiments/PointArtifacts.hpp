@@ -13,6 +13,9 @@ namespace cropline::experiments {
 // - "schedule": the line's cyclic schedule (as `cropline schedule --json`), or why it has none;
 // - "cycle": one cycle of the line's first activity in a traced run of replication 0 (the
 //   second, so that the start-up is over), its length and every activity in it;
+// - "replay", for the first point of each study: the trace of that cycle for a replay beside
+//   its Gantt chart (every record in it, and each machine's state, buffer's level and mover's
+//   place as it begins), with the resources' and activities' names as tables;
 // - "uncertainty", under parameter uncertainty: each parameter group's variance of each KPI's
 //   long-run value with that group alone drawn, {kpi: {group: variance}}, over the sweep's
 //   replications at each draw.

@@ -32,9 +32,10 @@ void replace_all(std::string& s, std::string_view what, std::string_view with) {
   }
 }
 
-// The page's description of the line: the layout, and for each workcell what each of its
-// traced operations does (the places it moves between, the items it takes and hands on).
-json line_json(const LineLayout& layout) {
+}  // namespace
+
+json Animation::line_data(const models::LineSpec& line) {
+  const LineLayout layout(line);
   json boxes = json::array();
   for (const LineLayout::Box& b : layout.boxes()) {
     json j = {{"name", b.name}, {"kind", b.kind}, {"role", b.role}, {"x", b.x},
@@ -86,6 +87,8 @@ json line_json(const LineLayout& layout) {
           {"states", models::kMachineStateNames},
           {"colours", colours}};
 }
+
+namespace {
 
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
@@ -152,7 +155,7 @@ void Animation::write(const scenarios::Scenario& scenario, const Options& o,
   (void)scenarios::ScenarioRunner::run_replication(s, o.replication, &trace);
   for (const auto& [key, r] : before) emit(r);
 
-  json head = line_json(layout);
+  json head = line_data(scenario.line);
   head["title"] = scenario.name;
   head["from"] = o.from.to_seconds();
   head["to"] = to.to_seconds();

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "engine/Time.hpp"
 #include "scenarios/Scenario.hpp"
 
@@ -29,6 +31,12 @@ class Animation {
     // Default: the scenario's horizon, at most kDefaultWindowS after `from`.
     std::optional<engine::Time> to;
   };
+
+  // The page's description of a line: the layout (LineLayout), and for each workcell what
+  // each of its traced operations does (the places it moves between, the items it takes and
+  // hands on), with the states' colours. A replay's data is this with the trace's "from",
+  // "to", "names", "activities" and "records".
+  static nlohmann::json line_data(const models::LineSpec& line);
 
   // Throws InputError for a window that is empty or outside the run, or an output that is an
   // input.

@@ -49,8 +49,7 @@ LineLayout::LineLayout(const LineSpec& line) {
       b.w = std::clamp(belt->length.m() * kPixelsPerMetre * 1.5, 80.0, 600.0);
       b.h = 26;
     }
-    if (const auto* w = LineSpec::get<models::Workcell>(c)) b.cell = *w;
-    if (const auto* p = models::Presets::find(c->kind().name)) b.cell = p->describe(*c);
+    b.cell = models::Presets::workcell_of(c);
     if (b.cell) {
       b.w = kCellW;
       b.h = kCellH;

@@ -17,12 +17,14 @@
 #include "engine/InputError.hpp"
 #include "engine/InputUncertainty.hpp"
 #include "models/line/KpiVocabulary.hpp"
+#include "reports/Animation.hpp"
 #include "reports/Markup.hpp"
 #include "reports/ReportAssets.hpp"
 #include "reports/ResultStore.hpp"
 #include "reports/StateColours.hpp"
 #include "reports/TornadoSvg.hpp"
 #include "scenarios/KpiUncertainty.hpp"
+#include "scenarios/ScenarioLoader.hpp"
 
 namespace cropline::reports {
 namespace {
@@ -488,10 +490,38 @@ std::string differences_section(ResultStore& store, const Batch& b, Charts& char
          out;
 }
 
-// A Gantt chart of one cycle of each study's first point, as the batch traced it.
+// The stored trace of a study's first cycle replayed beside its Gantt chart: the layout from
+// the point's stored scenario, the motion from the stored trace. Empty when the store holds
+// no replay or its scenario no longer reads.
+std::string replay_of(const Point& p, std::size_t index) {
+  const auto it = p.artifacts.find("replay");
+  if (it == p.artifacts.end()) return "";
+  json data;
+  try {
+    data = Animation::line_data(scenarios::ScenarioLoader::load_string(p.text, p.name).line);
+  } catch (const InputError&) {
+    return "";
+  }
+  for (const char* key : {"from", "to", "names", "activities", "records"}) {
+    data[key] = it->second[key];
+  }
+  data["title"] = p.name;
+  return fmt::format(
+      "<div class=\"replay\" data-replay=\"{0}\"></div>\n"
+      "<script type=\"application/json\" id=\"replay-data-{0}\">{1}</script>\n",
+      index, script_json(data));
+}
+
+// A Gantt chart of one cycle of each study's first point, as the batch traced it, with its
+// replay beside it.
 std::string cycle_section(const Batch& b, Charts& charts) {
   std::string out;
   out += "<h2>One cycle of each cell</h2>\n";
+  out +=
+      "<p>Each study's first point, one cycle as the batch traced it: the Gantt chart of its "
+      "activities, and beside it the same cycle replayed (press play). <code>cropline "
+      "animate SCENARIO -o FILE.html</code> replays a whole run.</p>\n";
+  std::size_t replays = 0;
   for (const auto& s : b.studies) {
     const Point& p = *b.by_study.at(s).front();
     const auto it = p.artifacts.find("cycle");
@@ -537,7 +567,9 @@ std::string cycle_section(const Batch& b, Charts& charts) {
                                     {{"field", "start"}, {"format", ".3f"}},
                                     {{"field", "end"}, {"format", ".3f"}},
                                     {{"field", "item"}}})}}}});
-    out += charts.add(spec);
+    out += "<div class=\"cycle-pair\" id=\"cycle-" + std::to_string(replays) + "\">" +
+           charts.add(spec) + replay_of(p, replays) + "</div>\n";
+    ++replays;
   }
   return out;
 }
@@ -1095,14 +1127,17 @@ std::string Report::html(const std::string& db_path, std::optional<std::int64_t>
   body += stopping_section(b);
   body += buffer_section(b);
   body += sections;
-  return fill(ReportAssets::page(), {{"title", escape_markup(batch.name)},
-                                     {"style", std::string(ReportAssets::style())},
-                                     {"body", body},
-                                     {"vega", std::string(ReportAssets::vega())},
-                                     {"vega_lite", std::string(ReportAssets::vega_lite())},
-                                     {"vega_embed", std::string(ReportAssets::vega_embed())},
-                                     {"specs", script_json(charts.specs)},
-                                     {"script", std::string(ReportAssets::script())}});
+  return fill(ReportAssets::page(),
+              {{"title", escape_markup(batch.name)},
+               {"style", std::string(ReportAssets::style())},
+               {"body", body},
+               {"vega", std::string(ReportAssets::vega())},
+               {"vega_lite", std::string(ReportAssets::vega_lite())},
+               {"vega_embed", std::string(ReportAssets::vega_embed())},
+               {"specs", script_json(charts.specs)},
+               {"script", std::string(ReportAssets::script())},
+               {"replay_style", std::string(ReportAssets::replay_style())},
+               {"replay_script", std::string(ReportAssets::replay_script())}});
 }
 
 }  // namespace cropline::reports

@@ -43,12 +43,6 @@ double fixed(const engine::TimeDistribution& d, const std::string& what) {
   return in_ticks(c.mean());
 }
 
-// A workcell's description: as written, or its preset's.
-std::optional<models::WorkcellSpec> described(const models::ComponentSpecPtr& c) {
-  if (const auto* w = LineSpec::get<models::Workcell>(c)) return *w;
-  if (const auto* p = models::Presets::find(c->kind().name)) return p->describe(*c);
-  return std::nullopt;
-}
 
 class Builder {
  public:
@@ -171,7 +165,7 @@ std::size_t period_of(const LineSpec& line, const std::vector<std::size_t>& chai
     const auto& c = line.components[i];
     std::size_t per = 1;
     if (const auto* st = LineSpec::get<models::Station>(c)) per = st->servers;
-    if (const auto spec = described(c)) per = models::WorkcellPlan(*spec).items();
+    if (const auto spec = models::Presets::workcell_of(c)) per = models::WorkcellPlan(*spec).items();
     if (per == 0) continue;
     items = std::lcm(items, per);
     if (items > WholeLine::kMaxItems) {
@@ -326,7 +320,7 @@ CellSchedule WholeLine::build(const LineSpec& line, const std::vector<std::size_
       in = out;
       continue;
     }
-    if (const auto spec = described(c)) {
+    if (const auto spec = models::Presets::workcell_of(c)) {
       in = add_workcell(b, *spec, *in, checks);
       continue;
     }

@@ -2,6 +2,7 @@
 
 #include <array>
 
+#include "models/cells/Workcell.hpp"
 #include "models/line/LineSpec.hpp"
 #include "models/presets/BroccoliPicker.hpp"
 #include "models/presets/KaleHarvester.hpp"
@@ -32,6 +33,12 @@ const Presets::Preset* Presets::find(std::string_view kind) {
     if (p.kind == kind) return &p;
   }
   return nullptr;
+}
+
+std::optional<WorkcellSpec> Presets::workcell_of(const ComponentSpecPtr& component) {
+  if (const auto* w = LineSpec::get<Workcell>(component)) return *w;
+  if (const Preset* p = find(component->kind().name)) return p->describe(*component);
+  return std::nullopt;
 }
 
 }  // namespace cropline::models

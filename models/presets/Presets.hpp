@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string_view>
 
@@ -21,6 +22,9 @@ class Presets {
   static std::span<const Preset> all();
   // nullptr for a kind that is not a preset.
   static const Preset* find(std::string_view kind);
+  // The workcell a component is: as written, or its preset's description; none for a
+  // component that is neither.
+  static std::optional<WorkcellSpec> workcell_of(const ComponentSpecPtr& component);
 };
 
 }  // namespace cropline::models

@@ -55,8 +55,8 @@ TEST(Report, EveryPointCarriesWhatTheReportShows) {
   const auto points = store.points(store.batch({}).id);
   ASSERT_EQ(points.size(), 2u);
   for (const auto& p : points) {
-    // Each the first point of its study: its sensitivity study too.
-    EXPECT_EQ(p.artifacts.size(), 4u) << p.study;
+    // Each the first point of its study: its sensitivity study and its cycle's replay too.
+    EXPECT_EQ(p.artifacts.size(), 5u) << p.study;
     EXPECT_TRUE(nlohmann::json::parse(p.artifacts.at("components")).is_array());
   }
   // The kale arm's speed moves good items most, and so does its draw-out, which the calibrated
@@ -78,6 +78,19 @@ TEST(Report, EveryPointCarriesWhatTheReportShows) {
   const auto cycle = nlohmann::json::parse(points[0].artifacts.at("cycle"));
   EXPECT_NEAR(cycle["length_s"].get<double>(), 7.424448, 1e-6);
   EXPECT_EQ(cycle["rows"].size(), 7u);  // reach in .. return, and the pipeline's index
+  // Its replay holds that cycle: the arm's operations in it, its state as the cycle begins.
+  const auto replay = nlohmann::json::parse(points[0].artifacts.at("replay"));
+  EXPECT_DOUBLE_EQ(replay["from"].get<double>(), cycle["from_s"].get<double>());
+  EXPECT_NEAR(replay["to"].get<double>() - replay["from"].get<double>(), 7.424448, 1e-6);
+  std::set<std::string> acts;
+  for (const auto& r : replay["records"])
+    acts.insert(replay["activities"][r[3].get<std::size_t>()]);
+  for (const char* a : {"reach in", "draw out", "swing to belt", "return", "ride"}) {
+    EXPECT_TRUE(acts.contains(a)) << a;
+  }
+  EXPECT_TRUE(std::any_of(acts.begin(), acts.end(),
+                          [](const std::string& a) { return a.starts_with("state "); }));
+  EXPECT_NE(html.find("<div class=\"replay\" data-replay=\"0\">"), std::string::npos);
   const auto line = nlohmann::json::parse(points[1].artifacts.at("schedule"));
   EXPECT_TRUE(line.contains("refused"));
   EXPECT_FALSE(store.batch({}).calibration.empty());

@@ -24,6 +24,11 @@ if grep -q 'data-errors=' "$work/dom.html"; then
   echo "FAIL: errors: $(grep -o '<div id="errors">[^<]*' "$work/dom.html")"
   exit 1
 fi
+# Every study's cycle is replayed beside its Gantt chart, and each replay drew.
+replays=$(grep -o 'class="replay" data-replay="[0-9]*"' "$work/report.html" | wc -l)
+drew=$(grep -o 'class="replay" data-replay="[0-9]*" data-time="[^"]*"' "$work/dom.html" | wc -l)
+echo "replays in the page: $replays, drawn: $drew"
+[[ "$replays" -ge 1 && "$drew" == "$replays" ]] || { echo "FAIL: not every replay drew"; exit 1; }
 # Every chart div holds an SVG with marks in it.
 python3 - "$work/dom.html" "$charts" <<'PY'
 import re, sys
