@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -31,7 +32,7 @@ class StateTimer {
     check(state);
     totals_[state_] += now - since_;
     since_ = now;
-    if (trace_ != nullptr && state != state_) [[unlikely]]
+    if (traced_ != nullptr) [[unlikely]]
       mark(now, state);
     state_ = state;
   }
@@ -39,9 +40,12 @@ class StateTimer {
   // Records each change of state in `trace` from now on, as an instant "state NAME" of
   // `resource`, starting with the current state.
   void trace_as(Trace* trace, std::string resource, Time now) {
-    trace_ = trace;
-    resource_ = std::move(resource);
-    if (trace_ != nullptr) mark(now, state_);
+    if (trace == nullptr) {
+      traced_.reset();
+      return;
+    }
+    traced_ = std::make_unique<Traced>(Traced{trace, std::move(resource)});
+    mark(now, state_, true);
   }
 
   std::size_t current() const { return state_; }
@@ -80,14 +84,21 @@ class StateTimer {
     }
   }
 
-  [[gnu::noinline]] void mark(Time now, std::size_t state) {
-    trace_->record(now, now, resource_, "state " + names_[state], 0);
+  // Kept apart, so that a timer that is not traced stays small.
+  struct Traced {
+    Trace* trace;
+    std::string resource;
+  };
+
+  // A change of state (from state_ to `state`), or the state tracing starts in.
+  [[gnu::noinline]] void mark(Time now, std::size_t state, bool always = false) {
+    if (state == state_ && !always) return;
+    traced_->trace->record(now, now, traced_->resource, "state " + names_[state], 0);
   }
 
   std::vector<std::string> names_;
   std::vector<Time> totals_;
-  Trace* trace_ = nullptr;
-  std::string resource_;
+  std::unique_ptr<Traced> traced_;
   std::size_t state_;
   Time since_, start_;
 };

@@ -885,6 +885,11 @@ Workcell::Workcell(LineContext& context, Spec spec)
   }
 }
 
+void Workcell::trace_failure(const std::string& who, std::size_t kind, std::uint64_t item) {
+  sim_.trace()->record(sim_.now(), sim_.now(), who, std::string("failed: ") + failure_name(kind),
+                       item);
+}
+
 std::uint32_t Workcell::decide(std::uint32_t retries, Verdict& verdict) {
   verdict = {};
   if (ideal_) return 1;
@@ -1098,10 +1103,8 @@ engine::Process Workcell::perform(std::size_t resource) {
           if (seedling_) record_quality(0, seedling_->integrity_pct());
           if (verdict.failure != 0) {
             count_failure(verdict.failure - 1);
-            if (engine::Trace* t = sim_.trace()) {
-              t->record(sim_.now(), sim_.now(), who,
-                        std::string("failed: ") + failure_name(verdict.failure - 1), item.id);
-            }
+            if (sim_.trace()) [[unlikely]]
+              trace_failure(who, verdict.failure - 1, item.id);
           } else {
             count_good();
             if (broccoli_) record_quality(0, verdict.damaged ? 0.0 : 1.0);

@@ -109,6 +109,9 @@ class Workcell final : public CropCell {
 
   // An item's outcome from the crop model, tried up to 1 + `retries` times (the last try's
   // outcome); returns the rounds it took.
+  // A failed item in the trace, for a replay; out of the resources' loop, which runs often.
+  [[gnu::noinline]] void trace_failure(const std::string& who, std::size_t kind,
+                                       std::uint64_t item);
   std::uint32_t decide(std::uint32_t retries, Verdict& verdict);
 };
 
