@@ -11,7 +11,7 @@
 #include "engine/InputError.hpp"
 #include "engine/Trace.hpp"
 #include "models/line/ComponentKind.hpp"
-#include "models/presets/Presets.hpp"
+#include "scenarios/ReplayWindow.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 #include "scheduling/LineSchedule.hpp"
 
@@ -43,36 +43,18 @@ json schedule(const scenarios::Scenario& s) {
 // last level, each mover's last move), with the names and activities as tables.
 json replay_of(const scenarios::Scenario& s, const std::vector<engine::TraceRecord>& all,
                double from, double to) {
-  std::set<std::pair<std::string, std::string>> moves;
-  for (const auto& c : s.line.components) {
-    if (const auto w = models::Presets::workcell_of(c)) {
-      for (const auto& op : w->operations) {
-        if (op.move) moves.emplace(w->name + "/" + w->resources[op.resource], op.name);
-      }
-    }
-  }
-  std::map<std::pair<std::string, std::string>, const engine::TraceRecord*> before;
-  std::vector<const engine::TraceRecord*> kept;
+  scenarios::ReplayWindow window(s.line, engine::Time::seconds(from), engine::Time::seconds(to));
+  std::vector<engine::TraceRecord> kept;
   for (const auto& r : all) {
-    const double start = r.start.to_seconds(), end = r.end.to_seconds();
-    if (end < from || (start == end && start < from)) {
-      const bool state = r.activity.starts_with("state ");
-      if (state || r.activity == "level") {
-        before[{r.resource, state ? "state" : "level"}] = &r;
-      } else if (moves.contains({r.resource, r.activity})) {
-        before[{r.resource, "move"}] = &r;
-      }
-    } else if (start <= to) {
-      kept.push_back(&r);
-    }
+    if (window.take(r)) kept.push_back(r);
   }
-  for (const auto& [key, r] : before) kept.push_back(r);
+  for (const auto& r : window.before()) kept.push_back(r);
   std::map<std::string, std::size_t> names, activities;
   json records = json::array();
-  for (const engine::TraceRecord* r : kept) {
-    const auto n = names.emplace(r->resource, names.size()).first->second;
-    const auto a = activities.emplace(r->activity, activities.size()).first->second;
-    records.push_back({r->start.to_seconds(), r->end.to_seconds(), n, a, r->item});
+  for (const engine::TraceRecord& r : kept) {
+    const auto n = names.emplace(r.resource, names.size()).first->second;
+    const auto a = activities.emplace(r.activity, activities.size()).first->second;
+    records.push_back({r.start.to_seconds(), r.end.to_seconds(), n, a, r.item});
   }
   json n = json::array(), a = json::array();
   n.get_ref<json::array_t&>().resize(names.size());

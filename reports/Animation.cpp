@@ -5,7 +5,6 @@
 #include <cstring>
 #include <map>
 #include <memory>
-#include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -18,6 +17,7 @@
 #include "reports/OutputFile.hpp"
 #include "reports/ReportAssets.hpp"
 #include "reports/StateColours.hpp"
+#include "scenarios/ReplayWindow.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 
 namespace cropline::reports {
@@ -108,17 +108,6 @@ void Animation::write(const scenarios::Scenario& scenario, const Options& o,
     throw InputError(fmt::format("--replication {}: the scenario runs replications 0 to {}",
                                  o.replication, scenario.run.replications - 1));
   }
-  const LineLayout layout(scenario.line);
-  // Which traced activities are moves, by resource: the last one before the window places a
-  // gantry or arm where it starts.
-  std::set<std::pair<std::string, std::string>> moves;
-  for (const auto& b : layout.boxes()) {
-    if (!b.cell) continue;
-    for (const auto& op : b.cell->operations) {
-      if (op.move) moves.emplace(b.name + "/" + b.cell->resources[op.resource], op.name);
-    }
-  }
-
   std::unique_ptr<std::FILE, FileCloser> file(std::tmpfile());
   if (!file) throw IoError(fmt::format("cannot make a temporary file: {}", std::strerror(errno)));
   std::map<std::string, std::size_t> names, activities;
@@ -132,28 +121,17 @@ void Animation::write(const scenarios::Scenario& scenario, const Options& o,
       throw IoError(fmt::format("cannot write the replay's trace: {}", std::strerror(errno)));
     }
   };
-  // Before the window only what still shows in it: each machine's last state, each buffer's
-  // last level, each mover's last move.
-  std::map<std::pair<std::string, std::string>, engine::TraceRecord> before;
+  // Before the window only what still shows in it (ReplayWindow).
+  scenarios::ReplayWindow window(scenario.line, o.from, to);
   engine::Trace trace([&](const engine::TraceRecord& r) {
-    const bool instant = r.start == r.end;
-    if (r.end < o.from || (instant && r.start < o.from)) {
-      const bool state = r.activity.starts_with("state ");
-      if (state || r.activity == "level") {
-        before[{r.resource, state ? "state" : "level"}] = r;
-      } else if (moves.contains({r.resource, r.activity})) {
-        before[{r.resource, "move"}] = r;
-      }
-      return;
-    }
-    if (r.start <= to) emit(r);
+    if (window.take(r)) emit(r);
   });
   scenarios::Scenario s = scenario;
   s.run.warmup = engine::Time::zero();
   s.run.items.reset();
   s.run.horizon = to;
   (void)scenarios::ScenarioRunner::run_replication(s, o.replication, &trace);
-  for (const auto& [key, r] : before) emit(r);
+  for (const auto& r : window.before()) emit(r);
 
   json head = line_data(scenario.line);
   head["title"] = scenario.name;

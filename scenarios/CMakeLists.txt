@@ -5,6 +5,7 @@ add_library(cropline_scenarios
   ScenarioDescription.cpp
   ScenarioLoader.cpp
   RunSummary.cpp
+  ReplayWindow.cpp
   ScenarioRunner.cpp
   Suggestion.cpp
   TableReader.cpp
