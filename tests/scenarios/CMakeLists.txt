@@ -1,6 +1,7 @@
 add_cropline_test(scenarios_tests
   SOURCES
     QuantityParserTest.cpp
+    ReplayWindowTest.cpp
     ScenarioDescriptionTest.cpp
     ScenarioLoaderTest.cpp
     ScenarioRunnerTest.cpp
