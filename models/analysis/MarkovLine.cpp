@@ -181,7 +181,11 @@ MarkovLine MarkovLine::of_line(const LineSpec& line) {
     } else if (LineSpec::get<Sink>(c)) {
       break;
     } else {
-      throw InputError(fmt::format("'{}' is not a station or a buffer", LineSpec::name_of(c)));
+      throw InputError(fmt::format(
+          "{} '{}' is not a station or a buffer: exact analysis covers serial lines of "
+          "stations with exponential process times and finite buffers; simulate the line, or "
+          "schedule it if it is deterministic",
+          LineSpec::kind_of(c), LineSpec::name_of(c)));
     }
     if (graph.upstream(*next).size() > 1) {
       throw InputError("exact analysis needs a serial line without merges");

@@ -156,7 +156,12 @@ engine::Process Station::repair(Server& s, Time duration) {
   show(s, MachineState::failed);  // also while it waits for a technician
   std::optional<engine::Lease> technician;
   if (technicians_ != nullptr) technician.emplace(co_await technicians_->acquire());
+  const Time began = sim_.now();
   co_await sim_.delay(duration);
+  // The crew's work in the trace, as the crew's: who repaired what, when.
+  if (engine::Trace* t = sim_.trace(); t != nullptr && technicians_ != nullptr) {
+    t->record(began, sim_.now(), "crew/" + spec_.breakdowns->repair_crew, "repair " + s.tag, 0);
+  }
 }
 
 engine::Process Station::work_with_failures(Server& s, Time work, bool& scrapped) {
@@ -257,6 +262,10 @@ engine::Process Station::serve(Server& s) {
     if (engine::Trace* trace = sim_.trace()) {
       trace->record(work_began, sim_.now(), s.tag, scrapped ? "process (scrapped)" : "process",
                     item->id);
+      if (operators_ != nullptr) {
+        trace->record(work_began, sim_.now(), "crew/" + spec_.operator_crew, "run " + s.tag,
+                      item->id);
+      }
     }
     if (scrapped) {
       flow_.scrapped.add();

@@ -76,3 +76,5 @@ add_test(NAME cli.animate_writes_a_replay COMMAND ${CROPLINE_BIN} animate ${EXAM
 set_tests_properties(cli.animate_writes_a_replay PROPERTIES PASS_REGULAR_EXPRESSION "packer_replay.html: replay of 'picking head to packer' written")
 add_test(NAME cli.animate_refuses_an_empty_window COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} "-DARGS=animate|${EXAMPLES}/cell_to_packer.toml|-o|${CMAKE_CURRENT_BINARY_DIR}/empty.html|--from|2 min|--to|1 min" -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.animate_refuses_to_write_over_its_input COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=animate|${EXAMPLES}/cell_to_packer.toml|-o|${EXAMPLES}/cell_to_packer.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.analyze_names_what_it_cannot COMMAND ${CROPLINE_BIN} analyze ${EXAMPLES}/cell_to_packer.toml)
+set_tests_properties(cli.analyze_names_what_it_cannot PROPERTIES PASS_REGULAR_EXPRESSION "workcell 'picker' is not a station or a buffer: exact analysis covers serial lines of stations with exponential process times and finite buffers")

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -8,6 +9,7 @@
 
 #include "engine/ConfidenceInterval.hpp"
 #include "engine/Quantiles.hpp"
+#include "engine/Trace.hpp"
 #include "models/calibration/BroccoliCalibration.hpp"
 #include "models/calibration/Fitted.hpp"
 #include "scenarios/ScenarioError.hpp"
@@ -273,6 +275,40 @@ TEST(ScenarioRunner, TheDescribedBroccoliPickerForecastsWhatThePickerDoes) {
     EXPECT_DOUBLE_EQ(described.kpi(k).half_width, picker.kpi(k).half_width);
   }
   EXPECT_NEAR(described.kpi("cycle_time_s").mean, 11.37, 1e-9);
+}
+
+}  // namespace
+}  // namespace cropline::scenarios
+
+namespace cropline::scenarios {
+namespace {
+
+TEST(ScenarioRunner, TheTraceShowsOneTechnicianRepairingOneMachineAtATime) {
+  Scenario s = ScenarioLoader::load_file(
+      fmt::format("{}/examples/shared_technician.toml", CROPLINE_SCENARIOS_DIR));
+  s.run.horizon = engine::Time::seconds(3600);
+  s.run.warmup = engine::Time::zero();
+  engine::Trace trace;
+  (void)ScenarioRunner::run_replication(s, 0, &trace);
+  std::vector<const engine::TraceRecord*> repairs;
+  std::size_t failures = 0;
+  for (const auto& r : trace.records()) {
+    if (r.resource == "crew/technician") repairs.push_back(&r);
+    if (r.activity == "state failed") ++failures;
+  }
+  // Failures every 100 s of work on each of three presses: dozens in an hour, each repaired.
+  ASSERT_GT(repairs.size(), 30u);
+  EXPECT_GE(failures, repairs.size());
+  std::sort(repairs.begin(), repairs.end(),
+            [](const auto* a, const auto* b) { return a->start < b->start; });
+  for (std::size_t i = 0; i < repairs.size(); ++i) {
+    EXPECT_TRUE(repairs[i]->activity.starts_with("repair press_")) << repairs[i]->activity;
+    EXPECT_GT(repairs[i]->end, repairs[i]->start);
+    // One technician: each repair starts once the one before has ended.
+    if (i > 0) {
+      EXPECT_GE(repairs[i]->start, repairs[i - 1]->end) << i;
+    }
+  }
 }
 
 }  // namespace
