@@ -56,11 +56,16 @@ LineLayout::LineLayout(const LineSpec& line) {
     }
     boxes_.push_back(std::move(b));
   }
-  for (const auto& t : line.transfers) {
-    const auto from =
-        std::find_if(boxes_.begin(), boxes_.end(), [&](const Box& b) { return b.name == t.from; });
-    const auto to =
-        std::find_if(boxes_.begin(), boxes_.end(), [&](const Box& b) { return b.name == t.to; });
+  // The transfers, and where crop cells send their failed items.
+  std::vector<std::pair<std::string, std::string>> edges;
+  for (const auto& t : line.transfers) edges.emplace_back(t.from, t.to);
+  for (const auto& [from, to] : line.failed_to) edges.emplace_back(from, to);
+  for (const auto& [from_name, to_name] : edges) {
+    const auto named = [&](const std::string& wanted) {
+      return std::find_if(boxes_.begin(), boxes_.end(),
+                          [&](const Box& b) { return b.name == wanted; });
+    };
+    const auto from = named(from_name), to = named(to_name);
     if (from != boxes_.end() && to != boxes_.end()) {
       links_.push_back({std::size_t(from - boxes_.begin()), std::size_t(to - boxes_.begin())});
     }

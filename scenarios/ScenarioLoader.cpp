@@ -170,6 +170,9 @@ class Loader {
     const std::optional<std::string> route =
         r.choice("route", rules, models::ParameterReader::Need::optional);
     if (route) line.routes[*name] = *models::RouteRules::parse(*route);
+    if (const auto to = r.string("failed_to", models::ParameterReader::Need::optional)) {
+      line.failed_to[*name] = *to;
+    }
     if (const auto at = r.point("position", models::ParameterReader::Need::optional)) {
       line.positions[*name] = *at;
     }

@@ -26,8 +26,10 @@ engine::Store<Item>::GetAwaiter CropCell::take() {
   return in_->get();
 }
 
-void CropCell::count_failure(std::size_t index) {
+void CropCell::count_failure(std::size_t index, bool goes_on) {
   failures_[index]->add();
+  if (goes_on) return;
+  flow_.scrapped.add();
   flow_.wip.add(sim_.now(), -1);
 }
 

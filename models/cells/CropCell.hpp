@@ -25,6 +25,7 @@ class CropCell : public LineComponent {
 
   void take_from(engine::Store<Item>& in) override { in_ = &in; }
   void send_to(Outlet& out) override { out_ = &out; }
+  void send_failures_to(Outlet& out) override { failed_out_ = &out; }
   std::optional<int> start_order() const override { return 0; }
   void start() override;
   const std::string& name() const override { return name_; }
@@ -40,7 +41,9 @@ class CropCell : public LineComponent {
   // Outcome bookkeeping: a failed attempt leaves the flow; a good one is to be delivered.
   void count_attempt() { flow_.attempt(sim_.now()); }
   // A failure of the kind at `index` among those declared.
-  void count_failure(std::size_t index);
+  // A failed item of the kind at `index`; scrapped where it fails, unless it goes on (to a
+  // reject bin or a rework station), when it is still in process.
+  void count_failure(std::size_t index, bool goes_on = false);
   const char* failure_name(std::size_t index) const { return failure_names_[index]; }
   void count_good() { flow_.good.add(); }
   // A quality outcome of the kind at `index` among those declared.
@@ -68,6 +71,7 @@ class CropCell : public LineComponent {
   engine::StateTimer states_;
   engine::Store<Item>* in_ = nullptr;
   Outlet* out_ = nullptr;
+  Outlet* failed_out_ = nullptr;  // where failed items go; none: scrapped where they fail
 
  private:
   std::vector<engine::Counter*> failures_;

@@ -1102,9 +1102,17 @@ engine::Process Workcell::perform(std::size_t resource) {
           // The root lumps' integrity is the crop's, at the cell's pace, for every transplant.
           if (seedling_) record_quality(0, seedling_->integrity_pct());
           if (verdict.failure != 0) {
-            count_failure(verdict.failure - 1);
+            count_failure(verdict.failure - 1, failed_out_ != nullptr);
             if (sim_.trace()) [[unlikely]]
               trace_failure(who, verdict.failure - 1, item.id);
+            if (failed_out_ != nullptr) {
+              // To its reject bin or rework station; blocked while that has no room.
+              if (!blocked && !failed_out_->accepts_now()) {
+                state(MachineState::blocked);
+                blocked = true;
+              }
+              co_await failed_out_->put(item);
+            }
           } else {
             count_good();
             if (broccoli_) record_quality(0, verdict.damaged ? 0.0 : 1.0);

@@ -8,8 +8,11 @@
 namespace cropline::models {
 namespace {
 
-ComponentSpecPtr read_sink(std::string name, ParameterReader&) {
-  return make_spec<Sink>(Sink::Spec{std::move(name)});
+ComponentSpecPtr read_sink(std::string name, ParameterReader& r) {
+  Sink::Spec s{std::move(name)};
+  s.scrap = r.boolean("scrap", ParameterReader::Need::optional).value_or(false);
+  if (r.failed()) return nullptr;
+  return make_spec<Sink>(std::move(s));
 }
 
 std::unique_ptr<LineComponent> build_sink(const ComponentSpec& spec, LineContext& c) {
@@ -36,8 +39,12 @@ engine::Process Sink::run() {
   for (;;) {
     const Item item = co_await in_.get();
     flow_.wip.add(sim_.now(), -1);
-    flow_.time_in_system.add((sim_.now() - item.created).to_seconds());
-    flow_.completed.add();
+    if (spec_.scrap) {
+      flow_.scrapped.add();
+    } else {
+      flow_.time_in_system.add((sim_.now() - item.created).to_seconds());
+      flow_.completed.add();
+    }
     received_.add();
     if (engine::Trace* t = sim_.trace())
       t->record(sim_.now(), sim_.now(), spec_.name, "out", item.id);

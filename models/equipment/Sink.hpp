@@ -20,6 +20,8 @@ class Sink final : public LineComponent {
  public:
   struct Spec {
     std::string name;
+    // A reject bin: what it receives is counted as scrapped, not as completed.
+    bool scrap = false;
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };

@@ -64,6 +64,10 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
     }
     components_[i]->send_to(*outlets_.back());
   }
+  for (const auto& [from, to] : spec.failed_to) {
+    outlets_.push_back(std::make_unique<Outlet>(*input[graph_.index_of(to)]));
+    components_[graph_.index_of(from)]->send_failures_to(*outlets_.back());
+  }
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {

@@ -27,6 +27,8 @@ class LineComponent {
   // Where the component takes its items from, when something else holds them.
   virtual void take_from(engine::Store<Item>& /*in*/) {}
   virtual void send_to(Outlet& /*out*/) {}
+  // Where a crop cell sends its failed items (LineSpec::failed_to).
+  virtual void send_failures_to(Outlet& /*out*/) {}
 
   // Components start in this order, lowest first, so that a run is repeatable: crop cells,
   // conveyors, sinks, stations, then sources. Components that start nothing return nullopt.

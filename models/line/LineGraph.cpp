@@ -14,6 +14,7 @@
 #include "models/cells/Workcell.hpp"
 #include "models/equipment/Station.hpp"
 #include "models/line/LineError.hpp"
+#include "models/presets/Presets.hpp"
 
 namespace cropline::models {
 namespace {
@@ -83,11 +84,36 @@ LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components
     }
     boost::add_edge(from->second, to->second, t, graph_);
   }
+  // A crop cell's failed items, as edges after the transfers: they count for reaching a sink
+  // and for loops, not as a way out a route rule chooses.
+  std::size_t edge = spec.transfers.size();
+  for (const auto& [from, to] : spec.failed_to) {
+    const std::size_t f = index.at(from);
+    const auto t = index.find(to);
+    if (!Presets::workcell_of(comps[f])) {
+      throw LineError(fmt::format("{} '{}' has 'failed_to', but only a crop cell fails items "
+                                  "(a workcell with a crop, or a paper's machine)",
+                                  LineSpec::kind_of(comps[f]), from),
+                      f, {});
+    }
+    if (t == index.end()) {
+      throw LineError(fmt::format("crop cell '{}' sends its failed items to '{}', which is not "
+                                  "a component of the line",
+                                  from, to),
+                      f, {});
+    }
+    if (t->second == f || comps[t->second]->kind().role == Role::source) {
+      throw LineError(fmt::format("crop cell '{}' cannot send its failed items to {} '{}'", from,
+                                  LineSpec::kind_of(comps[t->second]), to),
+                      f, {});
+    }
+    boost::add_edge(f, t->second, edge++, graph_);
+  }
 
   std::vector<std::size_t> sources, sinks;
   for (std::size_t i = 0; i < comps.size(); ++i) {
     const std::string& name = comps[i]->name();
-    const auto outs = boost::out_degree(i, graph_), ins = boost::in_degree(i, graph_);
+    const auto outs = transfers_out(i), ins = boost::in_degree(i, graph_);
     const Role k = comps[i]->kind().role;
     if (k == Role::source) sources.push_back(i);
     if (k == Role::sink) sinks.push_back(i);
@@ -292,15 +318,25 @@ std::size_t LineGraph::index_of(const std::string& name) const {
   throw std::out_of_range(fmt::format("no component named '{}'", name));
 }
 
+std::size_t LineGraph::transfers_out(std::size_t component) const {
+  std::size_t n = 0;
+  for (auto [it, end] = boost::out_edges(component, graph_); it != end; ++it) {
+    n += boost::get(boost::edge_index, graph_, *it) < spec_.transfers.size() ? 1 : 0;
+  }
+  return n;
+}
+
 std::optional<std::size_t> LineGraph::downstream(std::size_t component) const {
-  if (boost::out_degree(component, graph_) != 1) return std::nullopt;
-  return boost::target(*boost::out_edges(component, graph_).first, graph_);
+  const std::vector<Out> out = downstreams(component);
+  if (out.size() != 1) return std::nullopt;
+  return out.front().component;
 }
 
 std::vector<LineGraph::Out> LineGraph::downstreams(std::size_t component) const {
   std::vector<Out> out;
   for (auto [it, end] = boost::out_edges(component, graph_); it != end; ++it) {
-    out.push_back({boost::target(*it, graph_), boost::get(boost::edge_index, graph_, *it)});
+    const std::size_t t = boost::get(boost::edge_index, graph_, *it);
+    if (t < spec_.transfers.size()) out.push_back({boost::target(*it, graph_), t});
   }
   std::sort(out.begin(), out.end(),
             [](const Out& a, const Out& b) { return a.transfer < b.transfer; });

@@ -37,6 +37,8 @@ class LineGraph {
   std::optional<std::size_t> downstream(std::size_t component) const;
   // Where each component sends its items, in the order of the transfers (none for a sink).
   std::vector<Out> downstreams(std::size_t component) const;
+  // Transfers out of a component (not counting where a crop cell sends its failed items).
+  std::size_t transfers_out(std::size_t component) const;
   std::vector<std::size_t> upstream(std::size_t component) const;
 
  private:

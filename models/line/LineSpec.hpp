@@ -32,6 +32,9 @@ struct LineSpec {
   std::vector<Crew> crews;
   // How each component with several transfers out chooses between them, by name.
   std::map<std::string, RouteRule> routes;
+  // Where a crop cell sends its failed items (`failed_to`: a reject bin, a rework station),
+  // by the cell's name; a cell without one scraps them where they fail.
+  std::map<std::string, std::string> failed_to;
   // Where components stand in a replay (`position`, metres; x along the line, y across), by
   // name; the others are laid out along the line's graph.
   std::map<std::string, std::array<double, 3>> positions;

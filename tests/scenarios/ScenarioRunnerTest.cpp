@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -309,6 +310,58 @@ TEST(ScenarioRunner, TheTraceShowsOneTechnicianRepairingOneMachineAtATime) {
       EXPECT_GE(repairs[i]->start, repairs[i - 1]->end) << i;
     }
   }
+}
+
+}  // namespace
+}  // namespace cropline::scenarios
+
+namespace cropline::scenarios {
+namespace {
+
+Scenario short_run(const std::string& file) {
+  Scenario s = ScenarioLoader::load_file(fmt::format("{}/{}", CROPLINE_SCENARIOS_DIR, file));
+  s.run.horizon = engine::Time::seconds(3600);
+  s.run.warmup = engine::Time::zero();
+  return s;
+}
+
+std::uint64_t total(const std::map<std::string, std::uint64_t>& failures) {
+  std::uint64_t n = 0;
+  for (const auto& [kind, count] : failures) n += count;
+  return n;
+}
+
+TEST(ScenarioRunner, FailedItemsAreScrappedOrGoWhereTheScenarioSendsThem) {
+  // Without a destination a failed grab is scrapped where it fails; with a reject bin (a sink
+  // that always has room) the line runs draw for draw as before, each failed grab in the bin.
+  const auto plain = ScenarioRunner::run_replication(short_run("kale_pipeline.toml"), 0, nullptr);
+  const auto bin =
+      ScenarioRunner::run_replication(short_run("examples/kale_reject_bin.toml"), 0, nullptr);
+  const std::uint64_t failed = total(plain.failures);
+  ASSERT_GT(failed, 0u);
+  EXPECT_EQ(plain.scrapped, failed);
+  EXPECT_EQ(bin.failures, plain.failures);
+  EXPECT_EQ(bin.attempts, plain.attempts);
+  EXPECT_EQ(bin.completed, plain.completed);
+  EXPECT_EQ(bin.scrapped, failed);
+  EXPECT_EQ(bin.counts.at("rejects"), failed);
+  // Good and scrapped add up to what entered, less what is still on the line at the end (the
+  // arm's kale and the belt's 30 places).
+  const std::uint64_t made = bin.counts.at("pipeline");
+  EXPECT_LE(bin.completed + bin.scrapped, made);
+  EXPECT_LE(made - bin.completed - bin.scrapped, 31u);
+
+  // Picked by hand and put back on the belt: nothing is scrapped, and the failed grabs reach
+  // the collector too.
+  const auto rework =
+      ScenarioRunner::run_replication(short_run("examples/kale_rework_by_hand.toml"), 0, nullptr);
+  EXPECT_GT(total(rework.failures), 0u);
+  EXPECT_EQ(rework.scrapped, 0u);
+  const std::uint64_t entered = rework.counts.at("pipeline");
+  EXPECT_LE(rework.completed, entered);
+  // Still in process at the end: the arm's kale, the tray of 4, the person's, the belt's 30.
+  EXPECT_LE(entered - rework.completed, 36u);
+  EXPECT_GT(rework.completed, plain.completed);
 }
 
 }  // namespace
