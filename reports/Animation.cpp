@@ -41,6 +41,7 @@ json Animation::line_data(const models::LineSpec& line) {
     json j = {{"name", b.name}, {"kind", b.kind}, {"role", b.role}, {"x", b.x},
               {"y", b.y},       {"w", b.w},       {"h", b.h},       {"servers", b.servers}};
     if (b.length_m) j["length_m"] = *b.length_m;
+    if (b.scrap) j["scrap"] = true;
     if (b.capacity) j["capacity"] = *b.capacity;
     if (b.cell) {
       const models::WorkcellSpec& c = *b.cell;

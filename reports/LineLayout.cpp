@@ -7,6 +7,7 @@
 #include "models/cells/Workcell.hpp"
 #include "models/equipment/Buffer.hpp"
 #include "models/equipment/Conveyor.hpp"
+#include "models/equipment/Sink.hpp"
 #include "models/equipment/Station.hpp"
 #include "models/line/LineGraph.hpp"
 #include "models/presets/Presets.hpp"
@@ -38,6 +39,7 @@ LineLayout::LineLayout(const LineSpec& line) {
       b.servers = st->servers;
       b.h = 56 + 14 * static_cast<double>(std::min<std::size_t>(st->servers, 8) - 1);
     }
+    if (const auto* sink = LineSpec::get<models::Sink>(c)) b.scrap = sink->scrap;
     if (const auto* buf = LineSpec::get<models::Buffer>(c)) {
       if (!models::Buffer::unlimited(*buf)) b.capacity = buf->capacity;
       b.w = 70;

@@ -30,6 +30,7 @@ class LineLayout {
     std::optional<double> length_m;       // a conveyor's
     std::optional<std::size_t> capacity;  // a buffer's or a conveyor's places
     std::size_t servers = 1;              // a station's
+    bool scrap = false;                   // a reject bin (a sink with scrap = true)
     // A workcell's (or preset's) description and its places in the box.
     std::optional<models::WorkcellSpec> cell;
     std::vector<Place> places;

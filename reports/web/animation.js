@@ -246,10 +246,12 @@ window.cropReplay = (function () {
 
     // Counters since the window's start.
     const counters = root.querySelector(".counters");
-    const outs = [], fails = new Map();
+    // Items out of the line's sinks are good ones; a reject bin's are scrapped.
+    const bins = new Set(data.boxes.filter((b) => b.scrap).map((b) => b.name));
+    const outs = [], scrapped = [], fails = new Map();
     for (const [key, l] of byResource) {
-      const kind = key.split("\u0000")[1];
-      if (kind === "out") outs.push(...l);
+      const [who, kind] = key.split("\u0000");
+      if (kind === "out") (bins.has(who) ? scrapped : outs).push(...l);
       if (kind === "failed") for (const r of l) {
         const k = r.act.slice(8);
         if (!fails.has(k)) fails.set(k, []);
@@ -257,6 +259,7 @@ window.cropReplay = (function () {
       }
     }
     outs.sort((a, b) => a.s - b.s);
+    scrapped.sort((a, b) => a.s - b.s);
     for (const l of fails.values()) l.sort((a, b) => a.s - b.s);
     dyn.push((t) => {
       const out = countTo(outs, t);
@@ -267,9 +270,12 @@ window.cropReplay = (function () {
         parts.push("<span>" + k + ": " + n + "</span>");
       }
       const hours = (t - data.from) / 3600;
-      counters.innerHTML = "<span class=\"out\" data-count=\"" + out + "\">items out: " + out + "</span>" +
+      // Out of the line: good items at its sinks, scrap in its reject bins.
+      const binned = countTo(scrapped, t);
+      counters.innerHTML = "<span>items out: " + (out + binned) + "</span>" +
+        "<span class=\"out\" data-count=\"" + out + "\">good items: " + out + "</span>" +
         "<span>failed: " + failed + "</span>" + parts.join("") +
-        "<span>good share: " + (out + failed ? (100 * out / (out + failed)).toFixed(1) + " %" : "-") + "</span>" +
+        (bins.size ? "<span>in reject bins: " + binned + "</span>" : "") +
         "<span>throughput so far: " + (hours > 0 ? (out / hours).toFixed(1) : "-") + " /h</span>";
     });
 
