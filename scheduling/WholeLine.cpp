@@ -43,7 +43,6 @@ double fixed(const engine::TimeDistribution& d, const std::string& what) {
   return in_ticks(c.mean());
 }
 
-
 class Builder {
  public:
   explicit Builder(std::size_t items) : items_(items) {}
@@ -165,7 +164,8 @@ std::size_t period_of(const LineSpec& line, const std::vector<std::size_t>& chai
     const auto& c = line.components[i];
     std::size_t per = 1;
     if (const auto* st = LineSpec::get<models::Station>(c)) per = st->servers;
-    if (const auto spec = models::Presets::workcell_of(c)) per = models::WorkcellPlan(*spec).items();
+    if (const auto spec = models::Presets::workcell_of(c))
+      per = models::WorkcellPlan(*spec).items();
     if (per == 0) continue;
     items = std::lcm(items, per);
     if (items > WholeLine::kMaxItems) {

@@ -23,8 +23,10 @@ constexpr std::array<KpiDefinition, 15> kKpis = {{
      Scope::every_line, Kind::level},
     {kpi::completed, "items", "items that reached a sink in the observation window",
      Scope::every_line, Kind::level},
-    {kpi::scrapped, "items", "items scrapped: by a station after a breakdown, by a crop cell where an item fails (unless its failed_to sends them on), or received by a reject bin (a sink with scrap = true)", Scope::every_line,
-     Kind::level},
+    {kpi::scrapped, "items",
+     "items scrapped: by a station after a breakdown, by a crop cell where an item fails (unless "
+     "its failed_to sends them on), or received by a reject bin (a sink with scrap = true)",
+     Scope::every_line, Kind::level},
     {kpi::attempts_per_h, "attempts/h",
      "grasps, picks or transplants attempted by the crop cells, per hour: 3600 over "
      "cycle_time_s",
