@@ -24,11 +24,6 @@ EventGraph::Operation op(std::string name, std::string resource, double duration
   return {std::move(name), std::move(resource), duration, traced, std::move(detail)};
 }
 
-// A duration as the simulator waits it: rounded to whole nanoseconds.
-double tick(double seconds) {
-  return engine::Time::seconds(seconds).to_seconds();
-}
-
 // The hand-overs of a cycle's items to what follows the cell, in a fixed order: instant for a
 // sink; on a belt, the next item can follow only a headway later.
 class Delivery {
@@ -40,8 +35,8 @@ class Delivery {
     const std::size_t h = g_.add(op("hand over", who, 0.0, false, detail));
     if (!handovers_.empty()) g_.arc(handovers_.back(), h);  // in turn, in order
     if (belt_) {
-      const std::size_t w =
-          g_.add(op("headway", belt_->name, tick(belt_->headway_s), false, detail));
+      const std::size_t w = g_.add(
+          op("headway", belt_->name, ScheduleBuilder::tick(belt_->headway_s), false, detail));
       g_.arc(h, w);
       if (!headways_.empty()) g_.arc(headways_.back(), h);
       headways_.push_back(w);
@@ -139,8 +134,8 @@ EventGraph ScheduleBuilder::workcell(const models::WorkcellSpec& spec,
     const std::string detail = fmt::format("{}", fmt::join(where, ", "));
     // Named as the simulator traces the resource.
     const std::string who = spec.name + "/" + spec.resources[o.resource];
-    vertex[i] = g.add(
-        op(instances[i].shift ? o.name + " shift" : o.name, who, tick(d.mean()), true, detail));
+    vertex[i] = g.add(op(instances[i].shift ? o.name + " shift" : o.name, who,
+                         ScheduleBuilder::tick(d.mean()), true, detail));
     exit[i] = vertex[i];
     entry[i] = vertex[i];
     if (ports && o.takes && !instances[i].shift) {

@@ -43,6 +43,9 @@ class ScheduleBuilder {
   // sources, stations, buffers, belts and workcells as a whole line (WholeLine).
   static std::vector<CellSchedule> build(const models::LineSpec& line);
 
+  // A duration as the simulator waits it: rounded to whole nanoseconds.
+  static double tick(double seconds) { return engine::Time::seconds(seconds).to_seconds(); }
+
   // A described workcell (the papers' three machines are their presets' descriptions): its
   // plan's operation runs as vertices, each resource's sequence and the described waits as
   // arcs (models::WorkcellPlan), a hand-over after each delivery. Throws SchedulingError for an

@@ -4,6 +4,7 @@
 #include <numeric>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -26,9 +27,11 @@ namespace {
 using models::LineSpec;
 using Family = std::vector<std::size_t>;  // one vertex per item of the line's period
 
-// A duration as the simulator waits it: rounded to whole nanoseconds.
-double in_ticks(double seconds) {
-  return engine::Time::seconds(seconds).to_seconds();
+// Run i of a sequence repeating every n runs: its index within the period, and how many
+// periods back it lies (the arc's tokens).
+std::pair<std::size_t, int> wrap(std::ptrdiff_t i, std::ptrdiff_t n) {
+  const std::ptrdiff_t periods = i >= 0 ? 0 : (-i + n - 1) / n;
+  return {static_cast<std::size_t>(i + periods * n), static_cast<int>(periods)};
 }
 
 // The constant a fixed duration has; refuses a random one, naming where it is.
@@ -40,7 +43,7 @@ double fixed(const engine::TimeDistribution& d, const std::string& what) {
         "line, or give it a constant",
         what, c.describe()));
   }
-  return in_ticks(c.mean());
+  return ScheduleBuilder::tick(c.mean());
 }
 
 class Builder {
@@ -68,10 +71,10 @@ class Builder {
     for (std::size_t n = 0; n < items_; ++n) arc(from, n, back, to[n]);
   }
   void arc(const Family& from, std::size_t n, std::size_t back, std::size_t to) {
-    const auto i = static_cast<std::ptrdiff_t>(n) - static_cast<std::ptrdiff_t>(back);
-    const auto period = static_cast<std::ptrdiff_t>(items_);
-    const std::ptrdiff_t periods = i >= 0 ? 0 : (-i + period - 1) / period;
-    g_.arc(from[std::size_t(i + periods * period)], to, static_cast<int>(periods));
+    const auto [at, periods] =
+        wrap(static_cast<std::ptrdiff_t>(n) - static_cast<std::ptrdiff_t>(back),
+             static_cast<std::ptrdiff_t>(items_));
+    g_.arc(from[at], to, periods);
   }
   void check_size() const {
     if (g_.operations().size() >= WholeLine::kMaxVertices) {
@@ -144,11 +147,9 @@ Family add_workcell(Builder& b, const models::WorkcellSpec& spec, const Family& 
   // Each arc in every copy; one reaching back beyond the first copy reaches the period before.
   for (const EventGraph::Arc& a : cell.arcs()) {
     for (std::size_t c = 0; c < copies; ++c) {
-      const auto from = static_cast<std::ptrdiff_t>(c) - a.tokens;
-      const auto n = static_cast<std::ptrdiff_t>(copies);
-      const std::ptrdiff_t periods = from >= 0 ? 0 : (-from + n - 1) / n;
-      b.graph().arc(copy[std::size_t(from + periods * n)][a.from], copy[c][a.to],
-                    static_cast<int>(periods));
+      const auto [from, periods] =
+          wrap(static_cast<std::ptrdiff_t>(c) - a.tokens, static_cast<std::ptrdiff_t>(copies));
+      b.graph().arc(copy[from][a.from], copy[c][a.to], periods);
     }
   }
   checks.in_turn.push_back({fmt::format("workcell '{}' takes", spec.name), in});
@@ -299,8 +300,8 @@ CellSchedule WholeLine::build(const LineSpec& line, const std::vector<std::size_
             name));
       }
       const std::size_t places = models::Conveyor::capacity_of(*belt);
-      const double headway = in_ticks(belt->pitch.m() / belt->speed.m_per_s());
-      const double transit = in_ticks(belt->length.m() / belt->speed.m_per_s());
+      const double headway = ScheduleBuilder::tick(belt->pitch.m() / belt->speed.m_per_s());
+      const double transit = ScheduleBuilder::tick(belt->length.m() / belt->speed.m_per_s());
       // Items go on a pitch apart, onto one of its places, ride its length and leave.
       const Family spacing = b.family("spacing", name, headway);
       const Family ride = b.family("transit", name, transit);

@@ -186,6 +186,24 @@ const char* outcome_stream(Crop::Kind kind) {
   return "outcomes";
 }
 
+// Each axis on which a place lies outside a gantry's travel (none without a travel).
+std::vector<std::string> outside_travel(const WorkcellSpec& s, std::size_t resource,
+                                        std::size_t place) {
+  std::vector<std::string> out;
+  const auto& kin = s.kinematics[resource];
+  const auto& travel = kin ? kin->travel : std::nullopt;
+  if (!travel) return out;
+  const auto& p = s.places[place].at;
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    if (p[axis] < -1e-12 || p[axis] > (*travel)[axis] + 1e-12) {
+      out.push_back(fmt::format(
+          "place '{}' is at {:.3f} m in {}, outside gantry '{}''s travel of 0 to {:.3f} m",
+          s.places[place].name, p[axis], "xyz"[axis], s.resources[resource], (*travel)[axis]));
+    }
+  }
+  return out;
+}
+
 // `[[component.pattern]]`: a grid (a plug tray: rows x columns from an origin, a step between
 // columns and one between rows) or a line (a pipeline's holes, a ridge's plants: a count of
 // points a step apart). Each point is a place, "name[k]" from 1, row by row.
@@ -545,19 +563,9 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
             continue;
           }
           ends[e] = it->second;
-          const auto& p = s.places[it->second].at;
-          const auto& kin = s.kinematics[who->second];
-          if (const auto& travel = kin ? kin->travel : std::nullopt) {
-            for (std::size_t axis = 0; axis < 3; ++axis) {
-              if (p[axis] < -1e-12 || p[axis] > (*travel)[axis] + 1e-12) {
-                t.error_at_element(
-                    "move", e,
-                    fmt::format("place '{}' is at {:.3f} m in {}, outside gantry '{}''s travel "
-                                "of 0 to {:.3f} m",
-                                (*m)[e], p[axis], "xyz"[axis], who -> first, (*travel)[axis]));
-                ok = false;
-              }
-            }
+          for (const std::string& problem : outside_travel(s, who->second, it->second)) {
+            t.error_at_element("move", e, problem);
+            ok = false;
           }
         }
         if (ok) {
@@ -689,18 +697,9 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
     }
     // A move to a pattern's point, checked against the travel and timed as any other move.
     auto mover = [&](std::size_t resource, std::size_t from, std::size_t to) {
-      const auto& kin = s.kinematics[resource];
       for (const std::size_t place : {from, to}) {
-        const auto& p = s.places[place].at;
-        if (const auto& travel = kin ? kin->travel : std::nullopt) {
-          for (std::size_t axis = 0; axis < 3; ++axis) {
-            if (p[axis] < -1e-12 || p[axis] > (*travel)[axis] + 1e-12) {
-              throw std::invalid_argument(fmt::format(
-                  "place '{}' is at {:.3f} m in {}, outside gantry '{}''s travel of 0 to {:.3f} m",
-                  s.places[place].name, p[axis], "xyz"[axis], s.resources[resource],
-                  (*travel)[axis]));
-            }
-          }
+        if (const auto problems = outside_travel(s, resource, place); !problems.empty()) {
+          throw std::invalid_argument(problems.front());
         }
       }
       const auto& a = s.places[from].at;
