@@ -26,10 +26,16 @@ namespace cropline::engine {
 // in the order they arrived; an item put while a getter waits goes straight to that getter.
 // Capacity 0 is a rendezvous: a put completes only when a getter takes the item, which is a
 // machine handing its part straight to the next one, with no buffer between them.
+//
+// A store fed by several senders (a merge) may choose among the putters waiting at once by a
+// rule other than their arrival: each put carries its sender's rank (set_merge).
 template <class T>
 class Store {
  public:
   static constexpr std::size_t unbounded = std::numeric_limits<std::size_t>::max();
+  // Which waiting putter goes in when room frees: the first to arrive; the highest rank (ties:
+  // the first to arrive); or the ranks 0..inputs-1 in turn, from the one after the last served.
+  enum class Merge { first_come, priority, alternating };
 
   Store(Simulation& sim, std::string name, std::size_t capacity = unbounded)
       : sim_(sim), name_(std::move(name)), capacity_(capacity) {}
@@ -38,10 +44,18 @@ class Store {
 
   class PutAwaiter;
   class GetAwaiter;
-  PutAwaiter put(T item) { return PutAwaiter(*this, std::move(item)); }
+  // `rank` is the sender's place in the store's merge rule (set_merge), 0 for none.
+  PutAwaiter put(T item, int rank = 0) { return PutAwaiter(*this, std::move(item), rank); }
   // Puts an item made by `make` at the moment the store accepts it, so that what the item
   // records (its entry time, its serial number) is the time it really went in.
-  PutAwaiter put_made(std::function<T()> make) { return PutAwaiter(*this, std::move(make)); }
+  PutAwaiter put_made(std::function<T()> make, int rank = 0) {
+    return PutAwaiter(*this, std::move(make), rank);
+  }
+  // Chooses among waiting putters by `rule`; `inputs` is the number of ranks alternated.
+  void set_merge(Merge rule, int inputs) {
+    merge_ = rule;
+    inputs_ = inputs > 0 ? inputs : 1;
+  }
   GetAwaiter get() { return GetAwaiter(*this); }
 
   const std::string& name() const { return name_; }
@@ -71,18 +85,36 @@ class Store {
   struct PutLeg : detail::IntrusiveListNode {
     PutAwaiter* owner = nullptr;
     Store* store = nullptr;
+    int rank = 0;
   };
 
   class PutAwaiter : detail::WaitBase {
    public:
-    PutAwaiter(Store& s, T item) : first_(&s), item_(std::move(item)) {}
-    PutAwaiter(Store& s, std::function<T()> make) : first_(&s), make_(std::move(make)) {}
+    PutAwaiter(Store& s, T item, int rank = 0) : first_(&s), item_(std::move(item)) {
+      first_leg_.rank = rank;
+    }
+    PutAwaiter(Store& s, std::function<T()> make, int rank = 0)
+        : first_(&s), make_(std::move(make)) {
+      first_leg_.rank = rank;
+    }
     // Into the first of `stores` (at least one) that accepts now, tried in their order; when
-    // none does, into the first that accepts later. `stores` must outlive the wait.
-    PutAwaiter(std::span<Store* const> stores, T item)
-        : first_(stores.front()), others_(stores.subspan(1)), item_(std::move(item)) {}
-    PutAwaiter(std::span<Store* const> stores, std::function<T()> make)
-        : first_(stores.front()), others_(stores.subspan(1)), make_(std::move(make)) {}
+    // none does, into the first that accepts later. `stores` (and `ranks`, the sender's rank
+    // in each, empty for all 0) must outlive the wait.
+    PutAwaiter(std::span<Store* const> stores, T item, std::span<const int> ranks = {})
+        : first_(stores.front()),
+          others_(stores.subspan(1)),
+          ranks_(ranks),
+          item_(std::move(item)) {
+      if (!ranks_.empty()) first_leg_.rank = ranks_.front();
+    }
+    PutAwaiter(std::span<Store* const> stores, std::function<T()> make,
+               std::span<const int> ranks = {})
+        : first_(stores.front()),
+          others_(stores.subspan(1)),
+          ranks_(ranks),
+          make_(std::move(make)) {
+      if (!ranks_.empty()) first_leg_.rank = ranks_.front();
+    }
     PutAwaiter(const PutAwaiter&) = delete;
     PutAwaiter& operator=(const PutAwaiter&) = delete;
     ~PutAwaiter() {
@@ -108,6 +140,7 @@ class Store {
         for (std::size_t i = 0; i < others_.size(); ++i) {
           other_legs_[i].owner = this;
           other_legs_[i].store = others_[i];
+          if (!ranks_.empty()) other_legs_[i].rank = ranks_[i + 1];
           others_[i]->putters_.push_back(other_legs_[i]);
         }
       });
@@ -115,6 +148,14 @@ class Store {
     void await_resume() const { finish(); }
     // The store that took the item, once the put is done.
     Store* chosen() const { return chosen_; }
+    // The sender's rank in `store`'s merge rule.
+    int rank_in(const Store& store) const {
+      if (&store == first_) return first_leg_.rank;
+      for (std::size_t i = 0; i < others_.size() && !ranks_.empty(); ++i) {
+        if (others_[i] == &store) return ranks_[i + 1];
+      }
+      return 0;
+    }
 
    private:
     friend class Store;
@@ -138,6 +179,7 @@ class Store {
 
     Store* first_;
     std::span<Store* const> others_;
+    std::span<const int> ranks_;
     std::optional<T> item_;
     std::function<T()> make_;
     PutLeg first_leg_;
@@ -156,7 +198,7 @@ class Store {
     bool await_ready() {
       Store& s = store_;
       if (s.items_.empty()) {
-        PutLeg* p = s.capacity_ == 0 ? s.putters_.pop_front() : nullptr;
+        PutLeg* p = s.capacity_ == 0 ? s.next_putter() : nullptr;
         if (p == nullptr) return false;
         PutAwaiter& put = *p->owner;
         item_.emplace(put.take(s));
@@ -165,7 +207,7 @@ class Store {
       }
       item_.emplace(std::move(s.items_.front()));
       s.items_.pop_front();
-      if (PutLeg* p = s.putters_.pop_front()) {
+      if (PutLeg* p = s.next_putter()) {
         PutAwaiter& put = *p->owner;
         s.items_.push_back(put.take(s));
         put.grant();
@@ -191,19 +233,40 @@ class Store {
   };
 
  private:
+  // The waiting putter that goes in next, out of the queue; nullptr for none.
+  PutLeg* next_putter() {
+    if (merge_ == Merge::first_come) return putters_.pop_front();
+    PutLeg* best = putters_.front();
+    if (best == nullptr) return nullptr;
+    auto distance = [this](int rank) { return ((rank - turn_) % inputs_ + inputs_) % inputs_; };
+    for (PutLeg* p = putters_.next(*best); p != nullptr; p = putters_.next(*p)) {
+      const bool better = merge_ == Merge::priority ? p->rank > best->rank
+                                                    : distance(p->rank) < distance(best->rank);
+      if (better) best = p;
+    }
+    putters_.remove(*best);
+    if (merge_ == Merge::alternating) turn_ = (best->rank + 1) % inputs_;
+    return best;
+  }
   // Takes the put's item now if a getter waits or there is room.
   bool accept(PutAwaiter& p) {
     if (GetAwaiter* g = getters_.pop_front()) {
+      took(p);
       g->item_.emplace(p.take(*this));
       g->grant();
       return true;
     }
     if (items_.size() < capacity_) {
+      took(p);
       items_.push_back(p.take(*this));
       changed();
       return true;
     }
     return false;
+  }
+  // An item taken at once also takes its turn, so that alternating senders keep alternating.
+  void took(const PutAwaiter& p) {
+    if (merge_ == Merge::alternating) turn_ = (p.rank_in(*this) + 1) % inputs_;
   }
   void changed() {
     if (content_ == nullptr) return;
@@ -222,6 +285,9 @@ class Store {
   TimeWeighted* content_ = nullptr;
   TimeWeighted* full_ = nullptr;
   TimeWeighted* empty_ = nullptr;
+  Merge merge_ = Merge::first_come;
+  int inputs_ = 1;
+  int turn_ = 0;  // for Merge::alternating: the rank whose turn it is
   detail::Ring<T> items_;
   detail::IntrusiveList<PutLeg> putters_;
   detail::IntrusiveList<GetAwaiter> getters_;

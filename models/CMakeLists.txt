@@ -47,6 +47,7 @@ add_library(cropline_models
   line/Line.cpp
   line/LineGraph.cpp
   line/Outlet.cpp
+  line/MergeRules.cpp
   line/RouteRules.cpp
   presets/BroccoliPicker.cpp
   presets/KaleHarvester.cpp

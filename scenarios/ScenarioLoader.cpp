@@ -170,6 +170,11 @@ class Loader {
     const std::optional<std::string> route =
         r.choice("route", rules, models::ParameterReader::Need::optional);
     if (route) line.routes[*name] = *models::RouteRules::parse(*route);
+    std::vector<std::string> merges(models::MergeRules::names().begin(),
+                                    models::MergeRules::names().end());
+    if (const auto merge = r.choice("merge", merges, models::ParameterReader::Need::optional)) {
+      line.merges[*name] = *models::MergeRules::parse(*merge);
+    }
     if (const auto to = r.string("failed_to", models::ParameterReader::Need::optional)) {
       line.failed_to[*name] = *to;
     }
@@ -194,6 +199,9 @@ class Loader {
     }
     const auto priority = r.integer("priority", Need::optional, -models::Limits::kRoutePriority,
                                     models::Limits::kRoutePriority);
+    const auto input_priority =
+        r.integer("input_priority", Need::optional, -models::Limits::kRoutePriority,
+                  models::Limits::kRoutePriority);
     r.finish();
     transfer_sources_.push_back(t.source());
     for (const auto& [key, value] : {std::pair{"from", from}, std::pair{"to", to}}) {
@@ -204,8 +212,8 @@ class Loader {
                                guess ? fmt::format("; did you mean '{}'?", *guess) : ""));
       }
     }
-    line.transfers.push_back(
-        {from.value_or(""), to.value_or(""), weight.value_or(1.0), int(priority.value_or(0))});
+    line.transfers.push_back({from.value_or(""), to.value_or(""), weight.value_or(1.0),
+                              int(priority.value_or(0)), int(input_priority.value_or(0))});
   }
 
   void read_crew(const toml::table& t, LineSpec& line) {

@@ -44,6 +44,33 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
       c.take_from(*input[i]);
     }
   }
+  // A merge's rule, and each sender's rank in it: its transfer's input_priority, or its place
+  // among the transfers into the merge (failed items' edges after them), for alternating.
+  const std::size_t edges = spec.transfers.size() + spec.failed_to.size();
+  std::vector<int> rank(edges, 0);
+  std::vector<int> inputs(n, 0);
+  for (std::size_t e = 0; e < edges; ++e) {
+    const std::string& to =
+        e < spec.transfers.size()
+            ? spec.transfers[e].to
+            : std::next(spec.failed_to.begin(), std::ptrdiff_t(e - spec.transfers.size()))->second;
+    const std::size_t j = graph_.index_of(to);
+    const auto merge = spec.merges.find(to);
+    if (merge != spec.merges.end() && merge->second == MergeRule::priority) {
+      rank[e] = e < spec.transfers.size() ? spec.transfers[e].input_priority : 0;
+    } else {
+      rank[e] = inputs[j];
+    }
+    ++inputs[j];
+  }
+  for (const auto& [name, rule] : spec.merges) {
+    const std::size_t j = graph_.index_of(name);
+    using Merge = engine::Store<Item>::Merge;
+    input[j]->set_merge(rule == MergeRule::priority      ? Merge::priority
+                        : rule == MergeRule::alternating ? Merge::alternating
+                                                         : Merge::first_come,
+                        inputs[j]);
+  }
   // What each component sends to: one place, or several by its route rule. A buffer sends
   // nothing: the machines it feeds take from it.
   for (std::size_t i = 0; i < n; ++i) {
@@ -51,12 +78,13 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
     const std::vector<LineGraph::Out> next = graph_.downstreams(i);
     if (next.empty()) continue;
     if (next.size() == 1) {
-      outlets_.push_back(std::make_unique<Outlet>(*input[next.front().component]));
+      outlets_.push_back(
+          std::make_unique<Outlet>(*input[next.front().component], rank[next.front().transfer]));
     } else {
       std::vector<Outlet::Destination> to;
       for (const LineGraph::Out& o : next) {
         const LineSpec::Transfer& t = spec.transfers[o.transfer];
-        to.push_back({input[o.component], t.weight, t.priority});
+        to.push_back({input[o.component], t.weight, t.priority, rank[o.transfer]});
       }
       const std::string& name = spec.components[i]->name();
       outlets_.push_back(std::make_unique<Outlet>(spec.routes.at(name), std::move(to),
@@ -64,8 +92,9 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
     }
     components_[i]->send_to(*outlets_.back());
   }
+  std::size_t failure_edge = spec.transfers.size();
   for (const auto& [from, to] : spec.failed_to) {
-    outlets_.push_back(std::make_unique<Outlet>(*input[graph_.index_of(to)]));
+    outlets_.push_back(std::make_unique<Outlet>(*input[graph_.index_of(to)], rank[failure_edge++]));
     components_[graph_.index_of(from)]->send_failures_to(*outlets_.back());
   }
   std::vector<std::size_t> order(n);

@@ -143,6 +143,20 @@ LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components
                                   LineSpec::kind_of(comps[i]), name, outs),
                       i, {});
     }
+    if (const auto merge = spec.merges.find(name); merge != spec.merges.end()) {
+      if (ins < 2) {
+        throw LineError(fmt::format("{} '{}' has a merge rule but {} transfer in: a merge "
+                                    "chooses between several senders",
+                                    LineSpec::kind_of(comps[i]), name, ins),
+                        i, {});
+      }
+      if (k == Role::sink) {
+        throw LineError(fmt::format("sink '{}' has a merge rule, but a sink takes every item at "
+                                    "once and never has senders waiting to choose between",
+                                    name),
+                        i, {});
+      }
+    }
     if (k != Role::source && ins == 0) {
       throw LineError(fmt::format("{} '{}' receives no items", LineSpec::kind_of(comps[i]), name),
                       i, {});
@@ -247,6 +261,14 @@ void LineGraph::check_routes() const {
     if (tr.priority != 0 && !by_priority) {
       throw LineError(fmt::format("the transfer from '{}' to '{}' has a priority, which only a "
                                   "route by priority uses",
+                                  tr.from, tr.to),
+                      {}, t);
+    }
+    const auto merge = spec_.merges.find(tr.to);
+    if (tr.input_priority != 0 &&
+        (merge == spec_.merges.end() || merge->second != MergeRule::priority)) {
+      throw LineError(fmt::format("the transfer from '{}' to '{}' has an input_priority, which "
+                                  "only a merge by priority uses",
                                   tr.from, tr.to),
                       {}, t);
     }

@@ -9,6 +9,7 @@
 #include "models/equipment/ShiftCalendar.hpp"
 #include "models/line/ComponentKind.hpp"
 #include "models/line/ComponentSpec.hpp"
+#include "models/line/MergeRules.hpp"
 #include "models/line/RouteRules.hpp"
 
 namespace cropline::models {
@@ -18,8 +19,9 @@ struct LineSpec {
   struct Transfer {
     std::string from;
     std::string to;
-    double weight = 1.0;  // for a sender routed by probability
-    int priority = 0;     // for a sender routed by priority, highest first
+    double weight = 1.0;     // for a sender routed by probability
+    int priority = 0;        // for a sender routed by priority, highest first
+    int input_priority = 0;  // for a receiver merging by priority, highest first
   };
 
   std::vector<ComponentSpecPtr> components;
@@ -32,6 +34,9 @@ struct LineSpec {
   std::vector<Crew> crews;
   // How each component with several transfers out chooses between them, by name.
   std::map<std::string, RouteRule> routes;
+  // How each component with several transfers in chooses between senders waiting at once,
+  // by name; first come when not given.
+  std::map<std::string, MergeRule> merges;
   // Where a crop cell sends its failed items (`failed_to`: a reject bin, a rework station),
   // by the cell's name; a cell without one scraps them where they fail.
   std::map<std::string, std::string> failed_to;

@@ -4,7 +4,7 @@
 
 namespace cropline::models {
 
-Outlet::Outlet(ItemStore& store) : stores_{&store} {}
+Outlet::Outlet(ItemStore& store, int rank) : stores_{&store}, ranks_{rank} {}
 
 Outlet::Outlet(RouteRule rule, std::vector<Destination> destinations, engine::RandomStream rng)
     : rule_(rule), rng_(std::move(rng)) {
@@ -21,7 +21,10 @@ Outlet::Outlet(RouteRule rule, std::vector<Destination> destinations, engine::Ra
         destinations.begin(), destinations.end(),
         [](const Destination& a, const Destination& b) { return a.priority > b.priority; });
   }
-  for (const Destination& d : destinations) stores_.push_back(d.store);
+  for (const Destination& d : destinations) {
+    stores_.push_back(d.store);
+    ranks_.push_back(d.rank);
+  }
 }
 
 std::size_t Outlet::choose() {
@@ -58,23 +61,29 @@ bool Outlet::waits_on_all() const {
   return rule_ == RouteRule::first_available || rule_ == RouteRule::priority;
 }
 
-Outlet::ItemStore& Outlet::next() {
+std::size_t Outlet::next() {
   const std::size_t i = pending_ ? *pending_ : choose();
   pending_.reset();
-  return *stores_[i];
+  return i;
 }
 
 Outlet::ItemStore::PutAwaiter Outlet::routed_put(Item item) {
-  if (waits_on_all()) return ItemStore::PutAwaiter(std::span<ItemStore* const>(stores_), item);
-  return next().put(item);
+  if (waits_on_all()) {
+    return ItemStore::PutAwaiter(std::span<ItemStore* const>(stores_), item,
+                                 std::span<const int>(ranks_));
+  }
+  const std::size_t i = next();
+  return stores_[i]->put(item, ranks_[i]);
 }
 
 Outlet::ItemStore::PutAwaiter Outlet::put_made(std::function<Item()> make) {
-  if (stores_.size() == 1) return stores_.front()->put_made(std::move(make));
+  if (stores_.size() == 1) return stores_.front()->put_made(std::move(make), ranks_.front());
   if (waits_on_all()) {
-    return ItemStore::PutAwaiter(std::span<ItemStore* const>(stores_), std::move(make));
+    return ItemStore::PutAwaiter(std::span<ItemStore* const>(stores_), std::move(make),
+                                 std::span<const int>(ranks_));
   }
-  return next().put_made(std::move(make));
+  const std::size_t i = next();
+  return stores_[i]->put_made(std::move(make), ranks_[i]);
 }
 
 bool Outlet::routed_accepts_now() {

@@ -23,15 +23,16 @@ class Outlet {
     ItemStore* store = nullptr;
     double weight = 1.0;  // for RouteRule::probability
     int priority = 0;     // for RouteRule::priority, highest first
+    int rank = 0;         // the sender's rank in the destination's merge rule
   };
 
-  // One destination.
-  explicit Outlet(ItemStore& store);
+  // One destination, where the sender has `rank` in the merge rule.
+  explicit Outlet(ItemStore& store, int rank = 0);
   // Several, in the order of the line's transfers; `rng` draws for RouteRule::probability.
   Outlet(RouteRule rule, std::vector<Destination> destinations, engine::RandomStream rng);
 
   ItemStore::PutAwaiter put(Item item) {
-    return stores_.size() == 1 ? stores_.front()->put(item) : routed_put(item);
+    return stores_.size() == 1 ? stores_.front()->put(item, ranks_.front()) : routed_put(item);
   }
   // Puts an item made at the moment a destination accepts it (Store::put_made).
   ItemStore::PutAwaiter put_made(std::function<Item()> make);
@@ -49,11 +50,12 @@ class Outlet {
   // Whether a put waits on every destination at once (first_available, priority).
   bool waits_on_all() const;
   // The destination a rule that picks one chose for this put.
-  ItemStore& next();
+  std::size_t next();
 
   RouteRule rule_ = RouteRule::round_robin;
   // The destinations' stores in the order a put tries them.
   std::vector<ItemStore*> stores_;
+  std::vector<int> ranks_;          // the sender's rank at each of stores_
   std::vector<double> cumulative_;  // normalised weights, for RouteRule::probability
   std::optional<engine::RandomStream> rng_;
   std::size_t turn_ = 0;

@@ -322,6 +322,92 @@ TEST(Line, BernoulliFeedbackIsAnMM1QueueAtTheInflatedRate) {
   expect_covers(ConfidenceInterval::student_t(rate, 0.99), 0.5);
 }
 
+// Two classes of Poisson arrivals (0.3 and 0.4 per s) queue apart and merge by priority into
+// one exponential server (1 per s): a non-preemptive priority M/M/1 queue. Each class's items
+// wait in an unbounded buffer and then in a feeder of no duration, which holds the item it
+// offers (blocked) until the server takes it, so a class's queue is its buffer plus its
+// feeder's blocked share. Cobham's formula with W0 = sum lambda_i E[S^2] / 2 = 0.7 s gives
+// Wq = W0 / (1 - 0.3) = 1 s for the first class and W0 / ((1 - 0.3)(1 - 0.7)) = 10/3 s for the
+// second: Lq = 0.3 and 4/3 (Little). First come, the server takes the class whose head has
+// waited longer, which is not the order of arrival, so only the total is exact: work is
+// conserved, and the two queues hold the M/M/1 queue's Lq = 0.7^2 / 0.3 together.
+TEST(Line, AMergeByPriorityIsANonPreemptivePriorityQueue) {
+  auto line = [](std::optional<MergeRule> rule) {
+    LineSpec s;
+    auto arrivals = [](const std::string& name, double mean) {
+      return Source::Spec{name,
+                          Source::Mode::interarrival,
+                          engine::in_seconds(Distribution::exponential(mean)),
+                          {},
+                          {}};
+    };
+    s.components = {
+        arrivals("first", 1 / 0.3),
+        Buffer::Spec{"queue_first", Buffer::unbounded},
+        Station::Spec{"offer_first", engine::in_seconds(Distribution::constant(0)), 1, {}, {}},
+        arrivals("second", 1 / 0.4),
+        Buffer::Spec{"queue_second", Buffer::unbounded},
+        Station::Spec{"offer_second", engine::in_seconds(Distribution::constant(0)), 1, {}, {}},
+        exponential_server("server", 1.0),
+        Sink::Spec{"out"}};
+    s.transfers = {{"first", "queue_first"},   {"queue_first", "offer_first"},
+                   {"second", "queue_second"}, {"queue_second", "offer_second"},
+                   {"offer_first", "server"},  {"offer_second", "server"},
+                   {"server", "out"}};
+    if (rule) {
+      s.merges["server"] = *rule;
+      s.transfers[4].input_priority = 1;
+    }
+    return s;
+  };
+  auto queues = [](const std::vector<LineResult>& results, const std::string& cls) {
+    std::vector<double> lq;
+    for (const auto& r : results) {
+      lq.push_back(r.buffers.at("queue_" + cls).mean +
+                   share_of(r, "offer_" + cls, MachineState::blocked));
+    }
+    return ConfidenceInterval::student_t(lq, 0.99);
+  };
+  const auto by_priority = replicate(line(MergeRule::priority), 10, 1000_s, 400000_s);
+  expect_covers(queues(by_priority, "first"), 0.3);
+  expect_covers(queues(by_priority, "second"), 0.4 * 10.0 / 3);
+  std::vector<double> total;
+  for (const auto& r : replicate(line(std::nullopt), 10, 1000_s, 400000_s)) {
+    total.push_back(r.buffers.at("queue_first").mean + r.buffers.at("queue_second").mean +
+                    share_of(r, "offer_first", MachineState::blocked) +
+                    share_of(r, "offer_second", MachineState::blocked));
+  }
+  expect_covers(ConfidenceInterval::student_t(total, 0.99), 0.49 / 0.3);
+}
+
+// Two saturated feeders offer parts to one 1 s press at once, all the time: alternating, the
+// press takes from each in turn (each gets half); by priority, the favoured one gets every
+// part after the first, which the other offered first.
+TEST(Line, AlternatingAndPriorityMergesShareASaturatedPress) {
+  auto line = [](MergeRule rule) {
+    LineSpec s;
+    s.components = {
+        Source::Spec{"a", Source::Mode::saturated, {}, {}, {}},
+        Source::Spec{"b", Source::Mode::saturated, {}, {}, {}},
+        Station::Spec{"press", engine::in_seconds(Distribution::constant(1.0)), 1, {}, {}},
+        Sink::Spec{"out"}};
+    s.transfers = {{"a", "press"}, {"b", "press"}, {"press", "out"}};
+    s.merges["press"] = rule;
+    if (rule == MergeRule::priority) s.transfers[1].input_priority = 5;
+    Simulation sim(1, 0);
+    Line l(sim, s);
+    return l.run({0_s, 100_s, std::nullopt});
+  };
+  const LineResult alternating = line(MergeRule::alternating);
+  EXPECT_EQ(alternating.completed, 99u);       // the 100th leaves at 100 s, as the window closes
+  EXPECT_EQ(alternating.counts.at("a"), 50u);  // with the one in the press, 100 made
+  EXPECT_EQ(alternating.counts.at("b"), 50u);
+  const LineResult priority = line(MergeRule::priority);
+  EXPECT_EQ(priority.completed, 99u);
+  EXPECT_EQ(priority.counts.at("a"), 1u);
+  EXPECT_EQ(priority.counts.at("b"), 99u);
+}
+
 // Two stations on the same 8-hour shift in series: outside it the downstream one waits for
 // parts the upstream one does not make, and that time is idle (off shift), not starved.
 TEST(Line, OffShiftTimeIsIdleEvenWhileWaitingForParts) {
