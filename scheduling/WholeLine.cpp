@@ -263,6 +263,12 @@ CellSchedule WholeLine::build(const LineSpec& line, const std::vector<std::size_
             "line has no fixed cycle; schedule it without the crew",
             name, st->operator_crew));
       }
+      if (st->pack != 0 || st->unpack) {
+        throw SchedulingError(fmt::format(
+            "station '{}' {} items: the scheduler follows one item through each operation; "
+            "simulate the line with `cropline run --deterministic` instead",
+            name, st->unpack ? "unpacks" : "packs"));
+      }
       const double p = fixed(st->process_time, fmt::format("station '{}'", name));
       // Item n on server n mod N: they take their items in turn, as they free up in turn.
       Family work(items), out(items);

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "engine/Counter.hpp"
 #include "engine/OnlineRegression.hpp"
@@ -20,6 +21,12 @@ struct FlowStats {
   engine::Tally time_in_system;
   engine::Counter completed;
   engine::Counter scrapped;
+  // Units inside the items completed (a tray of 128 seedlings is 128), for a line that packs
+  // or unpacks (`batches`); equal to `completed` otherwise.
+  engine::Counter units_completed;
+  bool batches = false;
+  // Items completed by value of each declared attribute: classes[attribute][value].
+  std::vector<std::vector<engine::Counter>> classes;
   // Cells that handle crops: attempts, good items, failures by kind, quality outcomes.
   engine::Counter attempts;
   engine::Counter good;
@@ -42,6 +49,10 @@ struct FlowStats {
     time_in_system.reset();
     completed.reset();
     scrapped.reset();
+    units_completed.reset();
+    for (auto& values : classes) {
+      for (auto& c : values) c.reset();
+    }
     attempts.reset();
     good.reset();
     attempt_times.reset();

@@ -1,15 +1,24 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "engine/Time.hpp"
 
 namespace cropline::models {
 
-// A work item moving through a line: a part, a kale plant, a seedling.
+// A work item moving through a line: a part, a kale plant, a seedling, or a container of them
+// (a plug tray of 128 seedlings, a crate of 12 kale) that a station packs or unpacks.
 struct Item {
+  // The attributes an item can carry (grade, size class, ...: LineSpec::attributes).
+  static constexpr std::size_t kAttributes = 4;
+
   std::uint64_t id = 0;
   engine::Time created;
+  // The units it holds: 1 for one plant, N for a container of N.
+  std::uint32_t units = 1;
+  // Each attribute's value, as its index among the attribute's declared values.
+  std::array<std::uint8_t, kAttributes> attributes{};
 };
 
 }  // namespace cropline::models

@@ -44,6 +44,7 @@ engine::Process Sink::run() {
     } else {
       flow_.time_in_system.add((sim_.now() - item.created).to_seconds());
       flow_.completed.add();
+      flow_.units_completed.add(item.units);
     }
     received_.add();
     if (engine::Trace* t = sim_.trace())

@@ -41,6 +41,7 @@ ComponentSpecPtr read_source(std::string name, ParameterReader& r) {
     }
   }
   if (auto lim = r.integer("limit", Need::optional, 1, INT64_MAX)) s.limit = std::uint64_t(*lim);
+  if (auto u = r.integer("units", Need::optional, 1, Limits::kUnits)) s.units = std::uint32_t(*u);
   if (r.failed()) return nullptr;
   return make_spec<Source>(std::move(s));
 }
@@ -93,7 +94,7 @@ engine::Process Source::run() {
     co_await out_->put_made([this] {
       flow_.wip.add(sim_.now(), 1);
       made_.add();
-      return Item{flow_.next_id++, sim_.now()};
+      return Item{flow_.next_id++, sim_.now(), spec_.units, {}};
     });
     if (flow_.wip.current() > double(Limits::kWorkInProcess)) [[unlikely]] {
       throw engine::RunawayError(fmt::format(

@@ -30,6 +30,7 @@ class Source final : public LineComponent {
     std::optional<engine::TimeDistribution> interarrival;
     std::vector<engine::Time> schedule;  // for Mode::schedule, ascending
     std::optional<std::uint64_t> limit;  // stop after this many items
+    std::uint32_t units = 1;             // units each item holds: 128 for a plug tray
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };

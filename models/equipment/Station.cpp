@@ -29,6 +29,12 @@ ComponentSpecPtr read_station(std::string name, ParameterReader& r) {
     m.servers = std::size_t(*n);
   if (auto b = r.table("breakdowns", Need::optional)) m.breakdowns = BreakdownSpec::read(*b);
   if (auto crew = r.string("operator_crew", Need::optional)) m.operator_crew = *crew;
+  if (auto n = r.integer("pack", Need::optional, 2, Limits::kUnits)) m.pack = std::size_t(*n);
+  m.unpack = r.boolean("unpack", Need::optional).value_or(false);
+  if (m.pack != 0 && m.unpack) {
+    r.error("unpack",
+            fmt::format("{} cannot both pack and unpack: make them two stations", r.context()));
+  }
   if (r.failed()) return nullptr;
   return make_spec<Station>(std::move(m));
 }
@@ -192,16 +198,28 @@ engine::Process Station::serve(Server& s) {
       spec_.breakdowns && spec_.breakdowns->clock == BreakdownSpec::Clock::calendar;
   for (;;) {
     // Starved until a part comes; a breakdown meanwhile is repaired, then the wait goes on.
+    // A pack gathers its whole batch: one item holding their units, as old as the oldest,
+    // with the first one's attributes.
     std::optional<Item> item;
-    while (!item) {
-      show(s, MachineState::starved);
-      std::optional<Time> repair_for;
-      try {
-        item = co_await in_->get();
-      } catch (const engine::Interrupt& i) {
-        repair_for = i.cause_as<Breakdown>()->repair;
+    for (std::size_t n = 0; n < std::max<std::size_t>(spec_.pack, 1); ++n) {
+      std::optional<Item> got;
+      while (!got) {
+        show(s, MachineState::starved);
+        std::optional<Time> repair_for;
+        try {
+          got = co_await in_->get();
+        } catch (const engine::Interrupt& i) {
+          repair_for = i.cause_as<Breakdown>()->repair;
+        }
+        if (repair_for) co_await repair(s, *repair_for);
       }
-      if (repair_for) co_await repair(s, *repair_for);
+      if (n == 0) {
+        item = got;
+        continue;
+      }
+      item->units += got->units;
+      item->created = std::min(item->created, got->created);
+      flow_.wip.add(sim_.now(), -1);
     }
 
     // Outside working hours the part waits on the machine until the next shift starts.
@@ -274,17 +292,27 @@ engine::Process Station::serve(Server& s) {
     }
     completed_.add();
 
-    // Blocked until the output takes the part; a breakdown meanwhile is repaired first.
-    for (bool placed = false; !placed;) {
-      show(s, MachineState::blocked);
-      std::optional<Time> repair_for;
-      try {
-        co_await out_->put(*item);
-        placed = true;
-      } catch (const engine::Interrupt& i) {
-        repair_for = i.cause_as<Breakdown>()->repair;
+    // Blocked until the output takes the part; a breakdown meanwhile is repaired first. An
+    // unpacking station hands on each unit as an item of its own, the first under the
+    // container's number.
+    const std::uint32_t pieces = spec_.unpack ? item->units : 1;
+    if (spec_.unpack) {
+      flow_.wip.add(sim_.now(), double(item->units) - 1);
+      item->units = 1;
+    }
+    for (std::uint32_t n = 0; n < pieces; ++n) {
+      if (n > 0) item->id = flow_.next_id++;
+      for (bool placed = false; !placed;) {
+        show(s, MachineState::blocked);
+        std::optional<Time> repair_for;
+        try {
+          co_await out_->put(*item);
+          placed = true;
+        } catch (const engine::Interrupt& i) {
+          repair_for = i.cause_as<Breakdown>()->repair;
+        }
+        if (repair_for) co_await repair(s, *repair_for);
       }
-      if (repair_for) co_await repair(s, *repair_for);
     }
   }
 }

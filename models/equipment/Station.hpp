@@ -36,6 +36,11 @@ class Station final : public LineComponent {
     std::optional<ShiftCalendar> shifts;  // none: always working
     // The crew one of whose people must run each operation; empty: none needed.
     std::string operator_crew = {};
+    // Batching: a server gathers `pack` items (>= 2) and makes them one, holding their units
+    // (a crate of 12 kale); or, with `unpack`, hands on each unit of an item as an item of its
+    // own (the seedlings of a plug tray). The process time is once per batch either way.
+    std::size_t pack = 0;
+    bool unpack = false;
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };

@@ -13,7 +13,7 @@ namespace {
 using Scope = KpiDefinition::Scope;
 using Kind = KpiDefinition::Kind;
 
-constexpr std::array<KpiDefinition, 15> kKpis = {{
+constexpr std::array<KpiDefinition, 16> kKpis = {{
     {kpi::throughput_per_h, "items/h",
      "items that reached a sink, per hour of the observation window (after the warm-up)",
      Scope::every_line, Kind::level},
@@ -26,6 +26,11 @@ constexpr std::array<KpiDefinition, 15> kKpis = {{
     {kpi::scrapped, "items",
      "items scrapped: by a station after a breakdown, by a crop cell where an item fails (unless "
      "its failed_to sends them on), or received by a reject bin (a sink with scrap = true)",
+     Scope::every_line, Kind::level},
+    {kpi::units_per_h, "units/h",
+     "units inside the items that reached a sink, per hour, for a line that packs or unpacks "
+     "(a plug tray of 128 seedlings is one item and 128 units); left out of other lines, where "
+     "it equals throughput_per_h",
      Scope::every_line, Kind::level},
     {kpi::attempts_per_h, "attempts/h",
      "grasps, picks or transplants attempted by the crop cells, per hour: 3600 over "
@@ -149,6 +154,7 @@ std::vector<std::pair<std::string, double>> KpiVocabulary::values(
     if (k.name == kpi::time_in_system_s) add(k.name, r.time_in_system_s);
     if (k.name == kpi::completed) add(k.name, double(r.completed));
     if (k.name == kpi::scrapped) add(k.name, double(r.scrapped));
+    if (k.name == kpi::units_per_h && r.units_per_h) add(k.name, *r.units_per_h);
     if (k.name == kpi::attempts_per_h) add(k.name, cycle > 0 ? 3600 / cycle : 0.0);
     if (k.name == kpi::good_per_h) {
       add(k.name, cycle > 0 ? 3600 / cycle * per_attempt(double(r.good)) : 0.0);

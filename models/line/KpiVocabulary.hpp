@@ -22,6 +22,7 @@ inline constexpr std::string_view wip = "wip";
 inline constexpr std::string_view time_in_system_s = "time_in_system_s";
 inline constexpr std::string_view completed = "completed";
 inline constexpr std::string_view scrapped = "scrapped";
+inline constexpr std::string_view units_per_h = "units_per_h";
 inline constexpr std::string_view attempts_per_h = "attempts_per_h";
 inline constexpr std::string_view good_per_h = "good_per_h";
 inline constexpr std::string_view success_rate = "success_rate";

@@ -18,6 +18,8 @@ struct Limits {
   static constexpr std::size_t kConveyorItems = 100'000;  // items a conveyor holds
   static constexpr std::int64_t kBufferCapacity = 10'000'000;
   static constexpr std::int64_t kDestinationsPerRow = 1000;
+  // Units an item holds (a source's `units`) and items a station packs into one (`pack`).
+  static constexpr std::int64_t kUnits = 100'000;
   static constexpr std::int64_t kReplications = 100'000;
   // Posterior draws of a nested uncertainty design (outer_draws x replications is a
   // scenario's runs, within kReplications).

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "models/equipment/MachineState.hpp"
+#include "models/line/Components.hpp"
 #include "models/line/LineContext.hpp"
 
 namespace cropline::models {
@@ -17,6 +18,11 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
     auto& r = crews_[crew.name] = std::make_unique<engine::Resource>(sim, crew.name, crew.size);
     auto& in_use = crew_in_use_.emplace(crew.name, engine::TimeWeighted(sim.now())).first->second;
     r->observe(&in_use);
+  }
+  for (const ComponentSpecPtr& c : spec.components) {
+    const auto* st = LineSpec::get<Station>(c);
+    const auto* so = LineSpec::get<Source>(c);
+    if ((st && (st->pack != 0 || st->unpack)) || (so && so->units != 1)) flow_.batches = true;
   }
   LineContext context{sim, flow_, options_, parameters_, spec.shifts, crews_};
   for (const ComponentSpecPtr& c : spec.components) {
@@ -148,6 +154,10 @@ LineResult Line::run(const RunControl& control) {
   r.completed = flow_.completed.value();
   r.scrapped = flow_.scrapped.value();
   r.throughput_per_h = r.window_s > 0 ? 3600.0 * static_cast<double>(r.completed) / r.window_s : 0;
+  if (flow_.batches) {
+    r.units_per_h =
+        r.window_s > 0 ? 3600.0 * double(flow_.units_completed.value()) / r.window_s : 0;
+  }
   r.wip = flow_.wip.mean(now);
   r.time_in_system_s = flow_.time_in_system.mean();
   r.events = sim_.events_processed();

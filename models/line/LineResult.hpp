@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ struct LineResult {
   double time_in_system_s = 0;
   std::uint64_t completed = 0;
   std::uint64_t scrapped = 0;
+  // For a line that packs or unpacks: the units inside the items completed, per hour.
+  std::optional<double> units_per_h;
   std::uint64_t events = 0;
   std::vector<Machine> machines;
   // What a buffer held over the window: its time-average and largest content, and the share

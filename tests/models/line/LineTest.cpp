@@ -408,6 +408,75 @@ TEST(Line, AlternatingAndPriorityMergesShareASaturatedPress) {
   EXPECT_EQ(priority.counts.at("b"), 99u);
 }
 
+// Trays, deterministic: a 3 s transplanting station puts seedlings through a 4-place buffer
+// into a packer that fills a 128-cell tray and closes it in 10 s. The packer gathers a tray
+// in 384 s and closes it while the buffer takes the next seedlings, so the transplanter never
+// waits: trays leave every 384 s, and the throughput in trays is the throughput in seedlings
+// of the same line without the packer, divided by 128, exactly (9.375 against 1200 an hour).
+// The window starts 1 s off the instants at which items leave, so that none falls on it.
+TEST(Line, ThroughputInTraysIsThroughputInSeedlingsOver128) {
+  auto line = [](bool packed) {
+    LineSpec s;
+    s.components = {
+        Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+        Station::Spec{"transplant", engine::in_seconds(Distribution::constant(3.0)), 1, {}, {}},
+        Buffer::Spec{"bench", 4}, Sink::Spec{"out"}};
+    s.transfers = {{"feed", "transplant"}, {"transplant", "bench"}};
+    if (packed) {
+      Station::Spec pack{"pack", engine::in_seconds(Distribution::constant(10.0)), 1, {}, {}};
+      pack.pack = 128;
+      s.components.push_back(pack);
+      s.transfers.push_back({"bench", "pack"});
+      s.transfers.push_back({"pack", "out"});
+    } else {
+      Station::Spec water{"water", engine::in_seconds(Distribution::constant(1.0)), 1, {}, {}};
+      s.components.push_back(water);
+      s.transfers.push_back({"bench", "water"});
+      s.transfers.push_back({"water", "out"});
+    }
+    Simulation sim(5, 0);
+    Line l(sim, s);
+    return l.run({1001_s, 38400_s, std::nullopt});
+  };
+  const LineResult seedlings = line(false);
+  const LineResult trays = line(true);
+  EXPECT_EQ(seedlings.completed, 12800u);
+  EXPECT_DOUBLE_EQ(seedlings.throughput_per_h, 1200.0);
+  EXPECT_FALSE(seedlings.units_per_h.has_value());
+  EXPECT_EQ(trays.completed, 100u);
+  EXPECT_DOUBLE_EQ(trays.throughput_per_h, seedlings.throughput_per_h / 128);
+  EXPECT_DOUBLE_EQ(*trays.units_per_h, seedlings.throughput_per_h);
+  EXPECT_DOUBLE_EQ(share_of(trays, "transplant", MachineState::busy), 1.0);
+}
+
+// Plug trays of 128 arrive every 400 s and a 2 s destacker hands their seedlings on one by
+// one to a 3 s transplanting station: 128 seedlings a tray, 1152 an hour, and the destacker
+// holds each tray (blocked) while the transplanter works through it, 382 s of every 400.
+TEST(Line, AnUnpackedTrayGoesOnAsItsSeedlings) {
+  LineSpec s;
+  Source::Spec trays{"trays",
+                     Source::Mode::interarrival,
+                     engine::in_seconds(Distribution::constant(400.0)),
+                     {},
+                     {}};
+  trays.units = 128;
+  Station::Spec destack{"destack", engine::in_seconds(Distribution::constant(2.0)), 1, {}, {}};
+  destack.unpack = true;
+  s.components = {
+      trays, destack,
+      Station::Spec{"transplant", engine::in_seconds(Distribution::constant(3.0)), 1, {}, {}},
+      Sink::Spec{"out"}};
+  s.transfers = {{"trays", "destack"}, {"destack", "transplant"}, {"transplant", "out"}};
+  Simulation sim(5, 0);
+  Line l(sim, s);
+  const LineResult r = l.run({4001_s, 40000_s, std::nullopt});
+  EXPECT_EQ(r.completed, 100u * 128);
+  EXPECT_DOUBLE_EQ(r.throughput_per_h, 1152.0);
+  EXPECT_DOUBLE_EQ(*r.units_per_h, 1152.0);
+  EXPECT_EQ(r.counts.at("trays"), 100u);
+  EXPECT_NEAR(share_of(r, "destack", MachineState::blocked), 381.0 / 400, 1e-12);
+}
+
 // Two stations on the same 8-hour shift in series: outside it the downstream one waits for
 // parts the upstream one does not make, and that time is idle (off shift), not starved.
 TEST(Line, OffShiftTimeIsIdleEvenWhileWaitingForParts) {
