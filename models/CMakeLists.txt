@@ -29,6 +29,7 @@ add_library(cropline_models
   crops/BroccoliCrop.cpp
   crops/KaleCrop.cpp
   crops/SeedlingCrop.cpp
+  equipment/AttributeDraw.cpp
   equipment/BreakdownSpec.cpp
   equipment/Buffer.cpp
   equipment/Conveyor.cpp
@@ -43,6 +44,7 @@ add_library(cropline_models
   equipment/Station.cpp
   equipment/ToolSpeedArm.cpp
   line/ComponentKinds.cpp
+  line/ItemAttributes.cpp
   line/KpiVocabulary.cpp
   line/Line.cpp
   line/LineGraph.cpp

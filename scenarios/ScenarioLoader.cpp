@@ -170,6 +170,9 @@ class Loader {
     const std::optional<std::string> route =
         r.choice("route", rules, models::ParameterReader::Need::optional);
     if (route) line.routes[*name] = *models::RouteRules::parse(*route);
+    if (const auto a = r.string("route_attribute", models::ParameterReader::Need::optional)) {
+      line.route_attributes[*name] = *a;
+    }
     std::vector<std::string> merges(models::MergeRules::names().begin(),
                                     models::MergeRules::names().end());
     if (const auto merge = r.choice("merge", merges, models::ParameterReader::Need::optional)) {
@@ -202,6 +205,16 @@ class Loader {
     const auto input_priority =
         r.integer("input_priority", Need::optional, -models::Limits::kRoutePriority,
                   models::Limits::kRoutePriority);
+    std::vector<std::string> when;
+    if (const toml::array* a = r.array("when", Need::optional)) {
+      for (const toml::node& n : *a) {
+        if (const auto* v = n.as_string()) {
+          when.push_back(v->get());
+        } else {
+          r.error_at(n, fmt::format("'when' of {} holds values, written as strings", r.context()));
+        }
+      }
+    }
     r.finish();
     transfer_sources_.push_back(t.source());
     for (const auto& [key, value] : {std::pair{"from", from}, std::pair{"to", to}}) {
@@ -213,7 +226,8 @@ class Loader {
       }
     }
     line.transfers.push_back({from.value_or(""), to.value_or(""), weight.value_or(1.0),
-                              int(priority.value_or(0)), int(input_priority.value_or(0))});
+                              int(priority.value_or(0)), int(input_priority.value_or(0)),
+                              std::move(when)});
   }
 
   void read_crew(const toml::table& t, LineSpec& line) {

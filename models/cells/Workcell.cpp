@@ -1106,7 +1106,7 @@ engine::Process Workcell::perform(std::size_t resource) {
               trace_failure(who, verdict.failure - 1, item.id);
             if (failed_out_ != nullptr) {
               // To its reject bin or rework station; blocked while that has no room.
-              if (!blocked && !failed_out_->accepts_now()) {
+              if (!blocked && !failed_out_->accepts_now(item)) {
                 state(MachineState::blocked);
                 blocked = true;
               }
@@ -1117,7 +1117,7 @@ engine::Process Workcell::perform(std::size_t resource) {
             if (broccoli_) record_quality(0, verdict.damaged ? 0.0 : 1.0);
             // Blocked from the first put that waits to the end of the deliveries: no time
             // passes at a put that does not.
-            if (!blocked && !out_->accepts_now()) {
+            if (!blocked && !out_->accepts_now(item)) {
               state(MachineState::blocked);
               blocked = true;
             }

@@ -179,7 +179,7 @@ engine::Process Conveyor::unload_belt() {
     if (spec_.kind == Kind::accumulating && sim_.now() < last_exit_ + headway) {
       co_await sim_.delay(last_exit_ + headway - sim_.now());  // queued items leave a pitch apart
     }
-    if (spec_.kind == Kind::non_accumulating && !out_->accepts_now()) {
+    if (spec_.kind == Kind::non_accumulating && !out_->accepts_now(c.item)) {
       set_running(false);
       co_await out_->put(c.item);
       set_running(true);

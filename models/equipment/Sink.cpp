@@ -45,6 +45,9 @@ engine::Process Sink::run() {
       flow_.time_in_system.add((sim_.now() - item.created).to_seconds());
       flow_.completed.add();
       flow_.units_completed.add(item.units);
+      for (std::size_t a = 0; a < flow_.classes.size(); ++a) {
+        flow_.classes[a][item.attributes[a]].add();
+      }
     }
     received_.add();
     if (engine::Trace* t = sim_.trace())

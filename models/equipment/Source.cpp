@@ -42,12 +42,14 @@ ComponentSpecPtr read_source(std::string name, ParameterReader& r) {
   }
   if (auto lim = r.integer("limit", Need::optional, 1, INT64_MAX)) s.limit = std::uint64_t(*lim);
   if (auto u = r.integer("units", Need::optional, 1, Limits::kUnits)) s.units = std::uint32_t(*u);
+  if (auto a = AttributeDraw::read(r)) s.attributes = std::move(*a);
   if (r.failed()) return nullptr;
   return make_spec<Source>(std::move(s));
 }
 
 std::unique_ptr<LineComponent> build_source(const ComponentSpec& spec, LineContext& c) {
-  return std::make_unique<Source>(c.sim, *LineSpec::get<Source>(spec), c.flow);
+  const auto& s = *LineSpec::get<Source>(spec);
+  return std::make_unique<Source>(c.sim, s, c.flow, c.attributes_of(s.attributes));
 }
 
 }  // namespace
@@ -59,12 +61,17 @@ const ComponentKind& Source::kind() {
   return k;
 }
 
-Source::Source(engine::Simulation& sim, Spec spec, FlowStats& flow)
+Source::Source(engine::Simulation& sim, Spec spec, FlowStats& flow,
+               std::vector<std::size_t> attributes)
     : sim_(sim),
       spec_(std::move(spec)),
       flow_(flow),
       rng_(sim.random_stream(spec_.name)),
+      attribute_at_(std::move(attributes)),
       states_(machine_state_names(), MachineState::busy, sim.now()) {
+  // Its own stream, so that giving items attributes changes no other draw.
+  if (!spec_.attributes.empty())
+    attribute_rng_.emplace(sim.random_stream("attributes/" + spec_.name));
   states_.trace_as(sim.trace(), spec_.name, sim.now());
 }
 
@@ -91,11 +98,20 @@ engine::Process Source::run() {
     // An item enters the line when the next component takes it: a saturated source's waiting
     // part, or an arrival held back by a full buffer, is not yet work in process.
     states_.set(sim_.now(), MachineState::blocked);
-    co_await out_->put_made([this] {
-      flow_.wip.add(sim_.now(), 1);
-      made_.add();
-      return Item{flow_.next_id++, sim_.now(), spec_.units, {}};
-    });
+    next_ = Item{0, engine::Time::zero(), spec_.units, {}};
+    for (std::size_t a = 0; a < spec_.attributes.size(); ++a) {
+      next_.attributes[attribute_at_[a]] = spec_.attributes[a].draw(*attribute_rng_);
+    }
+    // Capturing `this` alone keeps the function small enough not to allocate per item.
+    co_await out_->put_made(
+        [this] {
+          flow_.wip.add(sim_.now(), 1);
+          made_.add();
+          next_.id = flow_.next_id++;
+          next_.created = sim_.now();
+          return next_;
+        },
+        next_);
     if (flow_.wip.current() > double(Limits::kWorkInProcess)) [[unlikely]] {
       throw engine::RunawayError(fmt::format(
           "source '{}' floods the line: {} items in process at {} (cropline stops a run at "

@@ -10,6 +10,7 @@
 #include "engine/Simulation.hpp"
 #include "engine/StateTimer.hpp"
 #include "engine/Store.hpp"
+#include "models/equipment/AttributeDraw.hpp"
 #include "models/equipment/FlowStats.hpp"
 #include "models/equipment/Item.hpp"
 #include "models/line/ComponentKind.hpp"
@@ -28,16 +29,19 @@ class Source final : public LineComponent {
     std::string name;
     Mode mode = Mode::saturated;
     std::optional<engine::TimeDistribution> interarrival;
-    std::vector<engine::Time> schedule;  // for Mode::schedule, ascending
-    std::optional<std::uint64_t> limit;  // stop after this many items
-    std::uint32_t units = 1;             // units each item holds: 128 for a plug tray
+    std::vector<engine::Time> schedule;          // for Mode::schedule, ascending
+    std::optional<std::uint64_t> limit;          // stop after this many items
+    std::uint32_t units = 1;                     // units each item holds: 128 for a plug tray
+    std::vector<AttributeDraw> attributes = {};  // given to each item made
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };
   static const ComponentKind& kind();
   static bool endless(const Spec& s) { return s.mode == Mode::saturated && !s.limit; }
 
-  Source(engine::Simulation& sim, Spec spec, FlowStats& flow);
+  // `attributes` holds, for each of spec.attributes, its index among the line's (Item::attributes).
+  Source(engine::Simulation& sim, Spec spec, FlowStats& flow,
+         std::vector<std::size_t> attributes = {});
 
   const std::string& name() const override { return spec_.name; }
   void send_to(Outlet& out) override { out_ = &out; }
@@ -60,6 +64,9 @@ class Source final : public LineComponent {
   engine::Counter made_;
   FlowStats& flow_;
   engine::RandomStream rng_;
+  std::vector<std::size_t> attribute_at_;
+  Item next_;  // the item waiting to enter, with its attributes drawn
+  std::optional<engine::RandomStream> attribute_rng_;
   engine::StateTimer states_;
   Outlet* out_ = nullptr;
   engine::Process process_;

@@ -31,6 +31,7 @@ ComponentSpecPtr read_station(std::string name, ParameterReader& r) {
   if (auto crew = r.string("operator_crew", Need::optional)) m.operator_crew = *crew;
   if (auto n = r.integer("pack", Need::optional, 2, Limits::kUnits)) m.pack = std::size_t(*n);
   m.unpack = r.boolean("unpack", Need::optional).value_or(false);
+  if (auto a = AttributeDraw::read(r)) m.attributes = std::move(*a);
   if (m.pack != 0 && m.unpack) {
     r.error("unpack",
             fmt::format("{} cannot both pack and unpack: make them two stations", r.context()));
@@ -50,7 +51,9 @@ std::unique_ptr<LineComponent> build_station(const ComponentSpec& spec, LineCont
   };
   engine::Resource* operators = crew(s.operator_crew);
   engine::Resource* technicians = s.breakdowns ? crew(s.breakdowns->repair_crew) : nullptr;
-  return std::make_unique<Station>(c.sim, std::move(s), c.flow, operators, technicians);
+  std::vector<std::size_t> attributes = c.attributes_of(s.attributes);
+  return std::make_unique<Station>(c.sim, std::move(s), c.flow, operators, technicians,
+                                   std::move(attributes));
 }
 
 // What a calendar-time breakdown tells the server it interrupts.
@@ -69,12 +72,16 @@ const ComponentKind& Station::kind() {
 }
 
 Station::Station(engine::Simulation& sim, Spec spec, FlowStats& flow, engine::Resource* operators,
-                 engine::Resource* technicians)
+                 engine::Resource* technicians, std::vector<std::size_t> attributes)
     : sim_(sim),
       spec_(std::move(spec)),
       flow_(flow),
       operators_(operators),
-      technicians_(technicians) {
+      technicians_(technicians),
+      attribute_at_(std::move(attributes)) {
+  if (!spec_.attributes.empty()) {
+    attribute_rng_.emplace(sim.random_stream("attributes/" + spec_.name));
+  }
   if (spec_.servers == 0) {
     throw std::invalid_argument(fmt::format("station '{}' needs at least one server", spec_.name));
   }
@@ -291,6 +298,9 @@ engine::Process Station::serve(Server& s) {
       continue;
     }
     completed_.add();
+    for (std::size_t a = 0; a < spec_.attributes.size(); ++a) {
+      item->attributes[attribute_at_[a]] = spec_.attributes[a].draw(*attribute_rng_);
+    }
 
     // Blocked until the output takes the part; a breakdown meanwhile is repaired first. An
     // unpacking station hands on each unit as an item of its own, the first under the

@@ -11,6 +11,7 @@
 #include "engine/Simulation.hpp"
 #include "engine/StateTimer.hpp"
 #include "engine/Store.hpp"
+#include "models/equipment/AttributeDraw.hpp"
 #include "models/equipment/BreakdownSpec.hpp"
 #include "models/equipment/FlowStats.hpp"
 #include "models/equipment/Item.hpp"
@@ -41,6 +42,8 @@ class Station final : public LineComponent {
     // own (the seedlings of a plug tray). The process time is once per batch either way.
     std::size_t pack = 0;
     bool unpack = false;
+    // Attributes it gives each item it works on (a grading table), drawn when done.
+    std::vector<AttributeDraw> attributes = {};
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };
@@ -48,8 +51,10 @@ class Station final : public LineComponent {
   static const ComponentKind& kind();
 
   // `operators` and `technicians` are the crews the spec names (nullptr for none).
+  // `attributes`: for each of spec.attributes, its index among the line's.
   Station(engine::Simulation& sim, Spec spec, FlowStats& flow,
-          engine::Resource* operators = nullptr, engine::Resource* technicians = nullptr);
+          engine::Resource* operators = nullptr, engine::Resource* technicians = nullptr,
+          std::vector<std::size_t> attributes = {});
 
   void take_from(engine::Store<Item>& in) override { in_ = &in; }
   void send_to(Outlet& out) override { out_ = &out; }
@@ -94,6 +99,8 @@ class Station final : public LineComponent {
   engine::Resource* operators_;
   engine::Resource* technicians_;
   std::vector<Server> servers_;
+  std::vector<std::size_t> attribute_at_;
+  std::optional<engine::RandomStream> attribute_rng_;
   engine::Process shift_follower_;
   engine::Store<Item>* in_ = nullptr;
   Outlet* out_ = nullptr;

@@ -13,7 +13,7 @@ namespace {
 using Scope = KpiDefinition::Scope;
 using Kind = KpiDefinition::Kind;
 
-constexpr std::array<KpiDefinition, 16> kKpis = {{
+constexpr std::array<KpiDefinition, 17> kKpis = {{
     {kpi::throughput_per_h, "items/h",
      "items that reached a sink, per hour of the observation window (after the warm-up)",
      Scope::every_line, Kind::level},
@@ -73,6 +73,11 @@ constexpr std::array<KpiDefinition, 16> kKpis = {{
     {kpi::items, "items",
      "items each source made and each sink received over the window (items.<name>), so that "
      "a line with several sources or sinks shows each",
+     Scope::every_line, Kind::level, true},
+    {kpi::item_class, "items",
+     "items that reached a sink (not a reject bin) with each value of each attribute "
+     "(class.<attribute>.<value>: class.grade.A), for a line whose sources or stations give "
+     "their items attributes",
      Scope::every_line, Kind::level, true},
     {kpi::resolution, "as the KPI",
      "how finely the window resolves a KPI fitted to the attempts' times "
@@ -179,6 +184,9 @@ std::vector<std::pair<std::string, double>> KpiVocabulary::values(
     }
     if (k.name == kpi::items) {
       for (const auto& [name, n] : r.counts) add(fmt::format("{}.{}", k.name, name), double(n));
+    }
+    if (k.name == kpi::item_class) {
+      for (const auto& [name, n] : r.classes) add(fmt::format("{}.{}", k.name, name), double(n));
     }
     if (k.name == kpi::crew) {
       for (const auto& [name, used] : r.crews) {

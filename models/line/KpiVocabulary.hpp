@@ -32,6 +32,7 @@ inline constexpr std::string_view quality = "quality";        // quality.<outcom
 inline constexpr std::string_view buffer = "buffer";          // buffer.<name>.<statistic>
 inline constexpr std::string_view crew = "crew";              // crew.<name>.utilisation
 inline constexpr std::string_view items = "items";            // items.<source or sink>
+inline constexpr std::string_view item_class = "class";       // class.<attribute>.<value>
 inline constexpr std::string_view resolution = "resolution";  // resolution.<fitted KPI>
 }  // namespace kpi
 

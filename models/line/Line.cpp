@@ -24,7 +24,10 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
     const auto* so = LineSpec::get<Source>(c);
     if ((st && (st->pack != 0 || st->unpack)) || (so && so->units != 1)) flow_.batches = true;
   }
-  LineContext context{sim, flow_, options_, parameters_, spec.shifts, crews_};
+  LineContext context{sim, flow_, options_, parameters_, spec.shifts, crews_, &graph_.attributes()};
+  for (const ItemAttributes::Attribute& a : graph_.attributes().all()) {
+    flow_.classes.emplace_back(a.values.size());
+  }
   for (const ComponentSpecPtr& c : spec.components) {
     components_.push_back(c->kind().build(*c, context));
   }
@@ -95,6 +98,10 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
       const std::string& name = spec.components[i]->name();
       outlets_.push_back(std::make_unique<Outlet>(spec.routes.at(name), std::move(to),
                                                   sim.random_stream("route/" + name)));
+      if (spec.routes.at(name) == RouteRule::attribute) {
+        outlets_.back()->route_by(*graph_.attributes().index_of(spec.route_attributes.at(name)),
+                                  graph_.destinations_by_value(i));
+      }
     }
     components_[i]->send_to(*outlets_.back());
   }
@@ -185,6 +192,12 @@ LineResult Line::run(const RunControl& control) {
         std::max(flow_.attempt_times.slope_se(), 1e-12 * r.time_per_attempt_s);
   }
   r.good = flow_.good.value();
+  const auto& attributes = graph_.attributes().all();
+  for (std::size_t a = 0; a < attributes.size(); ++a) {
+    for (std::size_t v = 0; v < attributes[a].values.size(); ++v) {
+      r.classes[attributes[a].name + "." + attributes[a].values[v]] = flow_.classes[a][v].value();
+    }
+  }
   for (const auto& [kind, count] : flow_.failures) r.failures[kind] = count.value();
   for (const auto& [name, tally] : flow_.quality) r.quality[name] = tally.mean();
   return r;

@@ -10,6 +10,7 @@
 #include "models/calibration/ReplicationParameters.hpp"
 #include "models/equipment/FlowStats.hpp"
 #include "models/equipment/ShiftCalendar.hpp"
+#include "models/line/ItemAttributes.hpp"
 #include "models/line/RunOptions.hpp"
 
 namespace cropline::models {
@@ -25,6 +26,15 @@ struct LineContext {
   const std::optional<ShiftCalendar>& shifts;
   // The line's crews by name (empty when it has none).
   const std::map<std::string, std::unique_ptr<engine::Resource>>& crews;
+  // The attributes the line's items carry (nullptr: none).
+  const ItemAttributes* attributes;
+
+  // Where each of a component's attributes sits in an item.
+  std::vector<std::size_t> attributes_of(const std::vector<AttributeDraw>& given) const {
+    std::vector<std::size_t> at;
+    for (const AttributeDraw& a : given) at.push_back(*attributes->index_of(a.name));
+    return at;
+  }
 };
 
 }  // namespace cropline::models

@@ -39,7 +39,8 @@ std::vector<bool> reachable_from(const G& g, const std::vector<std::size_t>& sta
 
 }  // namespace
 
-LineGraph::LineGraph(const LineSpec& spec) : spec_(spec), graph_(spec.components.size()) {
+LineGraph::LineGraph(const LineSpec& spec)
+    : spec_(spec), attributes_(spec), graph_(spec.components.size()) {
   const auto& comps = spec.components;
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < comps.size(); ++i) {
@@ -246,9 +247,94 @@ void LineGraph::check_crews() const {
   }
 }
 
+std::vector<std::size_t> LineGraph::destinations_by_value(std::size_t component) const {
+  const std::string& name = spec_.components[component]->name();
+  const std::size_t a = *attributes_.index_of(spec_.route_attributes.at(name));
+  const std::vector<std::string>& values = attributes_.all()[a].values;
+  const std::vector<Out> outs = downstreams(component);
+  std::vector<std::optional<std::size_t>> to(values.size());
+  std::optional<std::size_t> rest;
+  for (std::size_t o = 0; o < outs.size(); ++o) {
+    const LineSpec::Transfer& tr = spec_.transfers[outs[o].transfer];
+    if (tr.when.empty()) {
+      if (rest) {
+        throw LineError(fmt::format("the transfers from '{}' to '{}' and to '{}' both take the "
+                                    "values no other transfer names; give one of them 'when'",
+                                    name, spec_.transfers[outs[*rest].transfer].to, tr.to),
+                        {}, outs[o].transfer);
+      }
+      rest = o;
+    }
+    for (const std::string& v : tr.when) {
+      const auto it = std::find(values.begin(), values.end(), v);
+      if (it == values.end()) {
+        throw LineError(
+            fmt::format("the transfer from '{}' to '{}' names value '{}', which "
+                        "attribute '{}' does not have (it has {})",
+                        name, tr.to, v, attributes_.all()[a].name, fmt::join(values, ", ")),
+            {}, outs[o].transfer);
+      }
+      auto& slot = to[std::size_t(it - values.begin())];
+      if (slot) {
+        throw LineError(fmt::format("value '{}' of attribute '{}' is named by the transfers "
+                                    "from '{}' to '{}' and to '{}'",
+                                    v, attributes_.all()[a].name, name,
+                                    spec_.transfers[outs[*slot].transfer].to, tr.to),
+                        {}, outs[o].transfer);
+      }
+      slot = o;
+    }
+  }
+  std::vector<std::size_t> out;
+  for (std::size_t v = 0; v < values.size(); ++v) {
+    if (!to[v] && !rest) {
+      throw LineError(fmt::format("{} '{}' routes by attribute '{}', but no transfer takes "
+                                  "value '{}'; name it in a 'when', or leave one transfer "
+                                  "without 'when' for the rest",
+                                  LineSpec::kind_of(spec_.components[component]), name,
+                                  attributes_.all()[a].name, values[v]),
+                      component, {});
+    }
+    out.push_back(to[v] ? *to[v] : *rest);
+  }
+  return out;
+}
+
 void LineGraph::check_routes() const {
+  for (const auto& [name, attribute] : spec_.route_attributes) {
+    const std::size_t i = index_of(name);
+    const auto route = spec_.routes.find(name);
+    if (route == spec_.routes.end() || route->second != RouteRule::attribute) {
+      throw LineError(fmt::format("{} '{}' has a 'route_attribute', which only route = "
+                                  "\"attribute\" uses",
+                                  LineSpec::kind_of(spec_.components[i]), name),
+                      i, {});
+    }
+    if (!attributes_.index_of(attribute)) {
+      throw LineError(fmt::format("{} '{}' routes by attribute '{}', which no source or station "
+                                  "of the line gives its items",
+                                  LineSpec::kind_of(spec_.components[i]), name, attribute),
+                      i, {});
+    }
+    (void)destinations_by_value(i);
+  }
+  for (const auto& [name, rule] : spec_.routes) {
+    if (rule == RouteRule::attribute && !spec_.route_attributes.contains(name)) {
+      const std::size_t i = index_of(name);
+      throw LineError(fmt::format("{} '{}' routes by attribute: name the attribute with "
+                                  "'route_attribute'",
+                                  LineSpec::kind_of(spec_.components[i]), name),
+                      i, {});
+    }
+  }
   for (std::size_t t = 0; t < spec_.transfers.size(); ++t) {
     const LineSpec::Transfer& tr = spec_.transfers[t];
+    if (!tr.when.empty() && !spec_.route_attributes.contains(tr.from)) {
+      throw LineError(fmt::format("the transfer from '{}' to '{}' has 'when', which only a "
+                                  "route by attribute uses",
+                                  tr.from, tr.to),
+                      {}, t);
+    }
     const auto route = spec_.routes.find(tr.from);
     const bool by_weight = route != spec_.routes.end() && route->second == RouteRule::probability;
     const bool by_priority = route != spec_.routes.end() && route->second == RouteRule::priority;

@@ -6,6 +6,7 @@
 
 #include <boost/graph/adjacency_list.hpp>
 
+#include "models/line/ItemAttributes.hpp"
 #include "models/line/LineSpec.hpp"
 
 namespace cropline::models {
@@ -40,6 +41,10 @@ class LineGraph {
   // Transfers out of a component (not counting where a crop cell sends its failed items).
   std::size_t transfers_out(std::size_t component) const;
   std::vector<std::size_t> upstream(std::size_t component) const;
+  const ItemAttributes& attributes() const { return attributes_; }
+  // For a sender routed by attribute: the destination (its place in downstreams()) of each
+  // value of the attribute it reads.
+  std::vector<std::size_t> destinations_by_value(std::size_t component) const;
 
  private:
   // Weights and priorities only where a route uses them.
@@ -50,6 +55,7 @@ class LineGraph {
   void check_crews() const;
 
   const LineSpec& spec_;
+  ItemAttributes attributes_;
   Graph graph_;
   std::vector<std::size_t> order_;
 };

@@ -32,6 +32,8 @@ struct LineResult {
   std::map<std::string, Content> buffers;
   // Items each source made and each sink received over the window.
   std::map<std::string, std::uint64_t> counts;
+  // Items completed of each value of each attribute, as "attribute.value".
+  std::map<std::string, std::uint64_t> classes;
   // Each crew's utilisation: the time-average share of its people at work.
   std::map<std::string, double> crews;
   // Crop cells only (attempts == 0 elsewhere).

@@ -22,6 +22,9 @@ struct LineSpec {
     double weight = 1.0;     // for a sender routed by probability
     int priority = 0;        // for a sender routed by priority, highest first
     int input_priority = 0;  // for a receiver merging by priority, highest first
+    // For a sender routed by attribute: the values that take this transfer; empty: every
+    // value no other transfer names.
+    std::vector<std::string> when = {};
   };
 
   std::vector<ComponentSpecPtr> components;
@@ -34,6 +37,8 @@ struct LineSpec {
   std::vector<Crew> crews;
   // How each component with several transfers out chooses between them, by name.
   std::map<std::string, RouteRule> routes;
+  // The attribute each sender routed by attribute reads (`route_attribute`), by name.
+  std::map<std::string, std::string> route_attributes;
   // How each component with several transfers in chooses between senders waiting at once,
   // by name; first come when not given.
   std::map<std::string, MergeRule> merges;

@@ -27,8 +27,10 @@ Outlet::Outlet(RouteRule rule, std::vector<Destination> destinations, engine::Ra
   }
 }
 
-std::size_t Outlet::choose() {
+std::size_t Outlet::choose(const Item& item) {
   switch (rule_) {
+    case RouteRule::attribute:
+      return destination_of_value_[item.attributes[attribute_]];
     case RouteRule::round_robin: {
       const std::size_t i = turn_;
       turn_ = (turn_ + 1) % stores_.size();
@@ -61,8 +63,8 @@ bool Outlet::waits_on_all() const {
   return rule_ == RouteRule::first_available || rule_ == RouteRule::priority;
 }
 
-std::size_t Outlet::next() {
-  const std::size_t i = pending_ ? *pending_ : choose();
+std::size_t Outlet::next(const Item& item) {
+  const std::size_t i = pending_ ? *pending_ : choose(item);
   pending_.reset();
   return i;
 }
@@ -72,27 +74,27 @@ Outlet::ItemStore::PutAwaiter Outlet::routed_put(Item item) {
     return ItemStore::PutAwaiter(std::span<ItemStore* const>(stores_), item,
                                  std::span<const int>(ranks_));
   }
-  const std::size_t i = next();
+  const std::size_t i = next(item);
   return stores_[i]->put(item, ranks_[i]);
 }
 
-Outlet::ItemStore::PutAwaiter Outlet::put_made(std::function<Item()> make) {
+Outlet::ItemStore::PutAwaiter Outlet::put_made(std::function<Item()> make, const Item& preview) {
   if (stores_.size() == 1) return stores_.front()->put_made(std::move(make), ranks_.front());
   if (waits_on_all()) {
     return ItemStore::PutAwaiter(std::span<ItemStore* const>(stores_), std::move(make),
                                  std::span<const int>(ranks_));
   }
-  const std::size_t i = next();
+  const std::size_t i = next(preview);
   return stores_[i]->put_made(std::move(make), ranks_[i]);
 }
 
-bool Outlet::routed_accepts_now() {
+bool Outlet::routed_accepts_now(const Item& item) {
   if (rule_ == RouteRule::first_available || rule_ == RouteRule::priority) {
     return std::any_of(stores_.begin(), stores_.end(),
                        [](const ItemStore* s) { return s->accepts_now(); });
   }
   // A rule that picks one destination picks it now, and the next put goes there.
-  if (!pending_) pending_ = choose();
+  if (!pending_) pending_ = choose(item);
   return stores_[*pending_]->accepts_now();
 }
 

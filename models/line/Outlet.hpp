@@ -34,23 +34,29 @@ class Outlet {
   ItemStore::PutAwaiter put(Item item) {
     return stores_.size() == 1 ? stores_.front()->put(item, ranks_.front()) : routed_put(item);
   }
-  // Puts an item made at the moment a destination accepts it (Store::put_made).
-  ItemStore::PutAwaiter put_made(std::function<Item()> make);
-  // Whether a put now would complete without waiting (for a belt that stops when its
+  // Puts an item made at the moment a destination accepts it (Store::put_made); `preview`
+  // carries what a rule chooses by (its attributes).
+  ItemStore::PutAwaiter put_made(std::function<Item()> make, const Item& preview);
+  // Whether a put of `item` now would complete without waiting (for a belt that stops when its
   // destination is busy). A rule that picks one destination picks it here for the next put.
-  bool accepts_now() {
-    return stores_.size() == 1 ? stores_.front()->accepts_now() : routed_accepts_now();
+  bool accepts_now(const Item& item) {
+    return stores_.size() == 1 ? stores_.front()->accepts_now() : routed_accepts_now(item);
+  }
+  // Routes by attribute `attribute` of each item: value v goes to destination_of_value[v].
+  void route_by(std::size_t attribute, std::vector<std::size_t> destination_of_value) {
+    attribute_ = attribute;
+    destination_of_value_ = std::move(destination_of_value);
   }
   std::size_t size() const { return stores_.size(); }
 
  private:
-  std::size_t choose();
-  bool routed_accepts_now();
+  std::size_t choose(const Item& item);
+  bool routed_accepts_now(const Item& item);
   ItemStore::PutAwaiter routed_put(Item item);
   // Whether a put waits on every destination at once (first_available, priority).
   bool waits_on_all() const;
   // The destination a rule that picks one chose for this put.
-  std::size_t next();
+  std::size_t next(const Item& item);
 
   RouteRule rule_ = RouteRule::round_robin;
   // The destinations' stores in the order a put tries them.
@@ -60,6 +66,8 @@ class Outlet {
   std::optional<engine::RandomStream> rng_;
   std::size_t turn_ = 0;
   std::optional<std::size_t> pending_;  // chosen by accepts_now() for the next put
+  std::size_t attribute_ = 0;           // for RouteRule::attribute
+  std::vector<std::size_t> destination_of_value_;
 };
 
 }  // namespace cropline::models

@@ -5,8 +5,8 @@
 namespace cropline::models {
 namespace {
 
-constexpr std::array<std::string_view, 5> kNames = {"round_robin", "probability", "shortest_queue",
-                                                    "first_available", "priority"};
+constexpr std::array<std::string_view, 6> kNames = {
+    "round_robin", "probability", "shortest_queue", "first_available", "priority", "attribute"};
 
 }  // namespace
 

@@ -14,6 +14,7 @@ enum class RouteRule {
   first_available,  // the first, in the transfers' order, that accepts now; else the first to
                     // accept
   priority,         // the first that accepts by the transfers' priority, highest first
+  attribute,        // the destination whose transfer names the item's value of an attribute
 };
 
 struct RouteRules {

@@ -59,7 +59,8 @@ TEST(LineGraph, ProblemsAreNamed) {
   s.transfers.push_back({"m2", "b1"});
   EXPECT_EQ(error_of(s),
             "station 'm2' has 2 transfers out: give it a route rule (round_robin, probability, "
-            "shortest_queue, first_available, priority) to say how it chooses, or put a buffer "
+            "shortest_queue, first_available, priority, attribute) to say how it chooses, or put a "
+            "buffer "
             "after it that the next machines share");
 
   s = serial();

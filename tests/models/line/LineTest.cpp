@@ -477,6 +477,69 @@ TEST(Line, AnUnpackedTrayGoesOnAsItsSeedlings) {
   EXPECT_NEAR(share_of(r, "destack", MachineState::blocked), 381.0 / 400, 1e-12);
 }
 
+// Poisson arrivals at 1 per s are graded at the source, 30 % A and 70 % B, and routed by
+// grade to two M/M/1 queues (service rates 0.6 and 1.0 per s): as a split by probability,
+// each queue is M/M/1 at the thinned rate, busy 0.5 and 0.7 of the time. Every A and only
+// an A reaches A's sink, so the sinks' counts are the classes' counts, item for item.
+TEST(Line, ARouteByAttributeSendsEachGradeItsOwnWay) {
+  LineSpec s;
+  Source::Spec arrivals{"arrivals",
+                        Source::Mode::interarrival,
+                        engine::in_seconds(Distribution::exponential(1.0)),
+                        {},
+                        {}};
+  arrivals.attributes = {{"grade", {"A", "B"}, {0.3, 0.7}}};
+  s.components = {arrivals,
+                  Buffer::Spec{"queue_a", Buffer::unbounded},
+                  exponential_server("a", 1 / 0.6),
+                  Buffer::Spec{"queue_b", Buffer::unbounded},
+                  exponential_server("b", 1.0),
+                  Sink::Spec{"out_a"},
+                  Sink::Spec{"out_b"}};
+  s.transfers = {{"arrivals", "queue_a"}, {"arrivals", "queue_b"}, {"queue_a", "a"},
+                 {"queue_b", "b"},        {"a", "out_a"},          {"b", "out_b"}};
+  s.transfers[0].when = {"A"};
+  s.routes["arrivals"] = RouteRule::attribute;
+  s.route_attributes["arrivals"] = "grade";
+  std::vector<double> busy_a, busy_b;
+  for (const auto& r : replicate(s, 10, 1000_s, 200000_s)) {
+    EXPECT_EQ(r.counts.at("out_a"), r.classes.at("grade.A"));
+    EXPECT_EQ(r.counts.at("out_b"), r.classes.at("grade.B"));
+    busy_a.push_back(share_of(r, "a", MachineState::busy));
+    busy_b.push_back(share_of(r, "b", MachineState::busy));
+  }
+  expect_covers(ConfidenceInterval::student_t(busy_a, 0.99), 0.5);
+  expect_covers(ConfidenceInterval::student_t(busy_b, 0.99), 0.7);
+}
+
+// A grading table gives each item it works on grade A, B or C by weights 5 : 3 : 2. Over
+// n = 20 000 items the share of C is binomial: 0.2 within 2.58 sqrt(0.2 x 0.8 / n) = 0.0073
+// (99 %). Drawn from the station's own stream, the grades leave its process times as they
+// were: the line runs to the same instant, event for event, with or without them.
+TEST(Line, AGradingStationGivesGradesByItsWeights) {
+  auto line = [](bool graded) {
+    LineSpec s;
+    Station::Spec grade{"grade", engine::in_seconds(Distribution::exponential(1.0)), 1, {}, {}};
+    if (graded) grade.attributes = {{"grade", {"A", "B", "C"}, {5, 3, 2}}};
+    s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, grade,
+                    Sink::Spec{"out"}};
+    s.transfers = {{"feed", "grade"}, {"grade", "out"}};
+    Simulation sim(99, 0);
+    Line l(sim, s);
+    return l.run({0_s, std::nullopt, 20000});
+  };
+  const LineResult graded = line(true);
+  const LineResult plain = line(false);
+  ASSERT_EQ(graded.completed, 20000u);
+  EXPECT_EQ(
+      graded.classes.at("grade.A") + graded.classes.at("grade.B") + graded.classes.at("grade.C"),
+      20000u);
+  EXPECT_NEAR(double(graded.classes.at("grade.C")) / 20000, 0.2,
+              2.58 * std::sqrt(0.2 * 0.8 / 20000));
+  EXPECT_EQ(graded.window_s, plain.window_s);
+  EXPECT_TRUE(plain.classes.empty());
+}
+
 // Two stations on the same 8-hour shift in series: outside it the downstream one waits for
 // parts the upstream one does not make, and that time is idle (off shift), not starved.
 TEST(Line, OffShiftTimeIsIdleEvenWhileWaitingForParts) {
