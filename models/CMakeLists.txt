@@ -44,6 +44,7 @@ add_library(cropline_models
   equipment/Station.cpp
   equipment/ToolSpeedArm.cpp
   line/ComponentKinds.cpp
+  line/CrewCalendar.cpp
   line/ItemAttributes.cpp
   line/KpiVocabulary.cpp
   line/Line.cpp

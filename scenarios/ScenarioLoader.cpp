@@ -71,6 +71,14 @@ class Loader {
         for (const toml::node& t : *n->as_array()) read_transfer(*t.as_table(), s.line);
       }
     }
+    // Calendars before the crews that name them.
+    if (const toml::node* n = top.node("calendar")) {
+      if (!n->is_array_of_tables()) {
+        top.error_at(*n, "'calendar' must be an array of tables, written [[calendar]]");
+      } else {
+        for (const toml::node& c : *n->as_array()) read_named_calendar(*c.as_table(), s.line);
+      }
+    }
     if (const toml::node* n = top.node("crew")) {
       if (!n->is_array_of_tables()) {
         top.error_at(*n, "'crew' must be an array of tables, written [[crew]]");
@@ -181,6 +189,25 @@ class Loader {
     if (const auto to = r.string("failed_to", models::ParameterReader::Need::optional)) {
       line.failed_to[*name] = *to;
     }
+    if (const auto c = r.string("calendar", models::ParameterReader::Need::optional)) {
+      line.component_calendars[*name] = *c;
+    }
+    if (auto m = r.table("maintenance", models::ParameterReader::Need::optional)) {
+      using Bound = models::ParameterReader::Bound;
+      const auto every = m->time("every", models::ParameterReader::Need::required, Bound::positive);
+      const auto duration =
+          m->time("duration", models::ParameterReader::Need::required, Bound::positive);
+      const auto from =
+          m->time("from", models::ParameterReader::Need::optional, Bound::non_negative);
+      if (every && duration) {
+        try {
+          line.maintenance.emplace(*name, models::ShiftCalendar::except_every(
+                                              *every, *duration, from.value_or(Time::zero())));
+        } catch (const std::invalid_argument& e) {
+          m->error_here(fmt::format("'maintenance' of {}: {}", r.context(), e.what()));
+        }
+      }
+    }
     if (const auto at = r.point("position", models::ParameterReader::Need::optional)) {
       line.positions[*name] = *at;
     }
@@ -234,6 +261,13 @@ class Loader {
     TableReader r(t, fmt::format("crew {}", line.crews.size() + 1), out_, path_);
     const auto name = r.name("name", Need::required);
     const auto size = r.integer("size", Need::required, 1, models::Limits::kServers);
+    const auto calendar = r.string("calendar", Need::optional);
+    if (calendar && !line.calendars.contains(*calendar)) {
+      r.error_at(*t.get("calendar"),
+                 fmt::format("crew '{}' follows calendar '{}', which is not among the "
+                             "line's [[calendar]] tables",
+                             name.value_or(""), *calendar));
+    }
     r.finish();
     if (!name || !size) return;
     for (const LineSpec::Crew& c : line.crews) {
@@ -242,15 +276,33 @@ class Loader {
         return;
       }
     }
-    line.crews.push_back({*name, std::size_t(*size)});
+    line.crews.push_back({*name, std::size_t(*size), calendar.value_or("")});
   }
 
   void read_shifts(const toml::table& t, LineSpec& line) {
     TableReader r(t, "[shifts]", out_, path_);
+    line.shifts = read_calendar(r, "[shifts]");
+  }
+
+  // A [[calendar]]: working hours that components and crews name.
+  void read_named_calendar(const toml::table& t, LineSpec& line) {
+    TableReader r(t, fmt::format("calendar {}", line.calendars.size() + 1), out_, path_);
+    const auto name = r.name("name", Need::required);
+    std::optional<models::ShiftCalendar> c = read_calendar(r, "calendar");
+    if (!name || !c) return;
+    if (line.calendars.contains(*name)) {
+      r.error_at(*t.get("name"), fmt::format("calendar '{}' is declared twice", *name));
+      return;
+    }
+    line.calendars.emplace(*name, std::move(*c));
+  }
+
+  // `period` and `windows`, pairs of times from the start of the period.
+  std::optional<models::ShiftCalendar> read_calendar(TableReader& r, std::string_view what) {
     const auto period = r.quantity("period", Dimension::time, Need::required);
     const toml::array* windows = r.array("windows", Need::required);
     r.finish();
-    if (!period || !windows) return;
+    if (!period || !windows) return std::nullopt;
     std::vector<models::ShiftCalendar::Window> ws;
     for (const toml::node& w : *windows) {
       const toml::array* pair = w.as_array();
@@ -268,12 +320,13 @@ class Loader {
       }
       ws.emplace_back(Time::seconds(*a), Time::seconds(*b));
     }
-    if (ws.size() != windows->size()) return;
+    if (ws.size() != windows->size()) return std::nullopt;
     try {
-      line.shifts = models::ShiftCalendar(Time::seconds(*period), ws);
+      return models::ShiftCalendar(Time::seconds(*period), ws);
     } catch (const std::invalid_argument& e) {
-      r.error_at(*windows, fmt::format("[shifts]: {}", e.what()));
+      r.error_at(*windows, fmt::format("{}: {}", what, e.what()));
     }
+    return std::nullopt;
   }
 
   void read_output(const toml::table& t, Scenario& s) {

@@ -182,6 +182,12 @@ std::vector<CellSchedule> ScheduleBuilder::build(const LineSpec& line) {
   const models::LineGraph graph(line);
   for (std::size_t i = 0; i < line.components.size(); ++i) {
     const auto& c = line.components[i];
+    if (line.calendar_of(LineSpec::name_of(c))) {
+      throw SchedulingError(fmt::format(
+          "{} '{}' follows a calendar or a maintenance plan: its work stops when a window "
+          "closes, so the line has no fixed cycle; schedule it without them",
+          LineSpec::kind_of(c), LineSpec::name_of(c)));
+    }
     if (const std::size_t n = graph.downstreams(i).size(); n > 1) {
       throw SchedulingError(fmt::format(
           "{} '{}' splits its items between {} places: the scheduler needs each item's path "

@@ -192,6 +192,9 @@ MarkovLine MarkovLine::of_line(const LineSpec& line) {
     }
   }
   if (line.shifts) throw InputError("exact analysis does not cover shifts");
+  if (!line.component_calendars.empty() || !line.maintenance.empty()) {
+    throw InputError("exact analysis does not cover calendars or planned maintenance");
+  }
   return MarkovLine(std::move(rates), std::move(buffers));
 }
 

@@ -774,7 +774,9 @@ Workcell::Workcell(LineContext& context, Spec spec)
       plan_(spec_),
       arrived_(spec_.name + "/arrived"),
       plants_(sim_.random_stream(spec_.name + "/plants")),
-      outcomes_(sim_.random_stream(spec_.name + "/" + outcome_stream(spec_.crop.kind))) {
+      outcomes_(sim_.random_stream(spec_.name + "/" + outcome_stream(spec_.crop.kind))),
+      hours_(context.calendar_of(spec_.name)) {
+  if (hours_ && hours_->working_share() >= 1.0) hours_.reset();
   std::vector<std::vector<std::size_t>> waits_in(plan_.instances().size()),
       waits_out(plan_.instances().size());
   for (std::size_t a = 0; a < plan_.waits().size(); ++a) {
@@ -950,7 +952,27 @@ void Workcell::watch(std::size_t r) {
   });
 }
 
+void Workcell::follow_hours() {
+  off_shift_ = !hours_->working(sim_.now());
+  for (std::size_t r = 0; r < resource_states_.size(); ++r) {
+    engine::StateTimer& timer = resource_states_[r];
+    if (timer.current() == MachineState::failed) continue;
+    std::size_t s = on_shift_[r];
+    if (off_shift_ && (s == MachineState::starved || s == MachineState::blocked)) {
+      s = MachineState::idle;
+    }
+    if (timer.current() != s) timer.set(sim_.now(), s);
+  }
+  const engine::Time next =
+      off_shift_ ? hours_->next_start(sim_.now()) : hours_->next_end(sim_.now());
+  sim_.schedule(next, [this] { follow_hours(); });
+}
+
 engine::Process Workcell::run() {
+  if (hours_) {
+    on_shift_.assign(spec_.resources.size(), MachineState::starved);
+    follow_hours();
+  }
   for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
     if (calendar_[r]) watch(r);
     processes_.push_back(perform(r));
@@ -965,6 +987,7 @@ engine::Process Workcell::perform(std::size_t resource) {
   // Each resource has its own row; the cell's row is its first resource's (state_shares).
   engine::StateTimer& timer = resource_states_[resource];
   const bool calendar = calendar_[resource];
+  const bool hours = hours_.has_value();
   const bool breaks = until_failure_[resource] != Time::max();
   auto state = [&](std::size_t s) __attribute__((always_inline)) {
     if (calendar) {
@@ -972,6 +995,12 @@ engine::Process Workcell::perform(std::size_t resource) {
       // waits for.
       wanted_[resource] = s;
       if (s != MachineState::failed && sim_.now() < down_until_[resource]) return;
+    }
+    if (hours) [[unlikely]] {
+      on_shift_[resource] = s;
+      if (off_shift_ && (s == MachineState::starved || s == MachineState::blocked)) {
+        s = MachineState::idle;
+      }
     }
     if (timer.current() != s) timer.set(sim_.now(), s);
   };
@@ -1012,6 +1041,11 @@ engine::Process Workcell::perform(std::size_t resource) {
       }
       if (calendar && sim_.now() < down_until_[resource]) {
         co_await sim_.delay(down_until_[resource] - sim_.now());
+      }
+      // Outside its working hours the cell starts no operation (the one under way finished).
+      if (hours_ && !hours_->working(sim_.now())) [[unlikely]] {
+        state(MachineState::idle);
+        co_await sim_.delay(hours_->next_start(sim_.now()) - sim_.now());
       }
       state(MachineState::busy);
       const Time t0 = sim_.now();

@@ -99,6 +99,13 @@ class Workcell final : public CropCell {
   // the failures itself), and the state it would be in but for such a failure.
   std::vector<bool> calendar_, working_;
   std::vector<engine::Time> failure_at_, down_until_;
+  // Its working hours (`calendar`, `maintenance`); none: always. Off them, what a resource
+  // waits for (an item, room) shows as idle: the state it would show on shift is kept.
+  std::optional<ShiftCalendar> hours_;
+  bool off_shift_ = false;
+  std::vector<std::size_t> on_shift_;
+  // Marks the cell off shift and back at its calendar's boundaries.
+  void follow_hours();
   std::vector<std::size_t> wanted_;
   // Meets the next calendar failure of resource `r` if it finds the resource waiting.
   void watch(std::size_t r);

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "engine/Trace.hpp"
+#include "models/equipment/MachineState.hpp"
 #include "models/line/Limits.hpp"
 #include "models/line/LineContext.hpp"
 #include "models/line/LineSpec.hpp"
@@ -52,12 +53,33 @@ ComponentSpecPtr read_conveyor(std::string name, ParameterReader& r) {
                                    r.context()));
     }
   }
+  if (auto b = r.table("breakdowns", Need::optional)) {
+    // A conveyor's failure clock runs in calendar time; what it carries waits on it.
+    if (b->string_if_any("clock") == "working") {
+      b->error("clock", fmt::format("a conveyor's failures count in calendar time: leave out "
+                                    "'clock' of {}",
+                                    r.context()));
+    }
+    if (const auto after = b->string_if_any("after_repair"); after && after != "resume") {
+      b->error("after_repair", fmt::format("what {} carries waits on it through a repair: "
+                                           "leave out 'after_repair'",
+                                           r.context()));
+    }
+    c.breakdowns = BreakdownSpec::read(*b);
+    if (c.breakdowns) c.breakdowns->clock = BreakdownSpec::Clock::calendar;
+  }
   if (r.failed()) return nullptr;
   return make_spec<Conveyor>(std::move(c));
 }
 
 std::unique_ptr<LineComponent> build_conveyor(const ComponentSpec& spec, LineContext& c) {
-  return std::make_unique<Conveyor>(c.sim, *LineSpec::get<Conveyor>(spec));
+  Conveyor::Spec s = *LineSpec::get<Conveyor>(spec);
+  if (c.options.deterministic) s.breakdowns.reset();
+  engine::Resource* technicians = s.breakdowns && !s.breakdowns->repair_crew.empty()
+                                      ? c.crews.at(s.breakdowns->repair_crew).get()
+                                      : nullptr;
+  std::optional<ShiftCalendar> calendar = c.calendar_of(s.name);
+  return std::make_unique<Conveyor>(c.sim, std::move(s), std::move(calendar), technicians);
 }
 
 }  // namespace
@@ -82,7 +104,8 @@ std::size_t Conveyor::capacity_of(const Spec& s) {
   return static_cast<std::size_t>(std::floor(s.length.m() / s.pitch.m() + 1e-9));
 }
 
-Conveyor::Conveyor(engine::Simulation& sim, Spec spec)
+Conveyor::Conveyor(engine::Simulation& sim, Spec spec, std::optional<ShiftCalendar> calendar,
+                   engine::Resource* technicians)
     : sim_(sim),
       spec_(std::move(spec)),
       capacity_(capacity_of(spec_)),
@@ -102,6 +125,14 @@ Conveyor::Conveyor(engine::Simulation& sim, Spec spec)
     throw std::invalid_argument(
         fmt::format("indexing conveyor '{}' needs a positive index time", spec_.name));
   }
+  calendar_ = std::move(calendar);
+  technicians_ = technicians;
+  if (calendar_ && calendar_->working_share() >= 1.0) calendar_.reset();
+  if (calendar_ || spec_.breakdowns) {
+    states_.emplace(machine_state_names(), MachineState::busy, sim.now());
+    states_->trace_as(sim.trace(), spec_.name, sim.now());
+  }
+  if (spec_.breakdowns) failure_rng_.emplace(sim.random_stream(spec_.name + "/failures"));
   changed_at_ = sim.now();
   restarted_ = sim.event();
   content_.reset(sim.now());
@@ -115,6 +146,14 @@ Time Conveyor::transit_time() const {
 }
 
 void Conveyor::start() {
+  if (calendar_) {
+    calendar_follower_ = follow_calendar();
+    sim_.start(calendar_follower_, spec_.name + "/calendar");
+  }
+  if (spec_.breakdowns) {
+    breakdowns_ = fail_and_repair();
+    sim_.start(breakdowns_, spec_.name + "/breakdowns");
+  }
   if (spec_.kind == Kind::indexing) {
     loader_ = run_chain();
     sim_.start(loader_, spec_.name);
@@ -132,12 +171,67 @@ double Conveyor::belt_position() const {
 }
 
 void Conveyor::set_running(bool running) {
+  stops_ += running ? -1 : 1;
+  if ((stops_ == 0) == running_) return;
   position_at_change_ = belt_position();
   changed_at_ = sim_.now();
-  running_ = running;
-  if (running) {
+  running_ = stops_ == 0;
+  if (running_) {
     restarted_.succeed();
     restarted_ = sim_.event();
+  }
+}
+
+engine::Process Conveyor::wait_until_running() {
+  while (!running_) {
+    const engine::Event restart = restarted_;
+    co_await restart;
+  }
+}
+
+void Conveyor::show(std::size_t state) {
+  states_->set(sim_.now(), failed_      ? MachineState::failed
+                           : off_shift_ ? MachineState::idle
+                                        : state);
+}
+
+std::optional<std::vector<double>> Conveyor::state_shares(Time now) const {
+  if (!states_) return std::nullopt;
+  return states_->shares(now);
+}
+
+engine::Process Conveyor::follow_calendar() {
+  const ShiftCalendar& c = *calendar_;
+  for (;;) {
+    const bool off = !c.working(sim_.now());
+    if (off != off_shift_) {
+      off_shift_ = off;
+      set_running(!off);
+      show(MachineState::busy);
+    }
+    co_await sim_.delay((off ? c.next_start(sim_.now()) : c.next_end(sim_.now())) - sim_.now());
+  }
+}
+
+engine::Process Conveyor::fail_and_repair() {
+  const BreakdownSpec& b = *spec_.breakdowns;
+  for (;;) {
+    co_await sim_.delay(b.time_to_failure.sample_time(*failure_rng_));
+    failed_ = true;
+    set_running(false);
+    show(MachineState::failed);
+    // Down while it waits for a technician too; the next failure counts from the repair's end.
+    std::optional<engine::Lease> technician;
+    if (technicians_ != nullptr) technician.emplace(co_await technicians_->acquire());
+    const Time began = sim_.now();
+    co_await sim_.delay(b.time_to_repair.sample_time(*failure_rng_));
+    if (engine::Trace* t = sim_.trace(); t != nullptr && technicians_ != nullptr) {
+      t->record(began, sim_.now(), "crew/" + b.repair_crew, "repair " + spec_.name, 0);
+    }
+    technician.reset();
+    failed_ = false;
+    set_running(true);
+    show(MachineState::busy);
   }
 }
 
@@ -212,7 +306,9 @@ engine::Process Conveyor::run_chain() {
       count_aboard(sim_.now(), +1);
     }
     // One index: every item moves a pitch; the one in the last position is pushed off, which
-    // waits until the next component takes it.
+    // waits until the next component takes it. A chain held still (off shift, failed) starts
+    // no index; one under way finishes.
+    if (!running_) co_await wait_until_running();
     co_await sim_.delay(spec_.index_time);
     if (slots.back()) {
       const Time reached = sim_.now();

@@ -5,10 +5,14 @@
 
 #include "engine/Container.hpp"
 #include "engine/Quantity.hpp"
+#include "engine/Resource.hpp"
 #include "engine/Simulation.hpp"
+#include "engine/StateTimer.hpp"
 #include "engine/Store.hpp"
 #include "engine/TimeWeighted.hpp"
+#include "models/equipment/BreakdownSpec.hpp"
 #include "models/equipment/Item.hpp"
+#include "models/equipment/ShiftCalendar.hpp"
 #include "models/line/ComponentKind.hpp"
 #include "models/line/ComponentSpec.hpp"
 #include "models/line/LineComponent.hpp"
@@ -34,12 +38,18 @@ class Conveyor final : public LineComponent {
     engine::Speed speed = engine::units::m_per_s(0.1);  // belts only
     engine::Length pitch = engine::units::m(0.1);
     engine::Time index_time;  // indexing chains only
+    // Failures of the drive, counted in calendar time: the conveyor stops, with every item on
+    // it, until the repair's end.
+    std::optional<BreakdownSpec> breakdowns = {};
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };
   static const ComponentKind& kind();
 
-  Conveyor(engine::Simulation& sim, Spec spec);
+  // `calendar`: its working hours (it stands still outside them); `technicians`: the crew
+  // that repairs it, when its breakdowns name one.
+  Conveyor(engine::Simulation& sim, Spec spec, std::optional<ShiftCalendar> calendar = {},
+           engine::Resource* technicians = nullptr);
 
   static std::size_t capacity_of(const Spec& spec);
   std::size_t capacity() const { return capacity_; }
@@ -61,11 +71,15 @@ class Conveyor final : public LineComponent {
     content_.reset(now);
     full_.reset(now);
     empty_.reset(now);
+    if (states_) states_->reset(now);
   }
   std::optional<LineResult::Content> content(engine::Time now) const override {
     return LineResult::Content{content_.mean(now), content_.max(), full_.mean(now),
                                empty_.mean(now)};
   }
+  // A conveyor that breaks down or follows a calendar has a row of the machine table: failed,
+  // idle (off its calendar) or busy (free to run).
+  std::optional<std::vector<double>> state_shares(engine::Time now) const override;
 
  private:
   void count_aboard(engine::Time now, int delta) {
@@ -85,7 +99,14 @@ class Conveyor final : public LineComponent {
   engine::Process run_chain();
   // Belt position in metres: it advances only while the belt runs.
   double belt_position() const;
+  // Stops the belt for one more reason (its end blocked, off shift, failed), or lifts one;
+  // it runs when no reason holds.
   void set_running(bool running);
+  // Waits until nothing holds the conveyor still.
+  engine::Process wait_until_running();
+  engine::Process follow_calendar();
+  engine::Process fail_and_repair();
+  void show(std::size_t state);
   engine::Process wait_for_belt(double position);
 
   engine::Simulation& sim_;
@@ -98,6 +119,13 @@ class Conveyor final : public LineComponent {
   Outlet* out_ = nullptr;
   engine::TimeWeighted content_, full_, empty_{engine::Time::zero(), 1.0};
   bool running_ = true;
+  int stops_ = 0;  // reasons it stands still
+  std::optional<ShiftCalendar> calendar_;
+  engine::Resource* technicians_;
+  std::optional<engine::StateTimer> states_;
+  std::optional<engine::RandomStream> failure_rng_;
+  bool off_shift_ = false, failed_ = false;
+  engine::Process calendar_follower_, breakdowns_;
   double position_at_change_ = 0;
   engine::Time changed_at_;
   double last_entry_ = -1e300;

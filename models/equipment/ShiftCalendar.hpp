@@ -26,6 +26,12 @@ class ShiftCalendar {
   // Share of the period inside windows.
   double working_share() const;
   engine::Time period() const { return period_; }
+  // Working when both are: over the least common multiple of their periods. Throws
+  // std::invalid_argument when that period would need more than kMaxWindows windows.
+  static ShiftCalendar both(const ShiftCalendar& a, const ShiftCalendar& b);
+  // Working except in a planned stop of `duration` every `every`, the first at `from`.
+  static ShiftCalendar except_every(engine::Time every, engine::Time duration, engine::Time from);
+  static constexpr std::size_t kMaxWindows = 100'000;
   const std::vector<Window>& windows() const { return windows_; }
 
  private:

@@ -49,7 +49,8 @@ ComponentSpecPtr read_source(std::string name, ParameterReader& r) {
 
 std::unique_ptr<LineComponent> build_source(const ComponentSpec& spec, LineContext& c) {
   const auto& s = *LineSpec::get<Source>(spec);
-  return std::make_unique<Source>(c.sim, s, c.flow, c.attributes_of(s.attributes));
+  return std::make_unique<Source>(c.sim, s, c.flow, c.attributes_of(s.attributes),
+                                  c.calendar_of(s.name));
 }
 
 }  // namespace
@@ -62,12 +63,13 @@ const ComponentKind& Source::kind() {
 }
 
 Source::Source(engine::Simulation& sim, Spec spec, FlowStats& flow,
-               std::vector<std::size_t> attributes)
+               std::vector<std::size_t> attributes, std::optional<ShiftCalendar> hours)
     : sim_(sim),
       spec_(std::move(spec)),
       flow_(flow),
       rng_(sim.random_stream(spec_.name)),
       attribute_at_(std::move(attributes)),
+      hours_(std::move(hours)),
       states_(machine_state_names(), MachineState::busy, sim.now()) {
   // Its own stream, so that giving items attributes changes no other draw.
   if (!spec_.attributes.empty())
@@ -94,6 +96,10 @@ engine::Process Source::run() {
       if (next_scheduled == spec_.schedule.size()) break;
       const engine::Time at = spec_.schedule[next_scheduled++];
       if (at > sim_.now()) co_await sim_.delay(at - sim_.now());
+    }
+    if (hours_ && !hours_->working(sim_.now())) {
+      states_.set(sim_.now(), MachineState::idle);
+      co_await sim_.delay(hours_->next_start(sim_.now()) - sim_.now());
     }
     // An item enters the line when the next component takes it: a saturated source's waiting
     // part, or an arrival held back by a full buffer, is not yet work in process.

@@ -13,6 +13,7 @@
 #include "models/equipment/AttributeDraw.hpp"
 #include "models/equipment/FlowStats.hpp"
 #include "models/equipment/Item.hpp"
+#include "models/equipment/ShiftCalendar.hpp"
 #include "models/line/ComponentKind.hpp"
 #include "models/line/ComponentSpec.hpp"
 #include "models/line/LineComponent.hpp"
@@ -40,8 +41,9 @@ class Source final : public LineComponent {
   static bool endless(const Spec& s) { return s.mode == Mode::saturated && !s.limit; }
 
   // `attributes` holds, for each of spec.attributes, its index among the line's (Item::attributes).
+  // `hours`: when it makes items (an arrival outside them waits for the next window).
   Source(engine::Simulation& sim, Spec spec, FlowStats& flow,
-         std::vector<std::size_t> attributes = {});
+         std::vector<std::size_t> attributes = {}, std::optional<ShiftCalendar> hours = {});
 
   const std::string& name() const override { return spec_.name; }
   void send_to(Outlet& out) override { out_ = &out; }
@@ -66,6 +68,7 @@ class Source final : public LineComponent {
   engine::RandomStream rng_;
   std::vector<std::size_t> attribute_at_;
   Item next_;  // the item waiting to enter, with its attributes drawn
+  std::optional<ShiftCalendar> hours_;
   std::optional<engine::RandomStream> attribute_rng_;
   engine::StateTimer states_;
   Outlet* out_ = nullptr;

@@ -44,7 +44,15 @@ ComponentSpecPtr read_station(std::string name, ParameterReader& r) {
 // the station has none of its own.
 std::unique_ptr<LineComponent> build_station(const ComponentSpec& spec, LineContext& c) {
   Station::Spec s = *LineSpec::get<Station>(spec);
-  if (!s.shifts) s.shifts = c.shifts;
+  s.shifts = c.calendar_of(s.name, s.shifts ? s.shifts : c.shifts);
+  // A station that needs an operator works the operators' hours too.
+  if (!s.operator_crew.empty() && c.line != nullptr) {
+    for (const LineSpec::Crew& crew : c.line->crews) {
+      if (crew.name != s.operator_crew || crew.calendar.empty()) continue;
+      const ShiftCalendar& theirs = c.line->calendars.at(crew.calendar);
+      s.shifts = s.shifts ? ShiftCalendar::both(*s.shifts, theirs) : theirs;
+    }
+  }
   if (c.options.deterministic) s.breakdowns.reset();
   auto crew = [&](const std::string& name) -> engine::Resource* {
     return name.empty() ? nullptr : c.crews.at(name).get();

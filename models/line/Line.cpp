@@ -15,7 +15,15 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
     : sim_(sim), graph_(spec), options_(options), parameters_(sim, options) {
   const std::size_t n = spec.components.size();
   for (const LineSpec::Crew& crew : spec.crews) {
-    auto& r = crews_[crew.name] = std::make_unique<engine::Resource>(sim, crew.name, crew.size);
+    // A crew on a calendar serves by priority, so that its calendar takes people off first.
+    const auto discipline = crew.calendar.empty() ? engine::Resource::Discipline::fifo
+                                                  : engine::Resource::Discipline::priority;
+    auto& r = crews_[crew.name] =
+        std::make_unique<engine::Resource>(sim, crew.name, crew.size, discipline);
+    if (!crew.calendar.empty()) {
+      crew_calendars_[crew.name] =
+          std::make_unique<CrewCalendar>(sim, *r, spec.calendars.at(crew.calendar));
+    }
     auto& in_use = crew_in_use_.emplace(crew.name, engine::TimeWeighted(sim.now())).first->second;
     r->observe(&in_use);
   }
@@ -24,7 +32,8 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
     const auto* so = LineSpec::get<Source>(c);
     if ((st && (st->pack != 0 || st->unpack)) || (so && so->units != 1)) flow_.batches = true;
   }
-  LineContext context{sim, flow_, options_, parameters_, spec.shifts, crews_, &graph_.attributes()};
+  LineContext context{sim,  flow_, options_, parameters_, spec.shifts, crews_, &graph_.attributes(),
+                      &spec};
   for (const ItemAttributes::Attribute& a : graph_.attributes().all()) {
     flow_.classes.emplace_back(a.values.size());
   }
@@ -118,6 +127,7 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
   for (const std::size_t i : order) {
     if (components_[i]->start_order()) components_[i]->start();
   }
+  for (auto& [name, calendar] : crew_calendars_) calendar->start();
 }
 
 Line::~Line() = default;
@@ -133,6 +143,7 @@ LineResult Line::run(const RunControl& control) {
     flow_.reset(now);
     for (auto& c : components_) c->reset(now);
     for (auto& [name, in_use] : crew_in_use_) in_use.reset(now);
+    for (auto& [name, calendar] : crew_calendars_) calendar->reset(now);
     warm = true;
   };
   if (!warm) sim_.schedule(warmup_end, reset, engine::priority::late);
@@ -177,7 +188,10 @@ LineResult Line::run(const RunControl& control) {
   }
   // A crew's row in the state table: the share of its people at work (busy) and not (idle).
   for (const auto& [name, crew] : crews_) {
-    const double used = crew_in_use_.at(name).mean(now) / double(crew->capacity());
+    // People the crew's calendar holds off work are not at work: off-shift time is idle.
+    const auto calendar = crew_calendars_.find(name);
+    const double off = calendar == crew_calendars_.end() ? 0.0 : calendar->second->mean_off(now);
+    const double used = (crew_in_use_.at(name).mean(now) - off) / double(crew->capacity());
     std::vector<double> shares(kMachineStateNames.size(), 0.0);
     shares[MachineState::busy] = used;
     shares[MachineState::idle] = 1.0 - used;

@@ -12,6 +12,7 @@
 #include "engine/TimeWeighted.hpp"
 #include "models/calibration/ReplicationParameters.hpp"
 #include "models/equipment/FlowStats.hpp"
+#include "models/line/CrewCalendar.hpp"
 #include "models/line/LineComponent.hpp"
 #include "models/line/LineGraph.hpp"
 #include "models/line/LineResult.hpp"
@@ -47,6 +48,7 @@ class Line {
   // Crews before components: stations hold leases on them.
   std::map<std::string, std::unique_ptr<engine::Resource>> crews_;
   std::map<std::string, engine::TimeWeighted> crew_in_use_;
+  std::map<std::string, std::unique_ptr<CrewCalendar>> crew_calendars_;
   std::vector<std::unique_ptr<LineComponent>> components_;  // in the spec's order
   std::vector<std::unique_ptr<engine::Store<Item>>> handovers_;
   std::vector<std::unique_ptr<Outlet>> outlets_;

@@ -11,6 +11,7 @@
 #include "models/equipment/FlowStats.hpp"
 #include "models/equipment/ShiftCalendar.hpp"
 #include "models/line/ItemAttributes.hpp"
+#include "models/line/LineSpec.hpp"
 #include "models/line/RunOptions.hpp"
 
 namespace cropline::models {
@@ -28,6 +29,14 @@ struct LineContext {
   const std::map<std::string, std::unique_ptr<engine::Resource>>& crews;
   // The attributes the line's items carry (nullptr: none).
   const ItemAttributes* attributes;
+  // The line, for what components look up in it (their calendar); nullptr in tests of a cell
+  // alone.
+  const LineSpec* line;
+
+  std::optional<ShiftCalendar> calendar_of(
+      const std::string& component, const std::optional<ShiftCalendar>& fallback = {}) const {
+    return line ? line->calendar_of(component, fallback) : fallback;
+  }
 
   // Where each of a component's attributes sits in an item.
   std::vector<std::size_t> attributes_of(const std::vector<AttributeDraw>& given) const {

@@ -206,6 +206,7 @@ LineGraph::LineGraph(const LineSpec& spec)
   check_routes();
   check_loops();
   check_crews();
+  check_calendars();
 
   try {
     std::vector<std::size_t> reversed;
@@ -213,6 +214,44 @@ LineGraph::LineGraph(const LineSpec& spec)
     order_.assign(reversed.rbegin(), reversed.rend());
   } catch (const boost::not_a_dag&) {
     order_.clear();  // loops are allowed (a recirculating conveyor); no flow order then
+  }
+}
+
+void LineGraph::check_calendars() const {
+  for (std::size_t i = 0; i < spec_.components.size(); ++i) {
+    const std::string& name = spec_.components[i]->name();
+    const Role role = spec_.components[i]->kind().role;
+    const auto named = spec_.component_calendars.find(name);
+    const bool planned = spec_.maintenance.contains(name);
+    if ((named != spec_.component_calendars.end() || planned) &&
+        (role == Role::buffer || role == Role::sink)) {
+      throw LineError(fmt::format("{} '{}' has a {}, but only sources, machines and conveyors "
+                                  "work to one",
+                                  LineSpec::kind_of(spec_.components[i]), name,
+                                  planned ? "maintenance plan" : "calendar"),
+                      i, {});
+    }
+    if (named != spec_.component_calendars.end() && !spec_.calendars.contains(named->second)) {
+      throw LineError(fmt::format("{} '{}' follows calendar '{}', which is not among the line's "
+                                  "[[calendar]] tables",
+                                  LineSpec::kind_of(spec_.components[i]), name, named->second),
+                      i, {});
+    }
+    try {
+      (void)spec_.calendar_of(name, spec_.shifts);
+    } catch (const std::invalid_argument& e) {
+      throw LineError(fmt::format("{} '{}': its calendar and its maintenance: {}",
+                                  LineSpec::kind_of(spec_.components[i]), name, e.what()),
+                      i, {});
+    }
+  }
+  for (const LineSpec::Crew& crew : spec_.crews) {
+    if (!crew.calendar.empty() && !spec_.calendars.contains(crew.calendar)) {
+      throw LineError(fmt::format("crew '{}' follows calendar '{}', which is not among the "
+                                  "line's [[calendar]] tables",
+                                  crew.name, crew.calendar),
+                      {}, {});
+    }
   }
 }
 

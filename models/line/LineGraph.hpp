@@ -53,6 +53,8 @@ class LineGraph {
   void check_loops() const;
   // Every crew a station names is declared.
   void check_crews() const;
+  // Every calendar named is declared, named by what can follow one, and can be followed.
+  void check_calendars() const;
 
   const LineSpec& spec_;
   ItemAttributes attributes_;

@@ -33,6 +33,7 @@ struct LineSpec {
   struct Crew {
     std::string name;
     std::size_t size = 1;
+    std::string calendar = {};  // the [[calendar]] its people work to; empty: always
   };
   std::vector<Crew> crews;
   // How each component with several transfers out chooses between them, by name.
@@ -50,6 +51,25 @@ struct LineSpec {
   std::map<std::string, std::array<double, 3>> positions;
   // Working hours of every station that has none of its own.
   std::optional<ShiftCalendar> shifts;
+  // Named working hours ([[calendar]]), and the one each component follows (`calendar`), by
+  // name: a station's replaces [shifts]; belts, crop cells and sources follow theirs.
+  std::map<std::string, ShiftCalendar> calendars;
+  std::map<std::string, std::string> component_calendars;
+  // Planned maintenance (`maintenance`), by component: stops of a duration at a fixed
+  // interval, as a calendar that works outside them.
+  std::map<std::string, ShiftCalendar> maintenance;
+  // The working hours a component follows: its calendar (else `fallback`), less its planned
+  // maintenance; nullopt when always working.
+  std::optional<ShiftCalendar> calendar_of(
+      const std::string& component, const std::optional<ShiftCalendar>& fallback = {}) const {
+    std::optional<ShiftCalendar> own = fallback;
+    if (const auto c = component_calendars.find(component); c != component_calendars.end()) {
+      if (const auto it = calendars.find(c->second); it != calendars.end()) own = it->second;
+    }
+    const auto m = maintenance.find(component);
+    if (m == maintenance.end()) return own;
+    return own ? ShiftCalendar::both(*own, m->second) : m->second;
+  }
 
   template <class Component>
   LineSpec& add(typename Component::Spec spec) {

@@ -364,5 +364,30 @@ TEST(ScenarioRunner, FailedItemsAreScrappedOrGoWhereTheScenarioSendsThem) {
   EXPECT_GT(rework.completed, plain.completed);
 }
 
+// The harvester works 6 h to 22 h less an hour of maintenance at 13 h, its belt and its
+// packing station the 16 h of the shifts: off them, whatever each waits for, each is idle,
+// 9 h and 8 h a day over whole days. A belt stops at once; a cell's or a station's operation
+// under way when a window closes finishes first, which takes seconds of the idle time: at
+// most 1e-3 of two days (173 s) for the two closings a day.
+TEST(ScenarioRunner, OffShiftAndMaintenanceAreIdleForCellsBeltsAndStations) {
+  Scenario s = ScenarioLoader::load_file(
+      fmt::format("{}/examples/kale_two_shifts.toml", CROPLINE_SCENARIOS_DIR));
+  s.run.horizon = engine::Time::hours(48);
+  const auto r = ScenarioRunner::run_replication(s, 0, nullptr);
+  auto idle = [&](const std::string& name) {
+    for (const auto& m : r.machines) {
+      if (m.name == name) return m.shares[models::MachineState::idle];
+    }
+    ADD_FAILURE() << name;
+    return -1.0;
+  };
+  EXPECT_LE(idle("harvester"), 9.0 / 24 + 1e-12);
+  EXPECT_GT(idle("harvester"), 9.0 / 24 - 1e-3);
+  EXPECT_NEAR(idle("belt"), 8.0 / 24, 1e-12);
+  EXPECT_LE(idle("pack"), 8.0 / 24 + 1e-12);
+  EXPECT_GT(idle("pack"), 8.0 / 24 - 1e-3);
+  EXPECT_GT(r.completed, 0u);
+}
+
 }  // namespace
 }  // namespace cropline::scenarios

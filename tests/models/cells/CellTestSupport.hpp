@@ -43,7 +43,7 @@ struct Harness {
   ReplicationParameters parameters;
   std::optional<ShiftCalendar> shifts;
   const std::map<std::string, std::unique_ptr<engine::Resource>> crews;
-  LineContext context{sim, flow, options, parameters, shifts, crews, nullptr};
+  LineContext context{sim, flow, options, parameters, shifts, crews, nullptr, nullptr};
 };
 
 inline double success_rate(const std::vector<LineResult>& rs) {

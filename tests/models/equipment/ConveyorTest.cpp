@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/ConfidenceInterval.hpp"
 #include "models/equipment/Conveyor.hpp"
+#include "models/equipment/MachineState.hpp"
 #include "models/line/Components.hpp"
 #include "models/line/Line.hpp"
 
@@ -165,6 +167,88 @@ TEST(Conveyor, ItsContentIsWhatIsAboard) {
   const LineResult full = blocked.run({60_s, 600_s, std::nullopt});
   EXPECT_EQ(full.buffers.at("belt").max, 4.0);
   EXPECT_GT(full.buffers.at("belt").full_share, 0.9);
+}
+
+// A saturated feed onto a 1 m belt at 0.1 m/s with a 0.1 m pitch (10 places, an item off
+// every second it runs, each 10 s aboard), which works 50.5 s of every 100 s: standing still
+// it keeps its items, so it hands on one a second of running. The window, from 1010.25 s to
+// 2010.25 s, spans running times 515.25 s to 1020.25 s, in which items reach the end at
+// 516, 517, ..., 1020 s: 505 items, 1818 an hour, and the belt's row reads idle 49.5 % of
+// the time.
+TEST(Conveyor, ABeltOnACalendarStandsStillOutsideItsWindows) {
+  Conveyor::Spec b{"belt",
+                   Conveyor::Kind::accumulating,
+                   engine::units::m(1.0),
+                   engine::units::m_per_s(0.1),
+                   engine::units::m(0.1),
+                   {}};
+  LineSpec s;
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, b, Sink::Spec{"out"}};
+  s.transfers = {{"feed", "belt"}, {"belt", "out"}};
+  s.calendars.emplace("half", ShiftCalendar(100_s, {{0_s, 50.5_s}}));
+  s.component_calendars["belt"] = "half";
+  Simulation sim(1);
+  Line line(sim, s);
+  const LineResult r = line.run({1010.25_s, 1000_s, std::nullopt});
+  EXPECT_EQ(r.completed, 505u);
+  EXPECT_NEAR(r.throughput_per_h, 1818.0, 1e-9);
+  ASSERT_EQ(r.machines.back().name, "belt");
+  EXPECT_NEAR(r.machines.back().shares[MachineState::idle], 0.495, 1e-12);
+}
+
+// The same belt, always on shift, fails after 200 s of calendar time on average and is
+// repaired in 50 s (both exponential): it stands still a fifth of the time and loses nothing
+// else, so it hands on 0.8 items a second. Its up and down times alternate as a renewal
+// process whose share up over T has asymptotic variance 2 u^2 d^2 / ((u + d)^3 T) = 12.8 / T:
+// 1e5 s give a standard deviation of 0.011 per replication, and the 99 % interval of 10
+// replications is 1.5 % of the rate.
+TEST(Conveyor, ABeltThatBreaksDownStandsStillForItsRepairs) {
+  Conveyor::Spec b{"belt",
+                   Conveyor::Kind::accumulating,
+                   engine::units::m(1.0),
+                   engine::units::m_per_s(0.1),
+                   engine::units::m(0.1),
+                   {}};
+  b.breakdowns = BreakdownSpec{engine::in_seconds(Distribution::exponential(200)),
+                               engine::in_seconds(Distribution::exponential(50)),
+                               BreakdownSpec::Clock::calendar};
+  LineSpec s;
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, b, Sink::Spec{"out"}};
+  s.transfers = {{"feed", "belt"}, {"belt", "out"}};
+  std::vector<double> rate, failed;
+  for (std::uint64_t rep = 0; rep < 10; ++rep) {
+    Simulation sim(77, rep);
+    Line line(sim, s);
+    const LineResult r = line.run({1000_s, 100000_s, std::nullopt});
+    rate.push_back(r.throughput_per_h / 3600);
+    failed.push_back(r.machines.back().shares[MachineState::failed]);
+  }
+  const auto rate_ci = engine::ConfidenceInterval::student_t(rate, 0.99);
+  const auto failed_ci = engine::ConfidenceInterval::student_t(failed, 0.99);
+  EXPECT_TRUE(rate_ci.contains(0.8)) << rate_ci.lower() << " " << rate_ci.upper();
+  EXPECT_LT(rate_ci.half_width, 0.03 * 0.8);
+  EXPECT_TRUE(failed_ci.contains(0.2)) << failed_ci.lower() << " " << failed_ci.upper();
+}
+
+// An indexing chain on the same calendar starts no index outside its windows: 1 s indexes,
+// 50 a window, one item off each, 1800 an hour.
+TEST(Conveyor, AChainOnACalendarIndexesOnlyInsideItsWindows) {
+  const Conveyor::Spec chain{"chain",
+                             Conveyor::Kind::indexing,
+                             engine::units::m(0.4),
+                             engine::units::m_per_s(0.0),
+                             engine::units::m(0.1),
+                             1_s};
+  LineSpec s;
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, chain,
+                  Sink::Spec{"out"}};
+  s.transfers = {{"feed", "chain"}, {"chain", "out"}};
+  s.calendars.emplace("half", ShiftCalendar(100_s, {{0.25_s, 50.25_s}}));
+  s.component_calendars["chain"] = "half";
+  Simulation sim(1);
+  Line line(sim, s);
+  const LineResult r = line.run({1000_s, 1000_s, std::nullopt});
+  EXPECT_EQ(r.completed, 500u);
 }
 
 }  // namespace

@@ -540,6 +540,44 @@ TEST(Line, AGradingStationGivesGradesByItsWeights) {
   EXPECT_TRUE(plain.classes.empty());
 }
 
+// A 1 s press stopped for 10 s of planned maintenance every 100 s (from 0 s) starts parts
+// only from 10 s to 100 s of each 100: 90 a cycle, 3240 an hour, idle a tenth of the time.
+// (The window starts half a second off the instants parts leave.)
+TEST(Line, PlannedMaintenanceStopsAMachineAtItsInterval) {
+  LineSpec s;
+  s.components = {
+      Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+      Station::Spec{"press", engine::in_seconds(Distribution::constant(1.0)), 1, {}, {}},
+      Sink::Spec{"out"}};
+  s.transfers = {{"feed", "press"}, {"press", "out"}};
+  s.maintenance.emplace("press", ShiftCalendar::except_every(100_s, 10_s, 0_s));
+  Simulation sim(1, 0);
+  Line line(sim, s);
+  const LineResult r = line.run({1000.5_s, 1000_s, std::nullopt});
+  EXPECT_EQ(r.completed, 900u);
+  EXPECT_NEAR(r.throughput_per_h, 3240.0, 1e-9);
+  EXPECT_NEAR(share_of(r, "press", MachineState::idle), 0.1, 1e-12);
+}
+
+// One operator who works 8 h 0.5 min a day runs a 60 s station: operations start every 60 s
+// from the day's start, the last at 28 800 s (inside the window, which closes at 28 830 s),
+// and the operator goes home when it ends at 28 860 s. So 481 parts a day, and the crew is
+// at work 28 860 s of every 86 400 s; off shift is not at work.
+TEST(Line, ACrewOnACalendarWorksItsHoursOnly) {
+  LineSpec s;
+  Station::Spec st{"trim", engine::in_seconds(Distribution::constant(60.0)), 1, {}, {}};
+  st.operator_crew = "operators";
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, st, Sink::Spec{"out"}};
+  s.transfers = {{"feed", "trim"}, {"trim", "out"}};
+  s.calendars.emplace("day", ShiftCalendar(86400_s, {{0_s, 28830_s}}));
+  s.crews.push_back({"operators", 1, "day"});
+  Simulation sim(1, 0);
+  Line line(sim, s);
+  const LineResult r = line.run({86400_s, 864000_s, std::nullopt});
+  EXPECT_EQ(r.completed, 4810u);
+  EXPECT_NEAR(r.crews.at("operators"), 28860.0 / 86400, 1e-12);
+}
+
 // Two stations on the same 8-hour shift in series: outside it the downstream one waits for
 // parts the upstream one does not make, and that time is idle (off shift), not starved.
 TEST(Line, OffShiftTimeIsIdleEvenWhileWaitingForParts) {
