@@ -187,7 +187,11 @@ class Loader {
       line.merges[*name] = *models::MergeRules::parse(*merge);
     }
     if (const auto to = r.string("failed_to", models::ParameterReader::Need::optional)) {
-      line.failed_to[*name] = *to;
+      if (*to == "in_place") {
+        line.failed_in_place.insert(*name);
+      } else {
+        line.failed_to[*name] = *to;
+      }
     }
     if (const auto c = r.string("calendar", models::ParameterReader::Need::optional)) {
       line.component_calendars[*name] = *c;

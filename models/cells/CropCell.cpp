@@ -28,8 +28,10 @@ engine::Store<Item>::GetAwaiter CropCell::take() {
 
 void CropCell::count_failure(std::size_t index, bool goes_on) {
   failures_[index]->add();
+  if (failed_sent_ != nullptr) failed_sent_->add();
   if (goes_on) return;
-  flow_.scrapped.add();
+  // Left in place (in its hole, for a later pass), it leaves the line but is not scrapped.
+  if (failed_sent_ == nullptr) flow_.scrapped.add();
   flow_.wip.add(sim_.now(), -1);
 }
 

@@ -25,7 +25,10 @@ class CropCell : public LineComponent {
 
   void take_from(engine::Store<Item>& in) override { in_ = &in; }
   void send_to(Outlet& out) override { out_ = &out; }
-  void send_failures_to(Outlet& out) override { failed_out_ = &out; }
+  void send_failures_to(Outlet* out, engine::Counter& sent) override {
+    failed_out_ = out;
+    failed_sent_ = &sent;
+  }
   std::optional<int> start_order() const override { return 0; }
   void start() override;
   const std::string& name() const override { return name_; }
@@ -71,7 +74,8 @@ class CropCell : public LineComponent {
   engine::StateTimer states_;
   engine::Store<Item>* in_ = nullptr;
   Outlet* out_ = nullptr;
-  Outlet* failed_out_ = nullptr;  // where failed items go; none: scrapped where they fail
+  Outlet* failed_out_ = nullptr;            // where failed items go; none: scrapped where they fail
+  engine::Counter* failed_sent_ = nullptr;  // counts them; set with no outlet: left in place
 
  private:
   std::vector<engine::Counter*> failures_;

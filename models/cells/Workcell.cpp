@@ -1144,7 +1144,9 @@ engine::Process Workcell::perform(std::size_t resource) {
                 state(MachineState::blocked);
                 blocked = true;
               }
-              co_await failed_out_->put(item);
+              Item reworked = item;
+              reworked.reworked = 1;
+              co_await failed_out_->put(reworked);
             }
           } else {
             count_good();

@@ -25,6 +25,10 @@ struct FlowStats {
   // or unpacks (`batches`); equal to `completed` otherwise.
   engine::Counter units_completed;
   bool batches = false;
+  // Completed items that had failed and were reworked; failed items sent to each destination
+  // (a failed_to's name, or "in_place"), by name.
+  engine::Counter reworked;
+  std::map<std::string, engine::Counter> failed_to;
   // Items completed by value of each declared attribute: classes[attribute][value].
   std::vector<std::vector<engine::Counter>> classes;
   // Cells that handle crops: attempts, good items, failures by kind, quality outcomes.
@@ -50,6 +54,8 @@ struct FlowStats {
     completed.reset();
     scrapped.reset();
     units_completed.reset();
+    reworked.reset();
+    for (auto& [k, c] : failed_to) c.reset();
     for (auto& values : classes) {
       for (auto& c : values) c.reset();
     }

@@ -11,7 +11,7 @@ namespace cropline::models {
 // (a plug tray of 128 seedlings, a crate of 12 kale) that a station packs or unpacks.
 struct Item {
   // The attributes an item can carry (grade, size class, ...: LineSpec::attributes).
-  static constexpr std::size_t kAttributes = 4;
+  static constexpr std::size_t kAttributes = 3;
 
   std::uint64_t id = 0;
   engine::Time created;
@@ -19,6 +19,8 @@ struct Item {
   std::uint32_t units = 1;
   // Each attribute's value, as its index among the attribute's declared values.
   std::array<std::uint8_t, kAttributes> attributes{};
+  // Whether it failed once and went on to be reworked (LineSpec::failed_to).
+  std::uint8_t reworked = 0;
 };
 
 }  // namespace cropline::models

@@ -45,6 +45,7 @@ engine::Process Sink::run() {
       flow_.time_in_system.add((sim_.now() - item.created).to_seconds());
       flow_.completed.add();
       flow_.units_completed.add(item.units);
+      if (item.reworked) flow_.reworked.add();
       for (std::size_t a = 0; a < flow_.classes.size(); ++a) {
         flow_.classes[a][item.attributes[a]].add();
       }

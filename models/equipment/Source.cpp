@@ -104,7 +104,7 @@ engine::Process Source::run() {
     // An item enters the line when the next component takes it: a saturated source's waiting
     // part, or an arrival held back by a full buffer, is not yet work in process.
     states_.set(sim_.now(), MachineState::blocked);
-    next_ = Item{0, engine::Time::zero(), spec_.units, {}};
+    next_ = Item{0, engine::Time::zero(), spec_.units, {}, 0};
     for (std::size_t a = 0; a < spec_.attributes.size(); ++a) {
       next_.attributes[attribute_at_[a]] = spec_.attributes[a].draw(*attribute_rng_);
     }

@@ -300,21 +300,30 @@ engine::Process Station::serve(Server& s) {
                       item->id);
       }
     }
+    // A part scrapped after a repair leaves the line here, or goes where failed_to sends it.
+    Outlet* to = out_;
     if (scrapped) {
-      flow_.scrapped.add();
-      flow_.wip.add(sim_.now(), -1);
-      continue;
-    }
-    completed_.add();
-    for (std::size_t a = 0; a < spec_.attributes.size(); ++a) {
-      item->attributes[attribute_at_[a]] = spec_.attributes[a].draw(*attribute_rng_);
+      if (failed_out_ == nullptr) {
+        flow_.scrapped.add();
+        flow_.wip.add(sim_.now(), -1);
+        continue;
+      }
+      failed_sent_->add();
+      item->reworked = 1;
+      to = failed_out_;
+    } else {
+      completed_.add();
+      for (std::size_t a = 0; a < spec_.attributes.size(); ++a) {
+        item->attributes[attribute_at_[a]] = spec_.attributes[a].draw(*attribute_rng_);
+      }
     }
 
     // Blocked until the output takes the part; a breakdown meanwhile is repaired first. An
     // unpacking station hands on each unit as an item of its own, the first under the
     // container's number.
-    const std::uint32_t pieces = spec_.unpack ? item->units : 1;
-    if (spec_.unpack) {
+    const bool unpacks = spec_.unpack && !scrapped;
+    const std::uint32_t pieces = unpacks ? item->units : 1;
+    if (unpacks) {
       flow_.wip.add(sim_.now(), double(item->units) - 1);
       item->units = 1;
     }
@@ -324,7 +333,7 @@ engine::Process Station::serve(Server& s) {
         show(s, MachineState::blocked);
         std::optional<Time> repair_for;
         try {
-          co_await out_->put(*item);
+          co_await to->put(*item);
           placed = true;
         } catch (const engine::Interrupt& i) {
           repair_for = i.cause_as<Breakdown>()->repair;

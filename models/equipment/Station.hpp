@@ -58,6 +58,10 @@ class Station final : public LineComponent {
 
   void take_from(engine::Store<Item>& in) override { in_ = &in; }
   void send_to(Outlet& out) override { out_ = &out; }
+  void send_failures_to(Outlet* out, engine::Counter& sent) override {
+    failed_out_ = out;
+    failed_sent_ = &sent;
+  }
   std::optional<int> start_order() const override { return 3; }
   void start() override;
 
@@ -104,6 +108,8 @@ class Station final : public LineComponent {
   engine::Process shift_follower_;
   engine::Store<Item>* in_ = nullptr;
   Outlet* out_ = nullptr;
+  Outlet* failed_out_ = nullptr;  // where parts scrapped after a repair go; none: scrapped
+  engine::Counter* failed_sent_ = nullptr;
   engine::Counter completed_;
   engine::Counter failures_;
 };

@@ -13,7 +13,7 @@ namespace {
 using Scope = KpiDefinition::Scope;
 using Kind = KpiDefinition::Kind;
 
-constexpr std::array<KpiDefinition, 17> kKpis = {{
+constexpr std::array<KpiDefinition, 19> kKpis = {{
     {kpi::throughput_per_h, "items/h",
      "items that reached a sink, per hour of the observation window (after the warm-up)",
      Scope::every_line, Kind::level},
@@ -32,6 +32,16 @@ constexpr std::array<KpiDefinition, 17> kKpis = {{
      "(a plug tray of 128 seedlings is one item and 128 units); left out of other lines, where "
      "it equals throughput_per_h",
      Scope::every_line, Kind::level},
+    {kpi::reworked, "items",
+     "items that reached a sink (not a reject bin) after failing once and being reworked where "
+     "a failed_to sent them, for a line that sends failed items on; good first time, reworked "
+     "and scrapped items add up to what entered, less what is still on the line",
+     Scope::every_line, Kind::level},
+    {kpi::failed_to, "items",
+     "failed items sent to each destination over the window (failed_to.<name>: a reject bin, a "
+     "rework station; failed_to.in_place: plants left in their holes for a later pass), for a "
+     "line that sends failed items on",
+     Scope::every_line, Kind::level, true},
     {kpi::attempts_per_h, "attempts/h",
      "grasps, picks or transplants attempted by the crop cells, per hour: 3600 over "
      "cycle_time_s",
@@ -160,6 +170,10 @@ std::vector<std::pair<std::string, double>> KpiVocabulary::values(
     if (k.name == kpi::completed) add(k.name, double(r.completed));
     if (k.name == kpi::scrapped) add(k.name, double(r.scrapped));
     if (k.name == kpi::units_per_h && r.units_per_h) add(k.name, *r.units_per_h);
+    if (k.name == kpi::reworked && r.reworked) add(k.name, double(*r.reworked));
+    if (k.name == kpi::failed_to) {
+      for (const auto& [to, n] : r.failed_to) add(fmt::format("{}.{}", k.name, to), double(n));
+    }
     if (k.name == kpi::attempts_per_h) add(k.name, cycle > 0 ? 3600 / cycle : 0.0);
     if (k.name == kpi::good_per_h) {
       add(k.name, cycle > 0 ? 3600 / cycle * per_attempt(double(r.good)) : 0.0);

@@ -117,8 +117,13 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
   std::size_t failure_edge = spec.transfers.size();
   for (const auto& [from, to] : spec.failed_to) {
     outlets_.push_back(std::make_unique<Outlet>(*input[graph_.index_of(to)], rank[failure_edge++]));
-    components_[graph_.index_of(from)]->send_failures_to(*outlets_.back());
+    components_[graph_.index_of(from)]->send_failures_to(outlets_.back().get(),
+                                                         flow_.failed_to[to]);
   }
+  for (const std::string& from : spec.failed_in_place) {
+    components_[graph_.index_of(from)]->send_failures_to(nullptr, flow_.failed_to["in_place"]);
+  }
+  routes_failures_ = !spec.failed_to.empty() || !spec.failed_in_place.empty();
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -206,6 +211,10 @@ LineResult Line::run(const RunControl& control) {
         std::max(flow_.attempt_times.slope_se(), 1e-12 * r.time_per_attempt_s);
   }
   r.good = flow_.good.value();
+  if (routes_failures_) {
+    r.reworked = flow_.reworked.value();
+    for (const auto& [to, sent] : flow_.failed_to) r.failed_to[to] = sent.value();
+  }
   const auto& attributes = graph_.attributes().all();
   for (std::size_t a = 0; a < attributes.size(); ++a) {
     for (std::size_t v = 0; v < attributes[a].values.size(); ++v) {

@@ -52,6 +52,7 @@ class Line {
   std::vector<std::unique_ptr<LineComponent>> components_;  // in the spec's order
   std::vector<std::unique_ptr<engine::Store<Item>>> handovers_;
   std::vector<std::unique_ptr<Outlet>> outlets_;
+  bool routes_failures_ = false;  // whether failed items go anywhere but the scrap
 };
 
 }  // namespace cropline::models

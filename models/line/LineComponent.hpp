@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/Counter.hpp"
 #include "engine/Store.hpp"
 #include "engine/Time.hpp"
 #include "models/equipment/Item.hpp"
@@ -27,8 +28,9 @@ class LineComponent {
   // Where the component takes its items from, when something else holds them.
   virtual void take_from(engine::Store<Item>& /*in*/) {}
   virtual void send_to(Outlet& /*out*/) {}
-  // Where a crop cell sends its failed items (LineSpec::failed_to).
-  virtual void send_failures_to(Outlet& /*out*/) {}
+  // Where a crop cell (or a station that scraps after a repair) sends its failed items
+  // (LineSpec::failed_to), counting each in `sent`; nullptr: they stay in place.
+  virtual void send_failures_to(Outlet* /*out*/, engine::Counter& /*sent*/) {}
 
   // Components start in this order, lowest first, so that a run is repeatable: crop cells,
   // conveyors, sinks, stations, then sources. Components that start nothing return nullopt.

@@ -88,25 +88,40 @@ LineGraph::LineGraph(const LineSpec& spec)
   // A crop cell's failed items, as edges after the transfers: they count for reaching a sink
   // and for loops, not as a way out a route rule chooses.
   std::size_t edge = spec.transfers.size();
+  for (const std::string& from : spec.failed_in_place) {
+    const std::size_t f = index.at(from);
+    if (!Presets::workcell_of(comps[f])) {
+      throw LineError(fmt::format("{} '{}' leaves its failed items in place, but only a crop "
+                                  "cell's failed plant stays where it grew",
+                                  LineSpec::kind_of(comps[f]), from),
+                      f, {});
+    }
+  }
   for (const auto& [from, to] : spec.failed_to) {
     const std::size_t f = index.at(from);
     const auto t = index.find(to);
-    if (!Presets::workcell_of(comps[f])) {
-      throw LineError(fmt::format("{} '{}' has 'failed_to', but only a crop cell fails items "
-                                  "(a workcell with a crop, or a paper's machine)",
+    const auto* station = LineSpec::get<Station>(comps[f]);
+    const bool scraps = station && station->breakdowns &&
+                        station->breakdowns->after_repair == BreakdownSpec::AfterRepair::scrap;
+    if (!Presets::workcell_of(comps[f]) && !scraps) {
+      throw LineError(fmt::format("{} '{}' has 'failed_to', but only a crop cell (a workcell "
+                                  "with a crop, or a paper's machine) or a station whose "
+                                  "breakdowns scrap the part (after_repair = \"scrap\") fails "
+                                  "items",
                                   LineSpec::kind_of(comps[f]), from),
                       f, {});
     }
     if (t == index.end()) {
-      throw LineError(fmt::format("crop cell '{}' sends its failed items to '{}', which is not "
+      throw LineError(fmt::format("{} '{}' sends its failed items to '{}', which is not "
                                   "a component of the line",
-                                  from, to),
+                                  LineSpec::kind_of(comps[f]), from, to),
                       f, {});
     }
     if (t->second == f || comps[t->second]->kind().role == Role::source) {
-      throw LineError(fmt::format("crop cell '{}' cannot send its failed items to {} '{}'", from,
-                                  LineSpec::kind_of(comps[t->second]), to),
-                      f, {});
+      throw LineError(
+          fmt::format("{} '{}' cannot send its failed items to {} '{}'",
+                      LineSpec::kind_of(comps[f]), from, LineSpec::kind_of(comps[t->second]), to),
+          f, {});
     }
     boost::add_edge(f, t->second, edge++, graph_);
   }

@@ -32,6 +32,10 @@ struct LineResult {
   std::map<std::string, Content> buffers;
   // Items each source made and each sink received over the window.
   std::map<std::string, std::uint64_t> counts;
+  // For a line that sends failed items somewhere: the completed items that had been reworked,
+  // and the failed items sent to each destination ("in_place" for those left where they are).
+  std::optional<std::uint64_t> reworked;
+  std::map<std::string, std::uint64_t> failed_to;
   // Items completed of each value of each attribute, as "attribute.value".
   std::map<std::string, std::uint64_t> classes;
   // Each crew's utilisation: the time-average share of its people at work.

@@ -3,6 +3,7 @@
 #include <array>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,9 @@ struct LineSpec {
   // Where a crop cell sends its failed items (`failed_to`: a reject bin, a rework station),
   // by the cell's name; a cell without one scraps them where they fail.
   std::map<std::string, std::string> failed_to;
+  // The crop cells whose failed items stay where they are (`failed_to = "in_place"`: the plant
+  // left in its pipeline hole for a later pass), neither scrapped nor in the line any more.
+  std::set<std::string> failed_in_place;
   // Where components stand in a replay (`position`, metres; x along the line, y across), by
   // name; the others are laid out along the line's graph.
   std::map<std::string, std::array<double, 3>> positions;

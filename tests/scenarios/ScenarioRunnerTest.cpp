@@ -345,6 +345,9 @@ TEST(ScenarioRunner, FailedItemsAreScrappedOrGoWhereTheScenarioSendsThem) {
   EXPECT_EQ(bin.completed, plain.completed);
   EXPECT_EQ(bin.scrapped, failed);
   EXPECT_EQ(bin.counts.at("rejects"), failed);
+  EXPECT_EQ(bin.failed_to.at("rejects"), failed);
+  EXPECT_EQ(bin.reworked, 0u);  // a reject bin reworks nothing
+  EXPECT_FALSE(plain.reworked.has_value());
   // Good and scrapped add up to what entered, less what is still on the line at the end (the
   // arm's kale and the belt's 30 places).
   const std::uint64_t made = bin.counts.at("pipeline");
@@ -362,6 +365,23 @@ TEST(ScenarioRunner, FailedItemsAreScrappedOrGoWhereTheScenarioSendsThem) {
   // Still in process at the end: the arm's kale, the tray of 4, the person's, the belt's 30.
   EXPECT_LE(entered - rework.completed, 36u);
   EXPECT_GT(rework.completed, plain.completed);
+  // Every reworked kale that reached the collector is one the person picked: at most what the
+  // cell sent them, and all but those still on the way.
+  const std::uint64_t sent = rework.failed_to.begin()->second;
+  EXPECT_EQ(sent, total(rework.failures));
+  ASSERT_TRUE(rework.reworked.has_value());
+  EXPECT_LE(*rework.reworked, sent);
+  EXPECT_GE(*rework.reworked + 36, sent);
+
+  // Left in its hole for a later pass: the same draws as the plain line, nothing scrapped,
+  // each failed grab counted where it stays.
+  Scenario in_place = short_run("kale_pipeline.toml");
+  in_place.line.failed_in_place.insert("harvester");
+  const auto stay = ScenarioRunner::run_replication(in_place, 0, nullptr);
+  EXPECT_EQ(stay.completed, plain.completed);
+  EXPECT_EQ(stay.failures, plain.failures);
+  EXPECT_EQ(stay.scrapped, 0u);
+  EXPECT_EQ(stay.failed_to.at("in_place"), failed);
 }
 
 // The harvester works 6 h to 22 h less an hour of maintenance at 13 h, its belt and its

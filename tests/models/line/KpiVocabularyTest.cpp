@@ -13,7 +13,7 @@ TEST(KpiVocabulary, FindsKpisAndFamilyMembers) {
   EXPECT_EQ(KpiVocabulary::find("failures.not_picked")->name, kpi::failures);
   EXPECT_EQ(KpiVocabulary::find("quality.integrity_pct")->name, kpi::quality);
   EXPECT_EQ(KpiVocabulary::find("good_per_hour"), nullptr);
-  EXPECT_EQ(KpiVocabulary::find("failures"), &KpiVocabulary::all()[10]);
+  EXPECT_EQ(KpiVocabulary::find("failures"), &KpiVocabulary::all()[12]);
   EXPECT_EQ(KpiVocabulary::find("failures."), nullptr);  // a family needs a member
   EXPECT_EQ(KpiVocabulary::member("failures.stalk_stuck", kpi::failures), "stalk_stuck");
   EXPECT_FALSE(KpiVocabulary::member("failuresx", kpi::failures));

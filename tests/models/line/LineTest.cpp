@@ -578,6 +578,36 @@ TEST(Line, ACrewOnACalendarWorksItsHoursOnly) {
   EXPECT_NEAR(r.crews.at("operators"), 28860.0 / 86400, 1e-12);
 }
 
+// A press whose breakdowns scrap the part in work sends it to a reject bin instead when its
+// failed_to says so: the same draws, the same parts scrapped, each now counted where it went.
+TEST(Line, AStationsScrapGoesWhereItsFailedToSendsIt) {
+  auto line = [](bool to_bin) {
+    LineSpec s;
+    Station::Spec press{"press", engine::in_seconds(Distribution::exponential(1.0)), 1, {}, {}};
+    press.breakdowns =
+        BreakdownSpec{engine::in_seconds(Distribution::exponential(50)),
+                      engine::in_seconds(Distribution::exponential(5)),
+                      BreakdownSpec::Clock::calendar, BreakdownSpec::AfterRepair::scrap};
+    s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, press,
+                    Sink::Spec{"out"}};
+    s.transfers = {{"feed", "press"}, {"press", "out"}};
+    if (to_bin) {
+      s.components.push_back(Sink::Spec{"bin", true});
+      s.failed_to["press"] = "bin";
+    }
+    Simulation sim(3, 0);
+    Line l(sim, s);
+    return l.run({0_s, 20000_s, std::nullopt});
+  };
+  const LineResult plain = line(false);
+  const LineResult binned = line(true);
+  ASSERT_GT(plain.scrapped, 100u);
+  EXPECT_EQ(binned.scrapped, plain.scrapped);
+  EXPECT_EQ(binned.completed, plain.completed);
+  EXPECT_EQ(binned.failed_to.at("bin"), plain.scrapped);
+  EXPECT_EQ(binned.counts.at("bin"), plain.scrapped);
+}
+
 // Two stations on the same 8-hour shift in series: outside it the downstream one waits for
 // parts the upstream one does not make, and that time is idle (off shift), not starved.
 TEST(Line, OffShiftTimeIsIdleEvenWhileWaitingForParts) {
