@@ -163,8 +163,9 @@ MarkovLine MarkovLine::of_line(const LineSpec& line) {
       const engine::Distribution t = m->process_time.canonical();
       const double mean = t.mean();
       const double var = t.variance();
-      if (m->servers != 1 || m->breakdowns || m->shifts || m->pack != 0 || m->unpack ||
-          std::abs(var - mean * mean) > 1e-9 * mean * mean || t.min() != 0) {
+      if (m->servers != 1 || m->breakdowns || !m->failure_modes.empty() || m->shifts ||
+          m->pack != 0 || m->unpack || std::abs(var - mean * mean) > 1e-9 * mean * mean ||
+          t.min() != 0) {
         throw InputError(fmt::format(
             "station '{}' is not a single reliable server with exponential times", m->name));
       }

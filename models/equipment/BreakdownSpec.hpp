@@ -25,6 +25,8 @@ struct BreakdownSpec {
   // The crew whose people repair it: a repair starts when one of them is free. Empty: the
   // repair starts at once.
   std::string repair_crew = {};
+  // Its name among a component's failure modes (a jammed feeder, a worn blade), for the trace.
+  std::string mode = {};
 
   // Reads a `breakdowns` table; nullopt when it has a problem (reported through the reader).
   static std::optional<BreakdownSpec> read(ParameterReader& r);

@@ -28,6 +28,21 @@ ComponentSpecPtr read_station(std::string name, ParameterReader& r) {
   if (auto n = r.integer("servers", Need::optional, 1, Limits::kServers))
     m.servers = std::size_t(*n);
   if (auto b = r.table("breakdowns", Need::optional)) m.breakdowns = BreakdownSpec::read(*b);
+  for (const auto& t : r.tables("failure_mode", Need::optional)) {
+    const auto mode = t->string("name", Need::required);
+    if (auto b = BreakdownSpec::read(*t)) {
+      b->mode = mode.value_or("");
+      const BreakdownSpec* first = m.breakdowns
+                                       ? &*m.breakdowns
+                                       : (m.failure_modes.empty() ? &*b : &m.failure_modes.front());
+      if (b->clock != first->clock) {
+        t->error("clock", fmt::format("the failure modes of {} count on one clock: give them all "
+                                      "the clock of the first",
+                                      r.context()));
+      }
+      m.failure_modes.push_back(std::move(*b));
+    }
+  }
   if (auto crew = r.string("operator_crew", Need::optional)) m.operator_crew = *crew;
   if (auto n = r.integer("pack", Need::optional, 2, Limits::kUnits)) m.pack = std::size_t(*n);
   m.unpack = r.boolean("unpack", Need::optional).value_or(false);
@@ -53,20 +68,26 @@ std::unique_ptr<LineComponent> build_station(const ComponentSpec& spec, LineCont
       s.shifts = s.shifts ? ShiftCalendar::both(*s.shifts, theirs) : theirs;
     }
   }
-  if (c.options.deterministic) s.breakdowns.reset();
+  if (c.options.deterministic) {
+    s.breakdowns.reset();
+    s.failure_modes.clear();
+  }
   auto crew = [&](const std::string& name) -> engine::Resource* {
     return name.empty() ? nullptr : c.crews.at(name).get();
   };
   engine::Resource* operators = crew(s.operator_crew);
-  engine::Resource* technicians = s.breakdowns ? crew(s.breakdowns->repair_crew) : nullptr;
+  std::vector<engine::Resource*> technicians;
+  if (s.breakdowns) technicians.push_back(crew(s.breakdowns->repair_crew));
+  for (const BreakdownSpec& b : s.failure_modes) technicians.push_back(crew(b.repair_crew));
   std::vector<std::size_t> attributes = c.attributes_of(s.attributes);
-  return std::make_unique<Station>(c.sim, std::move(s), c.flow, operators, technicians,
+  return std::make_unique<Station>(c.sim, std::move(s), c.flow, operators, std::move(technicians),
                                    std::move(attributes));
 }
 
 // What a calendar-time breakdown tells the server it interrupts.
 struct Breakdown {
   Time repair;
+  std::size_t mode;
 };
 
 }  // namespace
@@ -80,13 +101,17 @@ const ComponentKind& Station::kind() {
 }
 
 Station::Station(engine::Simulation& sim, Spec spec, FlowStats& flow, engine::Resource* operators,
-                 engine::Resource* technicians, std::vector<std::size_t> attributes)
+                 std::vector<engine::Resource*> technicians, std::vector<std::size_t> attributes)
     : sim_(sim),
       spec_(std::move(spec)),
       flow_(flow),
       operators_(operators),
-      technicians_(technicians),
+      technicians_(std::move(technicians)),
       attribute_at_(std::move(attributes)) {
+  if (spec_.breakdowns) modes_.push_back(&*spec_.breakdowns);
+  for (const BreakdownSpec& b : spec_.failure_modes) modes_.push_back(&b);
+  technicians_.resize(modes_.size(), nullptr);
+  calendar_clock_ = !modes_.empty() && modes_.front()->clock == BreakdownSpec::Clock::calendar;
   if (!spec_.attributes.empty()) {
     attribute_rng_.emplace(sim.random_stream("attributes/" + spec_.name));
   }
@@ -101,11 +126,19 @@ Station::Station(engine::Simulation& sim, Spec spec, FlowStats& flow, engine::Re
                engine::StateTimer(machine_state_names(), MachineState::starved, sim.now()),
                sim.random_stream(tag),
                sim.random_stream(tag + "/failures"),
-               0.0,
+               {},
+               std::vector<double>(modes_.size(), 0.0),
                {},
                {},
+               false,
+               Time::zero(),
                MachineState::starved,
                false});
+    // Each further mode draws from a stream of its own, so that adding one changes no other
+    // draw.
+    for (std::size_t m = 1; m < modes_.size(); ++m) {
+      servers_.back().mode_rng.push_back(sim.random_stream(tag + "/failures/" + modes_[m]->mode));
+    }
     servers_.back().states.trace_as(sim.trace(), tag, sim.now());
   }
 }
@@ -135,14 +168,14 @@ void Station::start() {
     sim_.start(shift_follower_, spec_.name + "/shifts");
   }
   for (Server& s : servers_) {
-    if (spec_.breakdowns && spec_.breakdowns->clock == BreakdownSpec::Clock::working) {
-      s.working_to_failure = spec_.breakdowns->time_to_failure.sample(s.failure_rng);
+    for (std::size_t m = 0; m < modes_.size() && !calendar_clock_; ++m) {
+      s.working_to_failure[m] = modes_[m]->time_to_failure.sample(rng_of(s, m));
     }
     s.process = serve(s);
     sim_.start(s.process, spec_.name);
-    if (spec_.breakdowns && spec_.breakdowns->clock == BreakdownSpec::Clock::calendar) {
-      s.breakdowns = calendar_failures(s);
-      sim_.start(s.breakdowns, spec_.name + "/breakdowns");
+    for (std::size_t m = 0; m < modes_.size() && calendar_clock_; ++m) {
+      s.breakdowns.push_back(calendar_failures(s, m));
+      sim_.start(s.breakdowns.back(), spec_.name + "/breakdowns");
     }
   }
 }
@@ -162,43 +195,63 @@ void Station::reset(Time now) {
   failures_.reset();
 }
 
-engine::Process Station::calendar_failures(Server& s) {
-  const BreakdownSpec& b = *spec_.breakdowns;
+engine::Process Station::calendar_failures(Server& s, std::size_t mode) {
+  const BreakdownSpec& b = *modes_[mode];
   for (;;) {
-    co_await sim_.delay(b.time_to_failure.sample_time(s.failure_rng));
-    const Time repair_time = b.time_to_repair.sample_time(s.failure_rng);
-    s.process.interrupt(Breakdown{repair_time});
+    co_await sim_.delay(b.time_to_failure.sample_time(rng_of(s, mode)));
+    const Time repair_time = b.time_to_repair.sample_time(rng_of(s, mode));
+    if (s.repairing) {
+      s.owed += repair_time;  // down already: the repair takes longer
+    } else {
+      s.process.interrupt(Breakdown{repair_time, mode});
+    }
     co_await sim_.delay(repair_time);  // the next time to failure counts from the repair's end
   }
 }
 
-engine::Process Station::repair(Server& s, Time duration) {
+engine::Process Station::repair(Server& s, Time duration, std::size_t mode) {
+  s.repairing = true;
   failures_.add();
   show(s, MachineState::failed);  // also while it waits for a technician
+  engine::Resource* technicians = technicians_[mode];
   std::optional<engine::Lease> technician;
-  if (technicians_ != nullptr) technician.emplace(co_await technicians_->acquire());
+  if (technicians != nullptr) technician.emplace(co_await technicians->acquire());
   const Time began = sim_.now();
   co_await sim_.delay(duration);
+  while (s.owed > Time::zero()) {
+    const Time more = s.owed;
+    s.owed = Time::zero();
+    co_await sim_.delay(more);
+  }
+  s.repairing = false;
   // The crew's work in the trace, as the crew's: who repaired what, when.
-  if (engine::Trace* t = sim_.trace(); t != nullptr && technicians_ != nullptr) {
-    t->record(began, sim_.now(), "crew/" + spec_.breakdowns->repair_crew, "repair " + s.tag, 0);
+  if (engine::Trace* t = sim_.trace(); t != nullptr && technicians != nullptr) {
+    const std::string& name = modes_[mode]->mode;
+    t->record(began, sim_.now(), "crew/" + modes_[mode]->repair_crew,
+              name.empty() ? "repair " + s.tag : fmt::format("repair {} ({})", s.tag, name), 0);
   }
 }
 
 engine::Process Station::work_with_failures(Server& s, Time work, bool& scrapped) {
-  const BreakdownSpec& b = *spec_.breakdowns;
   const Time full = work;
   while (work > Time::zero()) {
-    const Time to_failure = Time::seconds(s.working_to_failure);
+    // The mode that falls due first, in working time.
+    std::size_t m = 0;
+    for (std::size_t k = 1; k < modes_.size(); ++k) {
+      if (s.working_to_failure[k] < s.working_to_failure[m]) m = k;
+    }
+    const Time to_failure = Time::seconds(s.working_to_failure[m]);
     if (to_failure >= work) {
       co_await sim_.delay(work);
-      s.working_to_failure -= work.to_seconds();
+      for (double& left : s.working_to_failure) left -= work.to_seconds();
       break;
     }
     co_await sim_.delay(to_failure);
     work -= to_failure;
-    co_await repair(s, b.time_to_repair.sample_time(s.failure_rng));
-    s.working_to_failure = b.time_to_failure.sample(s.failure_rng);
+    for (double& left : s.working_to_failure) left -= to_failure.to_seconds();
+    const BreakdownSpec& b = *modes_[m];
+    co_await repair(s, b.time_to_repair.sample_time(rng_of(s, m)), m);
+    s.working_to_failure[m] = b.time_to_failure.sample(rng_of(s, m));
     if (b.after_repair == BreakdownSpec::AfterRepair::scrap) {
       scrapped = true;
       co_return;
@@ -209,8 +262,8 @@ engine::Process Station::work_with_failures(Server& s, Time work, bool& scrapped
 }
 
 engine::Process Station::serve(Server& s) {
-  const bool calendar =
-      spec_.breakdowns && spec_.breakdowns->clock == BreakdownSpec::Clock::calendar;
+  std::size_t mode = 0;  // the failure mode a calendar-time breakdown names
+  const bool calendar = calendar_clock_;
   for (;;) {
     // Starved until a part comes; a breakdown meanwhile is repaired, then the wait goes on.
     // A pack gathers its whole batch: one item holding their units, as old as the oldest,
@@ -225,8 +278,9 @@ engine::Process Station::serve(Server& s) {
           got = co_await in_->get();
         } catch (const engine::Interrupt& i) {
           repair_for = i.cause_as<Breakdown>()->repair;
+          mode = i.cause_as<Breakdown>()->mode;
         }
-        if (repair_for) co_await repair(s, *repair_for);
+        if (repair_for) co_await repair(s, *repair_for, mode);
       }
       if (n == 0) {
         item = got;
@@ -245,8 +299,9 @@ engine::Process Station::serve(Server& s) {
         co_await sim_.delay(spec_.shifts->next_start(sim_.now()) - sim_.now());
       } catch (const engine::Interrupt& i) {
         repair_for = i.cause_as<Breakdown>()->repair;
+        mode = i.cause_as<Breakdown>()->mode;
       }
-      if (repair_for) co_await repair(s, *repair_for);
+      if (repair_for) co_await repair(s, *repair_for, mode);
     }
 
     // Waiting for an operator counts as starved: the machine lacks what it needs to work.
@@ -257,8 +312,9 @@ engine::Process Station::serve(Server& s) {
         operator_lease.emplace(co_await operators_->acquire());
       } catch (const engine::Interrupt& i) {
         repair_for = i.cause_as<Breakdown>()->repair;
+        mode = i.cause_as<Breakdown>()->mode;
       }
-      if (repair_for) co_await repair(s, *repair_for);
+      if (repair_for) co_await repair(s, *repair_for, mode);
     }
 
     show(s, MachineState::busy);
@@ -275,17 +331,18 @@ engine::Process Station::serve(Server& s) {
           left = Time::zero();
         } catch (const engine::Interrupt& i) {
           repair_for = i.cause_as<Breakdown>()->repair;
+          mode = i.cause_as<Breakdown>()->mode;
           left -= sim_.now() - began;
         }
         if (repair_for) {
-          co_await repair(s, *repair_for);
-          const auto after = spec_.breakdowns->after_repair;
+          co_await repair(s, *repair_for, mode);
+          const auto after = modes_[mode]->after_repair;
           if (after == BreakdownSpec::AfterRepair::scrap) scrapped = true;
           if (after == BreakdownSpec::AfterRepair::restart) left = full;
           show(s, MachineState::busy);
         }
       }
-    } else if (spec_.breakdowns) {
+    } else if (!modes_.empty()) {
       co_await work_with_failures(s, full, scrapped);
     } else {
       co_await sim_.delay(full);
@@ -337,8 +394,9 @@ engine::Process Station::serve(Server& s) {
           placed = true;
         } catch (const engine::Interrupt& i) {
           repair_for = i.cause_as<Breakdown>()->repair;
+          mode = i.cause_as<Breakdown>()->mode;
         }
-        if (repair_for) co_await repair(s, *repair_for);
+        if (repair_for) co_await repair(s, *repair_for, mode);
       }
     }
   }

@@ -44,16 +44,20 @@ class Station final : public LineComponent {
     bool unpack = false;
     // Attributes it gives each item it works on (a grading table), drawn when done.
     std::vector<AttributeDraw> attributes = {};
+    // Further failure modes ([[component.failure_mode]]), each with its own times, on the same
+    // clock as `breakdowns`: the first to fall due stops the server.
+    std::vector<BreakdownSpec> failure_modes = {};
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };
 
   static const ComponentKind& kind();
 
-  // `operators` and `technicians` are the crews the spec names (nullptr for none).
-  // `attributes`: for each of spec.attributes, its index among the line's.
+  // `operators` is the crew the spec names (nullptr for none), `technicians` the repair crew
+  // of each failure mode (`breakdowns` first), nullptr where it needs none; `attributes`, for
+  // each of spec.attributes, its index among the line's.
   Station(engine::Simulation& sim, Spec spec, FlowStats& flow,
-          engine::Resource* operators = nullptr, engine::Resource* technicians = nullptr,
+          engine::Resource* operators = nullptr, std::vector<engine::Resource*> technicians = {},
           std::vector<std::size_t> attributes = {});
 
   void take_from(engine::Store<Item>& in) override { in_ = &in; }
@@ -78,10 +82,14 @@ class Station final : public LineComponent {
     std::string tag;  // its name in the trace and its random streams: "name", or "name#k"
     engine::StateTimer states;
     engine::RandomStream work_rng;
-    engine::RandomStream failure_rng;
-    double working_to_failure = 0;  // seconds of work left before the next failure
+    engine::RandomStream failure_rng;            // the first failure mode's
+    std::vector<engine::RandomStream> mode_rng;  // the others', "name/failures/mode"
+    std::vector<double> working_to_failure;      // per mode, seconds of work left
     engine::Process process;
-    engine::Process breakdowns;
+    std::vector<engine::Process> breakdowns;  // one per calendar-time failure mode
+    // A calendar-time failure that falls due during a repair extends it instead.
+    bool repairing = false;
+    engine::Time owed;
     MachineState actual = MachineState::starved;  // what it does, shown idle when off shift
     bool off_shift = false;
   };
@@ -91,17 +99,22 @@ class Station final : public LineComponent {
   void show(Server& s, MachineState state);
   // Marks the servers off shift and back at the calendar's boundaries.
   engine::Process follow_shifts();
-  engine::Process calendar_failures(Server& s);
+  engine::Process calendar_failures(Server& s, std::size_t mode);
   // Processes `work` seconds with failures counted in working time; false if scrapped.
   engine::Process work_with_failures(Server& s, engine::Time work, bool& scrapped);
-  // Down for `duration` once a technician, when the station has a repair crew, is free.
-  engine::Process repair(Server& s, engine::Time duration);
+  // Down for `duration` once a technician, when the mode has a repair crew, is free.
+  engine::Process repair(Server& s, engine::Time duration, std::size_t mode);
+  engine::RandomStream& rng_of(Server& s, std::size_t mode) {
+    return mode == 0 ? s.failure_rng : s.mode_rng[mode - 1];
+  }
 
   engine::Simulation& sim_;
   Spec spec_;
   FlowStats& flow_;
   engine::Resource* operators_;
-  engine::Resource* technicians_;
+  std::vector<const BreakdownSpec*> modes_;  // `breakdowns`, then the failure modes
+  std::vector<engine::Resource*> technicians_;
+  bool calendar_clock_ = false;
   std::vector<Server> servers_;
   std::vector<std::size_t> attribute_at_;
   std::optional<engine::RandomStream> attribute_rng_;

@@ -12,6 +12,7 @@
 #include <fmt/ranges.h>
 
 #include "models/cells/Workcell.hpp"
+#include "models/equipment/Conveyor.hpp"
 #include "models/equipment/Station.hpp"
 #include "models/line/LineError.hpp"
 #include "models/presets/Presets.hpp"
@@ -287,10 +288,20 @@ void LineGraph::check_crews() const {
         }
       }
     }
+    if (const auto* c = LineSpec::get<Conveyor>(spec_.components[i]);
+        c && c->breakdowns && !c->breakdowns->repair_crew.empty() &&
+        !declared(c->breakdowns->repair_crew)) {
+      throw LineError(fmt::format("conveyor '{}' names crew '{}', which is not among the line's "
+                                  "[[crew]] tables",
+                                  c->name, c->breakdowns->repair_crew),
+                      i, {});
+    }
     const auto* s = LineSpec::get<Station>(spec_.components[i]);
     if (s == nullptr) continue;
-    for (const std::string* crew :
-         {&s->operator_crew, s->breakdowns ? &s->breakdowns->repair_crew : nullptr}) {
+    std::vector<const std::string*> crews = {&s->operator_crew,
+                                             s->breakdowns ? &s->breakdowns->repair_crew : nullptr};
+    for (const BreakdownSpec& b : s->failure_modes) crews.push_back(&b.repair_crew);
+    for (const std::string* crew : crews) {
       if (crew != nullptr && !crew->empty() && !declared(*crew)) {
         throw LineError(fmt::format("station '{}' names crew '{}', which is not among the "
                                     "line's [[crew]] tables",

@@ -157,6 +157,56 @@ TEST(Line, UnreliableMachineLosesTheRepairShare) {
   EXPECT_NEAR(ConfidenceInterval::student_t(failed).mean, 30.0 / 330.0, 0.01);
 }
 
+// Two failure modes on a 2 s machine's working clock: a jam every 300 s of work (cleared in
+// 30 s) and a blade change every 600 s of work (120 s). Each second of work brings 30 / 300 +
+// 120 / 600 = 0.3 s of repair on average, so a part takes 2 x 1.3 s and the machine makes
+// 0.5 / 1.3 parts a second, failed 0.3 / 1.3 of the time; one mode of the same total repair
+// share (30 s every 100 s) would give the same rate. (1e6 s a replication: the repairs of
+// 120 s make the failed share noisy.)
+TEST(Line, FailureModesOnOneClockAddTheirRepairShares) {
+  LineSpec s;
+  BreakdownSpec jam{engine::in_seconds(Distribution::exponential(300)),
+                    engine::in_seconds(Distribution::exponential(30)),
+                    BreakdownSpec::Clock::working, BreakdownSpec::AfterRepair::resume};
+  BreakdownSpec blade{engine::in_seconds(Distribution::exponential(600)),
+                      engine::in_seconds(Distribution::exponential(120)),
+                      BreakdownSpec::Clock::working, BreakdownSpec::AfterRepair::resume};
+  blade.mode = "blade";
+  Station::Spec m{"m", engine::in_seconds(Distribution::constant(2.0)), 1, jam, {}};
+  m.failure_modes = {blade};
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, m, Sink::Spec{"out"}};
+  s.transfers = {{"feed", "m"}, {"m", "out"}};
+  const auto results = replicate(s, 10, 1000_s, 1000000_s);
+  expect_covers(throughput_ci(results), 0.5 / 1.3);
+  std::vector<double> failed;
+  for (const auto& r : results) failed.push_back(r.machines[1].shares[MachineState::failed]);
+  expect_covers(ConfidenceInterval::student_t(failed, 0.99), 0.3 / 1.3);
+}
+
+// The same two modes in calendar time: each falls due its time to failure after its last
+// repair's end, whatever the machine does, and one that falls due while the machine is down
+// for the other lengthens that repair by its own. So the machine is down the sum of the
+// modes' shares, 30 / 330 + 120 / 720 = 0.2576 of the time.
+TEST(Line, CalendarFailureModesAddTheirDownTime) {
+  LineSpec s;
+  BreakdownSpec jam{engine::in_seconds(Distribution::exponential(300)),
+                    engine::in_seconds(Distribution::exponential(30)),
+                    BreakdownSpec::Clock::calendar, BreakdownSpec::AfterRepair::resume};
+  BreakdownSpec blade{engine::in_seconds(Distribution::exponential(600)),
+                      engine::in_seconds(Distribution::exponential(120)),
+                      BreakdownSpec::Clock::calendar, BreakdownSpec::AfterRepair::resume};
+  blade.mode = "blade";
+  Station::Spec m{"m", engine::in_seconds(Distribution::constant(2.0)), 1, jam, {}};
+  m.failure_modes = {blade};
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, m, Sink::Spec{"out"}};
+  s.transfers = {{"feed", "m"}, {"m", "out"}};
+  std::vector<double> failed;
+  for (const auto& r : replicate(s, 10, 1000_s, 1000000_s)) {
+    failed.push_back(r.machines[1].shares[MachineState::failed]);
+  }
+  expect_covers(ConfidenceInterval::student_t(failed, 0.99), 30.0 / 330 + 120.0 / 720);
+}
+
 TEST(Line, CalendarBreakdownsInterruptWhateverTheMachineDoes) {
   // Time-dependent failures hit a starved or blocked machine too; with resume, the long-run
   // rate of a saturated machine is 1/2 per s times its up share, MTBF / (MTBF + MTTR).
