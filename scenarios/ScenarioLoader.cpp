@@ -193,6 +193,9 @@ class Loader {
         line.failed_to[*name] = *to;
       }
     }
+    if (const auto a = r.string("outcome_attribute", models::ParameterReader::Need::optional)) {
+      line.outcome_attributes[*name] = *a;
+    }
     if (const auto c = r.string("calendar", models::ParameterReader::Need::optional)) {
       line.component_calendars[*name] = *c;
     }

@@ -777,6 +777,12 @@ Workcell::Workcell(LineContext& context, Spec spec)
       outcomes_(sim_.random_stream(spec_.name + "/" + outcome_stream(spec_.crop.kind))),
       hours_(context.calendar_of(spec_.name)) {
   if (hours_ && hours_->working_share() >= 1.0) hours_.reset();
+  if (context.line != nullptr && context.attributes != nullptr) {
+    if (const auto o = context.line->outcome_attributes.find(spec_.name);
+        o != context.line->outcome_attributes.end()) {
+      outcome_at_ = context.attributes->index_of(o->second);
+    }
+  }
   std::vector<std::vector<std::size_t>> waits_in(plan_.instances().size()),
       waits_out(plan_.instances().size());
   for (std::size_t a = 0; a < plan_.waits().size(); ++a) {
@@ -1146,6 +1152,7 @@ engine::Process Workcell::perform(std::size_t resource) {
               }
               Item reworked = item;
               reworked.reworked = 1;
+              if (outcome_at_) reworked.attributes[*outcome_at_] = std::uint8_t(verdict.failure);
               co_await failed_out_->put(reworked);
             }
           } else {
@@ -1157,7 +1164,13 @@ engine::Process Workcell::perform(std::size_t resource) {
               state(MachineState::blocked);
               blocked = true;
             }
-            co_await out_->put(item);
+            if (outcome_at_) [[unlikely]] {
+              Item good = item;
+              good.attributes[*outcome_at_] = 0;
+              co_await out_->put(good);
+            } else {
+              co_await out_->put(item);
+            }
           }
         }
         if (blocked) state(MachineState::busy);

@@ -103,6 +103,8 @@ class Workcell final : public CropCell {
   // waits for (an item, room) shows as idle: the state it would show on shift is kept.
   std::optional<ShiftCalendar> hours_;
   bool off_shift_ = false;
+  // Where in an item the cell writes its outcome (`outcome_attribute`); none: nowhere.
+  std::optional<std::size_t> outcome_at_;
   std::vector<std::size_t> on_shift_;
   // Marks the cell off shift and back at its calendar's boundaries.
   void follow_hours();

@@ -3,9 +3,13 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "models/calibration/KaleCalibration.hpp"
+#include "models/calibration/SeedlingCalibration.hpp"
+#include "models/crops/BroccoliCrop.hpp"
 #include "models/line/Components.hpp"
 #include "models/line/LineError.hpp"
 #include "models/line/LineSpec.hpp"
+#include "models/presets/Presets.hpp"
 
 namespace cropline::models {
 
@@ -17,10 +21,46 @@ const std::vector<AttributeDraw>* ItemAttributes::given_by(const LineSpec& spec,
   return nullptr;
 }
 
+std::vector<std::string> ItemAttributes::outcome_values(const LineSpec& spec,
+                                                        std::size_t component) {
+  const std::optional<WorkcellSpec> w = Presets::workcell_of(spec.components[component]);
+  if (!w) return {};
+  std::vector<std::string> values = {"good"};
+  auto add = [&](const auto& kinds) { values.insert(values.end(), kinds.begin(), kinds.end()); };
+  switch (w->crop.kind) {
+    case WorkcellSpec::Crop::Kind::kale:
+      add(KaleCalibration::kFailureKinds);
+      break;
+    case WorkcellSpec::Crop::Kind::broccoli:
+      add(BroccoliCrop::kFailureKinds);
+      break;
+    case WorkcellSpec::Crop::Kind::seedling:
+      add(SeedlingCalibration::kFailureModes);
+      break;
+    case WorkcellSpec::Crop::Kind::none:
+      return {};
+  }
+  return values;
+}
+
 ItemAttributes::ItemAttributes(const LineSpec& spec) {
   std::vector<std::size_t> first_by;  // the component that first gave each attribute
   for (std::size_t i = 0; i < spec.components.size(); ++i) {
+    std::vector<AttributeDraw> from_outcome;
+    if (const auto o = spec.outcome_attributes.find(spec.components[i]->name());
+        o != spec.outcome_attributes.end()) {
+      std::vector<std::string> values = outcome_values(spec, i);
+      if (values.empty()) {
+        throw LineError(
+            fmt::format("{} '{}' has an 'outcome_attribute', but only a crop cell "
+                        "(a workcell with a crop, or a paper's machine) has outcomes",
+                        LineSpec::kind_of(spec.components[i]), spec.components[i]->name()),
+            i, {});
+      }
+      from_outcome.push_back({o->second, std::move(values), {}});
+    }
     const auto* given = given_by(spec, i);
+    if (given == nullptr && !from_outcome.empty()) given = &from_outcome;
     for (std::size_t d = 0; given && d < given->size(); ++d) {
       const AttributeDraw& a = (*given)[d];
       if (const auto at = index_of(a.name)) {

@@ -28,6 +28,9 @@ class ItemAttributes {
   std::optional<std::size_t> index_of(const std::string& name) const;
   // The attributes a source or station gives, or nullptr for another kind.
   static const std::vector<AttributeDraw>* given_by(const LineSpec& spec, std::size_t component);
+  // The values of a crop cell's outcome attribute: "good", then its crop's ways of failing (an
+  // item's value is its Verdict::failure); empty for a component that is no crop cell.
+  static std::vector<std::string> outcome_values(const LineSpec& spec, std::size_t component);
 
  private:
   std::vector<Attribute> all_;

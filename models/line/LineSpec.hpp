@@ -50,6 +50,9 @@ struct LineSpec {
   // The crop cells whose failed items stay where they are (`failed_to = "in_place"`: the plant
   // left in its pipeline hole for a later pass), neither scrapped nor in the line any more.
   std::set<std::string> failed_in_place;
+  // The attribute each crop cell gives the items it hands on from its outcome
+  // (`outcome_attribute`): "good", or the way it failed, by the cell's name.
+  std::map<std::string, std::string> outcome_attributes;
   // Where components stand in a replay (`position`, metres; x along the line, y across), by
   // name; the others are laid out along the line's graph.
   std::map<std::string, std::array<double, 3>> positions;

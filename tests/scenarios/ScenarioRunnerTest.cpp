@@ -409,5 +409,30 @@ TEST(ScenarioRunner, OffShiftAndMaintenanceAreIdleForCellsBeltsAndStations) {
   EXPECT_GT(r.completed, 0u);
 }
 
+// The harvester marks each kale with how its grab went; the sorting point sends stuck stalks
+// to be freed by hand and the rest to compost. Every kale reworked is one whose stalk stuck,
+// every composted one failed some other way, and each kind counts where it went.
+TEST(ScenarioRunner, ACellsOutcomeRoutesItsFailedItemsByHowTheyFailed) {
+  Scenario s = short_run("examples/kale_sort_failed_grabs.toml");
+  s.run.horizon = engine::Time::hours(10);
+  const auto r = ScenarioRunner::run_replication(s, 0, nullptr);
+  const std::uint64_t stuck = r.failures.at("stalk_stuck");
+  const std::uint64_t other = r.failures.at("only_leaves") + r.failures.at("not_grasped");
+  ASSERT_GT(stuck, 0u);
+  ASSERT_GT(other, 0u);
+  EXPECT_EQ(r.failed_to.at("sorting"), stuck + other);
+  ASSERT_TRUE(r.reworked.has_value());
+  EXPECT_EQ(r.classes.at("grab.stalk_stuck"), *r.reworked);
+  EXPECT_EQ(r.classes.at("grab.only_leaves"), 0u);
+  EXPECT_EQ(r.classes.at("grab.good") + *r.reworked, r.completed);
+  EXPECT_EQ(r.counts.at("compost"), r.scrapped);
+  // What is still on its way at the end: at most the sorting point's, the tray's 4, the
+  // person's and the belt's 30.
+  EXPECT_LE(r.scrapped, other);
+  EXPECT_GE(r.scrapped + 1, other);
+  EXPECT_LE(*r.reworked, stuck);
+  EXPECT_GE(*r.reworked + 36, stuck);
+}
+
 }  // namespace
 }  // namespace cropline::scenarios
