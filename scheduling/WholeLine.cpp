@@ -263,6 +263,12 @@ CellSchedule WholeLine::build(const LineSpec& line, const std::vector<std::size_
             "line has no fixed cycle; schedule it without the crew",
             name, st->operator_crew));
       }
+      if (st->setup) {
+        throw SchedulingError(fmt::format(
+            "station '{}' has changeovers: the scheduler's period repeats one item's operations; "
+            "simulate the line with `cropline run --deterministic` instead",
+            name));
+      }
       if (st->pack != 0 || st->unpack) {
         throw SchedulingError(fmt::format(
             "station '{}' {} items: the scheduler follows one item through each operation; "

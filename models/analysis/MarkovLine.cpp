@@ -163,7 +163,7 @@ MarkovLine MarkovLine::of_line(const LineSpec& line) {
       const engine::Distribution t = m->process_time.canonical();
       const double mean = t.mean();
       const double var = t.variance();
-      if (m->servers != 1 || m->breakdowns || !m->failure_modes.empty() || m->shifts ||
+      if (m->servers != 1 || m->breakdowns || !m->failure_modes.empty() || m->setup || m->shifts ||
           m->pack != 0 || m->unpack || std::abs(var - mean * mean) > 1e-9 * mean * mean ||
           t.min() != 0) {
         throw InputError(fmt::format(

@@ -28,6 +28,23 @@ ComponentSpecPtr read_station(std::string name, ParameterReader& r) {
   if (auto n = r.integer("servers", Need::optional, 1, Limits::kServers))
     m.servers = std::size_t(*n);
   if (auto b = r.table("breakdowns", Need::optional)) m.breakdowns = BreakdownSpec::read(*b);
+  if (auto t = r.table("setup", Need::optional)) {
+    Station::Spec::Setup setup{
+        engine::TimeDistribution::canonical(engine::Distribution::constant(0.0))};
+    if (auto d = t->distribution<engine::Dimension::time>("time", Need::required)) setup.time = *d;
+    if (auto n = t->integer("every", Need::optional, 1, Limits::kItems)) {
+      setup.every = std::size_t(*n);
+    }
+    if (auto a = t->string("on_change", Need::optional)) setup.on_change = *a;
+    if (auto c = t->string("crew", Need::optional)) setup.crew = *c;
+    if ((setup.every != 0) == !setup.on_change.empty()) {
+      t->error_here(
+          fmt::format("'setup' of {} needs exactly one of 'every' (items between "
+                      "changeovers) or 'on_change' (an attribute)",
+                      r.context()));
+    }
+    m.setup = std::move(setup);
+  }
   for (const auto& t : r.tables("failure_mode", Need::optional)) {
     const auto mode = t->string("name", Need::required);
     if (auto b = BreakdownSpec::read(*t)) {
@@ -80,8 +97,13 @@ std::unique_ptr<LineComponent> build_station(const ComponentSpec& spec, LineCont
   if (s.breakdowns) technicians.push_back(crew(s.breakdowns->repair_crew));
   for (const BreakdownSpec& b : s.failure_modes) technicians.push_back(crew(b.repair_crew));
   std::vector<std::size_t> attributes = c.attributes_of(s.attributes);
+  engine::Resource* setup_crew = s.setup ? crew(s.setup->crew) : nullptr;
+  std::optional<std::size_t> setup_attribute;
+  if (s.setup && !s.setup->on_change.empty()) {
+    setup_attribute = c.attributes->index_of(s.setup->on_change);
+  }
   return std::make_unique<Station>(c.sim, std::move(s), c.flow, operators, std::move(technicians),
-                                   std::move(attributes));
+                                   std::move(attributes), setup_crew, setup_attribute);
 }
 
 // What a calendar-time breakdown tells the server it interrupts.
@@ -101,13 +123,16 @@ const ComponentKind& Station::kind() {
 }
 
 Station::Station(engine::Simulation& sim, Spec spec, FlowStats& flow, engine::Resource* operators,
-                 std::vector<engine::Resource*> technicians, std::vector<std::size_t> attributes)
+                 std::vector<engine::Resource*> technicians, std::vector<std::size_t> attributes,
+                 engine::Resource* setup_crew, std::optional<std::size_t> setup_attribute)
     : sim_(sim),
       spec_(std::move(spec)),
       flow_(flow),
       operators_(operators),
       technicians_(std::move(technicians)),
-      attribute_at_(std::move(attributes)) {
+      attribute_at_(std::move(attributes)),
+      setup_crew_(setup_crew),
+      setup_attribute_(setup_attribute) {
   if (spec_.breakdowns) modes_.push_back(&*spec_.breakdowns);
   for (const BreakdownSpec& b : spec_.failure_modes) modes_.push_back(&b);
   technicians_.resize(modes_.size(), nullptr);
@@ -134,6 +159,7 @@ Station::Station(engine::Simulation& sim, Spec spec, FlowStats& flow, engine::Re
                Time::zero(),
                MachineState::starved,
                false});
+    if (spec_.setup) servers_.back().setup_rng.emplace(sim.random_stream(tag + "/setup"));
     // Each further mode draws from a stream of its own, so that adding one changes no other
     // draw.
     for (std::size_t m = 1; m < modes_.size(); ++m) {
@@ -315,6 +341,55 @@ engine::Process Station::serve(Server& s) {
         mode = i.cause_as<Breakdown>()->mode;
       }
       if (repair_for) co_await repair(s, *repair_for, mode);
+    }
+
+    // A changeover first, when this item needs one: busy meanwhile (traced "setup").
+    if (spec_.setup) [[unlikely]] {
+      const auto& setup = *spec_.setup;
+      const std::optional<std::uint8_t> value =
+          setup_attribute_ ? std::optional(item->attributes[*setup_attribute_]) : std::nullopt;
+      const bool due = setup.every != 0 ? s.since_setup == setup.every
+                                        : s.set_up_for.has_value() && s.set_up_for != value;
+      if (!s.set_up_for) s.set_up_for = value;
+      if (due) {
+        std::optional<engine::Lease> fitter;
+        while (setup_crew_ != nullptr && !fitter) {
+          show(s, MachineState::starved);
+          std::optional<Time> repair_for;
+          try {
+            fitter.emplace(co_await setup_crew_->acquire());
+          } catch (const engine::Interrupt& i) {
+            repair_for = i.cause_as<Breakdown>()->repair;
+            mode = i.cause_as<Breakdown>()->mode;
+          }
+          if (repair_for) co_await repair(s, *repair_for, mode);
+        }
+        show(s, MachineState::busy);
+        const Time setup_began = sim_.now();
+        Time left = setup.time.sample_time(*s.setup_rng);
+        while (left > Time::zero()) {
+          const Time began = sim_.now();
+          std::optional<Time> repair_for;
+          try {
+            co_await sim_.delay(left);
+            left = Time::zero();
+          } catch (const engine::Interrupt& i) {
+            repair_for = i.cause_as<Breakdown>()->repair;
+            mode = i.cause_as<Breakdown>()->mode;
+            left -= sim_.now() - began;
+          }
+          if (repair_for) {
+            co_await repair(s, *repair_for, mode);
+            show(s, MachineState::busy);
+          }
+        }
+        if (engine::Trace* trace = sim_.trace()) {
+          trace->record(setup_began, sim_.now(), s.tag, "setup", item->id);
+        }
+        s.since_setup = 0;
+        s.set_up_for = value;
+      }
+      ++s.since_setup;
     }
 
     show(s, MachineState::busy);

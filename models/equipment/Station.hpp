@@ -47,6 +47,16 @@ class Station final : public LineComponent {
     // Further failure modes ([[component.failure_mode]]), each with its own times, on the same
     // clock as `breakdowns`: the first to fall due stops the server.
     std::vector<BreakdownSpec> failure_modes = {};
+    // A changeover before an item: every `every` items, or when the item's value of the
+    // attribute `on_change` differs from the last item's; done by one of `crew` when given
+    // (and by the station's operator, whom it holds already, when it needs one).
+    struct Setup {
+      engine::TimeDistribution time;
+      std::size_t every = 0;
+      std::string on_change = {};
+      std::string crew = {};
+    };
+    std::optional<Setup> setup = {};
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };
@@ -58,7 +68,8 @@ class Station final : public LineComponent {
   // each of spec.attributes, its index among the line's.
   Station(engine::Simulation& sim, Spec spec, FlowStats& flow,
           engine::Resource* operators = nullptr, std::vector<engine::Resource*> technicians = {},
-          std::vector<std::size_t> attributes = {});
+          std::vector<std::size_t> attributes = {}, engine::Resource* setup_crew = nullptr,
+          std::optional<std::size_t> setup_attribute = {});
 
   void take_from(engine::Store<Item>& in) override { in_ = &in; }
   void send_to(Outlet& out) override { out_ = &out; }
@@ -90,6 +101,10 @@ class Station final : public LineComponent {
     // A calendar-time failure that falls due during a repair extends it instead.
     bool repairing = false;
     engine::Time owed;
+    // Items since the last changeover, and the value of the attribute it was set up for.
+    std::size_t since_setup = 0;
+    std::optional<std::uint8_t> set_up_for;
+    std::optional<engine::RandomStream> setup_rng = {};
     MachineState actual = MachineState::starved;  // what it does, shown idle when off shift
     bool off_shift = false;
   };
@@ -117,6 +132,8 @@ class Station final : public LineComponent {
   bool calendar_clock_ = false;
   std::vector<Server> servers_;
   std::vector<std::size_t> attribute_at_;
+  engine::Resource* setup_crew_;
+  std::optional<std::size_t> setup_attribute_;
   std::optional<engine::RandomStream> attribute_rng_;
   engine::Process shift_follower_;
   engine::Store<Item>* in_ = nullptr;

@@ -301,6 +301,15 @@ void LineGraph::check_crews() const {
     std::vector<const std::string*> crews = {&s->operator_crew,
                                              s->breakdowns ? &s->breakdowns->repair_crew : nullptr};
     for (const BreakdownSpec& b : s->failure_modes) crews.push_back(&b.repair_crew);
+    if (s->setup) {
+      crews.push_back(&s->setup->crew);
+      if (!s->setup->on_change.empty() && !attributes_.index_of(s->setup->on_change)) {
+        throw LineError(fmt::format("station '{}' sets up on a change of attribute '{}', which "
+                                    "no source, station or crop cell of the line gives its items",
+                                    s->name, s->setup->on_change),
+                        i, {});
+      }
+    }
     for (const std::string* crew : crews) {
       if (crew != nullptr && !crew->empty() && !declared(*crew)) {
         throw LineError(fmt::format("station '{}' names crew '{}', which is not among the "

@@ -658,6 +658,38 @@ TEST(Line, AStationsScrapGoesWhereItsFailedToSendsIt) {
   EXPECT_EQ(binned.counts.at("bin"), plain.scrapped);
 }
 
+// Changeovers. Every 10 parts a 1 s press is set up for 10 s: 20 s per 10 parts, 1800 an
+// hour, exactly. On a change of variety instead, with the source's varieties A and B drawn
+// half and half, a part needs a changeover when it differs from the one before, with
+// probability 1/2: 1 + 10 / 2 = 6 s a part on average, 600 an hour. The number of changes in
+// n parts is binomial(n - 1, 1/2), so over 1e5 s (16 700 parts) the rate's standard deviation
+// is 0.36 % per replication.
+TEST(Line, SetupsEveryNItemsOrOnAChangeOfAttribute) {
+  auto line = [](Station::Spec::Setup setup) {
+    LineSpec s;
+    Source::Spec feed{"feed", Source::Mode::saturated, {}, {}, {}};
+    feed.attributes = {{"variety", {"A", "B"}, {1, 1}}};
+    Station::Spec press{"press", engine::in_seconds(Distribution::constant(1.0)), 1, {}, {}};
+    press.setup = setup;
+    s.components = {feed, press, Sink::Spec{"out"}};
+    s.transfers = {{"feed", "press"}, {"press", "out"}};
+    return s;
+  };
+  const auto ten_s = engine::in_seconds(Distribution::constant(10.0));
+  {
+    Simulation sim(1, 0);
+    Line l(sim, line({ten_s, 10}));
+    const LineResult r = l.run({1000.5_s, 10000_s, std::nullopt});
+    EXPECT_EQ(r.completed, 5000u);
+    EXPECT_NEAR(r.throughput_per_h, 1800.0, 1e-9);
+  }
+  std::vector<double> rate;
+  for (const auto& r : replicate(line({ten_s, 0, "variety"}), 10, 100_s, 100000_s)) {
+    rate.push_back(r.throughput_per_h / 3600);
+  }
+  expect_covers(ConfidenceInterval::student_t(rate, 0.99), 1.0 / 6);
+}
+
 // Two stations on the same 8-hour shift in series: outside it the downstream one waits for
 // parts the upstream one does not make, and that time is idle (off shift), not starved.
 TEST(Line, OffShiftTimeIsIdleEvenWhileWaitingForParts) {
