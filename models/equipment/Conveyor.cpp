@@ -68,18 +68,40 @@ ComponentSpecPtr read_conveyor(std::string name, ParameterReader& r) {
     c.breakdowns = BreakdownSpec::read(*b);
     if (c.breakdowns) c.breakdowns->clock = BreakdownSpec::Clock::calendar;
   }
+  for (const auto& t : r.tables("failure_mode", Need::optional)) {
+    const auto mode = t->string("name", Need::required);
+    if (t->string_if_any("clock") == "working" ||
+        (t->string_if_any("after_repair") && t->string_if_any("after_repair") != "resume")) {
+      t->error_here(
+          fmt::format("a failure mode of {} counts in calendar time and keeps what "
+                      "the conveyor carries: leave out 'clock' and 'after_repair'",
+                      r.context()));
+    }
+    if (auto b = BreakdownSpec::read(*t)) {
+      b->clock = BreakdownSpec::Clock::calendar;
+      b->mode = mode.value_or("");
+      c.failure_modes.push_back(std::move(*b));
+    }
+  }
   if (r.failed()) return nullptr;
   return make_spec<Conveyor>(std::move(c));
 }
 
 std::unique_ptr<LineComponent> build_conveyor(const ComponentSpec& spec, LineContext& c) {
   Conveyor::Spec s = *LineSpec::get<Conveyor>(spec);
-  if (c.options.deterministic) s.breakdowns.reset();
-  engine::Resource* technicians = s.breakdowns && !s.breakdowns->repair_crew.empty()
-                                      ? c.crews.at(s.breakdowns->repair_crew).get()
-                                      : nullptr;
+  if (c.options.deterministic) {
+    s.breakdowns.reset();
+    s.failure_modes.clear();
+  }
+  std::vector<engine::Resource*> technicians;
+  auto crew = [&](const BreakdownSpec& b) {
+    technicians.push_back(b.repair_crew.empty() ? nullptr : c.crews.at(b.repair_crew).get());
+  };
+  if (s.breakdowns) crew(*s.breakdowns);
+  for (const BreakdownSpec& b : s.failure_modes) crew(b);
   std::optional<ShiftCalendar> calendar = c.calendar_of(s.name);
-  return std::make_unique<Conveyor>(c.sim, std::move(s), std::move(calendar), technicians);
+  return std::make_unique<Conveyor>(c.sim, std::move(s), std::move(calendar),
+                                    std::move(technicians));
 }
 
 }  // namespace
@@ -105,7 +127,7 @@ std::size_t Conveyor::capacity_of(const Spec& s) {
 }
 
 Conveyor::Conveyor(engine::Simulation& sim, Spec spec, std::optional<ShiftCalendar> calendar,
-                   engine::Resource* technicians)
+                   std::vector<engine::Resource*> technicians)
     : sim_(sim),
       spec_(std::move(spec)),
       capacity_(capacity_of(spec_)),
@@ -126,13 +148,20 @@ Conveyor::Conveyor(engine::Simulation& sim, Spec spec, std::optional<ShiftCalend
         fmt::format("indexing conveyor '{}' needs a positive index time", spec_.name));
   }
   calendar_ = std::move(calendar);
-  technicians_ = technicians;
+  technicians_ = std::move(technicians);
+  if (spec_.breakdowns) modes_.push_back(&*spec_.breakdowns);
+  for (const BreakdownSpec& b : spec_.failure_modes) modes_.push_back(&b);
+  technicians_.resize(modes_.size(), nullptr);
   if (calendar_ && calendar_->working_share() >= 1.0) calendar_.reset();
-  if (calendar_ || spec_.breakdowns) {
+  if (calendar_ || !modes_.empty()) {
     states_.emplace(machine_state_names(), MachineState::busy, sim.now());
     states_->trace_as(sim.trace(), spec_.name, sim.now());
   }
-  if (spec_.breakdowns) failure_rng_.emplace(sim.random_stream(spec_.name + "/failures"));
+  // The first mode's stream is the conveyor's; each further one has its own.
+  for (std::size_t m = 0; m < modes_.size(); ++m) {
+    failure_rng_.push_back(sim.random_stream(m == 0 ? spec_.name + "/failures"
+                                                    : spec_.name + "/failures/" + modes_[m]->mode));
+  }
   changed_at_ = sim.now();
   restarted_ = sim.event();
   content_.reset(sim.now());
@@ -150,9 +179,9 @@ void Conveyor::start() {
     calendar_follower_ = follow_calendar();
     sim_.start(calendar_follower_, spec_.name + "/calendar");
   }
-  if (spec_.breakdowns) {
-    breakdowns_ = fail_and_repair();
-    sim_.start(breakdowns_, spec_.name + "/breakdowns");
+  for (std::size_t m = 0; m < modes_.size(); ++m) {
+    breakdowns_.push_back(fail_and_repair(m));
+    sim_.start(breakdowns_.back(), spec_.name + "/breakdowns");
   }
   if (spec_.kind == Kind::indexing) {
     loader_ = run_chain();
@@ -190,7 +219,7 @@ engine::Process Conveyor::wait_until_running() {
 }
 
 void Conveyor::show(std::size_t state) {
-  states_->set(sim_.now(), failed_      ? MachineState::failed
+  states_->set(sim_.now(), failed_ > 0  ? MachineState::failed
                            : off_shift_ ? MachineState::idle
                                         : state);
 }
@@ -213,23 +242,29 @@ engine::Process Conveyor::follow_calendar() {
   }
 }
 
-engine::Process Conveyor::fail_and_repair() {
-  const BreakdownSpec& b = *spec_.breakdowns;
+engine::Process Conveyor::fail_and_repair(std::size_t mode) {
+  const BreakdownSpec& b = *modes_[mode];
+  engine::RandomStream& rng = failure_rng_[mode];
+  engine::Resource* technicians = technicians_[mode];
   for (;;) {
-    co_await sim_.delay(b.time_to_failure.sample_time(*failure_rng_));
-    failed_ = true;
+    co_await sim_.delay(b.time_to_failure.sample_time(rng));
+    ++failed_;
     set_running(false);
     show(MachineState::failed);
     // Down while it waits for a technician too; the next failure counts from the repair's end.
+    // Two modes down at once are repaired side by side.
     std::optional<engine::Lease> technician;
-    if (technicians_ != nullptr) technician.emplace(co_await technicians_->acquire());
+    if (technicians != nullptr) technician.emplace(co_await technicians->acquire());
     const Time began = sim_.now();
-    co_await sim_.delay(b.time_to_repair.sample_time(*failure_rng_));
-    if (engine::Trace* t = sim_.trace(); t != nullptr && technicians_ != nullptr) {
-      t->record(began, sim_.now(), "crew/" + b.repair_crew, "repair " + spec_.name, 0);
+    co_await sim_.delay(b.time_to_repair.sample_time(rng));
+    if (engine::Trace* t = sim_.trace(); t != nullptr && technicians != nullptr) {
+      t->record(began, sim_.now(), "crew/" + b.repair_crew,
+                b.mode.empty() ? "repair " + spec_.name
+                               : fmt::format("repair {} ({})", spec_.name, b.mode),
+                0);
     }
     technician.reset();
-    failed_ = false;
+    --failed_;
     set_running(true);
     show(MachineState::busy);
   }

@@ -41,15 +41,18 @@ class Conveyor final : public LineComponent {
     // Failures of the drive, counted in calendar time: the conveyor stops, with every item on
     // it, until the repair's end.
     std::optional<BreakdownSpec> breakdowns = {};
+    // Further failure modes ([[component.failure_mode]]), each on its own calendar-time clock.
+    std::vector<BreakdownSpec> failure_modes = {};
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };
   static const ComponentKind& kind();
 
-  // `calendar`: its working hours (it stands still outside them); `technicians`: the crew
-  // that repairs it, when its breakdowns name one.
+  // `calendar`: its working hours (it stands still outside them); `technicians`: the crew of
+  // each failure mode (`breakdowns` first) that names a repair crew, nullptr for one that does
+  // not.
   Conveyor(engine::Simulation& sim, Spec spec, std::optional<ShiftCalendar> calendar = {},
-           engine::Resource* technicians = nullptr);
+           std::vector<engine::Resource*> technicians = {});
 
   static std::size_t capacity_of(const Spec& spec);
   std::size_t capacity() const { return capacity_; }
@@ -105,7 +108,7 @@ class Conveyor final : public LineComponent {
   // Waits until nothing holds the conveyor still.
   engine::Process wait_until_running();
   engine::Process follow_calendar();
-  engine::Process fail_and_repair();
+  engine::Process fail_and_repair(std::size_t mode);
   void show(std::size_t state);
   engine::Process wait_for_belt(double position);
 
@@ -121,11 +124,14 @@ class Conveyor final : public LineComponent {
   bool running_ = true;
   int stops_ = 0;  // reasons it stands still
   std::optional<ShiftCalendar> calendar_;
-  engine::Resource* technicians_;
+  std::vector<engine::Resource*> technicians_;
   std::optional<engine::StateTimer> states_;
-  std::optional<engine::RandomStream> failure_rng_;
-  bool off_shift_ = false, failed_ = false;
-  engine::Process calendar_follower_, breakdowns_;
+  std::vector<const BreakdownSpec*> modes_;        // `breakdowns`, then the failure modes
+  std::vector<engine::RandomStream> failure_rng_;  // one per mode
+  bool off_shift_ = false;
+  int failed_ = 0;  // modes under repair
+  engine::Process calendar_follower_;
+  std::vector<engine::Process> breakdowns_;
   double position_at_change_ = 0;
   engine::Time changed_at_;
   double last_entry_ = -1e300;

@@ -288,13 +288,18 @@ void LineGraph::check_crews() const {
         }
       }
     }
-    if (const auto* c = LineSpec::get<Conveyor>(spec_.components[i]);
-        c && c->breakdowns && !c->breakdowns->repair_crew.empty() &&
-        !declared(c->breakdowns->repair_crew)) {
-      throw LineError(fmt::format("conveyor '{}' names crew '{}', which is not among the line's "
-                                  "[[crew]] tables",
-                                  c->name, c->breakdowns->repair_crew),
-                      i, {});
+    if (const auto* c = LineSpec::get<Conveyor>(spec_.components[i])) {
+      std::vector<const BreakdownSpec*> modes;
+      if (c->breakdowns) modes.push_back(&*c->breakdowns);
+      for (const BreakdownSpec& b : c->failure_modes) modes.push_back(&b);
+      for (const BreakdownSpec* b : modes) {
+        if (!b->repair_crew.empty() && !declared(b->repair_crew)) {
+          throw LineError(fmt::format("conveyor '{}' names crew '{}', which is not among the "
+                                      "line's [[crew]] tables",
+                                      c->name, b->repair_crew),
+                          i, {});
+        }
+      }
     }
     const auto* s = LineSpec::get<Station>(spec_.components[i]);
     if (s == nullptr) continue;

@@ -251,5 +251,41 @@ TEST(Conveyor, AChainOnACalendarIndexesOnlyInsideItsWindows) {
   EXPECT_EQ(r.completed, 500u);
 }
 
+// The same belt with a second failure mode (a torn belt every 400 s, mended in 100 s), each on
+// its own clock: it runs only while both are up, 0.8 x 0.8 = 0.64 of the time for two
+// independent alternating processes, so it hands on 0.64 items a second and is failed 0.36.
+TEST(Conveyor, TwoFailureModesStopTheBeltWhileEitherIsDown) {
+  Conveyor::Spec b{"belt",
+                   Conveyor::Kind::accumulating,
+                   engine::units::m(1.0),
+                   engine::units::m_per_s(0.1),
+                   engine::units::m(0.1),
+                   {}};
+  b.breakdowns = BreakdownSpec{engine::in_seconds(Distribution::exponential(200)),
+                               engine::in_seconds(Distribution::exponential(50)),
+                               BreakdownSpec::Clock::calendar};
+  BreakdownSpec torn{engine::in_seconds(Distribution::exponential(400)),
+                     engine::in_seconds(Distribution::exponential(100)),
+                     BreakdownSpec::Clock::calendar};
+  torn.mode = "torn";
+  b.failure_modes = {torn};
+  LineSpec s;
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, b, Sink::Spec{"out"}};
+  s.transfers = {{"feed", "belt"}, {"belt", "out"}};
+  std::vector<double> rate, failed;
+  for (std::uint64_t rep = 0; rep < 10; ++rep) {
+    Simulation sim(78, rep);
+    Line line(sim, s);
+    const LineResult r = line.run({1000_s, 200000_s, std::nullopt});
+    rate.push_back(r.throughput_per_h / 3600);
+    failed.push_back(r.machines.back().shares[MachineState::failed]);
+  }
+  const auto rate_ci = engine::ConfidenceInterval::student_t(rate, 0.99);
+  const auto failed_ci = engine::ConfidenceInterval::student_t(failed, 0.99);
+  EXPECT_TRUE(rate_ci.contains(0.64)) << rate_ci.lower() << " " << rate_ci.upper();
+  EXPECT_LT(rate_ci.half_width, 0.03 * 0.64);
+  EXPECT_TRUE(failed_ci.contains(0.36)) << failed_ci.lower() << " " << failed_ci.upper();
+}
+
 }  // namespace
 }  // namespace cropline::models
