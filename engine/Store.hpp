@@ -103,17 +103,17 @@ class Store {
     PutAwaiter(std::span<Store* const> stores, T item, std::span<const int> ranks = {})
         : first_(stores.front()),
           others_(stores.subspan(1)),
-          ranks_(ranks),
+          ranks_(ranks.empty() ? nullptr : ranks.data()),
           item_(std::move(item)) {
-      if (!ranks_.empty()) first_leg_.rank = ranks_.front();
+      if (ranks_ != nullptr) first_leg_.rank = ranks_[0];
     }
     PutAwaiter(std::span<Store* const> stores, std::function<T()> make,
                std::span<const int> ranks = {})
         : first_(stores.front()),
           others_(stores.subspan(1)),
-          ranks_(ranks),
+          ranks_(ranks.empty() ? nullptr : ranks.data()),
           make_(std::move(make)) {
-      if (!ranks_.empty()) first_leg_.rank = ranks_.front();
+      if (ranks_ != nullptr) first_leg_.rank = ranks_[0];
     }
     PutAwaiter(const PutAwaiter&) = delete;
     PutAwaiter& operator=(const PutAwaiter&) = delete;
@@ -140,7 +140,7 @@ class Store {
         for (std::size_t i = 0; i < others_.size(); ++i) {
           other_legs_[i].owner = this;
           other_legs_[i].store = others_[i];
-          if (!ranks_.empty()) other_legs_[i].rank = ranks_[i + 1];
+          if (ranks_ != nullptr) other_legs_[i].rank = ranks_[i + 1];
           others_[i]->putters_.push_back(other_legs_[i]);
         }
       });
@@ -151,7 +151,7 @@ class Store {
     // The sender's rank in `store`'s merge rule.
     int rank_in(const Store& store) const {
       if (&store == first_) return first_leg_.rank;
-      for (std::size_t i = 0; i < others_.size() && !ranks_.empty(); ++i) {
+      for (std::size_t i = 0; i < others_.size() && ranks_ != nullptr; ++i) {
         if (others_[i] == &store) return ranks_[i + 1];
       }
       return 0;
@@ -179,7 +179,7 @@ class Store {
 
     Store* first_;
     std::span<Store* const> others_;
-    std::span<const int> ranks_;
+    const int* ranks_ = nullptr;  // the sender's rank in each store, or nullptr for all 0
     std::optional<T> item_;
     std::function<T()> make_;
     PutLeg first_leg_;
@@ -235,7 +235,12 @@ class Store {
  private:
   // The waiting putter that goes in next, out of the queue; nullptr for none.
   PutLeg* next_putter() {
-    if (merge_ == Merge::first_come) return putters_.pop_front();
+    if (merge_ == Merge::first_come) [[likely]]
+      return putters_.pop_front();
+    return chosen_putter();
+  }
+  // Out of line: most stores take their putters as they came.
+  [[gnu::noinline]] PutLeg* chosen_putter() {
     PutLeg* best = putters_.front();
     if (best == nullptr) return nullptr;
     auto distance = [this](int rank) { return ((rank - turn_) % inputs_ + inputs_) % inputs_; };
@@ -266,7 +271,8 @@ class Store {
   }
   // An item taken at once also takes its turn, so that alternating senders keep alternating.
   void took(const PutAwaiter& p) {
-    if (merge_ == Merge::alternating) turn_ = (p.rank_in(*this) + 1) % inputs_;
+    if (merge_ == Merge::alternating) [[unlikely]]
+      turn_ = (p.rank_in(*this) + 1) % inputs_;
   }
   void changed() {
     if (content_ == nullptr) return;

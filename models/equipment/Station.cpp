@@ -289,14 +289,17 @@ engine::Process Station::work_with_failures(Server& s, Time work, bool& scrapped
 
 engine::Process Station::serve(Server& s) {
   std::size_t mode = 0;  // the failure mode a calendar-time breakdown names
+  const std::size_t batch = std::max<std::size_t>(spec_.pack, 1);
+  std::optional<Item> extra;  // a pack's further items, as they come
   const bool calendar = calendar_clock_;
   for (;;) {
     // Starved until a part comes; a breakdown meanwhile is repaired, then the wait goes on.
     // A pack gathers its whole batch: one item holding their units, as old as the oldest,
     // with the first one's attributes.
     std::optional<Item> item;
-    for (std::size_t n = 0; n < std::max<std::size_t>(spec_.pack, 1); ++n) {
-      std::optional<Item> got;
+    for (std::size_t n = 0; n < batch; ++n) {
+      std::optional<Item>& got = n == 0 ? item : extra;
+      got.reset();
       while (!got) {
         show(s, MachineState::starved);
         std::optional<Time> repair_for;
@@ -308,10 +311,7 @@ engine::Process Station::serve(Server& s) {
         }
         if (repair_for) co_await repair(s, *repair_for, mode);
       }
-      if (n == 0) {
-        item = got;
-        continue;
-      }
+      if (n == 0) continue;
       item->units += got->units;
       item->created = std::min(item->created, got->created);
       flow_.wip.add(sim_.now(), -1);
@@ -445,9 +445,9 @@ engine::Process Station::serve(Server& s) {
       to = failed_out_;
     } else {
       completed_.add();
-      for (std::size_t a = 0; a < spec_.attributes.size(); ++a) {
-        item->attributes[attribute_at_[a]] = spec_.attributes[a].draw(*attribute_rng_);
-      }
+      for (std::size_t a = 0; a < spec_.attributes.size(); ++a) [[unlikely]] {
+          item->attributes[attribute_at_[a]] = spec_.attributes[a].draw(*attribute_rng_);
+        }
     }
 
     // Blocked until the output takes the part; a breakdown meanwhile is repaired first. An
@@ -455,7 +455,7 @@ engine::Process Station::serve(Server& s) {
     // container's number.
     const bool unpacks = spec_.unpack && !scrapped;
     const std::uint32_t pieces = unpacks ? item->units : 1;
-    if (unpacks) {
+    if (unpacks) [[unlikely]] {
       flow_.wip.add(sim_.now(), double(item->units) - 1);
       item->units = 1;
     }
