@@ -196,6 +196,44 @@ TEST(Conveyor, ABeltOnACalendarStandsStillOutsideItsWindows) {
   EXPECT_NEAR(r.machines.back().shares[MachineState::idle], 0.495, 1e-12);
 }
 
+// A saturated feed onto a 1 m belt at 0.1 m/s, 0.1 m pitch, that breaks down as `modes`
+// say, straight into a sink: over 10 replications of `window`, the 99 % intervals of the rate
+// handed on (items a second) and of the belt's failed share must hold `rate`, the first
+// narrower than 3 % of it.
+void expect_belt_up(std::optional<BreakdownSpec> first, std::vector<BreakdownSpec> more,
+                    std::uint64_t seed, Time window, double rate) {
+  Conveyor::Spec b{"belt",
+                   Conveyor::Kind::accumulating,
+                   engine::units::m(1.0),
+                   engine::units::m_per_s(0.1),
+                   engine::units::m(0.1),
+                   {}};
+  b.breakdowns = std::move(first);
+  b.failure_modes = std::move(more);
+  LineSpec s;
+  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, b, Sink::Spec{"out"}};
+  s.transfers = {{"feed", "belt"}, {"belt", "out"}};
+  std::vector<double> rates, failed;
+  for (std::uint64_t rep = 0; rep < 10; ++rep) {
+    Simulation sim(seed, rep);
+    Line line(sim, s);
+    const LineResult r = line.run({1000_s, window, std::nullopt});
+    rates.push_back(r.throughput_per_h / 3600);
+    failed.push_back(r.machines.back().shares[MachineState::failed]);
+  }
+  const auto rate_ci = engine::ConfidenceInterval::student_t(rates, 0.99);
+  const auto failed_ci = engine::ConfidenceInterval::student_t(failed, 0.99);
+  EXPECT_TRUE(rate_ci.contains(rate)) << rate_ci.lower() << " " << rate_ci.upper();
+  EXPECT_LT(rate_ci.half_width, 0.03 * rate);
+  EXPECT_TRUE(failed_ci.contains(1 - rate)) << failed_ci.lower() << " " << failed_ci.upper();
+}
+
+BreakdownSpec exponential_failures(double mtbf, double mttr) {
+  return BreakdownSpec{engine::in_seconds(Distribution::exponential(mtbf)),
+                       engine::in_seconds(Distribution::exponential(mttr)),
+                       BreakdownSpec::Clock::calendar};
+}
+
 // The same belt, always on shift, fails after 200 s of calendar time on average and is
 // repaired in 50 s (both exponential): it stands still a fifth of the time and loses nothing
 // else, so it hands on 0.8 items a second. Its up and down times alternate as a renewal
@@ -203,31 +241,7 @@ TEST(Conveyor, ABeltOnACalendarStandsStillOutsideItsWindows) {
 // 1e5 s give a standard deviation of 0.011 per replication, and the 99 % interval of 10
 // replications is 1.5 % of the rate.
 TEST(Conveyor, ABeltThatBreaksDownStandsStillForItsRepairs) {
-  Conveyor::Spec b{"belt",
-                   Conveyor::Kind::accumulating,
-                   engine::units::m(1.0),
-                   engine::units::m_per_s(0.1),
-                   engine::units::m(0.1),
-                   {}};
-  b.breakdowns = BreakdownSpec{engine::in_seconds(Distribution::exponential(200)),
-                               engine::in_seconds(Distribution::exponential(50)),
-                               BreakdownSpec::Clock::calendar};
-  LineSpec s;
-  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, b, Sink::Spec{"out"}};
-  s.transfers = {{"feed", "belt"}, {"belt", "out"}};
-  std::vector<double> rate, failed;
-  for (std::uint64_t rep = 0; rep < 10; ++rep) {
-    Simulation sim(77, rep);
-    Line line(sim, s);
-    const LineResult r = line.run({1000_s, 100000_s, std::nullopt});
-    rate.push_back(r.throughput_per_h / 3600);
-    failed.push_back(r.machines.back().shares[MachineState::failed]);
-  }
-  const auto rate_ci = engine::ConfidenceInterval::student_t(rate, 0.99);
-  const auto failed_ci = engine::ConfidenceInterval::student_t(failed, 0.99);
-  EXPECT_TRUE(rate_ci.contains(0.8)) << rate_ci.lower() << " " << rate_ci.upper();
-  EXPECT_LT(rate_ci.half_width, 0.03 * 0.8);
-  EXPECT_TRUE(failed_ci.contains(0.2)) << failed_ci.lower() << " " << failed_ci.upper();
+  expect_belt_up(exponential_failures(200, 50), {}, 77, 100000_s, 0.8);
 }
 
 // An indexing chain on the same calendar starts no index outside its windows: 1 s indexes,
@@ -255,36 +269,9 @@ TEST(Conveyor, AChainOnACalendarIndexesOnlyInsideItsWindows) {
 // its own clock: it runs only while both are up, 0.8 x 0.8 = 0.64 of the time for two
 // independent alternating processes, so it hands on 0.64 items a second and is failed 0.36.
 TEST(Conveyor, TwoFailureModesStopTheBeltWhileEitherIsDown) {
-  Conveyor::Spec b{"belt",
-                   Conveyor::Kind::accumulating,
-                   engine::units::m(1.0),
-                   engine::units::m_per_s(0.1),
-                   engine::units::m(0.1),
-                   {}};
-  b.breakdowns = BreakdownSpec{engine::in_seconds(Distribution::exponential(200)),
-                               engine::in_seconds(Distribution::exponential(50)),
-                               BreakdownSpec::Clock::calendar};
-  BreakdownSpec torn{engine::in_seconds(Distribution::exponential(400)),
-                     engine::in_seconds(Distribution::exponential(100)),
-                     BreakdownSpec::Clock::calendar};
+  BreakdownSpec torn = exponential_failures(400, 100);
   torn.mode = "torn";
-  b.failure_modes = {torn};
-  LineSpec s;
-  s.components = {Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}}, b, Sink::Spec{"out"}};
-  s.transfers = {{"feed", "belt"}, {"belt", "out"}};
-  std::vector<double> rate, failed;
-  for (std::uint64_t rep = 0; rep < 10; ++rep) {
-    Simulation sim(78, rep);
-    Line line(sim, s);
-    const LineResult r = line.run({1000_s, 200000_s, std::nullopt});
-    rate.push_back(r.throughput_per_h / 3600);
-    failed.push_back(r.machines.back().shares[MachineState::failed]);
-  }
-  const auto rate_ci = engine::ConfidenceInterval::student_t(rate, 0.99);
-  const auto failed_ci = engine::ConfidenceInterval::student_t(failed, 0.99);
-  EXPECT_TRUE(rate_ci.contains(0.64)) << rate_ci.lower() << " " << rate_ci.upper();
-  EXPECT_LT(rate_ci.half_width, 0.03 * 0.64);
-  EXPECT_TRUE(failed_ci.contains(0.36)) << failed_ci.lower() << " " << failed_ci.upper();
+  expect_belt_up(exponential_failures(200, 50), {torn}, 78, 200000_s, 0.64);
 }
 
 }  // namespace
