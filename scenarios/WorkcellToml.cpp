@@ -77,7 +77,7 @@ std::string WorkcellToml::write(const models::WorkcellSpec& spec, std::string_vi
       fmt::format("[[component]]\ntype = \"workcell\"\nname = {}\n", quoted(spec.name));
   if (!crop.empty()) out += fmt::format("\n[component.crop]\n{}", crop);
   for (std::size_t r = 0; r < spec.resources.size(); ++r) {
-    if (r < spec.breakdowns.size() && spec.breakdowns[r]) {
+    if (r < spec.breakdowns.size() && !spec.breakdowns[r].empty()) {
       throw std::invalid_argument(
           fmt::format("workcell '{}': resource '{}' breaks down; breakdowns are not written",
                       spec.name, spec.resources[r]));

@@ -362,6 +362,42 @@ bool names_pattern(const std::vector<std::string>& ends,
   return false;
 }
 
+// A resource's `breakdowns` and `[[component.resource.failure_mode]]` tables, into `modes`.
+void read_failure_modes(ParameterReader& t, const std::string& resource, const std::string& cell,
+                        std::vector<BreakdownSpec>& modes) {
+  auto add = [&](ParameterReader& at, const char* key, std::optional<BreakdownSpec> spec) {
+    if (!spec) return;
+    if (spec->after_repair != BreakdownSpec::AfterRepair::resume) {
+      at.error(key, fmt::format("resource '{}' of {}: a workcell's operation resumes after the "
+                                "repair; after_repair is for stations",
+                                resource, cell));
+      return;
+    }
+    if (!modes.empty() && spec->clock != modes.front().clock) {
+      at.error("clock", fmt::format("the failure modes of resource '{}' of {} count on one "
+                                    "clock: give them all the clock of the first",
+                                    resource, cell));
+      return;
+    }
+    for (const BreakdownSpec& other : modes) {
+      if (other.mode == spec->mode) {
+        at.error("name", fmt::format("resource '{}' of {} has two failure modes named '{}'",
+                                     resource, cell, spec->mode));
+        return;
+      }
+    }
+    modes.push_back(std::move(*spec));
+  };
+  if (auto b = t.table("breakdowns", Need::optional)) add(t, "breakdowns", BreakdownSpec::read(*b));
+  for (const auto& f : t.tables("failure_mode", Need::optional)) {
+    const auto mode = f->string("name", Need::required);
+    auto spec = BreakdownSpec::read(*f);
+    if (!mode || !spec) continue;
+    spec->mode = *mode;
+    add(*f, "after_repair", std::move(spec));
+  }
+}
+
 ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
   WorkcellSpec s;
   s.name = std::move(name);
@@ -381,18 +417,7 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
     }
     s.resources.push_back(*n);
     s.breakdowns.emplace_back();
-    if (auto b = t->table("breakdowns", Need::optional)) {
-      if (auto spec = BreakdownSpec::read(*b)) {
-        if (spec->after_repair != BreakdownSpec::AfterRepair::resume) {
-          t->error("breakdowns",
-                   fmt::format("resource '{}' of {}: a workcell's operation resumes after the "
-                               "repair; after_repair is for stations",
-                               *n, r.context()));
-        } else {
-          s.breakdowns.back() = std::move(spec);
-        }
-      }
-    }
+    read_failure_modes(*t, *n, r.context(), s.breakdowns.back());
     s.kinematics.emplace_back();
     const std::string kind =
         t->choice("kind", {"generic", "gantry", "tool_arm", "joint_arm"}, Need::optional)
@@ -853,17 +878,25 @@ Workcell::Workcell(LineContext& context, Spec spec)
     resource_names_.push_back(spec_.name + "/" + spec_.resources[r]);
     const std::string& base = resource_names_.back();
     resource_states_.back().trace_as(sim_.trace(), base, sim_.now());
-    failure_rng_.push_back(sim_.random_stream(base + "/failures"));
-    repair_rng_.push_back(sim_.random_stream(base + "/repairs"));
-    const auto& b = r < spec_.breakdowns.size() ? spec_.breakdowns[r] : std::nullopt;
-    until_failure_.push_back(b && !ideal_ ? b->time_to_failure.sample_time(failure_rng_.back())
-                                          : engine::Time::max());
-    technicians_.push_back(b && !b->repair_crew.empty() ? context.crews.at(b->repair_crew).get()
-                                                        : nullptr);
-    calendar_.push_back(b && !ideal_ && b->clock == BreakdownSpec::Clock::calendar);
-    // In calendar time the first failure is at its time to failure from the start.
-    failure_at_.push_back(calendar_.back() ? sim_.now() + until_failure_.back()
-                                           : engine::Time::max());
+    // The first mode draws from the resource's streams, each further one from its own.
+    modes_.emplace_back();
+    const bool fails = !ideal_ && r < spec_.breakdowns.size() && !spec_.breakdowns[r].empty();
+    calendar_.push_back(fails &&
+                        spec_.breakdowns[r].front().clock == BreakdownSpec::Clock::calendar);
+    for (std::size_t m = 0; fails && m < spec_.breakdowns[r].size(); ++m) {
+      const BreakdownSpec& b = spec_.breakdowns[r][m];
+      const std::string tail = m == 0 ? "" : "/" + b.mode;
+      FailureMode mode{&b,
+                       sim_.random_stream(base + "/failures" + tail),
+                       sim_.random_stream(base + "/repairs" + tail),
+                       b.repair_crew.empty() ? nullptr : context.crews.at(b.repair_crew).get(),
+                       engine::Time::max(),
+                       engine::Time::max()};
+      mode.until_failure = b.time_to_failure.sample_time(mode.failures);
+      // In calendar time the first failure is at its time to failure from the start.
+      if (calendar_.back()) mode.failure_at = sim_.now() + mode.until_failure;
+      modes_.back().push_back(std::move(mode));
+    }
     down_until_.push_back(engine::Time::zero());
     working_.push_back(false);
     wanted_.push_back(MachineState::starved);
@@ -939,19 +972,35 @@ void Workcell::reset(engine::Time now) {
   for (auto& s : resource_states_) s.reset(now);
 }
 
-void Workcell::watch(std::size_t r) {
-  const engine::Time at = failure_at_[r];
-  sim_.schedule(at, [this, r, at] {
+std::size_t Workcell::first_due(std::size_t r, bool calendar) const {
+  const std::vector<FailureMode>& modes = modes_[r];
+  std::size_t first = 0;
+  for (std::size_t m = 1; m < modes.size(); ++m) {
+    const bool sooner = calendar ? modes[m].failure_at < modes[first].failure_at
+                                 : modes[m].until_failure < modes[first].until_failure;
+    if (sooner) first = m;
+  }
+  return first;
+}
+
+void Workcell::watch(std::size_t r, std::size_t m) {
+  // A mode that fell due during another's repair is met at once.
+  const engine::Time at = modes_[r][m].failure_at;
+  sim_.schedule(std::max(at, sim_.now()), [this, r, m, at] {
+    FailureMode& mode = modes_[r][m];
     // An operation in progress meets the failure itself; a later time supersedes this one.
-    if (failure_at_[r] != at || working_[r]) return;
+    if (mode.failure_at != at || working_[r]) return;
     // A failure while the resource waits: down from now, whatever it waits for, and its next
-    // operation starts only once it is repaired.
-    const BreakdownSpec& b = *spec_.breakdowns[r];
-    const engine::Time back = sim_.now() + b.time_to_repair.sample_time(repair_rng_[r]);
-    down_until_[r] = back;
-    resource_states_[r].set(sim_.now(), MachineState::failed);
-    failure_at_[r] = back + b.time_to_failure.sample_time(failure_rng_[r]);
-    watch(r);
+    // operation starts only once it is repaired. A mode falling due during another's repair
+    // lengthens it by its own repair time; each mode's next failure counts from the end of
+    // its own repair time.
+    const engine::Time repair = mode.spec->time_to_repair.sample_time(mode.repairs);
+    const bool down = sim_.now() < down_until_[r];
+    down_until_[r] = (down ? down_until_[r] : sim_.now()) + repair;
+    if (!down) resource_states_[r].set(sim_.now(), MachineState::failed);
+    mode.failure_at = at + repair + mode.spec->time_to_failure.sample_time(mode.failures);
+    watch(r, m);
+    const engine::Time back = down_until_[r];
     sim_.schedule(back, [this, r, back] {
       if (down_until_[r] == back && !working_[r]) resource_states_[r].set(sim_.now(), wanted_[r]);
     });
@@ -980,7 +1029,7 @@ engine::Process Workcell::run() {
     follow_hours();
   }
   for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
-    if (calendar_[r]) watch(r);
+    for (std::size_t m = 0; calendar_[r] && m < modes_[r].size(); ++m) watch(r, m);
     processes_.push_back(perform(r));
     sim_.start(processes_.back(), resource_names_[r]);
   }
@@ -994,7 +1043,7 @@ engine::Process Workcell::perform(std::size_t resource) {
   engine::StateTimer& timer = resource_states_[resource];
   const bool calendar = calendar_[resource];
   const bool hours = hours_.has_value();
-  const bool breaks = until_failure_[resource] != Time::max();
+  const bool breaks = !modes_[resource].empty();
   auto state = [&](std::size_t s) __attribute__((always_inline)) {
     if (calendar) {
       // Down in calendar time while it waited: failed until the repair's end, then what it
@@ -1045,7 +1094,8 @@ engine::Process Workcell::perform(std::size_t resource) {
           if (arrived_.awaited()) arrived_.give();
         }
       }
-      if (calendar && sim_.now() < down_until_[resource]) {
+      // Down while it waited: a further mode falling due meanwhile lengthens the repair.
+      while (calendar && sim_.now() < down_until_[resource]) {
         co_await sim_.delay(down_until_[resource] - sim_.now());
       }
       // Outside its working hours the cell starts no operation (the one under way finished).
@@ -1080,32 +1130,42 @@ engine::Process Workcell::perform(std::size_t resource) {
         // A failure within the operation stops it for the repair; it then resumes, and the next
         // failure counts from the repair's end. In working time the clock is the work left to
         // the failure; in calendar time the failure's date (the same while at work).
+        // With several modes the first to fall due stops it; in calendar time one that fell
+        // due during another's repair is repaired at once after it, and each mode's next
+        // failure counts from the end of its own repair time (or, repaired by a crew, of its
+        // repair).
+        std::vector<FailureMode>& modes = modes_[resource];
         if (calendar) working_[resource] = true;
         for (;;) {
+          FailureMode& mode = modes[modes.size() == 1 ? 0 : first_due(resource, calendar)];
           const Time until =
-              calendar ? failure_at_[resource] - sim_.now() : until_failure_[resource];
+              calendar ? std::max(mode.failure_at - sim_.now(), Time::zero()) : mode.until_failure;
           if (left < until) break;
-          const BreakdownSpec& b = *spec_.breakdowns[resource];
           co_await sim_.delay(until);
           left -= until;
+          if (!calendar) {
+            for (FailureMode& m : modes) m.until_failure -= until;
+          }
           // Failed from the failure on, also while it waits for a technician of its crew.
           state(MachineState::failed);
           std::optional<engine::Lease> technician;
-          if (technicians_[resource]) {
-            technician.emplace(co_await technicians_[resource]->acquire());
-          }
-          co_await sim_.delay(b.time_to_repair.sample_time(repair_rng_[resource]));
+          if (mode.technicians) technician.emplace(co_await mode.technicians->acquire());
+          const Time began = mode.technicians || !calendar ? sim_.now() : mode.failure_at;
+          const Time repair = mode.spec->time_to_repair.sample_time(mode.repairs);
+          co_await sim_.delay(repair);
           technician.reset();
           state(MachineState::busy);
-          const Time next = b.time_to_failure.sample_time(failure_rng_[resource]);
+          const Time next = mode.spec->time_to_failure.sample_time(mode.failures);
           if (calendar) {
-            failure_at_[resource] = sim_.now() + next;
-            watch(resource);
+            mode.failure_at = began + repair + next;
+            watch(resource, std::size_t(&mode - modes.data()));
           } else {
-            until_failure_[resource] = next;
+            mode.until_failure = next;
           }
         }
-        if (!calendar) until_failure_[resource] -= left;
+        if (!calendar) {
+          for (FailureMode& m : modes) m.until_failure -= left;
+        }
       }
       // An operation of no duration (a hand-over in turn) is no kernel event; every 1024th in a
       // row still is, so that a circle of them meets the kernel's check for time standing still.

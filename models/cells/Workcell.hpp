@@ -89,16 +89,21 @@ class Workcell final : public CropCell {
     bool damaged = false;
   };
   engine::detail::Ring<Verdict> verdicts_;  // never shrinks: a cycle allocates nothing
-  // Per resource: its failure and repair streams, and its working time left to the next
-  // failure (Time::max() for one that does not fail).
-  std::vector<engine::RandomStream> failure_rng_, repair_rng_;
-  std::vector<engine::Time> until_failure_;
-  std::vector<engine::Resource*> technicians_;  // the crew repairing each, if it needs one
-  // Failures in calendar time, per resource: whether it has them, when the next is, until when
-  // a failure that found it waiting keeps it down, whether an operation is at work (and meets
-  // the failures itself), and the state it would be in but for such a failure.
+  // One failure mode of a resource: its failure and repair streams, the crew repairing it (if
+  // it needs one), and when it next falls due: the working time left to it, or in calendar time
+  // its date.
+  struct FailureMode {
+    const BreakdownSpec* spec;
+    engine::RandomStream failures, repairs;
+    engine::Resource* technicians;
+    engine::Time until_failure, failure_at;
+  };
+  std::vector<std::vector<FailureMode>> modes_;  // per resource; empty for one that does not fail
+  // Failures in calendar time, per resource: whether it has them, until when a failure that
+  // found it waiting keeps it down, whether an operation is at work (and meets the failures
+  // itself), and the state it would be in but for such a failure.
   std::vector<bool> calendar_, working_;
-  std::vector<engine::Time> failure_at_, down_until_;
+  std::vector<engine::Time> down_until_;
   // Its working hours (`calendar`, `maintenance`); none: always. Off them, what a resource
   // waits for (an item, room) shows as idle: the state it would show on shift is kept.
   std::optional<ShiftCalendar> hours_;
@@ -109,8 +114,11 @@ class Workcell final : public CropCell {
   // Marks the cell off shift and back at its calendar's boundaries.
   void follow_hours();
   std::vector<std::size_t> wanted_;
-  // Meets the next calendar failure of resource `r` if it finds the resource waiting.
-  void watch(std::size_t r);
+  // Meets the next calendar failure of mode `m` of resource `r` if it finds the resource
+  // waiting.
+  void watch(std::size_t r, std::size_t m);
+  // The failure mode of resource `r` that falls due first.
+  std::size_t first_due(std::size_t r, bool calendar) const;
   // Each resource's own state: busy, failed, starved (waiting for an item or for another
   // resource), blocked (waiting to deliver).
   std::vector<engine::StateTimer> resource_states_;

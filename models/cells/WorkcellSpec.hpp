@@ -102,9 +102,10 @@ struct WorkcellSpec {
 
   std::string name;
   std::vector<std::string> resources;
-  // Each resource's failures, counted in its working time; an operation a failure interrupts
-  // resumes after the repair.
-  std::vector<std::optional<BreakdownSpec>> breakdowns;
+  // Each resource's failure modes (its `breakdowns`, then its further failure modes), all on
+  // one clock; an operation a failure interrupts resumes after the repair. Empty: it does not
+  // fail.
+  std::vector<std::vector<BreakdownSpec>> breakdowns;
   std::vector<std::optional<Kinematics>> kinematics;  // per resource, or none for any
   std::vector<Place> places;
   // Space that one resource at a time may occupy; occupations take turns in the plan's order.

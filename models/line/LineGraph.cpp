@@ -279,12 +279,13 @@ void LineGraph::check_crews() const {
   for (std::size_t i = 0; i < spec_.components.size(); ++i) {
     if (const auto* w = LineSpec::get<Workcell>(spec_.components[i])) {
       for (std::size_t r = 0; r < w->breakdowns.size(); ++r) {
-        const auto& b = w->breakdowns[r];
-        if (b && !b->repair_crew.empty() && !declared(b->repair_crew)) {
-          throw LineError(fmt::format("resource '{}' of workcell '{}' names crew '{}', which is "
-                                      "not among the line's [[crew]] tables",
-                                      w->resources[r], w->name, b->repair_crew),
-                          i, {});
+        for (const BreakdownSpec& b : w->breakdowns[r]) {
+          if (!b.repair_crew.empty() && !declared(b.repair_crew)) {
+            throw LineError(fmt::format("resource '{}' of workcell '{}' names crew '{}', which "
+                                        "is not among the line's [[crew]] tables",
+                                        w->resources[r], w->name, b.repair_crew),
+                            i, {});
+          }
         }
       }
     }

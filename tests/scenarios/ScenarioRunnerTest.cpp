@@ -41,6 +41,26 @@ TEST(ScenarioRunner, JsonCarriesMeansAndIntervals) {
   EXPECT_EQ(j["replications"], 10);
 }
 
+// The gantry's two working-time failure modes, from the file: each second of work brings
+// 20 / 600 s of clearing and 600 / 7200 s of repair, so a seedling takes 3.1 x 1.11667 s, the
+// gantry is failed 0.11667 / 1.11667 of the time and the fitter at work 0.08333 / 1.11667. Each
+// inside the 99 % interval of the example's 10 replications.
+TEST(ScenarioRunner, AWorkcellResourceFailsByEachOfItsModes) {
+  const RunSummary r = ScenarioRunner::run(example("gantry_with_two_failure_modes.toml"));
+  const double down = 20.0 / 600 + 600.0 / 7200,
+               widen = engine::ConfidenceInterval::t_quantile(0.99, 9) /
+                       engine::ConfidenceInterval::t_quantile(0.95, 9);
+  auto inside = [&](const engine::ConfidenceInterval& ci, double exact) {
+    EXPECT_NEAR(ci.mean, exact, ci.half_width * widen) << exact;
+  };
+  inside(r.kpi("throughput_per_h"), 3600 / (3.1 * (1 + down)));
+  inside(r.kpi("crew.fitter.utilisation"), 600.0 / 7200 / (1 + down));
+  const auto gantry = std::find_if(r.machines.begin(), r.machines.end(),
+                                   [](const auto& m) { return m.name == "cell/gantry"; });
+  ASSERT_NE(gantry, r.machines.end());
+  inside(gantry->states[models::MachineState::failed].ci, down / (1 + down));
+}
+
 TEST(ScenarioRunner, AnyNumberOfThreadsGivesTheSameNumbers) {
   Scenario s = ScenarioLoader::load_file(
       fmt::format("{}/{}", CROPLINE_SCENARIOS_DIR, "kale_pipeline_two_arms.toml"));

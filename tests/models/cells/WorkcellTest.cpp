@@ -15,6 +15,7 @@
 #include "models/equipment/Source.hpp"
 #include "models/line/Line.hpp"
 #include "tests/models/cells/CellTestSupport.hpp"
+#include "tests/models/equipment/BreakdownTestSupport.hpp"
 
 namespace cropline::models {
 namespace {
@@ -27,6 +28,10 @@ WorkcellSpec::Operation op(std::string name, std::size_t resource, engine::Distr
   o.resource = resource;
   o.duration = engine::TimeDistribution::canonical(std::move(d));
   return o;
+}
+
+BreakdownSpec working_failures(double mtbf, double mttr) {
+  return testing::exponential_breakdowns(mtbf, mttr, BreakdownSpec::Clock::working);
 }
 
 // The machine-state table of a run, by row name.
@@ -168,10 +173,9 @@ TEST(Workcell, TwoResourcesWaitForTheirCrewsOneTechnician) {
   w.operations = {op("press a", 0, engine::Distribution::constant(1.0)),
                   op("press b", 1, engine::Distribution::constant(1.0))};
   for (auto& o : w.operations) o.takes = o.delivers = true;
-  BreakdownSpec b{engine::TimeDistribution::canonical(engine::Distribution::exponential(50)),
-                  engine::TimeDistribution::canonical(engine::Distribution::exponential(10))};
+  BreakdownSpec b = working_failures(50, 10);
   b.repair_crew = "technicians";
-  w.breakdowns = {b, b};
+  w.breakdowns = {{b}, {b}};
   LineSpec line;
   line.add<Source>({"feed", Source::Mode::saturated, {}, {}, {}});
   line.add<Workcell>(w);
@@ -218,7 +222,7 @@ TEST(Workcell, ACalendarClockFailsTheResourceWhileItWaitsToo) {
   BreakdownSpec b{engine::TimeDistribution::canonical(engine::Distribution::exponential(30)),
                   engine::TimeDistribution::canonical(engine::Distribution::exponential(2))};
   b.clock = BreakdownSpec::Clock::calendar;
-  w.breakdowns = {b, std::nullopt};
+  w.breakdowns = {{b}, {}};
   auto failed_share = [&](const WorkcellSpec& spec) {
     std::vector<double> shares;
     for (const auto& r : testing::run_cell<Workcell>(spec, 10, engine::Time::seconds(600), 20_h)) {
@@ -231,7 +235,7 @@ TEST(Workcell, ACalendarClockFailsTheResourceWhileItWaitsToo) {
   const auto calendar = failed_share(w);
   const double se = calendar.half_width / engine::ConfidenceInterval::t_quantile(0.95, 9);
   EXPECT_NEAR(calendar.mean, 2.0 / 32, 4 * se);
-  w.breakdowns[0]->clock = BreakdownSpec::Clock::working;
+  w.breakdowns[0][0].clock = BreakdownSpec::Clock::working;
   EXPECT_LT(failed_share(w).mean, 0.03);
 }
 
@@ -246,8 +250,8 @@ TEST(Workcell, AResourceThatFailsStopsForItsRepairsAndResumes) {
   s.operations = {op("press", 0, engine::Distribution::constant(1.0))};
   s.operations[0].takes = s.operations[0].delivers = true;
   s.breakdowns = {
-      BreakdownSpec{engine::TimeDistribution::canonical(engine::Distribution::exponential(100)),
-                    engine::TimeDistribution::canonical(engine::Distribution::exponential(10))}};
+      {BreakdownSpec{engine::TimeDistribution::canonical(engine::Distribution::exponential(100)),
+                     engine::TimeDistribution::canonical(engine::Distribution::exponential(10))}}};
   const auto r = testing::run_cell<Workcell>(s, 4, 0_s, 8_h);
   double cycle = 0, n = 0, failed = 0;
   for (const auto& x : r) {
@@ -267,6 +271,83 @@ TEST(Workcell, AResourceThatFailsStopsForItsRepairsAndResumes) {
   const auto d = testing::run_cell<Workcell>(s, 1, 0_s, 1_h, 1, ideal);
   for (const auto& m : d[0].machines) EXPECT_EQ(m.shares[MachineState::failed], 0.0);
   EXPECT_NEAR(d[0].time_per_attempt_s, 1.0, 1e-9);
+}
+
+// A press working 1 s an item that fails two ways.
+WorkcellSpec press_failing(BreakdownSpec a, BreakdownSpec b) {
+  WorkcellSpec s;
+  s.name = "cell";
+  s.resources = {"press"};
+  s.operations = {op("press", 0, engine::Distribution::constant(1.0))};
+  s.operations[0].takes = s.operations[0].delivers = true;
+  b.mode = "jam";
+  s.breakdowns = {{std::move(a), std::move(b)}};
+  return s;
+}
+
+TEST(Workcell, AResourceWithTwoWorkingTimeFailureModesStopsForEach) {
+  // Modes failing every Exp(100 s) and Exp(50 s) of work, repaired in Exp(10 s) and Exp(4 s):
+  // in each 1 s item the failures of each are Poisson, so an item takes 1 + 10 / 100 + 4 / 50
+  // = 1.18 s on average, with variance 0.01 x 200 + 0.02 x 32 = 2.64 s^2 (E[R^2] = 2 MTTR^2).
+  // The slope's variance over n items is 6 x 2.64 / (5 n), as above.
+  const auto r = testing::run_cell<Workcell>(
+      press_failing(working_failures(100, 10), working_failures(50, 4)), 4, 0_s, 8_h);
+  double cycle = 0, n = 0, failed = 0;
+  for (const auto& x : r) {
+    cycle += x.time_per_attempt_s * double(x.attempts);
+    n += double(x.attempts);
+    for (const auto& m : x.machines) {
+      if (m.name == "cell") failed += m.shares[MachineState::failed];
+    }
+  }
+  const double se = std::sqrt(6.0 * 2.64 / (5 * n));
+  EXPECT_NEAR(cycle / n, 1.18, 4 * se);
+  EXPECT_NEAR(failed / 4, 0.18 / 1.18, 4 * se / (1.18 * 1.18));
+  // Either mode alone is slower to fail: the pair is not one of them.
+  EXPECT_GT(cycle / n, 1.1 + 4 * se);
+}
+
+TEST(Workcell, ASecondFailureModeLeavesTheFirstModesDrawsAlone) {
+  // A second mode that never falls due within the run draws from streams of its own: the
+  // run is the one-mode run, event for event.
+  const WorkcellSpec two = press_failing(working_failures(100, 10), working_failures(1e9, 4));
+  WorkcellSpec one = two;
+  one.breakdowns[0].pop_back();
+  const auto a = testing::run_cell<Workcell>(one, 1, 0_s, 8_h);
+  const auto b = testing::run_cell<Workcell>(two, 1, 0_s, 8_h);
+  EXPECT_EQ(a[0].attempts, b[0].attempts);
+  EXPECT_EQ(a[0].time_per_attempt_s, b[0].time_per_attempt_s);
+  EXPECT_EQ(a[0].machines.at(0).shares, b[0].machines.at(0).shares);
+}
+
+TEST(Workcell, CalendarFailureModesAddTheirDownTimes) {
+  // The press of the calendar test above, waiting 2 s of every 3, with a second mode failing
+  // every Exp(100 s) and repaired in Exp(5 s). Each mode counts its next failure from the end
+  // of its own repair time, and one falling due during another's repair lengthens it, so the
+  // modes' down times add: 2 / 32 + 5 / 105 (renewal reward for each). Tolerance: 4 standard
+  // errors of the mean over 10 replications of 20 h.
+  WorkcellSpec w;
+  w.name = "cell";
+  w.resources = {"press", "timer"};
+  w.operations = {op("work", 0, engine::Distribution::constant(1.0)),
+                  op("tick", 1, engine::Distribution::constant(3.0))};
+  w.operations[0].takes = w.operations[0].delivers = true;
+  w.operations[0].after.push_back({1, 0});
+  using Clock = BreakdownSpec::Clock;
+  BreakdownSpec a = testing::exponential_breakdowns(30, 2, Clock::calendar),
+                b = testing::exponential_breakdowns(100, 5, Clock::calendar);
+  b.mode = "drive";
+  w.breakdowns = {{a, b}, {}};
+  std::vector<double> shares;
+  for (const auto& r : testing::run_cell<Workcell>(w, 10, engine::Time::seconds(600), 20_h)) {
+    for (const auto& m : r.machines) {
+      if (m.name == "cell/press") shares.push_back(m.shares[MachineState::failed]);
+    }
+  }
+  const auto ci = engine::ConfidenceInterval::student_t(shares);
+  const double se = ci.half_width / engine::ConfidenceInterval::t_quantile(0.95, 9);
+  EXPECT_NEAR(ci.mean, 2.0 / 32 + 5.0 / 105, 4 * se);
+  EXPECT_GT(ci.mean, 2.0 / 32 + 4 * se);
 }
 
 TEST(Workcell, EachResourceHasItsOwnRowInTheMachineTable) {

@@ -7,6 +7,7 @@
 #include "models/equipment/MachineState.hpp"
 #include "models/line/Components.hpp"
 #include "models/line/Line.hpp"
+#include "tests/models/equipment/BreakdownTestSupport.hpp"
 
 namespace cropline::models {
 namespace {
@@ -228,10 +229,9 @@ void expect_belt_up(std::optional<BreakdownSpec> first, std::vector<BreakdownSpe
   EXPECT_TRUE(failed_ci.contains(1 - rate)) << failed_ci.lower() << " " << failed_ci.upper();
 }
 
+// A belt's failures count in calendar time.
 BreakdownSpec exponential_failures(double mtbf, double mttr) {
-  return BreakdownSpec{engine::in_seconds(Distribution::exponential(mtbf)),
-                       engine::in_seconds(Distribution::exponential(mttr)),
-                       BreakdownSpec::Clock::calendar};
+  return testing::exponential_breakdowns(mtbf, mttr, BreakdownSpec::Clock::calendar);
 }
 
 // The same belt, always on shift, fails after 200 s of calendar time on average and is
