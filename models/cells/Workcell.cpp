@@ -362,42 +362,6 @@ bool names_pattern(const std::vector<std::string>& ends,
   return false;
 }
 
-// A resource's `breakdowns` and `[[component.resource.failure_mode]]` tables, into `modes`.
-void read_failure_modes(ParameterReader& t, const std::string& resource, const std::string& cell,
-                        std::vector<BreakdownSpec>& modes) {
-  auto add = [&](ParameterReader& at, const char* key, std::optional<BreakdownSpec> spec) {
-    if (!spec) return;
-    if (spec->after_repair != BreakdownSpec::AfterRepair::resume) {
-      at.error(key, fmt::format("resource '{}' of {}: a workcell's operation resumes after the "
-                                "repair; after_repair is for stations",
-                                resource, cell));
-      return;
-    }
-    if (!modes.empty() && spec->clock != modes.front().clock) {
-      at.error("clock", fmt::format("the failure modes of resource '{}' of {} count on one "
-                                    "clock: give them all the clock of the first",
-                                    resource, cell));
-      return;
-    }
-    for (const BreakdownSpec& other : modes) {
-      if (other.mode == spec->mode) {
-        at.error("name", fmt::format("resource '{}' of {} has two failure modes named '{}'",
-                                     resource, cell, spec->mode));
-        return;
-      }
-    }
-    modes.push_back(std::move(*spec));
-  };
-  if (auto b = t.table("breakdowns", Need::optional)) add(t, "breakdowns", BreakdownSpec::read(*b));
-  for (const auto& f : t.tables("failure_mode", Need::optional)) {
-    const auto mode = f->string("name", Need::required);
-    auto spec = BreakdownSpec::read(*f);
-    if (!mode || !spec) continue;
-    spec->mode = *mode;
-    add(*f, "after_repair", std::move(spec));
-  }
-}
-
 ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
   WorkcellSpec s;
   s.name = std::move(name);
@@ -417,7 +381,8 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
     }
     s.resources.push_back(*n);
     s.breakdowns.emplace_back();
-    read_failure_modes(*t, *n, r.context(), s.breakdowns.back());
+    s.breakdowns.back() =
+        BreakdownSpec::read_modes(*t, fmt::format("resource '{}' of {}", *n, r.context()));
     s.kinematics.emplace_back();
     const std::string kind =
         t->choice("kind", {"generic", "gantry", "tool_arm", "joint_arm"}, Need::optional)

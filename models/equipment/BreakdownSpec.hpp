@@ -2,6 +2,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "engine/QuantityDistribution.hpp"
 
@@ -30,6 +31,10 @@ struct BreakdownSpec {
 
   // Reads a `breakdowns` table; nullopt when it has a problem (reported through the reader).
   static std::optional<BreakdownSpec> read(ParameterReader& r);
+  // The failure modes of a part of a cell (an arm, a gantry): its `breakdowns` table, then its
+  // `failure_mode` tables, each with a `name`, all on one clock. An operation a failure
+  // interrupts resumes after the repair. `owner` names the part in the messages.
+  static std::vector<BreakdownSpec> read_modes(ParameterReader& r, const std::string& owner);
 };
 
 }  // namespace cropline::models

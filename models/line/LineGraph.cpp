@@ -15,7 +15,10 @@
 #include "models/equipment/Conveyor.hpp"
 #include "models/equipment/Station.hpp"
 #include "models/line/LineError.hpp"
+#include "models/presets/BroccoliPicker.hpp"
+#include "models/presets/KaleHarvester.hpp"
 #include "models/presets/Presets.hpp"
+#include "models/presets/SeedlingTransplanter.hpp"
 
 namespace cropline::models {
 namespace {
@@ -277,15 +280,31 @@ void LineGraph::check_crews() const {
                        [&](const LineSpec::Crew& c) { return c.name == crew; });
   };
   for (std::size_t i = 0; i < spec_.components.size(); ++i) {
+    // The parts of cells that fail, as the messages name them.
+    std::vector<std::pair<std::string, const std::vector<BreakdownSpec>*>> parts;
+    const ComponentSpec& component = *spec_.components[i];
     if (const auto* w = LineSpec::get<Workcell>(spec_.components[i])) {
       for (std::size_t r = 0; r < w->breakdowns.size(); ++r) {
-        for (const BreakdownSpec& b : w->breakdowns[r]) {
-          if (!b.repair_crew.empty() && !declared(b.repair_crew)) {
-            throw LineError(fmt::format("resource '{}' of workcell '{}' names crew '{}', which "
-                                        "is not among the line's [[crew]] tables",
-                                        w->resources[r], w->name, b.repair_crew),
-                            i, {});
-          }
+        parts.emplace_back(fmt::format("resource '{}' of workcell '{}'", w->resources[r], w->name),
+                           &w->breakdowns[r]);
+      }
+    } else if (const auto* k = LineSpec::get<KaleHarvester>(spec_.components[i])) {
+      parts.emplace_back(fmt::format("{} '{}' (its arms)", component.kind().name, k->name),
+                         &k->arm_breakdowns);
+    } else if (const auto* b = LineSpec::get<BroccoliPicker>(spec_.components[i])) {
+      parts.emplace_back(fmt::format("{} '{}' (its arm)", component.kind().name, b->name),
+                         &b->arm_breakdowns);
+    } else if (const auto* t = LineSpec::get<SeedlingTransplanter>(spec_.components[i])) {
+      parts.emplace_back(fmt::format("{} '{}' (its gantry)", component.kind().name, t->name),
+                         &t->gantry_breakdowns);
+    }
+    for (const auto& [part, modes] : parts) {
+      for (const BreakdownSpec& b : *modes) {
+        if (!b.repair_crew.empty() && !declared(b.repair_crew)) {
+          throw LineError(fmt::format("{} names crew '{}', which is not among the line's "
+                                      "[[crew]] tables",
+                                      part, b.repair_crew),
+                          i, {});
         }
       }
     }

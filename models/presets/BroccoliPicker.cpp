@@ -30,6 +30,7 @@ ComponentSpecPtr read_broccoli_picker(std::string name, ParameterReader& r) {
   if (auto f = r.number_between("field_failure_factor", Need::optional, 0, 100)) {
     b.field_failure_factor = *f;
   }
+  b.arm_breakdowns = BreakdownSpec::read_modes(r, "the arm of " + r.context());
   if (r.failed()) return nullptr;
   for (const auto& [key, message] : BroccoliPicker::problems(b)) r.error(key, message);
   if (r.failed()) return nullptr;
@@ -101,7 +102,7 @@ WorkcellSpec BroccoliPicker::describe(const Spec& spec, const BroccoliCalibratio
   WorkcellSpec w;
   w.name = spec.name;
   w.resources = {"arm"};
-  w.breakdowns.resize(1);
+  w.breakdowns = {spec.arm_breakdowns};
   w.crop.kind = WorkcellSpec::Crop::Kind::broccoli;
   w.crop.ball_diameter = spec.diameter;
   w.crop.field_failure_factor = spec.field_failure_factor;

@@ -29,6 +29,9 @@ class BroccoliPicker final {
     engine::LengthDistribution diameter = BroccoliCrop::paper_diameters();
     // The laboratory's failure probabilities times this in the field (an assumption).
     double field_failure_factor = 1.0;
+    // The arm's failure modes (`breakdowns`, `[[component.failure_mode]]`); none: it does not
+    // fail.
+    std::vector<BreakdownSpec> arm_breakdowns = {};
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };

@@ -79,6 +79,7 @@ ComponentSpecPtr read_kale_harvester(std::string name, ParameterReader& r) {
   if (auto l = r.quantity<Dimension::length>("draw_out", Need::optional, Bound::non_negative)) {
     k.draw_out = *l;
   }
+  k.arm_breakdowns = BreakdownSpec::read_modes(r, "the arms of " + r.context());
   if (r.failed()) return nullptr;
   for (const auto& [key, message] : KaleHarvester::problems(k)) r.error(key, message);
   if (r.failed()) return nullptr;
@@ -174,6 +175,7 @@ WorkcellSpec KaleHarvester::describe(const Spec& spec) {
   }
   w.resources.push_back("pipeline");
   w.breakdowns.resize(w.resources.size());
+  for (std::size_t a = 0; a < spec.arms; ++a) w.breakdowns[a] = spec.arm_breakdowns;
   // Each arm as the joint arm that times its moves (arm_for), so that a description written
   // out moves its arms as the preset does.
   {

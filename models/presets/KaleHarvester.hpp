@@ -51,6 +51,9 @@ class KaleHarvester final {
     engine::Length approach = engine::units::m(0.10);  // reach in from this far beside the pipe
     engine::Length draw_out = engine::units::m(0.15);  // lift
     Eigen::Vector3d belt_point{0.0, 0.6, 0.05};        // release over the belt
+    // Each arm's failure modes (`breakdowns`, `[[component.failure_mode]]`); none: it does not
+    // fail. Each arm draws its own failures.
+    std::vector<BreakdownSpec> arm_breakdowns = {};
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };

@@ -93,6 +93,7 @@ ComponentSpecPtr read_seedling_transplanter(std::string name, ParameterReader& r
   if (auto j = r.quantity<Dimension::jerk>("gantry_jerk", Need::optional)) {
     s.x.max_jerk = s.y.max_jerk = *j;
   }
+  s.gantry_breakdowns = BreakdownSpec::read_modes(r, "the gantry of " + r.context());
   if (r.failed()) return nullptr;
   for (const auto& [key, message] : SeedlingTransplanter::problems(s)) r.error(key, message);
   if (r.failed()) return nullptr;
@@ -259,6 +260,7 @@ WorkcellSpec SeedlingTransplanter::describe(const Spec& spec, bool paced) {
   constexpr std::size_t kGantry = 0, kTray = 1, kPots = 2;
   w.resources = {"gantry", "tray conveyor", "pot conveyor"};
   w.breakdowns.resize(w.resources.size());
+  w.breakdowns[kGantry] = spec.gantry_breakdowns;
   w.kinematics.resize(w.resources.size());
   // The gantry's axes, when both have the same limits (a workcell's gantry has one set): its
   // transfers and returns are then moves between the places below.

@@ -54,6 +54,9 @@ class SeedlingTransplanter final {
     engine::Time tray_index = engine::Time::seconds(1.0), pot_index = engine::Time::seconds(1.0);
     PickingOrder picking_order = PickingOrder::row_major;
     engine::Length pot_pitch = engine::units::m(0.056);  // 50-cell tray, 280 mm across 5 pots
+    // The gantry's failure modes (`breakdowns`, `[[component.failure_mode]]`); none: it does
+    // not fail.
+    std::vector<BreakdownSpec> gantry_breakdowns = {};
     // The spec as a component of a line (LineSpec::components).
     operator ComponentSpecPtr() const;
   };

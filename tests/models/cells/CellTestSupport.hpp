@@ -1,10 +1,14 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/Simulation.hpp"
+#include "models/equipment/BreakdownSpec.hpp"
+#include "models/equipment/MachineState.hpp"
 #include "models/equipment/Sink.hpp"
 #include "models/equipment/Source.hpp"
 #include "models/line/Line.hpp"
@@ -59,6 +63,41 @@ inline double attempts(const std::vector<LineResult>& rs) {
   double a = 0;
   for (const auto& r : rs) a += static_cast<double>(r.attempts);
   return a;
+}
+
+// A part failing every Exp(100 s) of its work and repaired in Exp(5 s) is failed 5 s for every
+// 100 s it is busy, whatever else it waits for: its failures in busy time B are Poisson(B /
+// 100), so its failed time F has variance B / 100 x E[R^2] = B / 2 (E[R^2] = 2 x 5^2). Checks
+// F / B = 0.05 within 4 standard errors sqrt(B / 2) / B for each of the rows `parts` over runs
+// of `window_s` each, and that no other row of the cell fails.
+inline void expect_fail_in_their_work(const std::vector<LineResult>& rs,
+                                      const std::vector<std::string>& parts, double window_s) {
+  for (const std::string& part : parts) {
+    double busy = 0, failed = 0;
+    for (const auto& r : rs) {
+      for (const auto& m : r.machines) {
+        if (m.name == part) {
+          busy += m.shares[MachineState::busy] * window_s;
+          failed += m.shares[MachineState::failed] * window_s;
+        }
+      }
+    }
+    ASSERT_GT(busy, 0.0) << part;
+    EXPECT_NEAR(failed / busy, 0.05, 4 * std::sqrt(busy / 2) / busy) << part;
+  }
+  for (const auto& r : rs) {
+    for (const auto& m : r.machines) {
+      const bool failing = std::find(parts.begin(), parts.end(), m.name) != parts.end();
+      if (!failing && m.name.find('/') != std::string::npos) {
+        EXPECT_EQ(m.shares[MachineState::failed], 0.0) << m.name;
+      }
+    }
+  }
+}
+
+inline BreakdownSpec fails_every_100_s_of_work() {
+  return BreakdownSpec{engine::TimeDistribution::canonical(engine::Distribution::exponential(100)),
+                       engine::TimeDistribution::canonical(engine::Distribution::exponential(5))};
 }
 
 }  // namespace cropline::models::testing

@@ -144,5 +144,12 @@ TEST(BroccoliPicker, ParameterUncertaintyWidensTheSpreadBetweenReplications) {
   EXPECT_GT(on, 2 * off);
 }
 
+TEST(BroccoliPicker, TheArmFailsInItsWorkingTime) {
+  BroccoliPicker::Spec s = picker_spec(3.4);
+  s.arm_breakdowns = {testing::fails_every_100_s_of_work()};
+  testing::expect_fail_in_their_work(testing::run_cell<BroccoliPicker>(s, 4, 0_s, 8_h),
+                                     {"picker/arm"}, 8 * 3600.0);
+}
+
 }  // namespace
 }  // namespace cropline::models

@@ -189,5 +189,21 @@ TEST(KaleHarvester, UnmeasuredFingerSpeedIsRefused) {
   }
 }
 
+TEST(KaleHarvester, EachArmFailsInItsOwnWorkingTime) {
+  // Two arms with the same failure mode, each drawing its own failures; the pipeline does not
+  // fail. Four runs of 8 h.
+  KaleHarvester::Spec s = harvester_spec(40);
+  s.arms = 2;
+  s.arm_breakdowns = {testing::fails_every_100_s_of_work()};
+  const auto r = testing::run_cell<KaleHarvester>(s, 4, 0_s, 8_h);
+  testing::expect_fail_in_their_work(r, {"harvester/arm1", "harvester/arm2"}, 8 * 3600.0);
+  // Run deterministic, nothing fails.
+  RunOptions ideal;
+  ideal.deterministic = true;
+  for (const auto& m : testing::run_cell<KaleHarvester>(s, 1, 0_s, 1_h, 99, ideal)[0].machines) {
+    EXPECT_EQ(m.shares[MachineState::failed], 0.0) << m.name;
+  }
+}
+
 }  // namespace
 }  // namespace cropline::models

@@ -125,5 +125,12 @@ TEST(SeedlingTransplanter, AnUnreachableFrequencyIsRefused) {
   }
 }
 
+TEST(SeedlingTransplanter, TheGantryFailsInItsWorkingTimeAndTheConveyorsWaitForIt) {
+  SeedlingTransplanter::Spec s = transplanter_spec(128, "tomato", 20);
+  s.gantry_breakdowns = {testing::fails_every_100_s_of_work()};
+  testing::expect_fail_in_their_work(testing::run_cell<SeedlingTransplanter>(s, 4, 0_s, 8_h),
+                                     {"workcell/gantry"}, 8 * 3600.0);
+}
+
 }  // namespace
 }  // namespace cropline::models
