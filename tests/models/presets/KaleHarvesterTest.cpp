@@ -200,7 +200,8 @@ TEST(KaleHarvester, EachArmFailsInItsOwnWorkingTime) {
   // Run deterministic, nothing fails.
   RunOptions ideal;
   ideal.deterministic = true;
-  for (const auto& m : testing::run_cell<KaleHarvester>(s, 1, 0_s, 1_h, 99, ideal)[0].machines) {
+  const auto d = testing::run_cell<KaleHarvester>(s, 1, 0_s, 1_h, 99, ideal);
+  for (const auto& m : d[0].machines) {
     EXPECT_EQ(m.shares[MachineState::failed], 0.0) << m.name;
   }
 }
