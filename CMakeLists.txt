@@ -30,9 +30,13 @@ endif()
 # The simulation's hot paths (engine, models) compile file by file in optimised builds: a batch
 # shares GCC's inlining budget across its files, and the seedling cell's loop lost its inlined
 # clock and statistics calls (1.16x its CPU, farm-bench). The sanitizer build batches them too.
+# Under the sanitizers the rest compiles at -O0 (the preset's flags) and the hot paths at -O1,
+# where the tests spend their time: instrumented code compiles in about half the time at -O0.
 function(cropline_hot_path target)
   if(NOT CROPLINE_SANITIZE)
     set_target_properties(${target} PROPERTIES UNITY_BUILD OFF)
+  else()
+    target_compile_options(${target} PRIVATE -O1)
   endif()
 endfunction()
 
@@ -55,8 +59,8 @@ if(CROPLINE_WERROR)
 endif()
 
 if(CROPLINE_SANITIZE)
-  # The asan preset compiles at -O1 with line tables only (-g1): reports keep file and line,
-  # and GCC takes half the time it takes at -O2 -g.
+  # The asan preset compiles with line tables only (-g1): reports keep file and line, and GCC
+  # takes half the time it takes at -O2 -g.
   # GCC 12's flow analysis reports maybe-uninitialized inside std::variant and std::vector
   # moves once sanitizer instrumentation is on; the release build keeps the warning.
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all

@@ -2,6 +2,13 @@
 set(CROPLINE_BIN $<TARGET_FILE:cropline>)
 set(EXAMPLES ${PROJECT_SOURCE_DIR}/scenarios/examples)
 set(MALFORMED ${PROJECT_SOURCE_DIR}/tests/scenarios/malformed)
+# A batch long enough to be killed in its middle or overlapped by others: under the sanitizers,
+# where a run is about seven times as slow, the same sweep over a seventh of the time.
+if(CROPLINE_SANITIZE)
+  set(SLOW_SWEEP ${CMAKE_CURRENT_SOURCE_DIR}/data/slow_sweep_sanitized.toml)
+else()
+  set(SLOW_SWEEP ${CMAKE_CURRENT_SOURCE_DIR}/data/slow_sweep.toml)
+endif()
 
 add_test(NAME cli.validate_ok COMMAND ${CROPLINE_BIN} validate ${EXAMPLES}/mm1.toml)
 set_tests_properties(cli.validate_ok PROPERTIES PASS_REGULAR_EXPRESSION "valid: scenario 'M/M/1, rho 0.9', 4 components, 3 transfers")
@@ -48,10 +55,10 @@ add_test(NAME cli.schedule_whole_line COMMAND ${CROPLINE_BIN} schedule ${EXAMPLE
 set_tests_properties(cli.schedule_whole_line PROPERTIES PASS_REGULAR_EXPRESSION "line plants -> picker -> bin -> packer -> packed: 4 items per cycle of its event graph\n  cycle time      11.600000000 s  \\(2.900000000 s per item, 1241.38 per hour\\)\n  bottleneck      picker/head, packer, bin")
 add_test(NAME cli.schedule_refuses_station_line COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=schedule|${EXAMPLES}/three_station_line.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.optimize_bad_constraint_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=optimize|${PROJECT_SOURCE_DIR}/scenarios/kale_pipeline.toml|--vary|component.harvester.grippers=1,2|--constraint|success_rate>0.9 -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
-add_test(NAME cli.batch_killed_and_resumed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_and_resume.sh ${CROPLINE_BIN})
+add_test(NAME cli.batch_killed_and_resumed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_and_resume.sh ${CROPLINE_BIN} ${SLOW_SWEEP})
 # The two slowest tests start first (COST), so that under -j2 the rest run beside them.
 set_tests_properties(cli.batch_killed_and_resumed PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 300 COST 1000)
-add_test(NAME cli.concurrent_batches COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_batches.sh ${CROPLINE_BIN})
+add_test(NAME cli.concurrent_batches COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/concurrent_batches.sh ${CROPLINE_BIN} ${SLOW_SWEEP})
 set_tests_properties(cli.concurrent_batches PROPERTIES PASS_REGULAR_EXPRESSION "PASS" TIMEOUT 300 COST 1000)
 add_test(NAME cli.batch_bad_shard_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=batch|${PROJECT_SOURCE_DIR}/experiments/sweeps/examples.toml|--db|${CMAKE_CURRENT_BINARY_DIR}/bad_shard.db|--shard|3/2 -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 if(NOT DEFINED CROPLINE_MPI)

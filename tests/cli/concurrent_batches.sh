@@ -2,12 +2,15 @@
 # Two batches writing to one store at once both finish, and nothing is lost or doubled.
 set -euo pipefail
 cropline="$1"
+# The sweep that keeps a batch busy long enough (data/slow_sweep.toml, or its shorter twin
+# under the sanitizers).
+sweep="$2"
 here="$(cd "$(dirname "$0")" && pwd)"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 db="$work/results.db"
 
-"$cropline" batch "$here/data/slow_sweep.toml" --db "$db" --jobs 1 2>"$work/a.err" &
+"$cropline" batch "$sweep" --db "$db" --jobs 1 2>"$work/a.err" &
 a=$!
 "$cropline" batch "$here/../../experiments/sweeps/examples.toml" --db "$db" --jobs 1 2>"$work/b.err" &
 b=$!

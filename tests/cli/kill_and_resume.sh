@@ -3,12 +3,15 @@
 # PRAGMA integrity_check, and a resume finishes with exactly one row per run.
 set -euo pipefail
 cropline="$1"
+# The sweep that keeps a batch busy long enough (data/slow_sweep.toml, or its shorter twin
+# under the sanitizers).
+sweep="$2"
 here="$(cd "$(dirname "$0")" && pwd)"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 db="$work/results.db"
 
-"$cropline" batch "$here/data/slow_sweep.toml" --db "$db" --jobs 2 2>/dev/null &
+"$cropline" batch "$sweep" --db "$db" --jobs 2 2>/dev/null &
 pid=$!
 # Wait until some runs, but not all, are stored.
 for _ in $(seq 1 600); do
@@ -27,7 +30,7 @@ echo "killed with $before of 120 runs stored"
 partial=$(sqlite3 "$db" "SELECT COUNT(*) FROM runs r WHERE (SELECT COUNT(*) FROM kpis k WHERE k.run_id = r.id) != 15")
 [[ "$partial" == 0 ]] || { echo "FAIL: $partial half-written runs"; exit 1; }
 
-"$cropline" batch "$here/data/slow_sweep.toml" --db "$db" --jobs 2 2>/dev/null
+"$cropline" batch "$sweep" --db "$db" --jobs 2 2>/dev/null
 after=$(sqlite3 "$db" "SELECT COUNT(*) FROM runs")
 distinct=$(sqlite3 "$db" "SELECT COUNT(*) FROM (SELECT scenario_id, replication FROM runs GROUP BY 1, 2)")
 echo "after resume: $after runs, $distinct distinct"
