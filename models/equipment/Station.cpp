@@ -418,7 +418,16 @@ engine::Process Station::serve(Server& s) {
         }
       }
     } else if (!modes_.empty()) {
-      co_await work_with_failures(s, full, scrapped);
+      // No failure falls within the work (the usual case): it takes its time, and every mode's
+      // clock runs on, without the sub-process that meets a failure.
+      double first = s.working_to_failure.front();
+      for (const double left : s.working_to_failure) first = std::min(first, left);
+      if (Time::seconds(first) >= full) {
+        co_await sim_.delay(full);
+        for (double& left : s.working_to_failure) left -= full.to_seconds();
+      } else {
+        co_await work_with_failures(s, full, scrapped);
+      }
     } else {
       co_await sim_.delay(full);
     }
