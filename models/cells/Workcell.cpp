@@ -28,7 +28,7 @@ using Need = ParameterReader::Need;
 using engine::Dimension;
 
 constexpr std::size_t kMaxResources = 100, kMaxOperations = 1000;
-constexpr std::int64_t kMaxItemsAtOnce = 64;  // a head's slots, as a gripper head's
+constexpr std::int64_t kMaxItemsAtOnce = Workcell::kMaxItemsAtOnce;
 
 using Crop = WorkcellSpec::Crop;
 
@@ -863,6 +863,7 @@ Workcell::Workcell(LineContext& context, Spec spec)
       modes_.back().push_back(std::move(mode));
     }
     down_until_.push_back(engine::Time::zero());
+    decided_.emplace_back();
     working_.push_back(false);
     wanted_.push_back(MachineState::starved);
   }
@@ -1025,8 +1026,9 @@ engine::Process Workcell::perform(std::size_t resource) {
     if (timer.current() != s) timer.set(sim_.now(), s);
   };
   std::uint32_t instant_ops = 0;
-  // The outcomes an operation decided, for as many items as it handles.
-  std::array<Verdict, kMaxItemsAtOnce> decided{};
+  // The outcomes an operation decided, for as many items as it handles: outside the frame,
+  // whose every resume would otherwise spread over its 512 bytes' cache lines.
+  Verdict* const decided = decided_[resource].data();
   // Traced as the item of each operation: the first item this resource last took; the plan
   // cycle for a resource that takes none (a conveyor's index).
   std::optional<std::uint64_t> holding;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -28,6 +30,8 @@ class Workcell final : public CropCell {
  public:
   using Spec = WorkcellSpec;
   static const ComponentKind& kind();
+  // The most items one operation takes, decides or delivers at once (a head's slots).
+  static constexpr std::int64_t kMaxItemsAtOnce = 64;
 
   Workcell(LineContext& context, Spec spec);
   const WorkcellPlan& plan() const { return plan_; }
@@ -89,6 +93,8 @@ class Workcell final : public CropCell {
     bool damaged = false;
   };
   engine::detail::Ring<Verdict> verdicts_;  // never shrinks: a cycle allocates nothing
+  // Per resource: the outcomes its operation under way decided, one per item it handles.
+  std::vector<std::array<Verdict, kMaxItemsAtOnce>> decided_;
   // One failure mode of a resource: its failure and repair streams, the crew repairing it (if
   // it needs one), and when it next falls due: the working time left to it, or in calendar time
   // its date.
