@@ -141,8 +141,11 @@ std::optional<double> KaleHarvester::calibrate_override(const Spec& spec) {
   };
   if (time_at(1.0) > kPaperTime) return std::nullopt;
   double lo = 1e-3, hi = 1.0;
+  // Until the interval is two neighbouring doubles (about 55 steps), after which a step would
+  // change neither end.
   for (int i = 0; i < 100; ++i) {
     const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
     (time_at(mid) > kPaperTime ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
