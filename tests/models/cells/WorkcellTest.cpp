@@ -206,12 +206,8 @@ TEST(Workcell, TwoResourcesWaitForTheirCrewsOneTechnician) {
   EXPECT_GT(ci.mean, rho / (1 + rho) + 2 * se);  // the shared technician makes them wait
 }
 
-TEST(Workcell, ACalendarClockFailsTheResourceWhileItWaitsToo) {
-  // A press works 1 s after each 3 s tick of a timer, so it waits 2 s of every 3. Failing in
-  // calendar time, every Exp(30 s) from the last repair's end whatever it is doing, and
-  // repaired in Exp(2 s), it alternates up and down: failed 2 / 32 of the time (renewal
-  // reward), against about 1 / 3 x 2 / 30 when only its working time counts. Tolerance: 4
-  // standard errors of the mean over 10 replications of 20 h.
+// A press working 1 s after each 3 s tick of a timer, so that it waits 2 s of every 3.
+WorkcellSpec ticked_press() {
   WorkcellSpec w;
   w.name = "cell";
   w.resources = {"press", "timer"};
@@ -219,24 +215,32 @@ TEST(Workcell, ACalendarClockFailsTheResourceWhileItWaitsToo) {
                   op("tick", 1, engine::Distribution::constant(3.0))};
   w.operations[0].takes = w.operations[0].delivers = true;
   w.operations[0].after.push_back({1, 0});
-  BreakdownSpec b{engine::TimeDistribution::canonical(engine::Distribution::exponential(30)),
-                  engine::TimeDistribution::canonical(engine::Distribution::exponential(2))};
-  b.clock = BreakdownSpec::Clock::calendar;
-  w.breakdowns = {{b}, {}};
-  auto failed_share = [&](const WorkcellSpec& spec) {
-    std::vector<double> shares;
-    for (const auto& r : testing::run_cell<Workcell>(spec, 10, engine::Time::seconds(600), 20_h)) {
-      for (const auto& m : r.machines) {
-        if (m.name == "cell/press") shares.push_back(m.shares[MachineState::failed]);
-      }
+  return w;
+}
+
+// The press's failed share over 10 replications of 20 h after 10 min.
+engine::ConfidenceInterval press_failed_share(const WorkcellSpec& spec) {
+  std::vector<double> shares;
+  for (const auto& r : testing::run_cell<Workcell>(spec, 10, engine::Time::seconds(600), 20_h)) {
+    for (const auto& m : r.machines) {
+      if (m.name == "cell/press") shares.push_back(m.shares[MachineState::failed]);
     }
-    return engine::ConfidenceInterval::student_t(shares);
-  };
-  const auto calendar = failed_share(w);
+  }
+  return engine::ConfidenceInterval::student_t(shares);
+}
+
+TEST(Workcell, ACalendarClockFailsTheResourceWhileItWaitsToo) {
+  // The ticked press, failing in calendar time, every Exp(30 s) from the last repair's end
+  // whatever it is doing, and repaired in Exp(2 s), alternates up and down: failed 2 / 32 of
+  // the time (renewal reward), against about 1 / 3 x 2 / 30 when only its working time counts.
+  // Tolerance: 4 standard errors of the mean over 10 replications of 20 h.
+  WorkcellSpec w = ticked_press();
+  w.breakdowns = {{testing::exponential_breakdowns(30, 2, BreakdownSpec::Clock::calendar)}, {}};
+  const auto calendar = press_failed_share(w);
   const double se = calendar.half_width / engine::ConfidenceInterval::t_quantile(0.95, 9);
   EXPECT_NEAR(calendar.mean, 2.0 / 32, 4 * se);
   w.breakdowns[0][0].clock = BreakdownSpec::Clock::working;
-  EXPECT_LT(failed_share(w).mean, 0.03);
+  EXPECT_LT(press_failed_share(w).mean, 0.03);
 }
 
 TEST(Workcell, AResourceThatFailsStopsForItsRepairsAndResumes) {
@@ -321,30 +325,18 @@ TEST(Workcell, ASecondFailureModeLeavesTheFirstModesDrawsAlone) {
 }
 
 TEST(Workcell, CalendarFailureModesAddTheirDownTimes) {
-  // The press of the calendar test above, waiting 2 s of every 3, with a second mode failing
-  // every Exp(100 s) and repaired in Exp(5 s). Each mode counts its next failure from the end
-  // of its own repair time, and one falling due during another's repair lengthens it, so the
-  // modes' down times add: 2 / 32 + 5 / 105 (renewal reward for each). Tolerance: 4 standard
-  // errors of the mean over 10 replications of 20 h.
-  WorkcellSpec w;
-  w.name = "cell";
-  w.resources = {"press", "timer"};
-  w.operations = {op("work", 0, engine::Distribution::constant(1.0)),
-                  op("tick", 1, engine::Distribution::constant(3.0))};
-  w.operations[0].takes = w.operations[0].delivers = true;
-  w.operations[0].after.push_back({1, 0});
+  // The ticked press with a second mode failing every Exp(100 s) and repaired in Exp(5 s).
+  // Each mode counts its next failure from the end of its own repair time, and one falling due
+  // during another's repair lengthens it, so the modes' down times add: 2 / 32 + 5 / 105
+  // (renewal reward for each). Tolerance: 4 standard errors of the mean over 10 replications
+  // of 20 h.
+  WorkcellSpec w = ticked_press();
   using Clock = BreakdownSpec::Clock;
   BreakdownSpec a = testing::exponential_breakdowns(30, 2, Clock::calendar),
                 b = testing::exponential_breakdowns(100, 5, Clock::calendar);
   b.mode = "drive";
   w.breakdowns = {{a, b}, {}};
-  std::vector<double> shares;
-  for (const auto& r : testing::run_cell<Workcell>(w, 10, engine::Time::seconds(600), 20_h)) {
-    for (const auto& m : r.machines) {
-      if (m.name == "cell/press") shares.push_back(m.shares[MachineState::failed]);
-    }
-  }
-  const auto ci = engine::ConfidenceInterval::student_t(shares);
+  const auto ci = press_failed_share(w);
   const double se = ci.half_width / engine::ConfidenceInterval::t_quantile(0.95, 9);
   EXPECT_NEAR(ci.mean, 2.0 / 32 + 5.0 / 105, 4 * se);
   EXPECT_GT(ci.mean, 2.0 / 32 + 4 * se);
