@@ -1097,10 +1097,9 @@ engine::Process Workcell::perform(std::size_t resource) {
         // A failure within the operation stops it for the repair; it then resumes, and the next
         // failure counts from the repair's end. In working time the clock is the work left to
         // the failure; in calendar time the failure's date (the same while at work).
-        // With several modes the first to fall due stops it; in calendar time one that fell
-        // due during another's repair is repaired at once after it, and each mode's next
-        // failure counts from the end of its own repair time (or, repaired by a crew, of its
-        // repair).
+        // With several modes the first to fall due stops it; in calendar time (which takes no
+        // crew) one that fell due during another's repair is repaired at once after it, and
+        // each mode's next failure counts from the end of its own repair time.
         std::vector<FailureMode>& modes = modes_[resource];
         if (calendar) working_[resource] = true;
         for (;;) {
@@ -1117,14 +1116,13 @@ engine::Process Workcell::perform(std::size_t resource) {
           state(MachineState::failed);
           std::optional<engine::Lease> technician;
           if (mode.technicians) technician.emplace(co_await mode.technicians->acquire());
-          const Time began = mode.technicians || !calendar ? sim_.now() : mode.failure_at;
           const Time repair = mode.spec->time_to_repair.sample_time(mode.repairs);
           co_await sim_.delay(repair);
           technician.reset();
           state(MachineState::busy);
           const Time next = mode.spec->time_to_failure.sample_time(mode.failures);
           if (calendar) {
-            mode.failure_at = began + repair + next;
+            mode.failure_at += repair + next;
             watch(resource, std::size_t(&mode - modes.data()));
           } else {
             mode.until_failure = next;
