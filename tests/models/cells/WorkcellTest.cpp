@@ -243,6 +243,23 @@ TEST(Workcell, ACalendarClockFailsTheResourceWhileItWaitsToo) {
   EXPECT_LT(press_failed_share(w).mean, 0.03);
 }
 
+// Over runs of a press cell: the mean time per item (pooled by items), the items, and the sum
+// of the runs' failed shares.
+struct PooledPress {
+  double cycle, n, failed;
+};
+PooledPress pooled_press(const std::vector<LineResult>& runs) {
+  double time = 0, n = 0, failed = 0;
+  for (const auto& x : runs) {
+    time += x.time_per_attempt_s * double(x.attempts);
+    n += double(x.attempts);
+    for (const auto& m : x.machines) {
+      if (m.name == "cell") failed += m.shares[MachineState::failed];
+    }
+  }
+  return {time / n, n, failed};
+}
+
 TEST(Workcell, AResourceThatFailsStopsForItsRepairsAndResumes) {
   // A press working 1 s an item fails every Exp(100 s) of work and is repaired in Exp(10 s):
   // each item takes 1 s plus the repairs of the Poisson(1 / 100) failures in it, 1.1 s on
@@ -257,15 +274,8 @@ TEST(Workcell, AResourceThatFailsStopsForItsRepairsAndResumes) {
       {BreakdownSpec{engine::TimeDistribution::canonical(engine::Distribution::exponential(100)),
                      engine::TimeDistribution::canonical(engine::Distribution::exponential(10))}}};
   const auto r = testing::run_cell<Workcell>(s, 4, 0_s, 8_h);
-  double cycle = 0, n = 0, failed = 0;
-  for (const auto& x : r) {
-    cycle += x.time_per_attempt_s * double(x.attempts);
-    n += double(x.attempts);
-    for (const auto& m : x.machines) {
-      if (m.name == "cell") failed += m.shares[MachineState::failed];
-    }
-  }
-  EXPECT_NEAR(cycle / n, 1.1, 4 * std::sqrt(6.0 * 2 / (5 * n)));
+  const auto [cycle, n, failed] = pooled_press(r);
+  EXPECT_NEAR(cycle, 1.1, 4 * std::sqrt(6.0 * 2 / (5 * n)));
   // Down 10 of every 110 s: the share is 1 - 1 s / cycle, so its error is the cycle's over
   // 1.1^2.
   EXPECT_NEAR(failed / 4, 10.0 / 110, 4 * std::sqrt(6.0 * 2 / (5 * n)) / (1.1 * 1.1));
@@ -296,19 +306,12 @@ TEST(Workcell, AResourceWithTwoWorkingTimeFailureModesStopsForEach) {
   // The slope's variance over n items is 6 x 2.64 / (5 n), as above.
   const auto r = testing::run_cell<Workcell>(
       press_failing(working_failures(100, 10), working_failures(50, 4)), 4, 0_s, 8_h);
-  double cycle = 0, n = 0, failed = 0;
-  for (const auto& x : r) {
-    cycle += x.time_per_attempt_s * double(x.attempts);
-    n += double(x.attempts);
-    for (const auto& m : x.machines) {
-      if (m.name == "cell") failed += m.shares[MachineState::failed];
-    }
-  }
+  const auto [cycle, n, failed] = pooled_press(r);
   const double se = std::sqrt(6.0 * 2.64 / (5 * n));
-  EXPECT_NEAR(cycle / n, 1.18, 4 * se);
+  EXPECT_NEAR(cycle, 1.18, 4 * se);
   EXPECT_NEAR(failed / 4, 0.18 / 1.18, 4 * se / (1.18 * 1.18));
   // Either mode alone is slower to fail: the pair is not one of them.
-  EXPECT_GT(cycle / n, 1.1 + 4 * se);
+  EXPECT_GT(cycle, 1.1 + 4 * se);
 }
 
 TEST(Workcell, ASecondFailureModeLeavesTheFirstModesDrawsAlone) {
