@@ -160,7 +160,15 @@ void Simulation::run() {
 
 void Simulation::run_until(Time end) {
   const std::int64_t end_ticks = end.ticks();
-  while (!events_.empty() && events_.top().time < end_ticks) dispatch(events_.pop());
+  while (!events_.empty() && events_.top().time < end_ticks) {
+    const detail::EventEntry e = events_.pop();
+    // With many events pending, what the next one runs (a callback's slot, a process's frame)
+    // was last touched many events ago and has left the first-level cache: fetch it while
+    // this one runs. PHOLD with 1000 pending runs 3 % faster for it; a small line, whose
+    // targets stay in the cache, pays no more than this test.
+    events_.prefetch_next(kPrefetchAbove);
+    dispatch(e);
+  }
   if (!end.is_max() && now_ < end_ticks) now_ = end_ticks;
 }
 

@@ -110,6 +110,9 @@ class Simulation {
   // event wakes its waiters, without allocating a completion event.
   static constexpr std::uintptr_t kJoinTag = 3;
   static constexpr std::uintptr_t kTagMask = 3;
+  // Pending events beyond which the next event's target is fetched ahead (run_until): about
+  // where their slots and frames outgrow a 32 KiB first-level cache.
+  static constexpr std::size_t kPrefetchAbove = 256;
 
   template <class T>
   static std::uintptr_t tag(T* p, std::uintptr_t t) {

@@ -60,6 +60,12 @@ class EventList {
     return e;
   }
 
+  // With more than `above` entries in the heap, fetches what its earliest entry points to into
+  // the cache (a hint: the tag bits stay within the target's cache line).
+  void prefetch_next(std::size_t above) const {
+    if (later_.size() > above)
+      __builtin_prefetch(reinterpret_cast<const void*>(later_.top().target));
+  }
   bool empty() const { return count_ == 0 && later_.empty(); }
   std::size_t size() const { return count_ + later_.size(); }
   // Growth of either part stops at `limit` entries, so that push sees the limit itself.
