@@ -938,8 +938,9 @@ void Workcell::reset(engine::Time now) {
   for (auto& s : resource_states_) s.reset(now);
 }
 
-std::size_t Workcell::first_due(std::size_t r, bool calendar) const {
+std::size_t Workcell::first_due(std::size_t r) const {
   const std::vector<FailureMode>& modes = modes_[r];
+  const bool calendar = calendar_[r];
   std::size_t first = 0;
   for (std::size_t m = 1; m < modes.size(); ++m) {
     const bool sooner = calendar ? modes[m].failure_at < modes[first].failure_at
@@ -1103,7 +1104,7 @@ engine::Process Workcell::perform(std::size_t resource) {
         std::vector<FailureMode>& modes = modes_[resource];
         if (calendar) working_[resource] = true;
         for (;;) {
-          FailureMode& mode = modes[modes.size() == 1 ? 0 : first_due(resource, calendar)];
+          FailureMode& mode = modes[modes.size() == 1 ? 0 : first_due(resource)];
           const Time until =
               calendar ? std::max(mode.failure_at - sim_.now(), Time::zero()) : mode.until_failure;
           if (left < until) break;

@@ -123,8 +123,8 @@ class Workcell final : public CropCell {
   // Meets the next calendar failure of mode `m` of resource `r` if it finds the resource
   // waiting.
   void watch(std::size_t r, std::size_t m);
-  // The failure mode of resource `r` that falls due first.
-  std::size_t first_due(std::size_t r, bool calendar) const;
+  // The failure mode of resource `r` that falls due first, on its clock.
+  std::size_t first_due(std::size_t r) const;
   // Each resource's own state: busy, failed, starved (waiting for an item or for another
   // resource), blocked (waiting to deliver).
   std::vector<engine::StateTimer> resource_states_;
