@@ -1003,28 +1003,84 @@ engine::Process Workcell::run() {
   co_return;
 }
 
+void Workcell::show(std::size_t resource, std::size_t s) {
+  if (calendar_[resource]) {
+    // Down in calendar time while it waited: failed until the repair's end, then what it
+    // waits for.
+    wanted_[resource] = s;
+    if (s != MachineState::failed && sim_.now() < down_until_[resource]) return;
+  }
+  if (hours_) [[unlikely]] {
+    on_shift_[resource] = s;
+    if (off_shift_ && (s == MachineState::starved || s == MachineState::blocked)) {
+      s = MachineState::idle;
+    }
+  }
+  engine::StateTimer& timer = resource_states_[resource];
+  if (timer.current() != s) timer.set(sim_.now(), s);
+}
+
+bool Workcell::fails_within(std::size_t resource, engine::Time left) const {
+  const std::vector<FailureMode>& modes = modes_[resource];
+  const FailureMode& mode = modes[modes.size() == 1 ? 0 : first_due(resource)];
+  if (calendar_[resource])
+    return left >= std::max(mode.failure_at - sim_.now(), engine::Time::zero());
+  return left >= mode.until_failure;
+}
+
+// With several modes the first to fall due stops the operation; it resumes after the repair,
+// and the next failure counts from the repair's end. In working time the clock is the work
+// left to the failure; in calendar time (which takes no crew) the failure's date: one that
+// fell due during another's repair is repaired at once after it, and each mode's next failure
+// counts from the end of its own repair time. Returns with `left` what remains after the last
+// failure that fell within it.
+engine::Process Workcell::work_through_failures(std::size_t resource, engine::Time& left) {
+  using engine::Time;
+  const bool calendar = calendar_[resource];
+  std::vector<FailureMode>& modes = modes_[resource];
+  for (;;) {
+    FailureMode& mode = modes[modes.size() == 1 ? 0 : first_due(resource)];
+    const Time until =
+        calendar ? std::max(mode.failure_at - sim_.now(), Time::zero()) : mode.until_failure;
+    if (left < until) co_return;
+    co_await sim_.delay(until);
+    left -= until;
+    if (!calendar) {
+      for (FailureMode& m : modes) m.until_failure -= until;
+    }
+    // Failed from the failure on, also while it waits for a technician of its crew.
+    show(resource, MachineState::failed);
+    std::optional<engine::Lease> technician;
+    if (mode.technicians) technician.emplace(co_await mode.technicians->acquire());
+    const Time repair = mode.spec->time_to_repair.sample_time(mode.repairs);
+    co_await sim_.delay(repair);
+    technician.reset();
+    show(resource, MachineState::busy);
+    const Time next = mode.spec->time_to_failure.sample_time(mode.failures);
+    if (calendar) {
+      mode.failure_at += repair + next;
+      watch(resource, std::size_t(&mode - modes.data()));
+    } else {
+      mode.until_failure = next;
+    }
+  }
+}
+
 engine::Process Workcell::perform(std::size_t resource) {
   using engine::Time;
   const std::string& who = resource_names_[resource];
   // Each resource has its own row; the cell's row is its first resource's (state_shares).
-  engine::StateTimer& timer = resource_states_[resource];
   const bool calendar = calendar_[resource];
-  const bool hours = hours_.has_value();
   const bool breaks = !modes_[resource].empty();
+  // Its state: the plain case here, calendar failures and working hours in show().
+  engine::StateTimer& timer = resource_states_[resource];
+  const bool plain = !calendar && !hours_;
   auto state = [&](std::size_t s) __attribute__((always_inline)) {
-    if (calendar) {
-      // Down in calendar time while it waited: failed until the repair's end, then what it
-      // waits for.
-      wanted_[resource] = s;
-      if (s != MachineState::failed && sim_.now() < down_until_[resource]) return;
+    if (!plain) {
+      show(resource, s);
+    } else if (timer.current() != s) {
+      timer.set(sim_.now(), s);
     }
-    if (hours) [[unlikely]] {
-      on_shift_[resource] = s;
-      if (off_shift_ && (s == MachineState::starved || s == MachineState::blocked)) {
-        s = MachineState::idle;
-      }
-    }
-    if (timer.current() != s) timer.set(sim_.now(), s);
   };
   std::uint32_t instant_ops = 0;
   // The outcomes an operation decided, for as many items as it handles: outside the frame,
@@ -1095,42 +1151,12 @@ engine::Process Workcell::perform(std::size_t resource) {
         }
       }
       if (breaks) {
-        // A failure within the operation stops it for the repair; it then resumes, and the next
-        // failure counts from the repair's end. In working time the clock is the work left to
-        // the failure; in calendar time the failure's date (the same while at work).
-        // With several modes the first to fall due stops it; in calendar time (which takes no
-        // crew) one that fell due during another's repair is repaired at once after it, and
-        // each mode's next failure counts from the end of its own repair time.
-        std::vector<FailureMode>& modes = modes_[resource];
+        // A failure within the operation stops it for the repair (work_through_failures); in
+        // working time, every mode's clock then runs on through what is left.
         if (calendar) working_[resource] = true;
-        for (;;) {
-          FailureMode& mode = modes[modes.size() == 1 ? 0 : first_due(resource)];
-          const Time until =
-              calendar ? std::max(mode.failure_at - sim_.now(), Time::zero()) : mode.until_failure;
-          if (left < until) break;
-          co_await sim_.delay(until);
-          left -= until;
-          if (!calendar) {
-            for (FailureMode& m : modes) m.until_failure -= until;
-          }
-          // Failed from the failure on, also while it waits for a technician of its crew.
-          state(MachineState::failed);
-          std::optional<engine::Lease> technician;
-          if (mode.technicians) technician.emplace(co_await mode.technicians->acquire());
-          const Time repair = mode.spec->time_to_repair.sample_time(mode.repairs);
-          co_await sim_.delay(repair);
-          technician.reset();
-          state(MachineState::busy);
-          const Time next = mode.spec->time_to_failure.sample_time(mode.failures);
-          if (calendar) {
-            mode.failure_at += repair + next;
-            watch(resource, std::size_t(&mode - modes.data()));
-          } else {
-            mode.until_failure = next;
-          }
-        }
+        if (fails_within(resource, left)) co_await work_through_failures(resource, left);
         if (!calendar) {
-          for (FailureMode& m : modes) m.until_failure -= left;
+          for (FailureMode& m : modes_[resource]) m.until_failure -= left;
         }
       }
       // An operation of no duration (a hand-over in turn) is no kernel event; every 1024th in a
@@ -1166,38 +1192,32 @@ engine::Process Workcell::perform(std::size_t resource) {
           count_attempt();
           // The root lumps' integrity is the crop's, at the cell's pace, for every transplant.
           if (seedling_) record_quality(0, seedling_->integrity_pct());
+          // Where the item goes, and as what: one put for every kind, so that the frame holds
+          // one awaiter for them all.
+          Outlet* to = out_;
+          Item sent = item;
           if (verdict.failure != 0) {
             count_failure(verdict.failure - 1, failed_out_ != nullptr);
             if (sim_.trace()) [[unlikely]]
               trace_failure(who, verdict.failure - 1, item.id);
-            if (failed_out_ != nullptr) {
-              // To its reject bin or rework station; blocked while that has no room.
-              if (!blocked && !failed_out_->accepts_now(item)) {
-                state(MachineState::blocked);
-                blocked = true;
-              }
-              Item reworked = item;
-              reworked.reworked = 1;
-              if (outcome_at_) reworked.attributes[*outcome_at_] = std::uint8_t(verdict.failure);
-              co_await failed_out_->put(reworked);
-            }
+            // Without a reject bin or rework station the item is scrapped where it failed.
+            if (failed_out_ == nullptr) continue;
+            to = failed_out_;
+            sent.reworked = 1;
+            if (outcome_at_) sent.attributes[*outcome_at_] = std::uint8_t(verdict.failure);
           } else {
             count_good();
             if (broccoli_) record_quality(0, verdict.damaged ? 0.0 : 1.0);
-            // Blocked from the first put that waits to the end of the deliveries: no time
-            // passes at a put that does not.
-            if (!blocked && !out_->accepts_now(item)) {
-              state(MachineState::blocked);
-              blocked = true;
-            }
-            if (outcome_at_) [[unlikely]] {
-              Item good = item;
-              good.attributes[*outcome_at_] = 0;
-              co_await out_->put(good);
-            } else {
-              co_await out_->put(item);
-            }
+            if (outcome_at_) [[unlikely]]
+              sent.attributes[*outcome_at_] = 0;
           }
+          // Blocked from the first put that waits to the end of the deliveries (a reject bin
+          // or rework station without room too): no time passes at a put that does not.
+          if (!blocked && !to->accepts_now(sent)) {
+            state(MachineState::blocked);
+            blocked = true;
+          }
+          co_await to->put(sent);
         }
         if (blocked) state(MachineState::busy);
       }

@@ -125,6 +125,12 @@ class Workcell final : public CropCell {
   void watch(std::size_t r, std::size_t m);
   // The failure mode of resource `r` that falls due first, on its clock.
   std::size_t first_due(std::size_t r) const;
+  // Whether a failure of resource `resource` falls within an operation of `left` from now.
+  bool fails_within(std::size_t resource, engine::Time left) const;
+  // The operation of `left` from now, stopped by each failure that falls within it.
+  engine::Process work_through_failures(std::size_t resource, engine::Time& left);
+  // Resource `resource` shows state `s`, or failed while a calendar failure keeps it down.
+  void show(std::size_t resource, std::size_t s);
   // Each resource's own state: busy, failed, starved (waiting for an item or for another
   // resource), blocked (waiting to deliver).
   std::vector<engine::StateTimer> resource_states_;
