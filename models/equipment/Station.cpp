@@ -301,7 +301,8 @@ engine::Process Station::serve(Server& s) {
       std::optional<Item>& got = n == 0 ? item : extra;
       got.reset();
       while (!got) {
-        show(s, MachineState::starved);
+        // Starved only for a get that has to wait: no time passes at one that does not.
+        if (in_->empty() && in_->waiting_putters() == 0) show(s, MachineState::starved);
         std::optional<Time> repair_for;
         try {
           got = co_await in_->get();
@@ -471,7 +472,8 @@ engine::Process Station::serve(Server& s) {
     for (std::uint32_t n = 0; n < pieces; ++n) {
       if (n > 0) item->id = flow_.next_id++;
       for (bool placed = false; !placed;) {
-        show(s, MachineState::blocked);
+        // Blocked only for a put that has to wait.
+        if (!to->accepts_now(*item)) show(s, MachineState::blocked);
         std::optional<Time> repair_for;
         try {
           co_await to->put(*item);
