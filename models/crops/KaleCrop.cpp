@@ -76,6 +76,12 @@ KaleCrop::KaleCrop(Spec spec, KaleCalibration calibration)
       mass_g_(spec_.mass.in(1000)),
       finger_speed_(spec_.finger_speed.deg_per_s()) {
   if (const auto p = problems(spec_); !p.empty()) throw std::invalid_argument(p.front().second);
+  for (std::size_t position = 0; position < KaleCalibration::kPositions; ++position) {
+    for (std::size_t inclination = 0; inclination < KaleCalibration::kInclinations; ++inclination) {
+      failures_[position * KaleCalibration::kInclinations + inclination] =
+          calibration_.failures(position, inclination, finger_speed_, spec_.allow_extrapolation);
+    }
+  }
 }
 
 KaleCrop::Plant KaleCrop::draw(engine::RandomStream& rng) const {
@@ -98,8 +104,7 @@ KaleCrop::Outcome KaleCrop::grab(const Plant& p, engine::RandomStream& rng,
   const double u = rng.uniform01();
   const double r = p.stalk_diameter_mm / 2;
   if (r < kDesignRadiusMinMm || r > kDesignRadiusMaxMm) return 1;  // not grasped
-  auto f =
-      calibration_.failures(p.position, p.inclination, finger_speed_, spec_.allow_extrapolation);
+  auto f = failures_[p.position * KaleCalibration::kInclinations + p.inclination];
   if (failure_factor != 1.0) {
     double total = 0;
     for (double x : f) total += x;

@@ -68,6 +68,10 @@ class KaleCrop {
   engine::Distribution inclination_;
   engine::Distribution diameter_mm_, mass_g_;
   double finger_speed_;  // deg/s
+  // The failure kinds' probabilities at this finger speed for each position and inclination
+  // (KaleCalibration::failures), worked out once instead of at every grab.
+  std::array<std::array<double, 3>, KaleCalibration::kPositions * KaleCalibration::kInclinations>
+      failures_{};
 };
 
 }  // namespace cropline::models
