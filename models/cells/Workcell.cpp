@@ -1020,12 +1020,14 @@ void Workcell::show(std::size_t resource, std::size_t s) {
   if (timer.current() != s) timer.set(sim_.now(), s);
 }
 
-bool Workcell::fails_within(std::size_t resource, engine::Time left) const {
-  const std::vector<FailureMode>& modes = modes_[resource];
-  const FailureMode& mode = modes[modes.size() == 1 ? 0 : first_due(resource)];
-  if (calendar_[resource])
-    return left >= std::max(mode.failure_at - sim_.now(), engine::Time::zero());
-  return left >= mode.until_failure;
+Workcell::FailureMode& Workcell::due_mode(std::size_t resource) {
+  std::vector<FailureMode>& modes = modes_[resource];
+  return modes[modes.size() == 1 ? 0 : first_due(resource)];
+}
+
+engine::Time Workcell::to_failure(std::size_t resource, const FailureMode& mode) const {
+  return calendar_[resource] ? std::max(mode.failure_at - sim_.now(), engine::Time::zero())
+                             : mode.until_failure;
 }
 
 // With several modes the first to fall due stops the operation; it resumes after the repair,
@@ -1039,9 +1041,8 @@ engine::Process Workcell::work_through_failures(std::size_t resource, engine::Ti
   const bool calendar = calendar_[resource];
   std::vector<FailureMode>& modes = modes_[resource];
   for (;;) {
-    FailureMode& mode = modes[modes.size() == 1 ? 0 : first_due(resource)];
-    const Time until =
-        calendar ? std::max(mode.failure_at - sim_.now(), Time::zero()) : mode.until_failure;
+    FailureMode& mode = due_mode(resource);
+    const Time until = to_failure(resource, mode);
     if (left < until) co_return;
     co_await sim_.delay(until);
     left -= until;
@@ -1154,7 +1155,9 @@ engine::Process Workcell::perform(std::size_t resource) {
         // A failure within the operation stops it for the repair (work_through_failures); in
         // working time, every mode's clock then runs on through what is left.
         if (calendar) working_[resource] = true;
-        if (fails_within(resource, left)) co_await work_through_failures(resource, left);
+        if (left >= to_failure(resource, due_mode(resource))) {
+          co_await work_through_failures(resource, left);
+        }
         if (!calendar) {
           for (FailureMode& m : modes_[resource]) m.until_failure -= left;
         }

@@ -125,8 +125,10 @@ class Workcell final : public CropCell {
   void watch(std::size_t r, std::size_t m);
   // The failure mode of resource `r` that falls due first, on its clock.
   std::size_t first_due(std::size_t r) const;
-  // Whether a failure of resource `resource` falls within an operation of `left` from now.
-  bool fails_within(std::size_t resource, engine::Time left) const;
+  // The failure mode of resource `resource` that falls due first, and the time to it: the
+  // work left to it, or in calendar time what is left to its date.
+  FailureMode& due_mode(std::size_t resource);
+  engine::Time to_failure(std::size_t resource, const FailureMode& mode) const;
   // The operation of `left` from now, stopped by each failure that falls within it.
   engine::Process work_through_failures(std::size_t resource, engine::Time& left);
   // Resource `resource` shows state `s`, or failed while a calendar failure keeps it down.
