@@ -2,7 +2,9 @@
 // with buffers by default) run to N items and to 10 N items, each in a child process of its own
 // so that the kernel's peak resident set (wait4's ru_maxrss) is that run's alone. Prints kernel
 // events per CPU-second of each run (the run's own thread CPU, loading excluded) and the ratio
-// of the two peak resident sets: memory is flat in the horizon when it stays near 1.
+// of the two peak resident sets: memory is flat in the horizon when it stays near 1. Items per
+// CPU-second stand beside the events: a line that needs fewer events for the same items is
+// faster, though its events per CPU-second fall.
 //
 // Usage: farm_scale [ITEMS] [CELLS]   (defaults 10^6 and 100: runs 10^6 and 10^7 items)
 //        farm_scale --one ITEMS [CELLS]   (one run in this process, for valgrind --tool=callgrind)
@@ -94,10 +96,10 @@ int main(int argc, char** argv) {
     }
     const Measured& m = runs[k];
     std::printf(
-        "%zu cells, %llu items: %llu events in %.2f CPU s, %.1f M events per CPU-second, "
-        "peak RSS %.1f MiB\n",
+        "%zu cells, %llu items: %llu events in %.2f CPU s, %.1f M events and %.2f M items per "
+        "CPU-second, peak RSS %.1f MiB\n",
         cells, m.completed, m.events, m.cpu_s, 1e-6 * static_cast<double>(m.events) / m.cpu_s,
-        m.peak_rss_mib);
+        1e-6 * static_cast<double>(m.completed) / m.cpu_s, m.peak_rss_mib);
   }
   std::printf("peak RSS at 10x the items over 1x: %.3f\n",
               runs[1].peak_rss_mib / runs[0].peak_rss_mib);
