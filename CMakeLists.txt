@@ -29,7 +29,8 @@ endif()
 
 # The simulation's hot paths (engine, models) compile file by file in optimised builds: a batch
 # shares GCC's inlining budget across its files, and the seedling cell's loop lost its inlined
-# clock and statistics calls (1.16x its CPU, in interleaved pairs). The sanitizer build batches them too.
+# clock and statistics calls (1.16x its CPU, in interleaved pairs). The sanitizer build batches
+# them too.
 # Under the sanitizers the rest compiles at -O0 (the preset's flags) and the hot paths at -O1,
 # where the tests spend their time: instrumented code compiles in about half the time at -O0.
 function(cropline_hot_path target)

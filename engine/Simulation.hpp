@@ -111,7 +111,7 @@ class Simulation {
   static constexpr std::uintptr_t kJoinTag = 3;
   static constexpr std::uintptr_t kTagMask = 3;
   // Pending events beyond which the next event's target is fetched ahead (run_until): about
-  // where their slots and frames outgrow a 32 KiB first-level cache.
+  // where their slots and frames outgrow a first-level data cache of 32 to 48 KiB.
   static constexpr std::size_t kPrefetchAbove = 256;
 
   template <class T>

@@ -1,5 +1,7 @@
 #include "models/equipment/Station.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "engine/Interrupt.hpp"
@@ -258,14 +260,15 @@ engine::Process Station::repair(Server& s, Time duration, std::size_t mode) {
   }
 }
 
+std::size_t Station::first_due(const Server& s) {
+  const std::vector<double>& left = s.working_to_failure;
+  return static_cast<std::size_t>(std::min_element(left.begin(), left.end()) - left.begin());
+}
+
 engine::Process Station::work_with_failures(Server& s, Time work, bool& scrapped) {
   const Time full = work;
   while (work > Time::zero()) {
-    // The mode that falls due first, in working time.
-    std::size_t m = 0;
-    for (std::size_t k = 1; k < modes_.size(); ++k) {
-      if (s.working_to_failure[k] < s.working_to_failure[m]) m = k;
-    }
+    const std::size_t m = first_due(s);
     const Time to_failure = Time::seconds(s.working_to_failure[m]);
     if (to_failure >= work) {
       co_await sim_.delay(work);
@@ -421,9 +424,7 @@ engine::Process Station::serve(Server& s) {
     } else if (!modes_.empty()) {
       // No failure falls within the work (the usual case): it takes its time, and every mode's
       // clock runs on, without the sub-process that meets a failure.
-      double first = s.working_to_failure.front();
-      for (const double left : s.working_to_failure) first = std::min(first, left);
-      if (Time::seconds(first) >= full) {
+      if (Time::seconds(s.working_to_failure[first_due(s)]) >= full) {
         co_await sim_.delay(full);
         for (double& left : s.working_to_failure) left -= full.to_seconds();
       } else {

@@ -115,6 +115,8 @@ class Station final : public LineComponent {
   // Marks the servers off shift and back at the calendar's boundaries.
   engine::Process follow_shifts();
   engine::Process calendar_failures(Server& s, std::size_t mode);
+  // The working-time failure mode of server `s` that falls due first.
+  static std::size_t first_due(const Server& s);
   // Processes `work` seconds with failures counted in working time; false if scrapped.
   engine::Process work_with_failures(Server& s, engine::Time work, bool& scrapped);
   // Down for `duration` once a technician, when the mode has a repair crew, is free.
