@@ -7,6 +7,7 @@
 #include "engine/Resource.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/Store.hpp"
+#include "engine/detail/DaryHeap.hpp"
 
 namespace cropline::bench {
 namespace {
@@ -25,9 +26,9 @@ std::int64_t ticks(double seconds) {
 // ---- PHOLD, bare reference: the same heap layout and (time, sequence) order as the kernel.
 struct BareEntry {
   std::int64_t time;
-  std::uint64_t seq;
+  std::uint64_t order;
   bool operator<(const BareEntry& o) const {
-    return time < o.time || (time == o.time && seq < o.seq);
+    return time < o.time || (time == o.time && order < o.order);
   }
 };
 
@@ -53,10 +54,13 @@ class BareHeap {
     for (;;) {
       const std::size_t first = hole * 4 + 1;
       if (first >= n) break;
-      const std::size_t end = first + 4 < n ? first + 4 : n;
       std::size_t best = first;
-      for (std::size_t c = first + 1; c < end; ++c) {
-        if (v_[c] < v_[best]) best = c;
+      if (first + 4 <= n) {
+        best = cropline::engine::detail::least_of_four(v_.data(), first);
+      } else {
+        for (std::size_t c = first + 1; c < n; ++c) {
+          if (v_[c] < v_[best]) best = c;
+        }
       }
       if (!(v_[best] < last)) break;
       v_[hole] = v_[best];

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string_view>
 
@@ -9,6 +10,28 @@
 #include "engine/detail/EventEntry.hpp"
 
 namespace cropline::engine::detail {
+
+// The least of four entries h[first .. first + 3], ordered by (time, order), without a
+// branch: two independent pairs, then their winners. Times within a heap's level are in close
+// to random order, so a branch on them is mispredicted about half the time; here each
+// (time, order) is one 128-bit number, compared by a subtraction with borrow and chosen by
+// conditional moves, and the four loads are independent. Shared with the benchmarks' bare
+// loop (bench/BenchModels.cpp), so that the limit they measure against sorts as the kernel
+// does.
+template <class Entry>
+[[gnu::always_inline]] inline std::size_t least_of_four(const Entry* h, std::size_t first) {
+  const Entry* c = h + first;
+  __extension__ using Key = unsigned __int128;
+  // (time, order) as one unsigned number: the sign bit flipped so that signed times order.
+  const auto key = [](const Entry& e) {
+    return (Key(std::uint64_t(e.time) ^ (std::uint64_t(1) << 63)) << 64) | e.order;
+  };
+  const Key k0 = key(c[0]), k1 = key(c[1]), k2 = key(c[2]), k3 = key(c[3]);
+  const bool b01 = k1 < k0, b23 = k3 < k2;
+  const Key k01 = b01 ? k1 : k0, k23 = b23 ? k3 : k2;
+  const std::size_t i01 = b01, i23 = 2 + std::size_t(b23);
+  return first + (k23 < k01 ? i23 : i01);
+}
 
 // The pending-event set: an implicit D-ary min-heap in one contiguous vector of 24-byte
 // entries, ordered by (time, order) and nothing else, so that the order in which events run
@@ -18,7 +41,8 @@ namespace cropline::engine::detail {
 // push and pop are O(log_D n); memory is one entry per pending event plus the buffer's slack
 // (it doubles when full and never shrinks, so a steady state allocates nothing).
 // D = 4 keeps a node's children in about one and a half cache lines and halves the depth of a
-// binary heap; sifting moves a hole instead of swapping, one store per level. The simulation
+// binary heap; sifting moves a hole instead of swapping, one store per level, and a full set
+// of children gives up its least by least_of_four. The simulation
 // holds the heap by value, not behind a virtual interface, so that push and pop inline into
 // the event loop; tests/engine/EventListTest.cpp checks every arity against a sorted vector.
 template <std::size_t D>
@@ -57,10 +81,11 @@ class DaryHeap {
     for (;;) {
       const std::size_t first = hole * D + 1;
       if (first >= n) break;
-      const std::size_t end = first + D < n ? first + D : n;
-      std::size_t best = first;
-      for (std::size_t c = first + 1; c < end; ++c) {
-        if (h[c] < h[best]) best = c;
+      std::size_t best;
+      if constexpr (D == 4) {
+        best = first + 4 <= n ? least_of_four(h, first) : least(h, first, n);
+      } else {
+        best = least(h, first, first + D < n ? first + D : n);
       }
       if (!(h[best] < last)) break;
       h[hole] = h[best];
@@ -84,6 +109,15 @@ class DaryHeap {
   static constexpr std::string_view name() { return kName; }
 
  private:
+  // The least of h[first, end), by a scan whose branches follow the data.
+  static std::size_t least(const EventEntry* h, std::size_t first, std::size_t end) {
+    std::size_t best = first;
+    for (std::size_t c = first + 1; c < end; ++c) {
+      if (h[c] < h[best]) best = c;
+    }
+    return best;
+  }
+
   static constexpr std::string_view kName = D == 2   ? "binary heap"
                                             : D == 4 ? "4-ary heap"
                                                      : "d-ary heap";

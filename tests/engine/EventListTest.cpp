@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <limits>
 #include <memory>
 #include <random>
 #include <vector>
@@ -124,6 +125,28 @@ TEST(EventList, RefusesToGrowPastItsLimit) {
     EXPECT_EQ(list.size(), 100u) << "delay " << delay;
     EXPECT_EQ(list.pop().order, 0u);
     EXPECT_TRUE(list.push({delay, seq, 0}, 0));
+  }
+}
+
+// Every arrangement of four entries, with equal times told apart by order and times at the
+// ends of their range (the selection masks compare signed times): the least is std::min's.
+TEST(DaryHeap, LeastOfFourIsTheLeastOfEveryArrangement) {
+  const std::int64_t big = std::numeric_limits<std::int64_t>::max();
+  const std::vector<std::vector<EventEntry>> sets = {
+      {{1, 0, 0}, {2, 1, 1}, {3, 2, 2}, {4, 3, 3}},
+      {{7, 9, 0}, {7, 2, 1}, {7, 5, 2}, {7, 8, 3}},
+      {{0, 4, 0}, {big, 0, 1}, {0, 3, 2}, {big - 1, 1, 2}},
+      {{-5, 1, 0}, {-5, 0, 1}, {3, 0, 2}, {big, 0, 3}},
+  };
+  for (std::vector<EventEntry> set : sets) {
+    std::sort(set.begin(), set.end());
+    do {
+      std::vector<EventEntry> h = {{0, 0, 0}};  // the least of four starts past the parent
+      h.insert(h.end(), set.begin(), set.end());
+      const std::size_t got = detail::least_of_four(h.data(), 1);
+      const auto want = std::min_element(h.begin() + 1, h.end()) - h.begin();
+      ASSERT_EQ(got, std::size_t(want)) << "least " << h[want].time << "/" << h[want].order;
+    } while (std::next_permutation(set.begin(), set.end()));
   }
 }
 
