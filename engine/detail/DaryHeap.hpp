@@ -30,7 +30,9 @@ template <class Entry>
   const bool b01 = k1 < k0, b23 = k3 < k2;
   const Key k01 = b01 ? k1 : k0, k23 = b23 ? k3 : k2;
   const std::size_t i01 = b01, i23 = 2 + std::size_t(b23);
-  return first + (k23 < k01 ? i23 : i01);
+  // By a mask: as a conditional expression, GCC 12 branches on this last comparison.
+  const std::size_t later = std::size_t(0) - std::size_t(k23 < k01);
+  return first + (i01 ^ ((i01 ^ i23) & later));
 }
 
 // The pending-event set: an implicit D-ary min-heap in one contiguous vector of 24-byte
