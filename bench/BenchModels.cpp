@@ -1,5 +1,6 @@
 #include "bench/BenchModels.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct BareEntry {
   }
 };
 
+// kKernelSelection: a full set of children gives up its least as in the kernel's heap
+// (least_of_four, without a branch); otherwise by the textbook scan, branching on each child.
+template <bool kKernelSelection>
 class BareHeap {
  public:
   void push(BareEntry e) {
@@ -55,10 +59,10 @@ class BareHeap {
       const std::size_t first = hole * 4 + 1;
       if (first >= n) break;
       std::size_t best = first;
-      if (first + 4 <= n) {
+      if (kKernelSelection && first + 4 <= n) {
         best = cropline::engine::detail::least_of_four(v_.data(), first);
       } else {
-        for (std::size_t c = first + 1; c < n; ++c) {
+        for (std::size_t c = first + 1; c < std::min(first + 4, n); ++c) {
           if (v_[c] < v_[best]) best = c;
         }
       }
@@ -141,11 +145,14 @@ double batch_se(const std::vector<double>& batch_means) {
 
 }  // namespace
 
-std::uint64_t BenchModels::phold_bare(double horizon) {
+namespace {
+
+template <bool kKernelSelection>
+std::uint64_t phold_bare_loop(double horizon) {
   RandomStream rng(1, 0, "phold");
-  BareHeap heap;
+  BareHeap<kKernelSelection> heap;
   std::uint64_t seq = 0;
-  for (int i = 0; i < kPending; ++i) heap.push({exp_ticks(rng), seq++});
+  for (int i = 0; i < BenchModels::kPending; ++i) heap.push({exp_ticks(rng), seq++});
   const std::int64_t end = ticks(horizon);
   std::uint64_t n = 0;
   while (heap.top().time < end) {
@@ -154,6 +161,16 @@ std::uint64_t BenchModels::phold_bare(double horizon) {
     ++n;
   }
   return n;
+}
+
+}  // namespace
+
+std::uint64_t BenchModels::phold_bare(double horizon) {
+  return phold_bare_loop<true>(horizon);
+}
+
+std::uint64_t BenchModels::phold_bare_textbook(double horizon) {
+  return phold_bare_loop<false>(horizon);
 }
 
 void BenchModels::schedule_hops(Simulation& sim, RandomStream& rng, int n) {

@@ -21,7 +21,10 @@ class BenchModels {
 
   // PHOLD: each handled event schedules one at now + Exp(1). The same event sequence three
   // ways; each returns the number of events handled.
-  static std::uint64_t phold_bare(double horizon = kPholdHorizon);       // a 4-ary heap, no kernel
+  static std::uint64_t phold_bare(double horizon = kPholdHorizon);  // the kernel's heap, no kernel
+  // The bare loop with the textbook heap, whose least child is found by a branch per child:
+  // the limit the kernel was first measured against.
+  static std::uint64_t phold_bare_textbook(double horizon = kPholdHorizon);
   static std::uint64_t phold_raw(double horizon = kPholdHorizon);        // Simulation::schedule
   static std::uint64_t phold_coroutine(double horizon = kPholdHorizon);  // 1000 processes
   // PHOLD's population, also for measuring what a pending event costs: n hops scheduled as

@@ -1,11 +1,15 @@
 // The kernel against the limit: PHOLD with 1000 pending events run by a bare 4-ary heap loop
-// (the same heap, the same random numbers, no kernel) and by the kernel, with raw callbacks
-// and with coroutine processes, alternately in one process (bare, raw, coroutine, bare, ...),
-// each timed in the thread's own CPU time. Prints the median ratio of events per CPU-second
-// with its range, which holds on a shared machine where absolute times drift.
+// (the kernel's heap and order, the same random numbers, no kernel) and by the kernel, with
+// raw callbacks and with coroutine processes, alternately in one process (bare, raw,
+// coroutine, textbook bare, bare, ...), each timed in the thread's own CPU time. Prints the
+// median ratio of events per CPU-second with its range, which holds on a shared machine where
+// absolute times drift. The textbook bare loop finds a node's least child by a branch per
+// child, as the kernel's heap did until 2026-12-23; the ratios to it say how the kernel
+// compares with the limit it was first measured against.
 //
 // Usage: kernel_ratio [PAIRS] [HORIZON_S]   (defaults 11 and 10000 s, about 10^7 events)
-//        kernel_ratio --one bare|raw|coro HORIZON_S   (one run, for valgrind --tool=callgrind)
+//        kernel_ratio --one bare|textbook|raw|coro HORIZON_S   (one run, for an instruction
+//        counter)
 
 #include <algorithm>
 #include <cstdio>
@@ -43,27 +47,40 @@ int main(int argc, char** argv) {
   if (argc == 4 && std::string_view(argv[1]) == "--one") {
     const double h = std::atof(argv[3]);
     const std::string_view m = argv[2];
-    const std::uint64_t n = m == "bare"  ? BenchModels::phold_bare(h)
-                            : m == "raw" ? BenchModels::phold_raw(h)
-                                         : BenchModels::phold_coroutine(h);
+    const std::uint64_t n = m == "bare"       ? BenchModels::phold_bare(h)
+                            : m == "textbook" ? BenchModels::phold_bare_textbook(h)
+                            : m == "raw"      ? BenchModels::phold_raw(h)
+                                              : BenchModels::phold_coroutine(h);
     std::printf("%s: %llu events\n", argv[2], static_cast<unsigned long long>(n));
     return 0;
   }
   const int pairs = argc > 1 ? std::atoi(argv[1]) : 11;
   const double horizon = argc > 2 ? std::atof(argv[2]) : BenchModels::kPholdHorizon;
-  std::vector<double> raw, coro, bare_rates;
+  std::vector<double> raw, coro, raw_textbook, coro_textbook, bare_rates, textbook_rates;
   (void)rate([&] { return BenchModels::phold_bare(horizon / 10); });  // warm caches and pools
   (void)rate([&] { return BenchModels::phold_coroutine(horizon / 10); });
   for (int i = 0; i < pairs; ++i) {
     const double bare = rate([&] { return BenchModels::phold_bare(horizon); });
-    raw.push_back(rate([&] { return BenchModels::phold_raw(horizon); }) / bare);
-    coro.push_back(rate([&] { return BenchModels::phold_coroutine(horizon); }) / bare);
+    const double r = rate([&] { return BenchModels::phold_raw(horizon); });
+    const double c = rate([&] { return BenchModels::phold_coroutine(horizon); });
+    const double textbook = rate([&] { return BenchModels::phold_bare_textbook(horizon); });
+    raw.push_back(r / bare);
+    coro.push_back(c / bare);
+    raw_textbook.push_back(r / textbook);
+    coro_textbook.push_back(c / textbook);
     bare_rates.push_back(bare / 1e6);
+    textbook_rates.push_back(textbook / 1e6);
   }
   std::sort(bare_rates.begin(), bare_rates.end());
-  std::printf("PHOLD, %d pending events, %.0f s: bare loop %.1f M events per CPU-second\n",
-              BenchModels::kPending, horizon, bare_rates[bare_rates.size() / 2]);
+  std::sort(textbook_rates.begin(), textbook_rates.end());
+  std::printf(
+      "PHOLD, %d pending events, %.0f s: bare loop %.1f M events per CPU-second (with the "
+      "textbook heap %.1f M)\n",
+      BenchModels::kPending, horizon, bare_rates[bare_rates.size() / 2],
+      textbook_rates[textbook_rates.size() / 2]);
   summary("raw callbacks / bare", raw);
   summary("coroutines / bare", coro);
+  summary("raw / textbook bare", raw_textbook);
+  summary("coroutines / textbook", coro_textbook);
   return 0;
 }
