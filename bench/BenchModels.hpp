@@ -19,7 +19,7 @@ class BenchModels {
   static constexpr std::uint64_t kCustomers = 1'000'000;  // M/M/1
   static constexpr std::uint64_t kTandemParts = 1'000'000;
 
-  // PHOLD: each handled event schedules one at now + Exp(1). The same event sequence three
+  // PHOLD: each handled event schedules one at now + Exp(1). The same event sequence four
   // ways; each returns the number of events handled.
   static std::uint64_t phold_bare(double horizon = kPholdHorizon);  // the kernel's heap, no kernel
   // The bare loop with the textbook heap, whose least child is found by a branch per child:

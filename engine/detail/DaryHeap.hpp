@@ -44,9 +44,9 @@ template <class Entry>
 // (it doubles when full and never shrinks, so a steady state allocates nothing).
 // D = 4 keeps a node's children in about one and a half cache lines and halves the depth of a
 // binary heap; sifting moves a hole instead of swapping, one store per level, and a full set
-// of children gives up its least by least_of_four. The simulation
-// holds the heap by value, not behind a virtual interface, so that push and pop inline into
-// the event loop; tests/engine/EventListTest.cpp checks every arity against a sorted vector.
+// of children gives up its least by least_of_four. The simulation holds the heap by value,
+// not behind a virtual interface, so that push and pop inline into the event loop;
+// tests/engine/EventListTest.cpp checks every arity against a sorted vector.
 template <std::size_t D>
 class DaryHeap {
   static_assert(D >= 2);

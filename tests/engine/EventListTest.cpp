@@ -129,7 +129,7 @@ TEST(EventList, RefusesToGrowPastItsLimit) {
 }
 
 // Every arrangement of four entries, with equal times told apart by order and times at the
-// ends of their range (the selection masks compare signed times): the least is std::min's.
+// ends of their range (the keys flip a signed time's sign bit): the least is std::min's.
 TEST(DaryHeap, LeastOfFourIsTheLeastOfEveryArrangement) {
   const std::int64_t big = std::numeric_limits<std::int64_t>::max();
   const std::vector<std::vector<EventEntry>> sets = {
