@@ -58,14 +58,10 @@ class BareHeap {
     for (;;) {
       const std::size_t first = hole * 4 + 1;
       if (first >= n) break;
-      std::size_t best = first;
-      if (kKernelSelection && first + 4 <= n) {
-        best = cropline::engine::detail::least_of_four(v_.data(), first);
-      } else {
-        for (std::size_t c = first + 1; c < std::min(first + 4, n); ++c) {
-          if (v_[c] < v_[best]) best = c;
-        }
-      }
+      const std::size_t best =
+          kKernelSelection && first + 4 <= n
+              ? engine::detail::least_of_four(v_.data(), first)
+              : engine::detail::least_by_scan(v_.data(), first, std::min(first + 4, n));
       if (!(v_[best] < last)) break;
       v_[hole] = v_[best];
       hole = best;
@@ -142,10 +138,6 @@ double batch_se(const std::vector<double>& batch_means) {
   return engine::ConfidenceInterval::student_t(batch_means).stddev /
          std::sqrt(static_cast<double>(batch_means.size()));
 }
-
-}  // namespace
-
-namespace {
 
 template <bool kKernelSelection>
 std::uint64_t phold_bare_loop(double horizon) {

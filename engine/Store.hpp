@@ -66,6 +66,9 @@ class Store {
   bool full() const { return items_.size() >= capacity_; }
   // Whether a put now would complete without waiting.
   bool accepts_now() const { return !getters_.empty() || items_.size() < capacity_; }
+  // Whether an item or a waiting putter is there for a get: a machine waiting at a store
+  // without either is starved (no time passes at a get that finds one).
+  bool supplied() const { return !items_.empty() || !putters_.empty(); }
   std::size_t waiting_putters() const { return putters_.size(); }
   std::size_t waiting_getters() const { return getters_.size(); }
 

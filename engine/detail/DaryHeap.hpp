@@ -35,6 +35,17 @@ template <class Entry>
   return first + (i01 ^ ((i01 ^ i23) & later));
 }
 
+// The least of h[first, end), by the textbook scan, whose branches follow the data: for a
+// node with fewer than four children, and for other arities.
+template <class Entry>
+std::size_t least_by_scan(const Entry* h, std::size_t first, std::size_t end) {
+  std::size_t best = first;
+  for (std::size_t c = first + 1; c < end; ++c) {
+    if (h[c] < h[best]) best = c;
+  }
+  return best;
+}
+
 // The pending-event set: an implicit D-ary min-heap in one contiguous vector of 24-byte
 // entries, ordered by (time, order) and nothing else, so that the order in which events run
 // never depends on the heap's layout. Cancellation is lazy (the simulation recognises stale
@@ -85,9 +96,9 @@ class DaryHeap {
       if (first >= n) break;
       std::size_t best;
       if constexpr (D == 4) {
-        best = first + 4 <= n ? least_of_four(h, first) : least(h, first, n);
+        best = first + 4 <= n ? least_of_four(h, first) : least_by_scan(h, first, n);
       } else {
-        best = least(h, first, first + D < n ? first + D : n);
+        best = least_by_scan(h, first, first + D < n ? first + D : n);
       }
       if (!(h[best] < last)) break;
       h[hole] = h[best];
@@ -111,15 +122,6 @@ class DaryHeap {
   static constexpr std::string_view name() { return kName; }
 
  private:
-  // The least of h[first, end), by a scan whose branches follow the data.
-  static std::size_t least(const EventEntry* h, std::size_t first, std::size_t end) {
-    std::size_t best = first;
-    for (std::size_t c = first + 1; c < end; ++c) {
-      if (h[c] < h[best]) best = c;
-    }
-    return best;
-  }
-
   static constexpr std::string_view kName = D == 2   ? "binary heap"
                                             : D == 4 ? "4-ary heap"
                                                      : "d-ary heap";

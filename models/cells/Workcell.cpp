@@ -1112,7 +1112,7 @@ engine::Process Workcell::perform(std::size_t resource) {
         for (std::uint32_t k = 0; k < st.items; ++k) {
           // The input directly: take() would set the crop cell's own timer, which a workcell
           // does not report.
-          if (in_->empty() && in_->waiting_putters() == 0) state(MachineState::starved);
+          if (!in_->supplied()) state(MachineState::starved);
           const Item item = co_await in_->get();
           if (k == 0) holding = item.id;
           held_.push_back(item);

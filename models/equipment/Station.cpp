@@ -305,7 +305,7 @@ engine::Process Station::serve(Server& s) {
       got.reset();
       while (!got) {
         // Starved only for a get that has to wait: no time passes at one that does not.
-        if (in_->empty() && in_->waiting_putters() == 0) show(s, MachineState::starved);
+        if (!in_->supplied()) show(s, MachineState::starved);
         std::optional<Time> repair_for;
         try {
           got = co_await in_->get();

@@ -189,6 +189,31 @@ TEST(Store, CapacityZeroHandsOverDirectly) {
   EXPECT_EQ(handover.size(), 0u);
 }
 
+// A get is supplied by an item held or, in a hand-over store, by a putter waiting there.
+TEST(Store, SuppliedByAnItemOrAWaitingPutter) {
+  Simulation sim;
+  Store<int> buffer(sim, "buffer", 2), handover(sim, "handover", 0);
+  EXPECT_FALSE(buffer.supplied());
+  EXPECT_FALSE(handover.supplied());
+  auto giver = [&]() -> Process {
+    co_await buffer.put(1);
+    co_await handover.put(2);
+  };
+  sim.start(giver());
+  sim.run();  // the hand-over's put waits for a getter that never comes
+  EXPECT_TRUE(buffer.supplied());
+  EXPECT_EQ(handover.size(), 0u);
+  EXPECT_TRUE(handover.supplied());
+  auto taker = [&]() -> Process {
+    EXPECT_EQ(co_await buffer.get(), 1);
+    EXPECT_EQ(co_await handover.get(), 2);
+  };
+  sim.start(taker());
+  sim.run();
+  EXPECT_FALSE(buffer.supplied());
+  EXPECT_FALSE(handover.supplied());
+}
+
 TEST(Store, DestroyingTheSimulationWithBlockedPuttersAndGetters) {
   auto sim = std::make_unique<Simulation>();
   auto full = std::make_unique<Store<std::string>>(*sim, "full", 1);
