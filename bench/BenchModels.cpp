@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "engine/ConfidenceInterval.hpp"
@@ -33,9 +34,20 @@ struct BareEntry {
   }
 };
 
+// A bare entry with the word that says what an event runs, as the kernel's entries carry it
+// (24 bytes, not 16). Here it says how many events the entry counts as, always one.
+struct CarryingEntry {
+  std::int64_t time;
+  std::uint64_t order;
+  std::uint64_t target;
+  bool operator<(const CarryingEntry& o) const {
+    return time < o.time || (time == o.time && order < o.order);
+  }
+};
+
 // kKernelSelection: a full set of children gives up its least as in the kernel's heap
 // (least_of_four, without a branch); otherwise by the textbook scan, branching on each child.
-template <bool kKernelSelection>
+template <class BareEntry, bool kKernelSelection>
 class BareHeap {
  public:
   void push(BareEntry e) {
@@ -139,18 +151,29 @@ double batch_se(const std::vector<double>& batch_means) {
          std::sqrt(static_cast<double>(batch_means.size()));
 }
 
-template <bool kKernelSelection>
+template <class Entry, bool kKernelSelection>
 std::uint64_t phold_bare_loop(double horizon) {
   RandomStream rng(1, 0, "phold");
-  BareHeap<kKernelSelection> heap;
+  BareHeap<Entry, kKernelSelection> heap;
   std::uint64_t seq = 0;
-  for (int i = 0; i < BenchModels::kPending; ++i) heap.push({exp_ticks(rng), seq++});
+  const auto entry = [&](std::int64_t time) {
+    if constexpr (std::is_same_v<Entry, CarryingEntry>) {
+      return Entry{time, seq++, 1};
+    } else {
+      return Entry{time, seq++};
+    }
+  };
+  for (int i = 0; i < BenchModels::kPending; ++i) heap.push(entry(exp_ticks(rng)));
   const std::int64_t end = ticks(horizon);
   std::uint64_t n = 0;
   while (heap.top().time < end) {
-    const BareEntry e = heap.pop();
-    heap.push({e.time + exp_ticks(rng), seq++});
-    ++n;
+    const Entry e = heap.pop();
+    heap.push(entry(e.time + exp_ticks(rng)));
+    if constexpr (std::is_same_v<Entry, CarryingEntry>) {
+      n += e.target;
+    } else {
+      ++n;
+    }
   }
   return n;
 }
@@ -158,11 +181,15 @@ std::uint64_t phold_bare_loop(double horizon) {
 }  // namespace
 
 std::uint64_t BenchModels::phold_bare(double horizon) {
-  return phold_bare_loop<true>(horizon);
+  return phold_bare_loop<BareEntry, true>(horizon);
+}
+
+std::uint64_t BenchModels::phold_bare_carrying(double horizon) {
+  return phold_bare_loop<CarryingEntry, true>(horizon);
 }
 
 std::uint64_t BenchModels::phold_bare_textbook(double horizon) {
-  return phold_bare_loop<false>(horizon);
+  return phold_bare_loop<BareEntry, false>(horizon);
 }
 
 void BenchModels::schedule_hops(Simulation& sim, RandomStream& rng, int n) {

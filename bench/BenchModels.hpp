@@ -19,9 +19,12 @@ class BenchModels {
   static constexpr std::uint64_t kCustomers = 1'000'000;  // M/M/1
   static constexpr std::uint64_t kTandemParts = 1'000'000;
 
-  // PHOLD: each handled event schedules one at now + Exp(1). The same event sequence four
+  // PHOLD: each handled event schedules one at now + Exp(1). The same event sequence five
   // ways; each returns the number of events handled.
   static std::uint64_t phold_bare(double horizon = kPholdHorizon);  // the kernel's heap, no kernel
+  // The bare loop whose entries carry a third word, as the kernel's carry what each event runs:
+  // what is left between it and the kernel is the kernel's work beyond its entries' width.
+  static std::uint64_t phold_bare_carrying(double horizon = kPholdHorizon);
   // The bare loop with the textbook heap, whose least child is found by a branch per child:
   // the limit the kernel was first measured against.
   static std::uint64_t phold_bare_textbook(double horizon = kPholdHorizon);

@@ -1,15 +1,17 @@
 // The kernel against the limit: PHOLD with 1000 pending events run by a bare 4-ary heap loop
 // (the kernel's heap and order, the same random numbers, no kernel) and by the kernel, with
 // raw callbacks and with coroutine processes, alternately in one process (bare, raw,
-// coroutine, textbook bare, bare, ...), each timed in the thread's own CPU time. Prints the
-// median ratio of events per CPU-second with its range, which holds on a shared machine where
-// absolute times drift. The textbook bare loop finds a node's least child by a branch per
-// child, as the kernel's heap did until 2026-12-23; the ratios to it say how the kernel
-// compares with the limit it was first measured against.
+// coroutine, textbook bare, carrying bare, bare, ...), each timed in the thread's own CPU
+// time. Prints the median ratio of events per CPU-second with its range, which holds on a
+// shared machine where absolute times drift. Two more bare loops say where the gap lies:
+// - the textbook bare loop finds a node's least child by a branch per child, as the kernel's
+//   heap did until 2026-12-23: the limit the kernel was first measured against;
+// - the carrying bare loop's entries hold a third word, as the kernel's hold what each event
+//   runs: 24 bytes instead of 16. The kernel's ratio to it is its cost beyond that width.
 //
 // Usage: kernel_ratio [PAIRS] [HORIZON_S]   (defaults 11 and 10000 s, about 10^7 events)
-//        kernel_ratio --one bare|textbook|raw|coro HORIZON_S   (one run, for an instruction
-//        counter)
+//        kernel_ratio --one bare|textbook|carrying|raw|coro HORIZON_S   (one run, for an
+//        instruction counter)
 
 #include <algorithm>
 #include <cstdio>
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
     const std::string_view m = argv[2];
     const std::uint64_t n = m == "bare"       ? BenchModels::phold_bare(h)
                             : m == "textbook" ? BenchModels::phold_bare_textbook(h)
+                            : m == "carrying" ? BenchModels::phold_bare_carrying(h)
                             : m == "raw"      ? BenchModels::phold_raw(h)
                                               : BenchModels::phold_coroutine(h);
     std::printf("%s: %llu events\n", argv[2], static_cast<unsigned long long>(n));
@@ -56,7 +59,8 @@ int main(int argc, char** argv) {
   }
   const int pairs = argc > 1 ? std::atoi(argv[1]) : 11;
   const double horizon = argc > 2 ? std::atof(argv[2]) : BenchModels::kPholdHorizon;
-  std::vector<double> raw, coro, raw_textbook, coro_textbook, bare_rates, textbook_rates;
+  std::vector<double> raw, coro, raw_textbook, coro_textbook, raw_carrying, coro_carrying;
+  std::vector<double> bare_rates, textbook_rates, carrying_rates;
   (void)rate([&] { return BenchModels::phold_bare(horizon / 10); });  // warm caches and pools
   (void)rate([&] { return BenchModels::phold_coroutine(horizon / 10); });
   for (int i = 0; i < pairs; ++i) {
@@ -64,23 +68,31 @@ int main(int argc, char** argv) {
     const double r = rate([&] { return BenchModels::phold_raw(horizon); });
     const double c = rate([&] { return BenchModels::phold_coroutine(horizon); });
     const double textbook = rate([&] { return BenchModels::phold_bare_textbook(horizon); });
+    const double carrying = rate([&] { return BenchModels::phold_bare_carrying(horizon); });
     raw.push_back(r / bare);
     coro.push_back(c / bare);
     raw_textbook.push_back(r / textbook);
     coro_textbook.push_back(c / textbook);
+    raw_carrying.push_back(r / carrying);
+    coro_carrying.push_back(c / carrying);
     bare_rates.push_back(bare / 1e6);
     textbook_rates.push_back(textbook / 1e6);
+    carrying_rates.push_back(carrying / 1e6);
   }
-  std::sort(bare_rates.begin(), bare_rates.end());
-  std::sort(textbook_rates.begin(), textbook_rates.end());
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
   std::printf(
       "PHOLD, %d pending events, %.0f s: bare loop %.1f M events per CPU-second (with the "
-      "textbook heap %.1f M)\n",
-      BenchModels::kPending, horizon, bare_rates[bare_rates.size() / 2],
-      textbook_rates[textbook_rates.size() / 2]);
+      "textbook heap %.1f M, with 24-byte entries %.1f M)\n",
+      BenchModels::kPending, horizon, median(bare_rates), median(textbook_rates),
+      median(carrying_rates));
   summary("raw callbacks / bare", raw);
   summary("coroutines / bare", coro);
   summary("raw / textbook bare", raw_textbook);
   summary("coroutines / textbook", coro_textbook);
+  summary("raw / carrying bare", raw_carrying);
+  summary("coroutines / carrying", coro_carrying);
   return 0;
 }

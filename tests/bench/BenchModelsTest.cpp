@@ -11,12 +11,13 @@
 namespace cropline::bench {
 namespace {
 
-TEST(BenchModels, PholdIsTheSameEventSequenceFourWays) {
+TEST(BenchModels, PholdIsTheSameEventSequenceFiveWays) {
   // Each event's successor takes the next draw, so a loop that popped in another order would
   // draw other times and, almost surely, handle another number of events.
   const std::uint64_t bare = BenchModels::phold_bare(500);
   EXPECT_GT(bare, 400'000u);  // 1000 pending events at rate 1 for 500 s
   EXPECT_EQ(BenchModels::phold_bare_textbook(500), bare);
+  EXPECT_EQ(BenchModels::phold_bare_carrying(500), bare);
   EXPECT_EQ(BenchModels::phold_raw(500), bare);
   EXPECT_EQ(BenchModels::phold_coroutine(500), bare);
 }
