@@ -36,21 +36,16 @@ struct BareEntry {
 
 // A bare entry with the word that says what an event runs, as the kernel's entries carry it
 // (24 bytes, not 16). Here it says how many events the entry counts as, always one.
-struct CarryingEntry {
-  std::int64_t time;
-  std::uint64_t order;
+struct CarryingEntry : BareEntry {
   std::uint64_t target;
-  bool operator<(const CarryingEntry& o) const {
-    return time < o.time || (time == o.time && order < o.order);
-  }
 };
 
 // kKernelSelection: a full set of children gives up its least as in the kernel's heap
 // (least_of_four, without a branch); otherwise by the textbook scan, branching on each child.
-template <class BareEntry, bool kKernelSelection>
+template <class Entry, bool kKernelSelection>
 class BareHeap {
  public:
-  void push(BareEntry e) {
+  void push(Entry e) {
     std::size_t hole = v_.size();
     v_.push_back(e);
     while (hole > 0) {
@@ -61,8 +56,8 @@ class BareHeap {
     }
     v_[hole] = e;
   }
-  BareEntry pop() {
-    const BareEntry top = v_.front(), last = v_.back();
+  Entry pop() {
+    const Entry top = v_.front(), last = v_.back();
     v_.pop_back();
     const std::size_t n = v_.size();
     if (n == 0) return top;
@@ -81,10 +76,10 @@ class BareHeap {
     v_[hole] = last;
     return top;
   }
-  const BareEntry& top() const { return v_.front(); }
+  const Entry& top() const { return v_.front(); }
 
  private:
-  std::vector<BareEntry> v_;
+  std::vector<Entry> v_;
 };
 
 struct Hop {
@@ -158,7 +153,7 @@ std::uint64_t phold_bare_loop(double horizon) {
   std::uint64_t seq = 0;
   const auto entry = [&](std::int64_t time) {
     if constexpr (std::is_same_v<Entry, CarryingEntry>) {
-      return Entry{time, seq++, 1};
+      return Entry{{time, seq++}, 1};
     } else {
       return Entry{time, seq++};
     }
