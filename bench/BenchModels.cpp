@@ -34,8 +34,9 @@ struct BareEntry {
   }
 };
 
-// A bare entry with the word that says what an event runs, as the kernel's entries carry it
-// (24 bytes, not 16). Here it says how many events the entry counts as, always one.
+// A bare entry with a word that says what an event runs, as the kernel's entries carried it
+// until 2026-12-24 (24 bytes, not 16; now they pack it into the order). Here it says how many
+// events the entry counts as, always one.
 struct CarryingEntry : BareEntry {
   std::uint64_t target;
 };

@@ -16,6 +16,7 @@
 #include "engine/Resource.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/Store.hpp"
+#include "engine/detail/Arena.hpp"
 
 namespace {
 
@@ -58,15 +59,20 @@ void BM_Tandem(benchmark::State& state) {
 
 // ---- Memory per pending event -------------------------------------------------------------
 
+// The general-purpose heap's live bytes and what the arena has handed out (frames, callback
+// slots), which the allocation counter does not see.
+std::size_t in_use() {
+  return AllocationCounter::live_bytes() + detail::Arena::carved_bytes();
+}
+
 void BM_BytesPerPendingCallback(benchmark::State& state) {
   const int n = 1'000'000;
   for (auto _ : state) {
     Simulation sim(1);
     RandomStream rng(1, 0, "mem");
-    const std::size_t before = AllocationCounter::live_bytes();
+    const std::size_t before = in_use();
     BenchModels::schedule_hops(sim, rng, n);
-    state.counters["bytes_per_pending"] =
-        static_cast<double>(AllocationCounter::live_bytes() - before) / n;
+    state.counters["bytes_per_pending"] = static_cast<double>(in_use() - before) / n;
   }
 }
 
@@ -75,11 +81,10 @@ void BM_BytesPerPendingProcess(benchmark::State& state) {
   for (auto _ : state) {
     Simulation sim(1);
     RandomStream rng(1, 0, "mem");
-    const std::size_t before = AllocationCounter::live_bytes();
+    const std::size_t before = in_use();
     BenchModels::start_hoppers(sim, rng, n);
     sim.run_until(1_ns);  // every process now waits in its first delay
-    state.counters["bytes_per_pending"] =
-        static_cast<double>(AllocationCounter::live_bytes() - before) / n;
+    state.counters["bytes_per_pending"] = static_cast<double>(in_use() - before) / n;
   }
 }
 
@@ -88,7 +93,7 @@ BENCHMARK(BM_PholdRaw)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PholdCoroutine)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_MM1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Tandem)->Unit(benchmark::kMillisecond)->UseRealTime();
-// One repetition only: the frame pool keeps freed frames, so a second run would reuse them.
+// One repetition only: the arena keeps freed blocks, so a second run would reuse them.
 BENCHMARK(BM_BytesPerPendingCallback)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(1);
 BENCHMARK(BM_BytesPerPendingProcess)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(1);
 

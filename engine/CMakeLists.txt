@@ -6,7 +6,7 @@ add_library(cropline_engine
   Distribution.cpp
   Event.cpp
   detail/FmtLibrary.cpp
-  detail/FramePool.cpp
+  detail/Arena.cpp
   Process.cpp
   Quantiles.cpp
   RandomStream.cpp

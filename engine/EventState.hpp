@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <exception>
 
+#include "engine/detail/Arena.hpp"
 #include "engine/detail/Assert.hpp"
 #include "engine/detail/IntrusiveList.hpp"
 
@@ -30,6 +31,11 @@ class EventState {
   EventState(const EventState&) = delete;
   EventState& operator=(const EventState&) = delete;
   virtual ~EventState() = default;
+  // In the arena, so that the event that processes it can name it by index.
+  static void* operator new(std::size_t bytes) { return detail::Arena::allocate(bytes); }
+  static void operator delete(void* state, std::size_t bytes) noexcept {
+    detail::Arena::deallocate(state, bytes);
+  }
 
   void add_ref() { ++refs_; }
   void release() {

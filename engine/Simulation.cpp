@@ -16,25 +16,25 @@ Simulation::~Simulation() {
   // Release what pending entries hold before the frames go, so no entry outlives its target.
   while (!events_.empty()) {
     const detail::EventEntry e = events_.pop();
-    switch (e.target & kTagMask) {
+    switch (kind_of(e)) {
       case kProcessTag: {
-        auto* p = reinterpret_cast<detail::ProcessPromise*>(e.target);
+        auto* p = process_of(e);
         CROPLINE_ASSERT(p->pending_wakes_ > 0, "a wake-up nobody counted");
         --p->pending_wakes_;
         if (p->state_ == detail::ProcessState::finished) p->destroy_if_unreferenced();
         break;
       }
       case kCallbackTag:
-        callbacks_.release(reinterpret_cast<detail::CallbackPool::Slot*>(e.target & ~kTagMask));
+        callbacks_.release(static_cast<detail::CallbackPool::Slot*>(target_of(e)));
         break;
       case kJoinTag: {
-        auto* p = reinterpret_cast<detail::ProcessPromise*>(e.target & ~kTagMask);
+        auto* p = process_of(e);
         --p->pending_wakes_;
         p->destroy_if_unreferenced();
         break;
       }
       default:
-        reinterpret_cast<EventState*>(e.target & ~kTagMask)->release();
+        static_cast<EventState*>(target_of(e))->release();
         break;
     }
   }
@@ -102,9 +102,9 @@ void Simulation::start(const Process& process, std::string name) {
     at_instant_ = 0;
   }
   now_ = e.time;
-  switch (e.target & kTagMask) {
+  switch (kind_of(e)) {
     case kProcessTag: {
-      auto* p = reinterpret_cast<detail::ProcessPromise*>(e.target);
+      auto* p = process_of(e);
       CROPLINE_ASSERT(p->pending_wakes_ > 0, "a wake-up nobody counted");
       --p->pending_wakes_;
       if (p->wake_order_ == e.order && p->state_ != detail::ProcessState::finished) {
@@ -116,7 +116,7 @@ void Simulation::start(const Process& process, std::string name) {
       break;
     }
     case kCallbackTag: {
-      auto* slot = reinterpret_cast<detail::CallbackPool::Slot*>(e.target & ~kTagMask);
+      auto* slot = static_cast<detail::CallbackPool::Slot*>(target_of(e));
       ++processed_;
       struct Release {
         detail::CallbackPool& pool;
@@ -128,7 +128,7 @@ void Simulation::start(const Process& process, std::string name) {
     }
     case kJoinTag: {
       // As an event's processing: the joiner, if it still waits, resumes next (urgently).
-      auto* child = reinterpret_cast<detail::ProcessPromise*>(e.target & ~kTagMask);
+      auto* child = process_of(e);
       ++processed_;
       --child->pending_wakes_;
       if (detail::ProcessPromise* joiner = std::exchange(child->joiner_, nullptr)) {
@@ -139,7 +139,7 @@ void Simulation::start(const Process& process, std::string name) {
       break;
     }
     default: {
-      auto* state = reinterpret_cast<EventState*>(e.target & ~kTagMask);
+      auto* state = static_cast<EventState*>(target_of(e));
       ++processed_;
       struct Release {
         EventState* s;
@@ -185,10 +185,39 @@ void Simulation::flooded() const {
       events_.size(), Time::from_ticks(now_), max_pending_));
 }
 
+void Simulation::too_many_pending(std::size_t pending) {
+  throw SimulationError(
+      fmt::format("a limit of {} pending events is above the most the kernel can hold, {}", pending,
+                  kMaxPendingLimit));
+}
+
+void Simulation::renumber() {
+  events_.renumber([this](std::vector<detail::EventEntry>& all) {
+    // Which entries are the current wake-up of their process, decided before anything
+    // changes. A process's other entries are stale; its wake order is first set to one that no
+    // entry has, so that no stale entry's new order can match it.
+    std::vector<bool> current(all.size());
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (kind_of(all[i]) != kProcessTag) continue;
+      detail::ProcessPromise* p = process_of(all[i]);
+      current[i] = p->wake_order_ == all[i].order;
+    }
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (kind_of(all[i]) == kProcessTag) process_of(all[i])->wake_order_ = kNoWake;
+      all[i].order = (all[i].order & ~detail::EventEntry::kSequenceMask) |
+                     (std::uint64_t(i) << detail::EventEntry::kTargetBits);
+    }
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      if (current[i]) process_of(all[i])->wake_order_ = all[i].order;
+    }
+    seq_ = all.size();
+  });
+}
+
 void Simulation::stands_still(const detail::EventEntry& e) const {
   std::string who;
-  if ((e.target & kTagMask) == kProcessTag) {
-    const auto* p = reinterpret_cast<const detail::ProcessPromise*>(e.target);
+  if (kind_of(e) == kProcessTag) {
+    const auto* p = process_of(e);
     if (!p->name().empty()) who = fmt::format(" (process '{}' among them)", p->name());
   }
   throw RunawayError(fmt::format(

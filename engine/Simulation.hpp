@@ -85,10 +85,14 @@ class Simulation {
   RandomStream random_stream(std::string_view name);
 
   // A run stops with a RunawayError when more events than `pending` wait at once, or more than
-  // `at_one_instant` run without the clock advancing (docs/limits.md).
+  // `at_one_instant` run without the clock advancing (docs/limits.md). `pending` may be at most
+  // kMaxPendingLimit, half the entries' sequence numbers, so that renumbering them leaves room.
   static constexpr std::size_t kMaxPending = 10'000'000;
+  static constexpr std::size_t kMaxPendingLimit = std::size_t(1)
+                                                  << (detail::EventEntry::kSequenceBits - 1);
   static constexpr std::uint64_t kMaxAtOneInstant = 100'000'000;
   void set_limits(std::size_t pending, std::uint64_t at_one_instant) {
+    if (pending > kMaxPendingLimit) too_many_pending(pending);
     max_pending_ = pending;
     events_.limit_growth(pending);
     max_at_one_instant_ = at_one_instant;
@@ -103,32 +107,53 @@ class Simulation {
   friend class detail::ProcessPromise;
   friend class detail::WaitBase;
 
-  static constexpr std::uintptr_t kProcessTag = 0;
-  static constexpr std::uintptr_t kCallbackTag = 1;
-  static constexpr std::uintptr_t kEventTag = 2;
+  // The kind of target an event runs, in the two bits above its arena index.
+  static constexpr std::uint32_t kProcessTag = 0;
+  static constexpr std::uint32_t kCallbackTag = 1;
+  static constexpr std::uint32_t kEventTag = 2;
   // The end of a process that another one joins: the joiner is woken from it, the way an
   // event wakes its waiters, without allocating a completion event.
-  static constexpr std::uintptr_t kJoinTag = 3;
-  static constexpr std::uintptr_t kTagMask = 3;
+  static constexpr std::uint32_t kJoinTag = 3;
+  static constexpr unsigned kTagShift = detail::Arena::kIndexBits;
+  static_assert(kTagShift + 2 == detail::EventEntry::kTargetBits);
   // Pending events beyond which the next event's target is fetched ahead (run_until): about
   // where their slots and frames outgrow a first-level data cache of 32 to 48 KiB.
   static constexpr std::size_t kPrefetchAbove = 256;
 
-  template <class T>
-  static std::uintptr_t tag(T* p, std::uintptr_t t) {
-    return reinterpret_cast<std::uintptr_t>(p) | t;
+  static std::uint32_t tag(const void* p, std::uint32_t kind) {
+    return (kind << kTagShift) | detail::Arena::index_of(p);
+  }
+  // A process is named by its frame, where the arena block starts.
+  static std::uint32_t tag(detail::ProcessPromise* p, std::uint32_t kind) {
+    return tag(static_cast<const void*>(p->handle().address()), kind);
+  }
+  static std::uint32_t kind_of(const detail::EventEntry& e) { return e.target() >> kTagShift; }
+  static void* target_of(const detail::EventEntry& e) {
+    return detail::Arena::at(e.target() & ((1u << kTagShift) - 1));
+  }
+  static detail::ProcessPromise* process_of(const detail::EventEntry& e) {
+    return &detail::ProcessPromise::Handle::from_address(target_of(e)).promise();
   }
 
-  std::uint64_t push(std::int64_t at, int prio, std::uintptr_t target) {
+  std::uint64_t push(std::int64_t at, int prio, std::uint32_t target) {
     CROPLINE_ASSERT(at >= now_, "an entry before the clock");
-    const std::uint64_t order = (static_cast<std::uint64_t>(prio + 128) << 56) | seq_++;
+    if (seq_ >= seq_limit_) [[unlikely]]
+      renumber();
+    const std::uint64_t order = (static_cast<std::uint64_t>(prio + 128) << 56) |
+                                (seq_++ << detail::EventEntry::kTargetBits) | target;
     // The flood check runs only when the list is about to grow, so that it costs nothing in a
     // steady state (capacities double: it is checked at sizes 64, 128, 256, ...).
-    if (!events_.push(detail::EventEntry{at, order, target}, now_)) [[unlikely]]
+    if (!events_.push(detail::EventEntry{at, order}, now_)) [[unlikely]]
       flooded();
     return order;
   }
+  // Gives the pending entries the sequences 0, 1, ... in the order they will run, when the
+  // next sequence would not fit its bits.
+  void renumber();
+  // A wake order that no entry has (its sequence is never given out).
+  static constexpr std::uint64_t kNoWake = detail::EventEntry::kSequenceMask;
   [[noreturn]] void flooded() const;
+  [[noreturn]] static void too_many_pending(std::size_t pending);
   [[noreturn]] void stands_still(const detail::EventEntry& e) const;
 
   void wake(detail::ProcessPromise& p, Time at, int prio) {
@@ -151,6 +176,8 @@ class Simulation {
 
   std::int64_t now_ = 0;
   std::uint64_t seq_ = 0;
+  // The all-ones sequence is never given out: kNoWake has it.
+  std::uint64_t seq_limit_ = (std::uint64_t(1) << detail::EventEntry::kSequenceBits) - 1;
   std::uint64_t at_instant_ = 0;  // events run since the clock last advanced
   std::size_t max_pending_ = kMaxPending;
   std::uint64_t max_at_one_instant_ = kMaxAtOneInstant;

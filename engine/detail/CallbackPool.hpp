@@ -7,11 +7,14 @@
 #include <utility>
 #include <vector>
 
+#include "engine/detail/Arena.hpp"
+
 namespace cropline::engine::detail {
 
 // Storage for raw callbacks scheduled with Simulation::schedule. Slots are 64 bytes, handed out
-// from chunks that never move and recycled through a free list, so scheduling a callback that
-// fits the inline buffer allocates nothing once the pool has warmed up.
+// from chunks in the arena (so that an event can name its slot by index) that never move, and
+// recycled through a free list, so scheduling a callback that fits the inline buffer allocates
+// nothing once the pool has warmed up.
 class CallbackPool {
  public:
   static constexpr std::size_t kInlineBytes = 48;
@@ -26,9 +29,12 @@ class CallbackPool {
     Slot() : next_free(nullptr) {}
   };
   static_assert(sizeof(Slot) == 64);
-  static_assert(alignof(Slot) >= 4, "the low bits of a slot pointer carry a tag");
+  static_assert(sizeof(Slot) == Arena::kGranule, "an event names its slot by granule index");
 
   CallbackPool() = default;
+  ~CallbackPool() {
+    for (Slot* chunk : chunks_) Arena::deallocate(chunk, kChunkBytes);
+  }
   CallbackPool(const CallbackPool&) = delete;
   CallbackPool& operator=(const CallbackPool&) = delete;
 
@@ -66,6 +72,7 @@ class CallbackPool {
 
  private:
   static constexpr std::size_t kChunkSlots = 256;
+  static constexpr std::size_t kChunkBytes = kChunkSlots * sizeof(Slot);
 
   Slot* take() {
     if (free_ == nullptr) grow();
@@ -75,15 +82,17 @@ class CallbackPool {
   }
 
   void grow() {
-    chunks_.push_back(std::make_unique<Slot[]>(kChunkSlots));
-    Slot* chunk = chunks_.back().get();
+    chunks_.reserve(chunks_.size() + 1);
+    auto* chunk = static_cast<Slot*>(Arena::allocate(kChunkBytes));
+    chunks_.push_back(chunk);
     for (std::size_t i = kChunkSlots; i-- > 0;) {
+      ::new (static_cast<void*>(chunk + i)) Slot();
       chunk[i].next_free = free_;
       free_ = &chunk[i];
     }
   }
 
-  std::vector<std::unique_ptr<Slot[]>> chunks_;
+  std::vector<Slot*> chunks_;  // each of kChunkSlots, from the arena
   Slot* free_ = nullptr;
 };
 

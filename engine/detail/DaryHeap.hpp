@@ -46,14 +46,14 @@ std::size_t least_by_scan(const Entry* h, std::size_t first, std::size_t end) {
   return best;
 }
 
-// The pending-event set: an implicit D-ary min-heap in one contiguous vector of 24-byte
+// The pending-event set: an implicit D-ary min-heap in one contiguous vector of 16-byte
 // entries, ordered by (time, order) and nothing else, so that the order in which events run
 // never depends on the heap's layout. Cancellation is lazy (the simulation recognises stale
 // entries when they surface), so there is no remove.
 //
 // push and pop are O(log_D n); memory is one entry per pending event plus the buffer's slack
 // (it doubles when full and never shrinks, so a steady state allocates nothing).
-// D = 4 keeps a node's children in about one and a half cache lines and halves the depth of a
+// D = 4 keeps a node's children in one or two cache lines and halves the depth of a
 // binary heap; sifting moves a hole instead of swapping, one store per level, and a full set
 // of children gives up its least by least_of_four. The simulation holds the heap by value,
 // not behind a virtual interface, so that push and pop inline into the event loop;

@@ -4,20 +4,33 @@
 
 namespace cropline::engine::detail {
 
-// One pending event: 24 bytes, trivially copyable, so that the event list moves plain words.
-// `order` packs the priority (high 8 bits, biased so that lower priorities sort first) above
-// a 56-bit insertion sequence: comparing (time, order) is comparing (time, priority, sequence).
-// `target` is a tagged pointer the simulation decodes (a process, a callback, an event).
+// One pending event: 16 bytes, trivially copyable, so that the event list moves plain words
+// (a third word for the target cost the heap's sifts a tenth of their time). `order` packs,
+// from its high bits:
+// - the priority, 8 bits, biased so that lower priorities sort first;
+// - the insertion sequence, 26 bits (Simulation renumbers the pending entries when it runs
+//   out, keeping their order);
+// - what the event runs: a 2-bit kind and the target's 28-bit index in the Arena.
+// Comparing (time, order) is comparing (time, priority, sequence): no two pending entries
+// share a sequence, so the target never decides.
 struct EventEntry {
+  static constexpr unsigned kTargetBits = 30;
+  static constexpr unsigned kSequenceBits = 26;
+  static constexpr std::uint64_t kSequenceMask = ((std::uint64_t(1) << kSequenceBits) - 1)
+                                                 << kTargetBits;
+  static constexpr std::uint64_t kTargetMask = (std::uint64_t(1) << kTargetBits) - 1;
+
   std::int64_t time;
   std::uint64_t order;
-  std::uintptr_t target;
+
+  // The kind and arena index of what the event runs.
+  std::uint32_t target() const { return static_cast<std::uint32_t>(order & kTargetMask); }
 
   friend constexpr bool operator<(const EventEntry& a, const EventEntry& b) {
     return a.time < b.time || (a.time == b.time && a.order < b.order);
   }
 };
 
-static_assert(sizeof(EventEntry) == 24);
+static_assert(sizeof(EventEntry) == 16);
 
 }  // namespace cropline::engine::detail

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cstddef>
 #include <memory>
+#include <vector>
 
+#include "engine/detail/Arena.hpp"
 #include "engine/detail/Assert.hpp"
 #include "engine/detail/DaryHeap.hpp"
 #include "engine/detail/EventEntry.hpp"
@@ -60,11 +62,23 @@ class EventList {
     return e;
   }
 
-  // With more than `above` entries in the heap, fetches what its earliest entry points to into
-  // the cache (a hint: the tag bits stay within the target's cache line).
+  // With more than `above` entries in the heap, fetches what its earliest entry runs into the
+  // cache (a hint).
   void prefetch_next(std::size_t above) const {
     if (later_.size() > above)
-      __builtin_prefetch(reinterpret_cast<const void*>(later_.top().target));
+      __builtin_prefetch(Arena::at(later_.top().target() & ((1u << Arena::kIndexBits) - 1)));
+  }
+
+  // Hands every entry, in the order they would run, to `relabel`, which may rewrite their
+  // orders as long as it keeps that order, and takes them back. O(n log n).
+  template <class Relabel>
+  void renumber(Relabel&& relabel) {
+    std::vector<EventEntry> all;
+    all.reserve(size());
+    while (!empty()) all.push_back(pop());
+    relabel(all);
+    // In order, each push stops at once: an entry is never less than its parent.
+    for (const EventEntry& e : all) later_.push(e);
   }
   bool empty() const { return count_ == 0 && later_.empty(); }
   std::size_t size() const { return count_ + later_.size(); }

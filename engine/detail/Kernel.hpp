@@ -33,6 +33,10 @@ class Kernel {
   }
   static void finish(Simulation& sim, ProcessPromise& p) noexcept { sim.finish(p); }
   static bool tearing_down(const Simulation& sim) { return sim.tearing_down_; }
+  // For tests: the pending entries are renumbered whenever the next sequence reaches `limit`
+  // (at most the entries' 26 bits), so that a short run renumbers often.
+  static void limit_sequence(Simulation& sim, std::uint64_t limit) { sim.seq_limit_ = limit; }
+  static std::uint64_t sequence(const Simulation& sim) { return sim.seq_; }
 };
 
 }  // namespace cropline::engine::detail

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "engine/EventState.hpp"
-#include "engine/detail/FramePool.hpp"
+#include "engine/detail/Arena.hpp"
 #include "engine/detail/IntrusiveList.hpp"
 
 namespace cropline::engine {
@@ -50,9 +50,9 @@ class ProcessPromise : public IntrusiveListNode {
   void return_void() noexcept {}
   void unhandled_exception() noexcept { error_ = std::current_exception(); }
 
-  static void* operator new(std::size_t bytes) { return FramePool::allocate(bytes); }
+  static void* operator new(std::size_t bytes) { return Arena::allocate(bytes); }
   static void operator delete(void* frame, std::size_t bytes) noexcept {
-    FramePool::deallocate(frame, bytes);
+    Arena::deallocate(frame, bytes);
   }
 
   Handle handle() { return Handle::from_promise(*this); }

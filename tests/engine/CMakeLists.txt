@@ -1,5 +1,6 @@
 add_cropline_test(engine_tests
   SOURCES
+    ArenaTest.cpp
     ConditionTest.cpp
     ConfidenceIntervalTest.cpp
     ContainerTest.cpp

@@ -3,10 +3,15 @@
 #include <string>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "engine/Condition.hpp"
+#include "engine/Interrupt.hpp"
+#include "engine/Resource.hpp"
 #include "engine/RunawayError.hpp"
 #include "engine/Simulation.hpp"
+#include "engine/detail/Kernel.hpp"
 
 namespace cropline::engine {
 namespace {
@@ -161,6 +166,77 @@ TEST(Simulation, EventsThatPileUpStopTheRun) {
     EXPECT_NE(std::string(e.what()).find("100 events are pending at once at 6 s"),
               std::string::npos)
         << e.what();
+  }
+}
+
+TEST(Simulation, APendingLimitPastTheSequencesIsRefused) {
+  Simulation sim;
+  try {
+    sim.set_limits(40'000'000, 1000);
+    FAIL();
+  } catch (const SimulationError& e) {
+    EXPECT_STREQ(e.what(),
+                 "a limit of 40000000 pending events is above the most the kernel can hold, "
+                 "33554432");
+  }
+}
+
+// Workers that share a machine, are interrupted while they wait or work (so stale wake-ups
+// stay pending), and wait for the first of two timeouts, among callbacks at tied times with
+// all three priorities: who ran when. With `sequence_limit`, the pending entries are
+// renumbered whenever the sequence reaches it.
+std::vector<std::string> busy_run(std::uint64_t sequence_limit, std::uint64_t& sequence) {
+  Simulation sim(3);
+  if (sequence_limit != 0) detail::Kernel::limit_sequence(sim, sequence_limit);
+  Resource machine(sim, "machine", 2);
+  RandomStream rng = sim.random_stream("r");
+  std::vector<std::string> log;
+  const auto whole_seconds = [&](int most) { return Time::seconds(int(rng.uniform01() * most)); };
+  auto worker = [&](int id) -> Process {
+    for (int k = 0; k < 40; ++k) {
+      try {
+        co_await sim.delay(whole_seconds(4));
+        auto lease = co_await machine.acquire();
+        log.push_back(fmt::format("{} {} took", sim.now(), id));
+        co_await any_of(sim.timeout(whole_seconds(3)), sim.timeout(whole_seconds(3)));
+      } catch (const Interrupt&) {
+        log.push_back(fmt::format("{} {} interrupted", sim.now(), id));
+      }
+    }
+  };
+  std::vector<Process> workers;
+  for (int id = 0; id < 12; ++id) {
+    workers.push_back(worker(id));
+    sim.start(workers.back());
+  }
+  for (int t = 0; t < 150; ++t) {
+    for (const int prio : {priority::late, priority::normal, priority::urgent}) {
+      sim.schedule(
+          Time::seconds(t),
+          [&, t, prio] {
+            log.push_back(fmt::format("{} callback {}", t, prio));
+            Process& w = workers[std::size_t(rng.uniform01() * double(workers.size()))];
+            if (prio == priority::normal && !w.finished()) w.interrupt();
+          },
+          prio);
+    }
+  }
+  sim.run();
+  sequence = detail::Kernel::sequence(sim);
+  return log;
+}
+
+// 450 callbacks are pending at the start: below that limit the entries are renumbered at
+// every push, so that new sequences are as small as old ones and would meet a stale entry's.
+TEST(Simulation, RenumberingThePendingEntriesChangesNothingThatRuns) {
+  std::uint64_t plain = 0;
+  const std::vector<std::string> want = busy_run(0, plain);
+  EXPECT_GT(want.size(), 900u);
+  EXPECT_EQ(plain, 2932u);  // entries pushed in all
+  for (const std::uint64_t limit : {64, 500, 1000}) {
+    std::uint64_t renumbered = 0;
+    EXPECT_EQ(busy_run(limit, renumbered), want) << "renumbered at " << limit;
+    EXPECT_LT(renumbered, plain);  // renumbered at least once
   }
 }
 

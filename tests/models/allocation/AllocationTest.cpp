@@ -72,7 +72,8 @@ class SteadyState : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(SteadyState, AllocatesNothingPerItem) {
 #if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "the frame pool is off under AddressSanitizer, so that it sees every frame";
+  GTEST_SKIP()
+      << "under AddressSanitizer the arena quarantines freed blocks in lists that allocate";
 #endif
   const Window w = steady(GetParam(), 3600, 8 * 3600);
   EXPECT_GT(w.events, 2000u);
