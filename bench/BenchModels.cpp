@@ -35,7 +35,7 @@ struct BareEntry {
 };
 
 // A bare entry with a word that says what an event runs, as the kernel's entries carried it
-// until 2026-12-24 (24 bytes, not 16; now they pack it into the order). Here it says how many
+// until 2026-12-23 (24 bytes, not 16; now they pack it into the order). Here it says how many
 // events the entry counts as, always one.
 struct CarryingEntry : BareEntry {
   std::uint64_t target;

@@ -7,7 +7,7 @@
 // - the textbook bare loop finds a node's least child by a branch per child, as the kernel's
 //   heap did until 2026-12-23: the limit the kernel was first measured against;
 // - the carrying bare loop's entries hold a third word for what each event runs, 24 bytes
-//   instead of 16, as the kernel's did until 2026-12-24 (now they pack it into the order):
+//   instead of 16, as the kernel's did until 2026-12-23 (now they pack it into the order):
 //   what that packing saves.
 //
 // Usage: kernel_ratio [PAIRS] [HORIZON_S]   (defaults 11 and 10000 s, about 10^7 events)
