@@ -1,5 +1,6 @@
 #include "engine/detail/Arena.hpp"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <bit>
@@ -22,16 +23,23 @@
 
 namespace cropline::engine::detail {
 
-// Reserves the range on first use, from whichever thread allocates first.
+// Reserves the range on first use, from whichever thread allocates first. The range is
+// reserved inaccessible, which commits no memory under any overcommit policy, and made
+// writable a megabyte at a time as blocks are carved from it.
 struct ArenaReservation {
-  std::atomic<std::size_t> used{0};
+  static constexpr std::size_t kCommitStep = std::size_t(1) << 20;
+
+  std::mutex mutex;
+  std::size_t used = 0;      // carved into blocks
+  std::size_t writable = 0;  // made readable and writable
+  std::atomic<std::size_t> carved{0};
 
   ArenaReservation() {
     // 16 GiB is all that 28-bit indices of 64-byte granules reach.
     for (std::size_t bytes = (std::size_t(1) << Arena::kIndexBits) * Arena::kGranule;
          bytes >= (std::size_t(256) << 20); bytes /= 2) {
-      void* p = ::mmap(nullptr, bytes, PROT_READ | PROT_WRITE,
-                       MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+      void* p =
+          ::mmap(nullptr, bytes, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
       if (p != MAP_FAILED) {
         Arena::base_ = static_cast<std::byte*>(p);
         Arena::reserved_ = bytes;
@@ -40,14 +48,24 @@ struct ArenaReservation {
     }
   }
 
-  // A fresh block of `bytes` (a multiple of the granule) at the end of what is in use.
+  // A fresh block of `bytes` (a multiple of the granule) at the end of what is in use. Rare:
+  // only when no freed block of the class is at hand.
   void* carve(std::size_t bytes) {
-    if (Arena::base_ == nullptr) throw std::bad_alloc();
-    std::size_t at = used.load(std::memory_order_relaxed);
-    do {
-      if (bytes > Arena::reserved_ - at) throw std::bad_alloc();
-    } while (!used.compare_exchange_weak(at, at + bytes, std::memory_order_relaxed));
-    return Arena::base_ + at;
+    const std::lock_guard lock(mutex);
+    if (Arena::base_ == nullptr || bytes > Arena::reserved_ - used) throw std::bad_alloc();
+    if (used + bytes > writable) {
+      const std::size_t step = used + bytes - writable;
+      const std::size_t grow = std::min((step + kCommitStep - 1) / kCommitStep * kCommitStep,
+                                        Arena::reserved_ - writable);
+      if (::mprotect(Arena::base_ + writable, grow, PROT_READ | PROT_WRITE) != 0) {
+        throw std::bad_alloc();
+      }
+      writable += grow;
+    }
+    void* block = Arena::base_ + used;
+    used += bytes;
+    carved.store(used, std::memory_order_relaxed);
+    return block;
   }
 };
 
@@ -174,7 +192,7 @@ void* Arena::allocate(std::size_t bytes) {
 }
 
 std::size_t Arena::carved_bytes() {
-  return reservation().used.load(std::memory_order_relaxed);
+  return reservation().carved.load(std::memory_order_relaxed);
 }
 
 void Arena::deallocate(void* block, std::size_t bytes) noexcept {
