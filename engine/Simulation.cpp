@@ -16,7 +16,7 @@ Simulation::~Simulation() {
   // Release what pending entries hold before the frames go, so no entry outlives its target.
   while (!events_.empty()) {
     const detail::EventEntry e = events_.pop();
-    switch (kind_of(e)) {
+    switch (e.kind()) {
       case kProcessTag: {
         auto* p = process_of(e);
         CROPLINE_ASSERT(p->pending_wakes_ > 0, "a wake-up nobody counted");
@@ -102,7 +102,7 @@ void Simulation::start(const Process& process, std::string name) {
     at_instant_ = 0;
   }
   now_ = e.time;
-  switch (kind_of(e)) {
+  switch (e.kind()) {
     case kProcessTag: {
       auto* p = process_of(e);
       CROPLINE_ASSERT(p->pending_wakes_ > 0, "a wake-up nobody counted");
@@ -198,12 +198,12 @@ void Simulation::renumber() {
     // entry has, so that no stale entry's new order can match it.
     std::vector<bool> current(all.size());
     for (std::size_t i = 0; i < all.size(); ++i) {
-      if (kind_of(all[i]) != kProcessTag) continue;
+      if (all[i].kind() != kProcessTag) continue;
       detail::ProcessPromise* p = process_of(all[i]);
       current[i] = p->wake_order_ == all[i].order;
     }
     for (std::size_t i = 0; i < all.size(); ++i) {
-      if (kind_of(all[i]) == kProcessTag) process_of(all[i])->wake_order_ = kNoWake;
+      if (all[i].kind() == kProcessTag) process_of(all[i])->wake_order_ = kNoWake;
       all[i].order = (all[i].order & ~detail::EventEntry::kSequenceMask) |
                      (std::uint64_t(i) << detail::EventEntry::kTargetBits);
     }
@@ -216,7 +216,7 @@ void Simulation::renumber() {
 
 void Simulation::stands_still(const detail::EventEntry& e) const {
   std::string who;
-  if (kind_of(e) == kProcessTag) {
+  if (e.kind() == kProcessTag) {
     const auto* p = process_of(e);
     if (!p->name().empty()) who = fmt::format(" (process '{}' among them)", p->name());
   }

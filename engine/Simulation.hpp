@@ -114,23 +114,19 @@ class Simulation {
   // The end of a process that another one joins: the joiner is woken from it, the way an
   // event wakes its waiters, without allocating a completion event.
   static constexpr std::uint32_t kJoinTag = 3;
-  static constexpr unsigned kTagShift = detail::Arena::kIndexBits;
-  static_assert(kTagShift + 2 == detail::EventEntry::kTargetBits);
+  static_assert(detail::EventEntry::kIndexBits == detail::Arena::kIndexBits);
   // Pending events beyond which the next event's target is fetched ahead (run_until): about
   // where their slots and frames outgrow a first-level data cache of 32 to 48 KiB.
   static constexpr std::size_t kPrefetchAbove = 256;
 
   static std::uint32_t tag(const void* p, std::uint32_t kind) {
-    return (kind << kTagShift) | detail::Arena::index_of(p);
+    return (kind << detail::EventEntry::kIndexBits) | detail::Arena::index_of(p);
   }
   // A process is named by its frame, where the arena block starts.
   static std::uint32_t tag(detail::ProcessPromise* p, std::uint32_t kind) {
     return tag(static_cast<const void*>(p->handle().address()), kind);
   }
-  static std::uint32_t kind_of(const detail::EventEntry& e) { return e.target() >> kTagShift; }
-  static void* target_of(const detail::EventEntry& e) {
-    return detail::Arena::at(e.target() & ((1u << kTagShift) - 1));
-  }
+  static void* target_of(const detail::EventEntry& e) { return detail::Arena::at(e.index()); }
   static detail::ProcessPromise* process_of(const detail::EventEntry& e) {
     return &detail::ProcessPromise::Handle::from_address(target_of(e)).promise();
   }

@@ -19,12 +19,15 @@ struct EventEntry {
   static constexpr std::uint64_t kSequenceMask = ((std::uint64_t(1) << kSequenceBits) - 1)
                                                  << kTargetBits;
   static constexpr std::uint64_t kTargetMask = (std::uint64_t(1) << kTargetBits) - 1;
+  static constexpr unsigned kIndexBits = 28;
 
   std::int64_t time;
   std::uint64_t order;
 
-  // The kind and arena index of what the event runs.
+  // The kind and arena index of what the event runs, together and apart.
   std::uint32_t target() const { return static_cast<std::uint32_t>(order & kTargetMask); }
+  std::uint32_t kind() const { return target() >> kIndexBits; }
+  std::uint32_t index() const { return target() & ((std::uint32_t(1) << kIndexBits) - 1); }
 
   friend constexpr bool operator<(const EventEntry& a, const EventEntry& b) {
     return a.time < b.time || (a.time == b.time && a.order < b.order);

@@ -65,8 +65,7 @@ class EventList {
   // With more than `above` entries in the heap, fetches what its earliest entry runs into the
   // cache (a hint).
   void prefetch_next(std::size_t above) const {
-    if (later_.size() > above)
-      __builtin_prefetch(Arena::at(later_.top().target() & ((1u << Arena::kIndexBits) - 1)));
+    if (later_.size() > above) __builtin_prefetch(Arena::at(later_.top().index()));
   }
 
   // Hands every entry, in the order they would run, to `relabel`, which may rewrite their
