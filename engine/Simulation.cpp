@@ -68,6 +68,11 @@ Event Simulation::timeout(Time d, int prio) {
 }
 
 void Simulation::schedule_event(EventState& e, std::int64_t at_ticks, int prio) {
+  // An entry names the block the state starts; a state allocated otherwise (or a base that is
+  // not at its object's start) would be named wrongly.
+  CROPLINE_ASSERT(
+      detail::Arena::at(detail::Arena::index_of(&e)) == reinterpret_cast<std::byte*>(&e),
+      "an event state that does not start an arena block");
   e.add_ref();
   push(at_ticks, prio, tag(&e, kEventTag));
 }
