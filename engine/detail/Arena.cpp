@@ -32,7 +32,6 @@ struct ArenaReservation {
   std::mutex mutex;
   std::size_t used = 0;      // carved into blocks
   std::size_t writable = 0;  // made readable and writable
-  std::atomic<std::size_t> carved{0};
 
   ArenaReservation() {
     // 16 GiB is all that 28-bit indices of 64-byte granules reach.
@@ -64,7 +63,6 @@ struct ArenaReservation {
     }
     void* block = Arena::base_ + used;
     used += bytes;
-    carved.store(used, std::memory_order_relaxed);
     return block;
   }
 };
@@ -192,7 +190,9 @@ void* Arena::allocate(std::size_t bytes) {
 }
 
 std::size_t Arena::carved_bytes() {
-  return reservation().carved.load(std::memory_order_relaxed);
+  ArenaReservation& r = reservation();
+  const std::lock_guard lock(r.mutex);
+  return r.used;
 }
 
 void Arena::deallocate(void* block, std::size_t bytes) noexcept {

@@ -18,10 +18,10 @@ namespace cropline::engine::detail {
 // The reservation is of address space only, made writable a megabyte at a time as blocks are
 // carved, so it commits no memory under any overcommit policy. It is 16 GiB where the system
 // allows (less under a limit on address space, down to 256 MiB), and running out of it throws
-// std::bad_alloc. Under AddressSanitizer a freed block is poisoned
-// and reused only after 256 more of its class have been freed, so a use after free is
-// still caught, and with the kernel's debug checks on a block not returned by the end of the
-// process is reported as a leak (the leak checker does not see inside the arena).
+// std::bad_alloc. Under AddressSanitizer a freed block is poisoned and reused only after 256
+// more of its class have been freed, so a use after free is still caught, and with the
+// kernel's debug checks on a block not returned by the end of the process is reported as a
+// leak (the leak checker does not see inside the arena).
 class Arena {
  public:
   static constexpr std::size_t kGranule = 64;

@@ -14,12 +14,14 @@ namespace cropline::engine::detail {
 // Comparing (time, order) is comparing (time, priority, sequence): no two pending entries
 // share a sequence, so the target never decides.
 struct EventEntry {
-  static constexpr unsigned kTargetBits = 30;
+  static constexpr unsigned kIndexBits = 28;
+  static constexpr unsigned kKindBits = 2;
+  static constexpr unsigned kTargetBits = kIndexBits + kKindBits;
   static constexpr unsigned kSequenceBits = 26;
+  static_assert(8 + kSequenceBits + kTargetBits == 64, "priority, sequence, target: one word");
   static constexpr std::uint64_t kSequenceMask = ((std::uint64_t(1) << kSequenceBits) - 1)
                                                  << kTargetBits;
   static constexpr std::uint64_t kTargetMask = (std::uint64_t(1) << kTargetBits) - 1;
-  static constexpr unsigned kIndexBits = 28;
 
   std::int64_t time;
   std::uint64_t order;
