@@ -13,14 +13,18 @@ void ProcessPromise::FinalAwaiter::await_suspend(Handle h) noexcept {
   p.destroy_if_unreferenced();
 }
 
+const std::string ProcessPromise::kUnnamed;
+
 void ProcessPromise::throw_interrupt() {
-  std::any cause = std::move(interrupts_.front());
-  interrupts_.erase(interrupts_.begin());
+  std::vector<std::any>& queued = extra_->interrupts;
+  std::any cause = std::move(queued.front());
+  queued.erase(queued.begin());
+  interrupts_queued_ = !queued.empty();
   throw Interrupt(std::move(cause));
 }
 
 void ProcessPromise::release_completion() {
-  if (completion_) std::exchange(completion_, nullptr)->release();
+  if (completion() != nullptr) std::exchange(extra_->completion, nullptr)->release();
 }
 
 void ProcessPromise::destroy_if_unreferenced() {
@@ -55,12 +59,13 @@ Event Process::completion() const {
   if (p_->sim_ == nullptr) {
     throw SimulationError("a process that has not been started has no completion event");
   }
-  if (p_->completion_ == nullptr) {
-    p_->completion_ = new EventState(*p_->sim_);
-    p_->completion_->add_ref();
-    if (p_->state_ == detail::ProcessState::finished) p_->completion_->set_processed(p_->error_);
+  EventState*& c = p_->extra().completion;
+  if (c == nullptr) {
+    c = new EventState(*p_->sim_);
+    c->add_ref();
+    if (p_->state_ == detail::ProcessState::finished) c->set_processed(p_->error_);
   }
-  return Event(p_->completion_);
+  return Event(c);
 }
 
 bool Process::JoinAwaiter::await_ready() const noexcept {
@@ -71,7 +76,7 @@ bool Process::JoinAwaiter::await_suspend(promise_type::Handle h) {
   if (child_->state() == detail::ProcessState::created) {
     h.promise().sim().start(Process(child_));
   }
-  if (child_->completion_ == nullptr && child_->joiner_ == nullptr) {
+  if (child_->completion() == nullptr && child_->joiner_ == nullptr) {
     return suspend(h, this, [&] { child_->joiner_ = &h.promise(); });
   }
   inner_.emplace(Process(child_).completion());

@@ -43,7 +43,7 @@ class [[nodiscard]] Process {
   bool started() const { return p_->state_ != detail::ProcessState::created; }
   bool finished() const { return p_->state_ == detail::ProcessState::finished; }
   bool failed() const { return finished() && p_->error_ != nullptr; }
-  const std::string& name() const { return p_->name_; }
+  const std::string& name() const { return p_->name(); }
 
   // Throws Interrupt(cause) into the process at the point where it waits: a delay is cut short,
   // a resource or store wait is abandoned (the process leaves the queue). When the process

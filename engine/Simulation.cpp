@@ -81,10 +81,10 @@ void Simulation::start(const Process& process, std::string name) {
   detail::ProcessPromise* p = process.promise();
   if (p == nullptr) throw SimulationError("cannot start an empty process handle");
   if (p->state_ != detail::ProcessState::created) {
-    throw SimulationError(fmt::format("process '{}' has already been started", p->name_));
+    throw SimulationError(fmt::format("process '{}' has already been started", p->name()));
   }
   p->sim_ = this;
-  if (!name.empty()) p->name_ = std::move(name);
+  if (!name.empty()) p->extra().name = std::move(name);
   p->state_ = detail::ProcessState::resuming;
   live_.push_back(*p);
   wake(*p, now(), priority::urgent);
@@ -236,7 +236,7 @@ void Simulation::report_unhandled(std::exception_ptr error) {
 }
 
 void Simulation::interrupt(detail::ProcessPromise& p, std::any cause) {
-  const std::string who = p.name_.empty() ? std::string("unnamed") : "'" + p.name_ + "'";
+  const std::string who = p.name().empty() ? std::string("unnamed") : "'" + p.name() + "'";
   switch (p.state_) {
     case detail::ProcessState::created:
       throw SimulationError(
@@ -246,10 +246,10 @@ void Simulation::interrupt(detail::ProcessPromise& p, std::any cause) {
     case detail::ProcessState::running:
       throw SimulationError(fmt::format("process {} cannot interrupt itself", who));
     case detail::ProcessState::resuming:
-      p.interrupts_.push_back(std::move(cause));
+      p.queue_interrupt(std::move(cause));
       break;
     case detail::ProcessState::waiting: {
-      p.interrupts_.push_back(std::move(cause));
+      p.queue_interrupt(std::move(cause));
       const detail::WaitHook hook = p.hook_;
       p.end_wait();
       if (hook.cancel) hook.cancel(hook.ctx);
@@ -262,7 +262,7 @@ void Simulation::interrupt(detail::ProcessPromise& p, std::any cause) {
 void Simulation::finish(detail::ProcessPromise& p) noexcept {
   p.state_ = detail::ProcessState::finished;
   live_.remove(p);
-  EventState* c = p.completion_;
+  EventState* c = p.completion();
   const bool joined = p.joiner_ != nullptr;
   if (joined) {
     // The joiner receives the error, if any, when it resumes.

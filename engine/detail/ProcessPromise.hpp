@@ -4,6 +4,7 @@
 #include <coroutine>
 #include <cstdint>
 #include <exception>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,7 @@ class ProcessPromise : public IntrusiveListNode {
   // Awaiter protocol. An awaiter that is about to suspend first asks whether an interrupt is
   // queued (then it does not suspend and throws it from await_resume); otherwise it declares
   // the wait with the hook that cancels it.
-  bool interrupt_pending() const { return !interrupts_.empty(); }
+  bool interrupt_pending() const { return interrupts_queued_; }
   void begin_wait(WaitHook hook) {
     state_ = ProcessState::waiting;
     hook_ = hook;
@@ -71,7 +72,7 @@ class ProcessPromise : public IntrusiveListNode {
   void end_wait() { state_ = ProcessState::resuming; }
 
   Simulation& sim() const { return *sim_; }
-  const std::string& name() const { return name_; }
+  const std::string& name() const { return extra_ ? extra_->name : kUnnamed; }
   ProcessState state() const { return state_; }
 
  private:
@@ -81,18 +82,37 @@ class ProcessPromise : public IntrusiveListNode {
   void destroy_if_unreferenced();
   void release_completion();
 
+  // What a process seldom needs, out of its frame: the frame's hot words (the resume point,
+  // the wake order, the state, the wait's hook) and the coroutine's locals, which follow the
+  // promise, then share fewer cache lines. Made at a named start, the first
+  // interrupt or the first request for the completion event.
+  struct Extra {
+    std::string name;
+    std::vector<std::any> interrupts;  // queued, oldest first
+    EventState* completion = nullptr;  // made when asked for
+  };
+  Extra& extra() {
+    if (!extra_) extra_ = std::make_unique<Extra>();
+    return *extra_;
+  }
+  EventState* completion() const { return extra_ ? extra_->completion : nullptr; }
+  void queue_interrupt(std::any cause) {
+    extra().interrupts.push_back(std::move(cause));
+    interrupts_queued_ = true;
+  }
+  static const std::string kUnnamed;
+
   Simulation* sim_ = nullptr;
   std::uint64_t wake_order_ = 0;
   std::uint32_t handles_ = 0;
   std::uint32_t pending_wakes_ = 0;
   ProcessState state_ = ProcessState::created;
+  bool interrupts_queued_ = false;  // whether extra_->interrupts has any, asked at every wait
   WaitHook hook_;
-  std::vector<std::any> interrupts_;
+  std::unique_ptr<Extra> extra_;
   std::exception_ptr error_;
-  EventState* completion_ = nullptr;
   // The one process that waits for this one to finish, when it waits by co_await alone.
   ProcessPromise* joiner_ = nullptr;
-  std::string name_;
 };
 
 }  // namespace detail
