@@ -236,15 +236,18 @@ void Simulation::report_unhandled(std::exception_ptr error) {
 }
 
 void Simulation::interrupt(detail::ProcessPromise& p, std::any cause) {
-  const std::string who = p.name().empty() ? std::string("unnamed") : "'" + p.name() + "'";
+  // Named only for an error: a breakdown interrupts often, and the name may need an allocation.
+  const auto who = [&p] {
+    return p.name().empty() ? std::string("unnamed") : "'" + p.name() + "'";
+  };
   switch (p.state_) {
     case detail::ProcessState::created:
       throw SimulationError(
-          fmt::format("cannot interrupt process {}: it has not been started", who));
+          fmt::format("cannot interrupt process {}: it has not been started", who()));
     case detail::ProcessState::finished:
-      throw SimulationError(fmt::format("cannot interrupt process {}: it has finished", who));
+      throw SimulationError(fmt::format("cannot interrupt process {}: it has finished", who()));
     case detail::ProcessState::running:
-      throw SimulationError(fmt::format("process {} cannot interrupt itself", who));
+      throw SimulationError(fmt::format("process {} cannot interrupt itself", who()));
     case detail::ProcessState::resuming:
       p.queue_interrupt(std::move(cause));
       break;
