@@ -247,6 +247,32 @@ TEST(Process, InterruptAfterAGrantIsDeliveredAtTheNextWait) {
   EXPECT_EQ(arm.in_use(), 0u);
 }
 
+TEST(Process, InterruptsQueuedTogetherAreDeliveredOneAWaitInOrder) {
+  Simulation sim;
+  std::vector<std::string> log;
+  auto worker_body = [&]() -> Process {
+    for (int i = 0; i < 3; ++i) {
+      try {
+        co_await sim.delay(10_s);
+        log.push_back("slept to " + sim.now().to_string());
+      } catch (const Interrupt& e) {
+        log.push_back(*e.cause_as<std::string>() + " at " + sim.now().to_string());
+      }
+    }
+  };
+  Process worker = worker_body();
+  sim.start(worker, "press");
+  sim.schedule(3_s, [&] {
+    worker.interrupt(std::string("first"));
+    worker.interrupt(std::string("second"));
+  });
+  sim.run();
+  // The second waits in the queue and stops the next wait before it starts; the third wait,
+  // with nothing queued, runs its whole delay.
+  EXPECT_EQ(log, (std::vector<std::string>{"first at 3 s", "second at 3 s", "slept to 13 s"}));
+  EXPECT_EQ(worker.name(), "press");
+}
+
 TEST(Process, InterruptErrorsNameTheProcess) {
   Simulation sim;
   auto p_body = [&]() -> Process { co_await sim.delay(1_s); };
