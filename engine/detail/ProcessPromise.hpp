@@ -82,10 +82,10 @@ class ProcessPromise : public IntrusiveListNode {
   void destroy_if_unreferenced();
   void release_completion();
 
-  // What a process seldom needs, out of its frame: the frame's hot words (the resume point,
-  // the wake order, the state, the wait's hook) and the coroutine's locals, which follow the
-  // promise, then share fewer cache lines. Made at a named start, the first
-  // interrupt or the first request for the completion event.
+  // What a process seldom needs, kept out of its frame. The coroutine's locals follow the
+  // promise, so a small promise puts them nearer the frame's hot words (resume point, wake
+  // order, state, wait hook): fewer cache lines for a resume, and a smaller frame. Made at a
+  // named start, at the first interrupt or when the completion event is first asked for.
   struct Extra {
     std::string name;
     std::vector<std::any> interrupts;  // queued, oldest first
