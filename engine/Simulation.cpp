@@ -154,17 +154,27 @@ void Simulation::start(const Process& process, std::string name) {
       break;
     }
   }
-  if (unhandled_) [[unlikely]] {
-    std::rethrow_exception(std::exchange(unhandled_, nullptr));
-  }
 }
 
 void Simulation::run() {
   run_until(Time::max());
 }
 
+void Simulation::stop() {
+  stop_ = true;
+  attention_ = true;
+}
+
+bool Simulation::attend() {
+  attention_ = false;
+  if (unhandled_) std::rethrow_exception(std::exchange(unhandled_, nullptr));
+  return std::exchange(stop_, false);
+}
+
 void Simulation::run_until(Time end) {
   const std::int64_t end_ticks = end.ticks();
+  stop_ = false;  // a stop asked for outside a run is not this run's
+  attention_ = unhandled_ != nullptr;
   while (!events_.empty() && events_.top().time < end_ticks) {
     const detail::EventEntry e = events_.pop();
     // With many events pending, what the next one runs (a callback's slot, a process's frame)
@@ -173,6 +183,9 @@ void Simulation::run_until(Time end) {
     // targets stay in the cache, pays no more than this test.
     events_.prefetch_next(kPrefetchAbove);
     dispatch(e);
+    if (attention_) [[unlikely]] {
+      if (attend()) return;
+    }
   }
   if (!end.is_max() && now_ < end_ticks) now_ = end_ticks;
 }
@@ -180,6 +193,8 @@ void Simulation::run_until(Time end) {
 bool Simulation::step() {
   if (events_.empty()) return false;
   dispatch(events_.pop());
+  if (attention_) [[unlikely]]
+    (void)attend();
   return true;
 }
 
@@ -233,6 +248,7 @@ void Simulation::stands_still(const detail::EventEntry& e) const {
 
 void Simulation::report_unhandled(std::exception_ptr error) {
   if (!unhandled_) unhandled_ = std::move(error);
+  attention_ = true;
 }
 
 void Simulation::interrupt(detail::ProcessPromise& p, std::any cause) {

@@ -75,6 +75,11 @@ class Simulation {
   void run_until(Time end);
   // Processes one event; false when none is pending.
   bool step();
+  // Ends the run or run_until in progress once the event being processed is done, with the
+  // clock where that event left it; a later run goes on from there. Outside a run (or within
+  // step) it does nothing. So a run can end on a condition, such as an item count, that an
+  // event discovers, without the event loop testing that condition after every event.
+  void stop();
 
   std::uint64_t events_processed() const { return processed_; }
   std::size_t pending_events() const { return events_.size(); }
@@ -158,6 +163,8 @@ class Simulation {
   }
   void schedule_event(EventState& e, std::int64_t at_ticks, int prio);
   void report_unhandled(std::exception_ptr error);
+  // Clears the attention flag: rethrows an unhandled error, else says whether a stop is due.
+  [[gnu::cold]] bool attend();
   void interrupt(detail::ProcessPromise& p, std::any cause);
   void finish(detail::ProcessPromise& p) noexcept;
 
@@ -184,6 +191,10 @@ class Simulation {
   detail::CallbackPool callbacks_;
   detail::IntrusiveList<detail::ProcessPromise> live_;
   std::exception_ptr unhandled_;
+  bool stop_ = false;
+  // Whether an unhandled error or a stop waits to be seen: the one flag the event loop tests
+  // after each event.
+  bool attention_ = false;
   Trace* trace_ = nullptr;
   std::set<std::string, std::less<>> stream_names_;
   bool tearing_down_ = false;

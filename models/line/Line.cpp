@@ -156,14 +156,17 @@ LineResult Line::run(const RunControl& control) {
   if (control.horizon) {
     sim_.run_until(warmup_end + *control.horizon);
   } else {
+    // The item that completes the count stops the run once its event is done.
     bool done = false;
     for (auto& c : components_) {
       c->on_item([&] {
-        if (warm && flow_.completed.value() >= *control.items) done = true;
+        if (!done && warm && flow_.completed.value() >= *control.items) {
+          done = true;
+          sim_.stop();
+        }
       });
     }
-    while (!done && sim_.step()) {
-    }
+    sim_.run();
     for (auto& c : components_) c->on_item({});
     if (!done) {
       throw std::runtime_error(fmt::format("the line stopped after {} of {} items",

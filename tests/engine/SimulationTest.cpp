@@ -85,6 +85,81 @@ TEST(Simulation, RunUntilStopsBeforeTheEndTimeAndSetsTheClock) {
   EXPECT_EQ(fired, 3);
 }
 
+TEST(Simulation, StopEndsTheRunAfterTheEventThatAskedAndTheNextRunGoesOn) {
+  Simulation sim;
+  std::vector<std::string> log;
+  for (int i = 1; i <= 4; ++i) {
+    sim.schedule(Time::seconds(i), [&, i] {
+      log.push_back(fmt::format("{} s", i));
+      if (i == 2) sim.stop();
+    });
+  }
+  // Due at the same instant as the stopping event, after it: left for the next run.
+  sim.schedule(2_s, [&] { log.push_back("also 2 s"); });
+  sim.run_until(10_s);
+  EXPECT_EQ(log, (std::vector<std::string>{"1 s", "2 s"}));
+  EXPECT_EQ(sim.now(), 2_s);  // where the event left it, not the end of the run
+  EXPECT_EQ(sim.pending_events(), 3u);
+  EXPECT_EQ(sim.events_processed(), 2u);
+  sim.run();
+  EXPECT_EQ(log, (std::vector<std::string>{"1 s", "2 s", "also 2 s", "3 s", "4 s"}));
+  EXPECT_EQ(sim.now(), 4_s);
+}
+
+TEST(Simulation, AProcessCanStopTheRun) {
+  Simulation sim;
+  auto body = [&]() -> Process {
+    co_await sim.delay(3_s);
+    sim.stop();
+    co_await sim.delay(1_s);
+  };
+  Process p = body();
+  sim.start(p);
+  sim.run();
+  EXPECT_EQ(sim.now(), 3_s);
+  EXPECT_FALSE(p.finished());
+  sim.run();
+  EXPECT_EQ(sim.now(), 4_s);
+  EXPECT_TRUE(p.finished());
+}
+
+TEST(Simulation, AStopOutsideARunOrWithinAStepEndsNoRun) {
+  Simulation sim;
+  int fired = 0;
+  sim.schedule(1_s, [&] {
+    ++fired;
+    sim.stop();
+  });
+  sim.schedule(2_s, [&] { ++fired; });
+  sim.schedule(3_s, [&] { ++fired; });
+  ASSERT_TRUE(sim.step());  // the stop asked for within a step is dropped
+  EXPECT_EQ(fired, 1);
+  sim.stop();  // and so is one asked for between runs
+  sim.run();
+  EXPECT_EQ(fired, 3);
+  EXPECT_EQ(sim.now(), 3_s);
+}
+
+TEST(Simulation, AnErrorNobodyWaitsForWinsOverAStop) {
+  Simulation sim;
+  auto failing = [&]() -> Process {
+    co_await sim.delay(1_s);
+    sim.stop();
+    throw std::runtime_error("gripper jammed");
+  };
+  sim.start(failing());
+  sim.schedule(2_s, [] {});
+  try {
+    sim.run();
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "gripper jammed");
+  }
+  EXPECT_EQ(sim.now(), 1_s);
+  sim.run();  // the stop went with the error
+  EXPECT_EQ(sim.now(), 2_s);
+}
+
 TEST(Simulation, CallbacksMayScheduleMoreAndLargeCapturesWork) {
   Simulation sim;
   std::vector<double> big(100, 1.0);
