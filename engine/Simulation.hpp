@@ -121,8 +121,11 @@ class Simulation {
   static constexpr std::uint32_t kJoinTag = 3;
   static_assert(detail::EventEntry::kIndexBits == detail::Arena::kIndexBits);
   // Pending events beyond which the next event's target is fetched ahead (run_until): about
-  // where their slots and frames outgrow a first-level data cache of 32 to 48 KiB.
-  static constexpr std::size_t kPrefetchAbove = 256;
+  // where their slots and frames outgrow a first-level data cache of 32 to 48 KiB. A model's
+  // processes have frames of 1 to 2 KiB, so a few dozen of them do: the farm of 100 cells,
+  // with 60 to 250 pending, runs 3 % faster than with the 256 that PHOLD's 192-byte frames
+  // suggest, and the reference lines run as before (docs/performance.md).
+  static constexpr std::size_t kPrefetchAbove = 16;
 
   static std::uint32_t tag(const void* p, std::uint32_t kind) {
     return (kind << detail::EventEntry::kIndexBits) | detail::Arena::index_of(p);
