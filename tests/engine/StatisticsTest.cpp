@@ -81,6 +81,32 @@ TEST(StateTimer, SharesAddUpAndResetStartsAWindow) {
   EXPECT_THROW(t.set(15_s, 7), std::out_of_range);
 }
 
+// The first five states' totals live in the timer itself and the others on the heap: a timer
+// of seven states counts each of them, across that border, and resets them all.
+TEST(StateTimer, StatesBeyondTheFifthAreTimedAndReset) {
+  StateTimer t({"s0", "s1", "s2", "s3", "s4", "s5", "s6"}, 6);
+  EXPECT_EQ(t.state_count(), 7u);
+  for (int k = 0; k < 7; ++k) t.set(Time::seconds(1 + k * (k + 1) / 2.0), std::size_t(k));
+  // In state 6 first for 1 s, then state k for k + 1 s (k = 0 .. 5), then state 6 again.
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(t.time_in(std::size_t(k), 30_s), Time::seconds(k + 1)) << "state " << k;
+  }
+  EXPECT_EQ(t.time_in(6, 30_s), 1_s + (30_s - 22_s));
+  EXPECT_EQ(t.shares(30_s).size(), 7u);
+  t.reset(30_s);
+  t.set(31_s, 5);
+  EXPECT_EQ(t.time_in(6, 32_s), 1_s);
+  EXPECT_EQ(t.time_in(5, 32_s), 1_s);
+  EXPECT_EQ(t.time_in(0, 32_s), 0_s);
+  EXPECT_DOUBLE_EQ(t.share(5, 32_s), 0.5);
+  try {
+    t.set(33_s, 7);
+    FAIL() << "state 7 of 7 was accepted";
+  } catch (const std::out_of_range& e) {
+    EXPECT_STREQ(e.what(), "state 7 out of range: the timer has 7 states");
+  }
+}
+
 TEST(Counter, CountsAndResets) {
   Counter c;
   c.add();
