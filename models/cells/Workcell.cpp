@@ -801,37 +801,33 @@ Workcell::Workcell(LineContext& context, Spec spec)
     }
     shift_names_.push_back(op.repeat > 1 ? op.name + " shift" : std::string());
   }
-  auto fixed = [&](const engine::TimeDistribution& d) -> std::optional<engine::Time> {
-    if (!constant(d)) return std::nullopt;
-    return engine::Time::seconds(d.min());
-  };
   for (const auto& sequence : plan_.sequence()) {
     steps_.emplace_back();
     for (const std::size_t v : sequence) {
       const WorkcellPlan::Instance& in = plan_.instances()[v];
       const WorkcellSpec::Operation& op = spec_.operations[in.operation];
       const bool work = !in.shift;
+      const engine::TimeDistribution& duration = in.shift ? op.shift : op.duration;
+      const bool constant_time = constant(duration);
       Step st{&op,
-              in.shift ? &op.shift : &op.duration,
+              &duration,
               durations_[in.operation] ? &*durations_[in.operation] : nullptr,
-              std::nullopt,
+              constant_time ? engine::Time::seconds(duration.min()) : engine::Time::zero(),
               in.shift ? shift_names_[in.operation].c_str() : op.name.c_str(),
               in.cycle,
               op.items,
+              static_cast<std::uint32_t>(wait_refs_.size()),
+              0,
+              0,
               work && op.takes,
               work && op.outcome,
               work && op.delivers,
-              0,
-              0,
-              0,
-              0};
-      st.fixed = fixed(*st.duration);
-      st.waits_begin = static_cast<std::uint32_t>(wait_refs_.size());
+              constant_time};
       auto ref = [&](std::size_t a) {
         return WaitRef{waits_[a].get(), ready_[a].get(), plan_.waits()[a].lag};
       };
       for (const std::size_t a : waits_in[v]) wait_refs_.push_back(ref(a));
-      st.waits_end = st.raises_begin = static_cast<std::uint32_t>(wait_refs_.size());
+      st.waits_end = static_cast<std::uint32_t>(wait_refs_.size());
       for (const std::size_t a : waits_out[v]) wait_refs_.push_back(ref(a));
       st.raises_end = static_cast<std::uint32_t>(wait_refs_.size());
       steps_.back().push_back(st);
@@ -1130,7 +1126,7 @@ engine::Process Workcell::perform(std::size_t resource) {
       }
       state(MachineState::busy);
       const Time t0 = sim_.now();
-      Time left = st.fixed ? *st.fixed : st.duration->sample_time(*st.stream);
+      Time left = st.draw();
       if (st.outcome) {
         // The items' outcomes, drawn now: the failed ones' retries lengthen the operation.
         // The slots act together, so it takes as many rounds as its most tried item.
@@ -1140,7 +1136,7 @@ engine::Process Workcell::perform(std::size_t resource) {
           rounds = std::max(rounds, decide(op.retries, decided[k]));
         }
         for (std::uint32_t r = 1; r < rounds; ++r) {
-          left += op.retry_time + (st.fixed ? *st.fixed : st.duration->sample_time(*st.stream));
+          left += op.retry_time + st.draw();
         }
         if (op.clearing_time) {
           for (std::uint32_t k = 0; k < st.items; ++k) {
@@ -1224,7 +1220,7 @@ engine::Process Workcell::perform(std::size_t resource) {
         }
         if (blocked) state(MachineState::busy);
       }
-      for (std::uint32_t i = st.raises_begin; i < st.raises_end; ++i) {
+      for (std::uint32_t i = st.waits_end; i < st.raises_end; ++i) {
         const WaitRef& w = wait_refs_[i];
         if (w.ready) w.ready->push_back(sim_.now() + w.lag);
         w.tokens->give();
