@@ -4,15 +4,20 @@
 //   against its exact value by tests/bench/BenchModelsTest.cpp); kernel_ratio takes the ratios
 //   to the bare loop, interleaved in one run.
 //   Memory: bytes per pending event at 10^6 pending; peak bytes of each model.
+//   The normal quantile every truncated normal and lognormal draw calls (Wichura's AS 241),
+//   beside Boost's in double and in its default long double, on the same 2^16 probabilities.
 
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <boost/math/distributions/normal.hpp>
 
 #include "bench/AllocationCounter.hpp"
 #include "bench/BenchModels.hpp"
+#include "engine/Quantiles.hpp"
+#include "engine/RandomStream.hpp"
 #include "engine/Resource.hpp"
 #include "engine/Simulation.hpp"
 #include "engine/Store.hpp"
@@ -88,12 +93,49 @@ void BM_BytesPerPendingProcess(benchmark::State& state) {
   }
 }
 
+std::vector<double> uniform_probabilities() {
+  RandomStream rng(1, 0, "quantiles");
+  std::vector<double> ps(1 << 16);
+  for (double& p : ps) p = rng.uniform_open01();
+  return ps;
+}
+
+template <class Quantile>
+void time_quantile(benchmark::State& state, Quantile&& quantile) {
+  const std::vector<double> ps = uniform_probabilities();
+  for (auto _ : state) {
+    double sum = 0;
+    for (const double p : ps) sum += quantile(p);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["ns_per_call"] =
+      benchmark::Counter(double(ps.size()), benchmark::Counter::kIsIterationInvariantRate |
+                                                benchmark::Counter::kInvert);
+}
+
+void BM_NormalQuantile(benchmark::State& state) {
+  time_quantile(state, [](double p) { return Quantiles::normal(p); });
+}
+void BM_NormalQuantileBoostDouble(benchmark::State& state) {
+  namespace bm = boost::math;
+  const bm::normal_distribution<double, bm::policies::policy<bm::policies::promote_double<false>>>
+      standard;
+  time_quantile(state, [&](double p) { return bm::quantile(standard, p); });
+}
+void BM_NormalQuantileBoostLongDouble(benchmark::State& state) {
+  const boost::math::normal_distribution<double> standard;
+  time_quantile(state, [&](double p) { return boost::math::quantile(standard, p); });
+}
+
 BENCHMARK(BM_PholdBare)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PholdRaw)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PholdCoroutine)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_MM1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Tandem)->Unit(benchmark::kMillisecond)->UseRealTime();
 // One repetition only: the arena keeps freed blocks, so a second run would reuse them.
+BENCHMARK(BM_NormalQuantile);
+BENCHMARK(BM_NormalQuantileBoostDouble);
+BENCHMARK(BM_NormalQuantileBoostLongDouble);
 BENCHMARK(BM_BytesPerPendingCallback)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(1);
 BENCHMARK(BM_BytesPerPendingProcess)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(1);
 

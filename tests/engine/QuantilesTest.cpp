@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -21,6 +22,29 @@ TEST(Quantiles, TheNormalQuantileIsAccurateInDouble) {
   for (double p = 1e-9; p < 1; p += 0.0137) {
     EXPECT_NEAR(Quantiles::normal_cdf(Quantiles::normal(p)), p, 1e-14 * p) << p;
   }
+}
+
+// The tails a draw can reach (a uniform in double comes within 2^-53 of 0 and 1), the
+// symmetry the algorithm's two tails must keep, and the ends of the range, which a truncated
+// draw may round onto: -inf and +inf there, which its clamp turns into the truncation's ends.
+TEST(Quantiles, TheNormalQuantileHoldsInTheTailsAndAtTheEnds) {
+  // A relative error e in z is one of about z^2 e in the tail's probability, so the quantile
+  // to 2e-15 (as above) allows the round trip 2e-15 z^2 besides the 1e-14 above.
+  for (double p = 1e-300; p < 0.4; p *= 7.3) {
+    const double z = Quantiles::normal(p);
+    EXPECT_NEAR(Quantiles::normal_cdf(z), p, (1e-14 + 2e-15 * z * z) * p) << p;
+  }
+  // 1 - p is exact for these p (central and tail), so the quantiles are exact opposites.
+  for (const double p : {0.375, 0.25, 0.0625, std::ldexp(1.0, -10), std::ldexp(1.0, -40)}) {
+    EXPECT_EQ(Quantiles::normal(1.0 - p), -Quantiles::normal(p)) << p;
+  }
+  // Boost's quantile in long double: -8.2095361516013869 and -37.047096299361199.
+  EXPECT_NEAR(Quantiles::normal(std::ldexp(1.0, -53)), -8.2095361516013869, 2e-15 * 8.21);
+  EXPECT_NEAR(Quantiles::normal(1e-300), -37.047096299361199, 2e-15 * 37.05);
+  EXPECT_EQ(Quantiles::normal(0.0), -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(Quantiles::normal(1.0), std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isnan(Quantiles::normal(1.5)));
+  EXPECT_TRUE(std::isnan(Quantiles::normal(std::numeric_limits<double>::quiet_NaN())));
 }
 
 TEST(Quantiles, TheOthers) {
