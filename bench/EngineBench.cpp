@@ -132,10 +132,10 @@ BENCHMARK(BM_PholdRaw)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PholdCoroutine)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_MM1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Tandem)->Unit(benchmark::kMillisecond)->UseRealTime();
-// One repetition only: the arena keeps freed blocks, so a second run would reuse them.
 BENCHMARK(BM_NormalQuantile);
 BENCHMARK(BM_NormalQuantileBoostDouble);
 BENCHMARK(BM_NormalQuantileBoostLongDouble);
+// One repetition only: the arena keeps freed blocks, so a second run would reuse them.
 BENCHMARK(BM_BytesPerPendingCallback)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(1);
 BENCHMARK(BM_BytesPerPendingProcess)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(1);
 
