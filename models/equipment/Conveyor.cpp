@@ -270,27 +270,28 @@ engine::Process Conveyor::fail_and_repair(std::size_t mode) {
   }
 }
 
-engine::Process Conveyor::wait_for_belt(double position) {
-  for (;;) {
-    if (!running_) {
-      const engine::Event restart = restarted_;
-      co_await restart;
-      continue;
-    }
-    // Within a nanometre counts as there; otherwise wait at least one tick, so that rounding
-    // at large belt positions can never stall the belt in zero-length waits.
-    const double left = position - belt_position();
-    if (left <= 1e-9) co_return;
-    const auto ticks = static_cast<Time::rep>(std::llround(left / spec_.speed.m_per_s() * 1e9));
-    co_await sim_.delay(Time::from_ticks(std::max<Time::rep>(ticks, 1)));
-  }
+std::optional<Time> Conveyor::belt_wait(double position) const {
+  // Within a nanometre counts as there; otherwise at least one tick, so that rounding at large
+  // belt positions can never stall the belt in zero-length waits.
+  const double left = position - belt_position();
+  if (left <= 1e-9) return std::nullopt;
+  const auto ticks = static_cast<Time::rep>(std::llround(left / spec_.speed.m_per_s() * 1e9));
+  return Time::from_ticks(std::max<Time::rep>(ticks, 1));
 }
 
 engine::Process Conveyor::load_belt() {
   for (;;) {
     co_await free_.get(1.0);  // room on the belt
     // One pitch behind the previous item, measured on the belt.
-    co_await wait_for_belt(last_entry_ + spec_.pitch.m());
+    for (;;) {
+      if (!running_) {
+        co_await wait_until_running();
+      } else if (const std::optional<Time> left = belt_wait(last_entry_ + spec_.pitch.m())) {
+        co_await sim_.delay(*left);
+      } else {
+        break;
+      }
+    }
     Item item = co_await in_->get();
     count_aboard(sim_.now(), +1);
     const double at = belt_position();
@@ -303,7 +304,15 @@ engine::Process Conveyor::unload_belt() {
   const Time headway = Time::seconds(spec_.pitch.m() / spec_.speed.m_per_s());
   for (;;) {
     Carried c = co_await carried_.get();
-    co_await wait_for_belt(c.exit_at);
+    for (;;) {
+      if (!running_) {
+        co_await wait_until_running();
+      } else if (const std::optional<Time> left = belt_wait(c.exit_at)) {
+        co_await sim_.delay(*left);
+      } else {
+        break;
+      }
+    }
     const Time reached = sim_.now();
     if (spec_.kind == Kind::accumulating && sim_.now() < last_exit_ + headway) {
       co_await sim_.delay(last_exit_ + headway - sim_.now());  // queued items leave a pitch apart

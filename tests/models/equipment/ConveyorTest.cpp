@@ -141,8 +141,9 @@ TEST(Conveyor, IndexingChainMovesOnePitchPerIndex) {
 TEST(Conveyor, ItsContentIsWhatIsAboard) {
   // Items every 1 s onto a free 2 s belt, taken at once at its end: by Little's law one item
   // a second for 2 s each is 2 aboard, less the first second's missing item over the 900 s
-  // window; 3 at the instants where an item leaves as the next enters (the entry goes
-  // first), never the 4 that fill it.
+  // window; never more than 2, because at the instants where an item leaves as the next
+  // enters the exit goes first (the entry first would read 3 for no time), and never the 4
+  // that fill it.
   std::vector<Time> arrivals;
   for (int i = 0; i < 1000; ++i) arrivals.push_back(Time::seconds(i));
   LineSpec s;
@@ -154,7 +155,7 @@ TEST(Conveyor, ItsContentIsWhatIsAboard) {
   const LineResult r = line.run({0_s, 900_s, std::nullopt});
   const LineResult::Content& c = r.buffers.at("belt");
   EXPECT_NEAR(c.mean, 2.0 - 1.0 / 900, 1e-9);
-  EXPECT_EQ(c.max, 3.0);
+  EXPECT_EQ(c.max, 2.0);
   EXPECT_EQ(c.full_share, 0.0);
   // A saturated feed behind a 0.7 s station: the belt fills and stays full (4 places).
   LineSpec b;
