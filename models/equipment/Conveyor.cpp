@@ -270,11 +270,11 @@ engine::Process Conveyor::fail_and_repair(std::size_t mode) {
   }
 }
 
-std::optional<Time> Conveyor::belt_wait(double position) const {
+Time Conveyor::belt_wait(double position) const {
   // Within a nanometre counts as there; otherwise at least one tick, so that rounding at large
   // belt positions can never stall the belt in zero-length waits.
   const double left = position - belt_position();
-  if (left <= 1e-9) return std::nullopt;
+  if (left <= 1e-9) return Time::zero();
   const auto ticks = static_cast<Time::rep>(std::llround(left / spec_.speed.m_per_s() * 1e9));
   return Time::from_ticks(std::max<Time::rep>(ticks, 1));
 }
@@ -286,8 +286,8 @@ engine::Process Conveyor::load_belt() {
     for (;;) {
       if (!running_) {
         co_await wait_until_running();
-      } else if (const std::optional<Time> left = belt_wait(last_entry_ + spec_.pitch.m())) {
-        co_await sim_.delay(*left);
+      } else if (const Time left = belt_wait(last_entry_ + spec_.pitch.m()); left > Time::zero()) {
+        co_await sim_.delay(left);
       } else {
         break;
       }
@@ -307,8 +307,8 @@ engine::Process Conveyor::unload_belt() {
     for (;;) {
       if (!running_) {
         co_await wait_until_running();
-      } else if (const std::optional<Time> left = belt_wait(c.exit_at)) {
-        co_await sim_.delay(*left);
+      } else if (const Time left = belt_wait(c.exit_at); left > Time::zero()) {
+        co_await sim_.delay(left);
       } else {
         break;
       }

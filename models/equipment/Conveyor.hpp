@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstddef>
-#include <optional>
 #include <string>
 
 #include "engine/Container.hpp"
@@ -111,10 +110,11 @@ class Conveyor final : public LineComponent {
   engine::Process follow_calendar();
   engine::Process fail_and_repair(std::size_t mode);
   void show(std::size_t state);
-  // What the belt, running, takes to carry to `position`: nothing once it is there. The
-  // loader and the unloader wait in their own loops, not in a sub-process: a frame, a start
-  // and a join for every item cost more than the wait itself.
-  std::optional<engine::Time> belt_wait(double position) const;
+  // What the belt, running, takes to carry to `position`: zero once it is there. The loader
+  // and the unloader wait in their own loops, not in a sub-process: a frame, a start and a
+  // join for every item cost more than the wait itself. (A time, not an optional one: GCC
+  // returns an optional through memory, written a byte and read a word, which stalls.)
+  engine::Time belt_wait(double position) const;
 
   engine::Simulation& sim_;
   Spec spec_;
