@@ -73,7 +73,18 @@ BroccoliCalibration BroccoliCalibration::fit(const TrialData& data) {
                        b.reach_.at(v[i]) + b.pick_ + b.release_.at(v[i]),
                        r.at(v[i]) + b.pick_ + l.at(v[i])});
   }
+  b.set_odds();
   return b;
+}
+
+void BroccoliCalibration::set_odds() {
+  odds_.clear();
+  for (const Group& g : groups_) {
+    // Cut too low is a failure by the paper's criteria (Fig. 15): never more than the
+    // group's failures.
+    const double s = g.rate();
+    odds_.push_back({s, std::min(cut_too_low_count_ / cut_too_low_heads_, 1 - s)});
+  }
 }
 
 std::size_t BroccoliCalibration::group_of(double d) const {
@@ -87,19 +98,23 @@ std::size_t BroccoliCalibration::group_of(double d) const {
   return groups_.size();
 }
 
-double BroccoliCalibration::success(double d) const {
-  if (d > kOpeningMm) return 0.0;  // cannot be enveloped at all
+BroccoliCalibration::Odds BroccoliCalibration::odds(double d) const {
+  // A ball wider than the opening cannot be enveloped at all.
+  if (d > kOpeningMm) return {0.0, std::min(cut_too_low_count_ / cut_too_low_heads_, 1.0)};
   const std::size_t g = group_of(d);
   if (g == groups_.size()) {
     throw std::invalid_argument(
         fmt::format("flower ball of {} mm is outside the measured 135..185 mm groups", d));
   }
-  return groups_[g].rate();
+  return odds_[g];
+}
+
+double BroccoliCalibration::success(double d) const {
+  return odds(d).success;
 }
 
 double BroccoliCalibration::cut_too_low(double d) const {
-  // A failure by the paper's criteria (Fig. 15): never more than the group's failures.
-  return std::min(cut_too_low_count_ / cut_too_low_heads_, 1 - success(d));
+  return odds(d).cut_too_low;
 }
 
 std::optional<std::string> BroccoliCalibration::speed_problem(double v, TimeModel m,
@@ -163,11 +178,15 @@ BroccoliCalibration BroccoliCalibration::draw(engine::RandomStream& rng,
     const double k = cut_too_low_count_, n = cut_too_low_heads_;
     b.cut_too_low_count_ = n * engine::Quantiles::beta(k + 0.5, n - k + 0.5, u_low);
   }
-  if (!groups.has(ParameterGroup::broccoli_diameter)) return b;
+  if (!groups.has(ParameterGroup::broccoli_diameter)) {
+    b.set_odds();
+    return b;
+  }
   for (Group& g : b.groups_) {
     g.successes = g.picks * engine::Quantiles::beta(g.successes + 0.5, g.picks - g.successes + 0.5,
                                                     rng.uniform_open01());
   }
+  b.set_odds();
   return b;
 }
 

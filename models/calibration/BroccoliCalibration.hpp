@@ -59,6 +59,11 @@ class BroccoliCalibration {
   double success(double diameter_mm) const;
   // The probability that a pick of this ball fails by leaving the plant at 12 cm or less.
   double cut_too_low(double diameter_mm) const;
+  // Both, from one look-up of the ball's group: what a pick asks.
+  struct Odds {
+    double success, cut_too_low;
+  };
+  Odds odds(double diameter_mm) const;
   // Table 4's heads above 12 cm at each arm speed.
   struct HeightAtSpeed {
     double speed, plants, height_over_12cm;
@@ -92,7 +97,12 @@ class BroccoliCalibration {
   void check_speed(double v, TimeModel m, bool allow) const;
   double interpolate(double v, double Row::*column) const;
 
+  // Each group's odds, set from the groups and the cut-too-low counts wherever they change
+  // (fit, draw), so that a pick reads them instead of dividing.
+  void set_odds();
+
   std::vector<Group> groups_;
+  std::vector<Odds> odds_;  // per group
   std::vector<HeightAtSpeed> height_by_speed_;
   double cut_too_low_count_ = 0, cut_too_low_heads_ = 1;
   std::vector<Row> rows_;

@@ -38,8 +38,8 @@ BroccoliCrop::Pick BroccoliCrop::pick(const Plant& p, engine::RandomStream& rng)
     throw std::invalid_argument(
         fmt::format("flower ball of {} mm is outside the measured groups", p.diameter_mm));
   }
-  double success = calibration_.success(p.diameter_mm);
-  double low = calibration_.cut_too_low(p.diameter_mm);
+  const BroccoliCalibration::Odds odds = calibration_.odds(p.diameter_mm);
+  double success = odds.success, low = odds.cut_too_low;
   if (field_ != 1.0 && success < 1) {
     // Both ways of failing scaled alike, together at most certain failure.
     const double fail = std::min(1.0, field_ * (1 - success));

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "models/calibration/CsvTable.hpp"
 #include "models/calibration/EmbeddedData.hpp"
 #include "models/calibration/KaleCalibration.hpp"
+#include "models/calibration/ParameterGroups.hpp"
 #include "models/calibration/SeedlingCalibration.hpp"
 
 namespace cropline::models {
@@ -147,6 +149,33 @@ TEST(BroccoliCalibration, LeastSquaresFitAndLeaveOneOut) {
   EXPECT_NO_THROW((void)b.cycle_time(3.8, BroccoliCalibration::TimeModel::fit, true));
   EXPECT_DOUBLE_EQ(b.success(150), 0.9);
   EXPECT_DOUBLE_EQ(b.success(215), 0.0);  // wider than the opening
+}
+
+TEST(BroccoliCalibration, ADrawsOddsAreThoseOfItsOwnGroupsAndCounts) {
+  // A pick reads each group's odds, set once from the groups and the cut-too-low counts: a
+  // draw must set them afresh from what it drew, for either group of parameters alone too.
+  const BroccoliCalibration fitted = BroccoliCalibration::fit();
+  engine::RandomStream rng(7, 0, "broccoli posterior");
+  for (const ParameterGroups groups :
+       {ParameterGroups::all(), ParameterGroups::only(ParameterGroup::broccoli_diameter),
+        ParameterGroups::only(ParameterGroup::broccoli_cut_height)}) {
+    const BroccoliCalibration b = fitted.draw(rng, groups);
+    const double low = b.cut_too_low_count() / b.cut_too_low_heads();
+    EXPECT_EQ(low == fitted.cut_too_low_count() / fitted.cut_too_low_heads(),
+              !groups.has(ParameterGroup::broccoli_cut_height));
+    std::size_t moved = 0;
+    for (std::size_t g = 0; g < b.groups().size(); ++g) {
+      const BroccoliCalibration::Group& group = b.groups()[g];
+      const double middle = (group.diameter_min_mm + group.diameter_max_mm) / 2;
+      const BroccoliCalibration::Odds odds = b.odds(middle);
+      EXPECT_EQ(odds.success, group.successes / group.picks) << g;
+      EXPECT_EQ(odds.cut_too_low, std::min(low, 1 - odds.success)) << g;
+      EXPECT_EQ(b.success(middle), odds.success);
+      EXPECT_EQ(b.cut_too_low(middle), odds.cut_too_low);
+      moved += odds.success != fitted.success(middle);
+    }
+    EXPECT_EQ(moved, groups.has(ParameterGroup::broccoli_diameter) ? b.groups().size() : 0u);
+  }
 }
 
 TEST(SeedlingCalibration, MainEffectsReproduceThePublishedLevelMeans) {
