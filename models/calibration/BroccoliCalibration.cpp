@@ -178,13 +178,12 @@ BroccoliCalibration BroccoliCalibration::draw(engine::RandomStream& rng,
     const double k = cut_too_low_count_, n = cut_too_low_heads_;
     b.cut_too_low_count_ = n * engine::Quantiles::beta(k + 0.5, n - k + 0.5, u_low);
   }
-  if (!groups.has(ParameterGroup::broccoli_diameter)) {
-    b.set_odds();
-    return b;
-  }
-  for (Group& g : b.groups_) {
-    g.successes = g.picks * engine::Quantiles::beta(g.successes + 0.5, g.picks - g.successes + 0.5,
-                                                    rng.uniform_open01());
+  if (groups.has(ParameterGroup::broccoli_diameter)) {
+    for (Group& g : b.groups_) {
+      g.successes =
+          g.picks * engine::Quantiles::beta(g.successes + 0.5, g.picks - g.successes + 0.5,
+                                            rng.uniform_open01());
+    }
   }
   b.set_odds();
   return b;
