@@ -77,11 +77,12 @@ class Time {
  private:
   // std::llround's rounding (halves away from zero), inline: the library call was 3 % of a
   // farm's run. Exact for |x| < 9.2e18: below 2^53 the truncation and the fraction are exact,
-  // above it every double is an integer.
+  // above it every double is an integer. Without a branch: a drawn time's fraction is random,
+  // so a branch on it was mispredicted every other draw.
   static constexpr rep round_half_away(double x) {
     const rep r = static_cast<rep>(x);
     const double fraction = x - static_cast<double>(r);
-    return fraction >= 0.5 ? r + 1 : fraction <= -0.5 ? r - 1 : r;
+    return r + static_cast<rep>(fraction >= 0.5) - static_cast<rep>(fraction <= -0.5);
   }
 
   constexpr explicit Time(rep ticks) : ticks_(ticks) {}

@@ -1,3 +1,7 @@
+#include <cmath>
+#include <random>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "engine/Time.hpp"
@@ -21,6 +25,44 @@ TEST(Time, SecondsRoundToNearestNanosecond) {
   EXPECT_EQ(Time::seconds(1e-9 * 0.51).ticks(), 1);
   EXPECT_EQ(Time::seconds(-2.0).ticks(), -2'000'000'000);
   EXPECT_DOUBLE_EQ(Time::minutes(1.5).to_seconds(), 90.0);
+}
+
+// The inline rounding is std::llround's, to the tick: halves go away from zero, the double
+// just below a half goes down, and times too large for a fraction are already whole. Each
+// probe is a number of ticks t, reached as the seconds s whose s * 1e9 is exactly t (the
+// nearest such s, found by stepping), so that the halves really are halves.
+TEST(Time, SecondsRoundAsLlroundDoes) {
+  std::vector<double> ticks = {0.5,
+                               -0.5,
+                               1.5,
+                               -2.5,
+                               std::nextafter(0.5, 0.0),
+                               std::nextafter(-0.5, 0.0),
+                               std::nextafter(2.5, 3.0),
+                               4503599627370495.5,   // 2^52 - 0.5
+                               -4503599627370495.5,  // -(2^52 - 0.5)
+                               9007199254740994.0,   // 2^53 + 2
+                               9.1e18,
+                               -9.1e18};
+  std::mt19937_64 gen(15);
+  std::uniform_real_distribution<double> any(-1e6, 1e6);
+  for (int i = 0; i < 100000; ++i) ticks.push_back(any(gen));
+  for (int i = 0; i < 1000; ++i) ticks.push_back(std::floor(any(gen)) + 0.5);
+  int exact = 0, halves = 0;
+  for (const double t : ticks) {
+    double s = t / 1e9;
+    for (int step = 0; step < 4 && s * 1e9 != t; ++step) {
+      s = std::nextafter(s, s * 1e9 < t ? HUGE_VAL : -HUGE_VAL);
+    }
+    const double product = s * 1e9;
+    exact += product == t;
+    halves += product == t && std::fabs(t - std::trunc(t)) == 0.5;
+    EXPECT_EQ(Time::seconds(s).ticks(), std::llround(product)) << "at " << product << " ticks";
+  }
+  // Most probes are met exactly (some numbers of ticks are no double's product with 1e9), and
+  // so are most of the halves: the comparisons above did test the halves.
+  EXPECT_GT(exact, 90000) << halves;
+  EXPECT_GT(halves, 800) << exact;
 }
 
 TEST(Time, ArithmeticIsExactAndAssociative) {
