@@ -85,17 +85,29 @@ void BroccoliCalibration::set_odds() {
     const double s = g.rate();
     odds_.push_back({s, std::min(cut_too_low_count_ / cut_too_low_heads_, 1 - s)});
   }
+  // Table 3's groups follow on from each other (and a user's table keeps them: TrialSchema),
+  // which group_of's count of lower bounds relies on.
+  lower_.clear();
+  for (std::size_t g = 0; g < groups_.size(); ++g) {
+    const Group& group = groups_[g];
+    if (!(group.diameter_min_mm < group.diameter_max_mm) ||
+        (g > 0 && group.diameter_min_mm != groups_[g - 1].diameter_max_mm)) {
+      throw std::invalid_argument(fmt::format(
+          "broccoli diameter group {} ({}..{} mm) does not follow on from the one before", g + 1,
+          group.diameter_min_mm, group.diameter_max_mm));
+    }
+    lower_.push_back(group.diameter_min_mm);
+  }
+  upper_ = groups_.empty() ? 0.0 : groups_.back().diameter_max_mm;
 }
 
 std::size_t BroccoliCalibration::group_of(double d) const {
-  for (std::size_t g = 0; g < groups_.size(); ++g) {
-    const bool last = g + 1 == groups_.size();
-    if (d >= groups_[g].diameter_min_mm &&
-        (d < groups_[g].diameter_max_mm || (last && d <= groups_[g].diameter_max_mm))) {
-      return g;
-    }
-  }
-  return groups_.size();
+  // The last group whose lower bound is at or below d (the groups follow on from each other:
+  // set_odds), counted without a branch: a ball's diameter is random, and the exit from a scan
+  // of the groups was mispredicted at most picks.
+  std::size_t at_or_below = 0;
+  for (const double lower : lower_) at_or_below += static_cast<std::size_t>(d >= lower);
+  return at_or_below > 0 && d <= upper_ ? at_or_below - 1 : groups_.size();
 }
 
 BroccoliCalibration::Odds BroccoliCalibration::odds(double d) const {

@@ -103,6 +103,9 @@ class BroccoliCalibration {
 
   std::vector<Group> groups_;
   std::vector<Odds> odds_;  // per group
+  // The groups' lower bounds and the last one's upper, which group_of counts against.
+  std::vector<double> lower_;
+  double upper_ = 0;
   std::vector<HeightAtSpeed> height_by_speed_;
   double cut_too_low_count_ = 0, cut_too_low_heads_ = 1;
   std::vector<Row> rows_;

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -176,6 +177,50 @@ TEST(BroccoliCalibration, ADrawsOddsAreThoseOfItsOwnGroupsAndCounts) {
     }
     EXPECT_EQ(moved, groups.has(ParameterGroup::broccoli_diameter) ? b.groups().size() : 0u);
   }
+}
+
+// A ball's group, found by counting lower bounds, is the one its diameter lies in by Table 3:
+// [min, max), the last group's max included; none outside them.
+TEST(BroccoliCalibration, ABallsGroupIsTheOneItsDiameterLiesIn) {
+  const BroccoliCalibration b = BroccoliCalibration::fit();
+  const auto& groups = b.groups();
+  ASSERT_EQ(groups.size(), 5u);
+  const auto lies_in = [&](double d) {
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      const bool last = g + 1 == groups.size();
+      if (d >= groups[g].diameter_min_mm &&
+          (d < groups[g].diameter_max_mm || (last && d <= groups[g].diameter_max_mm))) {
+        return g;
+      }
+    }
+    return groups.size();
+  };
+  std::vector<double> diameters = {std::nan(""), -1.0, 0.0, 209.0, 210.0, 1e9};
+  for (const BroccoliCalibration::Group& g : groups) {
+    for (const double d : {g.diameter_min_mm, g.diameter_max_mm}) {
+      diameters.insert(diameters.end(), {std::nextafter(d, 0.0), d, std::nextafter(d, 1e3)});
+    }
+  }
+  for (double d = 130.0; d <= 190.0; d += 0.125) diameters.push_back(d);
+  for (const double d : diameters) {
+    const std::size_t g = lies_in(d);
+    EXPECT_EQ(b.group_of(d), g) << d;
+    if (g == groups.size()) {
+      // Wider than the opening is no group's and fails outright; the rest are refused.
+      if (!(d > BroccoliCalibration::kOpeningMm)) {
+        EXPECT_THROW((void)b.odds(d), std::invalid_argument) << d;
+      }
+      continue;
+    }
+    EXPECT_EQ(b.odds(d).success, groups[g].rate()) << d;
+  }
+  EXPECT_EQ(b.group_of(135.0), 0u);
+  EXPECT_EQ(b.group_of(145.0), 1u);
+  EXPECT_EQ(b.group_of(std::nextafter(145.0, 0.0)), 0u);
+  EXPECT_EQ(b.group_of(185.0), 4u);
+  EXPECT_EQ(b.group_of(std::nextafter(185.0, 1e3)), 5u);
+  EXPECT_EQ(b.group_of(std::nextafter(135.0, 0.0)), 5u);
+  EXPECT_EQ(b.group_of(std::nan("")), 5u);
 }
 
 TEST(SeedlingCalibration, MainEffectsReproduceThePublishedLevelMeans) {
