@@ -7,6 +7,7 @@
 //   The normal quantile every truncated normal and lognormal draw calls (Wichura's AS 241),
 //   beside Boost's in double and in its default long double, on the same 2^16 probabilities.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -16,6 +17,7 @@
 
 #include "bench/AllocationCounter.hpp"
 #include "bench/BenchModels.hpp"
+#include "engine/Distribution.hpp"
 #include "engine/Quantiles.hpp"
 #include "engine/RandomStream.hpp"
 #include "engine/Resource.hpp"
@@ -127,6 +129,51 @@ void BM_NormalQuantileBoostLongDouble(benchmark::State& state) {
   time_quantile(state, [&](double p) { return boost::math::quantile(standard, p); });
 }
 
+// An empirical draw among state.range(0) values (weights 1 to 5 in turn), and the same draws
+// by std::upper_bound's search, whose branches follow the uniform, as Distribution drew them
+// until 2026-12-24: the pair says what the search without a branch saves.
+struct EmpiricalCase {
+  std::vector<double> values, weights, cumulative;
+  explicit EmpiricalCase(std::int64_t n) {
+    double total = 0;
+    for (std::int64_t i = 0; i < n; ++i) {
+      values.push_back(double(i));
+      weights.push_back(1.0 + double(i % 5));
+      total += weights.back();
+    }
+    double sum = 0;
+    for (const double w : weights) cumulative.push_back((sum += w) / total);
+    cumulative.back() = 1.0;
+  }
+};
+
+template <class Draw>
+void time_draws(benchmark::State& state, Draw&& draw) {
+  constexpr int kDraws = 1 << 16;
+  RandomStream rng(1, 0, "empirical");
+  for (auto _ : state) {
+    double sum = 0;
+    for (int i = 0; i < kDraws; ++i) sum += draw(rng);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["ns_per_draw"] = benchmark::Counter(
+      double(kDraws), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_EmpiricalDraw(benchmark::State& state) {
+  const EmpiricalCase c(state.range(0));
+  const Distribution d = Distribution::empirical(c.values, c.weights);
+  time_draws(state, [&](RandomStream& rng) { return d.sample(rng); });
+}
+void BM_EmpiricalDrawByUpperBound(benchmark::State& state) {
+  const EmpiricalCase c(state.range(0));
+  time_draws(state, [&](RandomStream& rng) {
+    const double u = rng.uniform01();
+    const auto at = std::upper_bound(c.cumulative.begin(), c.cumulative.end(), u);
+    return c.values[static_cast<std::size_t>(at - c.cumulative.begin())];
+  });
+}
+
 BENCHMARK(BM_PholdBare)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PholdRaw)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PholdCoroutine)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -135,6 +182,8 @@ BENCHMARK(BM_Tandem)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_NormalQuantile);
 BENCHMARK(BM_NormalQuantileBoostDouble);
 BENCHMARK(BM_NormalQuantileBoostLongDouble);
+BENCHMARK(BM_EmpiricalDraw)->Arg(4)->Arg(64);
+BENCHMARK(BM_EmpiricalDrawByUpperBound)->Arg(4)->Arg(64);
 // One repetition only: the arena keeps freed blocks, so a second run would reuse them.
 BENCHMARK(BM_BytesPerPendingCallback)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(1);
 BENCHMARK(BM_BytesPerPendingProcess)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(1);

@@ -28,6 +28,19 @@ double z_phi(double z) {
   throw std::invalid_argument(what);
 }
 
+// std::upper_bound's index (the first element above u) in the ascending, non-empty `sorted`,
+// by a search that halves its range without a branch: u is a fresh uniform, so each of a
+// binary search's branches was mispredicted about half the time.
+std::size_t first_above(const std::vector<double>& sorted, double u) {
+  const double* base = sorted.data();
+  for (std::size_t n = sorted.size(); n > 1;) {
+    const std::size_t half = n / 2;
+    base = base[half] <= u ? base + half : base;
+    n -= half;
+  }
+  return static_cast<std::size_t>(base - sorted.data()) + (*base <= u ? 1 : 0);
+}
+
 void check_bounds(const char* kind, double lo, double hi) {
   if (std::isnan(lo) || std::isnan(hi) || !(lo < hi)) {
     bad(fmt::format("{} truncation needs lo < hi, got [{}, {}]", kind, lo, hi));
@@ -193,8 +206,7 @@ double Distribution::sample(RandomStream& rng) const {
           },
           [&](const Empirical& d) {
             const double u = rng.uniform01();
-            const auto it = std::upper_bound(d.cumulative.begin(), d.cumulative.end(), u);
-            return d.values[static_cast<std::size_t>(it - d.cumulative.begin())];
+            return d.values[first_above(d.cumulative, u)];
           },
           [&](const Bernoulli& d) { return rng.uniform01() < d.p ? 1.0 : 0.0; },
       },

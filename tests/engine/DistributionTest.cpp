@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -55,6 +56,36 @@ TEST(Distribution, ClosedFormMoments) {
   EXPECT_NEAR(Distribution::lognormal(0.0, 0.5).mean(), std::exp(s2 / 2), 1e-12);
   EXPECT_NEAR(Distribution::lognormal_from_moments(65.7, 12.22).mean(), 65.7, 1e-9);
   EXPECT_NEAR(std::sqrt(Distribution::lognormal_from_moments(65.7, 12.22).variance()), 12.22, 1e-9);
+}
+
+// An empirical draw is the value whose cumulative weight is the first above the draw's
+// uniform, as std::upper_bound finds it: checked against it for 1 to 9 values, with weights of
+// zero among them (cumulative weights that repeat, which a value of weight zero never wins).
+TEST(Distribution, AnEmpiricalDrawIsTheFirstValueAboveItsUniform) {
+  for (std::size_t n = 1; n <= 9; ++n) {
+    std::vector<double> values, weights, cumulative;
+    double total = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      values.push_back(10.0 * static_cast<double>(i));
+      weights.push_back(i % 3 == 1 ? 0.0 : 1.0 + static_cast<double>(i));
+      total += weights.back();
+    }
+    double sum = 0;
+    for (const double w : weights) cumulative.push_back((sum += w) / total);
+    cumulative.back() = 1.0;
+    const Distribution d = Distribution::empirical(values, weights);
+    RandomStream drawn(3, n, "empirical"), same(3, n, "empirical");
+    std::vector<int> hits(n, 0);
+    for (int k = 0; k < 20000; ++k) {
+      const double u = same.uniform01();
+      const auto at = std::upper_bound(cumulative.begin(), cumulative.end(), u);
+      const double want = values[static_cast<std::size_t>(at - cumulative.begin())];
+      const double got = d.sample(drawn);
+      ASSERT_EQ(got, want) << n << " values, draw " << k;
+      ++hits[static_cast<std::size_t>(got / 10.0)];
+    }
+    for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(hits[i] == 0, weights[i] == 0.0) << n << " " << i;
+  }
 }
 
 TEST(Distribution, EveryKindUsesExactlyOneUniformPerDraw) {
