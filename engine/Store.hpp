@@ -46,10 +46,13 @@ class Store {
   class GetAwaiter;
   // `rank` is the sender's place in the store's merge rule (set_merge), 0 for none.
   PutAwaiter put(T item, int rank = 0) { return PutAwaiter(*this, std::move(item), rank); }
-  // Puts an item made by `make` at the moment the store accepts it, so that what the item
-  // records (its entry time, its serial number) is the time it really went in.
-  PutAwaiter put_made(std::function<T()> make, int rank = 0) {
-    return PutAwaiter(*this, std::move(make), rank);
+  // Puts `item`, stamped by `stamp` at the moment the store accepts it, so that what the item
+  // records (its entry time, its serial number) is the time it really went in. The stamp
+  // writes into the item where it then lies, in the store or with its getter: an item stamped
+  // and then copied at once was read whole just after its fields were written, a load the
+  // processor cannot serve from those stores while they are in flight.
+  PutAwaiter put_made(T item, std::function<void(T&)> stamp, int rank = 0) {
+    return PutAwaiter(*this, std::move(item), std::move(stamp), rank);
   }
   // Chooses among waiting putters by `rule`; `inputs` is the number of ranks alternated.
   void set_merge(Merge rule, int inputs) {
@@ -96,8 +99,8 @@ class Store {
     PutAwaiter(Store& s, T item, int rank = 0) : first_(&s), item_(std::move(item)) {
       first_leg_.rank = rank;
     }
-    PutAwaiter(Store& s, std::function<T()> make, int rank = 0)
-        : first_(&s), make_(std::move(make)) {
+    PutAwaiter(Store& s, T item, std::function<void(T&)> stamp, int rank = 0)
+        : first_(&s), item_(std::move(item)), stamp_(std::move(stamp)) {
       first_leg_.rank = rank;
     }
     // Into the first of `stores` (at least one) that accepts now, tried in their order; when
@@ -110,12 +113,13 @@ class Store {
           item_(std::move(item)) {
       if (ranks_ != nullptr) first_leg_.rank = ranks_[0];
     }
-    PutAwaiter(std::span<Store* const> stores, std::function<T()> make,
+    PutAwaiter(std::span<Store* const> stores, T item, std::function<void(T&)> stamp,
                std::span<const int> ranks = {})
         : first_(stores.front()),
           others_(stores.subspan(1)),
           ranks_(ranks.empty() ? nullptr : ranks.data()),
-          make_(std::move(make)) {
+          item_(std::move(item)),
+          stamp_(std::move(stamp)) {
       if (ranks_ != nullptr) first_leg_.rank = ranks_[0];
     }
     PutAwaiter(const PutAwaiter&) = delete;
@@ -177,14 +181,18 @@ class Store {
       // A put into one store has already left its only queue (the store popped it).
       if (waiting_ && !others_.empty()) leave();
       waiting_ = false;
-      return make_ ? make_() : std::move(*item_);
+      return std::move(*item_);
+    }
+    // Stamps the item taken, where it now lies (put_made).
+    void stamp(T& placed) const {
+      if (stamp_) stamp_(placed);
     }
 
     Store* first_;
     std::span<Store* const> others_;
     const int* ranks_ = nullptr;  // the sender's rank in each store, or nullptr for all 0
     std::optional<T> item_;
-    std::function<T()> make_;
+    std::function<void(T&)> stamp_;
     PutLeg first_leg_;
     std::unique_ptr<PutLeg[]> other_legs_;
     Store* chosen_ = nullptr;
@@ -204,7 +212,7 @@ class Store {
         PutLeg* p = s.capacity_ == 0 ? s.next_putter() : nullptr;
         if (p == nullptr) return false;
         PutAwaiter& put = *p->owner;
-        item_.emplace(put.take(s));
+        put.stamp(item_.emplace(put.take(s)));
         put.grant();
         return true;
       }
@@ -212,7 +220,7 @@ class Store {
       s.items_.pop_front();
       if (PutLeg* p = s.next_putter()) {
         PutAwaiter& put = *p->owner;
-        s.items_.push_back(put.take(s));
+        put.stamp(s.items_.push_back(put.take(s)));
         put.grant();
       }
       s.changed();
@@ -260,13 +268,13 @@ class Store {
   bool accept(PutAwaiter& p) {
     if (GetAwaiter* g = getters_.pop_front()) {
       took(p);
-      g->item_.emplace(p.take(*this));
+      p.stamp(g->item_.emplace(p.take(*this)));
       g->grant();
       return true;
     }
     if (items_.size() < capacity_) {
       took(p);
-      items_.push_back(p.take(*this));
+      p.stamp(items_.push_back(p.take(*this)));
       changed();
       return true;
     }

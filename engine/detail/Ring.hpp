@@ -27,10 +27,13 @@ class Ring {
   // The i-th item from the front.
   const T& operator[](std::size_t i) const { return *slot((head_ + i) & (capacity_ - 1)); }
 
-  void push_back(T item) {
+  // Returns the item where it now lies.
+  T& push_back(T item) {
     if (size_ == capacity_) grow();
-    ::new (static_cast<void*>(slot((head_ + size_) & (capacity_ - 1)))) T(std::move(item));
+    T* placed =
+        ::new (static_cast<void*>(slot((head_ + size_) & (capacity_ - 1)))) T(std::move(item));
     ++size_;
+    return *placed;
   }
   void pop_front() {
     std::destroy_at(slot(head_));

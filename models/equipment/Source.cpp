@@ -109,15 +109,12 @@ engine::Process Source::run() {
       next_.attributes[attribute_at_[a]] = spec_.attributes[a].draw(*attribute_rng_);
     }
     // Capturing `this` alone keeps the function small enough not to allocate per item.
-    co_await out_->put_made(
-        [this] {
-          flow_.wip.add(sim_.now(), 1);
-          made_.add();
-          next_.id = flow_.next_id++;
-          next_.created = sim_.now();
-          return next_;
-        },
-        next_);
+    co_await out_->put_made(next_, [this](Item& item) {
+      flow_.wip.add(sim_.now(), 1);
+      made_.add();
+      item.id = flow_.next_id++;
+      item.created = sim_.now();
+    });
     if (flow_.wip.current() > double(Limits::kWorkInProcess)) [[unlikely]] {
       throw engine::RunawayError(fmt::format(
           "source '{}' floods the line: {} items in process at {} (cropline stops a run at "

@@ -78,14 +78,14 @@ Outlet::ItemStore::PutAwaiter Outlet::routed_put(Item item) {
   return stores_[i]->put(item, ranks_[i]);
 }
 
-Outlet::ItemStore::PutAwaiter Outlet::put_made(std::function<Item()> make, const Item& preview) {
-  if (stores_.size() == 1) return stores_.front()->put_made(std::move(make), ranks_.front());
+Outlet::ItemStore::PutAwaiter Outlet::put_made(const Item& item, std::function<void(Item&)> stamp) {
+  if (stores_.size() == 1) return stores_.front()->put_made(item, std::move(stamp), ranks_.front());
   if (waits_on_all()) {
-    return ItemStore::PutAwaiter(std::span<ItemStore* const>(stores_), std::move(make),
+    return ItemStore::PutAwaiter(std::span<ItemStore* const>(stores_), item, std::move(stamp),
                                  std::span<const int>(ranks_));
   }
-  const std::size_t i = next(preview);
-  return stores_[i]->put_made(std::move(make), ranks_[i]);
+  const std::size_t i = next(item);
+  return stores_[i]->put_made(item, std::move(stamp), ranks_[i]);
 }
 
 bool Outlet::routed_accepts_now(const Item& item) {

@@ -34,9 +34,9 @@ class Outlet {
   ItemStore::PutAwaiter put(Item item) {
     return stores_.size() == 1 ? stores_.front()->put(item, ranks_.front()) : routed_put(item);
   }
-  // Puts an item made at the moment a destination accepts it (Store::put_made); `preview`
-  // carries what a rule chooses by (its attributes).
-  ItemStore::PutAwaiter put_made(std::function<Item()> make, const Item& preview);
+  // Puts `item`, stamped by `stamp` at the moment a destination accepts it
+  // (Store::put_made); a rule chooses by what it carries already (its attributes).
+  ItemStore::PutAwaiter put_made(const Item& item, std::function<void(Item&)> stamp);
   // Whether a put of `item` now would complete without waiting (for a belt that stops when its
   // destination is busy). A rule that picks one destination picks it here for the next put.
   bool accepts_now(const Item& item) {

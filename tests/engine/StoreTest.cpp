@@ -152,6 +152,54 @@ TEST(Store, InterruptedPutIntoSeveralLeavesEveryQueue) {
   EXPECT_EQ(b.waiting_putters(), 0u);
 }
 
+// A put_made item is stamped once, when the store takes it, and the getter receives it as
+// stamped, whichever way it goes in: into room (at 0 s), to a waiting getter (at 2 s), from a
+// full store's queue when a get makes room (at 5 s), and handed over at a rendezvous (at 9 s).
+TEST(Store, APutMadeItemIsStampedWhenTheStoreTakesIt) {
+  struct Tagged {
+    int serial = 0;
+    Time stamped = Time::max();
+    int stamps = 0;
+  };
+  Simulation sim;
+  Store<Tagged> buffer(sim, "buffer", 1), rendezvous(sim, "rendezvous", 0);
+  std::vector<Tagged> got;
+  int next = 0;
+  const auto stamp = [&](Tagged& t) {
+    t.serial = ++next;
+    t.stamped = sim.now();
+    ++t.stamps;
+  };
+  auto producer = [&]() -> Process {
+    co_await buffer.put_made(Tagged{}, stamp);  // room: taken at once, at 0 s
+    co_await sim.delay(2_s);
+    co_await buffer.put_made(Tagged{}, stamp);      // the getter waits since 1 s: at 2 s
+    co_await buffer.put_made(Tagged{}, stamp);      // room at once, at 2 s
+    co_await buffer.put_made(Tagged{}, stamp);      // full: waits for the get at 5 s
+    co_await rendezvous.put_made(Tagged{}, stamp);  // waits for the getter at 9 s
+  };
+  auto consumer = [&]() -> Process {
+    got.push_back(co_await buffer.get());  // at 0 s
+    co_await sim.delay(1_s);
+    got.push_back(co_await buffer.get());  // waits to 2 s
+    co_await sim.delay(3_s);
+    got.push_back(co_await buffer.get());  // at 5 s, letting the waiting put in
+    got.push_back(co_await buffer.get());
+    co_await sim.delay(4_s);
+    got.push_back(co_await rendezvous.get());  // at 9 s
+  };
+  sim.start(producer());
+  sim.start(consumer());
+  sim.run();
+  ASSERT_EQ(got.size(), 5u);
+  const Time expected[] = {0_s, 2_s, 2_s, 5_s, 9_s};
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].serial, static_cast<int>(i) + 1) << i;
+    EXPECT_EQ(got[i].stamped, expected[i]) << i;
+    EXPECT_EQ(got[i].stamps, 1) << i;
+  }
+}
+
 TEST(Store, UnboundedByDefault) {
   Simulation sim;
   Store<int> s(sim, "sink");
