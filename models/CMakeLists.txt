@@ -26,6 +26,7 @@ add_library(cropline_models
   cells/Workcell.cpp
   cells/WorkcellLoops.cpp
   cells/WorkcellPlan.cpp
+  cells/WorkcellStepTables.cpp
   crops/BroccoliCrop.cpp
   crops/KaleCrop.cpp
   crops/SeedlingCrop.cpp

@@ -13,6 +13,7 @@
 
 #include "models/calibration/Fitted.hpp"
 #include "models/cells/WorkcellLoops.hpp"
+#include "models/cells/WorkcellStepTables.hpp"
 #include "models/equipment/Gantry.hpp"
 #include "models/equipment/JointArm.hpp"
 #include "models/equipment/MachineState.hpp"
@@ -793,7 +794,7 @@ Workcell::Workcell(LineContext& context, Spec spec)
   // operation with a random duration or shift has a stream (named after it, so that which
   // others have one changes none of its draws).
   auto constant = [](const engine::TimeDistribution& d) { return d.min() == d.max(); };
-  durations_.resize(spec_.operations.size());  // the steps point into it
+  durations_.resize(spec_.operations.size());  // the steps name them by their operation
   for (std::size_t o = 0; o < spec_.operations.size(); ++o) {
     const auto& op = spec_.operations[o];
     if (!constant(op.duration) || (op.repeat > 1 && !constant(op.shift))) {
@@ -801,28 +802,27 @@ Workcell::Workcell(LineContext& context, Spec spec)
     }
     shift_names_.push_back(op.repeat > 1 ? op.name + " shift" : std::string());
   }
+  WorkcellSteps steps;
   for (const auto& sequence : plan_.sequence()) {
-    steps_.emplace_back();
+    steps.emplace_back();
     for (const std::size_t v : sequence) {
       const WorkcellPlan::Instance& in = plan_.instances()[v];
       const WorkcellSpec::Operation& op = spec_.operations[in.operation];
       const bool work = !in.shift;
       const engine::TimeDistribution& duration = in.shift ? op.shift : op.duration;
       const bool constant_time = constant(duration);
-      Step st{&op,
-              &duration,
-              durations_[in.operation] ? &*durations_[in.operation] : nullptr,
-              constant_time ? engine::Time::seconds(duration.min()) : engine::Time::zero(),
-              in.shift ? shift_names_[in.operation].c_str() : op.name.c_str(),
-              in.cycle,
-              op.items,
-              static_cast<std::uint32_t>(wait_refs_.size()),
-              0,
-              0,
-              work && op.takes,
-              work && op.outcome,
-              work && op.delivers,
-              constant_time};
+      WorkcellStep st{constant_time ? engine::Time::seconds(duration.min()) : engine::Time::zero(),
+                      static_cast<std::uint32_t>(in.operation),
+                      in.cycle,
+                      op.items,
+                      static_cast<std::uint32_t>(wait_refs_.size()),
+                      0,
+                      0,
+                      in.shift,
+                      work && op.takes,
+                      work && op.outcome,
+                      work && op.delivers,
+                      constant_time};
       auto ref = [&](std::size_t a) {
         return WaitRef{waits_[a].get(), ready_[a].get(), plan_.waits()[a].lag};
       };
@@ -830,9 +830,11 @@ Workcell::Workcell(LineContext& context, Spec spec)
       st.waits_end = static_cast<std::uint32_t>(wait_refs_.size());
       for (const std::size_t a : waits_out[v]) wait_refs_.push_back(ref(a));
       st.raises_end = static_cast<std::uint32_t>(wait_refs_.size());
-      steps_.back().push_back(st);
+      steps.back().push_back(st);
     }
   }
+  steps_ = context.step_tables != nullptr ? context.step_tables->share(std::move(steps))
+                                          : std::make_shared<const WorkcellSteps>(std::move(steps));
   for (const auto& op : spec_.operations) decides_ = decides_ || op.outcome;
   for (std::size_t r = 0; r < spec_.resources.size(); ++r) {
     resource_states_.emplace_back(machine_state_names(), MachineState::starved, sim_.now());
@@ -1086,10 +1088,10 @@ engine::Process Workcell::perform(std::size_t resource) {
   // Traced as the item of each operation: the first item this resource last took; the plan
   // cycle for a resource that takes none (a conveyor's index).
   std::optional<std::uint64_t> holding;
-  const std::vector<Step>& steps = steps_[resource];
+  const std::vector<WorkcellStep>& steps = (*steps_)[resource];
   const std::uint64_t plan_cycles = plan_.cycles();
   for (std::uint64_t cycle = 0;; ++cycle) {
-    for (const Step& st : steps) {
+    for (const WorkcellStep& st : steps) {
       // Starved only for a wait that has to wait: no time passes at one that does not.
       for (std::uint32_t i = st.waits_begin; i < st.waits_end; ++i) {
         const WaitRef& w = wait_refs_[i];
@@ -1126,17 +1128,17 @@ engine::Process Workcell::perform(std::size_t resource) {
       }
       state(MachineState::busy);
       const Time t0 = sim_.now();
-      Time left = st.draw();
+      Time left = draw(st);
       if (st.outcome) {
         // The items' outcomes, drawn now: the failed ones' retries lengthen the operation.
         // The slots act together, so it takes as many rounds as its most tried item.
-        const WorkcellSpec::Operation& op = *st.op;
+        const WorkcellSpec::Operation& op = spec_.operations[st.operation];
         std::uint32_t rounds = 1;
         for (std::uint32_t k = 0; k < st.items; ++k) {
           rounds = std::max(rounds, decide(op.retries, decided[k]));
         }
         for (std::uint32_t r = 1; r < rounds; ++r) {
-          left += op.retry_time + st.draw();
+          left += op.retry_time + draw(st);
         }
         if (op.clearing_time) {
           for (std::uint32_t k = 0; k < st.items; ++k) {
@@ -1166,7 +1168,9 @@ engine::Process Workcell::perform(std::size_t resource) {
       }
       if (calendar) working_[resource] = false;
       if (sim_.trace()) {
-        record_trace(who, t0, st.activity, holding ? *holding : cycle * plan_cycles + st.cycle);
+        const char* activity = st.shift ? shift_names_[st.operation].c_str()
+                                        : spec_.operations[st.operation].name.c_str();
+        record_trace(who, t0, activity, holding ? *holding : cycle * plan_cycles + st.cycle);
       }
       // Counted as they are delivered, good or not: an attempt, a failure and a good item are
       // one item leaving the cell, at one moment.

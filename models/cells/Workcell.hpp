@@ -15,6 +15,7 @@
 #include "models/cells/CropCell.hpp"
 #include "models/cells/WorkcellPlan.hpp"
 #include "models/cells/WorkcellSpec.hpp"
+#include "models/cells/WorkcellStep.hpp"
 #include "models/line/ComponentKind.hpp"
 #include "models/line/ComponentSpec.hpp"
 
@@ -48,29 +49,14 @@ class Workcell final : public CropCell {
   Spec spec_;
   WorkcellPlan plan_;
   std::vector<std::unique_ptr<engine::Tokens>> waits_;  // one per plan wait
-  // One resource's run of one instance of the plan, with everything its loop reads: the
-  // resources' loops walk these instead of the plan, the spec and the waits' tables.
-  // A cache line of its own: a resource reads its next step's every field after the last
-  // operation's wait, by when the other cells have pushed it out of the cache.
-  struct alignas(64) Step {
-    const WorkcellSpec::Operation* op;
-    const engine::TimeDistribution* duration;  // the operation's, or its shift's
-    engine::RandomStream* stream;              // the operation's, when its time is drawn
-    engine::Time fixed;                        // the duration, when it is a constant
-    const char* activity;                      // as traced
-    std::uint32_t cycle;                       // of the cell within the plan cycle
-    std::uint32_t items;                       // taken, decided or delivered at once
-    // Into wait_refs_: the waits it takes, [waits_begin, waits_end), then the waits it raises,
-    // [waits_end, raises_end).
-    std::uint32_t waits_begin, waits_end, raises_end;
-    // What the operation does besides taking its time; all false for a shift between
-    // repetitions, which moves the resource and handles no item.
-    bool takes, outcome, delivers;
-    bool constant;  // whether its duration is `fixed`
-    engine::Time draw() const { return constant ? fixed : duration->sample_time(*stream); }
-  };
-  static_assert(sizeof(Step) == 64);
-  std::vector<std::vector<Step>> steps_;  // per resource, in its order
+  // Each resource's steps, shared with the line's other cells whose steps are the same.
+  std::shared_ptr<const WorkcellSteps> steps_;
+  // A step's duration: its constant, or a draw from its operation's stream.
+  engine::Time draw(const WorkcellStep& st) {
+    if (st.constant) return st.fixed;
+    const WorkcellSpec::Operation& op = spec_.operations[st.operation];
+    return (st.shift ? op.shift : op.duration).sample_time(*durations_[st.operation]);
+  }
   // A wait as a step reads it: its tokens, and for a wait with a lag the times from which its
   // tokens may be used, oldest first, and the lag.
   struct WaitRef {

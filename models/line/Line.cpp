@@ -32,8 +32,9 @@ Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
     const auto* so = LineSpec::get<Source>(c);
     if ((st && (st->pack != 0 || st->unpack)) || (so && so->units != 1)) flow_.batches = true;
   }
-  LineContext context{sim,  flow_, options_, parameters_, spec.shifts, crews_, &graph_.attributes(),
-                      &spec};
+  LineContext context{
+      sim,   flow_,        options_, parameters_, spec.shifts, crews_, &graph_.attributes(),
+      &spec, &step_tables_};
   for (const ItemAttributes::Attribute& a : graph_.attributes().all()) {
     flow_.classes.emplace_back(a.values.size());
   }

@@ -11,6 +11,7 @@
 #include "engine/Simulation.hpp"
 #include "engine/TimeWeighted.hpp"
 #include "models/calibration/ReplicationParameters.hpp"
+#include "models/cells/WorkcellStepTables.hpp"
 #include "models/equipment/FlowStats.hpp"
 #include "models/line/CrewCalendar.hpp"
 #include "models/line/LineComponent.hpp"
@@ -38,6 +39,8 @@ class Line {
   LineResult run(const RunControl& control);
   // The calibrated parameter groups the line's crop cells rest on (known once it is built).
   ParameterGroups parameter_groups() const { return parameters_.used(); }
+  // The tables of steps its workcells share.
+  const WorkcellStepTables& step_tables() const { return step_tables_; }
 
  private:
   engine::Simulation& sim_;
@@ -49,6 +52,7 @@ class Line {
   std::map<std::string, std::unique_ptr<engine::Resource>> crews_;
   std::map<std::string, engine::TimeWeighted> crew_in_use_;
   std::map<std::string, std::unique_ptr<CrewCalendar>> crew_calendars_;
+  WorkcellStepTables step_tables_;  // its workcells' steps, one table for equal ones
   std::vector<std::unique_ptr<LineComponent>> components_;  // in the spec's order
   std::vector<std::unique_ptr<engine::Store<Item>>> handovers_;
   std::vector<std::unique_ptr<Outlet>> outlets_;

@@ -16,6 +16,8 @@
 
 namespace cropline::models {
 
+class WorkcellStepTables;
+
 // What a component is built with inside a line: the simulation, the line's flow statistics,
 // how the run is made (deterministic, with parameter uncertainty), the replication's drawn
 // calibrations, and the working hours of stations that have none of their own.
@@ -32,6 +34,8 @@ struct LineContext {
   // The line, for what components look up in it (their calendar); nullptr in tests of a cell
   // alone.
   const LineSpec* line;
+  // Where the line's workcells share their steps (nullptr: each keeps its own).
+  WorkcellStepTables* step_tables = nullptr;
 
   std::optional<ShiftCalendar> calendar_of(
       const std::string& component, const std::optional<ShiftCalendar>& fallback = {}) const {

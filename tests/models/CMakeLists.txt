@@ -9,6 +9,7 @@ add_cropline_test(models_tests
     presets/SeedlingTransplanterTest.cpp
     cells/WorkcellLoopsTest.cpp
     cells/WorkcellPlanTest.cpp
+    cells/WorkcellStepTablesTest.cpp
     cells/WorkcellTest.cpp
     equipment/ArmModelTest.cpp
     equipment/ConveyorTest.cpp

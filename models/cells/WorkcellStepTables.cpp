@@ -1,0 +1,46 @@
+#include "models/cells/WorkcellStepTables.hpp"
+
+#include <cstdint>
+#include <utility>
+
+namespace cropline::models {
+
+namespace {
+
+// FNV-1a over the steps' fields (not their bytes: their padding is not theirs).
+std::size_t hash_of(const WorkcellSteps& steps) {
+  std::uint64_t h = 14695981039346656037ull;
+  const auto mix = [&h](std::uint64_t v) {
+    h ^= v;
+    h *= 1099511628211ull;
+  };
+  for (const std::vector<WorkcellStep>& resource : steps) {
+    mix(resource.size());
+    for (const WorkcellStep& s : resource) {
+      mix(static_cast<std::uint64_t>(s.fixed.ticks()));
+      mix(s.operation);
+      mix(s.cycle);
+      mix(s.items);
+      mix(s.waits_begin);
+      mix(s.waits_end);
+      mix(s.raises_end);
+      mix((std::uint64_t(s.shift) << 4) | (std::uint64_t(s.takes) << 3) |
+          (std::uint64_t(s.outcome) << 2) | (std::uint64_t(s.delivers) << 1) |
+          std::uint64_t(s.constant));
+    }
+  }
+  return static_cast<std::size_t>(h);
+}
+
+}  // namespace
+
+std::shared_ptr<const WorkcellSteps> WorkcellStepTables::share(WorkcellSteps steps) {
+  std::vector<std::shared_ptr<const WorkcellSteps>>& same_hash = by_hash_[hash_of(steps)];
+  for (const std::shared_ptr<const WorkcellSteps>& table : same_hash) {
+    if (*table == steps) return table;
+  }
+  ++count_;
+  return same_hash.emplace_back(std::make_shared<const WorkcellSteps>(std::move(steps)));
+}
+
+}  // namespace cropline::models

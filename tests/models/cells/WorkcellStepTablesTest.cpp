@@ -1,0 +1,132 @@
+// Workcells whose steps are the same share one table of them, and each still runs as its own.
+
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "models/cells/Workcell.hpp"
+#include "models/cells/WorkcellStepTables.hpp"
+#include "models/equipment/Sink.hpp"
+#include "models/equipment/Source.hpp"
+#include "models/line/Line.hpp"
+
+namespace cropline::models {
+namespace {
+
+using namespace engine::literals;
+
+WorkcellSteps two_resources() {
+  WorkcellStep grasp{engine::Time::seconds(0.5), 0, 0, 2, 0, 1, 2, false, true, true, false, true};
+  WorkcellStep carry{engine::Time::zero(), 1, 0, 2, 2, 2, 3, false, false, false, true, false};
+  WorkcellStep shift{
+      engine::Time::seconds(0.25), 0, 1, 2, 3, 3, 3, true, false, false, false, true};
+  return {{grasp, shift, carry}, {carry}};
+}
+
+TEST(WorkcellStepTables, EqualStepsShareOneTableAndEveryFieldTellsTablesApart) {
+  WorkcellStepTables tables;
+  const auto first = tables.share(two_resources());
+  EXPECT_EQ(tables.share(two_resources()), first);
+  EXPECT_EQ(tables.size(), 1u);
+  // Each field of one step changed in turn, and one resource more: a table of its own each,
+  // and the same one when shared again.
+  const std::vector<void (*)(WorkcellStep&)> changes = {
+      [](WorkcellStep& s) { s.fixed = s.fixed + engine::Time::from_ticks(1); },
+      [](WorkcellStep& s) { ++s.operation; },
+      [](WorkcellStep& s) { ++s.cycle; },
+      [](WorkcellStep& s) { ++s.items; },
+      [](WorkcellStep& s) { --s.waits_begin; },
+      [](WorkcellStep& s) { ++s.waits_end; },
+      [](WorkcellStep& s) { ++s.raises_end; },
+      [](WorkcellStep& s) { s.shift = !s.shift; },
+      [](WorkcellStep& s) { s.takes = !s.takes; },
+      [](WorkcellStep& s) { s.outcome = !s.outcome; },
+      [](WorkcellStep& s) { s.delivers = !s.delivers; },
+      [](WorkcellStep& s) { s.constant = !s.constant; },
+  };
+  std::vector<std::shared_ptr<const WorkcellSteps>> changed;
+  for (const auto change : changes) {
+    WorkcellSteps steps = two_resources();
+    change(steps[0][2]);
+    changed.push_back(tables.share(steps));
+    EXPECT_NE(changed.back(), first);
+    EXPECT_EQ(tables.share(steps), changed.back());
+  }
+  WorkcellSteps more = two_resources();
+  more.emplace_back();
+  EXPECT_NE(tables.share(more), first);
+  EXPECT_EQ(tables.size(), 1 + changes.size() + 1);
+  EXPECT_EQ(tables.share(two_resources()), first);
+}
+
+WorkcellSpec::Operation op(std::string name, engine::Distribution d) {
+  WorkcellSpec::Operation o;
+  o.name = std::move(name);
+  o.resource = 0;
+  o.duration = engine::TimeDistribution::canonical(std::move(d));
+  return o;
+}
+
+// One gantry: grasp (taking a seedling), transfer, plant (deciding, delivering), return. The
+// transfer's time is drawn; its distribution is the cell's own and not in its steps.
+WorkcellSpec transplanter(std::string name, double transfer_min, double transfer_max) {
+  WorkcellSpec s;
+  s.name = std::move(name);
+  s.resources = {"gantry"};
+  s.operations = {op("grasp", engine::Distribution::constant(0.5)),
+                  op("transfer", engine::Distribution::uniform(transfer_min, transfer_max)),
+                  op("plant", engine::Distribution::constant(0.4)),
+                  op("return", engine::Distribution::constant(1.0))};
+  s.operations[0].takes = true;
+  s.operations[2].outcome = true;
+  s.operations[2].delivers = true;
+  s.crop.kind = WorkcellSpec::Crop::Kind::seedling;
+  s.crop.seedling.frequency = engine::units::per_min(20);
+  return s;
+}
+
+TEST(WorkcellStepTables, CellsSharingStepsDrawEachFromItsOwnDistribution) {
+  // Two transplanters side by side, transfers uniform on 0.8..1.6 s and on 2..3 s: the same
+  // steps (a drawn transfer is no constant), so one table, but cycles of 3.1 s and 4.4 s. Run
+  // deterministic (every seedling planted), each sink receives W / cycle items in W = 4 h, a
+  // renewal count of standard deviation sqrt(W s2 / cycle^3) (s2 = 0.64 / 12 and 1 / 12):
+  // 5.1 and 3.8 items. A cell that drew from the other's distribution would be a thousand
+  // items away.
+  LineSpec s;
+  s.add<Source>({"feed_a", Source::Mode::saturated, {}, {}, {}});
+  s.add<Source>({"feed_b", Source::Mode::saturated, {}, {}, {}});
+  s.add<Workcell>(transplanter("a", 0.8, 1.6));
+  s.add<Workcell>(transplanter("b", 2.0, 3.0));
+  s.add<Sink>({"out_a"});
+  s.add<Sink>({"out_b"});
+  s.connect("feed_a", "a").connect("a", "out_a").connect("feed_b", "b").connect("b", "out_b");
+  RunOptions ideal;
+  ideal.deterministic = true;
+  engine::Simulation sim(7, 0);
+  Line line(sim, s, ideal);
+  EXPECT_EQ(line.step_tables().size(), 1u);
+  const LineResult r = line.run({0_s, 4_h, std::nullopt});
+  const double w = 4 * 3600.0;
+  const auto sd = [w](double s2, double cycle) { return std::sqrt(w * s2 / std::pow(cycle, 3)); };
+  EXPECT_NEAR(double(r.counts.at("out_a")), w / 3.1, 4 * sd(0.64 / 12, 3.1) + 1);
+  EXPECT_NEAR(double(r.counts.at("out_b")), w / 4.4, 4 * sd(1.0 / 12, 4.4) + 1);
+}
+
+TEST(WorkcellStepTables, CellsWithOtherStepsKeepTheirOwn) {
+  // A constant transfer is in the steps: 1.2 s and 1.3 s make two tables.
+  LineSpec s;
+  s.add<Source>({"feed_a", Source::Mode::saturated, {}, {}, {}});
+  s.add<Source>({"feed_b", Source::Mode::saturated, {}, {}, {}});
+  s.add<Workcell>(transplanter("a", 1.2, 1.2));
+  s.add<Workcell>(transplanter("b", 1.3, 1.3));
+  s.add<Sink>({"out_a"});
+  s.add<Sink>({"out_b"});
+  s.connect("feed_a", "a").connect("a", "out_a").connect("feed_b", "b").connect("b", "out_b");
+  engine::Simulation sim(7, 0);
+  Line line(sim, s);
+  EXPECT_EQ(line.step_tables().size(), 2u);
+}
+
+}  // namespace
+}  // namespace cropline::models
