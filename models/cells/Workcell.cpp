@@ -812,17 +812,21 @@ Workcell::Workcell(LineContext& context, Spec spec)
       const engine::TimeDistribution& duration = in.shift ? op.shift : op.duration;
       const bool constant_time = constant(duration);
       WorkcellStep st{constant_time ? engine::Time::seconds(duration.min()) : engine::Time::zero(),
+                      op.retry_time,
+                      op.clearing_time.value_or(engine::Time::zero()),
                       static_cast<std::uint32_t>(in.operation),
                       in.cycle,
                       op.items,
                       static_cast<std::uint32_t>(wait_refs_.size()),
                       0,
                       0,
+                      op.retries,
                       in.shift,
                       work && op.takes,
                       work && op.outcome,
                       work && op.delivers,
-                      constant_time};
+                      constant_time,
+                      op.clearing_time.has_value()};
       auto ref = [&](std::size_t a) {
         return WaitRef{waits_[a].get(), ready_[a].get(), plan_.waits()[a].lag};
       };
@@ -1132,18 +1136,17 @@ engine::Process Workcell::perform(std::size_t resource) {
       if (st.outcome) {
         // The items' outcomes, drawn now: the failed ones' retries lengthen the operation.
         // The slots act together, so it takes as many rounds as its most tried item.
-        const WorkcellSpec::Operation& op = spec_.operations[st.operation];
         std::uint32_t rounds = 1;
         for (std::uint32_t k = 0; k < st.items; ++k) {
-          rounds = std::max(rounds, decide(op.retries, decided[k]));
+          rounds = std::max(rounds, decide(st.retries, decided[k]));
         }
         for (std::uint32_t r = 1; r < rounds; ++r) {
-          left += op.retry_time + draw(st);
+          left += st.retry_time + draw(st);
         }
-        if (op.clearing_time) {
+        if (st.clears) {
           for (std::uint32_t k = 0; k < st.items; ++k) {
             if (decided[k].failure != 0) {
-              left += *op.clearing_time;
+              left += st.clearing_time;
               break;
             }
           }

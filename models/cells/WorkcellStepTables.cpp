@@ -18,15 +18,18 @@ std::size_t hash_of(const WorkcellSteps& steps) {
     mix(resource.size());
     for (const WorkcellStep& s : resource) {
       mix(static_cast<std::uint64_t>(s.fixed.ticks()));
+      mix(static_cast<std::uint64_t>(s.retry_time.ticks()));
+      mix(static_cast<std::uint64_t>(s.clearing_time.ticks()));
       mix(s.operation);
       mix(s.cycle);
       mix(s.items);
       mix(s.waits_begin);
       mix(s.waits_end);
       mix(s.raises_end);
-      mix((std::uint64_t(s.shift) << 4) | (std::uint64_t(s.takes) << 3) |
-          (std::uint64_t(s.outcome) << 2) | (std::uint64_t(s.delivers) << 1) |
-          std::uint64_t(s.constant));
+      mix(s.retries);
+      mix((std::uint64_t(s.clears) << 5) | (std::uint64_t(s.shift) << 4) |
+          (std::uint64_t(s.takes) << 3) | (std::uint64_t(s.outcome) << 2) |
+          (std::uint64_t(s.delivers) << 1) | std::uint64_t(s.constant));
     }
   }
   return static_cast<std::size_t>(h);

@@ -17,10 +17,41 @@ namespace {
 using namespace engine::literals;
 
 WorkcellSteps two_resources() {
-  WorkcellStep grasp{engine::Time::seconds(0.5), 0, 0, 2, 0, 1, 2, false, true, true, false, true};
-  WorkcellStep carry{engine::Time::zero(), 1, 0, 2, 2, 2, 3, false, false, false, true, false};
-  WorkcellStep shift{
-      engine::Time::seconds(0.25), 0, 1, 2, 3, 3, 3, true, false, false, false, true};
+  using engine::Time;
+  const WorkcellStep grasp{Time::seconds(0.5),
+                           Time::seconds(0.2),
+                           Time::seconds(3),
+                           0,
+                           0,
+                           2,
+                           0,
+                           1,
+                           2,
+                           1,
+                           false,
+                           true,
+                           true,
+                           false,
+                           true,
+                           true};
+  const WorkcellStep carry{Time::zero(), Time::zero(), Time::zero(), 1,    0,     2,    2, 2, 3, 0,
+                           false,        false,        false,        true, false, false};
+  const WorkcellStep shift{Time::seconds(0.25),
+                           Time::zero(),
+                           Time::zero(),
+                           0,
+                           1,
+                           2,
+                           3,
+                           3,
+                           3,
+                           0,
+                           true,
+                           false,
+                           false,
+                           false,
+                           true,
+                           false};
   return {{grasp, shift, carry}, {carry}};
 }
 
@@ -33,17 +64,21 @@ TEST(WorkcellStepTables, EqualStepsShareOneTableAndEveryFieldTellsTablesApart) {
   // and the same one when shared again.
   const std::vector<void (*)(WorkcellStep&)> changes = {
       [](WorkcellStep& s) { s.fixed = s.fixed + engine::Time::from_ticks(1); },
+      [](WorkcellStep& s) { s.retry_time = s.retry_time + engine::Time::from_ticks(1); },
+      [](WorkcellStep& s) { s.clearing_time = s.clearing_time + engine::Time::from_ticks(1); },
       [](WorkcellStep& s) { ++s.operation; },
       [](WorkcellStep& s) { ++s.cycle; },
       [](WorkcellStep& s) { ++s.items; },
       [](WorkcellStep& s) { --s.waits_begin; },
       [](WorkcellStep& s) { ++s.waits_end; },
       [](WorkcellStep& s) { ++s.raises_end; },
+      [](WorkcellStep& s) { ++s.retries; },
       [](WorkcellStep& s) { s.shift = !s.shift; },
       [](WorkcellStep& s) { s.takes = !s.takes; },
       [](WorkcellStep& s) { s.outcome = !s.outcome; },
       [](WorkcellStep& s) { s.delivers = !s.delivers; },
       [](WorkcellStep& s) { s.constant = !s.constant; },
+      [](WorkcellStep& s) { s.clears = !s.clears; },
   };
   std::vector<std::shared_ptr<const WorkcellSteps>> changed;
   for (const auto change : changes) {
