@@ -7,7 +7,7 @@ namespace cropline::models {
 
 namespace {
 
-// FNV-1a over the steps' fields (not their bytes: their padding is not theirs).
+// FNV-1a's mixing, a field at a time (not over the steps' bytes: their padding is not theirs).
 std::size_t hash_of(const WorkcellSteps& steps) {
   std::uint64_t h = 14695981039346656037ull;
   const auto mix = [&h](std::uint64_t v) {
