@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "engine/Simulation.hpp"
+#include "models/cells/WorkcellSpec.hpp"
 #include "models/equipment/BreakdownSpec.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "models/equipment/Sink.hpp"
@@ -98,6 +99,32 @@ inline void expect_fail_in_their_work(const std::vector<LineResult>& rs,
 inline BreakdownSpec fails_every_100_s_of_work() {
   return BreakdownSpec{engine::TimeDistribution::canonical(engine::Distribution::exponential(100)),
                        engine::TimeDistribution::canonical(engine::Distribution::exponential(5))};
+}
+
+// An operation of resource `resource` taking a time drawn from `d`.
+inline WorkcellSpec::Operation op(std::string name, std::size_t resource, engine::Distribution d) {
+  WorkcellSpec::Operation o;
+  o.name = std::move(name);
+  o.resource = resource;
+  o.duration = engine::TimeDistribution::canonical(std::move(d));
+  return o;
+}
+
+// One gantry: grasp (taking a seedling), transfer, plant (deciding and delivering), return.
+inline WorkcellSpec transplanter(engine::Distribution transfer, std::string name = "cell") {
+  WorkcellSpec s;
+  s.name = std::move(name);
+  s.resources = {"gantry"};
+  s.operations = {op("grasp", 0, engine::Distribution::constant(0.5)),
+                  op("transfer", 0, std::move(transfer)),
+                  op("plant", 0, engine::Distribution::constant(0.4)),
+                  op("return", 0, engine::Distribution::constant(1.0))};
+  s.operations[0].takes = true;
+  s.operations[2].outcome = true;
+  s.operations[2].delivers = true;
+  s.crop.kind = WorkcellSpec::Crop::Kind::seedling;
+  s.crop.seedling.frequency = engine::units::per_min(20);
+  return s;
 }
 
 }  // namespace cropline::models::testing

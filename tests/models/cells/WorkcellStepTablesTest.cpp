@@ -10,6 +10,7 @@
 #include "models/equipment/Sink.hpp"
 #include "models/equipment/Source.hpp"
 #include "models/line/Line.hpp"
+#include "tests/models/cells/CellTestSupport.hpp"
 
 namespace cropline::models {
 namespace {
@@ -95,47 +96,30 @@ TEST(WorkcellStepTables, EqualStepsShareOneTableAndEveryFieldTellsTablesApart) {
   EXPECT_EQ(tables.share(two_resources()), first);
 }
 
-WorkcellSpec::Operation op(std::string name, engine::Distribution d) {
-  WorkcellSpec::Operation o;
-  o.name = std::move(name);
-  o.resource = 0;
-  o.duration = engine::TimeDistribution::canonical(std::move(d));
-  return o;
-}
-
-// One gantry: grasp (taking a seedling), transfer, plant (deciding, delivering), return. The
-// transfer's time is drawn; its distribution is the cell's own and not in its steps.
-WorkcellSpec transplanter(std::string name, double transfer_min, double transfer_max) {
-  WorkcellSpec s;
-  s.name = std::move(name);
-  s.resources = {"gantry"};
-  s.operations = {op("grasp", engine::Distribution::constant(0.5)),
-                  op("transfer", engine::Distribution::uniform(transfer_min, transfer_max)),
-                  op("plant", engine::Distribution::constant(0.4)),
-                  op("return", engine::Distribution::constant(1.0))};
-  s.operations[0].takes = true;
-  s.operations[2].outcome = true;
-  s.operations[2].delivers = true;
-  s.crop.kind = WorkcellSpec::Crop::Kind::seedling;
-  s.crop.seedling.frequency = engine::units::per_min(20);
+// Cells `a` and `b` side by side, each fed by a saturated source of its own into a sink of its
+// own.
+LineSpec side_by_side(WorkcellSpec a, WorkcellSpec b) {
+  LineSpec s;
+  s.add<Source>({"feed_a", Source::Mode::saturated, {}, {}, {}});
+  s.add<Source>({"feed_b", Source::Mode::saturated, {}, {}, {}});
+  s.add<Workcell>(std::move(a));
+  s.add<Workcell>(std::move(b));
+  s.add<Sink>({"out_a"});
+  s.add<Sink>({"out_b"});
+  s.connect("feed_a", "a").connect("a", "out_a").connect("feed_b", "b").connect("b", "out_b");
   return s;
 }
 
 TEST(WorkcellStepTables, CellsSharingStepsDrawEachFromItsOwnDistribution) {
-  // Two transplanters side by side, transfers uniform on 0.8..1.6 s and on 2..3 s: the same
-  // steps (a drawn transfer is no constant), so one table, but cycles of 3.1 s and 4.4 s. Run
-  // deterministic (every seedling planted), each sink receives W / cycle items in W = 4 h, a
-  // renewal count of standard deviation sqrt(W s2 / cycle^3) (s2 = 0.64 / 12 and 1 / 12):
-  // 5.1 and 3.8 items. A cell that drew from the other's distribution would be a thousand
-  // items away.
-  LineSpec s;
-  s.add<Source>({"feed_a", Source::Mode::saturated, {}, {}, {}});
-  s.add<Source>({"feed_b", Source::Mode::saturated, {}, {}, {}});
-  s.add<Workcell>(transplanter("a", 0.8, 1.6));
-  s.add<Workcell>(transplanter("b", 2.0, 3.0));
-  s.add<Sink>({"out_a"});
-  s.add<Sink>({"out_b"});
-  s.connect("feed_a", "a").connect("a", "out_a").connect("feed_b", "b").connect("b", "out_b");
+  // Two transplanters (grasp 0.5 s, transfer, plant 0.4 s, return 1 s), transfers uniform on
+  // 0.8..1.6 s and on 2..3 s: the same steps (a drawn transfer is no constant), so one table,
+  // but cycles of 3.1 s and 4.4 s. Run deterministic (every seedling planted), each sink
+  // receives W / cycle items in W = 4 h, a renewal count of standard deviation
+  // sqrt(W s2 / cycle^3) (s2 = 0.64 / 12 and 1 / 12): 5.1 and 3.8 items. A cell that drew from
+  // the other's distribution would be a thousand items away.
+  const LineSpec s =
+      side_by_side(testing::transplanter(engine::Distribution::uniform(0.8, 1.6), "a"),
+                   testing::transplanter(engine::Distribution::uniform(2.0, 3.0), "b"));
   RunOptions ideal;
   ideal.deterministic = true;
   engine::Simulation sim(7, 0);
@@ -150,14 +134,8 @@ TEST(WorkcellStepTables, CellsSharingStepsDrawEachFromItsOwnDistribution) {
 
 TEST(WorkcellStepTables, CellsWithOtherStepsKeepTheirOwn) {
   // A constant transfer is in the steps: 1.2 s and 1.3 s make two tables.
-  LineSpec s;
-  s.add<Source>({"feed_a", Source::Mode::saturated, {}, {}, {}});
-  s.add<Source>({"feed_b", Source::Mode::saturated, {}, {}, {}});
-  s.add<Workcell>(transplanter("a", 1.2, 1.2));
-  s.add<Workcell>(transplanter("b", 1.3, 1.3));
-  s.add<Sink>({"out_a"});
-  s.add<Sink>({"out_b"});
-  s.connect("feed_a", "a").connect("a", "out_a").connect("feed_b", "b").connect("b", "out_b");
+  const LineSpec s = side_by_side(testing::transplanter(engine::Distribution::constant(1.2), "a"),
+                                  testing::transplanter(engine::Distribution::constant(1.3), "b"));
   engine::Simulation sim(7, 0);
   Line line(sim, s);
   EXPECT_EQ(line.step_tables().size(), 2u);

@@ -22,13 +22,8 @@ namespace {
 
 using namespace engine::literals;
 
-WorkcellSpec::Operation op(std::string name, std::size_t resource, engine::Distribution d) {
-  WorkcellSpec::Operation o;
-  o.name = std::move(name);
-  o.resource = resource;
-  o.duration = engine::TimeDistribution::canonical(std::move(d));
-  return o;
-}
+using testing::op;
+using testing::transplanter;
 
 BreakdownSpec working_failures(double mtbf, double mttr) {
   return testing::exponential_breakdowns(mtbf, mttr, BreakdownSpec::Clock::working);
@@ -39,23 +34,6 @@ std::map<std::string, std::vector<double>> machine_rows(const LineResult& r) {
   std::map<std::string, std::vector<double>> rows;
   for (const auto& m : r.machines) rows[m.name] = m.shares;
   return rows;
-}
-
-// One gantry: grasp (taking a seedling), transfer, plant (deciding and delivering), return.
-WorkcellSpec transplanter(engine::Distribution transfer) {
-  WorkcellSpec s;
-  s.name = "cell";
-  s.resources = {"gantry"};
-  s.operations = {op("grasp", 0, engine::Distribution::constant(0.5)),
-                  op("transfer", 0, std::move(transfer)),
-                  op("plant", 0, engine::Distribution::constant(0.4)),
-                  op("return", 0, engine::Distribution::constant(1.0))};
-  s.operations[0].takes = true;
-  s.operations[2].outcome = true;
-  s.operations[2].delivers = true;
-  s.crop.kind = WorkcellSpec::Crop::Kind::seedling;
-  s.crop.seedling.frequency = engine::units::per_min(20);
-  return s;
 }
 
 TEST(Workcell, OutcomesComeFromTheBoundCropModel) {
