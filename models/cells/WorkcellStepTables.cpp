@@ -42,8 +42,13 @@ std::shared_ptr<const WorkcellSteps> WorkcellStepTables::share(WorkcellSteps ste
   for (const std::shared_ptr<const WorkcellSteps>& table : same_hash) {
     if (*table == steps) return table;
   }
-  ++count_;
   return same_hash.emplace_back(std::make_shared<const WorkcellSteps>(std::move(steps)));
+}
+
+std::size_t WorkcellStepTables::size() const {
+  std::size_t n = 0;
+  for (const auto& [hash, tables] : by_hash_) n += tables.size();
+  return n;
 }
 
 }  // namespace cropline::models

@@ -19,11 +19,10 @@ class WorkcellStepTables {
   // The table equal to `steps`: one shared before, else `steps` itself, now shared.
   std::shared_ptr<const WorkcellSteps> share(WorkcellSteps steps);
   // How many different tables there are.
-  std::size_t size() const { return count_; }
+  std::size_t size() const;
 
  private:
   std::unordered_map<std::size_t, std::vector<std::shared_ptr<const WorkcellSteps>>> by_hash_;
-  std::size_t count_ = 0;
 };
 
 }  // namespace cropline::models
