@@ -20,6 +20,7 @@
 
 #include "experiments/BatchRunner.hpp"
 #include "experiments/Sweep.hpp"
+#include <unistd.h>
 
 #include "reports/ResultStore.hpp"
 
@@ -86,8 +87,10 @@ struct Measured {
 };
 
 Measured batch(const experiments::Sweep& sweep, unsigned jobs) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / "cropline_batch_ratio.db").string();
+  // Named by the process, so that two measurements at once (a test among them) do not share it.
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("cropline_batch_ratio_" + std::to_string(::getpid()) + ".db"))
+                               .string();
   for (const char* ext : {"", "-wal", "-shm"}) std::filesystem::remove(path + ext);
   const double wall0 = clock_s(CLOCK_MONOTONIC), cpu0 = clock_s(CLOCK_PROCESS_CPUTIME_ID);
   std::optional<reports::ResultStore> store;
