@@ -8,9 +8,9 @@
 #   --quick   tiny runs, to check that the programs and this script still agree; its figures
 #             are not measurements
 #
-# The single-threaded programs run pinned to the second core, when there is one, so that their
-# ratios and rates hold on a shared machine; the batch runs unpinned, on every core. The
-# allocation and normal-quantile targets are not timed: tests hold them
+# The single-threaded programs run pinned to the second core, when there is one to pin to, so
+# that their ratios and rates hold on a shared machine; the batch runs unpinned, on every core.
+# The allocation and normal-quantile targets are not timed: tests hold them
 # (tests/models/allocation/AllocationTest.cpp, tests/engine/QuantilesTest.cpp).
 set -euo pipefail
 
@@ -35,7 +35,9 @@ else
   kernel=(21) farm=() startup_runs=200 batch=(5)
 fi
 pin=()
-if command -v taskset > /dev/null && (($(nproc) > 1)); then pin=(taskset -c 1); fi
+if command -v taskset > /dev/null && (($(nproc) > 1)) && taskset -c 1 true 2> /dev/null; then
+  pin=(taskset -c 1)
+fi
 
 # The first number after `label` on the line that starts with it.
 number_after() {
@@ -48,9 +50,12 @@ number_after() {
 met() { awk -v v="$1" -v t="$3" "BEGIN { print (v $2 t) ? \"yes\" : \"no\" }"; }
 # The median with its range, from a line "... median M (min A, max B) over N pairs".
 with_range() {
-  grep -F -- "$1" <<< "$2" | head -n 1 |
-    sed -E 's/^.*median ([0-9.]+)[^(]*\(min ([0-9.]+), max ([0-9.]+)\) over ([0-9]+) pairs.*$/\1 (\2 .. \3, \4 pairs)/'
+  local pattern='^.*median ([0-9.]+)[^(]*\(min ([0-9.]+), max ([0-9.]+)\) over ([0-9]+) pairs.*$'
+  grep -F -- "$1" <<< "$2" | head -n 1 | sed -E "s/$pattern/\\1 (\\2 .. \\3, \\4 pairs)/"
 }
+# One row of the table: the target, what was measured, and whether `value op threshold` holds
+# (the threshold as the row shows it, last).
+row() { echo "| $1 | $2 | $6 | $(met "$3" "$4" "$5") |"; }
 
 kernel_out=$("${pin[@]}" "$build/bench/kernel_ratio" "${kernel[@]}")
 farm_out=$("${pin[@]}" "$build/bench/farm_scale" "${farm[@]}")
@@ -76,11 +81,18 @@ echo "Performance targets, $(date -u +%F), $(nproc) cores ($cpu), commit $commit
 echo
 echo "| target | measured | needed | met |"
 echo "|---|---|---|---|"
-echo "| PHOLD, 1000 pending: raw callbacks against the bare loop | $(with_range "raw callbacks / bare" "$kernel_out") | 0.95 | $(met "$raw" ">=" 0.95) |"
-echo "| PHOLD, 1000 pending: coroutine processes against the bare loop | $(with_range "coroutines / bare" "$kernel_out") | 0.90 | $(met "$coro" ">=" 0.90) |"
-echo "| farm of 100 cells, $(items "$farm_small") items: M events per CPU-second | $(rate "$farm_small") | 20 | $(met "$(rate "$farm_small")" ">=" 20) |"
-echo "| farm of 100 cells, $(items "$farm_large") items: M events per CPU-second | $(rate "$farm_large") | 20 | $(met "$(rate "$farm_large")" ">=" 20) |"
-echo "| farm: peak RSS at 10x the items over 1x | $rss_ratio | at most 1.10 | $(met "$rss_ratio" "<=" 1.10) |"
-echo "| \`cropline --help\`: ms of CPU a process (median of $startup_runs) | $startup | under 4 | $(met "$startup" "<" 4) |"
-echo "| nightly batch: \`--jobs 2\` over \`--jobs 1\`, wall speed-up | $(with_range "speed-up, 2 jobs over 1 (wall)" "$batch_out") | 1.8 | $(met "$speedup" ">=" 1.8) |"
-echo "| nightly batch: SQLite's share of the CPU, one job, % | $(with_range "SQLite share of CPU, 1 job" "$batch_out") | under 5 | $(met "$sqlite" "<" 5) |"
+row "PHOLD, 1000 pending: raw callbacks against the bare loop" \
+  "$(with_range "raw callbacks / bare" "$kernel_out")" "$raw" ">=" 0.95 0.95
+row "PHOLD, 1000 pending: coroutine processes against the bare loop" \
+  "$(with_range "coroutines / bare" "$kernel_out")" "$coro" ">=" 0.90 0.90
+for run in "$farm_small" "$farm_large"; do
+  row "farm of 100 cells, $(items "$run") items: M events per CPU-second" \
+    "$(rate "$run")" "$(rate "$run")" ">=" 20 20
+done
+row "farm: peak RSS at 10x the items over 1x" "$rss_ratio" "$rss_ratio" "<=" 1.10 "at most 1.10"
+row "\`cropline --help\`: ms of CPU a process (median of $startup_runs)" \
+  "$startup" "$startup" "<" 4 "under 4"
+row "nightly batch: \`--jobs 2\` over \`--jobs 1\`, wall speed-up" \
+  "$(with_range "speed-up, 2 jobs over 1 (wall)" "$batch_out")" "$speedup" ">=" 1.8 1.8
+row "nightly batch: SQLite's share of the CPU, one job, %" \
+  "$(with_range "SQLite share of CPU, 1 job" "$batch_out")" "$sqlite" "<" 5 "under 5"
