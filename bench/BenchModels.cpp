@@ -148,7 +148,7 @@ double batch_se(const std::vector<double>& batch_means) {
 }
 
 template <class Entry, bool kKernelSelection>
-std::uint64_t phold_bare_loop(double horizon) {
+std::uint64_t phold_bare_loop(double horizon, int pending) {
   RandomStream rng(1, 0, "phold");
   BareHeap<Entry, kKernelSelection> heap;
   std::uint64_t seq = 0;
@@ -159,7 +159,7 @@ std::uint64_t phold_bare_loop(double horizon) {
       return Entry{time, seq++};
     }
   };
-  for (int i = 0; i < BenchModels::kPending; ++i) heap.push(entry(exp_ticks(rng)));
+  for (int i = 0; i < pending; ++i) heap.push(entry(exp_ticks(rng)));
   const std::int64_t end = ticks(horizon);
   std::uint64_t n = 0;
   while (heap.top().time < end) {
@@ -176,16 +176,16 @@ std::uint64_t phold_bare_loop(double horizon) {
 
 }  // namespace
 
-std::uint64_t BenchModels::phold_bare(double horizon) {
-  return phold_bare_loop<BareEntry, true>(horizon);
+std::uint64_t BenchModels::phold_bare(double horizon, int pending) {
+  return phold_bare_loop<BareEntry, true>(horizon, pending);
 }
 
-std::uint64_t BenchModels::phold_bare_carrying(double horizon) {
-  return phold_bare_loop<CarryingEntry, true>(horizon);
+std::uint64_t BenchModels::phold_bare_carrying(double horizon, int pending) {
+  return phold_bare_loop<CarryingEntry, true>(horizon, pending);
 }
 
-std::uint64_t BenchModels::phold_bare_textbook(double horizon) {
-  return phold_bare_loop<BareEntry, false>(horizon);
+std::uint64_t BenchModels::phold_bare_textbook(double horizon, int pending) {
+  return phold_bare_loop<BareEntry, false>(horizon, pending);
 }
 
 void BenchModels::schedule_hops(Simulation& sim, RandomStream& rng, int n) {
@@ -196,20 +196,20 @@ void BenchModels::start_hoppers(Simulation& sim, RandomStream& rng, int n) {
   for (int i = 0; i < n; ++i) sim.start(hopper(sim, rng));
 }
 
-std::uint64_t BenchModels::phold_raw(double horizon) {
+std::uint64_t BenchModels::phold_raw(double horizon, int pending) {
   Simulation sim(1);
   RandomStream rng(1, 0, "phold");
-  schedule_hops(sim, rng, kPending);
+  schedule_hops(sim, rng, pending);
   sim.run_until(Time::seconds(horizon));
   return sim.events_processed();
 }
 
-std::uint64_t BenchModels::phold_coroutine(double horizon) {
+std::uint64_t BenchModels::phold_coroutine(double horizon, int pending) {
   Simulation sim(1);
   RandomStream rng(1, 0, "phold");
-  start_hoppers(sim, rng, kPending);
+  start_hoppers(sim, rng, pending);
   sim.run_until(Time::seconds(horizon));
-  return sim.events_processed() - kPending;  // minus the starts
+  return sim.events_processed() - static_cast<std::uint64_t>(pending);  // minus the starts
 }
 
 BenchModels::Mm1 BenchModels::mm1(std::uint64_t customers) {

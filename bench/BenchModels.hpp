@@ -19,17 +19,20 @@ class BenchModels {
   static constexpr std::uint64_t kCustomers = 1'000'000;  // M/M/1
   static constexpr std::uint64_t kTandemParts = 1'000'000;
 
-  // PHOLD: each handled event schedules one at now + Exp(1). The same event sequence five
-  // ways; each returns the number of events handled.
-  static std::uint64_t phold_bare(double horizon = kPholdHorizon);  // the kernel's heap, no kernel
+  // PHOLD: each handled event schedules one at now + Exp(1), with `pending` events pending
+  // at any time. The same event sequence five ways; each returns the number of events handled.
+  // The bare loop: the kernel's heap and order, and no kernel.
+  static std::uint64_t phold_bare(double horizon = kPholdHorizon, int pending = kPending);
   // The bare loop whose entries carry a third word, as the kernel's carry what each event runs:
   // what is left between it and the kernel is the kernel's work beyond its entries' width.
-  static std::uint64_t phold_bare_carrying(double horizon = kPholdHorizon);
+  static std::uint64_t phold_bare_carrying(double horizon = kPholdHorizon, int pending = kPending);
   // The bare loop with the textbook heap, whose least child is found by a branch per child:
   // the limit the kernel was first measured against.
-  static std::uint64_t phold_bare_textbook(double horizon = kPholdHorizon);
-  static std::uint64_t phold_raw(double horizon = kPholdHorizon);        // Simulation::schedule
-  static std::uint64_t phold_coroutine(double horizon = kPholdHorizon);  // 1000 processes
+  static std::uint64_t phold_bare_textbook(double horizon = kPholdHorizon, int pending = kPending);
+  // The kernel, with raw callbacks (Simulation::schedule).
+  static std::uint64_t phold_raw(double horizon = kPholdHorizon, int pending = kPending);
+  // The kernel, with `pending` coroutine processes.
+  static std::uint64_t phold_coroutine(double horizon = kPholdHorizon, int pending = kPending);
   // PHOLD's population, also for measuring what a pending event costs: n hops scheduled as
   // raw callbacks, or n processes started (each waits in its first delay once run).
   static void schedule_hops(engine::Simulation& sim, engine::RandomStream& rng, int n);

@@ -10,9 +10,13 @@
 //   instead of 16, as the kernel's did until 2026-12-23 (now they pack it into the order):
 //   what that packing saves.
 //
-// Usage: kernel_ratio [PAIRS] [HORIZON_S]   (defaults 11 and 10000 s, about 10^7 events)
-//        kernel_ratio --one bare|textbook|carrying|raw|coro HORIZON_S   (one run, for an
-//        instruction counter)
+// Usage: kernel_ratio [--pending N] [PAIRS] [HORIZON_S]
+//          (defaults 1000 pending, 11 pairs and 10^7 / N s, about 10^7 events)
+//        kernel_ratio [--pending N] --one bare|textbook|carrying|raw|coro HORIZON_S
+//          (one run, for an instruction counter)
+// Other pending counts say how the gap moves with the heap's depth and the targets' share of
+// the cache: a line of a few machines keeps a few dozen events pending, the farm of 100 cells
+// about 125.
 
 #include <algorithm>
 #include <cstdio>
@@ -46,30 +50,46 @@ void summary(const char* what, std::vector<double> ratios) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  int pending = BenchModels::kPending;
+  if (argc >= 3 && std::string_view(argv[1]) == "--pending") {
+    pending = std::atoi(argv[2]);
+    if (pending < 1 || pending > 1'000'000) {
+      std::fprintf(stderr, "kernel_ratio: --pending takes 1 to 1000000 events, not '%s'\n",
+                   argv[2]);
+      return 2;
+    }
+    argc -= 2;
+    argv += 2;
+  }
   // `kernel_ratio --one MODEL HORIZON`: one run of one model, for an instruction counter.
   if (argc == 4 && std::string_view(argv[1]) == "--one") {
     const double h = std::atof(argv[3]);
     const std::string_view m = argv[2];
-    const std::uint64_t n = m == "bare"       ? BenchModels::phold_bare(h)
-                            : m == "textbook" ? BenchModels::phold_bare_textbook(h)
-                            : m == "carrying" ? BenchModels::phold_bare_carrying(h)
-                            : m == "raw"      ? BenchModels::phold_raw(h)
-                                              : BenchModels::phold_coroutine(h);
+    const std::uint64_t n = m == "bare"       ? BenchModels::phold_bare(h, pending)
+                            : m == "textbook" ? BenchModels::phold_bare_textbook(h, pending)
+                            : m == "carrying" ? BenchModels::phold_bare_carrying(h, pending)
+                            : m == "raw"      ? BenchModels::phold_raw(h, pending)
+                                              : BenchModels::phold_coroutine(h, pending);
     std::printf("%s: %llu events\n", argv[2], static_cast<unsigned long long>(n));
     return 0;
   }
   const int pairs = argc > 1 ? std::atoi(argv[1]) : 11;
-  const double horizon = argc > 2 ? std::atof(argv[2]) : BenchModels::kPholdHorizon;
+  // As many events as 1000 pending give over the default horizon.
+  const double horizon =
+      argc > 2 ? std::atof(argv[2]) : BenchModels::kPholdHorizon * BenchModels::kPending / pending;
   std::vector<double> raw, coro, raw_textbook, coro_textbook, raw_carrying, coro_carrying;
   std::vector<double> bare_rates, textbook_rates, carrying_rates;
-  (void)rate([&] { return BenchModels::phold_bare(horizon / 10); });  // warm caches and pools
-  (void)rate([&] { return BenchModels::phold_coroutine(horizon / 10); });
+  (void)rate(
+      [&] { return BenchModels::phold_bare(horizon / 10, pending); });  // warm caches and pools
+  (void)rate([&] { return BenchModels::phold_coroutine(horizon / 10, pending); });
   for (int i = 0; i < pairs; ++i) {
-    const double bare = rate([&] { return BenchModels::phold_bare(horizon); });
-    const double r = rate([&] { return BenchModels::phold_raw(horizon); });
-    const double c = rate([&] { return BenchModels::phold_coroutine(horizon); });
-    const double textbook = rate([&] { return BenchModels::phold_bare_textbook(horizon); });
-    const double carrying = rate([&] { return BenchModels::phold_bare_carrying(horizon); });
+    const double bare = rate([&] { return BenchModels::phold_bare(horizon, pending); });
+    const double r = rate([&] { return BenchModels::phold_raw(horizon, pending); });
+    const double c = rate([&] { return BenchModels::phold_coroutine(horizon, pending); });
+    const double textbook =
+        rate([&] { return BenchModels::phold_bare_textbook(horizon, pending); });
+    const double carrying =
+        rate([&] { return BenchModels::phold_bare_carrying(horizon, pending); });
     raw.push_back(r / bare);
     coro.push_back(c / bare);
     raw_textbook.push_back(r / textbook);
@@ -87,8 +107,7 @@ int main(int argc, char** argv) {
   std::printf(
       "PHOLD, %d pending events, %.0f s: bare loop %.1f M events per CPU-second (with the "
       "textbook heap %.1f M, with 24-byte entries %.1f M)\n",
-      BenchModels::kPending, horizon, median(bare_rates), median(textbook_rates),
-      median(carrying_rates));
+      pending, horizon, median(bare_rates), median(textbook_rates), median(carrying_rates));
   summary("raw callbacks / bare", raw);
   summary("coroutines / bare", coro);
   summary("raw / textbook bare", raw_textbook);

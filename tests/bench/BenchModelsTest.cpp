@@ -22,6 +22,18 @@ TEST(BenchModels, PholdIsTheSameEventSequenceFiveWays) {
   EXPECT_EQ(BenchModels::phold_coroutine(500), bare);
 }
 
+TEST(BenchModels, PholdWithOtherPendingCountsIsOnePoissonCountFiveWays) {
+  // 125 pending, the farm's mean: each is a Poisson process of rate 1 from time 0, so the
+  // events before 2000 s are Poisson with mean 250,000; four standard deviations are 2,000.
+  const std::uint64_t bare = BenchModels::phold_bare(2000, 125);
+  EXPECT_NEAR(static_cast<double>(bare), 250'000.0, 4 * std::sqrt(250'000.0));
+  EXPECT_EQ(BenchModels::phold_bare_textbook(2000, 125), bare);
+  EXPECT_EQ(BenchModels::phold_bare_carrying(2000, 125), bare);
+  EXPECT_EQ(BenchModels::phold_raw(2000, 125), bare);
+  EXPECT_EQ(BenchModels::phold_coroutine(2000, 125), bare);
+  EXPECT_NE(BenchModels::phold_bare(2000, 126), bare);
+}
+
 TEST(BenchModels, Mm1WaitsNineOnAverage) {
   // lambda 0.9, mu 1: Wq = rho / (mu - lambda) = 9. Four standard errors of the batch means.
   const auto r = BenchModels::mm1(BenchModels::kCustomers);
