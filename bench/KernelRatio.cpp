@@ -19,6 +19,7 @@
 // about 125.
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -52,8 +53,10 @@ void summary(const char* what, std::vector<double> ratios) {
 int main(int argc, char** argv) {
   int pending = BenchModels::kPending;
   if (argc >= 3 && std::string_view(argv[1]) == "--pending") {
-    pending = std::atoi(argv[2]);
-    if (pending < 1 || pending > 1'000'000) {
+    const std::string_view text = argv[2];
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), pending);
+    if (error != std::errc() || end != text.data() + text.size() || pending < 1 ||
+        pending > 1'000'000) {
       std::fprintf(stderr, "kernel_ratio: --pending takes 1 to 1000000 events, not '%s'\n",
                    argv[2]);
       return 2;
@@ -79,8 +82,8 @@ int main(int argc, char** argv) {
       argc > 2 ? std::atof(argv[2]) : BenchModels::kPholdHorizon * BenchModels::kPending / pending;
   std::vector<double> raw, coro, raw_textbook, coro_textbook, raw_carrying, coro_carrying;
   std::vector<double> bare_rates, textbook_rates, carrying_rates;
-  (void)rate(
-      [&] { return BenchModels::phold_bare(horizon / 10, pending); });  // warm caches and pools
+  // Warm the caches and the pools.
+  (void)rate([&] { return BenchModels::phold_bare(horizon / 10, pending); });
   (void)rate([&] { return BenchModels::phold_coroutine(horizon / 10, pending); });
   for (int i = 0; i < pairs; ++i) {
     const double bare = rate([&] { return BenchModels::phold_bare(horizon, pending); });

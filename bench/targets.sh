@@ -39,7 +39,7 @@ if command -v taskset > /dev/null && (($(nproc) > 1)) && taskset -c 1 true 2> /d
   pin=(taskset -c 1)
 fi
 
-# The first number after `label` on the line that starts with it.
+# The first number after `label`, on the first line that holds it.
 number_after() {
   awk -v label="$1" 'i = index($0, label) {
     rest = substr($0, i + length(label))
