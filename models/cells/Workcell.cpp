@@ -811,22 +811,24 @@ Workcell::Workcell(LineContext& context, Spec spec)
       const bool work = !in.shift;
       const engine::TimeDistribution& duration = in.shift ? op.shift : op.duration;
       const bool constant_time = constant(duration);
-      WorkcellStep st{constant_time ? engine::Time::seconds(duration.min()) : engine::Time::zero(),
-                      op.retry_time,
-                      op.clearing_time.value_or(engine::Time::zero()),
-                      static_cast<std::uint32_t>(in.operation),
-                      in.cycle,
-                      op.items,
-                      static_cast<std::uint32_t>(wait_refs_.size()),
-                      0,
-                      0,
-                      op.retries,
-                      in.shift,
-                      work && op.takes,
-                      work && op.outcome,
-                      work && op.delivers,
-                      constant_time,
-                      op.clearing_time.has_value()};
+      // By name: sixteen fields, neighbours of one type, that a list in order could swap.
+      WorkcellStep st{
+          .fixed = constant_time ? engine::Time::seconds(duration.min()) : engine::Time::zero(),
+          .retry_time = op.retry_time,
+          .clearing_time = op.clearing_time.value_or(engine::Time::zero()),
+          .operation = static_cast<std::uint32_t>(in.operation),
+          .cycle = in.cycle,
+          .items = op.items,
+          .waits_begin = static_cast<std::uint32_t>(wait_refs_.size()),
+          .waits_end = 0,
+          .raises_end = 0,
+          .retries = op.retries,
+          .shift = in.shift,
+          .takes = work && op.takes,
+          .outcome = work && op.outcome,
+          .delivers = work && op.delivers,
+          .constant = constant_time,
+          .clears = op.clearing_time.has_value()};
       auto ref = [&](std::size_t a) {
         return WaitRef{waits_[a].get(), ready_[a].get(), plan_.waits()[a].lag};
       };

@@ -1,6 +1,7 @@
 // Workcells whose steps are the same share one table of them, and each still runs as its own.
 
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -19,40 +20,54 @@ using namespace engine::literals;
 
 WorkcellSteps two_resources() {
   using engine::Time;
-  const WorkcellStep grasp{Time::seconds(0.5),
-                           Time::seconds(0.2),
-                           Time::seconds(3),
-                           0,
-                           0,
-                           2,
-                           0,
-                           1,
-                           2,
-                           1,
-                           false,
-                           true,
-                           true,
-                           false,
-                           true,
-                           true};
-  const WorkcellStep carry{Time::zero(), Time::zero(), Time::zero(), 1,    0,     2,    2, 2, 3, 0,
-                           false,        false,        false,        true, false, false};
-  const WorkcellStep shift{Time::seconds(0.25),
-                           Time::zero(),
-                           Time::zero(),
-                           0,
-                           1,
-                           2,
-                           3,
-                           3,
-                           3,
-                           0,
-                           true,
-                           false,
-                           false,
-                           false,
-                           true,
-                           false};
+  const WorkcellStep grasp{.fixed = Time::seconds(0.5),
+                           .retry_time = Time::seconds(0.2),
+                           .clearing_time = Time::seconds(3),
+                           .operation = 0,
+                           .cycle = 0,
+                           .items = 2,
+                           .waits_begin = 0,
+                           .waits_end = 1,
+                           .raises_end = 2,
+                           .retries = 1,
+                           .shift = false,
+                           .takes = true,
+                           .outcome = true,
+                           .delivers = false,
+                           .constant = true,
+                           .clears = true};
+  const WorkcellStep carry{.fixed = Time::zero(),
+                           .retry_time = Time::zero(),
+                           .clearing_time = Time::zero(),
+                           .operation = 1,
+                           .cycle = 0,
+                           .items = 2,
+                           .waits_begin = 2,
+                           .waits_end = 2,
+                           .raises_end = 3,
+                           .retries = 0,
+                           .shift = false,
+                           .takes = false,
+                           .outcome = false,
+                           .delivers = true,
+                           .constant = false,
+                           .clears = false};
+  const WorkcellStep shift{.fixed = Time::seconds(0.25),
+                           .retry_time = Time::zero(),
+                           .clearing_time = Time::zero(),
+                           .operation = 0,
+                           .cycle = 1,
+                           .items = 2,
+                           .waits_begin = 3,
+                           .waits_end = 3,
+                           .raises_end = 3,
+                           .retries = 0,
+                           .shift = true,
+                           .takes = false,
+                           .outcome = false,
+                           .delivers = false,
+                           .constant = true,
+                           .clears = false};
   return {{grasp, shift, carry}, {carry}};
 }
 
@@ -117,9 +132,15 @@ TEST(WorkcellStepTables, CellsSharingStepsDrawEachFromItsOwnDistribution) {
   // receives W / cycle items in W = 4 h, a renewal count of standard deviation
   // sqrt(W s2 / cycle^3) (s2 = 0.64 / 12 and 1 / 12): 5.1 and 3.8 items. A cell that drew from
   // the other's distribution would be a thousand items away.
+  struct Transfer {
+    double lo, hi;
+    double cycle() const { return 0.5 + (lo + hi) / 2 + 0.4 + 1.0; }
+    double variance() const { return (hi - lo) * (hi - lo) / 12; }
+  };
+  const Transfer a{0.8, 1.6}, b{2.0, 3.0};
   const LineSpec s =
-      side_by_side(testing::transplanter(engine::Distribution::uniform(0.8, 1.6), "a"),
-                   testing::transplanter(engine::Distribution::uniform(2.0, 3.0), "b"));
+      side_by_side(testing::transplanter(engine::Distribution::uniform(a.lo, a.hi), "a"),
+                   testing::transplanter(engine::Distribution::uniform(b.lo, b.hi), "b"));
   RunOptions ideal;
   ideal.deterministic = true;
   engine::Simulation sim(7, 0);
@@ -127,9 +148,10 @@ TEST(WorkcellStepTables, CellsSharingStepsDrawEachFromItsOwnDistribution) {
   EXPECT_EQ(line.step_tables().size(), 1u);
   const LineResult r = line.run({0_s, 4_h, std::nullopt});
   const double w = 4 * 3600.0;
-  const auto sd = [w](double s2, double cycle) { return std::sqrt(w * s2 / std::pow(cycle, 3)); };
-  EXPECT_NEAR(double(r.counts.at("out_a")), w / 3.1, 4 * sd(0.64 / 12, 3.1) + 1);
-  EXPECT_NEAR(double(r.counts.at("out_b")), w / 4.4, 4 * sd(1.0 / 12, 4.4) + 1);
+  for (const auto& [sink, t] : {std::pair{"out_a", a}, std::pair{"out_b", b}}) {
+    const double sd = std::sqrt(w * t.variance() / std::pow(t.cycle(), 3));
+    EXPECT_NEAR(double(r.counts.at(sink)), w / t.cycle(), 4 * sd + 1) << sink;
+  }
 }
 
 TEST(WorkcellStepTables, CellsWithOtherStepsKeepTheirOwn) {
