@@ -18,56 +18,36 @@ namespace {
 
 using namespace engine::literals;
 
+// Three steps over two resources, every field of the first set to something other than its
+// default; the fields not named are zero and false.
 WorkcellSteps two_resources() {
   using engine::Time;
   const WorkcellStep grasp{.fixed = Time::seconds(0.5),
                            .retry_time = Time::seconds(0.2),
                            .clearing_time = Time::seconds(3),
-                           .operation = 0,
-                           .cycle = 0,
-                           .items = 2,
-                           .waits_begin = 0,
-                           .waits_end = 1,
-                           .raises_end = 2,
-                           .retries = 1,
-                           .shift = false,
-                           .takes = true,
-                           .outcome = true,
-                           .delivers = false,
-                           .constant = true,
-                           .clears = true};
-  const WorkcellStep carry{.fixed = Time::zero(),
-                           .retry_time = Time::zero(),
-                           .clearing_time = Time::zero(),
-                           .operation = 1,
-                           .cycle = 0,
-                           .items = 2,
-                           .waits_begin = 2,
-                           .waits_end = 2,
-                           .raises_end = 3,
-                           .retries = 0,
-                           .shift = false,
-                           .takes = false,
-                           .outcome = false,
-                           .delivers = true,
-                           .constant = false,
-                           .clears = false};
-  const WorkcellStep shift{.fixed = Time::seconds(0.25),
-                           .retry_time = Time::zero(),
-                           .clearing_time = Time::zero(),
-                           .operation = 0,
+                           .operation = 2,
                            .cycle = 1,
                            .items = 2,
-                           .waits_begin = 3,
-                           .waits_end = 3,
+                           .waits_begin = 1,
+                           .waits_end = 2,
                            .raises_end = 3,
-                           .retries = 0,
+                           .retries = 1,
                            .shift = true,
-                           .takes = false,
-                           .outcome = false,
-                           .delivers = false,
+                           .takes = true,
+                           .outcome = true,
+                           .delivers = true,
                            .constant = true,
-                           .clears = false};
+                           .clears = true};
+  WorkcellStep carry{};
+  carry.operation = 1;
+  carry.items = 2;
+  carry.waits_begin = carry.waits_end = 3;
+  carry.raises_end = 4;
+  carry.delivers = true;
+  WorkcellStep shift{};
+  shift.fixed = Time::seconds(0.25);
+  shift.cycle = 1;
+  shift.shift = shift.constant = true;
   return {{grasp, shift, carry}, {carry}};
 }
 
@@ -99,7 +79,7 @@ TEST(WorkcellStepTables, EqualStepsShareOneTableAndEveryFieldTellsTablesApart) {
   std::vector<std::shared_ptr<const WorkcellSteps>> changed;
   for (const auto change : changes) {
     WorkcellSteps steps = two_resources();
-    change(steps[0][2]);
+    change(steps[0][0]);
     changed.push_back(tables.share(steps));
     EXPECT_NE(changed.back(), first);
     EXPECT_EQ(tables.share(steps), changed.back());
