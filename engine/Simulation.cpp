@@ -163,6 +163,7 @@ void Simulation::run() {
 void Simulation::stop() {
   stop_ = true;
   attention_ = true;
+  run_end_ = kNoRunOn;
 }
 
 bool Simulation::attend() {
@@ -175,6 +176,10 @@ void Simulation::run_until(Time end) {
   const std::int64_t end_ticks = end.ticks();
   stop_ = false;  // a stop asked for outside a run is not this run's
   attention_ = unhandled_ != nullptr;
+  // An error waiting from before the run is rethrown at its first event. No guard resets
+  // run_end_ when an exception leaves the loop: processes run only here and in step(), and
+  // each sets it first.
+  run_end_ = attention_ ? kNoRunOn : end_ticks;
   while (!events_.empty() && events_.top().time < end_ticks) {
     const detail::EventEntry e = events_.pop();
     // With many events pending, what the next one runs (a callback's slot, a process's frame)
@@ -187,10 +192,12 @@ void Simulation::run_until(Time end) {
       if (attend()) return;
     }
   }
+  run_end_ = kNoRunOn;
   if (!end.is_max() && now_ < end_ticks) now_ = end_ticks;
 }
 
 bool Simulation::step() {
+  run_end_ = kNoRunOn;  // one event a step: a delay is not taken at once
   if (events_.empty()) return false;
   dispatch(events_.pop());
   if (attention_) [[unlikely]]
@@ -249,6 +256,7 @@ void Simulation::stands_still(const detail::EventEntry& e) const {
 void Simulation::report_unhandled(std::exception_ptr error) {
   if (!unhandled_) unhandled_ = std::move(error);
   attention_ = true;
+  run_end_ = kNoRunOn;
 }
 
 void Simulation::interrupt(detail::ProcessPromise& p, std::any cause) {

@@ -3,6 +3,7 @@
 #include <any>
 #include <cstdint>
 #include <exception>
+#include <limits>
 #include <set>
 #include <string>
 #include <string_view>
@@ -160,6 +161,32 @@ class Simulation {
   [[noreturn]] static void too_many_pending(std::size_t pending);
   [[noreturn]] void stands_still(const detail::EventEntry& e) const;
 
+  // The wake-up of `p` at now + d with priority `prio`, taken at once when nothing else could
+  // run before it: within run_until (not step), with no stop or error waiting, before the
+  // run's end and before every pending entry (one of equal time and priority was scheduled
+  // earlier, so goes first), and with no interrupt for `p` to meet at this wait. The clock
+  // moves on and the event is counted as the event list would have run it, so the order and
+  // count of events are the same. On the reference lines a fifth to two thirds of the delays
+  // are such: a process that delays for its next operation while nothing else is due.
+  // Out of line, so that the awaiter that asks stays small enough to inline into every
+  // process, and one with many events pending (where a delay is seldom the earliest: PHOLD's
+  // 1000, one in a thousand; the farm's 125, one in two thousand) only tests their number.
+  [[gnu::noinline]] bool run_on(Time d, int prio, const detail::ProcessPromise& p) {
+    const std::int64_t at = now_ + d.ticks();
+    // run_end_ is kNoRunOn outside a run and once a stop or an error waits, so one test
+    // covers those; a zero delay (the clock stays) goes through the list and its checks.
+    if (at >= run_end_ || d == Time::zero() ||
+        !events_.all_after(at, static_cast<std::uint64_t>(prio + 128)) || p.interrupt_pending())
+      return false;
+    now_ = at;
+    at_instant_ = 0;
+    ++processed_;
+    return true;
+  }
+  static constexpr std::int64_t kNoRunOn = std::numeric_limits<std::int64_t>::min();
+  // Pending events above which a delay does not look for the shortcut (run_on).
+  static constexpr std::size_t kRunOnUpTo = 32;
+
   void wake(detail::ProcessPromise& p, Time at, int prio) {
     p.wake_order_ = push(at.ticks(), prio, tag(&p, kProcessTag));
     ++p.pending_wakes_;
@@ -195,6 +222,9 @@ class Simulation {
   detail::IntrusiveList<detail::ProcessPromise> live_;
   std::exception_ptr unhandled_;
   bool stop_ = false;
+  // Where the run in progress ends, for run_on; kNoRunOn when run_on must not take a
+  // wake-up at once.
+  std::int64_t run_end_ = kNoRunOn;
   // Whether an unhandled error or a stop waits to be seen: the one flag the event loop tests
   // after each event.
   bool attention_ = false;
@@ -208,6 +238,8 @@ class Simulation::DelayAwaiter : public detail::WaitBase {
   DelayAwaiter(Simulation& sim, Time d, int prio) : sim_(sim), d_(d), prio_(prio) {}
   bool await_ready() const noexcept { return false; }
   bool await_suspend(detail::ProcessPromise::Handle h) {
+    // A wake-up that would be the next event anyway: the process goes on at once.
+    if (sim_.events_.size() <= kRunOnUpTo && sim_.run_on(d_, prio_, h.promise())) return false;
     return suspend(h, this, [&] { sim_.wake(*promise_, Time::from_ticks(sim_.now_) + d_, prio_); });
   }
   void await_resume() const { finish(); }

@@ -1,5 +1,6 @@
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,152 @@ TEST(Simulation, RunUntilStopsBeforeTheEndTimeAndSetsTheClock) {
   EXPECT_EQ(sim.now(), 2_s);
   sim.run();
   EXPECT_EQ(fired, 3);
+}
+
+// A delay whose wake-up would be the next event anyway is taken at once, without the event
+// list, within a run; step() takes every event from the list. The same model both ways must
+// log the same events at the same times, in the same order, and count as many: equal times
+// and priorities (the earlier scheduled first), urgent delays, zero delays, callbacks and an
+// interrupt among them.
+TEST(Simulation, DelaysTakenAtOnceKeepTheOrderAndCountOfEvents) {
+  struct Run {
+    std::vector<std::string> log;
+    std::uint64_t events = 0;
+    Time end;
+  };
+  const auto model = [](bool stepwise) {
+    Simulation sim;
+    Run out;
+    auto note = [&](const char* who) { out.log.push_back(fmt::format("{} {}", who, sim.now())); };
+    auto alone = [&]() -> Process {
+      for (int i = 0; i < 12; ++i) {
+        co_await sim.delay(0.25_s);
+        note("alone");
+      }
+    };
+    auto every_second = [&]() -> Process {
+      for (int i = 0; i < 6; ++i) {
+        co_await sim.delay(1_s);
+        note("second");
+      }
+    };
+    auto urgent = [&]() -> Process {
+      for (int i = 0; i < 6; ++i) {
+        co_await sim.delay(1_s, priority::urgent);
+        note("urgent");
+        co_await sim.delay(0_s);
+        note("urgent, zero");
+      }
+    };
+    Process interrupted;
+    auto interrupted_body = [&]() -> Process {
+      for (int i = 0; i < 3; ++i) {
+        try {
+          co_await sim.delay(2_s);
+          note("slept");
+        } catch (const Interrupt&) {
+          note("interrupted");
+        }
+      }
+    };
+    Process a = alone(), b = every_second(), c = urgent();
+    interrupted = interrupted_body();
+    sim.start(a);
+    sim.start(b);
+    sim.start(c);
+    sim.start(interrupted);
+    sim.schedule(2_s, [&] { note("callback"); });
+    sim.schedule(3.5_s, [&] {
+      note("interrupting");
+      interrupted.interrupt();
+    });
+    if (stepwise) {
+      while (sim.step()) {
+      }
+    } else {
+      sim.run();
+    }
+    out.events = sim.events_processed();
+    out.end = sim.now();
+    return out;
+  };
+  const Run run = model(false), stepped = model(true);
+  EXPECT_EQ(run.log, stepped.log);
+  EXPECT_EQ(run.events, stepped.events);
+  EXPECT_EQ(run.end, stepped.end);
+  // 12 + 6 + 12 + 3 logged by processes, 2 by callbacks; each process event is one wake-up.
+  ASSERT_EQ(run.log.size(), 35u);
+  EXPECT_EQ(run.log[2], "alone 0.75 s");
+  EXPECT_EQ(run.log[3], "urgent 1 s");        // urgent before the normal wake-ups at 1 s
+  EXPECT_EQ(run.log[4], "second 1 s");        // scheduled at 0 s
+  EXPECT_EQ(run.log[5], "alone 1 s");         // scheduled at 0.75 s
+  EXPECT_EQ(run.log[6], "urgent, zero 1 s");  // scheduled at 1 s
+  EXPECT_EQ(run.end, 6_s);
+}
+
+// A delay to the time of an event already scheduled at its priority runs after it, as the
+// later of the two; an urgent one runs before it.
+TEST(Simulation, ADelayToAnEarlierEventsTimeRunsAfterItAtItsPriority) {
+  for (const int prio : {priority::normal, priority::urgent}) {
+    Simulation sim;
+    std::vector<std::string> log;
+    sim.schedule(2_s, [&] { log.push_back("callback"); });
+    auto body = [&]() -> Process {
+      co_await sim.delay(1_s);
+      co_await sim.delay(1_s, prio);  // nothing else pending but the callback, also at 2 s
+      log.push_back("process");
+    };
+    sim.start(body());
+    sim.run();
+    const std::vector<std::string> want = prio == priority::normal
+                                              ? std::vector<std::string>{"callback", "process"}
+                                              : std::vector<std::string>{"process", "callback"};
+    EXPECT_EQ(log, want) << "priority " << prio;
+    EXPECT_EQ(sim.now(), 2_s);
+  }
+}
+
+// step() takes one event, also after a run that an error ended midway.
+TEST(Simulation, AStepTakesOneEventAfterARunAnErrorEnded) {
+  Simulation sim;
+  std::vector<std::string> log;
+  auto ticking = [&]() -> Process {
+    for (int i = 0; i < 4; ++i) {
+      co_await sim.delay(1_s);
+      log.push_back(sim.now().to_string());
+    }
+  };
+  sim.start(ticking());
+  sim.schedule(0.5_s, [] { throw std::runtime_error("a failing callback"); });
+  EXPECT_THROW(sim.run(), std::runtime_error);
+  ASSERT_TRUE(sim.step());
+  EXPECT_EQ(log, (std::vector<std::string>{"1 s"}));
+  EXPECT_EQ(sim.now(), 1_s);
+  ASSERT_TRUE(sim.step());
+  EXPECT_EQ(log, (std::vector<std::string>{"1 s", "2 s"}));
+}
+
+// A wake-up at or past the end of run_until is left for the next run, as every event there is.
+TEST(Simulation, ADelayPastTheEndOfARunWaitsForTheNextOne) {
+  Simulation sim;
+  std::vector<std::string> log;
+  auto ticking = [&]() -> Process {
+    for (int i = 0; i < 4; ++i) {
+      co_await sim.delay(1_s);
+      log.push_back(sim.now().to_string());
+    }
+  };
+  sim.start(ticking());
+  sim.run_until(3_s);
+  EXPECT_EQ(log, (std::vector<std::string>{"1 s", "2 s"}));
+  EXPECT_EQ(sim.now(), 3_s);
+  EXPECT_EQ(sim.pending_events(), 1u);
+  sim.run_until(3.5_s);
+  EXPECT_EQ(log, (std::vector<std::string>{"1 s", "2 s", "3 s"}));
+  EXPECT_EQ(sim.now(), 3.5_s);
+  sim.run();
+  EXPECT_EQ(log.size(), 4u);
+  EXPECT_EQ(sim.events_processed(), 5u);  // the start and four wake-ups
 }
 
 TEST(Simulation, StopEndsTheRunAfterTheEventThatAskedAndTheNextRunGoesOn) {
