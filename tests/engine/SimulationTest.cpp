@@ -372,6 +372,27 @@ TEST(Simulation, AClockThatStandsStillStopsTheRun) {
   }
 }
 
+// A process that yields with zero delays, alone, is caught the same way: its wake-ups go
+// through the event list, which counts them, even with nothing else pending.
+TEST(Simulation, AProcessThatOnlyYieldsStopsTheRun) {
+  Simulation sim;
+  sim.set_limits(1000, 5000);
+  auto yielding = [&]() -> Process {
+    co_await sim.delay(2_s);
+    for (;;) co_await sim.delay(Time::zero());
+  };
+  sim.start(yielding(), "yielder");
+  try {
+    sim.run();
+    FAIL();
+  } catch (const RunawayError& e) {
+    EXPECT_STREQ(e.what(),
+                 "time stands still at 2 s: 5001 events ran without the clock advancing "
+                 "(process 'yielder' among them); a duration that rounds to zero, or a loop of "
+                 "components handing items on in no time?");
+  }
+}
+
 TEST(Simulation, EventsThatPileUpStopTheRun) {
   Simulation sim;
   sim.set_limits(100, 1'000'000);
