@@ -189,17 +189,19 @@ TEST(Simulation, ADelayToAnEarlierEventsTimeRunsAfterItAtItsPriority) {
   }
 }
 
+// Delays of a second, each logged as the time it ends at.
+Process log_each_second(Simulation& sim, std::vector<std::string>& log, int seconds) {
+  for (int i = 0; i < seconds; ++i) {
+    co_await sim.delay(1_s);
+    log.push_back(sim.now().to_string());
+  }
+}
+
 // step() takes one event, also after a run that an error ended midway.
 TEST(Simulation, AStepTakesOneEventAfterARunAnErrorEnded) {
   Simulation sim;
   std::vector<std::string> log;
-  auto ticking = [&]() -> Process {
-    for (int i = 0; i < 4; ++i) {
-      co_await sim.delay(1_s);
-      log.push_back(sim.now().to_string());
-    }
-  };
-  sim.start(ticking());
+  sim.start(log_each_second(sim, log, 4));
   sim.schedule(0.5_s, [] { throw std::runtime_error("a failing callback"); });
   EXPECT_THROW(sim.run(), std::runtime_error);
   ASSERT_TRUE(sim.step());
@@ -213,13 +215,7 @@ TEST(Simulation, AStepTakesOneEventAfterARunAnErrorEnded) {
 TEST(Simulation, ADelayPastTheEndOfARunWaitsForTheNextOne) {
   Simulation sim;
   std::vector<std::string> log;
-  auto ticking = [&]() -> Process {
-    for (int i = 0; i < 4; ++i) {
-      co_await sim.delay(1_s);
-      log.push_back(sim.now().to_string());
-    }
-  };
-  sim.start(ticking());
+  sim.start(log_each_second(sim, log, 4));
   sim.run_until(3_s);
   EXPECT_EQ(log, (std::vector<std::string>{"1 s", "2 s"}));
   EXPECT_EQ(sim.now(), 3_s);
