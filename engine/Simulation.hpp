@@ -144,8 +144,9 @@ class Simulation {
     CROPLINE_ASSERT(at >= now_, "an entry before the clock");
     if (seq_ >= seq_limit_) [[unlikely]]
       renumber();
-    const std::uint64_t order = (static_cast<std::uint64_t>(prio + 128) << 56) |
-                                (seq_++ << detail::EventEntry::kTargetBits) | target;
+    const std::uint64_t order =
+        (detail::EventEntry::priority_bits(prio) << detail::EventEntry::kPriorityShift) |
+        (seq_++ << detail::EventEntry::kTargetBits) | target;
     // The flood check runs only when the list is about to grow, so that it costs nothing in a
     // steady state (capacities double: it is checked at sizes 64, 128, 256, ...).
     if (!events_.push(detail::EventEntry{at, order}, now_)) [[unlikely]]
@@ -175,8 +176,8 @@ class Simulation {
     const std::int64_t at = now_ + d.ticks();
     // run_end_ is kNoRunOn outside a run and once a stop or an error waits, so one test
     // covers those; a zero delay (the clock stays) goes through the list and its checks.
-    if (at >= run_end_ || d == Time::zero() ||
-        !events_.all_after(at, static_cast<std::uint64_t>(prio + 128)) || p.interrupt_pending())
+    if (at >= run_end_ || d == Time::zero() || !events_.all_after(at, prio) ||
+        p.interrupt_pending())
       return false;
     now_ = at;
     at_instant_ = 0;

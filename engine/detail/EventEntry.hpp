@@ -22,6 +22,12 @@ struct EventEntry {
   static constexpr std::uint64_t kSequenceMask = ((std::uint64_t(1) << kSequenceBits) - 1)
                                                  << kTargetBits;
   static constexpr std::uint64_t kTargetMask = (std::uint64_t(1) << kTargetBits) - 1;
+  static constexpr unsigned kPriorityShift = kSequenceBits + kTargetBits;
+
+  // A priority (-128 to 127) as the order's top eight bits hold it.
+  static constexpr std::uint64_t priority_bits(int prio) {
+    return static_cast<std::uint64_t>(prio + 128);
+  }
 
   std::int64_t time;
   std::uint64_t order;
@@ -30,6 +36,7 @@ struct EventEntry {
   std::uint32_t target() const { return static_cast<std::uint32_t>(order & kTargetMask); }
   std::uint32_t kind() const { return target() >> kIndexBits; }
   std::uint32_t index() const { return target() & ((std::uint32_t(1) << kIndexBits) - 1); }
+  std::uint64_t priority() const { return order >> kPriorityShift; }  // as priority_bits
 
   friend constexpr bool operator<(const EventEntry& a, const EventEntry& b) {
     return a.time < b.time || (a.time == b.time && a.order < b.order);

@@ -53,13 +53,13 @@ class EventList {
   // The earliest entry. Precondition: !empty().
   const EventEntry& top() const { return from_ring() ? ring_[head_] : later_.top(); }
 
-  // Whether an entry at `at`, later than the clock, with priority bits `prio` (the order's top
-  // eight) and a sequence after every pending one, would be the earliest.
-  bool all_after(std::int64_t at, std::uint64_t prio) const {
+  // Whether an entry at `at`, later than the clock, with priority `prio` and a sequence after
+  // every pending one, would be the earliest.
+  bool all_after(std::int64_t at, int prio) const {
     if (count_ != 0) return false;  // due now, so before `at`
     if (later_.empty()) return true;
     const EventEntry& t = later_.top();
-    return at < t.time || (at == t.time && prio < (t.order >> 56));
+    return at < t.time || (at == t.time && EventEntry::priority_bits(prio) < t.priority());
   }
 
   // Removes and returns the earliest entry. Precondition: !empty().

@@ -96,8 +96,9 @@ TEST(EventList, RunsInTheOrderOfASortedListWhateverIsDueNow) {
     if (reference.empty() || a < 6) {
       const std::int64_t at = a < 4 ? now : now + later(rng);
       from_now += at == now;
-      const std::uint64_t order = (static_cast<std::uint64_t>(prio(rng)) << 56) |
-                                  (seq << EventEntry::kTargetBits) | (seq % 1000);
+      const std::uint64_t order =
+          (static_cast<std::uint64_t>(prio(rng)) << EventEntry::kPriorityShift) |
+          (seq << EventEntry::kTargetBits) | (seq % 1000);
       ++seq;
       const EventEntry e{at, order};
       ASSERT_TRUE(list.push(e, now));
