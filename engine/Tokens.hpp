@@ -1,7 +1,6 @@
 #pragma once
 
 #include <cstdint>
-#include <string>
 
 #include "engine/Process.hpp"
 #include "engine/Simulation.hpp"
@@ -13,10 +12,12 @@ namespace cropline::engine {
 // A count of tokens, as on a timed event graph's arc: `give()` adds one and never waits,
 // `co_await take()` waits for one. Takers are served in arrival order. A Container of
 // unbounded capacity does the same with any amounts; this is its whole-token case, with both
-// sides inline, for the synchronisations a workcell makes at every operation.
+// sides inline, for the synchronisations a workcell makes at every operation. It has no name:
+// a workcell holds hundreds (one per wait of its plan), which nothing reports by name, and
+// without one they are 32 bytes.
 class Tokens {
  public:
-  Tokens(std::string name, std::uint64_t initial = 0) : name_(std::move(name)), count_(initial) {}
+  explicit Tokens(std::uint64_t initial = 0) : count_(initial) {}
   Tokens(const Tokens&) = delete;
   Tokens& operator=(const Tokens&) = delete;
 
@@ -25,13 +26,11 @@ class Tokens {
   // One more token; the longest-waiting taker, if any, takes it and resumes now.
   inline void give();
 
-  const std::string& name() const { return name_; }
   // Tokens held; never more than zero while anyone waits.
   std::uint64_t count() const { return count_; }
   bool awaited() const { return !takers_.empty(); }
 
  private:
-  std::string name_;
   std::uint64_t count_;
   detail::IntrusiveList<Awaiter> takers_;
 };

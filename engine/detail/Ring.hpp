@@ -1,15 +1,18 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <new>
+#include <stdexcept>
 #include <utility>
 
 namespace cropline::engine::detail {
 
 // A first-in, first-out queue in one circular buffer that doubles when full and never shrinks,
 // so that a store cycling items in a steady state allocates nothing (a std::deque frees and
-// allocates a block every few hundred items).
+// allocates a block every few hundred items). Its counters are 32-bit, so that a ring is 24
+// bytes and a workcell's wait (its tokens, its ring and its lag) fills one cache line.
 template <class T>
 class Ring {
  public:
@@ -25,7 +28,9 @@ class Ring {
   T& front() { return *slot(head_); }
   const T& front() const { return *slot(head_); }
   // The i-th item from the front.
-  const T& operator[](std::size_t i) const { return *slot((head_ + i) & (capacity_ - 1)); }
+  const T& operator[](std::size_t i) const {
+    return *slot((head_ + static_cast<std::uint32_t>(i)) & (capacity_ - 1));
+  }
 
   // Returns the item where it now lies.
   T& push_back(T item) {
@@ -45,12 +50,13 @@ class Ring {
   struct alignas(T) Cell {
     std::byte bytes[sizeof(T)];
   };
-  T* slot(std::size_t i) const { return std::launder(reinterpret_cast<T*>(&cells_[i])); }
+  T* slot(std::uint32_t i) const { return std::launder(reinterpret_cast<T*>(&cells_[i])); }
 
   [[gnu::noinline]] void grow() {
-    const std::size_t capacity = capacity_ ? 2 * capacity_ : 8;  // a power of two
+    if (capacity_ >= kMaxCapacity) throw std::length_error("a ring of more than 2^31 items");
+    const std::uint32_t capacity = capacity_ ? 2 * capacity_ : 8;  // a power of two
     auto cells = std::make_unique<Cell[]>(capacity);
-    for (std::size_t i = 0; i < size_; ++i) {
+    for (std::uint32_t i = 0; i < size_; ++i) {
       T* from = slot((head_ + i) & (capacity_ - 1));
       ::new (static_cast<void*>(&cells[i])) T(std::move(*from));
       std::destroy_at(from);
@@ -60,8 +66,9 @@ class Ring {
     head_ = 0;
   }
 
+  static constexpr std::uint32_t kMaxCapacity = std::uint32_t(1) << 31;
   std::unique_ptr<Cell[]> cells_;
-  std::size_t capacity_ = 0, head_ = 0, size_ = 0;
+  std::uint32_t capacity_ = 0, head_ = 0, size_ = 0;
 };
 
 }  // namespace cropline::engine::detail

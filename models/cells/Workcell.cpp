@@ -763,7 +763,6 @@ Workcell::Workcell(LineContext& context, Spec spec)
     : CropCell(context, spec.name),
       spec_(std::move(spec)),
       plan_(spec_),
-      arrived_(spec_.name + "/arrived"),
       plants_(sim_.random_stream(spec_.name + "/plants")),
       outcomes_(sim_.random_stream(spec_.name + "/" + outcome_stream(spec_.crop.kind))),
       hours_(context.calendar_of(spec_.name)) {
@@ -779,13 +778,11 @@ Workcell::Workcell(LineContext& context, Spec spec)
   for (std::size_t a = 0; a < plan_.waits().size(); ++a) {
     const auto& w = plan_.waits()[a];
     // A wait counts the awaited runs not yet used.
-    waits_.push_back(std::make_unique<engine::Tokens>(fmt::format("{}/wait{}", spec_.name, a),
-                                                      static_cast<std::uint64_t>(w.tokens)));
-    ready_.emplace_back();
-    if (w.lag > engine::Time::zero()) {
-      // The initial tokens may be used at once.
-      ready_.back() = std::make_unique<engine::detail::Ring<engine::Time>>();
-      for (int k = 0; k < w.tokens; ++k) ready_.back()->push_back(engine::Time::zero());
+    Wait& made = waits_.emplace_back(static_cast<std::uint64_t>(w.tokens),
+                                     std::max(w.lag, engine::Time::zero()));
+    // The initial tokens may be used at once.
+    if (made.lagged()) {
+      for (int k = 0; k < w.tokens; ++k) made.ready.push_back(engine::Time::zero());
     }
     waits_out[w.from].push_back(a);
     waits_in[w.to].push_back(a);
@@ -829,12 +826,9 @@ Workcell::Workcell(LineContext& context, Spec spec)
           .delivers = work && op.delivers,
           .constant = constant_time,
           .clears = op.clearing_time.has_value()};
-      auto ref = [&](std::size_t a) {
-        return WaitRef{waits_[a].get(), ready_[a].get(), plan_.waits()[a].lag};
-      };
-      for (const std::size_t a : waits_in[v]) wait_refs_.push_back(ref(a));
+      for (const std::size_t a : waits_in[v]) wait_refs_.push_back(&waits_[a]);
       st.waits_end = static_cast<std::uint32_t>(wait_refs_.size());
-      for (const std::size_t a : waits_out[v]) wait_refs_.push_back(ref(a));
+      for (const std::size_t a : waits_out[v]) wait_refs_.push_back(&waits_[a]);
       st.raises_end = static_cast<std::uint32_t>(wait_refs_.size());
       steps.back().push_back(st);
     }
@@ -1100,12 +1094,12 @@ engine::Process Workcell::perform(std::size_t resource) {
     for (const WorkcellStep& st : steps) {
       // Starved only for a wait that has to wait: no time passes at one that does not.
       for (std::uint32_t i = st.waits_begin; i < st.waits_end; ++i) {
-        const WaitRef& w = wait_refs_[i];
-        if (w.tokens->count() == 0) state(MachineState::starved);
-        co_await w.tokens->take();
-        if (w.ready) {
-          const Time ready = w.ready->front();
-          w.ready->pop_front();
+        Wait& w = *wait_refs_[i];
+        if (w.tokens.count() == 0) state(MachineState::starved);
+        co_await w.tokens.take();
+        if (w.lagged()) {
+          const Time ready = w.ready.front();
+          w.ready.pop_front();
           if (ready > sim_.now()) {
             state(MachineState::starved);
             co_await sim_.delay(ready - sim_.now());
@@ -1230,9 +1224,9 @@ engine::Process Workcell::perform(std::size_t resource) {
         if (blocked) state(MachineState::busy);
       }
       for (std::uint32_t i = st.waits_end; i < st.raises_end; ++i) {
-        const WaitRef& w = wait_refs_[i];
-        if (w.ready) w.ready->push_back(sim_.now() + w.lag);
-        w.tokens->give();
+        Wait& w = *wait_refs_[i];
+        if (w.lagged()) w.ready.push_back(sim_.now() + w.lag);
+        w.tokens.give();
       }
     }
   }

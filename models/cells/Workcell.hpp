@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -48,7 +49,6 @@ class Workcell final : public CropCell {
 
   Spec spec_;
   WorkcellPlan plan_;
-  std::vector<std::unique_ptr<engine::Tokens>> waits_;  // one per plan wait
   // Each resource's steps, shared with the line's other cells whose steps are the same.
   std::shared_ptr<const WorkcellSteps> steps_;
   // A step's duration: its constant, or a draw from its operation's stream.
@@ -57,15 +57,20 @@ class Workcell final : public CropCell {
     const WorkcellSpec::Operation& op = spec_.operations[st.operation];
     return (st.shift ? op.shift : op.duration).sample_time(*durations_[st.operation]);
   }
-  // A wait as a step reads it: its tokens, and for a wait with a lag the times from which its
-  // tokens may be used, oldest first, and the lag.
-  struct WaitRef {
-    engine::Tokens* tokens;
-    engine::detail::Ring<engine::Time>* ready;
+  // One wait of the plan: its tokens, and for a wait with a lag the times from which its
+  // tokens may be used, oldest first, and the lag. A cache line each, side by side: a
+  // seedling cell's unrolled plan has hundreds of waits, each met once a plan cycle, and a
+  // farm of such cells keeps them all in the second-level cache only this compact.
+  struct alignas(64) Wait {
+    Wait(std::uint64_t initial, engine::Time after) : tokens(initial), lag(after) {}
+    bool lagged() const { return lag > engine::Time::zero(); }
+    engine::Tokens tokens;
+    engine::detail::Ring<engine::Time> ready;  // only when lagged
     engine::Time lag;
   };
-  std::vector<WaitRef> wait_refs_;
-  std::vector<std::unique_ptr<engine::detail::Ring<engine::Time>>> ready_;  // per plan wait
+  static_assert(sizeof(Wait) == 64);
+  std::deque<Wait> waits_;        // per plan wait; a deque, as a Wait cannot move
+  std::vector<Wait*> wait_refs_;  // as the steps read them
   // Items taken and not yet delivered, oldest first; a delivery that finds none waits for the
   // next take on `arrived_`, which takes give to only while someone waits.
   engine::detail::Ring<Item> held_;

@@ -14,7 +14,7 @@ using namespace literals;
 
 TEST(Tokens, TakeWaitsForAGiveAndTakersAreServedInArrivalOrder) {
   Simulation sim;
-  Tokens t("t", 1);
+  Tokens t(1);
   std::vector<std::string> log;
   auto taker = [&](std::string who, Time after) -> Process {
     co_await sim.delay(after);
@@ -39,7 +39,7 @@ TEST(Tokens, TakeWaitsForAGiveAndTakersAreServedInArrivalOrder) {
 
 TEST(Tokens, AnInterruptedTakerLeavesTheQueueHavingTakenNothing) {
   Simulation sim;
-  Tokens t("t");
+  Tokens t;
   bool interrupted = false, second_took = false;
   auto first = [&]() -> Process {
     try {
@@ -68,7 +68,7 @@ TEST(Tokens, AnInterruptedTakerLeavesTheQueueHavingTakenNothing) {
 TEST(Tokens, ResumeAtTheSameEventsAsAContainerOfWholeUnits) {
   auto run = [](bool tokens) {
     Simulation sim;
-    Tokens t("t", 2);
+    Tokens t(2);
     Container c(sim, "c", 1e18, 2);
     std::vector<double> at;
     auto taker = [&](double every) -> Process {
