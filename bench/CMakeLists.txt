@@ -11,4 +11,4 @@ target_link_libraries(schedule_bench PRIVATE cropline::scheduling benchmark::ben
 add_executable(startup_cost StartupCost.cpp)
 target_link_libraries(startup_cost PRIVATE cropline_warnings)
 add_executable(farm_scale FarmScale.cpp Farm.cpp)
-target_link_libraries(farm_scale PRIVATE cropline::scenarios cropline_warnings)
+target_link_libraries(farm_scale PRIVATE cropline_bench_models cropline::scenarios cropline_warnings)

@@ -96,3 +96,10 @@ row "nightly batch: \`--jobs 2\` over \`--jobs 1\`, wall speed-up" \
   "$(with_range "speed-up, 2 jobs over 1 (wall)" "$batch_out")" "$speedup" ">=" 1.8 1.8
 row "nightly batch: SQLite's share of the CPU, one job, %" \
   "$(with_range "SQLite share of CPU, 1 job" "$batch_out")" "$sqlite" "<" 5 "under 5"
+echo
+# Beside the farm's absolute rate, which moves with the machine's load: the farm against the
+# limit at its own depth, in pairs run alternately (no target of its own).
+depth=$(grep -F "mean pending events in the farm:" <<< "$farm_out" | head -n 1)
+echo "The farm against PHOLD's bare loop at the farm's own depth: \
+$(with_range "farm / bare loop at its depth" "$farm_out"); ${depth}"
+
