@@ -775,14 +775,15 @@ Workcell::Workcell(LineContext& context, Spec spec)
   }
   std::vector<std::vector<std::size_t>> waits_in(plan_.instances().size()),
       waits_out(plan_.instances().size());
+  waits_ = std::make_unique<Wait[]>(plan_.waits().size());
   for (std::size_t a = 0; a < plan_.waits().size(); ++a) {
     const auto& w = plan_.waits()[a];
-    // A wait counts the awaited runs not yet used.
-    Wait& made = waits_.emplace_back(static_cast<std::uint64_t>(w.tokens),
-                                     std::max(w.lag, engine::Time::zero()));
-    // The initial tokens may be used at once.
-    if (made.lagged()) {
-      for (int k = 0; k < w.tokens; ++k) made.ready.push_back(engine::Time::zero());
+    Wait& made = waits_[a];
+    made.lag = std::max(w.lag, engine::Time::zero());
+    // A wait counts the awaited runs not yet used; the initial ones may be used at once.
+    for (int k = 0; k < w.tokens; ++k) {
+      made.tokens.give();
+      if (made.lagged()) made.ready.push_back(engine::Time::zero());
     }
     waits_out[w.from].push_back(a);
     waits_in[w.to].push_back(a);

@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -62,15 +61,14 @@ class Workcell final : public CropCell {
   // seedling cell's unrolled plan has hundreds of waits, each met once a plan cycle, and a
   // farm of such cells keeps them all in the second-level cache only this compact.
   struct alignas(64) Wait {
-    Wait(std::uint64_t initial, engine::Time after) : tokens(initial), lag(after) {}
     bool lagged() const { return lag > engine::Time::zero(); }
     engine::Tokens tokens;
     engine::detail::Ring<engine::Time> ready;  // only when lagged
     engine::Time lag;
   };
   static_assert(sizeof(Wait) == 64);
-  std::deque<Wait> waits_;        // per plan wait; a deque, as a Wait cannot move
-  std::vector<Wait*> wait_refs_;  // as the steps read them
+  std::unique_ptr<Wait[]> waits_;  // per plan wait, in one block
+  std::vector<Wait*> wait_refs_;   // as the steps read them
   // Items taken and not yet delivered, oldest first; a delivery that finds none waits for the
   // next take on `arrived_`, which takes give to only while someone waits.
   engine::detail::Ring<Item> held_;
