@@ -367,5 +367,60 @@ TEST(Workcell, AnotherResourceTakingLeavesTheCellsRowToTheFirst) {
   EXPECT_EQ(rows["cell"], rows["cell/robot_a"]);
 }
 
+// A picker (1 s, taking) and a placer (0.5 s, delivering) that places no sooner than 2 s
+// after the pick ends; the picker picks again once the placer has placed the item picked
+// `back` cycles before, and no sooner than `lag` after.
+WorkcellSpec picker_and_placer(std::uint32_t back, engine::Time lag) {
+  WorkcellSpec s;
+  s.name = "cell";
+  s.resources = {"picker", "placer"};
+  s.operations = {op("pick", 0, engine::Distribution::constant(1)),
+                  op("place", 1, engine::Distribution::constant(0.5))};
+  s.operations[0].takes = true;
+  s.operations[1].delivers = true;
+  s.operations[1].after.push_back({0, 0, 2_s});
+  s.operations[0].after.push_back({1, back, lag});
+  return s;
+}
+
+// Items out of the picker and placer by `horizon`.
+std::uint64_t placed_by(std::uint32_t back, engine::Time lag, engine::Time horizon) {
+  LineSpec line;
+  line.add<Source>({"feed", Source::Mode::saturated, {}, {}, {}});
+  line.add<Workcell>(picker_and_placer(back, lag));
+  line.add<Sink>({"out"});
+  line.connect("feed", "cell").connect("cell", "out");
+  engine::Simulation sim(7, 0);
+  Line l(sim, line, {});
+  return l.run({0_s, horizon, std::nullopt}).completed;
+}
+
+// The circuit pick, 2 s, place, `lag` holds `back` tokens, so that an item takes its length
+// over `back` (the cycle's maximum ratio): 3.5 s with one, 1.75 s with two, 4.5 s with one and
+// a lag of 1 s. The tokens a lagged wait starts with may be used at once, so the first item
+// leaves at 3.5 s whatever the lag back. Item k then leaves at 3.5 k; with two tokens at 3.5 j
+// and 3.5 j + 1 for the j-th pair; with the lag at 3.5 + 4.5 (k - 1). An hour (an item
+// leaving at its end is not counted) holds 1028, 2 x 1028 and 800 of them.
+TEST(Workcell, ALagHoldsTheWaitingOperationBackFromTheEndOfTheOneItAwaits) {
+  struct Case {
+    std::uint32_t back;
+    engine::Time lag;
+    std::uint64_t in_an_hour;
+  };
+  for (const Case& c : {Case{1, 0_s, 1028}, Case{2, 0_s, 2056}, Case{1, 1_s, 800}}) {
+    SCOPED_TRACE(::testing::Message() << c.back << " tokens, lag back " << c.lag.to_seconds());
+    EXPECT_EQ(placed_by(c.back, c.lag, 3.4_s), 0u);
+    EXPECT_EQ(placed_by(c.back, c.lag, 3.6_s), 1u);
+    EXPECT_EQ(placed_by(c.back, c.lag, 1_h), c.in_an_hour);
+  }
+  // With one token the items leave evenly, and their fitted time per item is exact.
+  const auto per_item = [](engine::Time lag) {
+    return testing::run_cell<Workcell>(picker_and_placer(1, lag), 1, 0_s, 1_h)[0]
+        .time_per_attempt_s;
+  };
+  EXPECT_NEAR(per_item(0_s), 3.5, 1e-9);
+  EXPECT_NEAR(per_item(1_s), 4.5, 1e-9);
+}
+
 }  // namespace
 }  // namespace cropline::models
