@@ -385,14 +385,7 @@ WorkcellSpec picker_and_placer(std::uint32_t back, engine::Time lag) {
 
 // Items out of the picker and placer by `horizon`.
 std::uint64_t placed_by(std::uint32_t back, engine::Time lag, engine::Time horizon) {
-  LineSpec line;
-  line.add<Source>({"feed", Source::Mode::saturated, {}, {}, {}});
-  line.add<Workcell>(picker_and_placer(back, lag));
-  line.add<Sink>({"out"});
-  line.connect("feed", "cell").connect("cell", "out");
-  engine::Simulation sim(7, 0);
-  Line l(sim, line, {});
-  return l.run({0_s, horizon, std::nullopt}).completed;
+  return testing::run_cell<Workcell>(picker_and_placer(back, lag), 1, 0_s, horizon)[0].completed;
 }
 
 // The circuit pick, 2 s, place, `lag` holds `back` tokens, so that an item takes its length
