@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Every measured performance target at once, the same way each time: runs the benchmark
 # programs of one build and prints one Markdown table of what each target needs, what was
-# measured and whether it is met, headed by the date, the machine and the commit.
+# measured and whether it is met, headed by the date, the machine and the commit, and under
+# it the farm's rate as a ratio to the bare loop at the farm's own depth.
 # docs/performance.md says what each program measures and how.
 #
 # Usage: bench/targets.sh [--quick] [BUILD_DIR]   (default build/perf)
@@ -102,4 +103,3 @@ echo
 depth=$(grep -F "mean pending events in the farm:" <<< "$farm_out" | head -n 1)
 echo "The farm against PHOLD's bare loop at the farm's own depth: \
 $(with_range "farm / bare loop at its depth" "$farm_out"); ${depth}"
-
