@@ -775,10 +775,14 @@ Workcell::Workcell(LineContext& context, Spec spec)
   }
   std::vector<std::vector<std::size_t>> waits_in(plan_.instances().size()),
       waits_out(plan_.instances().size());
-  waits_ = std::make_unique<Wait[]>(plan_.waits().size());
+  // The plan's waits that one counter stands for share a Wait (WorkcellPlan::counters): the
+  // unrolled pattern of a seedling cell has 66 waits and 8 counters.
+  const std::vector<std::size_t> counter = plan_.counters();
+  waits_ = std::make_unique<Wait[]>(
+      counter.empty() ? 0 : *std::max_element(counter.begin(), counter.end()) + 1);
   for (std::size_t a = 0; a < plan_.waits().size(); ++a) {
     const auto& w = plan_.waits()[a];
-    Wait& made = waits_[a];
+    Wait& made = waits_[counter[a]];
     made.lag = std::max(w.lag, engine::Time::zero());
     // A wait counts the awaited runs not yet used; the initial ones may be used at once.
     for (int k = 0; k < w.tokens; ++k) {
@@ -827,9 +831,9 @@ Workcell::Workcell(LineContext& context, Spec spec)
           .delivers = work && op.delivers,
           .constant = constant_time,
           .clears = op.clearing_time.has_value()};
-      for (const std::size_t a : waits_in[v]) wait_refs_.push_back(&waits_[a]);
+      for (const std::size_t a : waits_in[v]) wait_refs_.push_back(&waits_[counter[a]]);
       st.waits_end = static_cast<std::uint32_t>(wait_refs_.size());
-      for (const std::size_t a : waits_out[v]) wait_refs_.push_back(&waits_[a]);
+      for (const std::size_t a : waits_out[v]) wait_refs_.push_back(&waits_[counter[a]]);
       st.raises_end = static_cast<std::uint32_t>(wait_refs_.size());
       steps.back().push_back(st);
     }

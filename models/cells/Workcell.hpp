@@ -56,10 +56,9 @@ class Workcell final : public CropCell {
     const WorkcellSpec::Operation& op = spec_.operations[st.operation];
     return (st.shift ? op.shift : op.duration).sample_time(*durations_[st.operation]);
   }
-  // One wait of the plan: its tokens, and for a wait with a lag the times from which its
-  // tokens may be used, oldest first, and the lag. A cache line each, side by side: a
-  // seedling cell's unrolled plan has hundreds of waits, each met once a plan cycle, and a
-  // farm of such cells keeps them all in the second-level cache only this compact.
+  // One counter of the plan's waits (WorkcellPlan::counters): its tokens, and for a wait with
+  // a lag the times from which its tokens may be used, oldest first, and the lag. A cache line
+  // each, side by side, so that a farm of cells keeps them in the cache.
   struct alignas(64) Wait {
     bool lagged() const { return lag > engine::Time::zero(); }
     engine::Tokens tokens;
@@ -67,7 +66,7 @@ class Workcell final : public CropCell {
     engine::Time lag;
   };
   static_assert(sizeof(Wait) == 64);
-  std::unique_ptr<Wait[]> waits_;  // per plan wait, in one block
+  std::unique_ptr<Wait[]> waits_;  // per counter, in one block
   std::vector<Wait*> wait_refs_;   // as the steps read them
   // Items taken and not yet delivered, oldest first; a delivery that finds none waits for the
   // next take on `arrived_`, which takes give to only while someone waits.

@@ -1,8 +1,11 @@
 #include "models/cells/WorkcellPlan.hpp"
 
 #include <algorithm>
+#include <map>
 #include <numeric>
+#include <set>
 #include <stdexcept>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -131,6 +134,47 @@ std::string WorkcellPlan::describe(const WorkcellSpec& spec, std::size_t instanc
   if (cycles_ > 1) where.push_back(fmt::format("cycle {}", in.cycle + 1));
   return fmt::format("{}{}{}", op.name, in.shift ? " shift" : "",
                      where.empty() ? "" : fmt::format(" ({})", fmt::join(where, ", ")));
+}
+
+std::vector<std::size_t> WorkcellPlan::counters() const {
+  // Each instance's resource and place in that resource's sequence.
+  std::vector<std::pair<std::size_t, std::size_t>> at(instances_.size());
+  for (std::size_t r = 0; r < sequence_.size(); ++r) {
+    for (std::size_t i = 0; i < sequence_[r].size(); ++i) at[sequence_[r][i]] = {r, i};
+  }
+  std::map<std::tuple<std::size_t, std::size_t, int, engine::Time>, std::vector<std::size_t>>
+      groups;
+  for (std::size_t a = 0; a < waits_.size(); ++a) {
+    const Arc& w = waits_[a];
+    groups[{at[w.from].first, at[w.to].first, w.tokens, w.lag}].push_back(a);
+  }
+  // A step raises and takes its waits in their order in the list, hence a wait's place in a
+  // sequence is (its instance's place, its index).
+  using Place = std::pair<std::size_t, std::size_t>;
+  std::vector<std::size_t> out(waits_.size());
+  std::size_t next = 0;
+  for (auto& [key, members] : groups) {
+    std::sort(members.begin(), members.end(), [&](std::size_t a, std::size_t b) {
+      return Place{at[waits_[a].from].second, a} < Place{at[waits_[b].from].second, b};
+    });
+    // In raise order, each wait joins the counter whose last take comes latest before its
+    // own, so that every counter's takes follow its raises' order (fewest counters, as
+    // patience sorting finds them).
+    std::set<std::pair<Place, std::size_t>> last_take;
+    for (const std::size_t a : members) {
+      const Place take{at[waits_[a].to].second, a};
+      auto it = last_take.lower_bound({take, 0});
+      if (it == last_take.begin()) {
+        out[a] = next++;
+      } else {
+        --it;
+        out[a] = it->second;
+        last_take.erase(it);
+      }
+      last_take.insert({take, out[a]});
+    }
+  }
+  return out;
 }
 
 std::vector<WorkcellPlan::Arc> WorkcellPlan::arcs() const {

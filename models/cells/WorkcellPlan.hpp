@@ -55,6 +55,13 @@ class WorkcellPlan {
   const std::vector<Arc>& waits() const { return waits_; }
   // Every precedence: the waits and each resource's sequence (last to first with one token).
   std::vector<Arc> arcs() const;
+  // For each wait, the counter that may stand for it in a simulation, numbered from 0: waits
+  // between the same two resources, with the same tokens and lag, that the one raises in the
+  // order the other takes them share one. A counter of n such waits starts with n times their
+  // tokens, and its k-th take then meets the same raise as the wait it stands for would, so
+  // a run is the same event for event. An unrolled pattern's waits (one per cell of a tray)
+  // become a few counters that stay in the cache.
+  std::vector<std::size_t> counters() const;
   // An instance for people: "grasp", "grasp shift (slot 2, cycle 3)".
   std::string describe(const WorkcellSpec& spec, std::size_t instance) const;
   // Items delivered in a plan cycle.

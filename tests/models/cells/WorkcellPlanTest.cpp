@@ -1,5 +1,7 @@
+#include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -62,6 +64,55 @@ TEST(WorkcellPlan, UnrollsOverTheOperationsCommonPeriod) {
   EXPECT_EQ(tokens, 2);
   // Every precedence: the waits, and each resource's sequence closed by one token.
   EXPECT_EQ(plan.arcs().size(), 10u + 39 + 1 + 0 + 1 + 3 + 1);
+}
+
+TEST(WorkcellPlan, WaitsRaisedInTheOrderTheyAreTakenShareACounter) {
+  const WorkcellPlan plan(seedling_cell());
+  const std::vector<std::size_t> counter = plan.counters();
+  ASSERT_EQ(counter.size(), 10u);
+  // By kind: the tray index after the 8th transfer; the first approach after the tray index
+  // (one token); the four pot indexes after plants 2, 4, 6 and 8, raised and taken in that
+  // order; plants 3, 5 and 7 after the pot index before them; plant 1 after the last (one
+  // token, so apart from the three without).
+  std::vector<std::vector<std::size_t>> by_counter(5);
+  for (std::size_t a = 0; a < counter.size(); ++a) {
+    ASSERT_LT(counter[a], 5u);
+    by_counter[counter[a]].push_back(a);
+  }
+  std::vector<std::size_t> sizes;
+  for (const auto& members : by_counter) {
+    sizes.push_back(members.size());
+    for (const std::size_t a : members) {
+      const auto &w = plan.waits()[a], &first = plan.waits()[members.front()];
+      EXPECT_EQ(plan.instances()[w.from].operation, plan.instances()[first.from].operation);
+      EXPECT_EQ(w.tokens, first.tokens);
+    }
+  }
+  std::sort(sizes.begin(), sizes.end());
+  EXPECT_EQ(sizes, (std::vector<std::size_t>{1, 1, 1, 3, 4}));
+}
+
+TEST(WorkcellPlan, WaitsTakenInAnotherOrderThanRaisedKeepTheirOwnCounters) {
+  // The belt's first operation waits for the arm's second, its second for the arm's first:
+  // one counter would let the belt's first start after the arm's first.
+  WorkcellSpec s;
+  s.name = "c";
+  s.resources = {"arm", "belt"};
+  s.operations = {op("pick", 0, 1), op("turn", 0, 1), op("lift", 1, 1), op("place", 1, 1)};
+  s.operations[0].takes = true;
+  s.operations[3].delivers = true;
+  s.operations[2].after = {{1, 0}};
+  s.operations[3].after = {{0, 0}};
+  const WorkcellPlan plan(s);
+  ASSERT_EQ(plan.waits().size(), 2u);
+  EXPECT_NE(plan.counters()[0], plan.counters()[1]);
+  // In the same order they share one.
+  s.operations[2].after = {{0, 0}};
+  s.operations[3].after = {{1, 0}};
+  EXPECT_EQ(WorkcellPlan(s).counters(), (std::vector<std::size_t>{0, 0}));
+  // With different lags they do not.
+  s.operations[3].after[0].lag = engine::Time::seconds(2);
+  EXPECT_EQ(WorkcellPlan(s).counters(), (std::vector<std::size_t>{0, 1}));
 }
 
 TEST(WorkcellPlan, RefusesWaitsInACircle) {
