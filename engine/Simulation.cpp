@@ -63,7 +63,7 @@ Event Simulation::event() {
 Event Simulation::timeout(Time d, int prio) {
   check_delay(d);
   Event e(new EventState(*this));
-  e.state()->trigger_at(now_ + d.ticks(), prio);
+  e.state()->trigger_at((now() + d).ticks(), prio);
   return e;
 }
 

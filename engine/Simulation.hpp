@@ -54,7 +54,7 @@ class Simulation {
   template <class F>
   void schedule_in(Time delay, F&& fn, int prio = priority::normal) {
     check_delay(delay);
-    push(now_ + delay.ticks(), prio, tag(callbacks_.make(std::forward<F>(fn)), kCallbackTag));
+    push((now() + delay).ticks(), prio, tag(callbacks_.make(std::forward<F>(fn)), kCallbackTag));
   }
 
   // `co_await sim.delay(d)` suspends the calling process for d. Throws for a negative d.
@@ -173,7 +173,7 @@ class Simulation {
   // process, and one with many events pending (where a delay is seldom the earliest: PHOLD's
   // 1000, one in a thousand; the farm's 125, one in two thousand) only tests their number.
   [[gnu::noinline]] bool run_on(Time d, int prio, const detail::ProcessPromise& p) {
-    const std::int64_t at = now_ + d.ticks();
+    const std::int64_t at = (now() + d).ticks();
     // run_end_ is kNoRunOn outside a run and once a stop or an error waits, so one test
     // covers those; a zero delay (the clock stays) goes through the list and its checks.
     if (at >= run_end_ || d == Time::zero() || !events_.all_after(at, prio) ||

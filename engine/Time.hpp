@@ -29,7 +29,8 @@ class Time {
   static Time seconds(double s) {
     const double ticks = s * static_cast<double>(kTicksPerSecond);
     if (std::isnan(ticks) || std::abs(ticks) >= 9.2e18) {
-      throw std::domain_error(fmt::format("time of {} s is not representable", s));
+      throw std::domain_error(fmt::format(
+          "a time of {:.6g} s is beyond the clock's range of 2^63 ns (about 292 years)", s));
     }
     return Time(round_half_away(ticks));
   }
@@ -47,11 +48,15 @@ class Time {
 
   constexpr auto operator<=>(const Time&) const = default;
 
-  constexpr Time operator+(Time o) const { return Time(ticks_ + o.ticks_); }
+  // A sum past the clock's range is its end, max() (or its start, for a negative one): each
+  // duration is below 2^63 ns, but a time and a duration, or a few durations, need not be.
+  // No run reaches max(), so an event due there never runs, where a wrapped sum would have
+  // put it in the past.
+  constexpr Time operator+(Time o) const { return Time(saturating_add(ticks_, o.ticks_)); }
   constexpr Time operator-(Time o) const { return Time(ticks_ - o.ticks_); }
   constexpr Time operator-() const { return Time(-ticks_); }
   constexpr Time& operator+=(Time o) {
-    ticks_ += o.ticks_;
+    ticks_ = saturating_add(ticks_, o.ticks_);
     return *this;
   }
   constexpr Time& operator-=(Time o) {
@@ -83,6 +88,14 @@ class Time {
     const rep r = static_cast<rep>(x);
     const double fraction = x - static_cast<double>(r);
     return r + static_cast<rep>(fraction >= 0.5) - static_cast<rep>(fraction <= -0.5);
+  }
+
+  static constexpr rep saturating_add(rep a, rep b) {
+    rep sum = 0;
+    if (__builtin_add_overflow(a, b, &sum)) [[unlikely]] {
+      return b > 0 ? std::numeric_limits<rep>::max() : std::numeric_limits<rep>::min();
+    }
+    return sum;
   }
 
   constexpr explicit Time(rep ticks) : ticks_(ticks) {}

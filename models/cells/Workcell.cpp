@@ -171,6 +171,13 @@ Mover mover_of(const std::string& name, const WorkcellSpec::Kinematics& k) {
   return {};
 }
 
+// A move's seconds, refused (std::domain_error) when the kernel's clock cannot hold them: a
+// crawling axis is read without complaint, and its moves would stop the run.
+double representable(double seconds) {
+  (void)engine::Time::seconds(seconds);
+  return seconds;
+}
+
 // The outcomes' stream, by crop: named as the papers' cells named theirs, so that a preset's
 // description draws what the cell it replaced drew.
 const char* outcome_stream(Crop::Kind kind) {
@@ -565,8 +572,8 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
           const auto& b = s.places[ends[1]].at;
           try {
             op.duration = engine::TimeDistribution::canonical(
-                engine::Distribution::constant(movers[who->second](
-                    Eigen::Vector3d(a[0], a[1], a[2]), Eigen::Vector3d(b[0], b[1], b[2]))));
+                engine::Distribution::constant(representable(movers[who->second](
+                    Eigen::Vector3d(a[0], a[1], a[2]), Eigen::Vector3d(b[0], b[1], b[2])))));
           } catch (const std::domain_error& e) {
             t.error("move", fmt::format("operation '{}': resource '{}' cannot make this move: {}",
                                         op.name, who->first, e.what()));
@@ -696,8 +703,8 @@ ComponentSpecPtr read_workcell(std::string name, ParameterReader& r) {
       const auto& a = s.places[from].at;
       const auto& b = s.places[to].at;
       try {
-        return movers[resource](Eigen::Vector3d(a[0], a[1], a[2]),
-                                Eigen::Vector3d(b[0], b[1], b[2]));
+        return representable(
+            movers[resource](Eigen::Vector3d(a[0], a[1], a[2]), Eigen::Vector3d(b[0], b[1], b[2])));
       } catch (const std::domain_error& e) {
         throw std::invalid_argument(fmt::format("resource '{}' cannot make this move: {}",
                                                 s.resources[resource], e.what()));

@@ -22,6 +22,9 @@ using engine::Time;
 using Need = ParameterReader::Need;
 using Bound = ParameterReader::Bound;
 
+// Seconds: 2^62 ns, half the kernel's clock.
+constexpr double kLongestRide = 4'611'686'018.427387904;
+
 ComponentSpecPtr read_conveyor(std::string name, ParameterReader& r) {
   Conveyor::Spec c{std::move(name),           Conveyor::Kind::accumulating, engine::units::m(1),
                    engine::units::m_per_s(1), engine::units::m(1),          {}};
@@ -34,6 +37,9 @@ ComponentSpecPtr read_conveyor(std::string name, ParameterReader& r) {
   const auto pitch = r.quantity<engine::Dimension::length>("pitch", Need::required);
   if (length) c.length = *length;
   if (pitch) c.pitch = *pitch;
+  // Whether length and pitch were read and accepted (a refused length's ride is no second
+  // error).
+  bool places_ok = false;
   if (length && pitch && length->m() + 1e-12 < pitch->m()) {
     r.error("length",
             fmt::format("{} is shorter than its pitch: it could hold no item", r.context()));
@@ -41,6 +47,8 @@ ComponentSpecPtr read_conveyor(std::string name, ParameterReader& r) {
     r.error("length", fmt::format("{} would hold {:.3g} items; cropline models conveyors of at "
                                   "most {} places",
                                   r.context(), length->m() / pitch->m(), Limits::kConveyorItems));
+  } else if (length && pitch) {
+    places_ok = true;
   }
   if (kind == "indexing") {
     if (auto it = r.time("index_time", Need::required, Bound::positive)) c.index_time = *it;
@@ -51,6 +59,13 @@ ComponentSpecPtr read_conveyor(std::string name, ParameterReader& r) {
       r.error("speed", fmt::format("{} is so fast that an item crosses its pitch in less than "
                                    "the kernel's tick of 1 ns",
                                    r.context()));
+    } else if (places_ok && !(length->m() / v->m_per_s() < kLongestRide)) {
+      // One so slow that a ride, and the pitch behind it (no longer than the belt), would
+      // outlast the kernel's clock of 2^63 ns.
+      r.error("speed", fmt::format("{} is so slow that an item takes {:.3g} s to cross it; "
+                                   "cropline's clock allows a ride of at most {:.3g} s "
+                                   "(about 146 years)",
+                                   r.context(), length->m() / v->m_per_s(), kLongestRide));
     }
   }
   if (auto b = r.table("breakdowns", Need::optional)) {

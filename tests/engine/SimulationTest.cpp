@@ -228,6 +228,32 @@ TEST(Simulation, ADelayPastTheEndOfARunWaitsForTheNextOne) {
   EXPECT_EQ(sim.events_processed(), 5u);  // the start and four wake-ups
 }
 
+// A wake-up past the clock's range would wrap into the past, and the run would go round
+// forever; it is due at the clock's end instead, which no run reaches.
+Process delay_twice(Simulation& sim, Time d, int& done) {
+  co_await sim.delay(d);
+  ++done;
+  co_await sim.delay(d);
+  ++done;
+}
+
+TEST(Simulation, AnEventPastTheClocksRangeNeverRuns) {
+  const Time years = Time::hours(150 * 8760);
+  Simulation sim;
+  int done = 0, called = 0;
+  sim.start(delay_twice(sim, years, done));
+  sim.schedule(years, [&] { sim.schedule_in(years, [&] { ++called; }); });
+  sim.run_until(Time::hours(200 * 8760));
+  EXPECT_EQ(done, 1);
+  EXPECT_EQ(sim.now(), Time::hours(200 * 8760));
+  EXPECT_EQ(sim.pending_events(), 2u);
+  sim.run();
+  EXPECT_EQ(done, 1);
+  EXPECT_EQ(called, 0);
+  EXPECT_EQ(sim.now(), Time::hours(200 * 8760));
+  EXPECT_EQ(sim.events_processed(), 3u);  // the start, the first wake-up, the first callback
+}
+
 TEST(Simulation, StopEndsTheRunAfterTheEventThatAskedAndTheNextRunGoesOn) {
   Simulation sim;
   std::vector<std::string> log;

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -77,7 +78,28 @@ TEST(Time, ArithmeticIsExactAndAssociative) {
 
 TEST(Time, UnrepresentableSecondsAreRefused) {
   EXPECT_THROW(Time::seconds(std::nan("")), std::domain_error);
-  EXPECT_THROW(Time::seconds(1e10), std::domain_error);
+  try {
+    (void)Time::seconds(1e10);
+    FAIL() << "accepted";
+  } catch (const std::domain_error& e) {
+    EXPECT_STREQ(e.what(),
+                 "a time of 1e+10 s is beyond the clock's range of 2^63 ns (about 292 years)");
+  }
+}
+
+TEST(Time, ASumPastTheClocksRangeIsItsEnd) {
+  // 150 years twice: each a duration the clock holds, their sum not.
+  const Time years = Time::hours(150 * 8760);
+  EXPECT_EQ(years + years, Time::max());
+  Time t = years;
+  t += years;
+  EXPECT_EQ(t, Time::max());
+  EXPECT_EQ(Time::max() + 1_s, Time::max());
+  EXPECT_EQ(-years + -years, Time::from_ticks(std::numeric_limits<Time::rep>::min()));
+  // Up to the end itself, sums are exact.
+  EXPECT_EQ(Time::from_ticks(std::numeric_limits<Time::rep>::max() - 1) + Time::from_ticks(1),
+            Time::max());
+  EXPECT_EQ((years + 1_s) - years, 1_s);
 }
 
 TEST(Time, PrintsExactSecondsWithoutTrailingZeros) {

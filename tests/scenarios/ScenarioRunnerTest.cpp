@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 #include <utility>
@@ -59,6 +61,26 @@ TEST(ScenarioRunner, AWorkcellResourceFailsByEachOfItsModes) {
                                    [](const auto& m) { return m.name == "cell/gantry"; });
   ASSERT_NE(gantry, r.machines.end());
   inside(gantry->states[models::MachineState::failed].ci, down / (1 + down));
+}
+
+// A pick of 150 years in a run of 200: the first pick's four plants are packed, and the
+// second pick would end past the clock's 292 years. That end is the clock's own, which no run
+// reaches, so the run ends at its horizon (a wrapped time would have sent the clock back, and
+// the run round forever).
+TEST(ScenarioRunner, AnOperationThatWouldEndPastTheClocksRangeNeverEnds) {
+  std::ifstream in(fmt::format("{}/cell_to_packer.toml", CROPLINE_EXAMPLES_DIR));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"horizon = \"1 h\"", "horizon = \"73000 d\""},
+           {"warmup = \"2 min\"", "warmup = \"0 s\""},
+           {"duration = \"5 s\"", "duration = \"54750 d\""}}) {
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  }
+  const RunSummary r = ScenarioRunner::run(ScenarioLoader::load_string(text, "long.toml"));
+  EXPECT_EQ(r.kpi("completed").mean, 4.0);
+  EXPECT_EQ(r.kpi("completed").n, 3u);
 }
 
 TEST(ScenarioRunner, AnyNumberOfThreadsGivesTheSameNumbers) {
