@@ -37,7 +37,7 @@ class Distribution {
   Distribution scaled(double k) const;
 
   double sample(RandomStream& rng) const;
-  Time sample_time(RandomStream& rng) const { return Time::seconds(sample(rng)); }
+  Time sample_time(RandomStream& rng) const { return Time::drawn_seconds(sample(rng)); }
 
   // Exact moments of the distribution as given (truncation included).
   double mean() const;

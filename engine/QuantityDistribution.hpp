@@ -33,7 +33,7 @@ class QuantityDistribution {
   }
   Time sample_time(RandomStream& rng) const requires(D == Dimension::time) {
     return per_canonical_ == 1.0 ? d_.sample_time(rng)
-                                 : Time::seconds(d_.sample(rng) / per_canonical_);
+                                 : Time::drawn_seconds(d_.sample(rng) / per_canonical_);
   }
   // Support in the canonical unit.
   double min() const { return d_.min() / per_canonical_; }

@@ -34,6 +34,14 @@ class Time {
     }
     return Time(round_half_away(ticks));
   }
+  // A drawn duration: as seconds(), but one past the clock's range is its end, max(), as a
+  // sum past it is (a heavy tail's rare draw from a mean within the range). NaN still throws.
+  static Time drawn_seconds(double s) {
+    const double ticks = s * static_cast<double>(kTicksPerSecond);
+    if (ticks >= 9.2e18) [[unlikely]]
+      return max();
+    return seconds(s);
+  }
   static Time minutes(double m) { return seconds(m * 60.0); }
   static Time hours(double h) { return seconds(h * 3600.0); }
 

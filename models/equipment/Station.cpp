@@ -269,7 +269,7 @@ engine::Process Station::work_with_failures(Server& s, Time work, bool& scrapped
   const Time full = work;
   while (work > Time::zero()) {
     const std::size_t m = first_due(s);
-    const Time to_failure = Time::seconds(s.working_to_failure[m]);
+    const Time to_failure = Time::drawn_seconds(s.working_to_failure[m]);
     if (to_failure >= work) {
       co_await sim_.delay(work);
       for (double& left : s.working_to_failure) left -= work.to_seconds();
@@ -424,7 +424,7 @@ engine::Process Station::serve(Server& s) {
     } else if (!modes_.empty()) {
       // No failure falls within the work (the usual case): it takes its time, and every mode's
       // clock runs on, without the sub-process that meets a failure.
-      if (Time::seconds(s.working_to_failure[first_due(s)]) >= full) {
+      if (Time::drawn_seconds(s.working_to_failure[first_due(s)]) >= full) {
         co_await sim_.delay(full);
         for (double& left : s.working_to_failure) left -= full.to_seconds();
       } else {

@@ -103,6 +103,27 @@ TEST(Distribution, EveryKindUsesExactlyOneUniformPerDraw) {
   }
 }
 
+TEST(Distribution, ATimeDrawnPastTheClocksRangeIsItsEnd) {
+  // A mean of 4e9 s (127 years) is a duration the clock holds; a tenth of its draws are
+  // beyond the clock's 9.2e9 s, and those are its end, not an error.
+  const Distribution d = Distribution::exponential(4e9);
+  RandomStream a(7, 0, "s"), b(7, 0, "s");
+  const int n = 1000;
+  int past = 0;
+  for (int i = 0; i < n; ++i) {
+    const Time t = d.sample_time(a);
+    const double v = d.sample(b);
+    if (v * 1e9 >= 9.2e18) {
+      EXPECT_EQ(t, Time::max()) << v;
+      ++past;
+    } else {
+      EXPECT_EQ(t, Time::seconds(v));
+    }
+  }
+  const double p = std::exp(-9.2e9 / 4e9);
+  EXPECT_NEAR(past, n * p, 5 * std::sqrt(n * p * (1 - p)));
+}
+
 TEST(Distribution, BadParametersAreRefusedWithTheValue) {
   auto message = [](auto make) {
     try {

@@ -87,6 +87,14 @@ TEST(Time, UnrepresentableSecondsAreRefused) {
   }
 }
 
+TEST(Time, ADrawPastTheClocksRangeIsItsEnd) {
+  EXPECT_EQ(Time::drawn_seconds(2.5), 2.5_s);
+  EXPECT_EQ(Time::drawn_seconds(1.05e10), Time::max());
+  EXPECT_EQ(Time::drawn_seconds(1e300), Time::max());
+  EXPECT_THROW((void)Time::drawn_seconds(std::nan("")), std::domain_error);
+  EXPECT_THROW((void)Time::drawn_seconds(-1e10), std::domain_error);
+}
+
 TEST(Time, ASumPastTheClocksRangeIsItsEnd) {
   // 150 years twice: each a duration the clock holds, their sum not.
   const Time years = Time::hours(150 * 8760);

@@ -1,6 +1,7 @@
 // A mutation fuzzer for the scenario loader and the sweep parser, with the property that
 // whatever validates also runs: every shipped scenario and sweep is mutated (bytes flipped,
-// lines dropped or doubled, values replaced by hostile ones), loaded, and when it loads, run
+// lines dropped or doubled, values replaced by hostile ones, quantities' numbers made extreme
+// in their own units), loaded, and when it loads, run
 // for one short replication. Bad input must come back as an InputError; anything else thrown,
 // a crash (the sanitizers abort) or an input that takes too long is a failure, written to
 // fuzz-failure.toml for the regression corpus.
@@ -85,13 +86,30 @@ const std::vector<std::string> kHostile = {
     "\"calibrated\"",
     "\"<!--<script>\""};
 
+// Numbers for a quantity that keeps its unit: a crawling or racing machine, a duration near
+// the clock's range of 292 years. Each alone may be in range; what follows from it (a belt's
+// ride, a gantry's move, a time plus a duration) need not be.
+const std::vector<std::string> kExtremeNumbers = {"0",     "1e-300", "1e-15", "1e15",
+                                                  "1e300", "4e9",    "9e9"};
+
+// Where a quoted quantity's number starts ("3.5 m/s"), searching from `from`; npos for none.
+std::size_t quantity_at(const std::string& text, std::size_t from) {
+  for (std::size_t at = text.find("= \"", from); at != std::string::npos;
+       at = text.find("= \"", at + 1)) {
+    const std::size_t digits = at + 3;
+    const std::size_t end = text.find_first_not_of("0123456789.eE+-", digits);
+    if (end != digits && end != std::string::npos && text[end] == ' ') return digits;
+  }
+  return std::string::npos;
+}
+
 std::string mutate(std::string text, engine::RandomStream& rng) {
   auto pick = [&](std::size_t n) {
     return static_cast<std::size_t>(rng.uniform01() * static_cast<double>(n)) % n;
   };
   const std::size_t rounds = 1 + pick(3);
   for (std::size_t k = 0; k < rounds && !text.empty(); ++k) {
-    switch (pick(6)) {
+    switch (pick(7)) {
       case 0: {  // a value replaced by a hostile one
         std::size_t at = text.find(" = ", pick(text.size()));
         if (at == std::string::npos) at = text.find(" = ");
@@ -118,6 +136,14 @@ std::string mutate(std::string text, engine::RandomStream& rng) {
         if (at != std::string::npos && end != std::string::npos) {
           text.insert(end, text.substr(at, end - at));
         }
+        break;
+      }
+      case 5: {  // a quantity's number made extreme, its unit kept
+        std::size_t at = quantity_at(text, pick(text.size()));
+        if (at == std::string::npos) at = quantity_at(text, 0);
+        if (at == std::string::npos) break;
+        const std::size_t end = text.find(' ', at);
+        text.replace(at, end - at, kExtremeNumbers[pick(kExtremeNumbers.size())]);
         break;
       }
       case 4: {  // a very long name
