@@ -71,9 +71,15 @@ class Time {
     ticks_ -= o.ticks_;
     return *this;
   }
+  // As a sum, a product past the clock's range is its end (or its start).
   template <std::integral I>
   constexpr Time operator*(I k) const {
-    return Time(ticks_ * static_cast<rep>(k));
+    rep product = 0;
+    if (__builtin_mul_overflow(ticks_, static_cast<rep>(k), &product)) [[unlikely]] {
+      return Time((ticks_ > 0) == (static_cast<rep>(k) > 0) ? std::numeric_limits<rep>::max()
+                                                            : std::numeric_limits<rep>::min());
+    }
+    return Time(product);
   }
   template <std::floating_point F>
   Time operator*(F k) const {

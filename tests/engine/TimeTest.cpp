@@ -95,7 +95,7 @@ TEST(Time, ADrawPastTheClocksRangeIsItsEnd) {
   EXPECT_THROW((void)Time::drawn_seconds(-1e10), std::domain_error);
 }
 
-TEST(Time, ASumPastTheClocksRangeIsItsEnd) {
+TEST(Time, ASumOrProductPastTheClocksRangeIsItsEnd) {
   // 150 years twice: each a duration the clock holds, their sum not.
   const Time years = Time::hours(150 * 8760);
   EXPECT_EQ(years + years, Time::max());
@@ -108,6 +108,10 @@ TEST(Time, ASumPastTheClocksRangeIsItsEnd) {
   EXPECT_EQ(Time::from_ticks(std::numeric_limits<Time::rep>::max() - 1) + Time::from_ticks(1),
             Time::max());
   EXPECT_EQ((years + 1_s) - years, 1_s);
+  // And a product: an index of 100 days on a chain of 100,000 places.
+  EXPECT_EQ(Time::hours(2400) * 100'000, Time::max());
+  EXPECT_EQ(Time::hours(2400) * -100'000, Time::from_ticks(std::numeric_limits<Time::rep>::min()));
+  EXPECT_EQ(Time::hours(2400) * 1000, Time::hours(2'400'000));
 }
 
 TEST(Time, PrintsExactSecondsWithoutTrailingZeros) {
