@@ -26,9 +26,12 @@ class Time {
 
   // Rounds to the nearest nanosecond. Throws std::domain_error for NaN and for values outside
   // the representable range, so that a bad draw never becomes a silently wrapped time.
+  // Ticks a time from seconds may reach, just under 2^63.
+  static constexpr double kRangeTicks = 9.2e18;
+
   static Time seconds(double s) {
     const double ticks = s * static_cast<double>(kTicksPerSecond);
-    if (std::isnan(ticks) || std::abs(ticks) >= 9.2e18) {
+    if (std::isnan(ticks) || std::abs(ticks) >= kRangeTicks) {
       throw std::domain_error(fmt::format(
           "a time of {:.6g} s is beyond the clock's range of 2^63 ns (about 292 years)", s));
     }
@@ -38,7 +41,7 @@ class Time {
   // sum past it is (a heavy tail's rare draw from a mean within the range). NaN still throws.
   static Time drawn_seconds(double s) {
     const double ticks = s * static_cast<double>(kTicksPerSecond);
-    if (ticks >= 9.2e18) [[unlikely]]
+    if (ticks >= kRangeTicks) [[unlikely]]
       return max();
     return seconds(s);
   }

@@ -13,7 +13,7 @@ namespace cropline::engine {
 // `co_await take()` waits for one. Takers are served in arrival order. A Container of
 // unbounded capacity does the same with any amounts; this is its whole-token case, with both
 // sides inline, for the synchronisations a workcell makes at every operation. It has no name:
-// a workcell holds hundreds (one per wait of its plan), which nothing reports by name, and
+// a workcell holds one per counter of its plan's waits, which nothing reports by name, and
 // without one they are 32 bytes.
 class Tokens {
  public:

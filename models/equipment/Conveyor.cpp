@@ -1,6 +1,7 @@
 #include "models/equipment/Conveyor.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -23,7 +24,8 @@ using Need = ParameterReader::Need;
 using Bound = ParameterReader::Bound;
 
 // Seconds: 2^62 ns, half the kernel's clock.
-constexpr double kLongestRide = 4'611'686'018.427387904;
+constexpr double kLongestRide =
+    static_cast<double>(std::int64_t(1) << 62) / static_cast<double>(Time::kTicksPerSecond);
 
 ComponentSpecPtr read_conveyor(std::string name, ParameterReader& r) {
   Conveyor::Spec c{std::move(name),           Conveyor::Kind::accumulating, engine::units::m(1),

@@ -24,9 +24,8 @@
 
 #include "engine/InputError.hpp"
 #include "engine/RandomStream.hpp"
-#include "engine/Simulation.hpp"
-#include "models/line/Line.hpp"
 #include "scenarios/ScenarioLoader.hpp"
+#include "tests/scenarios/HostileInput.hpp"
 
 namespace {
 
@@ -86,23 +85,6 @@ const std::vector<std::string> kHostile = {
     "\"calibrated\"",
     "\"<!--<script>\""};
 
-// Numbers for a quantity that keeps its unit: a crawling or racing machine, a duration near
-// the clock's range of 292 years. Each alone may be in range; what follows from it (a belt's
-// ride, a gantry's move, a time plus a duration) need not be.
-const std::vector<std::string> kExtremeNumbers = {"0",     "1e-300", "1e-15", "1e15",
-                                                  "1e300", "4e9",    "9e9"};
-
-// Where a quoted quantity's number starts ("3.5 m/s"), searching from `from`; npos for none.
-std::size_t quantity_at(const std::string& text, std::size_t from) {
-  for (std::size_t at = text.find("= \"", from); at != std::string::npos;
-       at = text.find("= \"", at + 1)) {
-    const std::size_t digits = at + 3;
-    const std::size_t end = text.find_first_not_of("0123456789.eE+-", digits);
-    if (end != digits && end != std::string::npos && text[end] == ' ') return digits;
-  }
-  return std::string::npos;
-}
-
 std::string mutate(std::string text, engine::RandomStream& rng) {
   auto pick = [&](std::size_t n) {
     return static_cast<std::size_t>(rng.uniform01() * static_cast<double>(n)) % n;
@@ -139,11 +121,11 @@ std::string mutate(std::string text, engine::RandomStream& rng) {
         break;
       }
       case 5: {  // a quantity's number made extreme, its unit kept
-        std::size_t at = quantity_at(text, pick(text.size()));
-        if (at == std::string::npos) at = quantity_at(text, 0);
-        if (at == std::string::npos) break;
-        const std::size_t end = text.find(' ', at);
-        text.replace(at, end - at, kExtremeNumbers[pick(kExtremeNumbers.size())]);
+        auto q = testing::quantity_at(text, pick(text.size()));
+        if (!q) q = testing::quantity_at(text, 0);
+        if (!q) break;
+        text.replace(q->at, q->length,
+                     testing::kExtremeNumbers[pick(testing::kExtremeNumbers.size())]);
         break;
       }
       case 4: {  // a very long name
@@ -158,16 +140,6 @@ std::string mutate(std::string text, engine::RandomStream& rng) {
     }
   }
   return text;
-}
-
-// One short replication of what validated: at most a minute simulated, with the kernel's
-// runaway limits lowered so that a flood is caught in a fraction of a second.
-void run_briefly(const scenarios::Scenario& s) {
-  engine::Simulation sim(s.run.seed, 0);
-  sim.set_limits(100'000, 1'000'000);
-  models::Line line(sim, s.line, s.run.options());
-  const engine::Time minute = engine::Time::seconds(60);
-  (void)line.run({std::min(s.run.warmup, minute), minute, std::nullopt});
 }
 
 }  // namespace
@@ -208,7 +180,7 @@ int main(int argc, char** argv) {
         const scenarios::Scenario s =
             scenarios::ScenarioLoader::load_string(g_current, "fuzz.toml");
         ++loaded;
-        run_briefly(s);
+        testing::run_briefly(s);
         ++ran;
       }
     } catch (const InputError&) {

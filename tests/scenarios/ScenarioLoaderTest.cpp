@@ -9,13 +9,12 @@
 #include <gtest/gtest.h>
 
 #include "engine/InputError.hpp"
-#include "engine/Simulation.hpp"
 #include "models/calibration/CalibrationSet.hpp"
 #include "models/equipment/JointArm.hpp"
 #include "models/line/Components.hpp"
-#include "models/line/Line.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
+#include "tests/scenarios/HostileInput.hpp"
 
 namespace cropline::scenarios {
 namespace {
@@ -61,7 +60,6 @@ TEST(ScenarioLoader, EveryMalformedFileGivesItsExactError) {
 // refused as bad input, or load and run a simulated minute; anything else thrown would end
 // `cropline run` as an internal error.
 TEST(ScenarioLoader, EveryQuantityAtAnExtremeIsRefusedOrRuns) {
-  const std::vector<std::string> extremes = {"0", "1e-300", "1e-15", "1e15", "1e300", "4e9", "9e9"};
   std::vector<fs::path> files;
   for (const char* dir : {CROPLINE_SCENARIOS_DIR, CROPLINE_EXAMPLES_DIR}) {
     for (const auto& entry : fs::directory_iterator(dir)) {
@@ -72,29 +70,19 @@ TEST(ScenarioLoader, EveryQuantityAtAnExtremeIsRefusedOrRuns) {
   int tried = 0, ran = 0;
   for (const fs::path& file : files) {
     const std::string text = read(file);
-    for (std::size_t at = text.find("= \""); at != std::string::npos;
-         at = text.find("= \"", at + 1)) {
-      const std::size_t digits = at + 3;
-      const std::size_t end = text.find_first_not_of("0123456789.eE+-", digits);
-      if (end == digits || end == std::string::npos || text[end] != ' ') continue;
-      for (const std::string& x : extremes) {
+    for (auto q = testing::quantity_at(text, 0); q; q = testing::quantity_at(text, q->at)) {
+      for (const std::string& x : testing::kExtremeNumbers) {
         std::string changed = text;
-        changed.replace(digits, end - digits, x);
-        const std::string where =
-            fmt::format("{} at byte {}: {}", file.filename().string(), digits, x);
+        changed.replace(q->at, q->length, x);
         ++tried;
         try {
-          const Scenario s = ScenarioLoader::load_string(changed, "extreme.toml");
-          engine::Simulation sim(s.run.seed, 0);
-          sim.set_limits(100'000, 1'000'000);
-          models::Line line(sim, s.line, s.run.options());
-          const engine::Time minute = engine::Time::seconds(60);
-          (void)line.run({std::min(s.run.warmup, minute), minute, std::nullopt});
+          testing::run_briefly(ScenarioLoader::load_string(changed, "extreme.toml"));
           ++ran;
         } catch (const InputError&) {
           // Refused, with its place, or stopped as a runaway: what must happen.
         } catch (const std::exception& e) {
-          ADD_FAILURE() << where << ": " << e.what();
+          ADD_FAILURE() << file.filename().string() << " at byte " << q->at << ": " << x << ": "
+                        << e.what();
         }
       }
     }
