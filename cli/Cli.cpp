@@ -88,19 +88,35 @@ struct RunOptions {
   unsigned jobs = 0;
 };
 
+// A time given on the command line, such as "90 s" or "2 min", checked as a scenario's times
+// are: a positive one (a horizon) or one that is not negative (a window's end).
+engine::Time time_option(const char* option, const std::string& text, bool positive) {
+  std::string problem;
+  const auto t = scenarios::QuantityParser::parse(text, scenarios::Dimension::time, problem);
+  if (!t) throw InputError(fmt::format("{}: {}", option, problem));
+  if (positive ? !(*t > 0) : *t < 0) {
+    throw InputError(
+        fmt::format("{}: {}", option, positive ? "must be positive" : "must not be negative"));
+  }
+  const std::string why = scenarios::QuantityParser::time_problem(*t, positive);
+  if (!why.empty()) throw InputError(fmt::format("{}: \"{}\" {}", option, text, why));
+  return engine::Time::seconds(*t);
+}
+
 scenarios::Scenario load(const RunOptions& o) {
   scenarios::Scenario s = scenarios::ScenarioLoader::load_file(o.file);
   if (o.replications) s.run.replications = *o.replications;
   if (o.seed) s.run.seed = *o.seed;
   if (o.horizon) {
-    std::string problem;
-    const auto h =
-        scenarios::QuantityParser::parse(*o.horizon, scenarios::Dimension::time, problem);
-    if (!h || *h <= 0) {
-      throw InputError(
-          fmt::format("--horizon: {}", problem.empty() ? "must be positive" : problem));
+    const engine::Time h = time_option("--horizon", *o.horizon, true);
+    // The run's end, the warm-up and then the horizon, must be a time too.
+    if (s.run.warmup.ticks() > engine::Time::max().ticks() - h.ticks()) {
+      throw InputError(fmt::format(
+          "--horizon: \"{}\" after the scenario's warm-up of {:.6g} s ends beyond the longest "
+          "time cropline represents (about 292 years)",
+          *o.horizon, s.run.warmup.to_seconds()));
     }
-    s.run.horizon = engine::Time::seconds(*h);
+    s.run.horizon = h;
     s.run.items.reset();
   }
   if (o.deterministic) s.make_deterministic();
@@ -172,6 +188,7 @@ void add_run(CLI::App& app, Context& context) {
       throw InputError(
           fmt::format("{} is the scenario: refusing to write the trace over it", trace_path));
     }
+    if (traced) reports::OutputFile::check(trace_path, {o->file});  // before the run, not after
     engine::Trace trace;
     const auto progress = Console::stderr_is_terminal()
                               ? progress_printer("run")
@@ -188,17 +205,6 @@ void add_run(CLI::App& app, Context& context) {
     }
     context.status = 0;
   });
-}
-
-// A time given on the command line, such as "90 s" or "2 min".
-engine::Time time_option(const char* option, const std::string& text) {
-  std::string problem;
-  const auto t = scenarios::QuantityParser::parse(text, scenarios::Dimension::time, problem);
-  if (!t || *t < 0) {
-    throw InputError(
-        fmt::format("{}: {}", option, problem.empty() ? "must not be negative" : problem));
-  }
-  return engine::Time::seconds(*t);
 }
 
 void add_animate(CLI::App& app, Context& context) {
@@ -224,8 +230,8 @@ void add_animate(CLI::App& app, Context& context) {
     const scenarios::Scenario s = load(o->run);
     reports::Animation::Options a;
     a.replication = o->replication;
-    if (o->from) a.from = time_option("--from", *o->from);
-    if (o->to) a.to = time_option("--to", *o->to);
+    if (o->from) a.from = time_option("--from", *o->from, false);
+    if (o->to) a.to = time_option("--to", *o->to, false);
     reports::Animation::write(s, a, o->out, {o->run.file});
     fmt::print("{}: replay of '{}' written\n", o->out, s.name);
     context.status = 0;
@@ -354,6 +360,7 @@ void add_sensitivity(CLI::App& app, Context& context) {
   cmd->add_option("--jobs", o->jobs, "threads (default: all cores; the numbers are the same)");
   cmd->callback([o, &context] {
     const scenarios::Scenario s = scenarios::ScenarioLoader::load_file(o->file);
+    if (o->svg) reports::OutputFile::check(*o->svg, {o->file});  // before the study, not after
     const experiments::Sensitivity study = experiments::Sensitivity::run(s, o->kpi, o->jobs);
     if (o->svg) reports::OutputFile::write(*o->svg, reports::TornadoSvg::render(study), {o->file});
     if (o->json) {
@@ -530,6 +537,8 @@ void add_merge(CLI::App& app, Context& context) {
         throw InputError(fmt::format("{} is the store being merged into", in));
       }
     }
+    // Every input is checked before the output is made or changed.
+    for (const std::string& in : o->in) reports::ResultStore::check_mergeable(in);
     reports::ResultStore store(o->out);
     for (const std::string& in : o->in) store.merge_from(in, o->keep_existing);
     fmt::print("merged {} stores into {}\n", o->in.size(), o->out);

@@ -12,6 +12,7 @@
 
 #include "engine/InputError.hpp"
 #include "scenarios/ReplicationPool.hpp"
+#include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 #include "scenarios/Suggestion.hpp"
@@ -46,7 +47,7 @@ Optimizer::Constraint Optimizer::parse_constraint(const std::string& text) {
       std::size_t used = 0;
       const std::string number = text.substr(at + 2);
       const double bound = std::stod(number, &used);
-      if (used == number.size()) {
+      if (used == number.size() && std::isfinite(bound)) {
         const std::string kpi = text.substr(0, at);
         if (!models::KpiVocabulary::find(kpi)) {
           const auto guess = scenarios::Suggestion::closest(kpi, models::KpiVocabulary::names());
@@ -111,13 +112,39 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
       "\"candidates\"\nbase = {}\n",
       base.run.seed, spec.screening_replications,
       nlohmann::json(fs::path(spec.scenario_path).filename().string()).dump());
+  // Where each variable's lines start, so that a problem in them is told at its --vary.
+  std::vector<std::size_t> first_line;
   for (const Variable& v : spec.variables) {
+    first_line.push_back(std::size_t(std::count(text.begin(), text.end(), '\n')) + 1);
     text += fmt::format("[[study.parameter]]\npath = {}\n", nlohmann::json(v.path).dump());
     text += !v.values.empty() && v.values.front() == '{' ? fmt::format("range = {}\n", v.values)
                                                          : fmt::format("values = [{}]\n", v.values);
   }
   const std::string dir = fs::path(spec.scenario_path).parent_path().string();
-  const Sweep sweep = Sweep::load_string(text, "--vary", dir.empty() ? "." : dir);
+  const Sweep sweep = [&] {
+    try {
+      return Sweep::load_string(text, "--vary", dir.empty() ? "." : dir);
+    } catch (const scenarios::ScenarioError& e) {
+      std::string what;
+      for (const scenarios::Diagnostic& d : e.diagnostics()) {
+        if (!what.empty()) what += "\n";
+        if (d.file != "--vary") {  // in the scenario itself
+          what += d.to_string();
+          continue;
+        }
+        const auto after = std::upper_bound(first_line.begin(), first_line.end(), d.line);
+        if (after == first_line.begin()) {
+          what += fmt::format("--vary: {}", scenarios::Diagnostic::printable(d.message));
+          continue;
+        }
+        const Variable& v = spec.variables[std::size_t(after - first_line.begin()) - 1];
+        what += fmt::format("--vary '{}={}': {}", scenarios::Diagnostic::printable(v.path),
+                            scenarios::Diagnostic::printable(v.values),
+                            scenarios::Diagnostic::printable(d.message));
+      }
+      throw InputError(what);
+    }
+  }();
 
   Result out;
   const std::string goal = spec.costs.empty() ? spec.objective : "net_" + spec.objective;

@@ -302,8 +302,19 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
     const std::string base_path = (fs::path(base_dir) / *base).string();
     toml::table base_table;
     std::string base_text;
+    // A base that cannot be read is the sweep's error, at its 'base'; one that is read but
+    // wrong is reported in its own file.
     try {
       base_text = read_file(base_path);
+    } catch (const ScenarioError& e) {
+      const toml::source_position at = st.get("base")->source().begin;
+      out.push_back({path, at.line, at.column,
+                     fmt::format("'base' of study {}: cannot read '{}': {}", study_index + 1,
+                                 base_path, e.diagnostics().front().message)});
+      ++study_index;
+      continue;
+    }
+    try {
       (void)ScenarioLoader::load_string(base_text, base_path);  // the base itself must be valid
       base_table = toml::parse(base_text, base_path);
     } catch (const ScenarioError& e) {

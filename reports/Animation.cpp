@@ -109,6 +109,7 @@ void Animation::write(const scenarios::Scenario& scenario, const Options& o,
     throw InputError(fmt::format("--replication {}: the scenario runs replications 0 to {}",
                                  o.replication, scenario.run.replications - 1));
   }
+  OutputFile::check(path, inputs);  // before the run, not after it
   std::unique_ptr<std::FILE, FileCloser> file(std::tmpfile());
   if (!file) throw IoError(fmt::format("cannot make a temporary file: {}", std::strerror(errno)));
   std::map<std::string, std::size_t> names, activities;

@@ -38,13 +38,7 @@ bool OutputFile::is_sqlite(const std::string& path) {
   return in.gcount() == 16 && std::memcmp(header, "SQLite format 3", 16) == 0;
 }
 
-void OutputFile::write(const std::string& path, std::string_view content,
-                       const std::vector<std::string>& inputs) {
-  stream(path, inputs, [&](const Writer& put) { put(content); });
-}
-
-void OutputFile::stream(const std::string& path, const std::vector<std::string>& inputs,
-                        const std::function<void(const Writer&)>& produce) {
+void OutputFile::check(const std::string& path, const std::vector<std::string>& inputs) {
   if (path.empty()) throw InputError("the output file has no name");
   for (const std::string& in : inputs) {
     if (same_file(path, in)) {
@@ -58,6 +52,23 @@ void OutputFile::stream(const std::string& path, const std::vector<std::string>&
     throw InputError(
         fmt::format("{} is a SQLite database (a results store?): refusing to write over it", path));
   }
+  const fs::path target(path);
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  // A folder that is not there is a mistyped path, not a failing disk.
+  if (!fs::is_directory(dir, ec)) {
+    throw InputError(fmt::format("cannot write {}: {} {}", path, dir.string(),
+                                 fs::exists(dir, ec) ? "is not a folder" : "does not exist"));
+  }
+}
+
+void OutputFile::write(const std::string& path, std::string_view content,
+                       const std::vector<std::string>& inputs) {
+  stream(path, inputs, [&](const Writer& put) { put(content); });
+}
+
+void OutputFile::stream(const std::string& path, const std::vector<std::string>& inputs,
+                        const std::function<void(const Writer&)>& produce) {
+  check(path, inputs);
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   // fmt, not operator+: GCC 12 reports a false overlap in that concatenation.

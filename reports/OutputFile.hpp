@@ -11,7 +11,8 @@ namespace cropline::reports {
 // to a temporary file in the target's folder and renamed into place, so that a failed write
 // (a full disk) leaves what was there before and never a half-written file. Refused, as bad
 // input, before anything is written: an output that is one of the command's inputs, a folder,
-// or an existing SQLite database (a results store is never overwritten by an output).
+// one in a folder that is not there, or an existing SQLite database (a results store is never
+// overwritten by an output).
 class OutputFile {
  public:
   static void write(const std::string& path, std::string_view content,
@@ -22,6 +23,8 @@ class OutputFile {
   using Writer = std::function<void(std::string_view)>;
   static void stream(const std::string& path, const std::vector<std::string>& inputs,
                      const std::function<void(const Writer&)>& produce);
+  // The refusals above, for a command to make before its long work rather than after it.
+  static void check(const std::string& path, const std::vector<std::string>& inputs);
   // Whether two paths name the same existing file (by device and inode).
   static bool same_file(const std::string& a, const std::string& b);
   // Whether a file starts with SQLite's header.

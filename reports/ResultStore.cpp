@@ -485,21 +485,23 @@ void ResultStore::refresh_summaries() {
   });
 }
 
+void ResultStore::check_mergeable(const std::string& other) {
+  // Read it as a store: a file that is not one is refused with its reason.
+  const ResultStore check(other, Access::read);
+  if (check.schema() != kSchemaVersion) {
+    throw StoreError(fmt::format(
+        "{} has schema version {} and this store {}: merge stores of one version (a batch "
+        "run into {} brings it up to date)",
+        other, check.schema(), kSchemaVersion, other));
+  }
+}
+
 void ResultStore::merge_from(const std::string& other, bool keep_on_conflict) {
   flush();
   if (OutputFile::same_file(db_->getFilename(), other)) {
     throw StoreError(fmt::format("{} is the store being merged into", other));
   }
-  {
-    // Read it as a store first: a file that is not one is refused with its reason.
-    const ResultStore check(other, Access::read);
-    if (check.schema() != kSchemaVersion) {
-      throw StoreError(fmt::format(
-          "{} has schema version {} and this store {}: merge stores of one version (a batch "
-          "run into {} brings it up to date)",
-          other, check.schema(), kSchemaVersion, other));
-    }
-  }
+  check_mergeable(other);
   {
     SQLite::Statement attach(*db_, "ATTACH DATABASE ? AS src");
     attach.bind(1, other);

@@ -110,6 +110,9 @@ class ResultStore final : public experiments::RunSink {
   // Copies every scenario, batch and run of another store that this one lacks, value for value.
   // Conflicting values of a run are an error unless `keep_on_conflict`.
   void merge_from(const std::string& other_path, bool keep_on_conflict = false);
+  // Refuses, with its reason, a store merge_from would refuse to merge from: a merge of
+  // several checks them all before the first is merged.
+  static void check_mergeable(const std::string& other_path);
   // Recomputes point_kpis for every scenario.
   void refresh_summaries();
 

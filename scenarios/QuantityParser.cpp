@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "engine/Time.hpp"
+
 namespace cropline::scenarios {
 namespace {
 
@@ -180,6 +182,18 @@ std::optional<double> QuantityParser::parse(std::string_view text, Dimension exp
     return std::nullopt;
   }
   return value * u->to_si;
+}
+
+std::string QuantityParser::time_problem(double seconds, bool positive) {
+  constexpr double kRangeSeconds =
+      engine::Time::kRangeTicks / static_cast<double>(engine::Time::kTicksPerSecond);
+  if (!(std::abs(seconds) < kRangeSeconds)) {
+    return "is beyond the longest time cropline represents (about 292 years)";
+  }
+  if (positive && seconds * static_cast<double>(engine::Time::kTicksPerSecond) < 0.5) {
+    return "is shorter than the kernel's tick of 1 ns";
+  }
+  return {};
 }
 
 }  // namespace cropline::scenarios

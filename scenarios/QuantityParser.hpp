@@ -20,6 +20,12 @@ class QuantityParser {
   static std::optional<Dimension> dimension_of_unit(std::string_view unit);
   // The units accepted for a dimension, for error messages: "m, mm, cm, km".
   static std::string units_for(Dimension d);
+
+  // Why a time of `seconds` cannot be a kernel time, as the end of a sentence about it
+  // ("is beyond the longest time cropline represents (about 292 years)"); empty if it can.
+  // Every time becomes int64 nanoseconds, and with `positive` it must not round to zero (a
+  // clock that never advances).
+  static std::string time_problem(double seconds, bool positive);
 };
 
 }  // namespace cropline::scenarios

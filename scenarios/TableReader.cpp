@@ -151,18 +151,12 @@ std::optional<double> TableReader::quantity_of(const toml::node& n, std::string_
     error_at(n, fmt::format("'{}' of {} must be positive, found \"{}\"", key, context_, text));
     return std::nullopt;
   }
-  // Every time becomes int64 nanoseconds in the kernel: 2^63 ns is about 292 years, and a
-  // positive time must not round to zero (a clock that never advances).
-  if (d == Dimension::time && !(std::abs(*v) < 9.2e9)) {
-    error_at(n, fmt::format("'{}' of {}: \"{}\" is beyond the longest time cropline represents "
-                            "(about 292 years)",
-                            key, context_, text));
-    return std::nullopt;
-  }
-  if (d == Dimension::time && sign == Sign::positive && *v * 1e9 < 0.5) {
-    error_at(n, fmt::format("'{}' of {}: \"{}\" is shorter than the kernel's tick of 1 ns", key,
-                            context_, text));
-    return std::nullopt;
+  if (d == Dimension::time) {
+    const std::string why = QuantityParser::time_problem(*v, sign == Sign::positive);
+    if (!why.empty()) {
+      error_at(n, fmt::format("'{}' of {}: \"{}\" {}", key, context_, text, why));
+      return std::nullopt;
+    }
   }
   if (sign == Sign::non_negative && *v < 0) {
     error_at(n, fmt::format("'{}' of {} must not be negative, found \"{}\"", key, context_, text));

@@ -64,6 +64,36 @@ expect 1 "cannot write to standard output" -- sh -c "exec '$cropline' calibrate 
 "$cropline" validate "$root/tests/scenarios/malformed/17_zero_replications.toml" 2>/dev/full
 [[ $? == 2 ]] || { echo "FAIL: a message to a full stderr changed the exit status"; failed=1; }
 
+# A merge whose input is no store makes no output store.
+expect 2 "missing.db does not exist" -- "$cropline" merge "$work/new.db" "$work/a.db" "$work/missing.db"
+[[ ! -e "$work/new.db" ]] || { echo "FAIL: a refused merge made its output"; failed=1; }
+
+# An output in a folder that is not there is refused before the work, as bad input.
+expect 2 "cannot write $work/no/trace.csv: $work/no does not exist" -- \
+  "$cropline" run "$kale" --replications 1 --trace "$work/no/trace.csv"
+expect 2 "cannot write $work/kale.toml/g.svg: $work/kale.toml is not a folder" -- \
+  "$cropline" schedule "$kale" --gantt "$work/kale.toml/g.svg"
+
+# Times on the command line are held to the clock's range, as a scenario's are.
+expect 2 '^cropline: --horizon: "1e300 h" is beyond the longest time cropline represents' -- \
+  "$cropline" run "$kale" --horizon "1e300 h"
+expect 2 "^cropline: --horizon: \"1e-12 s\" is shorter than the kernel's tick of 1 ns" -- \
+  "$cropline" run "$kale" --horizon "1e-12 s"
+expect 2 '^cropline: --from: "1e300 h" is beyond the longest time' -- \
+  "$cropline" animate "$kale" -o "$work/r.html" --from "1e300 h"
+expect 2 '^cropline: --to: "1e20 h" is beyond the longest time' -- \
+  "$cropline" animate "$kale" -o "$work/r.html" --to "1e20 h"
+
+# A sweep's base that cannot be read is told at the sweep's key.
+cat > "$work/nobase.toml" <<TOML
+[sweep]
+name = "no base"
+[[study]]
+base = "$work/no_such_line.toml"
+TOML
+expect 2 "^$work/nobase.toml:4:8: error: 'base' of study 1: cannot read '$work/no_such_line.toml'" \
+  -- "$cropline" validate "$work/nobase.toml"
+
 # A decision variable naming a table is refused, not followed into a crash.
 expect 2 "'run' names a table of the base scenario" -- \
   "$cropline" optimize "$kale" --vary 'run=1,2'

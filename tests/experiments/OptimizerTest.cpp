@@ -38,6 +38,34 @@ TEST(Optimizer, ParsesVariablesAndConstraints) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "--constraint: unknown KPI 'sucess_rate'; did you mean 'success_rate'?");
   }
+  // A bound that is no number compares false with every KPI: refused, not met by none.
+  for (const char* bound : {"nan", "inf", "-inf"}) {
+    const std::string text = fmt::format("success_rate>={}", bound);
+    try {
+      (void)Optimizer::parse_constraint(text);
+      FAIL() << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "--constraint takes KPI>=NUMBER or KPI<=NUMBER, such as success_rate>=0.95; "
+                "got '" +
+                    text + "'");
+    }
+  }
+}
+
+TEST(Optimizer, AProblemInADecisionVariableIsToldAtItsOption) {
+  Optimizer::Spec spec;
+  spec.scenario_path = scenario("kale_pipeline.toml");
+  spec.variables = {{"component.harvester.grippers", "1, 2"},
+                    {"component.harvester.finger_speed", "{ from = \"1 m/s\" }"}};
+  try {
+    (void)Optimizer::run(spec);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "--vary 'component.harvester.finger_speed={ from = \"1 m/s\" }': 'range' needs "
+                 "'from', 'to' and 'step'");
+  }
 }
 
 // The kale cell with one or two grippers, 3 screening and 4 confirming replications.

@@ -61,6 +61,20 @@ values = [1]
             "component 'b3'; did you mean 'b1'?");
 }
 
+TEST(Sweep, ABaseThatCannotBeReadIsToldAtItsKey) {
+  const std::string text = R"(
+[sweep]
+name = "bad"
+
+[[study]]
+base = "../../scenarios/examples/no_such_line.toml"
+)";
+  EXPECT_EQ(load_error(text), fmt::format("bad.toml:6:8: error: 'base' of study 1: cannot read "
+                                          "'{}/../../scenarios/examples/no_such_line.toml': "
+                                          "cannot open the file",
+                                          kDir));
+}
+
 TEST(Sweep, AValueTheScenarioRefusesIsReportedForItsPoint) {
   const std::string text = R"(
 [sweep]

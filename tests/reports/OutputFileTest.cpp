@@ -54,5 +54,30 @@ TEST(OutputFile, RefusesItsInputsStoresAndFolders) {
   EXPECT_THROW(OutputFile::write("", "x", {}), InputError);
 }
 
+TEST(OutputFile, RefusesAFileInAFolderThatIsNotThere) {
+  const fs::path dir = fs::temp_directory_path() / "cropline_output_no_folder";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path missing = dir / "missing" / "chart.svg";
+  try {
+    OutputFile::check(missing.string(), {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write " + missing.string() + ": " +
+                                         (dir / "missing").string() + " does not exist");
+  }
+  const fs::path file = dir / "file.toml";
+  std::ofstream(file) << "x";
+  const fs::path under_a_file = file / "chart.svg";
+  try {
+    OutputFile::write(under_a_file.string(), "x", {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "cannot write " + under_a_file.string() + ": " + file.string() + " is not a folder");
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
 }  // namespace
 }  // namespace cropline::reports

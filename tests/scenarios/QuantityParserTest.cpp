@@ -50,5 +50,18 @@ TEST(QuantityParser, SaysWhatWasExpectedAndFound) {
   EXPECT_EQ(problem("inf s", Dimension::time), "expected a finite number in \"inf s\"");
 }
 
+TEST(QuantityParser, SaysWhyATimeIsNoKernelTime) {
+  // 2^63 ns is 9.22e9 s; the kernel's tick is 1 ns.
+  EXPECT_EQ(QuantityParser::time_problem(9.1e9, true), "");
+  EXPECT_EQ(QuantityParser::time_problem(-9.1e9, false), "");
+  EXPECT_EQ(QuantityParser::time_problem(9.3e9, true),
+            "is beyond the longest time cropline represents (about 292 years)");
+  EXPECT_EQ(QuantityParser::time_problem(-9.3e9, false),
+            "is beyond the longest time cropline represents (about 292 years)");
+  EXPECT_EQ(QuantityParser::time_problem(1e-9, true), "");
+  EXPECT_EQ(QuantityParser::time_problem(4e-10, true), "is shorter than the kernel's tick of 1 ns");
+  EXPECT_EQ(QuantityParser::time_problem(0, false), "");
+}
+
 }  // namespace
 }  // namespace cropline::scenarios
