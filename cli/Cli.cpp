@@ -585,7 +585,8 @@ void add_report(CLI::App& app, Context& context) {
   CLI::App* cmd = app.add_subcommand("report", "Write a batch's self-contained HTML report");
   cmd->add_option("db", o->db, "results store")->required();
   cmd->add_option("-o,--output", o->out, "HTML file to write")->required();
-  cmd->add_option("--batch", o->batch, "batch id (default: the latest)");
+  cmd->add_option("--batch", o->batch, "batch id (default: the latest)")
+      ->check(whole_number(1, INT64_MAX));
   cmd->callback([o, &context] {
     if (reports::OutputFile::same_file(o->out, o->db)) {
       throw InputError(
