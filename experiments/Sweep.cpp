@@ -20,6 +20,7 @@
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/Suggestion.hpp"
 #include "scenarios/TableReader.hpp"
+#include "scenarios/TomlText.hpp"
 
 namespace cropline::experiments {
 namespace {
@@ -146,13 +147,7 @@ Sweep Sweep::load_file(const std::string& path) {
 Sweep Sweep::load_string(const std::string& text, const std::string& path,
                          const std::string& base_dir) {
   std::vector<Diagnostic> out;
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    throw ScenarioError({Diagnostic{path, e.source().begin.line, e.source().begin.column,
-                                    fmt::format("TOML syntax: {}", e.description())}});
-  }
+  const toml::table root = scenarios::TomlText::parse(text, path);
   Sweep sweep;
   sweep.path = path;
   sweep.text = text;

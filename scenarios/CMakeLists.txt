@@ -11,6 +11,7 @@ add_library(cropline_scenarios
   TableReader.cpp
   TomlLibrary.cpp
   TomlParameters.cpp
+  TomlText.cpp
   WorkcellToml.cpp
 )
 add_library(cropline::scenarios ALIAS cropline_scenarios)

@@ -25,6 +25,7 @@
 #include "scenarios/Suggestion.hpp"
 #include "scenarios/TableReader.hpp"
 #include "scenarios/TomlParameters.hpp"
+#include "scenarios/TomlText.hpp"
 
 namespace cropline::scenarios {
 namespace {
@@ -438,25 +439,7 @@ Scenario ScenarioLoader::load_string(std::string_view text, const std::string& p
                    "[[transfer]] tables"});
     throw ScenarioError(std::move(out));
   }
-  if (text.find('\0') != std::string_view::npos) {
-    const auto at = text.find('\0');
-    const std::string_view before = text.substr(0, at);
-    const auto line =
-        static_cast<std::uint32_t>(std::count(before.begin(), before.end(), '\n') + 1);
-    const auto nl = before.rfind('\n');
-    const auto col =
-        static_cast<std::uint32_t>(at - (nl == std::string_view::npos ? 0 : nl + 1) + 1);
-    out.push_back({path, line, col, "this is not a text file: it holds a NUL byte"});
-    throw ScenarioError(std::move(out));
-  }
-  toml::table root;
-  try {
-    root = toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    out.push_back({path, e.source().begin.line, e.source().begin.column,
-                   fmt::format("TOML syntax: {}", e.description())});
-    throw ScenarioError(std::move(out));
-  }
+  const toml::table root = TomlText::parse(text, path);
   Scenario s;
   s.path = path;
   s.text = std::string(text);

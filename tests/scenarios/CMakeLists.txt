@@ -6,6 +6,7 @@ add_cropline_test(scenarios_tests
     ScenarioLoaderTest.cpp
     ScenarioRunnerTest.cpp
     SuggestionTest.cpp
+    TomlTextTest.cpp
   LIBRARIES cropline::scenarios)
 target_compile_definitions(scenarios_tests PRIVATE
   CROPLINE_MALFORMED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/malformed")
