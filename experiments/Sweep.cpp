@@ -189,6 +189,7 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
   std::size_t study_index = 0;
   double total_points = 0;
   double nested_runs = 0;  // the runs posterior draws add beyond one per replication
+  double total_text = 0;   // bytes of the points' scenario texts
   for (const toml::node& sn : *studies->as_array()) {
     const toml::table& st = *sn.as_table();
     TableReader r(st, fmt::format("study {}", study_index + 1), out, path);
@@ -332,6 +333,7 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
     }
     // Cartesian product, the last parameter varying fastest.
     std::vector<std::size_t> at(params.size(), 0);
+    bool first_of_study = true;
     for (bool more = true; more;) {
       toml::table t = base_table;
       SweepPoint point;
@@ -355,6 +357,21 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
       std::ostringstream text_out;
       text_out << toml::toml_formatter(t);
       point.resolved_text = text_out.str();
+      // The study's first point says what all of its points will hold, before they are made.
+      const double text_expected = total_text + static_cast<double>(point.resolved_text.size()) *
+                                                    (first_of_study ? count : 1);
+      if (text_expected > double(kMaxText)) {
+        out.push_back({path, st.source().begin.line, st.source().begin.column,
+                       fmt::format("the sweep's points would hold {:.0f} MiB of scenario text, "
+                                   "{:.1f} KiB a point; a sweep holds at most {} MiB: fewer "
+                                   "points, or a smaller base scenario",
+                                   text_expected / double(1 << 20),
+                                   static_cast<double>(point.resolved_text.size()) / 1024.0,
+                                   kMaxText >> 20)});
+        break;
+      }
+      total_text += static_cast<double>(point.resolved_text.size());
+      first_of_study = false;
       std::string label = study_name;
       for (const auto& [k, v] : point.values) label += fmt::format(" {}={}", k, v);
       try {

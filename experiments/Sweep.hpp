@@ -51,6 +51,9 @@ struct Sweep {
   static constexpr std::size_t kMaxValues = 10'000;    // values of one parameter
   static constexpr std::size_t kMaxPoints = 100'000;   // points of a sweep
   static constexpr std::size_t kMaxRuns = 10'000'000;  // points x replications
+  // Bytes of scenario text the points hold together, each with its parsed scenario: what
+  // bounds a sweep's memory when its base is large (a long description, a big line).
+  static constexpr std::size_t kMaxText = std::size_t(256) << 20;
 
   std::string name;
   std::string path;

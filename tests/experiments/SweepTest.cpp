@@ -1,3 +1,7 @@
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include "experiments/Sweep.hpp"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -7,6 +11,8 @@
 
 namespace cropline::experiments {
 namespace {
+
+namespace fs = std::filesystem;
 
 const std::string kDir = CROPLINE_SWEEPS_DIR;
 
@@ -156,6 +162,43 @@ TEST(Sweep, NestedPointsCountEveryDrawTowardsTheRunLimit) {
                    "10000000"),
             std::string::npos)
       << e;
+}
+
+TEST(Sweep, PointsThatWouldHoldTooMuchTextAreRefusedBeforeTheyAreMade) {
+  // A base of 100 KB (a long description) swept over 3000 capacities would hold 300 MB of
+  // scenario text, and its parsed scenarios besides: a 1 MB base at 10,000 points ran out of
+  // memory.
+  const fs::path dir = fs::temp_directory_path() / "cropline_sweep_text";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ifstream in(kDir + "/../../scenarios/examples/three_station_line.toml");
+  std::stringstream base;
+  base << in.rdbuf();
+  std::string text = base.str();
+  const std::string key = "description = \"";
+  text.insert(text.find(key) + key.size(), std::string(100'000, 'x'));
+  std::ofstream(dir / "base.toml") << text;
+  const auto sweep = [&](const std::string& values) {
+    return "[sweep]\nname = \"text\"\n[[study]]\nbase = \"base.toml\"\n[[study.parameter]]\n"
+           "path = \"component.b1.capacity\"\nvalues = [" +
+           values + "]\n";
+  };
+  const Sweep one = Sweep::load_string(sweep("1"), "text.toml", dir.string());
+  const double size = static_cast<double>(one.points.at(0).resolved_text.size());
+  std::string values = "1";
+  for (int i = 2; i <= 3000; ++i) values += fmt::format(", {}", i);
+  try {
+    (void)Sweep::load_string(sweep(values), "text.toml", dir.string());
+    FAIL();
+  } catch (const scenarios::ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              fmt::format("text.toml:3:1: error: the sweep's points would hold {:.0f} MiB of "
+                          "scenario text, {:.1f} KiB a point; a sweep holds at most 256 MiB: "
+                          "fewer points, or a smaller base scenario",
+                          3000 * size / (1 << 20), size / 1024));
+  }
+  EXPECT_EQ(Sweep::load_string(sweep("1, 2, 3"), "text.toml", dir.string()).points.size(), 3u);
+  fs::remove_all(dir);
 }
 
 TEST(Sweep, TooManyPointsAreRefusedBeforeAnyIsMade) {
