@@ -188,20 +188,34 @@ void add_run(CLI::App& app, Context& context) {
       throw InputError(
           fmt::format("{} is the scenario: refusing to write the trace over it", trace_path));
     }
-    if (traced) reports::OutputFile::check(trace_path, {o->file});  // before the run, not after
-    engine::Trace trace;
     const auto progress = Console::stderr_is_terminal()
                               ? progress_printer("run")
                               : std::function<void(std::uint64_t, std::uint64_t)>{};
-    const scenarios::RunSummary summary =
-        scenarios::ScenarioRunner::run(s, traced ? &trace : nullptr, o->jobs, progress);
+    std::optional<scenarios::RunSummary> summary;
     if (traced) {
-      reports::OutputFile::write(trace_path, reports::Export::trace_csv(trace), {o->file});
+      // Written as the run goes, a block at a time, so that a long run's trace is never whole
+      // in memory; a run that fails leaves no file.
+      reports::OutputFile::stream(
+          trace_path, {o->file}, [&](const reports::OutputFile::Writer& put) {
+            constexpr std::size_t kBlock = std::size_t(1) << 20;
+            std::string block = reports::Export::trace_csv_header();
+            engine::Trace trace([&](const engine::TraceRecord& r) {
+              block += reports::Export::trace_csv_row(r);
+              if (block.size() >= kBlock) {
+                put(block);
+                block.clear();
+              }
+            });
+            summary = scenarios::ScenarioRunner::run(s, &trace, o->jobs, progress);
+            put(block);
+          });
+    } else {
+      summary = scenarios::ScenarioRunner::run(s, nullptr, o->jobs, progress);
     }
     if (o->json) {
-      fmt::print("{}\n", summary.to_json().dump(2));
+      fmt::print("{}\n", summary->to_json().dump(2));
     } else {
-      fmt::print("{}", summary.to_table());
+      fmt::print("{}", summary->to_table());
     }
     context.status = 0;
   });

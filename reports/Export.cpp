@@ -114,13 +114,13 @@ std::string Export::write(const std::string& db_path, Table table, Format format
   return out.dump(2) + "\n";
 }
 
-std::string Export::trace_csv(const engine::Trace& trace) {
-  std::string out = "start_s,end_s,resource,activity,item\n";
-  for (const auto& r : trace.records()) {
-    out += fmt::format("{:.9f},{:.9f},{},{},{}\n", r.start.to_seconds(), r.end.to_seconds(),
-                       CsvWriter::text(r.resource), CsvWriter::text(r.activity), r.item);
-  }
-  return out;
+std::string Export::trace_csv_header() {
+  return "start_s,end_s,resource,activity,item\n";
+}
+
+std::string Export::trace_csv_row(const engine::TraceRecord& r) {
+  return fmt::format("{:.9f},{:.9f},{},{},{}\n", r.start.to_seconds(), r.end.to_seconds(),
+                     CsvWriter::text(r.resource), CsvWriter::text(r.activity), r.item);
 }
 
 }  // namespace cropline::reports

@@ -17,8 +17,11 @@ class Export {
   enum class Table { points, runs, wide };
 
   static std::string write(const std::string& db_path, Table table, Format format);
-  // An activity trace as CSV: start_s,end_s,resource,activity,item.
-  static std::string trace_csv(const engine::Trace& trace);
+  // An activity trace as CSV, a row at a time, so that a long run's trace is written as the
+  // run goes rather than held: the header start_s,end_s,resource,activity,item, then a row
+  // for each record.
+  static std::string trace_csv_header();
+  static std::string trace_csv_row(const engine::TraceRecord& r);
 };
 
 }  // namespace cropline::reports
