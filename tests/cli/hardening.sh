@@ -79,6 +79,9 @@ expect 2 '^cropline: --horizon: "1e300 h" is beyond the longest time cropline re
   "$cropline" run "$kale" --horizon "1e300 h"
 expect 2 "^cropline: --horizon: \"1e-12 s\" is shorter than the kernel's tick of 1 ns" -- \
   "$cropline" run "$kale" --horizon "1e-12 s"
+sed 's/^warmup = "2 min"/warmup = "9e9 s"/' "$kale" > "$work/long_warmup.toml"
+expect 2 '^cropline: --horizon: "9e9 s" after the scenario.s warm-up of 9e\+09 s ends beyond' -- \
+  "$cropline" run "$work/long_warmup.toml" --horizon "9e9 s"
 expect 2 '^cropline: --from: "1e300 h" is beyond the longest time' -- \
   "$cropline" animate "$kale" -o "$work/r.html" --from "1e300 h"
 expect 2 '^cropline: --to: "1e20 h" is beyond the longest time' -- \
