@@ -68,14 +68,9 @@ values = [1]
 }
 
 TEST(Sweep, ABaseThatCannotBeReadIsToldAtItsKey) {
-  const std::string text = R"(
-[sweep]
-name = "bad"
-
-[[study]]
-base = "../../scenarios/examples/no_such_line.toml"
-)";
-  EXPECT_EQ(load_error(text), fmt::format("bad.toml:6:8: error: 'base' of study 1: cannot read "
+  const std::string text =
+      "[sweep]\nname = \"bad\"\n[[study]]\nbase = \"../../scenarios/examples/no_such_line.toml\"\n";
+  EXPECT_EQ(load_error(text), fmt::format("bad.toml:4:8: error: 'base' of study 1: cannot read "
                                           "'{}/../../scenarios/examples/no_such_line.toml': "
                                           "cannot open the file",
                                           kDir));
