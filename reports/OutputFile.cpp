@@ -47,8 +47,13 @@ void OutputFile::check(const std::string& path, const std::vector<std::string>& 
     }
   }
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(fmt::format("{} is a folder", path));
-  if (fs::exists(path, ec) && is_sqlite(path)) {
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::is_directory(st)) throw InputError(fmt::format("{} is a folder", path));
+  // Reading a pipe's header would wait for a writer, and a rename would replace a device.
+  if (fs::exists(st) && !fs::is_regular_file(st)) {
+    throw InputError(fmt::format("{} is not a regular file (a device or a pipe?)", path));
+  }
+  if (fs::exists(st) && is_sqlite(path)) {
     throw InputError(
         fmt::format("{} is a SQLite database (a results store?): refusing to write over it", path));
   }

@@ -74,6 +74,10 @@ expect 2 "cannot write $work/no/trace.csv: $work/no does not exist" -- \
 expect 2 "cannot write $work/kale.toml/g.svg: $work/kale.toml is not a folder" -- \
   "$cropline" schedule "$kale" --gantt "$work/kale.toml/g.svg"
 
+mkfifo "$work/pipe"
+expect 2 "pipe is not a regular file \(a device or a pipe\?\)" -- \
+  timeout 20 "$cropline" describe "$kale" -o "$work/pipe"
+
 # Times on the command line are held to the clock's range, as a scenario's are.
 expect 2 '^cropline: --horizon: "1e300 h" is beyond the longest time cropline represents' -- \
   "$cropline" run "$kale" --horizon "1e300 h"

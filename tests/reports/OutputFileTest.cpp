@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "engine/InputError.hpp"
 #include "reports/OutputFile.hpp"
@@ -77,6 +78,26 @@ TEST(OutputFile, RefusesAFileInAFolderThatIsNotThere) {
               "cannot write " + under_a_file.string() + ": " + file.string() + " is not a folder");
   }
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+TEST(OutputFile, RefusesAPipeOrADeviceWithoutOpeningIt) {
+  // Reading a pipe's first bytes, to see whether it is a store, waited for a writer forever.
+  const fs::path dir = fs::temp_directory_path() / "cropline_output_pipe";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path pipe = dir / "pipe";
+  ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
+  try {
+    OutputFile::write(pipe.string(), "x", {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              pipe.string() + " is not a regular file (a device or a pipe?)");
+  }
+  EXPECT_TRUE(fs::is_fifo(pipe));
+  EXPECT_THROW(OutputFile::check("/dev/null", {}), InputError);
+  EXPECT_TRUE(fs::is_character_file("/dev/null"));
+  fs::remove_all(dir);
 }
 
 }  // namespace
