@@ -11,8 +11,8 @@ namespace cropline::reports {
 // to a temporary file in the target's folder and renamed into place, so that a failed write
 // (a full disk) leaves what was there before and never a half-written file. Refused, as bad
 // input, before anything is written: an output that is one of the command's inputs, a folder,
-// one in a folder that is not there, or an existing SQLite database (a results store is never
-// overwritten by an output).
+// a pipe or a device, one in a folder that is not there, or an existing SQLite database (a
+// results store is never overwritten by an output).
 class OutputFile {
  public:
   static void write(const std::string& path, std::string_view content,
