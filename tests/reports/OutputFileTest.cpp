@@ -20,10 +20,16 @@ std::string read(const fs::path& p) {
   return s.str();
 }
 
-TEST(OutputFile, WritesWholeAndLeavesNoTemporaryFile) {
-  const fs::path dir = fs::temp_directory_path() / "cropline_output_file";
+// A folder of the test's own, empty.
+fs::path empty_folder(const char* name) {
+  const fs::path dir = fs::temp_directory_path() / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
+  return dir;
+}
+
+TEST(OutputFile, WritesWholeAndLeavesNoTemporaryFile) {
+  const fs::path dir = empty_folder("cropline_output_file");
   const fs::path out = dir / "report.html";
   OutputFile::write(out.string(), "first", {});
   OutputFile::write(out.string(), "second", {});
@@ -32,9 +38,7 @@ TEST(OutputFile, WritesWholeAndLeavesNoTemporaryFile) {
 }
 
 TEST(OutputFile, RefusesItsInputsStoresAndFolders) {
-  const fs::path dir = fs::temp_directory_path() / "cropline_output_refusals";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = empty_folder("cropline_output_refusals");
   const fs::path in = dir / "in.toml";
   std::ofstream(in) << "[scenario]\n";
   // The same file by another name is the same file.
@@ -56,9 +60,7 @@ TEST(OutputFile, RefusesItsInputsStoresAndFolders) {
 }
 
 TEST(OutputFile, RefusesAFileInAFolderThatIsNotThere) {
-  const fs::path dir = fs::temp_directory_path() / "cropline_output_no_folder";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = empty_folder("cropline_output_no_folder");
   const fs::path missing = dir / "missing" / "chart.svg";
   try {
     OutputFile::check(missing.string(), {});
@@ -82,9 +84,7 @@ TEST(OutputFile, RefusesAFileInAFolderThatIsNotThere) {
 
 TEST(OutputFile, RefusesAPipeOrADeviceWithoutOpeningIt) {
   // Reading a pipe's first bytes, to see whether it is a store, waited for a writer forever.
-  const fs::path dir = fs::temp_directory_path() / "cropline_output_pipe";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = empty_folder("cropline_output_pipe");
   const fs::path pipe = dir / "pipe";
   ASSERT_EQ(::mkfifo(pipe.c_str(), 0600), 0);
   try {
