@@ -108,16 +108,14 @@ scenarios::Scenario load(const RunOptions& o) {
   if (o.replications) s.run.replications = *o.replications;
   if (o.seed) s.run.seed = *o.seed;
   if (o.horizon) {
-    const engine::Time h = time_option("--horizon", *o.horizon, true);
-    // The run's end, the warm-up and then the horizon, must be a time too.
-    if (s.run.warmup.ticks() > engine::Time::max().ticks() - h.ticks()) {
+    s.run.horizon = time_option("--horizon", *o.horizon, true);
+    s.run.items.reset();
+    if (!s.run.ends_within_the_clock()) {
       throw InputError(fmt::format(
           "--horizon: \"{}\" after the scenario's warm-up of {:.6g} s ends beyond the longest "
           "time cropline represents (about 292 years)",
           *o.horizon, s.run.warmup.to_seconds()));
     }
-    s.run.horizon = h;
-    s.run.items.reset();
   }
   if (o.deterministic) s.make_deterministic();
   return s;

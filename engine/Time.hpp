@@ -24,11 +24,11 @@ class Time {
 
   static constexpr Time from_ticks(rep ticks) { return Time(ticks); }
 
-  // Rounds to the nearest nanosecond. Throws std::domain_error for NaN and for values outside
-  // the representable range, so that a bad draw never becomes a silently wrapped time.
   // Ticks a time from seconds may reach, just under 2^63.
   static constexpr double kRangeTicks = 9.2e18;
 
+  // Rounds to the nearest nanosecond. Throws std::domain_error for NaN and for values outside
+  // the representable range, so that a bad draw never becomes a silently wrapped time.
   static Time seconds(double s) {
     const double ticks = s * static_cast<double>(kTicksPerSecond);
     if (std::isnan(ticks) || std::abs(ticks) >= kRangeTicks) {

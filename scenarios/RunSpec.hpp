@@ -28,6 +28,11 @@ struct RunSpec {
   // Fitted from the user's own trials ([calibration]); the papers' when null.
   std::shared_ptr<const models::CalibrationSet> calibrations;
 
+  // Whether the run's end, the warm-up and then the horizon, is a time of the clock: each is
+  // below 2^63 ns, but their sum need not be.
+  bool ends_within_the_clock() const {
+    return !horizon || warmup.ticks() <= engine::Time::max().ticks() - horizon->ticks();
+  }
   // How many runs `replications` replications are: one each, or one at every posterior draw.
   std::uint64_t runs(std::uint64_t replications_per_draw) const {
     return parameter_uncertainty ? replications_per_draw * outer_draws : replications_per_draw;

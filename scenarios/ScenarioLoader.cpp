@@ -111,8 +111,7 @@ class Loader {
     if (auto w = r.quantity("warmup", Dimension::time, Need::optional, false)) {
       run.warmup = Time::seconds(*w);
     }
-    // The end of the run must be representable too.
-    if (run.horizon && run.warmup.ticks() > Time::max().ticks() - run.horizon->ticks()) {
+    if (!run.ends_within_the_clock()) {
       r.error_at(*r.node("horizon"),
                  "[run]: warm-up and horizon together are beyond the longest time cropline "
                  "represents (about 292 years)");
