@@ -581,9 +581,10 @@ void add_export(CLI::App& app, Context& context) {
     const auto table = o->wide              ? reports::Export::Table::wide
                        : o->table == "runs" ? reports::Export::Table::runs
                                             : reports::Export::Table::points;
-    fmt::print("{}", reports::Export::write(o->db, table,
-                                            o->format == "json" ? reports::Export::Format::json
-                                                                : reports::Export::Format::csv));
+    reports::Export::write(
+        o->db, table,
+        o->format == "json" ? reports::Export::Format::json : reports::Export::Format::csv,
+        std::cout);
     context.status = 0;
   });
 }

@@ -45,6 +45,7 @@ add_library(cropline_reports
   Animation.cpp
   CsvWriter.cpp
   Export.cpp
+  TableText.cpp
   GanttSvg.cpp
   LineLayout.cpp
   TornadoSvg.cpp

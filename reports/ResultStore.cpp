@@ -721,47 +721,64 @@ std::vector<ResultStore::MachineShare> ResultStore::machine_shares(std::int64_t 
 
 namespace {
 
-ResultStore::Rows rows_of(SQLite::Statement& q) {
-  ResultStore::Rows out;
+void read_rows(SQLite::Statement& q, const ResultStore::RowReader& reader) {
   const int n = q.getColumnCount();
-  for (int c = 0; c < n; ++c) out.columns.emplace_back(q.getColumnName(c));
+  ResultStore::Columns columns;
+  for (int c = 0; c < n; ++c) columns.emplace_back(q.getColumnName(c));
+  reader.columns(columns);
+  ResultStore::Row row(static_cast<std::size_t>(n));
   while (q.executeStep()) {
-    std::vector<nlohmann::json> row;
     for (int c = 0; c < n; ++c) {
       const SQLite::Column col = q.getColumn(c);
+      nlohmann::json& v = row[static_cast<std::size_t>(c)];
       if (col.isNull()) {
-        row.emplace_back(nullptr);
+        v = nullptr;
       } else if (col.isFloat()) {
-        row.emplace_back(col.getDouble());
+        v = col.getDouble();
       } else if (col.isInteger()) {
-        row.emplace_back(col.getInt64());
+        v = col.getInt64();
       } else {
-        row.emplace_back(col.getString());
+        v = col.getString();
       }
     }
-    out.values.push_back(std::move(row));
+    reader.row(row);
   }
-  return out;
 }
 
 }  // namespace
 
-ResultStore::Rows ResultStore::point_rows() {
+void ResultStore::point_rows(const RowReader& reader) {
   flush();
   SQLite::Statement q(
       *db_,
       "SELECT s.study, s.hash, s.swept_values, p.name, p.n, p.mean, p.stddev, p.half_width, "
       "p.ci_low, p.ci_high FROM point_kpis p JOIN scenarios s ON s.id = p.scenario_id "
       "ORDER BY s.study, s.id, p.name");
-  return rows_of(q);
+  read_rows(q, reader);
 }
 
-ResultStore::Rows ResultStore::run_rows() {
+void ResultStore::run_rows(const RowReader& reader) {
   flush();
   SQLite::Statement q(*db_,
                       "SELECT study, hash, swept_values, replication, seed, name, value FROM "
                       "run_kpis ORDER BY study, hash, replication, name");
-  return rows_of(q);
+  read_rows(q, reader);
+}
+
+void ResultStore::read_as_one(const std::function<void()>& body) {
+  flush();
+  db_->exec("BEGIN");
+  try {
+    body();
+  } catch (...) {
+    try {
+      db_->exec("ROLLBACK");
+    } catch (const SQLite::Exception&) {
+      // The first failure is the one to tell; a read has nothing to undo.
+    }
+    throw;
+  }
+  db_->exec("COMMIT");
 }
 
 }  // namespace cropline::reports

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -87,13 +88,20 @@ class ResultStore final : public experiments::RunSink {
   // One KPI's value in each finished run of a scenario, by replication (for paired
   // differences between points, which share their random numbers replication by replication).
   std::map<std::uint64_t, double> run_values(std::int64_t scenario_id, const std::string& kpi);
-  // A table for export: column names, then rows of values (null, integer, real or text).
-  struct Rows {
-    std::vector<std::string> columns;
-    std::vector<std::vector<nlohmann::json>> values;
+  // A table for export, read a row at a time so that no table is ever held whole: `columns`
+  // is called once with the column names, then `row` with each row's values (null, integer,
+  // real or text). The vector passed to `row` is reused from row to row.
+  using Columns = std::vector<std::string>;
+  using Row = std::vector<nlohmann::json>;
+  struct RowReader {
+    std::function<void(const Columns&)> columns;
+    std::function<void(const Row&)> row;
   };
-  Rows point_rows();
-  Rows run_rows();
+  void point_rows(const RowReader& reader);
+  void run_rows(const RowReader& reader);
+  // Runs `body`'s reads as one snapshot of the file, so that reading a table twice (the wide
+  // export) cannot see a batch that writes meanwhile half-way.
+  void read_as_one(const std::function<void()>& body);
 
   std::int64_t begin_batch(const experiments::Sweep& sweep);
   void finish_batch();

@@ -59,6 +59,8 @@ chmod u+w "$work/ro"
 
 # Output to a full stdout fails; a full stderr never aborts a run.
 expect 1 "cannot write to standard output" -- sh -c "exec '$cropline' calibrate > /dev/full"
+expect 1 "cannot write the exported table: the output took only part of it" -- \
+  sh -c "exec '$cropline' export '$work/a.db' --table runs > /dev/full"
 "$cropline" batch "$sweep" --db "$work/b.db" 2>/dev/full >/dev/null
 [[ $? == 0 ]] || { echo "FAIL: a batch with stderr on a full disk did not finish"; failed=1; }
 "$cropline" validate "$root/tests/scenarios/malformed/17_zero_replications.toml" 2>/dev/full

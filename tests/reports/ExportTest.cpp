@@ -48,6 +48,12 @@ const std::string& store() {
   return s.path();
 }
 
+std::string exported(Export::Table table, Export::Format format) {
+  std::ostringstream out;
+  Export::write(store(), table, format, out);
+  return out.str();
+}
+
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
@@ -56,7 +62,7 @@ std::vector<std::string> lines(const std::string& text) {
 }
 
 TEST(Export, WideHasOneRowPerPointWithSweptValuesAndIntervalsAsColumns) {
-  const auto rows = lines(Export::write(store(), Export::Table::wide, Export::Format::csv));
+  const auto rows = lines(exported(Export::Table::wide, Export::Format::csv));
   ASSERT_EQ(rows.size(), 1u + 6u);
   // Points by study name, as the store orders them; each parameter where it first appears.
   EXPECT_EQ(rows[0].substr(0, 92),
@@ -69,10 +75,9 @@ TEST(Export, WideHasOneRowPerPointWithSweptValuesAndIntervalsAsColumns) {
 }
 
 TEST(Export, WideAgreesWithTheLongTable) {
-  const auto wide =
-      nlohmann::json::parse(Export::write(store(), Export::Table::wide, Export::Format::json));
+  const auto wide = nlohmann::json::parse(exported(Export::Table::wide, Export::Format::json));
   const auto long_rows =
-      nlohmann::json::parse(Export::write(store(), Export::Table::points, Export::Format::json));
+      nlohmann::json::parse(exported(Export::Table::points, Export::Format::json));
   ASSERT_EQ(wide.size(), 6u);
   std::size_t checked = 0;
   for (const auto& r : long_rows) {
@@ -90,7 +95,7 @@ TEST(Export, WideAgreesWithTheLongTable) {
 
 // No number carries more than ten significant digits (no 1602.9000000000003).
 TEST(Export, NumbersCarryTenSignificantDigitsAtMost) {
-  const std::string csv = Export::write(store(), Export::Table::points, Export::Format::csv);
+  const std::string csv = exported(Export::Table::points, Export::Format::csv);
   const std::regex number(R"([-+]?(\d+)\.(\d+))");
   std::size_t seen = 0;
   for (auto it = std::sregex_iterator(csv.begin(), csv.end(), number); it != std::sregex_iterator();
