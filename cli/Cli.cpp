@@ -37,6 +37,7 @@
 #include "models/calibration/CalibrationSet.hpp"
 #include "models/line/Limits.hpp"
 #include "reports/Animation.hpp"
+#include "reports/BlockWriter.hpp"
 #include "reports/Export.hpp"
 #include "reports/GanttSvg.hpp"
 #include "reports/OutputFile.hpp"
@@ -195,17 +196,12 @@ void add_run(CLI::App& app, Context& context) {
       // in memory; a run that fails leaves no file.
       reports::OutputFile::stream(
           trace_path, {o->file}, [&](const reports::OutputFile::Writer& put) {
-            constexpr std::size_t kBlock = std::size_t(1) << 20;
-            std::string block = reports::Export::trace_csv_header();
-            engine::Trace trace([&](const engine::TraceRecord& r) {
-              block += reports::Export::trace_csv_row(r);
-              if (block.size() >= kBlock) {
-                put(block);
-                block.clear();
-              }
-            });
+            reports::BlockWriter out(put);
+            out.add(reports::Export::trace_csv_header());
+            engine::Trace trace(
+                [&](const engine::TraceRecord& r) { out.add(reports::Export::trace_csv_row(r)); });
             summary = scenarios::ScenarioRunner::run(s, &trace, o->jobs, progress);
-            put(block);
+            out.flush();
           });
     } else {
       summary = scenarios::ScenarioRunner::run(s, nullptr, o->jobs, progress);
@@ -561,6 +557,7 @@ void add_merge(CLI::App& app, Context& context) {
 void add_export(CLI::App& app, Context& context) {
   struct Options {
     std::string db, format = "csv", table = "points";
+    std::optional<std::string> out;
     bool wide = false;
   };
   auto o = std::make_shared<Options>();
@@ -574,6 +571,8 @@ void add_export(CLI::App& app, Context& context) {
       ->capture_default_str();
   cmd->add_flag("--wide", o->wide,
                 "one row per point: swept values as columns, then each KPI's mean, low, high");
+  cmd->add_option("-o,--output", o->out,
+                  "file to write (default: standard output); replaced only once it is whole");
   cmd->callback([o, &context] {
     if (o->wide && o->table == "runs") {
       throw InputError("--wide is one row per point: it does not combine with --table runs");
@@ -581,10 +580,16 @@ void add_export(CLI::App& app, Context& context) {
     const auto table = o->wide              ? reports::Export::Table::wide
                        : o->table == "runs" ? reports::Export::Table::runs
                                             : reports::Export::Table::points;
-    reports::Export::write(
-        o->db, table,
-        o->format == "json" ? reports::Export::Format::json : reports::Export::Format::csv,
-        std::cout);
+    const auto format =
+        o->format == "json" ? reports::Export::Format::json : reports::Export::Format::csv;
+    if (o->out) {
+      reports::OutputFile::stream(*o->out, {o->db}, [&](const reports::OutputFile::Writer& put) {
+        reports::Export::write(o->db, table, format, put);
+      });
+    } else {
+      reports::Export::write(o->db, table, format,
+                             [](std::string_view text) { fmt::print("{}", text); });
+    }
     context.status = 0;
   });
 }

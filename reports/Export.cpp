@@ -80,9 +80,10 @@ void write_wide(ResultStore& store, TableText& text) {
 
 }  // namespace
 
-void Export::write(const std::string& db_path, Table table, Format format, std::ostream& out) {
+void Export::write(const std::string& db_path, Table table, Format format,
+                   const OutputFile::Writer& put) {
   ResultStore store(db_path, ResultStore::Access::read);
-  TableText text(format, out);
+  TableText text(format, put);
   const ResultStore::RowReader reader = {[&](const ResultStore::Columns& c) { text.columns(c); },
                                          [&](const ResultStore::Row& r) { text.row(r); }};
   store.read_as_one([&] {

@@ -1,9 +1,9 @@
 #pragma once
 
-#include <iosfwd>
 #include <string>
 
 #include "engine/Trace.hpp"
+#include "reports/OutputFile.hpp"
 
 namespace cropline::reports {
 
@@ -17,9 +17,10 @@ class Export {
   enum class Format { csv, json };
   enum class Table { points, runs, wide };
 
-  // Writes the table to `out` as it is read from the store, so that its length is bounded by
-  // the disk and not by memory.
-  static void write(const std::string& db_path, Table table, Format format, std::ostream& out);
+  // Hands the table's text to `put` a block at a time as it is read from the store, so that
+  // its length is bounded by the disk and not by memory.
+  static void write(const std::string& db_path, Table table, Format format,
+                    const OutputFile::Writer& put);
   // An activity trace as CSV, a row at a time, so that a long run's trace is written as the
   // run goes rather than held: the header start_s,end_s,resource,activity,item, then a row
   // for each record.

@@ -9,9 +9,9 @@ cropline=./build/release/cli/cropline
 mkdir -p results
 $cropline batch experiments/sweeps/nightly.toml --db results/nightly.db
 $cropline report results/nightly.db -o results/nightly.html
-$cropline export results/nightly.db --format csv > results/nightly.csv
-$cropline export results/nightly.db --format json > results/nightly.json
-$cropline export results/nightly.db --format csv --table runs > results/nightly-runs.csv
+$cropline export results/nightly.db --format csv -o results/nightly.csv
+$cropline export results/nightly.db --format json -o results/nightly.json
+$cropline export results/nightly.db --format csv --table runs -o results/nightly-runs.csv
 echo
 echo "report:  $(pwd)/results/nightly.html (self-contained: open it in any browser, offline)"
 echo "results: $(pwd)/results/nightly.db (SQLite; see docs/results-store.md)"

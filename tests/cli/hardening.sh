@@ -37,6 +37,8 @@ cp "$work/a.db" "$work/other.db"
 expect 2 "is a SQLite database" -- "$cropline" report "$work/a.db" -o "$work/other.db"
 expect 2 "is a folder" -- "$cropline" report "$work/a.db" -o "$work"
 expect 2 "is the sweep" -- "$cropline" batch "$sweep" --db "$sweep"
+expect 2 "a.db is also an input of this command" -- "$cropline" export "$work/a.db" -o "$work/a.db"
+expect 2 "is a SQLite database" -- "$cropline" export "$work/a.db" -o "$work/other.db"
 
 # A store must be a file that keeps what is put in it.
 expect 2 "is not a file name" -- "$cropline" batch "$sweep" --db ""
@@ -59,7 +61,7 @@ chmod u+w "$work/ro"
 
 # Output to a full stdout fails; a full stderr never aborts a run.
 expect 1 "cannot write to standard output" -- sh -c "exec '$cropline' calibrate > /dev/full"
-expect 1 "cannot write the exported table: the output took only part of it" -- \
+expect 1 "cannot write to standard output: No space left on device" -- \
   sh -c "exec '$cropline' export '$work/a.db' --table runs > /dev/full"
 "$cropline" batch "$sweep" --db "$work/b.db" 2>/dev/full >/dev/null
 [[ $? == 0 ]] || { echo "FAIL: a batch with stderr on a full disk did not finish"; failed=1; }
@@ -136,5 +138,11 @@ if grep -q '^=cmd' "$work/f.csv"; then
   failed=1
 fi
 grep -q "^'=cmd" "$work/f.csv" || { echo "FAIL: no inert formula"; failed=1; }
+# Written to a file, an export is what it prints.
+for format in csv json; do
+  "$cropline" export "$work/f.db" --table runs --format $format -o "$work/f.$format.out"
+  cmp -s "$work/f.$format.out" <("$cropline" export "$work/f.db" --table runs --format $format) ||
+    { echo "FAIL: export -o $format differs from its standard output"; failed=1; }
+done
 
 ((failed == 0)) && echo "PASS"

@@ -2,6 +2,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "experiments/BatchRunner.hpp"
@@ -49,9 +50,9 @@ const std::string& store() {
 }
 
 std::string exported(Export::Table table, Export::Format format) {
-  std::ostringstream out;
-  Export::write(store(), table, format, out);
-  return out.str();
+  std::string out;
+  Export::write(store(), table, format, [&](std::string_view text) { out += text; });
+  return out;
 }
 
 std::vector<std::string> lines(const std::string& text) {

@@ -1,46 +1,23 @@
-#include <algorithm>
-#include <sstream>
-#include <streambuf>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "engine/IoError.hpp"
 #include "reports/TableText.hpp"
 
 namespace cropline::reports {
 namespace {
 
-// Keeps what it is given, write by write, up to `capacity` bytes; refuses the rest.
-class WriteLog : public std::streambuf {
- public:
-  explicit WriteLog(std::size_t capacity = std::string::npos) : capacity_(capacity) {}
-  std::vector<std::size_t> writes;
-  std::string text;
-
- protected:
-  std::streamsize xsputn(const char* s, std::streamsize n) override {
-    const std::size_t room = capacity_ - text.size();
-    const std::size_t taken = std::min(room, static_cast<std::size_t>(n));
-    writes.push_back(static_cast<std::size_t>(n));
-    text.append(s, taken);
-    return static_cast<std::streamsize>(taken);
-  }
-
- private:
-  std::size_t capacity_;
-};
-
 std::string table(Export::Format format, const ResultStore::Columns& columns,
                   const std::vector<ResultStore::Row>& rows) {
-  std::ostringstream out;
-  TableText text(format, out);
+  std::string out;
+  TableText text(format, [&](std::string_view piece) { out += piece; });
   text.columns(columns);
   for (const auto& r : rows) text.row(r);
   text.finish();
-  return out.str();
+  return out;
 }
 
 const ResultStore::Columns kColumns = {"study", "swept_values", "n", "mean"};
@@ -85,39 +62,26 @@ TEST(TableText, AnEmptyTableIsItsHeader) {
   EXPECT_EQ(table(Export::Format::json, kColumns, {}), "[]\n");
 }
 
-// However long the table, the text is held a block at a time.
-TEST(TableText, WritesInBlocksAsTheRowsCome) {
-  WriteLog log;
-  std::ostream out(&log);
-  TableText text(Export::Format::csv, out);
+// However long the table, its text is held a block at a time.
+TEST(TableText, HandsOnItsTextInBlocksAsTheRowsCome) {
+  std::vector<std::size_t> writes;
+  std::size_t total = 0;
+  TableText text(Export::Format::csv, [&](std::string_view piece) {
+    writes.push_back(piece.size());
+    total += piece.size();
+  });
   text.columns({"text"});
   const ResultStore::Row row = {std::string(1000, 'x')};
-  const std::size_t rows = 3 * TableText::kBlock / 1001 + 10;
+  const std::size_t rows = 3 * BlockWriter::kBlock / 1001 + 10;
   for (std::size_t i = 0; i < rows; ++i) text.row(row);
-  EXPECT_EQ(log.writes.size(), 3u);  // before finishing: three full blocks
+  EXPECT_EQ(writes.size(), 3u);  // before finishing: three full blocks
   text.finish();
-  ASSERT_EQ(log.writes.size(), 4u);
+  ASSERT_EQ(writes.size(), 4u);
   for (std::size_t i = 0; i < 3; ++i) {
-    EXPECT_GE(log.writes[i], TableText::kBlock);
-    EXPECT_LT(log.writes[i], TableText::kBlock + 1001);
+    EXPECT_GE(writes[i], BlockWriter::kBlock);
+    EXPECT_LT(writes[i], BlockWriter::kBlock + 1001);
   }
-  EXPECT_EQ(log.text.size(), 5 + rows * 1001);
-}
-
-TEST(TableText, AnOutputThatTakesOnlyPartIsAnIoError) {
-  WriteLog log(100);
-  std::ostream out(&log);
-  TableText text(Export::Format::csv, out);
-  text.columns({"text"});
-  text.row({std::string(200, 'x')});
-  try {
-    text.finish();
-    FAIL() << "expected IoError";
-  } catch (const IoError& e) {
-    EXPECT_STREQ(e.what(),
-                 "cannot write the exported table: the output took only part of it (a full "
-                 "disk?)");
-  }
+  EXPECT_EQ(total, 5 + rows * 1001);
 }
 
 }  // namespace
