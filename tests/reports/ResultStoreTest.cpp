@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -117,6 +118,33 @@ TEST(ResultStore, ShardsMergeToTheSameValues) {
   EXPECT_EQ(kpi_rows(merged), kpi_rows(whole));
   EXPECT_EQ(count(merged, "SELECT COUNT(*) FROM batches"), 2);
   EXPECT_EQ(count(merged, "SELECT COUNT(*) FROM point_kpis WHERE name = 'throughput_per_h'"), 6);
+}
+
+// Reads made together see one state of the file, whatever a writer commits meanwhile; one
+// that fails leaves the store ready for the next.
+TEST(ResultStore, ReadsMadeAsOneSeeOneSnapshot) {
+  const std::string db = fresh("snapshot");
+  batch(db, 1);
+  ResultStore reader(db, ResultStore::Access::read);
+  const auto rows = [&] {
+    std::size_t n = 0;
+    reader.run_rows({[](const ResultStore::Columns&) {}, [&](const ResultStore::Row&) { ++n; }});
+    return n;
+  };
+  const std::size_t before = rows();
+  ASSERT_EQ(before, 12u * (5 + 2 + 2 * 4) + 12u * (5 + 2));
+  reader.read_as_one([&] {
+    EXPECT_EQ(rows(), before);
+    SQLite::Database writer(db, SQLite::OPEN_READWRITE);
+    writer.exec("DELETE FROM kpis WHERE run_id = (SELECT MIN(id) FROM runs)");
+    EXPECT_EQ(rows(), before);
+  });
+  EXPECT_LT(rows(), before);
+  EXPECT_THROW(reader.read_as_one([] { throw std::runtime_error("a failed read"); }),
+               std::runtime_error);
+  std::size_t again = 0;
+  reader.read_as_one([&] { again = rows(); });
+  EXPECT_EQ(again, rows());
 }
 
 TEST(ResultStore, AConflictingRunIsNotMergedSilently) {
