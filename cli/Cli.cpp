@@ -558,6 +558,7 @@ void add_export(CLI::App& app, Context& context) {
   struct Options {
     std::string db, format = "csv", table = "points";
     std::optional<std::string> out;
+    std::optional<std::int64_t> batch;
     bool wide = false;
   };
   auto o = std::make_shared<Options>();
@@ -573,6 +574,8 @@ void add_export(CLI::App& app, Context& context) {
                 "one row per point: swept values as columns, then each KPI's mean, low, high");
   cmd->add_option("-o,--output", o->out,
                   "file to write (default: standard output); replaced only once it is whole");
+  cmd->add_option("--batch", o->batch, "only the points this batch ran (default: every point)")
+      ->check(whole_number(1, INT64_MAX));
   cmd->callback([o, &context] {
     if (o->wide && o->table == "runs") {
       throw InputError("--wide is one row per point: it does not combine with --table runs");
@@ -584,11 +587,11 @@ void add_export(CLI::App& app, Context& context) {
         o->format == "json" ? reports::Export::Format::json : reports::Export::Format::csv;
     if (o->out) {
       reports::OutputFile::stream(*o->out, {o->db}, [&](const reports::OutputFile::Writer& put) {
-        reports::Export::write(o->db, table, format, put);
+        reports::Export::write(o->db, table, format, put, o->batch);
       });
     } else {
-      reports::Export::write(o->db, table, format,
-                             [](std::string_view text) { fmt::print("{}", text); });
+      reports::Export::write(
+          o->db, table, format, [](std::string_view text) { fmt::print("{}", text); }, o->batch);
     }
     context.status = 0;
   });

@@ -18,7 +18,7 @@ namespace {
 // The wide table in two readings of the long one: the first finds its columns (each swept
 // parameter and KPI where it first appears), the second writes a row for each point. Rows
 // of one point come together (the store orders them by scenario), so only one point is held.
-void write_wide(ResultStore& store, TableText& text) {
+void write_wide(ResultStore& store, TableText& text, std::optional<std::int64_t> batch) {
   std::size_t study = 0, hash = 0, swept = 0, name = 0, mean = 0, low = 0, high = 0;
   const auto find_columns = [&](const ResultStore::Columns& columns) {
     const auto col = [&](std::string_view c) {
@@ -38,14 +38,16 @@ void write_wide(ResultStore& store, TableText& text) {
   };
   std::vector<std::string> params, kpis;
   std::string last_hash;
-  store.point_rows({find_columns, [&](const ResultStore::Row& r) {
+  store.point_rows({find_columns,
+                    [&](const ResultStore::Row& r) {
                       if (r[hash] != last_hash) {
                         last_hash = r[hash].get<std::string>();
                         const auto values = nlohmann::json::parse(r[swept].get<std::string>());
                         for (const auto& item : values.items()) add_new(params, item.key());
                       }
                       add_new(kpis, r[name].get<std::string>());
-                    }});
+                    }},
+                   batch);
   ResultStore::Columns columns = {"study", "hash"};
   columns.insert(columns.end(), params.begin(), params.end());
   for (const std::string& k : kpis) {
@@ -61,7 +63,8 @@ void write_wide(ResultStore& store, TableText& text) {
     }
     text.row(row);
   };
-  store.point_rows({find_columns, [&](const ResultStore::Row& r) {
+  store.point_rows({find_columns,
+                    [&](const ResultStore::Row& r) {
                       if (point.is_null() || point["hash"] != r[hash]) {
                         write_point();
                         point = nlohmann::json::object();
@@ -74,25 +77,26 @@ void write_wide(ResultStore& store, TableText& text) {
                       point[k + ".mean"] = r[mean];
                       point[k + ".low"] = r[low];
                       point[k + ".high"] = r[high];
-                    }});
+                    }},
+                   batch);
   write_point();
 }
 
 }  // namespace
 
 void Export::write(const std::string& db_path, Table table, Format format,
-                   const OutputFile::Writer& put) {
+                   const OutputFile::Writer& put, std::optional<std::int64_t> batch) {
   ResultStore store(db_path, ResultStore::Access::read);
   TableText text(format, put);
   const ResultStore::RowReader reader = {[&](const ResultStore::Columns& c) { text.columns(c); },
                                          [&](const ResultStore::Row& r) { text.row(r); }};
   store.read_as_one([&] {
     if (table == Table::points) {
-      store.point_rows(reader);
+      store.point_rows(reader, batch);
     } else if (table == Table::runs) {
-      store.run_rows(reader);
+      store.run_rows(reader, batch);
     } else {
-      write_wide(store, text);
+      write_wide(store, text, batch);
     }
   });
   text.finish();

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "engine/Trace.hpp"
@@ -18,9 +20,10 @@ class Export {
   enum class Table { points, runs, wide };
 
   // Hands the table's text to `put` a block at a time as it is read from the store, so that
-  // its length is bounded by the disk and not by memory.
+  // its length is bounded by the disk and not by memory. With `batch`, only the points that
+  // batch ran (ResultStore::point_rows).
   static void write(const std::string& db_path, Table table, Format format,
-                    const OutputFile::Writer& put);
+                    const OutputFile::Writer& put, std::optional<std::int64_t> batch = {});
   // An activity trace as CSV, a row at a time, so that a long run's trace is written as the
   // run goes rather than held: the header start_s,end_s,resource,activity,item, then a row
   // for each record.

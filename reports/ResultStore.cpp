@@ -747,21 +747,28 @@ void read_rows(SQLite::Statement& q, const ResultStore::RowReader& reader) {
 
 }  // namespace
 
-void ResultStore::point_rows(const RowReader& reader) {
+void ResultStore::point_rows(const RowReader& reader, std::optional<std::int64_t> batch_id) {
   flush();
+  if (batch_id) (void)batch(batch_id);  // refused, by its id, if there is none
   SQLite::Statement q(
       *db_,
       "SELECT s.study, s.hash, s.swept_values, p.name, p.n, p.mean, p.stddev, p.half_width, "
       "p.ci_low, p.ci_high FROM point_kpis p JOIN scenarios s ON s.id = p.scenario_id "
+      "WHERE ?1 IS NULL OR s.id IN (SELECT scenario_id FROM batch_scenarios WHERE batch_id = ?1) "
       "ORDER BY s.study, s.id, p.name");
+  if (batch_id) q.bind(1, *batch_id);
   read_rows(q, reader);
 }
 
-void ResultStore::run_rows(const RowReader& reader) {
+void ResultStore::run_rows(const RowReader& reader, std::optional<std::int64_t> batch_id) {
   flush();
+  if (batch_id) (void)batch(batch_id);
   SQLite::Statement q(*db_,
                       "SELECT study, hash, swept_values, replication, seed, name, value FROM "
-                      "run_kpis ORDER BY study, hash, replication, name");
+                      "run_kpis WHERE ?1 IS NULL OR hash IN (SELECT s.hash FROM scenarios s "
+                      "JOIN batch_scenarios b ON b.scenario_id = s.id WHERE b.batch_id = ?1) "
+                      "ORDER BY study, hash, replication, name");
+  if (batch_id) q.bind(1, *batch_id);
   read_rows(q, reader);
 }
 

@@ -90,15 +90,17 @@ class ResultStore final : public experiments::RunSink {
   std::map<std::uint64_t, double> run_values(std::int64_t scenario_id, const std::string& kpi);
   // A table for export, read a row at a time so that no table is ever held whole: `columns`
   // is called once with the column names, then `row` with each row's values (null, integer,
-  // real or text). The vector passed to `row` is reused from row to row.
+  // real or text). The vector passed to `row` is reused from row to row. With `batch`, only
+  // the points that batch ran, and their runs (whichever batch made them); InputError if the
+  // store has no such batch.
   using Columns = std::vector<std::string>;
   using Row = std::vector<nlohmann::json>;
   struct RowReader {
     std::function<void(const Columns&)> columns;
     std::function<void(const Row&)> row;
   };
-  void point_rows(const RowReader& reader);
-  void run_rows(const RowReader& reader);
+  void point_rows(const RowReader& reader, std::optional<std::int64_t> batch = {});
+  void run_rows(const RowReader& reader, std::optional<std::int64_t> batch = {});
   // Runs `body`'s reads as one snapshot of the file, so that reading a table twice (the wide
   // export) cannot see a batch that writes meanwhile half-way.
   void read_as_one(const std::function<void()>& body);

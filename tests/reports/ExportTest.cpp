@@ -1,4 +1,8 @@
+#include <algorithm>
+#include <cstdint>
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -12,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "engine/InputError.hpp"
 #include "reports/Export.hpp"
 #include "reports/ResultStore.hpp"
 
@@ -20,19 +25,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The example sweep (6 points, 4 replications) in a fresh store of this process's own (each
-// test runs in a process of its own, in parallel), removed at exit.
+// Sweeps run one after another into a fresh store of this process's own (each test runs in a
+// process of its own, in parallel), removed at exit.
 class Store {
  public:
-  Store()
-      : path_((fs::temp_directory_path() / fmt::format("cropline_export_{}.db", ::getpid()))
+  Store(const char* name, const std::vector<experiments::Sweep>& sweeps)
+      : path_((fs::temp_directory_path() / fmt::format("cropline_{}_{}.db", name, ::getpid()))
                   .string()) {
     remove();
-    const auto sweep = experiments::Sweep::load_file(CROPLINE_SWEEPS_DIR "/examples.toml");
     ResultStore s(path_);
-    s.begin_batch(sweep);
-    experiments::BatchRunner(sweep, s, {1, {}, {}, {}}).run();
-    s.finish_batch();
+    for (const auto& sweep : sweeps) {
+      s.begin_batch(sweep);
+      experiments::BatchRunner(sweep, s, {1, {}, {}, {}}).run();
+      s.finish_batch();
+    }
   }
   ~Store() { remove(); }
   const std::string& path() const { return path_; }
@@ -44,14 +50,44 @@ class Store {
   std::string path_;
 };
 
+experiments::Sweep examples() {
+  return experiments::Sweep::load_file(CROPLINE_SWEEPS_DIR "/examples.toml");
+}
+
+// The example sweep: 6 points, 4 replications.
 const std::string& store() {
-  static const Store s;
+  static const Store s("export", {examples()});
   return s.path();
 }
 
-std::string exported(Export::Table table, Export::Format format) {
+// The example sweep, then a batch of two repair times: one a point of the first batch (10 s),
+// whose four runs it finds there, and one new (70 s), run twice.
+const std::string& two_batches() {
+  static const Store s("export_two", {examples(), experiments::Sweep::load_string(
+                                                      R"toml(
+[sweep]
+name = "second"
+seed = 11
+replications = 2
+[[study]]
+name = "repair time"
+base = "unreliable_machine.toml"
+[[study.parameter]]
+path = "component.press.breakdowns.time_to_repair.mean"
+values = ["10 s", "70 s"]
+[[study.parameter]]
+path = "run.horizon"
+values = ["10000 s"]
+)toml",
+                                                      "second.toml", CROPLINE_EXAMPLES_DIR)});
+  return s.path();
+}
+
+std::string exported(Export::Table table, Export::Format format, const std::string& db = store(),
+                     std::optional<std::int64_t> batch = {}) {
   std::string out;
-  Export::write(store(), table, format, [&](std::string_view text) { out += text; });
+  Export::write(
+      db, table, format, [&](std::string_view text) { out += text; }, batch);
   return out;
 }
 
@@ -107,6 +143,46 @@ TEST(Export, NumbersCarryTenSignificantDigitsAtMost) {
     ++seen;
   }
   EXPECT_GT(seen, 100u);
+}
+
+// A batch's points are those it ran, with every run of them, whichever batch made it.
+TEST(Export, ABatchIsThePointsItRan) {
+  const auto hashes = [](const nlohmann::json& rows) {
+    std::map<std::string, std::size_t> runs;  // by point
+    for (const auto& r : rows) ++runs[r["hash"].get<std::string>()];
+    return runs;
+  };
+  const auto runs = [&](std::optional<std::int64_t> batch) {
+    return hashes(nlohmann::json::parse(
+        exported(Export::Table::runs, Export::Format::json, two_batches(), batch)));
+  };
+  const auto first = runs(1), second = runs(2), all = runs(std::nullopt);
+  ASSERT_EQ(first.size(), 6u);
+  ASSERT_EQ(second.size(), 2u);
+  EXPECT_EQ(all.size(), 7u);
+  std::size_t shared = 0;
+  for (const auto& [hash, rows] : second) {
+    EXPECT_EQ(rows, all.at(hash));
+    if (first.count(hash)) {
+      ++shared;
+      EXPECT_EQ(rows, first.at(hash));
+    }
+  }
+  EXPECT_EQ(shared, 1u);
+  // Of the new point, two runs; of the shared one, the first batch's four.
+  std::vector<std::size_t> sizes;
+  for (const auto& [hash, rows] : second) sizes.push_back(rows);
+  std::sort(sizes.begin(), sizes.end());
+  EXPECT_EQ(sizes[1], 2 * sizes[0]);
+  const auto wide =
+      lines(exported(Export::Table::wide, Export::Format::csv, two_batches(), std::int64_t{2}));
+  EXPECT_EQ(wide.size(), 1u + 2u);
+  try {
+    exported(Export::Table::points, Export::Format::csv, two_batches(), std::int64_t{3});
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), two_batches() + " has no batch 3");
+  }
 }
 
 }  // namespace
