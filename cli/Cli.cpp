@@ -562,7 +562,7 @@ void add_export(CLI::App& app, Context& context) {
     bool wide = false;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("export", "Print a results store's tables as CSV or JSON");
+  CLI::App* cmd = app.add_subcommand("export", "Write a results store's table as CSV or JSON");
   cmd->add_option("db", o->db, "results store")->required();
   cmd->add_option("--format", o->format, "csv or json")
       ->check(CLI::IsMember({"csv", "json"}))

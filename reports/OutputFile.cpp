@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <string_view>
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -38,6 +39,16 @@ bool OutputFile::is_sqlite(const std::string& path) {
   return in.gcount() == 16 && std::memcmp(header, "SQLite format 3", 16) == 0;
 }
 
+std::optional<std::string> OutputFile::database_of(const std::string& path) {
+  for (const std::string_view suffix : {"-wal", "-shm", "-journal"}) {
+    if (!std::string_view(path).ends_with(suffix)) continue;
+    std::string db = path.substr(0, path.size() - suffix.size());
+    std::error_code ec;
+    if (fs::is_regular_file(db, ec) && is_sqlite(db)) return db;
+  }
+  return std::nullopt;
+}
+
 void OutputFile::check(const std::string& path, const std::vector<std::string>& inputs) {
   if (path.empty()) throw InputError("the output file has no name");
   for (const std::string& in : inputs) {
@@ -56,6 +67,11 @@ void OutputFile::check(const std::string& path, const std::vector<std::string>& 
   if (fs::exists(st) && is_sqlite(path)) {
     throw InputError(
         fmt::format("{} is a SQLite database (a results store?): refusing to write over it", path));
+  }
+  if (const auto db = database_of(path)) {
+    throw InputError(fmt::format(
+        "{} is a file of the SQLite database {} (a results store?): refusing to write it", path,
+        *db));
   }
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");

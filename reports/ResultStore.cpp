@@ -118,6 +118,10 @@ std::unique_ptr<SQLite::Database> open_store(const std::string& path, ResultStor
   if (exists && fs::file_size(path, ec) > 0 && !OutputFile::is_sqlite(path)) {
     throw StoreError(fmt::format("{} is not a results store (it is not a SQLite database)", path));
   }
+  if (const auto db = OutputFile::database_of(path); db && !exists) {
+    throw StoreError(fmt::format(
+        "{} is a file of the SQLite database {}: a results store cannot be made there", path, *db));
+  }
   try {
     if (access == ResultStore::Access::write) {
       return std::make_unique<SQLite::Database>(path, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);

@@ -43,6 +43,10 @@ expect 2 "is a SQLite database" -- "$cropline" export "$work/a.db" -o "$work/oth
 # A store must be a file that keeps what is put in it.
 expect 2 "is not a file name" -- "$cropline" batch "$sweep" --db ""
 expect 2 "is not a file name" -- "$cropline" batch "$sweep" --db :memory:
+expect 2 "a.db-journal is a file of the SQLite database .*a.db: a results store cannot be made there" -- \
+  "$cropline" batch "$sweep" --db "$work/a.db-journal"
+expect 2 "a.db-wal is a file of the SQLite database .*a.db" -- \
+  "$cropline" report "$work/a.db" -o "$work/a.db-wal"
 echo "not a store" > "$work/text.db"
 expect 2 "text.db is not a results store" -- "$cropline" export "$work/text.db"
 expect 2 "is a folder" -- "$cropline" export "$work"

@@ -59,6 +59,32 @@ TEST(OutputFile, RefusesItsInputsStoresAndFolders) {
   EXPECT_THROW(OutputFile::write("", "x", {}), InputError);
 }
 
+// A store's log, its index and its journal are the store too, whether they are there or not;
+// the same names beside a file that is no store are plain outputs.
+TEST(OutputFile, RefusesTheFilesOfAStore) {
+  const fs::path dir = empty_folder("cropline_output_store_files");
+  const fs::path store = dir / "results.db";
+  std::ofstream(store, std::ios::binary) << std::string("SQLite format 3\0 and pages", 26);
+  std::ofstream(dir / "results.db-wal") << "log";
+  for (const char* suffix : {"-wal", "-shm", "-journal"}) {
+    const std::string path = store.string() + suffix;
+    try {
+      OutputFile::write(path, "x", {});
+      FAIL() << path;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), path + " is a file of the SQLite database " +
+                                           store.string() +
+                                           " (a results store?): refusing to write it");
+    }
+  }
+  EXPECT_EQ(read(dir / "results.db-wal"), "log");
+  std::ofstream(dir / "notes.txt") << "plain";
+  OutputFile::write((dir / "notes.txt-wal").string(), "x", {});
+  EXPECT_EQ(read(dir / "notes.txt-wal"), "x");
+  OutputFile::write((dir / "gone.db-shm").string(), "y", {});
+  EXPECT_EQ(read(dir / "gone.db-shm"), "y");
+}
+
 TEST(OutputFile, RefusesAFileInAFolderThatIsNotThere) {
   const fs::path dir = empty_folder("cropline_output_no_folder");
   const fs::path missing = dir / "missing" / "chart.svg";
