@@ -62,24 +62,16 @@ const std::string& store() {
 
 // The example sweep, then a batch of two repair times: one a point of the first batch (10 s),
 // whose four runs it finds there, and one new (70 s), run twice.
+const char* const kSecondSweep =
+    "[sweep]\nname = 'second'\nseed = 11\nreplications = 2\n"
+    "[[study]]\nname = 'repair time'\nbase = 'unreliable_machine.toml'\nparameter = [\n"
+    "{path = 'component.press.breakdowns.time_to_repair.mean', values = ['10 s', '70 s']},\n"
+    "{path = 'run.horizon', values = ['10000 s']}]\n";
+
 const std::string& two_batches() {
-  static const Store s("export_two", {examples(), experiments::Sweep::load_string(
-                                                      R"toml(
-[sweep]
-name = "second"
-seed = 11
-replications = 2
-[[study]]
-name = "repair time"
-base = "unreliable_machine.toml"
-[[study.parameter]]
-path = "component.press.breakdowns.time_to_repair.mean"
-values = ["10 s", "70 s"]
-[[study.parameter]]
-path = "run.horizon"
-values = ["10000 s"]
-)toml",
-                                                      "second.toml", CROPLINE_EXAMPLES_DIR)});
+  static const Store s("export_two",
+                       {examples(), experiments::Sweep::load_string(kSecondSweep, "second.toml",
+                                                                    CROPLINE_EXAMPLES_DIR)});
   return s.path();
 }
 
