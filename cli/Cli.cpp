@@ -567,8 +567,10 @@ void add_export(CLI::App& app, Context& context) {
   cmd->add_option("--format", o->format, "csv or json")
       ->check(CLI::IsMember({"csv", "json"}))
       ->capture_default_str();
-  cmd->add_option("--table", o->table, "points (means and intervals) or runs")
-      ->check(CLI::IsMember({"points", "runs"}))
+  cmd->add_option("--table", o->table,
+                  "points (means and intervals), runs (every KPI of every run) or states (each "
+                  "machine's mean share of each state, by point)")
+      ->check(CLI::IsMember({"points", "runs", "states"}))
       ->capture_default_str();
   cmd->add_flag("--wide", o->wide,
                 "one row per point: swept values as columns, then each KPI's mean, low, high");
@@ -577,12 +579,14 @@ void add_export(CLI::App& app, Context& context) {
   cmd->add_option("--batch", o->batch, "only the points this batch ran (default: every point)")
       ->check(whole_number(1, INT64_MAX));
   cmd->callback([o, &context] {
-    if (o->wide && o->table == "runs") {
-      throw InputError("--wide is one row per point: it does not combine with --table runs");
+    if (o->wide && o->table != "points") {
+      throw InputError(fmt::format(
+          "--wide is one row per point: it does not combine with --table {}", o->table));
     }
-    const auto table = o->wide              ? reports::Export::Table::wide
-                       : o->table == "runs" ? reports::Export::Table::runs
-                                            : reports::Export::Table::points;
+    const auto table = o->wide                ? reports::Export::Table::wide
+                       : o->table == "runs"   ? reports::Export::Table::runs
+                       : o->table == "states" ? reports::Export::Table::states
+                                              : reports::Export::Table::points;
     const auto format =
         o->format == "json" ? reports::Export::Format::json : reports::Export::Format::csv;
     if (o->out) {

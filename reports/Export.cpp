@@ -95,6 +95,8 @@ void Export::write(const std::string& db_path, Table table, Format format,
       store.point_rows(reader, batch);
     } else if (table == Table::runs) {
       store.run_rows(reader, batch);
+    } else if (table == Table::states) {
+      store.state_rows(reader, batch);
     } else {
       write_wide(store, text, batch);
     }

@@ -17,7 +17,8 @@ namespace cropline::reports {
 class Export {
  public:
   enum class Format { csv, json };
-  enum class Table { points, runs, wide };
+  // states: each machine's mean share of each state over a point's runs, with their count.
+  enum class Table { points, runs, states, wide };
 
   // Hands the table's text to `put` a block at a time as it is read from the store, so that
   // its length is bounded by the disk and not by memory. With `batch`, only the points that

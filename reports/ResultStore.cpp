@@ -776,6 +776,20 @@ void ResultStore::run_rows(const RowReader& reader, std::optional<std::int64_t> 
   read_rows(q, reader);
 }
 
+void ResultStore::state_rows(const RowReader& reader, std::optional<std::int64_t> batch_id) {
+  flush();
+  if (batch_id) (void)batch(batch_id);
+  SQLite::Statement q(
+      *db_,
+      "SELECT s.study, s.hash, s.swept_values, m.machine, m.state, COUNT(*) AS n, "
+      "AVG(m.share) AS share FROM machine_states m JOIN runs r ON r.id = m.run_id "
+      "JOIN scenarios s ON s.id = r.scenario_id WHERE r.status = 'finished' AND (?1 IS NULL OR "
+      "s.id IN (SELECT scenario_id FROM batch_scenarios WHERE batch_id = ?1)) "
+      "GROUP BY s.id, m.machine, m.state ORDER BY s.study, s.id, m.machine, m.state");
+  if (batch_id) q.bind(1, *batch_id);
+  read_rows(q, reader);
+}
+
 void ResultStore::read_as_one(const std::function<void()>& body) {
   flush();
   db_->exec("BEGIN");

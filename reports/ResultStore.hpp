@@ -101,6 +101,8 @@ class ResultStore final : public experiments::RunSink {
   };
   void point_rows(const RowReader& reader, std::optional<std::int64_t> batch = {});
   void run_rows(const RowReader& reader, std::optional<std::int64_t> batch = {});
+  // Each machine's mean share of each state over a point's runs, and how many runs that is.
+  void state_rows(const RowReader& reader, std::optional<std::int64_t> batch = {});
   // Runs `body`'s reads as one snapshot of the file, so that reading a table twice (the wide
   // export) cannot see a batch that writes meanwhile half-way.
   void read_as_one(const std::function<void()>& body);

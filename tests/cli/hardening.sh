@@ -39,6 +39,8 @@ expect 2 "is a folder" -- "$cropline" report "$work/a.db" -o "$work"
 expect 2 "is the sweep" -- "$cropline" batch "$sweep" --db "$sweep"
 expect 2 "a.db is also an input of this command" -- "$cropline" export "$work/a.db" -o "$work/a.db"
 expect 2 "is a SQLite database" -- "$cropline" export "$work/a.db" -o "$work/other.db"
+expect 2 "--wide is one row per point: it does not combine with --table states" -- \
+  "$cropline" export "$work/a.db" --wide --table states
 
 # A store must be a file that keeps what is put in it.
 expect 2 "is not a file name" -- "$cropline" batch "$sweep" --db ""

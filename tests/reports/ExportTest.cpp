@@ -137,6 +137,33 @@ TEST(Export, NumbersCarryTenSignificantDigitsAtMost) {
   EXPECT_GT(seen, 100u);
 }
 
+// Each machine of each point, its mean share of every state over the point's four runs: the
+// five states of a machine fill its time.
+TEST(Export, StatesAreEachMachinesMeanSharesOfAPoint) {
+  const auto rows = nlohmann::json::parse(exported(Export::Table::states, Export::Format::json));
+  std::map<std::string, std::map<std::string, double>> time;  // by point, by machine
+  for (const auto& r : rows) {
+    EXPECT_EQ(r["n"], 4);
+    const double share = r["share"].get<double>();
+    EXPECT_GE(share, 0.0);
+    EXPECT_LE(share, 1.0);
+    time[r["hash"].get<std::string>()][r["machine"].get<std::string>()] += share;
+  }
+  // Three points of the three-station line (feed and three stations), three of the
+  // unreliable machine (feed and press).
+  EXPECT_EQ(rows.size(), (3u * 4u + 3u * 2u) * 5u);
+  ASSERT_EQ(time.size(), 6u);
+  for (const auto& [point, machines] : time) {
+    for (const auto& [machine, total] : machines) {
+      // Ten significant digits for each of five shares.
+      EXPECT_NEAR(total, 1.0, 5e-10) << point << " " << machine;
+    }
+  }
+  const auto csv = lines(exported(Export::Table::states, Export::Format::csv));
+  EXPECT_EQ(csv.front(), "study,hash,swept_values,machine,state,n,share");
+  EXPECT_EQ(csv.size(), 1u + rows.size());
+}
+
 // A batch's points are those it ran, with every run of them, whichever batch made it.
 TEST(Export, ABatchIsThePointsItRan) {
   const auto hashes = [](const nlohmann::json& rows) {
