@@ -18,4 +18,4 @@ echo "report:  $(pwd)/results/nightly.html (self-contained: open it in any brows
 echo "results: $(pwd)/results/nightly.db (SQLite; see docs/results-store.md)"
 echo "         $(pwd)/results/nightly.csv, nightly.json (per point: mean and 95 % interval of every KPI)"
 echo "         $(pwd)/results/nightly-runs.csv (every KPI of every run)"
-echo "         $(pwd)/results/nightly-states.csv (each machine's mean share of each state, by point)"
+echo "         $(pwd)/results/nightly-states.csv (each machine's share of each state, by point)"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Golden outputs of the reference scenarios: `cropline run --json` of every reference scenario
-# with its own seed (and of every crop cell run deterministic), `cropline schedule --json` of every crop cell, and the per-point export of
-# the nightly batch, compared byte for byte with tests/golden/. The kernel's event count is
+# with its own seed (and of every crop cell run deterministic), `cropline schedule --json` of
+# every crop cell, and the per-point and machine-state exports of the nightly batch, compared
+# byte for byte with tests/golden/. The kernel's event count is
 # left out of the comparison: it measures the implementation, not the line.
 # Usage: golden.sh CROPLINE [--update]
 set -euo pipefail
@@ -29,17 +30,18 @@ for s in "${cells[@]}"; do
 done
 "$cropline" batch "$root/experiments/sweeps/nightly.toml" --db "$work/nightly.db" 2>/dev/null >/dev/null
 "$cropline" export "$work/nightly.db" --format csv > "$work/nightly.csv"
+"$cropline" export "$work/nightly.db" --table states > "$work/nightly-states.csv"
 
 if [[ "$update" == --update ]]; then
   rm -rf "$golden/run" "$golden/schedule"
-  cp -r "$work/run" "$work/schedule" "$work/nightly.csv" "$golden/"
+  cp -r "$work/run" "$work/schedule" "$work/nightly.csv" "$work/nightly-states.csv" "$golden/"
   echo "golden outputs written to $golden"
   exit 0
 fi
 
 strip() { grep -v '^  "events": [0-9]*,$' "$1"; }
 failed=0
-for f in "$work"/run/*.json "$work"/schedule/*.json "$work/nightly.csv"; do
+for f in "$work"/run/*.json "$work"/schedule/*.json "$work"/nightly*.csv; do
   rel="${f#"$work"/}"
   if [[ ! -f "$golden/$rel" ]]; then
     echo "FAIL: no golden output $rel"

@@ -45,7 +45,7 @@ expect 2 "--wide is one row per point: it does not combine with --table states" 
 # A store must be a file that keeps what is put in it.
 expect 2 "is not a file name" -- "$cropline" batch "$sweep" --db ""
 expect 2 "is not a file name" -- "$cropline" batch "$sweep" --db :memory:
-expect 2 "a.db-journal is a file of the SQLite database .*a.db: a results store cannot be made there" -- \
+expect 2 "a.db-journal is a file of the SQLite database .*a.db: a results store cannot be made" -- \
   "$cropline" batch "$sweep" --db "$work/a.db-journal"
 expect 2 "a.db-wal is a file of the SQLite database .*a.db" -- \
   "$cropline" report "$work/a.db" -o "$work/a.db-wal"
