@@ -38,16 +38,17 @@ void write_wide(ResultStore& store, TableText& text, std::optional<std::int64_t>
   };
   std::vector<std::string> params, kpis;
   std::string last_hash;
-  store.point_rows({find_columns,
-                    [&](const ResultStore::Row& r) {
-                      if (r[hash] != last_hash) {
-                        last_hash = r[hash].get<std::string>();
-                        const auto values = nlohmann::json::parse(r[swept].get<std::string>());
-                        for (const auto& item : values.items()) add_new(params, item.key());
-                      }
-                      add_new(kpis, r[name].get<std::string>());
-                    }},
-                   batch);
+  store.rows(ResultStore::Table::points,
+             {find_columns,
+              [&](const ResultStore::Row& r) {
+                if (r[hash] != last_hash) {
+                  last_hash = r[hash].get<std::string>();
+                  const auto values = nlohmann::json::parse(r[swept].get<std::string>());
+                  for (const auto& item : values.items()) add_new(params, item.key());
+                }
+                add_new(kpis, r[name].get<std::string>());
+              }},
+             batch);
   ResultStore::Columns columns = {"study", "hash"};
   columns.insert(columns.end(), params.begin(), params.end());
   for (const std::string& k : kpis) {
@@ -63,22 +64,23 @@ void write_wide(ResultStore& store, TableText& text, std::optional<std::int64_t>
     }
     text.row(row);
   };
-  store.point_rows({find_columns,
-                    [&](const ResultStore::Row& r) {
-                      if (point.is_null() || point["hash"] != r[hash]) {
-                        write_point();
-                        point = nlohmann::json::object();
-                        point["study"] = r[study];
-                        point["hash"] = r[hash];
-                        const auto values = nlohmann::json::parse(r[swept].get<std::string>());
-                        for (const auto& item : values.items()) point[item.key()] = item.value();
-                      }
-                      const std::string k = r[name].get<std::string>();
-                      point[k + ".mean"] = r[mean];
-                      point[k + ".low"] = r[low];
-                      point[k + ".high"] = r[high];
-                    }},
-                   batch);
+  store.rows(ResultStore::Table::points,
+             {find_columns,
+              [&](const ResultStore::Row& r) {
+                if (point.is_null() || point["hash"] != r[hash]) {
+                  write_point();
+                  point = nlohmann::json::object();
+                  point["study"] = r[study];
+                  point["hash"] = r[hash];
+                  const auto values = nlohmann::json::parse(r[swept].get<std::string>());
+                  for (const auto& item : values.items()) point[item.key()] = item.value();
+                }
+                const std::string k = r[name].get<std::string>();
+                point[k + ".mean"] = r[mean];
+                point[k + ".low"] = r[low];
+                point[k + ".high"] = r[high];
+              }},
+             batch);
   write_point();
 }
 
@@ -91,14 +93,13 @@ void Export::write(const std::string& db_path, Table table, Format format,
   const ResultStore::RowReader reader = {[&](const ResultStore::Columns& c) { text.columns(c); },
                                          [&](const ResultStore::Row& r) { text.row(r); }};
   store.read_as_one([&] {
-    if (table == Table::points) {
-      store.point_rows(reader, batch);
-    } else if (table == Table::runs) {
-      store.run_rows(reader, batch);
-    } else if (table == Table::states) {
-      store.state_rows(reader, batch);
-    } else {
+    if (table == Table::wide) {
       write_wide(store, text, batch);
+    } else {
+      store.rows(table == Table::runs     ? ResultStore::Table::runs
+                 : table == Table::states ? ResultStore::Table::states
+                                          : ResultStore::Table::points,
+                 reader, batch);
     }
   });
   text.finish();

@@ -22,7 +22,7 @@ class Export {
 
   // Hands the table's text to `put` a block at a time as it is read from the store, so that
   // its length is bounded by the disk and not by memory. With `batch`, only the points that
-  // batch ran (ResultStore::point_rows).
+  // batch ran (ResultStore::rows).
   static void write(const std::string& db_path, Table table, Format format,
                     const OutputFile::Writer& put, std::optional<std::int64_t> batch = {});
   // An activity trace as CSV, a row at a time, so that a long run's trace is written as the

@@ -749,43 +749,37 @@ void read_rows(SQLite::Statement& q, const ResultStore::RowReader& reader) {
   }
 }
 
+// An export table's query, around the test that keeps the points of batch ?1 (or every point,
+// ?1 NULL) among the scenarios `s`.
+std::string table_query(ResultStore::Table table) {
+  const std::string of_the_batch =
+      "(?1 IS NULL OR s.id IN (SELECT scenario_id FROM batch_scenarios WHERE batch_id = ?1))";
+  switch (table) {
+    case ResultStore::Table::points:
+      return "SELECT s.study, s.hash, s.swept_values, p.name, p.n, p.mean, p.stddev, "
+             "p.half_width, p.ci_low, p.ci_high FROM point_kpis p JOIN scenarios s ON s.id = "
+             "p.scenario_id WHERE " +
+             of_the_batch + " ORDER BY s.study, s.id, p.name";
+    case ResultStore::Table::runs:
+      return "SELECT study, hash, swept_values, replication, seed, name, value FROM run_kpis "
+             "WHERE hash IN (SELECT s.hash FROM scenarios s WHERE " +
+             of_the_batch + ") ORDER BY study, hash, replication, name";
+    case ResultStore::Table::states:
+      break;  // below, so that every path returns
+  }
+  return "SELECT s.study, s.hash, s.swept_values, m.machine, m.state, COUNT(*) AS n, "
+         "AVG(m.share) AS share FROM machine_states m JOIN runs r ON r.id = m.run_id JOIN "
+         "scenarios s ON s.id = r.scenario_id WHERE r.status = 'finished' AND " +
+         of_the_batch +
+         " GROUP BY s.id, m.machine, m.state ORDER BY s.study, s.id, m.machine, m.state";
+}
+
 }  // namespace
 
-void ResultStore::point_rows(const RowReader& reader, std::optional<std::int64_t> batch_id) {
+void ResultStore::rows(Table table, const RowReader& reader, std::optional<std::int64_t> batch_id) {
   flush();
   if (batch_id) (void)batch(batch_id);  // refused, by its id, if there is none
-  SQLite::Statement q(
-      *db_,
-      "SELECT s.study, s.hash, s.swept_values, p.name, p.n, p.mean, p.stddev, p.half_width, "
-      "p.ci_low, p.ci_high FROM point_kpis p JOIN scenarios s ON s.id = p.scenario_id "
-      "WHERE ?1 IS NULL OR s.id IN (SELECT scenario_id FROM batch_scenarios WHERE batch_id = ?1) "
-      "ORDER BY s.study, s.id, p.name");
-  if (batch_id) q.bind(1, *batch_id);
-  read_rows(q, reader);
-}
-
-void ResultStore::run_rows(const RowReader& reader, std::optional<std::int64_t> batch_id) {
-  flush();
-  if (batch_id) (void)batch(batch_id);
-  SQLite::Statement q(*db_,
-                      "SELECT study, hash, swept_values, replication, seed, name, value FROM "
-                      "run_kpis WHERE ?1 IS NULL OR hash IN (SELECT s.hash FROM scenarios s "
-                      "JOIN batch_scenarios b ON b.scenario_id = s.id WHERE b.batch_id = ?1) "
-                      "ORDER BY study, hash, replication, name");
-  if (batch_id) q.bind(1, *batch_id);
-  read_rows(q, reader);
-}
-
-void ResultStore::state_rows(const RowReader& reader, std::optional<std::int64_t> batch_id) {
-  flush();
-  if (batch_id) (void)batch(batch_id);
-  SQLite::Statement q(
-      *db_,
-      "SELECT s.study, s.hash, s.swept_values, m.machine, m.state, COUNT(*) AS n, "
-      "AVG(m.share) AS share FROM machine_states m JOIN runs r ON r.id = m.run_id "
-      "JOIN scenarios s ON s.id = r.scenario_id WHERE r.status = 'finished' AND (?1 IS NULL OR "
-      "s.id IN (SELECT scenario_id FROM batch_scenarios WHERE batch_id = ?1)) "
-      "GROUP BY s.id, m.machine, m.state ORDER BY s.study, s.id, m.machine, m.state");
+  SQLite::Statement q(*db_, table_query(table));
   if (batch_id) q.bind(1, *batch_id);
   read_rows(q, reader);
 }

@@ -93,16 +93,17 @@ class ResultStore final : public experiments::RunSink {
   // real or text). The vector passed to `row` is reused from row to row. With `batch`, only
   // the points that batch ran, and their runs (whichever batch made them); InputError if the
   // store has no such batch.
+  //   points: every KPI's mean, spread and 95 % interval at each point;
+  //   runs: every KPI of every finished run;
+  //   states: each machine's mean share of each state over a point's runs, and their count.
+  enum class Table { points, runs, states };
   using Columns = std::vector<std::string>;
   using Row = std::vector<nlohmann::json>;
   struct RowReader {
     std::function<void(const Columns&)> columns;
     std::function<void(const Row&)> row;
   };
-  void point_rows(const RowReader& reader, std::optional<std::int64_t> batch = {});
-  void run_rows(const RowReader& reader, std::optional<std::int64_t> batch = {});
-  // Each machine's mean share of each state over a point's runs, and how many runs that is.
-  void state_rows(const RowReader& reader, std::optional<std::int64_t> batch = {});
+  void rows(Table table, const RowReader& reader, std::optional<std::int64_t> batch = {});
   // Runs `body`'s reads as one snapshot of the file, so that reading a table twice (the wide
   // export) cannot see a batch that writes meanwhile half-way.
   void read_as_one(const std::function<void()>& body);

@@ -128,7 +128,8 @@ TEST(ResultStore, ReadsMadeAsOneSeeOneSnapshot) {
   ResultStore reader(db, ResultStore::Access::read);
   const auto rows = [&] {
     std::size_t n = 0;
-    reader.run_rows({[](const ResultStore::Columns&) {}, [&](const ResultStore::Row&) { ++n; }});
+    reader.rows(ResultStore::Table::runs,
+                {[](const ResultStore::Columns&) {}, [&](const ResultStore::Row&) { ++n; }});
     return n;
   };
   const std::size_t before = rows();
