@@ -118,7 +118,8 @@ std::unique_ptr<SQLite::Database> open_store(const std::string& path, ResultStor
   if (exists && fs::file_size(path, ec) > 0 && !OutputFile::is_sqlite(path)) {
     throw StoreError(fmt::format("{} is not a results store (it is not a SQLite database)", path));
   }
-  if (const auto db = OutputFile::database_of(path); db && !exists) {
+  // Such a file passed the test above only if it is empty or not there.
+  if (const auto db = OutputFile::database_of(path)) {
     throw StoreError(fmt::format(
         "{} is a file of the SQLite database {}: a results store cannot be made there", path, *db));
   }

@@ -47,6 +47,10 @@ expect 2 "is not a file name" -- "$cropline" batch "$sweep" --db ""
 expect 2 "is not a file name" -- "$cropline" batch "$sweep" --db :memory:
 expect 2 "a.db-journal is a file of the SQLite database .*a.db: a results store cannot be made" -- \
   "$cropline" batch "$sweep" --db "$work/a.db-journal"
+: > "$work/a.db-journal"  # empty, as a journal SQLite has finished with is
+expect 2 "a.db-journal is a file of the SQLite database .*a.db: a results store cannot be made" -- \
+  "$cropline" batch "$sweep" --db "$work/a.db-journal"
+rm "$work/a.db-journal"
 expect 2 "a.db-wal is a file of the SQLite database .*a.db" -- \
   "$cropline" report "$work/a.db" -o "$work/a.db-wal"
 echo "not a store" > "$work/text.db"
