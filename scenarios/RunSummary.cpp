@@ -1,5 +1,6 @@
 #include "scenarios/RunSummary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -102,8 +103,10 @@ std::string RunSummary::to_table() const {
   for (const auto& [table, file] : trials) {
     out += fmt::format("  calibrated from your trials: {} <- {}\n", table, file);
   }
+  std::size_t kpi_width = 34;  // a KPI named after a user's sink can be longer
+  for (const Kpi& k : kpis) kpi_width = std::max(kpi_width, k.name.size());
   for (const Kpi& k : kpis) {
-    out += fmt::format("  {:<34} {:>24}", k.name, cell(k.ci, 4));
+    out += fmt::format("  {:<{}} {:>24}", k.name, kpi_width, cell(k.ci, 4));
     if (k.uncertainty) {
       out += fmt::format("   [{:.4f}, {:.4f}] {:>5.1f} %", k.uncertainty->low, k.uncertainty->high,
                          100 * k.uncertainty->parameter_share);
@@ -123,18 +126,34 @@ std::string RunSummary::to_table() const {
     }
   }
   if (!machines.empty()) {
-    out += fmt::format("\n  {:<14}", "machine");
-    for (const Kpi& s : machines.front().states) out += fmt::format(" {:>17}", s.name);
-    out += '\n';
+    // Each column as wide as its widest entry, so that a cell's parts ("workcell/tray
+    // conveyor") and a clipped share ("99.9 [99.0, 100.0] %") keep the columns.
+    const std::size_t states = machines.front().states.size();
+    std::vector<std::vector<std::string>> cells;
+    std::size_t name_width = 14;
+    std::vector<std::size_t> width(states, 15);
     for (const Machine& m : machines) {
-      out += fmt::format("  {:<14}", m.name);
-      for (const Kpi& s : m.states) {
-        engine::ConfidenceInterval pct = s.ci;
+      name_width = std::max(name_width, m.name.size());
+      std::vector<std::string>& row = cells.emplace_back();
+      for (std::size_t i = 0; i < m.states.size() && i < states; ++i) {
+        engine::ConfidenceInterval pct = m.states[i].ci;
         pct.mean *= 100;
         pct.half_width *= 100;
         pct.lowest *= 100;
         pct.highest *= 100;
-        out += fmt::format(" {:>15} %", cell(pct, 1));
+        row.push_back(cell(pct, 1));
+        width[i] = std::max(width[i], row.back().size());
+      }
+    }
+    out += fmt::format("\n  {:<{}}", "machine", name_width);
+    for (std::size_t i = 0; i < states; ++i) {
+      out += fmt::format(" {:>{}}", machines.front().states[i].name, width[i] + 2);
+    }
+    out += '\n';
+    for (std::size_t r = 0; r < machines.size(); ++r) {
+      out += fmt::format("  {:<{}}", machines[r].name, name_width);
+      for (std::size_t i = 0; i < cells[r].size(); ++i) {
+        out += fmt::format(" {:>{}} %", cells[r][i], width[i]);
       }
       out += '\n';
     }
