@@ -425,7 +425,8 @@ void add_optimize(CLI::App& app, Context& context) {
   cmd->add_option(
          "--vary", o->vary,
          "PATH=VALUES: a decision variable and its candidate values, as in a sweep: "
-         "component.harvester.grippers=1,2,4,8 or "
+         "component.harvester.grippers=1,2,4,8, 'component.harvester.finger_speed=20 deg/s,40 "
+         "deg/s' (a value that is no TOML value by itself is taken as a string) or "
          "'component.workcell.frequency={from=\"10 /min\",to=\"25 /min\",step=\"5 /min\"}'")
       ->required();
   cmd->add_option("--constraint", o->constraints,

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <ranges>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -16,6 +18,7 @@
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 #include "scenarios/Suggestion.hpp"
+#include "scenarios/TomlText.hpp"
 
 namespace cropline::experiments {
 namespace {
@@ -89,6 +92,55 @@ Optimizer::Cost Optimizer::parse_cost(const std::string& text) {
       text));
 }
 
+std::string Optimizer::toml_values(const std::string& values) {
+  // The values at the top level: commas inside quotes or brackets belong to one value.
+  std::vector<std::string> parts(1);
+  int depth = 0;
+  char quote = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const char c = values[i];
+    if (quote) {
+      if (c == '\\' && quote == '"' && i + 1 < values.size()) {
+        parts.back() += c;
+        parts.back() += values[++i];
+        continue;
+      }
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      ++depth;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    } else if (c == ',' && depth == 0) {
+      parts.emplace_back();
+      continue;
+    }
+    parts.back() += c;
+  }
+  std::string out;
+  for (std::string& part : parts) {
+    const auto first = part.find_first_not_of(" \t");
+    const auto last = part.find_last_not_of(" \t");
+    part = first == std::string::npos ? std::string() : part.substr(first, last - first + 1);
+    bool value = !part.empty();
+    if (value) {
+      try {
+        // One value, and nothing else (a line break could bring in more keys).
+        value = scenarios::TomlText::parse("v = " + part, "--vary").size() == 1;
+      } catch (const scenarios::ScenarioError&) {
+        value = false;
+      }
+    }
+    if (!out.empty()) out += ", ";
+    // An empty part stays empty, for the sweep to refuse where the user wrote it.
+    out += value || part.empty() ? part
+                                 : nlohmann::json(part).dump(
+                                       -1, ' ', false, nlohmann::json::error_handler_t::replace);
+  }
+  return out;
+}
+
 Optimizer::Result Optimizer::run(const Spec& spec) {
   if (spec.variables.empty()) {
     throw InputError("optimize needs at least one decision variable (--vary)");
@@ -117,8 +169,9 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
   for (const Variable& v : spec.variables) {
     first_line.push_back(std::size_t(std::count(text.begin(), text.end(), '\n')) + 1);
     text += fmt::format("[[study.parameter]]\npath = {}\n", nlohmann::json(v.path).dump());
-    text += !v.values.empty() && v.values.front() == '{' ? fmt::format("range = {}\n", v.values)
-                                                         : fmt::format("values = [{}]\n", v.values);
+    text += !v.values.empty() && v.values.front() == '{'
+                ? fmt::format("range = {}\n", v.values)
+                : fmt::format("values = [{}]\n", toml_values(v.values));
   }
   const std::string dir = fs::path(spec.scenario_path).parent_path().string();
   const Sweep sweep = [&] {

@@ -77,6 +77,11 @@ class Optimizer {
   static Variable parse_variable(const std::string& text);
   // Parses "PATH=NUMBER"; throws InputError otherwise.
   static Cost parse_cost(const std::string& text);
+  // A --vary list as the TOML of a sweep's values: each comma-separated value that is not a
+  // TOML value by itself (20 deg/s, serpentine) quoted as a string, so that quantities and
+  // names need no quotes inside the shell's; "20 deg/s, 40 deg/s" -> "\"20 deg/s\", \"40
+  // deg/s\"". Quoted values, arrays and numbers are kept as they are.
+  static std::string toml_values(const std::string& values);
 
   static Result run(const Spec& spec);
   static std::string text(const Result& r);

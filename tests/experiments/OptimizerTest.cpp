@@ -68,6 +68,39 @@ TEST(Optimizer, AProblemInADecisionVariableIsToldAtItsOption) {
   }
 }
 
+// Quantities and names need no quotes of their own inside the shell's.
+TEST(Optimizer, ValuesThatAreNoTomlValueAreQuoted) {
+  EXPECT_EQ(Optimizer::toml_values("20 deg/s,40 deg/s"), "\"20 deg/s\", \"40 deg/s\"");
+  EXPECT_EQ(Optimizer::toml_values("row_major, serpentine"), "\"row_major\", \"serpentine\"");
+  EXPECT_EQ(Optimizer::toml_values("1,2, 4 ,8"), "1, 2, 4, 8");
+  EXPECT_EQ(Optimizer::toml_values("0.5, true, 1e3"), "0.5, true, 1e3");
+  // Already quoted, with a comma or a quote inside, or an array: as written.
+  EXPECT_EQ(Optimizer::toml_values("\"1, 2\", 'a,b', \"x\\\",y\""), "\"1, 2\", 'a,b', \"x\\\",y\"");
+  EXPECT_EQ(Optimizer::toml_values("[1, 2], [3]"), "[1, 2], [3]");
+  // A line break cannot bring in a key: the whole part is a string.
+  EXPECT_EQ(Optimizer::toml_values("1\nrun = 2"), "\"1\\nrun = 2\"");
+  // An empty value is left for the sweep to refuse.
+  EXPECT_EQ(Optimizer::toml_values("1,,2"), "1, , 2");
+}
+
+TEST(Optimizer, UnquotedQuantitiesAreCandidates) {
+  Optimizer::Spec spec;
+  spec.scenario_path = scenario("kale_pipeline.toml");
+  spec.variables = {{"component.harvester.finger_speed", "20 deg/s, 40 deg/s"}};
+  spec.screening_replications = 2;
+  spec.final_replications = 2;
+  const Optimizer::Result r = Optimizer::run(spec);
+  ASSERT_EQ(r.candidates.size(), 2u);
+  EXPECT_EQ(r.candidates[0].values.at("component.harvester.finger_speed"), "20 deg/s");
+  EXPECT_EQ(r.candidates[1].values.at("component.harvester.finger_speed"), "40 deg/s");
+  // The same as the quoted list.
+  spec.variables = {{"component.harvester.finger_speed", "\"20 deg/s\", \"40 deg/s\""}};
+  const Optimizer::Result quoted = Optimizer::run(spec);
+  ASSERT_EQ(quoted.candidates.size(), 2u);
+  EXPECT_EQ(quoted.candidates[1].kpis.at("good_per_h").mean,
+            r.candidates[1].kpis.at("good_per_h").mean);
+}
+
 // The kale cell with one or two grippers, 3 screening and 4 confirming replications.
 Optimizer::Spec one_or_two_grippers() {
   Optimizer::Spec spec;
