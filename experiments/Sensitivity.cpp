@@ -222,7 +222,7 @@ std::string Sensitivity::text() const {
       out += fmt::format("  {:<36} {:<26} refused: {}\n", what, v.alternative, *v.refused);
       continue;
     }
-    out += fmt::format("  {:<36} {:<26} {:>12.4g} {:>+12.4g} +- {:<8.3g}\n", what, v.alternative,
+    out += fmt::format("  {:<36} {:<26} {:>12.4g} {:>+12.4g} +- {:.3g}\n", what, v.alternative,
                        v.level.mean, v.difference.mean,
                        std::isfinite(v.difference.half_width) ? v.difference.half_width : 0.0);
   }

@@ -69,6 +69,8 @@ TEST(Sensitivity, AFasterKaleArmGivesMoreKale) {
     // 20 % slower or faster: good items move by more than their interval, in that direction.
     EXPECT_GT(std::abs(v.difference.mean), 10 * v.difference.half_width) << v.alternative;
   }
+  // The table's rows end at their last figure.
+  EXPECT_EQ(s.text().find(" \n"), std::string::npos) << s.text();
   EXPECT_THROW((void)Sensitivity::run(kale, "good_per_day"), InputError);
 }
 
