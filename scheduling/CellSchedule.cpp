@@ -66,8 +66,11 @@ std::string CellSchedule::text() const {
   out += fmt::format("  critical circuit ({} operations, {:.9f} s over {} token{}):\n",
                      critical_.operations.size(), critical_.duration, critical_.tokens,
                      critical_.tokens == 1 ? "" : "s");
+  // As wide as the longest resource name, so that the operations stay in one column.
+  std::size_t width = 28;
+  for (const auto& op : ops) width = std::max(width, op.resource.size());
   for (const std::size_t v : critical_.operations) {
-    out += fmt::format("    {:>12.6f} s  {:<28} {}\n", ops[v].duration, ops[v].resource,
+    out += fmt::format("    {:>12.6f} s  {:<{}} {}\n", ops[v].duration, ops[v].resource, width,
                        label(ops[v]));
   }
   out += fmt::format("  periodic from cycle {}, repeating every {} cycle{}\n", regime_.transient,
@@ -79,8 +82,8 @@ std::string CellSchedule::text() const {
                    [&](std::size_t a, std::size_t b) { return offsets_[a] < offsets_[b]; });
   const std::set<std::size_t> critical(critical_.operations.begin(), critical_.operations.end());
   for (const std::size_t v : order) {
-    out += fmt::format("    {:>12.6f} s  {:>10.6f} s  {:<28} {}{}\n", offsets_[v], ops[v].duration,
-                       ops[v].resource, label(ops[v]), critical.contains(v) ? "  *" : "");
+    out += fmt::format("    {:>12.6f} s  {:>10.6f} s  {:<{}} {}{}\n", offsets_[v], ops[v].duration,
+                       ops[v].resource, width, label(ops[v]), critical.contains(v) ? "  *" : "");
   }
   return out;
 }

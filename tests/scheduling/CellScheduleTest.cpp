@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "models/presets/BroccoliPicker.hpp"
+#include "models/presets/KaleHarvester.hpp"
 #include "scheduling/CellSchedule.hpp"
 #include "scheduling/ScheduleBuilder.hpp"
 
@@ -44,6 +45,20 @@ TEST(CellSchedule, TextAndJson) {
             std::string::npos);
   EXPECT_NE(text.find("  bottleneck      picker/arm\n"), std::string::npos);
   EXPECT_NE(text.find("periodic from cycle 0, repeating every 1 cycle"), std::string::npos);
+}
+
+// Names longer than the resource column (a cell named at length) widen it for every
+// operation, so that the operations' names stay in one column.
+TEST(CellSchedule, ALongResourceNameWidensItsColumn) {
+  models::KaleHarvester::Spec spec;
+  spec.name = "harvester_over_pipeline_7";
+  const CellSchedule c{
+      spec.name, "kale_harvester", "kale",
+      ScheduleBuilder::workcell(models::KaleHarvester::describe(spec), std::nullopt), 1};
+  const std::string text = c.text();
+  // "harvester_over_pipeline_7/pipeline" is the longest name, 34 characters.
+  EXPECT_NE(text.find("  harvester_over_pipeline_7/pipeline index"), std::string::npos) << text;
+  EXPECT_NE(text.find("  harvester_over_pipeline_7/arm      reach in"), std::string::npos) << text;
 }
 
 }  // namespace
