@@ -214,16 +214,23 @@ std::string Sensitivity::text() const {
       "{}: {} {:.4g} +- {:.3g}; each assumption at its alternatives, one at a time, paired by "
       "replication\n\n",
       scenario, kpi, base.mean, std::isfinite(base.half_width) ? base.half_width : 0.0);
-  out += fmt::format("  {:<36} {:<26} {:>12} {:>22}\n", "assumption", "alternative", kpi,
-                     "difference (95 %)");
+  // Columns as wide as their longest entry: a component's name is the user's.
+  std::size_t what_width = 36, alternative_width = 26;
+  for (const Variant& v : variants) {
+    what_width = std::max(what_width, v.component.size() + 1 + v.key.size());
+    alternative_width = std::max(alternative_width, v.alternative.size());
+  }
+  out += fmt::format("  {:<{}} {:<{}} {:>12} {:>22}\n", "assumption", what_width, "alternative",
+                     alternative_width, kpi, "difference (95 %)");
   for (const Variant& v : variants) {
     const std::string what = fmt::format("{}.{}", v.component, v.key);
     if (v.refused) {
-      out += fmt::format("  {:<36} {:<26} refused: {}\n", what, v.alternative, *v.refused);
+      out += fmt::format("  {:<{}} {:<{}} refused: {}\n", what, what_width, v.alternative,
+                         alternative_width, *v.refused);
       continue;
     }
-    out += fmt::format("  {:<36} {:<26} {:>12.4g} {:>+12.4g} +- {:.3g}\n", what, v.alternative,
-                       v.level.mean, v.difference.mean,
+    out += fmt::format("  {:<{}} {:<{}} {:>12.4g} {:>+12.4g} +- {:.3g}\n", what, what_width,
+                       v.alternative, alternative_width, v.level.mean, v.difference.mean,
                        std::isfinite(v.difference.half_width) ? v.difference.half_width : 0.0);
   }
   out += "\n  tornado (widest first): ";

@@ -74,5 +74,26 @@ TEST(Sensitivity, AFasterKaleArmGivesMoreKale) {
   EXPECT_THROW((void)Sensitivity::run(kale, "good_per_day"), InputError);
 }
 
+// The assumption column is as wide as its longest name, which holds the user's component name.
+TEST(Sensitivity, ALongComponentNameKeepsTheColumnsInLine) {
+  std::string text = scenarios::ScenarioLoader::load_file(
+                         fmt::format("{}/kale_pipeline.toml", CROPLINE_SCENARIOS_DIR))
+                         .text;
+  const std::string from = "\"harvester\"", to = "\"harvester_over_the_long_pipeline\"";
+  for (auto at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+  const Sensitivity s =
+      Sensitivity::run(scenarios::ScenarioLoader::load_string(text, "long.toml"), "good_per_h", 2);
+  const std::string table = s.text();
+  // "harvester_over_the_long_pipeline.retry_failure_factor" is 53 characters, the longest, and
+  // ["0.50 m", "0.30 m", "-0.10 m"] the longest alternative, 31.
+  for (const std::string& row :
+       {fmt::format("\n  {:<53} {:<31} {:>12}", "assumption", "alternative", "good_per_h"),
+        fmt::format("\n  {:<53} {:<31} ", "harvester_over_the_long_pipeline.arm_speed", "0.111")}) {
+    EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
+  }
+}
+
 }  // namespace
 }  // namespace cropline::experiments
