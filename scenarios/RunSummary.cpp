@@ -106,7 +106,11 @@ std::string RunSummary::to_table() const {
   std::size_t kpi_width = 34;  // a KPI named after a user's sink can be longer
   for (const Kpi& k : kpis) kpi_width = std::max(kpi_width, k.name.size());
   for (const Kpi& k : kpis) {
-    out += fmt::format("  {:<{}} {:>24}", k.name, kpi_width, cell(k.ci, 4));
+    // The means in one column; after each, its half-width or its clipped ends.
+    const std::string c = cell(k.ci, 4);
+    const auto space = c.find(' ');
+    out += fmt::format("  {:<{}} {:>15}{}", k.name, kpi_width, c.substr(0, space),
+                       space == std::string::npos ? "" : c.substr(space));
     if (k.uncertainty) {
       out += fmt::format("   [{:.4f}, {:.4f}] {:>5.1f} %", k.uncertainty->low, k.uncertainty->high,
                          100 * k.uncertainty->parameter_share);

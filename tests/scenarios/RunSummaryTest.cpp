@@ -51,8 +51,9 @@ TEST(RunSummary, MachineColumnsFitTheirWidestEntries) {
   EXPECT_EQ(table.substr(table.size() - expected.size()), expected);
 }
 
-// A KPI named after a user's sink can be longer than the column of names.
-TEST(RunSummary, KpiNamesLongerThanTheColumnKeepTheValuesInLine) {
+// A KPI named after a user's sink can be longer than the column of names; the means stay in
+// one column, whether an interval is given by its half-width or by its clipped ends.
+TEST(RunSummary, KpiMeansStayInOneColumn) {
   RunSummary r;
   r.scenario = "line";
   engine::ConfidenceInterval ci;
@@ -61,10 +62,13 @@ TEST(RunSummary, KpiNamesLongerThanTheColumnKeepTheValuesInLine) {
   ci.n = 5;
   r.kpis.push_back({"throughput_per_h", ci, std::nullopt});
   r.kpis.push_back({"items.packed_boxes_from_the_second_line", ci, std::nullopt});
+  r.kpis.push_back({"failures.not_grasped", share(0.0007, 0.0029), std::nullopt});
   const std::string table = r.to_table();
-  EXPECT_NE(table.find("  throughput_per_h                               12.5000 +- 0.2500\n"
-                       "  items.packed_boxes_from_the_second_line        12.5000 +- 0.2500\n"),
-            std::string::npos)
+  EXPECT_NE(
+      table.find("  throughput_per_h                                12.5000 +- 0.2500\n"
+                 "  items.packed_boxes_from_the_second_line         12.5000 +- 0.2500\n"
+                 "  failures.not_grasped                             0.0007 [0.0000, 0.0036]\n"),
+      std::string::npos)
       << table;
 }
 
