@@ -337,16 +337,23 @@ std::string Optimizer::text(const Result& r) {
   }
   out += fmt::format("\ncandidates ({} = objective{}):\n", r.objective,
                      r.quality.empty() ? "" : fmt::format(", {} = quality", r.quality));
-  out += fmt::format("  {:>12} {:>10} {:>12} {:>10}  {:<14} {}\n", r.objective, "+-",
-                     r.quality.empty() ? "-" : r.quality, "+-", "status", "values");
+  // A KPI's column as wide as its name (net_good_per_h, quality.integrity_pct); without a
+  // quality KPI its columns say so rather than show zeros.
+  const std::size_t ow = std::max<std::size_t>(12, r.objective.size());
+  const std::size_t qw = std::max<std::size_t>(12, r.quality.size());
+  out += fmt::format("  {:>{}} {:>10} {:>{}} {:>10}  {:<14} {}\n", r.objective, ow, "+-",
+                     r.quality.empty() ? "-" : r.quality, qw, "+-", "status", "values");
   for (const Candidate& c : r.candidates) {
     const auto& o = c.kpis.at(r.objective);
-    const double q = r.quality.empty() ? 0 : c.kpis.at(r.quality).mean;
-    const double qh = r.quality.empty() ? 0 : c.kpis.at(r.quality).half_width;
+    std::string quality = fmt::format("{:>{}} {:>10}", "-", qw, "-");
+    if (!r.quality.empty()) {
+      const auto& q = c.kpis.at(r.quality);
+      quality = fmt::format("{:>{}.4g} {:>10.3g}", q.mean, qw, q.half_width);
+    }
     std::string status = c.feasible ? "ok" : "violates";
     if (c.pareto) status += " front";
-    out += fmt::format("  {:>12.4g} {:>10.3g} {:>12.4g} {:>10.3g}  {:<14} {}{}\n", o.mean,
-                       o.half_width, q, qh, status, values_of(c),
+    out += fmt::format("  {:>{}.4g} {:>10.3g} {}  {:<14} {}{}\n", o.mean, ow, o.half_width, quality,
+                       status, values_of(c),
                        c.confirmed ? fmt::format("  ({} replications)", c.replications) : "");
   }
   return out;

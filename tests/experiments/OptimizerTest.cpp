@@ -193,6 +193,28 @@ TEST(Optimizer, ConstraintsDecide) {
   for (const auto& c : r.candidates) EXPECT_TRUE(c.pareto);
   const std::string text = Optimizer::text(r);
   EXPECT_EQ(text.rfind("best: component.workcell.frequency=15 /min\n", 0), 0u);
+  // The quality KPI's name is wider than its column's 12 places: the column widens for it.
+  EXPECT_NE(text.find("\n    good_per_h         +- quality.integrity_pct         +-  status "),
+            std::string::npos)
+      << text;
+  const auto& q = r.candidates[0].kpis.at("quality.integrity_pct");
+  EXPECT_NE(text.find(fmt::format(" {:>21.4g} {:>10.3g}  ok front ", q.mean, q.half_width)),
+            std::string::npos)
+      << text;
+}
+
+// Without a constraint there is no quality KPI, and its columns say so.
+TEST(Optimizer, NoQualityColumnsWithoutAConstraint) {
+  const Optimizer::Result r = Optimizer::run(one_or_two_grippers());
+  const std::string text = Optimizer::text(r);
+  EXPECT_NE(text.find("    good_per_h         +-            -         +-  status         values\n"),
+            std::string::npos)
+      << text;
+  const auto& o = r.candidates[0].kpis.at("good_per_h");
+  EXPECT_NE(text.find(fmt::format("  {:>12.4g} {:>10.3g}            -          -  ok ", o.mean,
+                                  o.half_width)),
+            std::string::npos)
+      << text;
 }
 
 }  // namespace
