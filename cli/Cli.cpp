@@ -248,19 +248,15 @@ void add_animate(CLI::App& app, Context& context) {
 
 void add_analyze(CLI::App& app, Context& context) {
   auto o = std::make_shared<RunOptions>();
-  scenario_command(app, "analyze",
-                   "Exact throughput of a line of exponential stations (Markov chain)", o)
-      ->callback([o, &context] {
-        const scenarios::Scenario s = load(*o);
-        const models::MarkovLine m = models::MarkovLine::of_line(s.line);
-        fmt::print("{}: exact steady state of {} states\n  throughput_per_h {:.6f}\n", s.name,
-                   m.state_count(), 3600 * m.throughput());
-        for (std::size_t i = 0; i < m.busy().size(); ++i) {
-          fmt::print("  station {}: busy {:.4f} blocked {:.4f} starved {:.4f}\n", i + 1,
-                     m.busy()[i], m.blocked()[i], m.starved()[i]);
-        }
-        context.status = 0;
-      });
+  CLI::App* cmd = scenario_command(
+      app, "analyze", "Exact throughput of a line of exponential stations (Markov chain)", o);
+  cmd->add_flag("--json", o->json, "print the analysis as one JSON object");
+  cmd->callback([o, &context] {
+    const scenarios::Scenario s = load(*o);
+    const models::MarkovLine m = models::MarkovLine::of_line(s.line);
+    fmt::print("{}", o->json ? m.json(s.name).dump(2) + "\n" : m.text(s.name));
+    context.status = 0;
+  });
 }
 
 void add_schedule(CLI::App& app, Context& context) {

@@ -1,5 +1,6 @@
 #include "models/analysis/MarkovLine.hpp"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
@@ -145,6 +146,7 @@ MarkovLine MarkovLine::of_line(const LineSpec& line) {
   }
   std::vector<double> rates;
   std::vector<std::size_t> buffers;
+  std::vector<std::string> names;
   std::optional<std::size_t> at;
   for (std::size_t i = 0; i < line.components.size(); ++i) {
     if (const auto* s = LineSpec::get<Source>(line.components[i])) {
@@ -172,6 +174,7 @@ MarkovLine MarkovLine::of_line(const LineSpec& line) {
       if (!rates.empty() && !buffer_pending) buffers.push_back(0);
       buffer_pending = false;
       rates.push_back(1.0 / mean);
+      names.push_back(m->name);
     } else if (const auto* b = LineSpec::get<Buffer>(c)) {
       if (b->capacity == Buffer::unbounded) {
         throw InputError(
@@ -196,7 +199,39 @@ MarkovLine MarkovLine::of_line(const LineSpec& line) {
   if (!line.component_calendars.empty() || !line.maintenance.empty()) {
     throw InputError("exact analysis does not cover calendars or planned maintenance");
   }
-  return MarkovLine(std::move(rates), std::move(buffers));
+  MarkovLine chain(std::move(rates), std::move(buffers));
+  chain.names_ = std::move(names);
+  return chain;
+}
+
+std::string MarkovLine::station_name(std::size_t i) const {
+  return i < names_.size() ? names_[i] : fmt::format("station {}", i + 1);
+}
+
+std::string MarkovLine::text(const std::string& scenario) const {
+  std::string out = fmt::format("{}: exact steady state of {} states\n  throughput_per_h {:.6f}\n",
+                                scenario, states_, 3600 * throughput_);
+  std::size_t width = 0;
+  for (std::size_t i = 0; i < busy_.size(); ++i) width = std::max(width, station_name(i).size());
+  for (std::size_t i = 0; i < busy_.size(); ++i) {
+    out += fmt::format("  {:<{}}  busy {:.4f}  blocked {:.4f}  starved {:.4f}\n", station_name(i),
+                       width, busy_[i], blocked_[i], starved_[i]);
+  }
+  return out;
+}
+
+nlohmann::json MarkovLine::json(const std::string& scenario) const {
+  nlohmann::json stations = nlohmann::json::array();
+  for (std::size_t i = 0; i < busy_.size(); ++i) {
+    stations.push_back({{"name", station_name(i)},
+                        {"busy", busy_[i]},
+                        {"blocked", blocked_[i]},
+                        {"starved", starved_[i]}});
+  }
+  return {{"scenario", scenario},
+          {"states", states_},
+          {"throughput_per_h", 3600 * throughput_},
+          {"stations", stations}};
 }
 
 }  // namespace cropline::models

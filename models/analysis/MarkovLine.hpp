@@ -1,7 +1,10 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "models/line/LineSpec.hpp"
 
@@ -31,12 +34,23 @@ class MarkovLine {
   const std::vector<double>& blocked() const { return blocked_; }
   const std::vector<double>& starved() const { return starved_; }
   std::size_t state_count() const { return states_; }
+  // Station i's name in the line it was made of, or "station i+1" (counted from 1) for a
+  // chain made from rates alone.
+  std::string station_name(std::size_t i) const;
+
+  // What `cropline analyze` prints for the scenario named `scenario`: the throughput an hour
+  // (the rates taken per second) and each station's shares, as text or as one JSON object
+  // {"scenario", "states", "throughput_per_h", "stations": [{"name", "busy", "blocked",
+  // "starved"}]}, the stations in line order.
+  std::string text(const std::string& scenario) const;
+  nlohmann::json json(const std::string& scenario) const;
 
  private:
   std::vector<double> rates_;
   std::vector<std::size_t> buffers_;
   double throughput_ = 0;
   std::vector<double> busy_, blocked_, starved_;
+  std::vector<std::string> names_;
   std::size_t states_ = 0;
 };
 

@@ -28,6 +28,8 @@ add_test(NAME cli.run_json COMMAND ${CROPLINE_BIN} run ${EXAMPLES}/three_station
 set_tests_properties(cli.run_json PROPERTIES PASS_REGULAR_EXPRESSION "\"throughput_per_h\": {")
 add_test(NAME cli.analyze COMMAND ${CROPLINE_BIN} analyze ${EXAMPLES}/three_station_line.toml)
 set_tests_properties(cli.analyze PROPERTIES PASS_REGULAR_EXPRESSION "throughput_per_h 2611.28")
+add_test(NAME cli.analyze_json COMMAND ${CROPLINE_BIN} analyze --json ${EXAMPLES}/three_station_line.toml)
+set_tests_properties(cli.analyze_json PROPERTIES PASS_REGULAR_EXPRESSION "\"name\": \"trim\",\n +\"starved\": 0.2133.*\"name\": \"pack\".*\"throughput_per_h\": 2611.28")
 add_test(NAME cli.analyze_refuses_unsuitable_line COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=analyze|${EXAMPLES}/mm1.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.analyze_names_the_split COMMAND ${CROPLINE_BIN} analyze ${EXAMPLES}/rework_loop.toml)
 set_tests_properties(cli.analyze_names_the_split PROPERTIES PASS_REGULAR_EXPRESSION "station 'inspect' splits its items between 2 places: exact analysis needs a serial line")

@@ -1,6 +1,8 @@
 #include <cmath>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "models/analysis/MarkovLine.hpp"
 #include "models/line/Components.hpp"
@@ -46,6 +48,39 @@ TEST(MarkovLine, SharesAddUpAndFlowIsConserved) {
   EXPECT_NEAR(1.0 * m.busy()[0], m.throughput(), 1e-12);
   EXPECT_NEAR(1.1 * m.busy()[1], m.throughput(), 1e-12);
   EXPECT_LT(m.throughput(), 1.0);
+}
+
+// A line as a scenario gives it: its stations keep their names, in line order, and the text
+// and JSON carry the chain's own numbers.
+TEST(MarkovLine, AnalysisOfALineNamesItsStations) {
+  using engine::Distribution;
+  LineSpec s;
+  s.components = {
+      Source::Spec{"feed", Source::Mode::saturated, {}, {}, {}},
+      Station::Spec{"wash", engine::in_seconds(Distribution::exponential(1.0)), 1, {}, {}},
+      Buffer::Spec{"b1", 2},
+      Station::Spec{
+          "pack_by_hand", engine::in_seconds(Distribution::exponential(1 / 1.1)), 1, {}, {}},
+      Sink::Spec{"out"}};
+  s.transfers = {{"feed", "wash"}, {"wash", "b1"}, {"b1", "pack_by_hand"}, {"pack_by_hand", "out"}};
+  const MarkovLine m = MarkovLine::of_line(s);
+  EXPECT_NEAR(m.throughput(), two_station_throughput(1.0, 1.1, 2), 1e-12);
+  EXPECT_EQ(m.station_name(0), "wash");
+  EXPECT_EQ(m.station_name(1), "pack_by_hand");
+  EXPECT_EQ(MarkovLine({1.0}, {}).station_name(0), "station 1");
+  const std::string text = m.text("line");
+  EXPECT_EQ(text.substr(0, text.find('\n')), "line: exact steady state of 5 states");
+  EXPECT_NE(text.find(fmt::format("\n  wash          busy {:.4f}  blocked {:.4f}  starved 0.0000\n",
+                                  m.busy()[0], m.blocked()[0])),
+            std::string::npos)
+      << text;
+  const nlohmann::json j = m.json("line");
+  EXPECT_EQ(j["scenario"], "line");
+  EXPECT_EQ(j["states"], 5);
+  EXPECT_DOUBLE_EQ(j["throughput_per_h"].get<double>(), 3600 * m.throughput());
+  ASSERT_EQ(j["stations"].size(), 2u);
+  EXPECT_EQ(j["stations"][1]["name"], "pack_by_hand");
+  EXPECT_DOUBLE_EQ(j["stations"][1]["starved"].get<double>(), m.starved()[1]);
 }
 
 TEST(MarkovLine, BadInputIsRefused) {
