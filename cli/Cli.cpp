@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "experiments/BatchRunner.hpp"
+#include "experiments/Comparison.hpp"
 #include "experiments/Optimizer.hpp"
 #include "experiments/Sensitivity.hpp"
 #include "experiments/Sweep.hpp"
@@ -211,6 +212,38 @@ void add_run(CLI::App& app, Context& context) {
     } else {
       fmt::print("{}", summary->to_table());
     }
+    context.status = 0;
+  });
+}
+
+void add_compare(CLI::App& app, Context& context) {
+  struct Options {
+    RunOptions run;  // run.file is A
+    std::string b;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "compare",
+      "Run two scenarios with common random numbers and give each KPI's paired difference");
+  cmd->add_option("a", o->run.file, "scenario A (TOML): its seed and replications are B's too")
+      ->required();
+  cmd->add_option("b", o->b, "scenario B (TOML)")->required();
+  cmd->add_flag("--json", o->run.json, "print the comparison as one JSON object");
+  cmd->add_option("--replications", o->run.replications, "override [run] replications of both")
+      ->check(whole_number(1, models::Limits::kReplications));
+  cmd->add_option("--seed", o->run.seed, "override [run] seed of both")
+      ->check(whole_number(0, INT64_MAX));
+  cmd->add_option("--horizon", o->run.horizon,
+                  "override [run] of both with a horizon, e.g. \"8 h\"");
+  cmd->add_flag("--deterministic", o->run.deterministic,
+                "every crop cell succeeds at every attempt and nothing breaks down");
+  cmd->add_option("--jobs", o->run.jobs, "threads (default: all cores; the numbers are the same)");
+  cmd->callback([o, &context] {
+    const scenarios::Scenario a = load(o->run);
+    RunOptions of_b = o->run;
+    of_b.file = o->b;
+    const experiments::Comparison c = experiments::Comparison::run(a, load(of_b), o->run.jobs);
+    fmt::print("{}", o->run.json ? c.json().dump(2) + "\n" : c.text());
     context.status = 0;
   });
 }
@@ -636,6 +669,7 @@ int run(int argc, char** argv, const ClusterFactory& cluster) {
   Context context{argc, argv, cluster};
   add_validate(app, context);
   add_run(app, context);
+  add_compare(app, context);
   add_analyze(app, context);
   add_schedule(app, context);
   add_animate(app, context);

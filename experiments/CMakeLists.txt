@@ -1,5 +1,6 @@
 add_library(cropline_experiments
   BatchRunner.cpp
+  Comparison.cpp
   PointArtifacts.cpp
   Optimizer.cpp
   Sensitivity.cpp

@@ -1,0 +1,193 @@
+#include "experiments/Comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "engine/InputError.hpp"
+#include "engine/InputUncertainty.hpp"
+#include "models/line/KpiVocabulary.hpp"
+#include "scenarios/ReplicationPool.hpp"
+#include "scenarios/RunSummary.hpp"
+#include "scenarios/ScenarioRunner.hpp"
+
+namespace cropline::experiments {
+namespace {
+
+using scenarios::Scenario;
+using scenarios::ScenarioRunner;
+using ByRun = engine::InputUncertainty::ByRun;
+using ByName = std::map<std::string, ByRun>;
+
+// Every KPI's values by run, as the runner reports them.
+ByName kpis_by_run(const Scenario& s, const std::vector<models::LineResult>& results) {
+  ByName out;
+  for (std::uint64_t r = 0; r < results.size(); ++r) {
+    for (const auto& [name, v] : ScenarioRunner::kpi_values(s, results[r])) {
+      out[name].emplace_back(r, v);
+    }
+  }
+  return out;
+}
+
+nlohmann::json comparison_ci_json(const engine::ConfidenceInterval& ci) {
+  const bool defined = std::isfinite(ci.half_width);
+  return {{"mean", ci.mean},
+          {"half_width", defined ? nlohmann::json(ci.half_width) : nlohmann::json()},
+          {"ci95", defined ? nlohmann::json::array({ci.lower(), ci.upper()}) : nlohmann::json()}};
+}
+
+// As `cropline run` writes a level: mean +- half-width, or the clipped ends where the KPI's
+// range cuts the interval.
+std::string comparison_cell(const engine::ConfidenceInterval& ci) {
+  if (!std::isfinite(ci.half_width)) return fmt::format("{:.6g}", ci.mean);
+  if (ci.clipped()) return fmt::format("{:.6g} [{:.3g}, {:.3g}]", ci.mean, ci.lower(), ci.upper());
+  return fmt::format("{:.6g} +- {:.3g}", ci.mean, ci.half_width);
+}
+
+}  // namespace
+
+std::string Comparison::Row::verdict() const {
+  if (!std::isfinite(difference.half_width)) return "one run: no interval";
+  if (difference.lower() > 0) return "B higher";
+  if (difference.upper() < 0) return "B lower";
+  return "no difference found";
+}
+
+Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
+  if (a.run.parameter_uncertainty != b.run.parameter_uncertainty ||
+      (a.run.parameter_uncertainty && a.run.outer_draws != b.run.outer_draws)) {
+    const auto design = [](const Scenario& s) {
+      return s.run.parameter_uncertainty
+                 ? fmt::format("draws its calibrated parameters from their posterior ({} draws)",
+                               s.run.outer_draws)
+                 : std::string("keeps its calibrated parameters at their estimates");
+    };
+    throw InputError(fmt::format(
+        "compare pairs runs of one design: A ('{}') {}, B ('{}') {}; give both the same "
+        "[run] parameter_uncertainty and outer_draws",
+        a.name, design(a), b.name, design(b)));
+  }
+  Comparison out;
+  out.a = {a.name, a.path};
+  out.b = {b.name, b.path};
+  out.seed = a.run.seed;
+  out.replications = a.run.replications;
+  // Only what differs is named.
+  std::vector<std::string> given, taken;
+  if (b.run.seed != a.run.seed) {
+    given.push_back(fmt::format("seed {}", b.run.seed));
+    taken.push_back(fmt::format("seed {}", a.run.seed));
+  }
+  if (b.run.replications != a.run.replications) {
+    given.push_back(fmt::format("{} replications", b.run.replications));
+    taken.push_back(fmt::format("{} replications", a.run.replications));
+  }
+  if (!given.empty()) {
+    out.notes.push_back(fmt::format(
+        "B's [run] gives {}; both run with A's, {}, so that run r of each draws the same random "
+        "numbers",
+        fmt::join(given, " and "), fmt::join(taken, " and ")));
+    b.run.seed = a.run.seed;
+    b.run.replications = a.run.replications;
+  }
+  const std::uint64_t runs = a.run.runs();
+  out.runs = runs;
+  // Both scenarios' runs on one pool: task i is run i / 2 of A (even) or of B (odd).
+  std::vector<models::LineResult> ra(runs), rb(runs);
+  scenarios::ReplicationPool(jobs).run<models::LineResult>(
+      2 * runs,
+      [&](std::size_t i) { return ScenarioRunner::run_replication(i % 2 ? b : a, i / 2); },
+      [&](std::size_t i, models::LineResult&& r) { (i % 2 ? rb : ra)[i / 2] = std::move(r); });
+
+  const scenarios::RunSummary sa = ScenarioRunner::summarize(a, ra);
+  const scenarios::RunSummary sb = ScenarioRunner::summarize(b, rb);
+  const ByName va = kpis_by_run(a, ra), vb = kpis_by_run(b, rb);
+  const std::uint64_t draws = a.run.parameter_uncertainty ? a.run.outer_draws : 0;
+  const std::string resolution = std::string(models::kpi::resolution) + ".";
+  std::set<std::string> in_a;
+  for (const auto& k : sa.kpis) {
+    in_a.insert(k.name);
+    if (k.name.starts_with(resolution)) continue;  // how finely another KPI is resolved
+    const auto other = std::find_if(sb.kpis.begin(), sb.kpis.end(),
+                                    [&](const auto& kb) { return kb.name == k.name; });
+    if (other == sb.kpis.end()) {
+      out.only_a.push_back(k.name);
+      continue;
+    }
+    // The runs in which both define the KPI (a mean of nothing is undefined), paired.
+    std::map<std::uint64_t, double> of_a(va.at(k.name).begin(), va.at(k.name).end());
+    ByRun d;
+    for (const auto& [r, v] : vb.at(k.name)) {
+      if (const auto it = of_a.find(r); it != of_a.end()) d.emplace_back(r, v - it->second);
+    }
+    engine::ConfidenceInterval diff = engine::InputUncertainty::mean_interval(d, draws);
+    diff = models::KpiVocabulary::resolved(diff, k.name, va);
+    diff = models::KpiVocabulary::resolved(diff, k.name, vb);
+    out.rows.push_back({k.name, k.ci, other->ci, diff});
+  }
+  for (const auto& k : sb.kpis) {
+    if (!in_a.contains(k.name) && !k.name.starts_with(resolution)) out.only_b.push_back(k.name);
+  }
+  return out;
+}
+
+nlohmann::json Comparison::json() const {
+  nlohmann::json kpis = nlohmann::json::object();
+  for (const Row& r : rows) {
+    kpis[r.kpi] = {{"a", comparison_ci_json(r.a)},
+                   {"b", comparison_ci_json(r.b)},
+                   {"difference", comparison_ci_json(r.difference)},
+                   {"verdict", r.verdict()}};
+  }
+  return {{"a", {{"scenario", a.scenario}, {"file", a.file}}},
+          {"b", {{"scenario", b.scenario}, {"file", b.file}}},
+          {"seed", seed},
+          {"replications", replications},
+          {"runs", runs},
+          {"notes", notes},
+          {"kpis", kpis},
+          {"only_a", only_a},
+          {"only_b", only_b}};
+}
+
+std::string Comparison::text() const {
+  std::string out = fmt::format("A: {} ({})\nB: {} ({})\n", a.scenario, a.file, b.scenario, b.file);
+  out += fmt::format(
+      "{} runs each, seed {}, paired by run (common random numbers); 95 % intervals, each "
+      "KPI's on its own\n",
+      runs, seed);
+  for (const std::string& n : notes) out += "  NOTE: " + n + "\n";
+  std::size_t name_width = 3, a_width = 1, b_width = 1, d_width = 15;
+  std::vector<std::string> cells_a, cells_b, cells_d;
+  for (const Row& r : rows) {
+    name_width = std::max(name_width, r.kpi.size());
+    cells_a.push_back(comparison_cell(r.a));
+    cells_b.push_back(comparison_cell(r.b));
+    cells_d.push_back(
+        std::isfinite(r.difference.half_width)
+            ? fmt::format("{:+.6g} +- {:.3g}", r.difference.mean, r.difference.half_width)
+            : fmt::format("{:+.6g}", r.difference.mean));
+    a_width = std::max(a_width, cells_a.back().size());
+    b_width = std::max(b_width, cells_b.back().size());
+    d_width = std::max(d_width, cells_d.back().size());
+  }
+  out += fmt::format("\n  {:<{}}  {:>{}}  {:>{}}  {:>{}}\n", "KPI", name_width, "A", a_width, "B",
+                     b_width, "B - A (paired)", d_width);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    out +=
+        fmt::format("  {:<{}}  {:>{}}  {:>{}}  {:>{}}  {}\n", rows[i].kpi, name_width, cells_a[i],
+                    a_width, cells_b[i], b_width, cells_d[i], d_width, rows[i].verdict());
+  }
+  if (!only_a.empty()) out += fmt::format("\n  only A reports: {}\n", fmt::join(only_a, ", "));
+  if (!only_b.empty()) {
+    out += fmt::format("{}  only B reports: {}\n", only_a.empty() ? "\n" : "",
+                       fmt::join(only_b, ", "));
+  }
+  return out;
+}
+
+}  // namespace cropline::experiments

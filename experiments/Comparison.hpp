@@ -1,0 +1,52 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/ConfidenceInterval.hpp"
+#include "scenarios/Scenario.hpp"
+
+namespace cropline::experiments {
+
+// Two scenarios, A and B, run with common random numbers: the same seed and the same number
+// of replications, so that run r of each draws from the streams of (seed, r) and a component
+// of one name in both draws the same numbers in both. For each KPI that both report: A's and
+// B's means with their 95 % intervals, as `cropline run` gives them, and the paired
+// difference B - A over the runs, narrower than independent runs would give it wherever the
+// two lines share randomness ("a second gantry": one file with it, one without).
+//
+// B runs with A's seed and replications; where its file says otherwise, a note says so. Both
+// must forecast alike: with or without parameter uncertainty, and with the same posterior
+// draws.
+struct Comparison {
+  struct Side {
+    std::string scenario, file;
+  };
+  struct Row {
+    std::string kpi;
+    engine::ConfidenceInterval a, b;
+    // Paired by run, B - A; widened, like a level, by the resolution of KPIs fitted within a
+    // run (docs/kpis.md), A's and B's together.
+    engine::ConfidenceInterval difference;
+    // "B higher", "B lower" (the difference's interval excludes 0), "no difference found",
+    // or "one run: no interval".
+    std::string verdict() const;
+  };
+
+  Side a, b;
+  std::uint64_t seed = 0, replications = 0, runs = 0;
+  std::vector<std::string> notes;
+  std::vector<Row> rows;  // in A's order of KPIs
+  // KPIs that only one side reports (a sink or a crop cell the other lacks).
+  std::vector<std::string> only_a, only_b;
+
+  // Throws InputError when the two cannot be paired.
+  static Comparison run(const scenarios::Scenario& a, scenarios::Scenario b, unsigned jobs = 0);
+  nlohmann::json json() const;
+  std::string text() const;
+};
+
+}  // namespace cropline::experiments

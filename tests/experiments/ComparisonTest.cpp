@@ -1,0 +1,123 @@
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "experiments/Comparison.hpp"
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "engine/InputError.hpp"
+#include "scenarios/ScenarioLoader.hpp"
+#include "scenarios/ScenarioRunner.hpp"
+
+namespace cropline::experiments {
+namespace {
+
+scenarios::Scenario reference(const char* name, std::uint64_t replications) {
+  scenarios::Scenario s =
+      scenarios::ScenarioLoader::load_file(fmt::format("{}/{}", CROPLINE_SCENARIOS_DIR, name));
+  s.run.replications = replications;
+  return s;
+}
+
+const Comparison::Row& row(const Comparison& c, const std::string& kpi) {
+  for (const auto& r : c.rows) {
+    if (r.kpi == kpi) return r;
+  }
+  throw std::out_of_range(kpi);
+}
+
+// A scenario against itself: run r of each is the same run, so every paired difference is
+// exactly zero, while each level is what `cropline run` reports. (Its interval keeps the
+// widening of a fitted KPI: the two sides' fits are not the same in general.)
+TEST(Comparison, AScenarioAgainstItselfDiffersByNothing) {
+  const scenarios::Scenario s = reference("seedling_transplanter.toml", 4);
+  const Comparison c = Comparison::run(s, s, 2);
+  const scenarios::RunSummary alone = scenarios::ScenarioRunner::run(s, nullptr, 1);
+  ASSERT_FALSE(c.rows.empty());
+  EXPECT_TRUE(c.notes.empty());
+  EXPECT_TRUE(c.only_a.empty() && c.only_b.empty());
+  EXPECT_EQ(c.runs, 4u);
+  for (const auto& r : c.rows) {
+    EXPECT_EQ(r.difference.mean, 0.0) << r.kpi;
+    // Widened only by how finely each side's run resolves a fitted KPI: twice the mean
+    // resolution, A's and B's.
+    const bool fitted = std::any_of(alone.kpis.begin(), alone.kpis.end(),
+                                    [&](const auto& k) { return k.name == "resolution." + r.kpi; });
+    const double widened = fitted ? 4 * alone.kpi("resolution." + r.kpi).mean : 0.0;
+    EXPECT_NEAR(r.difference.half_width, widened, 1e-12 * std::abs(r.a.mean)) << r.kpi;
+    EXPECT_EQ(r.verdict(), "no difference found") << r.kpi;
+    EXPECT_EQ(r.a.mean, alone.kpi(r.kpi).mean) << r.kpi;
+    EXPECT_EQ(r.a.half_width, alone.kpi(r.kpi).half_width) << r.kpi;
+    EXPECT_EQ(r.b.half_width, r.a.half_width) << r.kpi;
+    EXPECT_FALSE(r.kpi.starts_with("resolution.")) << r.kpi;
+  }
+}
+
+// B's file with another seed and more replications: B runs with A's, says so, and is then the
+// same runs as A.
+TEST(Comparison, BRunsWithAsSeedAndReplications) {
+  const scenarios::Scenario a = reference("kale_pipeline.toml", 3);
+  scenarios::Scenario b = a;
+  b.run.seed = 7;
+  b.run.replications = 5;
+  const Comparison c = Comparison::run(a, b, 1);
+  ASSERT_EQ(c.notes.size(), 1u);
+  EXPECT_EQ(c.notes[0],
+            "B's [run] gives seed 7 and 5 replications; both run with A's, seed 2024 and 3 "
+            "replications, so that run r of each draws the same random numbers");
+  EXPECT_EQ(c.seed, 2024u);
+  EXPECT_EQ(c.replications, 3u);
+  EXPECT_EQ(row(c, "good_per_h").difference.mean, 0.0);
+  const std::string text = c.text();
+  EXPECT_NE(text.find("3 runs each, seed 2024, paired by run (common random numbers)"),
+            std::string::npos)
+      << text;
+}
+
+// Two grabbing mechanisms against one: the paired difference is B's mean less A's, and far
+// more kale an hour.
+TEST(Comparison, TwoGrippersGiveMoreKaleThanOne) {
+  const Comparison c =
+      Comparison::run(reference("kale_pipeline.toml", 4), reference("kale_pipeline_k2.toml", 4), 2);
+  const auto& good = row(c, "good_per_h");
+  EXPECT_NEAR(good.difference.mean, good.b.mean - good.a.mean, 1e-9 * good.b.mean);
+  EXPECT_EQ(good.verdict(), "B higher");
+  EXPECT_GT(good.difference.lower(), 0.8 * good.a.mean);  // nearly twice as many
+  EXPECT_EQ(row(c, "cycle_time_s").verdict(), "B lower");
+  const nlohmann::json j = c.json();
+  EXPECT_EQ(j["kpis"]["good_per_h"]["verdict"], "B higher");
+  EXPECT_EQ(j["b"]["scenario"], "kale pipeline, K = 2");
+  EXPECT_DOUBLE_EQ(j["kpis"]["good_per_h"]["difference"]["mean"].get<double>(),
+                   good.difference.mean);
+}
+
+// Lines of different crops share the line KPIs; the crop's own are listed for one side only.
+TEST(Comparison, KpisOfOneSideAloneAreListed) {
+  const Comparison c =
+      Comparison::run(reference("kale_pipeline.toml", 2), reference("broccoli_row.toml", 2), 2);
+  EXPECT_NO_THROW((void)row(c, "good_per_h"));
+  EXPECT_NE(std::find(c.only_a.begin(), c.only_a.end(), "failures.stalk_stuck"), c.only_a.end());
+  EXPECT_NE(std::find(c.only_b.begin(), c.only_b.end(), "failures.not_picked"), c.only_b.end());
+  EXPECT_NE(c.text().find("\n  only B reports: failures."), std::string::npos) << c.text();
+}
+
+TEST(Comparison, OnlyOneDesignIsPaired) {
+  const scenarios::Scenario a = reference("broccoli_row.toml", 2);
+  scenarios::Scenario b = a;
+  b.run.parameter_uncertainty = true;
+  try {
+    (void)Comparison::run(a, b, 1);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "compare pairs runs of one design: A ('broccoli row') keeps its calibrated "
+                 "parameters at their estimates, B ('broccoli row') draws its calibrated "
+                 "parameters from their posterior (40 draws); give both the same [run] "
+                 "parameter_uncertainty and outer_draws");
+  }
+}
+
+}  // namespace
+}  // namespace cropline::experiments
