@@ -1,6 +1,7 @@
 #include "experiments/Comparison.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -9,6 +10,7 @@
 
 #include "engine/InputError.hpp"
 #include "engine/InputUncertainty.hpp"
+#include "models/equipment/MachineState.hpp"
 #include "models/line/KpiVocabulary.hpp"
 #include "scenarios/ReplicationPool.hpp"
 #include "scenarios/RunSummary.hpp"
@@ -48,13 +50,33 @@ std::string comparison_cell(const engine::ConfidenceInterval& ci) {
   return fmt::format("{:.6g} +- {:.3g}", ci.mean, ci.half_width);
 }
 
-}  // namespace
+// A share as a percentage: mean +- half-width, or its clipped ends; a difference signed.
+std::string comparison_percent(const engine::ConfidenceInterval& ci, bool difference) {
+  const double m = 100 * ci.mean, h = 100 * ci.half_width;
+  if (!std::isfinite(h))
+    return difference ? fmt::format("{:+.1f} %", m) : fmt::format("{:.1f} %", m);
+  if (difference) return fmt::format("{:+.1f} +- {:.1f} %", m, h);
+  if (ci.clipped()) {
+    return fmt::format("{:.1f} [{:.1f}, {:.1f}] %", m, 100 * ci.lower(), 100 * ci.upper());
+  }
+  return fmt::format("{:.1f} +- {:.1f} %", m, h);
+}
 
-std::string Comparison::Row::verdict() const {
+std::string verdict_of(const engine::ConfidenceInterval& difference) {
   if (!std::isfinite(difference.half_width)) return "one run: no interval";
   if (difference.lower() > 0) return "B higher";
   if (difference.upper() < 0) return "B lower";
   return "no difference found";
+}
+
+}  // namespace
+
+std::string Comparison::Row::verdict() const {
+  return verdict_of(difference);
+}
+
+std::string Comparison::StateRow::verdict() const {
+  return verdict_of(difference);
 }
 
 Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
@@ -132,6 +154,31 @@ Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
   for (const auto& k : sb.kpis) {
     if (!in_a.contains(k.name) && !k.name.starts_with(resolution)) out.only_b.push_back(k.name);
   }
+  // Where each machine both lines have spends its time: which one starves the line in B.
+  for (std::size_t m = 0; m < ra.front().machines.size(); ++m) {
+    const std::string& name = ra.front().machines[m].name;
+    const auto& in_b = rb.front().machines;
+    const auto at =
+        std::find_if(in_b.begin(), in_b.end(), [&](const auto& x) { return x.name == name; });
+    if (at == in_b.end()) continue;
+    const std::size_t mb = std::size_t(at - in_b.begin());
+    for (std::size_t k = 0; k < models::kMachineStateNames.size(); ++k) {
+      ByRun xa, xb, d;
+      bool ever = false;
+      for (std::uint64_t r = 0; r < runs; ++r) {
+        const double sa_r = ra[r].machines[m].shares[k], sb_r = rb[r].machines[mb].shares[k];
+        ever = ever || sa_r != 0 || sb_r != 0;
+        xa.emplace_back(r, sa_r);
+        xb.emplace_back(r, sb_r);
+        d.emplace_back(r, sb_r - sa_r);
+      }
+      if (!ever) continue;
+      out.states.push_back({name, models::kMachineStateNames[k],
+                            engine::InputUncertainty::mean_interval(xa, draws).within(0.0, 1.0),
+                            engine::InputUncertainty::mean_interval(xb, draws).within(0.0, 1.0),
+                            engine::InputUncertainty::mean_interval(d, draws)});
+    }
+  }
   return out;
 }
 
@@ -143,6 +190,13 @@ nlohmann::json Comparison::json() const {
                    {"difference", comparison_ci_json(r.difference)},
                    {"verdict", r.verdict()}};
   }
+  nlohmann::json machines = nlohmann::json::object();
+  for (const StateRow& r : states) {
+    machines[r.machine][r.state] = {{"a", comparison_ci_json(r.a)},
+                                    {"b", comparison_ci_json(r.b)},
+                                    {"difference", comparison_ci_json(r.difference)},
+                                    {"verdict", r.verdict()}};
+  }
   return {{"a", {{"scenario", a.scenario}, {"file", a.file}}},
           {"b", {{"scenario", b.scenario}, {"file", b.file}}},
           {"seed", seed},
@@ -150,6 +204,7 @@ nlohmann::json Comparison::json() const {
           {"runs", runs},
           {"notes", notes},
           {"kpis", kpis},
+          {"machines", machines},
           {"only_a", only_a},
           {"only_b", only_b}};
 }
@@ -181,6 +236,25 @@ std::string Comparison::text() const {
     out +=
         fmt::format("  {:<{}}  {:>{}}  {:>{}}  {:>{}}  {}\n", rows[i].kpi, name_width, cells_a[i],
                     a_width, cells_b[i], b_width, cells_d[i], d_width, rows[i].verdict());
+  }
+  if (!states.empty()) {
+    std::size_t mw = 7, sa = 1, sb = 1, sd = 14;
+    std::vector<std::array<std::string, 3>> cells;
+    for (const StateRow& r : states) {
+      mw = std::max(mw, r.machine.size() + 1 + r.state.size());
+      cells.push_back({comparison_percent(r.a, false), comparison_percent(r.b, false),
+                       comparison_percent(r.difference, true)});
+      sa = std::max(sa, cells.back()[0].size());
+      sb = std::max(sb, cells.back()[1].size());
+      sd = std::max(sd, cells.back()[2].size());
+    }
+    out += fmt::format("\n  {:<{}}  {:>{}}  {:>{}}  {:>{}}\n", "machine", mw, "A", sa, "B", sb,
+                       "B - A (paired)", sd);
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      out += fmt::format("  {:<{}}  {:>{}}  {:>{}}  {:>{}}  {}\n",
+                         states[i].machine + " " + states[i].state, mw, cells[i][0], sa,
+                         cells[i][1], sb, cells[i][2], sd, states[i].verdict());
+    }
   }
   if (!only_a.empty()) out += fmt::format("\n  only A reports: {}\n", fmt::join(only_a, ", "));
   if (!only_b.empty()) {

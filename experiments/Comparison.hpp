@@ -36,10 +36,20 @@ struct Comparison {
     std::string verdict() const;
   };
 
+  // A machine that both lines have, by name: its share of the time in one state.
+  struct StateRow {
+    std::string machine, state;
+    engine::ConfidenceInterval a, b, difference;  // shares in [0, 1]; difference paired
+    std::string verdict() const;
+  };
+
   Side a, b;
   std::uint64_t seed = 0, replications = 0, runs = 0;
   std::vector<std::string> notes;
   std::vector<Row> rows;  // in A's order of KPIs
+  // In A's order of machines and the order of states; a state neither line's machine is ever
+  // in is left out.
+  std::vector<StateRow> states;
   // KPIs that only one side reports (a sink or a crop cell the other lacks).
   std::vector<std::string> only_a, only_b;
 

@@ -53,6 +53,28 @@ TEST(Comparison, AScenarioAgainstItselfDiffersByNothing) {
     EXPECT_EQ(r.b.half_width, r.a.half_width) << r.kpi;
     EXPECT_FALSE(r.kpi.starts_with("resolution.")) << r.kpi;
   }
+  ASSERT_FALSE(c.states.empty());
+  for (const auto& r : c.states) {
+    EXPECT_EQ(r.difference.mean, 0.0) << r.machine << " " << r.state;
+    EXPECT_EQ(r.difference.half_width, 0.0) << r.machine << " " << r.state;
+  }
+  // The machines' shares are run's, state by state; a state no machine is ever in is left out.
+  std::size_t shown = 0;
+  for (const auto& m : alone.machines) {
+    for (const auto& st : m.states) {
+      const auto it = std::find_if(c.states.begin(), c.states.end(), [&](const auto& r) {
+        return r.machine == m.name && r.state == st.name;
+      });
+      if (it == c.states.end()) {
+        EXPECT_EQ(st.ci.mean, 0.0) << m.name << " " << st.name;
+        continue;
+      }
+      ++shown;
+      EXPECT_EQ(it->a.mean, st.ci.mean) << m.name << " " << st.name;
+      EXPECT_EQ(it->a.half_width, st.ci.half_width) << m.name << " " << st.name;
+    }
+  }
+  EXPECT_EQ(shown, c.states.size());
 }
 
 // B's file with another seed and more replications: B runs with A's, says so, and is then the
@@ -86,7 +108,15 @@ TEST(Comparison, TwoGrippersGiveMoreKaleThanOne) {
   EXPECT_EQ(good.verdict(), "B higher");
   EXPECT_GT(good.difference.lower(), 0.8 * good.a.mean);  // nearly twice as many
   EXPECT_EQ(row(c, "cycle_time_s").verdict(), "B lower");
+  // The second mechanism makes the arm wait for the belt now and then: blocked, never before.
+  const auto blocked = std::find_if(c.states.begin(), c.states.end(), [](const auto& r) {
+    return r.machine == "harvester" && r.state == "blocked";
+  });
+  ASSERT_NE(blocked, c.states.end());
+  EXPECT_EQ(blocked->a.mean, 0.0);
+  EXPECT_EQ(blocked->verdict(), "B higher");
   const nlohmann::json j = c.json();
+  EXPECT_EQ(j["machines"]["harvester"]["blocked"]["verdict"], "B higher");
   EXPECT_EQ(j["kpis"]["good_per_h"]["verdict"], "B higher");
   EXPECT_EQ(j["b"]["scenario"], "kale pipeline, K = 2");
   EXPECT_DOUBLE_EQ(j["kpis"]["good_per_h"]["difference"]["mean"].get<double>(),
