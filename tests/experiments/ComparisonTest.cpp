@@ -98,6 +98,19 @@ TEST(Comparison, BRunsWithAsSeedAndReplications) {
       << text;
 }
 
+// Rates compare across windows of different length; counts do not, and a note says so.
+TEST(Comparison, DifferentWindowsAreNamed) {
+  const scenarios::Scenario a = reference("kale_pipeline.toml", 2);
+  scenarios::Scenario b = a;
+  b.run.horizon = engine::Time::seconds(3600);
+  const Comparison c = Comparison::run(a, b, 1);
+  ASSERT_EQ(c.notes.size(), 1u);
+  EXPECT_EQ(c.notes[0],
+            "A observes 7200 s after a warm-up of 120 s, B 3600 s after a warm-up of 120 s: "
+            "counts such as completed compare the windows as much as the lines");
+  EXPECT_EQ(row(c, "completed").verdict(), "B lower");
+}
+
 // Two grabbing mechanisms against one: the paired difference is B's mean less A's, and far
 // more kale an hour.
 TEST(Comparison, TwoGrippersGiveMoreKaleThanOne) {
