@@ -23,6 +23,7 @@
 #include "experiments/Optimizer.hpp"
 #include "experiments/Sensitivity.hpp"
 #include "experiments/Sweep.hpp"
+#include "experiments/Validation.hpp"
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -45,7 +46,6 @@
 #include "reports/Report.hpp"
 #include "reports/ResultStore.hpp"
 #include "reports/TornadoSvg.hpp"
-#include "scenarios/InputFile.hpp"
 #include "scenarios/QuantityParser.hpp"
 #include "scenarios/ScenarioDescription.hpp"
 #include "scenarios/ScenarioError.hpp"
@@ -54,6 +54,10 @@
 #include "scheduling/LineSchedule.hpp"
 
 namespace cropline::cli {
+
+constexpr int kBadInput = 2;
+constexpr int kInternal = 1;
+
 namespace {
 
 // What every command's registration shares: the process's arguments (an MPI batch needs
@@ -130,39 +134,32 @@ CLI::App* scenario_command(CLI::App& app, const char* name, const char* help,
   return cmd;
 }
 
-// Whether a file is a sweep (it has a [sweep] table) rather than a scenario. Read as the
-// loaders read it, so that a folder, a device or a file past 1 MiB is refused the same way.
-bool is_sweep_file(const std::string& path) {
-  const std::string text = scenarios::InputFile::read(path);
-  for (std::size_t at = 0; at < text.size();) {
-    const std::size_t end = std::min(text.find('\n', at), text.size());
-    const std::size_t first = text.find_first_not_of(" \t", at);
-    if (first < end && text.compare(first, 7, "[sweep]") == 0) return true;
-    at = end + 1;
-  }
-  return false;
-}
-
 void add_validate(CLI::App& app, Context& context) {
   auto o = std::make_shared<RunOptions>();
-  scenario_command(app, "validate",
-                   "Check a scenario file, or a sweep file and every point of it, and report "
-                   "every problem",
-                   o)
-      ->callback([o, &context] {
-        if (is_sweep_file(o->file)) {
-          const experiments::Sweep sweep = experiments::Sweep::load_file(o->file);
-          const std::size_t studies = sweep.points.empty() ? 0 : sweep.points.back().study + 1;
-          fmt::print("{}: valid: sweep '{}', {} studies, {} points, each a valid scenario\n",
-                     o->file, sweep.name, studies, sweep.points.size());
-          context.status = 0;
-          return;
-        }
-        const scenarios::Scenario s = load(*o);
-        fmt::print("{}: valid: scenario '{}', {} components, {} transfers\n", o->file, s.name,
-                   s.line.components.size(), s.line.transfers.size());
-        context.status = 0;
-      });
+  CLI::App* cmd = scenario_command(app, "validate",
+                                   "Check a scenario file, or a sweep file and every point of "
+                                   "it, and report every problem",
+                                   o);
+  cmd->add_flag("--json", o->json,
+                "print the outcome as one JSON object, every problem with its file, line and "
+                "column (the exit status is the same)");
+  cmd->callback([o, &context] {
+    const experiments::Validation v = experiments::Validation::of_file(o->file);
+    if (o->json) {
+      // A file's bytes need not be UTF-8; JSON must be.
+      fmt::print("{}\n", v.json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace));
+      if (!v.valid()) {
+        Console::error(fmt::format("cropline: {}: {} problem{}, in the JSON on standard output\n",
+                                   scenarios::Diagnostic::printable(o->file), v.diagnostics.size(),
+                                   v.diagnostics.size() == 1 ? "" : "s"));
+      }
+      context.status = v.valid() ? 0 : kBadInput;
+      return;
+    }
+    if (!v.valid()) throw scenarios::ScenarioError(v.diagnostics);
+    fmt::print("{}", v.text());
+    context.status = 0;
+  });
 }
 
 void add_run(CLI::App& app, Context& context) {
@@ -655,9 +652,6 @@ void add_report(CLI::App& app, Context& context) {
 }
 
 }  // namespace
-
-constexpr int kBadInput = 2;
-constexpr int kInternal = 1;
 
 int run(int argc, char** argv, const ClusterFactory& cluster) {
   CLI::App app{

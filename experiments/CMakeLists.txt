@@ -5,6 +5,7 @@ add_library(cropline_experiments
   Optimizer.cpp
   Sensitivity.cpp
   Sweep.cpp
+  Validation.cpp
 )
 add_library(cropline::experiments ALIAS cropline_experiments)
 target_link_libraries(cropline_experiments

@@ -1,3 +1,3 @@
 add_cropline_test(experiments_tests
-  SOURCES ComparisonTest.cpp OptimizerTest.cpp SensitivityTest.cpp SweepTest.cpp
+  SOURCES ComparisonTest.cpp OptimizerTest.cpp SensitivityTest.cpp SweepTest.cpp ValidationTest.cpp
   LIBRARIES cropline::experiments)
