@@ -155,4 +155,23 @@ for format in csv json; do
     { echo "FAIL: export -o $format differs from its standard output"; failed=1; }
 done
 
+# validate --json of a file of bytes that are no UTF-8 and a terminal escape: JSON that is
+# UTF-8 throughout, no raw escape, and the exit status of bad input.
+# The file's name holds both too, and the JSON and standard error repeat the name.
+bytes="$work/bytes"$'\xff\x1b'"[31m.toml"
+printf '[scenario]\nname = "a\xff"\n\x1b[31m = 1\n' > "$bytes"
+expect 2 '\\x1b\[31m.toml: [0-9]+ problems?, in the JSON on standard output' -- \
+  "$cropline" validate --json "$bytes"
+if grep -q $'\x1b' "$work/err"; then
+  echo "FAIL: validate --json let a terminal escape through to standard error"
+  failed=1
+fi
+iconv -f UTF-8 -t UTF-8 "$work/out" >/dev/null 2>&1 ||
+  { echo "FAIL: validate --json wrote bytes that are no UTF-8"; failed=1; }
+if grep -q $'\x1b' "$work/out"; then
+  echo "FAIL: validate --json let a terminal escape through"
+  failed=1
+fi
+grep -q '"valid": false' "$work/out" || { echo "FAIL: validate --json said nothing"; failed=1; }
+
 ((failed == 0)) && echo "PASS"
