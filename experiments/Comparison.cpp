@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -62,21 +63,24 @@ std::string comparison_percent(const engine::ConfidenceInterval& ci, bool differ
   return fmt::format("{:.1f} +- {:.1f} %", m, h);
 }
 
-std::string verdict_of(const engine::ConfidenceInterval& difference) {
+// A difference within rounding of the levels (a time-weighted mean summed in another order)
+// is none: an interval must clear zero by more than that.
+std::string verdict_of(const engine::ConfidenceInterval& difference, double a, double b) {
   if (!std::isfinite(difference.half_width)) return "one run: no interval";
-  if (difference.lower() > 0) return "B higher";
-  if (difference.upper() < 0) return "B lower";
+  const double rounding = 1e-9 * std::max(std::abs(a), std::abs(b));
+  if (difference.lower() > rounding) return "B higher";
+  if (difference.upper() < -rounding) return "B lower";
   return "no difference found";
 }
 
 }  // namespace
 
 std::string Comparison::Row::verdict() const {
-  return verdict_of(difference);
+  return verdict_of(difference, a.mean, b.mean);
 }
 
 std::string Comparison::StateRow::verdict() const {
-  return verdict_of(difference);
+  return verdict_of(difference, a.mean, b.mean);
 }
 
 Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
@@ -161,7 +165,12 @@ Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
     engine::ConfidenceInterval diff = engine::InputUncertainty::mean_interval(d, draws);
     diff = models::KpiVocabulary::resolved(diff, k.name, va);
     diff = models::KpiVocabulary::resolved(diff, k.name, vb);
-    out.rows.push_back({k.name, k.ci, other->ci, diff});
+    std::optional<std::pair<double, double>> given_data;
+    if (draws > 0) {
+      const engine::InputUncertainty u = engine::InputUncertainty::of(d, draws);
+      given_data = std::pair{u.low, u.high};
+    }
+    out.rows.push_back({k.name, k.ci, other->ci, diff, given_data});
   }
   for (const auto& k : sb.kpis) {
     if (!in_a.contains(k.name) && !k.name.starts_with(resolution)) out.only_b.push_back(k.name);
@@ -201,6 +210,9 @@ nlohmann::json Comparison::json() const {
                    {"b", comparison_ci_json(r.b)},
                    {"difference", comparison_ci_json(r.difference)},
                    {"verdict", r.verdict()}};
+    if (r.uncertainty) {
+      kpis[r.kpi]["difference"]["uncertainty95"] = {r.uncertainty->first, r.uncertainty->second};
+    }
   }
   nlohmann::json machines = nlohmann::json::object();
   for (const StateRow& r : states) {
@@ -242,12 +254,26 @@ std::string Comparison::text() const {
     b_width = std::max(b_width, cells_b.back().size());
     d_width = std::max(d_width, cells_d.back().size());
   }
-  out += fmt::format("\n  {:<{}}  {:>{}}  {:>{}}  {:>{}}\n", "KPI", name_width, "A", a_width, "B",
+  // Under parameter uncertainty, the difference's interval given the calibration data too.
+  std::vector<std::string> cells_u;
+  std::size_t u_width = 0;
+  for (const Row& r : rows) {
+    cells_u.push_back(r.uncertainty ? fmt::format("[{:+.6g}, {:+.6g}]", r.uncertainty->first,
+                                                  r.uncertainty->second)
+                                    : std::string());
+    u_width = std::max(u_width, cells_u.back().size());
+  }
+  const std::string u_title = "given the data";
+  if (u_width > 0) u_width = std::max(u_width, u_title.size());
+  out += fmt::format("\n  {:<{}}  {:>{}}  {:>{}}  {:>{}}", "KPI", name_width, "A", a_width, "B",
                      b_width, "B - A (paired)", d_width);
+  if (u_width > 0) out += fmt::format("  {:>{}}", u_title, u_width);
+  out += '\n';
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    out +=
-        fmt::format("  {:<{}}  {:>{}}  {:>{}}  {:>{}}  {}\n", rows[i].kpi, name_width, cells_a[i],
-                    a_width, cells_b[i], b_width, cells_d[i], d_width, rows[i].verdict());
+    out += fmt::format("  {:<{}}  {:>{}}  {:>{}}  {:>{}}", rows[i].kpi, name_width, cells_a[i],
+                       a_width, cells_b[i], b_width, cells_d[i], d_width);
+    if (u_width > 0) out += fmt::format("  {:>{}}", cells_u[i], u_width);
+    out += fmt::format("  {}\n", rows[i].verdict());
   }
   if (!states.empty()) {
     std::size_t mw = 7, sa = 1, sb = 1, sd = 14;

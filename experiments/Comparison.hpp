@@ -1,7 +1,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -31,6 +33,10 @@ struct Comparison {
     // Paired by run, B - A; widened, like a level, by the resolution of KPIs fitted within a
     // run (docs/kpis.md), A's and B's together.
     engine::ConfidenceInterval difference;
+    // Under parameter uncertainty: the 95 % uncertainty interval of the long-run difference
+    // given the calibration data. Run r of A and of B sit at one posterior draw, so what both
+    // lines rest on alike cancels in it (docs/uncertainty.md).
+    std::optional<std::pair<double, double>> uncertainty;
     // "B higher", "B lower" (the difference's interval excludes 0), "no difference found",
     // or "one run: no interval".
     std::string verdict() const;

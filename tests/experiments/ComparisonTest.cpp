@@ -146,6 +146,39 @@ TEST(Comparison, KpisOfOneSideAloneAreListed) {
   EXPECT_NE(c.text().find("\n  only B reports: failures."), std::string::npos) << c.text();
 }
 
+// Under parameter uncertainty run r of each line sits at one posterior draw, so the success
+// rates they share cancel in the difference. A slower arm changes only the cycle, 11.37 s to
+// 12.90 s (Table 4), so in every run B picks about 1 - 11.37 / 12.90 = 0.119 fewer heads an
+// hour per head A picks: the difference spreads over the draws about a tenth as much as the
+// levels do, and its interval given the calibration data is below zero.
+TEST(Comparison, ParametersTheTwoLinesShareCancelInTheDifference) {
+  scenarios::Scenario a = reference("broccoli_row.toml", 2);
+  a.run.parameter_uncertainty = true;
+  a.run.outer_draws = 5;
+  scenarios::Scenario b = a;
+  b.text.replace(b.text.find("arm_speed = \"3.4 m/s\""), 21, "arm_speed = \"2.8 m/s\"");
+  b = scenarios::ScenarioLoader::load_string(b.text, "slower.toml");
+  b.run.parameter_uncertainty = true;
+  b.run.outer_draws = 5;
+  b.run.replications = 2;
+  const Comparison c = Comparison::run(a, b, 2);
+  EXPECT_EQ(c.runs, 10u);
+  const auto& good = row(c, "good_per_h");
+  ASSERT_TRUE(good.uncertainty);
+  EXPECT_LT(good.uncertainty->second, 0.0);
+  EXPECT_EQ(good.verdict(), "B lower");
+  EXPECT_LT(good.difference.half_width, 0.5 * good.a.half_width);
+  // Within 0.02: the two lines' success outcomes differ by a few tenths of a per cent (their
+  // success rates' paired difference), the rest is the cycle.
+  EXPECT_NEAR(good.difference.mean / good.a.mean, -(1 - 11.37 / 12.90), 0.02);
+  // One head on the arm at all times in both: a time-weighted mean of 1 that differs only in
+  // its last bits is no difference.
+  EXPECT_EQ(row(c, "wip").verdict(), "no difference found");
+  EXPECT_NE(c.text().find("given the data"), std::string::npos);
+  EXPECT_EQ(c.json()["kpis"]["good_per_h"]["difference"]["uncertainty95"][1].get<double>(),
+            good.uncertainty->second);
+}
+
 TEST(Comparison, OnlyOneDesignIsPaired) {
   const scenarios::Scenario a = reference("broccoli_row.toml", 2);
   scenarios::Scenario b = a;
