@@ -60,6 +60,13 @@ constexpr int kInternal = 1;
 
 namespace {
 
+// Every --json output: a path on the command line (a scenario's folder, a trial's file) need
+// not be UTF-8, and JSON must be, so a byte that is none becomes U+FFFD instead of stopping
+// the command with an internal error.
+void print_json(const nlohmann::json& j) {
+  fmt::print("{}\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace));
+}
+
 // What every command's registration shares: the process's arguments (an MPI batch needs
 // them), the cluster factory, and the exit status the command sets.
 struct Context {
@@ -146,8 +153,7 @@ void add_validate(CLI::App& app, Context& context) {
   cmd->callback([o, &context] {
     const experiments::Validation v = experiments::Validation::of_file(o->file);
     if (o->json) {
-      // A file's bytes need not be UTF-8; JSON must be.
-      fmt::print("{}\n", v.json().dump(2, ' ', false, nlohmann::json::error_handler_t::replace));
+      print_json(v.json());
       if (!v.valid()) {
         Console::error(fmt::format("cropline: {}: {} problem{}, in the JSON on standard output\n",
                                    scenarios::Diagnostic::printable(o->file), v.diagnostics.size(),
@@ -205,7 +211,7 @@ void add_run(CLI::App& app, Context& context) {
       summary = scenarios::ScenarioRunner::run(s, nullptr, o->jobs, progress);
     }
     if (o->json) {
-      fmt::print("{}\n", summary->to_json().dump(2));
+      print_json(summary->to_json());
     } else {
       fmt::print("{}", summary->to_table());
     }
@@ -240,7 +246,11 @@ void add_compare(CLI::App& app, Context& context) {
     RunOptions of_b = o->run;
     of_b.file = o->b;
     const experiments::Comparison c = experiments::Comparison::run(a, load(of_b), o->run.jobs);
-    fmt::print("{}", o->run.json ? c.json().dump(2) + "\n" : c.text());
+    if (o->run.json) {
+      print_json(c.json());
+    } else {
+      fmt::print("{}", c.text());
+    }
     context.status = 0;
   });
 }
@@ -284,7 +294,11 @@ void add_analyze(CLI::App& app, Context& context) {
   cmd->callback([o, &context] {
     const scenarios::Scenario s = load(*o);
     const models::MarkovLine m = models::MarkovLine::of_line(s.line);
-    fmt::print("{}", o->json ? m.json(s.name).dump(2) + "\n" : m.text(s.name));
+    if (o->json) {
+      print_json(m.json(s.name));
+    } else {
+      fmt::print("{}", m.text(s.name));
+    }
     context.status = 0;
   });
 }
@@ -310,7 +324,7 @@ void add_schedule(CLI::App& app, Context& context) {
       reports::OutputFile::write(*o->gantt, reports::GanttSvg::render(schedule.cells()), {o->file});
     }
     if (o->json) {
-      fmt::print("{}\n", schedule.json(s.name).dump(2));
+      print_json(schedule.json(s.name));
     } else {
       fmt::print("{}", schedule.text(s.name));
     }
@@ -366,7 +380,7 @@ void add_calibrate(CLI::App& app, Context& context) {
       nlohmann::json out = models::CalibrationReport::json();
       if (trials)
         out = {{"paper", out}, {"trials", models::CalibrationReport::trials_json(*trials)}};
-      fmt::print("{}\n", out.dump(2));
+      print_json(out);
     } else {
       if (trials) fmt::print("{}\n", models::CalibrationReport::trials_text(*trials));
       fmt::print("{}", models::CalibrationReport::text());
@@ -398,7 +412,7 @@ void add_sensitivity(CLI::App& app, Context& context) {
     const experiments::Sensitivity study = experiments::Sensitivity::run(s, o->kpi, o->jobs);
     if (o->svg) reports::OutputFile::write(*o->svg, reports::TornadoSvg::render(study), {o->file});
     if (o->json) {
-      fmt::print("{}\n", study.json().dump(2));
+      print_json(study.json());
     } else {
       fmt::print("{}", study.text());
     }
@@ -488,7 +502,7 @@ void add_optimize(CLI::App& app, Context& context) {
     }
     const experiments::Optimizer::Result r = experiments::Optimizer::run(o->spec);
     if (o->json) {
-      fmt::print("{}\n", experiments::Optimizer::json(r).dump(2));
+      print_json(experiments::Optimizer::json(r));
     } else {
       fmt::print("{}", experiments::Optimizer::text(r));
     }

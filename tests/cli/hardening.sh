@@ -174,4 +174,20 @@ if grep -q $'\x1b' "$work/out"; then
 fi
 grep -q '"valid": false' "$work/out" || { echo "FAIL: validate --json said nothing"; failed=1; }
 
+# A scenario in a folder whose name is no UTF-8: its paths (the trials it calibrates from) go
+# into --json, which must stay UTF-8 and not fail.
+odd="$work/folder"$'\xff'
+mkdir -p "$odd"
+cp -r "$root/scenarios/examples/kale_own_trials.toml" "$root/scenarios/examples/trials" "$odd/"
+for cmd in run compare; do
+  args=("$odd/kale_own_trials.toml")
+  [[ $cmd == compare ]] && args+=("$odd/kale_own_trials.toml")
+  if ! "$cropline" $cmd "${args[@]}" --replications 2 --jobs 1 --json >"$work/out" 2>"$work/err"; then
+    echo "FAIL: $cmd --json in a folder named with a byte that is no UTF-8: $(head -c 300 "$work/err")"
+    failed=1
+  fi
+  iconv -f UTF-8 -t UTF-8 "$work/out" >/dev/null 2>&1 ||
+    { echo "FAIL: $cmd --json wrote bytes that are no UTF-8"; failed=1; }
+done
+
 ((failed == 0)) && echo "PASS"
