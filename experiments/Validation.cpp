@@ -41,7 +41,6 @@ Validation Validation::of_file(const std::string& path) {
     v.transfers = s.line.transfers.size();
   } catch (const scenarios::ScenarioError& e) {
     v.diagnostics = e.diagnostics();
-    v.name.clear();
   }
   return v;
 }
