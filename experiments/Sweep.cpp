@@ -152,6 +152,19 @@ Sweep Sweep::load_string(const std::string& text, const std::string& path,
   sweep.path = path;
   sweep.text = text;
   TableReader top(root, "the sweep", out, path);
+  // A scenario where a sweep belongs would otherwise be told of every table it lacks.
+  if (!root.contains("sweep") && !root.contains("study")) {
+    for (const char* key : {"scenario", "component"}) {
+      if (const auto it = root.find(key); it != root.end()) {
+        top.error_at(
+            it->first.source(),
+            fmt::format("this file is a scenario (it has {}), not a sweep: run it with "
+                        "'cropline run', or name it as the base of a sweep's [[study]]",
+                        key == std::string_view("scenario") ? "[scenario]" : "[[component]]"));
+        throw ScenarioError(std::move(out));
+      }
+    }
+  }
   if (const toml::table* t = top.table("sweep", Need::required)) {
     TableReader r(*t, "[sweep]", out, path);
     sweep.name = r.name("name", Need::required).value_or("");

@@ -41,6 +41,14 @@ class Loader {
 
   void load(const toml::table& root, Scenario& s) {
     TableReader top(root, "the scenario", out_, path_);
+    // A sweep where a scenario belongs would otherwise be told of every table it lacks.
+    if (const auto sweep = root.find("sweep");
+        sweep != root.end() && !root.contains("scenario") && !root.contains("component")) {
+      top.error_at(sweep->first.source(),
+                   "this file is a sweep (it has [sweep]), not a scenario: a sweep runs with "
+                   "'cropline batch SWEEP --db FILE'");
+      return;
+    }
     if (const toml::table* t = top.table("scenario", Need::required)) {
       TableReader r(*t, "[scenario]", out_, path_);
       s.name = r.name("name", Need::required).value_or("");

@@ -67,6 +67,20 @@ values = [1]
             "component 'b3'; did you mean 'b1'?");
 }
 
+// A scenario where a sweep belongs gets one error that says what it is, not one for every
+// sweep table it lacks and every scenario table it has.
+TEST(Sweep, AScenarioGivenAsASweepIsToldWhatItIs) {
+  EXPECT_EQ(load_error("# a line\n[scenario]\nname = \"x\"\n[[component]]\nname = \"s\"\n"),
+            "bad.toml:2:2: error: this file is a scenario (it has [scenario]), not a sweep: run "
+            "it with 'cropline run', or name it as the base of a sweep's [[study]]");
+  EXPECT_EQ(load_error("[run]\nhorizon = \"1 h\"\n[[component]]\nname = \"s\"\n"),
+            "bad.toml:3:3: error: this file is a scenario (it has [[component]]), not a sweep: "
+            "run it with 'cropline run', or name it as the base of a sweep's [[study]]");
+  // A sweep that lacks its [sweep] table is still told so.
+  EXPECT_EQ(load_error("[[study]]\nbase = \"a.toml\"\n"),
+            "bad.toml:1:1: error: the sweep is missing 'sweep' (a table)");
+}
+
 TEST(Sweep, ABaseThatCannotBeReadIsToldAtItsKey) {
   const std::string text =
       "[sweep]\nname = \"bad\"\n[[study]]\nbase = \"../../scenarios/examples/no_such_line.toml\"\n";
