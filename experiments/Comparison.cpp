@@ -121,16 +121,10 @@ Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
     b.run.replications = a.run.replications;
   }
   // Rates compare across windows; counts (completed, items.<sink>) do not.
-  const auto window = [](const scenarios::RunSpec& r) {
-    const std::string length = r.items     ? fmt::format("{} items", *r.items)
-                               : r.horizon ? fmt::format("{}", *r.horizon)
-                                           : std::string("until no event is left");
-    return fmt::format("{} after a warm-up of {}", length, r.warmup);
-  };
-  if (window(a.run) != window(b.run)) {
+  if (a.run.window() != b.run.window()) {
     out.notes.push_back(fmt::format(
         "A observes {}, B {}: counts such as completed compare the windows as much as the lines",
-        window(a.run), window(b.run)));
+        a.run.window(), b.run.window()));
   }
   const std::uint64_t runs = a.run.runs();
   out.runs = runs;

@@ -4,6 +4,7 @@ add_library(cropline_scenarios
   QuantityParser.cpp
   ScenarioDescription.cpp
   ScenarioLoader.cpp
+  RunSpec.cpp
   RunSummary.cpp
   ReplayWindow.cpp
   ScenarioRunner.cpp

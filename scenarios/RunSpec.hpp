@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "engine/Time.hpp"
 #include "models/line/RunOptions.hpp"
@@ -33,6 +34,8 @@ struct RunSpec {
   bool ends_within_the_clock() const {
     return !horizon || warmup.ticks() <= engine::Time::max().ticks() - horizon->ticks();
   }
+  // The observation window as a user would write it: "8 h after a warm-up of 5 min".
+  std::string window() const;
   // How many runs `replications` replications are: one each, or one at every posterior draw.
   std::uint64_t runs(std::uint64_t replications_per_draw) const {
     return parameter_uncertainty ? replications_per_draw * outer_draws : replications_per_draw;

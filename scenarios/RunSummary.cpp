@@ -47,6 +47,11 @@ std::string cell(const engine::ConfidenceInterval& ci, int decimals) {
   return fmt::format("{:.{}f} +- {:.{}f}", ci.mean, decimals, ci.half_width, decimals);
 }
 
+// ", each 8 h after a warm-up of 5 min", where the window is known.
+std::string each(const std::string& window) {
+  return window.empty() ? std::string() : ", each " + window;
+}
+
 }  // namespace
 
 const engine::ConfidenceInterval& RunSummary::kpi(const std::string& name) const {
@@ -89,15 +94,15 @@ nlohmann::json RunSummary::to_json() const {
 std::string RunSummary::to_table() const {
   std::string out;
   if (outer_draws == 0) {
-    out = fmt::format("{}: {} replications, seed {}, 95 % confidence intervals\n\n", scenario,
-                      replications, seed);
+    out = fmt::format("{}: {} replications{}, seed {}, 95 % confidence intervals\n\n", scenario,
+                      replications, each(window), seed);
   } else {
     out = fmt::format(
-        "{}: {} runs, {} at each of {} posterior draws of the calibrated parameters, seed {}\n"
+        "{}: {} runs{}, {} at each of {} posterior draws of the calibrated parameters, seed {}\n"
         "  the mean with its 95 % Monte Carlo interval (narrows with more runs); the 95 %\n"
         "  uncertainty interval of the long-run value given the calibration data (does not);\n"
         "  the share of a run's variance that comes from the parameters\n\n",
-        scenario, replications, replications / outer_draws, outer_draws, seed);
+        scenario, replications, each(window), replications / outer_draws, outer_draws, seed);
   }
   for (const std::string& w : warnings) out += "  WARNING: " + w + "\n";
   for (const auto& [table, file] : trials) {

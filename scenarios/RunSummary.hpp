@@ -31,6 +31,7 @@ struct RunSummary {
   std::uint64_t replications = 0;  // runs, at every draw together
   std::uint64_t outer_draws = 0;   // posterior draws; 0 without parameter uncertainty
   std::uint64_t seed = 0;
+  std::string window;  // each run's observation window, as RunSpec::window() gives it
   std::uint64_t events = 0;
   std::vector<Kpi> kpis;
   std::vector<Machine> machines;

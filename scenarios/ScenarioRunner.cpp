@@ -52,6 +52,7 @@ RunSummary ScenarioRunner::summarize(const Scenario& s,
   out.replications = results.size();
   out.outer_draws = s.run.parameter_uncertainty ? s.run.outer_draws : 0;
   out.seed = s.run.seed;
+  out.window = s.run.window();
   out.warnings = s.warnings;
   if (s.run.calibrations) {
     for (const auto& t : s.run.calibrations->data().replaced())

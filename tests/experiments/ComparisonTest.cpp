@@ -106,7 +106,7 @@ TEST(Comparison, DifferentWindowsAreNamed) {
   const Comparison c = Comparison::run(a, b, 1);
   ASSERT_EQ(c.notes.size(), 1u);
   EXPECT_EQ(c.notes[0],
-            "A observes 7200 s after a warm-up of 120 s, B 3600 s after a warm-up of 120 s: "
+            "A observes 2 h after a warm-up of 2 min, B 1 h after a warm-up of 2 min: "
             "counts such as completed compare the windows as much as the lines");
   EXPECT_EQ(row(c, "completed").verdict(), "B lower");
 }

@@ -4,6 +4,7 @@ add_cropline_test(scenarios_tests
     ReplayWindowTest.cpp
     ScenarioDescriptionTest.cpp
     ScenarioLoaderTest.cpp
+    RunSpecTest.cpp
     RunSummaryTest.cpp
     ScenarioRunnerTest.cpp
     SuggestionTest.cpp

@@ -72,5 +72,22 @@ TEST(RunSummary, KpiMeansStayInOneColumn) {
       << table;
 }
 
+// The first line says what was run: how many runs, each over which window, from which seed.
+TEST(RunSummary, TheHeaderNamesEachRunsWindow) {
+  RunSummary r;
+  r.scenario = "line";
+  r.replications = 3;
+  r.seed = 7;
+  r.window = "8 h after a warm-up of 5 min";
+  EXPECT_EQ(r.to_table().substr(0, r.to_table().find('\n')),
+            "line: 3 replications, each 8 h after a warm-up of 5 min, seed 7, 95 % confidence "
+            "intervals");
+  r.replications = 20;
+  r.outer_draws = 10;
+  EXPECT_EQ(r.to_table().substr(0, r.to_table().find('\n')),
+            "line: 20 runs, each 8 h after a warm-up of 5 min, 2 at each of 10 posterior draws of "
+            "the calibrated parameters, seed 7");
+}
+
 }  // namespace
 }  // namespace cropline::scenarios
