@@ -27,11 +27,12 @@ std::uint64_t draws_of(const Scenario& s) {
 
 models::LineResult ScenarioRunner::run_replication(const Scenario& s, std::uint64_t run,
                                                    engine::Trace* trace,
-                                                   models::ParameterGroups groups) {
+                                                   models::ParameterGroups groups,
+                                                   std::uint32_t intervals) {
   engine::Simulation sim(s.run.seed, run);
   sim.set_trace(trace);
   models::Line line(sim, s.line, s.run.options(run, groups));
-  return line.run({s.run.warmup, s.run.horizon, s.run.items});
+  return line.run({s.run.warmup, s.run.horizon, s.run.items, intervals});
 }
 
 std::vector<std::pair<std::string, double>> ScenarioRunner::kpi_values(

@@ -22,10 +22,12 @@ namespace cropline::scenarios {
 class ScenarioRunner {
  public:
   // `trace`, when given, records every activity of the run; `groups` are the parameter groups
-  // drawn from their posterior under parameter uncertainty (the others at their estimates).
+  // drawn from their posterior under parameter uncertainty (the others at their estimates);
+  // `intervals`, when not 0, measures the run from its start in that many equal intervals.
   static models::LineResult run_replication(
       const Scenario& s, std::uint64_t run, engine::Trace* trace = nullptr,
-      models::ParameterGroups groups = models::ParameterGroups::all());
+      models::ParameterGroups groups = models::ParameterGroups::all(),
+      std::uint32_t intervals = 0);
   // The KPIs of one run, by name, in a fixed order (those the scenario asks for).
   static std::vector<std::pair<std::string, double>> kpi_values(const Scenario& s,
                                                                 const models::LineResult& r);

@@ -31,6 +31,10 @@ class Line {
     engine::Time warmup;
     std::optional<engine::Time> horizon;  // length of the window after the warm-up
     std::optional<std::uint64_t> items;   // or: items out after the warm-up
+    // With a horizon: the whole run, warm-up included, in this many equal intervals, each
+    // measured (LineResult::intervals) to see where the line settles. Reading the line
+    // changes nothing in it; it adds an event per interval.
+    std::uint32_t intervals = 0;
   };
 
   Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options = {});

@@ -51,6 +51,15 @@ struct LineResult {
   std::map<std::string, double> quality;  // mean of each quality outcome
   // The calibrated parameter groups the line's crops use (a ParameterGroups set).
   std::uint32_t parameter_groups = 0;
+  // When asked for (Line::RunControl::intervals): the run from its start, warm-up included,
+  // in equal intervals of `interval_s`, with the time-average WIP and the items completed in
+  // each.
+  struct Interval {
+    double wip = 0;
+    std::uint64_t completed = 0;
+  };
+  double interval_s = 0;
+  std::vector<Interval> intervals;
 };
 
 }  // namespace cropline::models

@@ -93,6 +93,36 @@ Station::Spec exponential_server(const std::string& name, double mean, std::size
   return Station::Spec{name, engine::in_seconds(Distribution::exponential(mean)), servers, {}, {}};
 }
 
+// Measuring a run in intervals (for a warm-up study) reads the line and changes nothing in
+// it: every result is the same to the bit, with one event more per interval after the first.
+// The intervals after the warm-up add up to the window's results.
+TEST(Line, MeasuringARunInIntervalsChangesNothingInIt) {
+  const LineSpec spec = exponential_line({1.0, 1.1, 1.0}, {1, 2});
+  const auto run = [&](std::uint32_t intervals) {
+    Simulation sim(424242, 3);
+    Line line(sim, spec);
+    return line.run({100_s, 1000_s, std::nullopt, intervals});
+  };
+  const LineResult plain = run(0), measured = run(110);
+  EXPECT_EQ(measured.completed, plain.completed);
+  EXPECT_EQ(measured.throughput_per_h, plain.throughput_per_h);
+  EXPECT_EQ(measured.wip, plain.wip);
+  EXPECT_EQ(measured.time_in_system_s, plain.time_in_system_s);
+  EXPECT_EQ(measured.events, plain.events + 109);
+  EXPECT_TRUE(plain.intervals.empty());
+  ASSERT_EQ(measured.intervals.size(), 110u);
+  EXPECT_DOUBLE_EQ(measured.interval_s, 10.0);
+  std::uint64_t completed = 0;
+  double wip = 0;
+  for (std::size_t k = 10; k < 110; ++k) {
+    completed += measured.intervals[k].completed;
+    wip += measured.intervals[k].wip / 100;
+  }
+  EXPECT_EQ(completed, plain.completed);
+  EXPECT_NEAR(wip, plain.wip, 1e-12 * plain.wip);
+  EXPECT_GT(measured.intervals[0].completed, 0u);
+}
+
 TEST(Line, TwoMachinesWithAFiniteBufferMatchTheMarkovChain) {
   const MarkovLine exact({1.0, 1.2}, {2});
   const auto results = replicate(exponential_line({1.0, 1.2}, {2}), 10, 1000_s, 20000_s);
