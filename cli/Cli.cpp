@@ -24,6 +24,7 @@
 #include "experiments/Sensitivity.hpp"
 #include "experiments/Sweep.hpp"
 #include "experiments/Validation.hpp"
+#include "experiments/WarmupStudy.hpp"
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -250,6 +251,38 @@ void add_compare(CLI::App& app, Context& context) {
       print_json(c.json());
     } else {
       fmt::print("{}", c.text());
+    }
+    context.status = 0;
+  });
+}
+
+void add_warmup(CLI::App& app, Context& context) {
+  struct Options {
+    RunOptions run;
+    std::uint32_t intervals = 1000;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = scenario_command(
+      app, "warmup",
+      "Whether the scenario's warm-up is long enough: where its runs' WIP and throughput settle "
+      "(MSER-5)",
+      std::shared_ptr<RunOptions>(o, &o->run));
+  cmd->add_flag("--json", o->run.json, "print the study as one JSON object, with each series");
+  cmd->add_option("--replications", o->run.replications, "override [run] replications")
+      ->check(whole_number(1, models::Limits::kReplications));
+  cmd->add_option("--seed", o->run.seed, "override [run] seed")->check(whole_number(0, INT64_MAX));
+  cmd->add_option("--horizon", o->run.horizon, "override [run] with a horizon, e.g. \"8 h\"");
+  cmd->add_option("--intervals", o->intervals,
+                  "intervals the run is measured in, warm-up included (default 1000)")
+      ->check(whole_number(10, 100000));
+  cmd->add_option("--jobs", o->run.jobs, "threads (default: all cores; the numbers are the same)");
+  cmd->callback([o, &context] {
+    const scenarios::Scenario s = load(o->run);
+    const experiments::WarmupStudy w = experiments::WarmupStudy::run(s, o->intervals, o->run.jobs);
+    if (o->run.json) {
+      print_json(w.json());
+    } else {
+      fmt::print("{}", w.text());
     }
     context.status = 0;
   });
@@ -678,6 +711,7 @@ int run(int argc, char** argv, const ClusterFactory& cluster) {
   add_validate(app, context);
   add_run(app, context);
   add_compare(app, context);
+  add_warmup(app, context);
   add_analyze(app, context);
   add_schedule(app, context);
   add_animate(app, context);

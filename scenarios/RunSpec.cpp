@@ -3,11 +3,7 @@
 #include <fmt/format.h>
 
 namespace cropline::scenarios {
-namespace {
-
-// A duration in the largest of h, min and s that holds it whole, as a user would write it;
-// otherwise in seconds to the nanosecond.
-std::string shown(engine::Time t) {
+std::string RunSpec::duration(engine::Time t) {
   constexpr engine::Time::rep second = engine::Time::kTicksPerSecond;
   for (const auto& [unit, ticks] :
        {std::pair{"h", 3600 * second}, std::pair{"min", 60 * second}, std::pair{"s", second}}) {
@@ -18,14 +14,12 @@ std::string shown(engine::Time t) {
   return t.to_string();
 }
 
-}  // namespace
-
 std::string RunSpec::window() const {
   const std::string length = items     ? fmt::format("{} items", *items)
-                             : horizon ? shown(*horizon)
+                             : horizon ? duration(*horizon)
                                        : std::string("to the last event");
   if (warmup.ticks() == 0) return length;
-  return fmt::format("{} after a warm-up of {}", length, shown(warmup));
+  return fmt::format("{} after a warm-up of {}", length, duration(warmup));
 }
 
 }  // namespace cropline::scenarios

@@ -36,6 +36,9 @@ struct RunSpec {
   }
   // The observation window as a user would write it: "8 h after a warm-up of 5 min".
   std::string window() const;
+  // A duration in the largest of h, min and s that holds it whole ("90 min"), otherwise in
+  // seconds to the nanosecond.
+  static std::string duration(engine::Time t);
   // How many runs `replications` replications are: one each, or one at every posterior draw.
   std::uint64_t runs(std::uint64_t replications_per_draw) const {
     return parameter_uncertainty ? replications_per_draw * outer_draws : replications_per_draw;

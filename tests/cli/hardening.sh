@@ -190,4 +190,15 @@ for cmd in run compare; do
     { echo "FAIL: $cmd --json wrote bytes that are no UTF-8"; failed=1; }
 done
 
+# A warm-up study holds every run's intervals: past its limit it is refused before any run.
+expect 2 "1000 runs of 100000 intervals are 200000000 values; a warm-up study holds at most" -- \
+  timeout 20 "$cropline" warmup "$kale" --replications 1000 --intervals 100000
+# A sweep where a scenario belongs, and the other way round, is told what it is, once.
+expect 2 "sweep.toml:[0-9]+:[0-9]+: error: this file is a sweep \\(it has \\[sweep\\]\\), not a scenario" -- \
+  "$cropline" warmup "$sweep"
+[[ $(wc -l < "$work/err") == 1 ]] || { echo "FAIL: a sweep run as a scenario: $(cat "$work/err")"; failed=1; }
+expect 2 "kale.toml:[0-9]+:[0-9]+: error: this file is a scenario \\(it has \\[scenario\\]\\), not a sweep" -- \
+  "$cropline" batch "$kale" --db "$work/c.db"
+[[ ! -e "$work/c.db" ]] || { echo "FAIL: batch of a scenario made a store"; failed=1; }
+
 ((failed == 0)) && echo "PASS"

@@ -1,3 +1,4 @@
 add_cropline_test(experiments_tests
   SOURCES ComparisonTest.cpp OptimizerTest.cpp SensitivityTest.cpp SweepTest.cpp ValidationTest.cpp
+    WarmupStudyTest.cpp
   LIBRARIES cropline::experiments)

@@ -1,0 +1,68 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/ConfidenceInterval.hpp"
+#include "engine/Mser.hpp"
+#include "scenarios/Scenario.hpp"
+
+namespace cropline::experiments {
+
+// Whether a scenario's warm-up is long enough. Every run of the scenario is measured from its
+// start, warm-up included, in equal intervals; each interval's WIP (time-average) and
+// throughput are averaged over the runs, and MSER-5 (engine::Mser) finds in each series where
+// the start-up transient ends. A warm-up shorter than that leaves part of the start-up in
+// every forecast: a belt still filling, a queue still growing. Whether that part matters is
+// asked of the runs themselves: the mean after MSER's cut less the mean after the warm-up,
+// paired in each run, with its Student t interval over the runs, which are independent where
+// the intervals of one run are not.
+struct WarmupStudy {
+  struct Series {
+    std::string name;            // "wip", "throughput_per_h"
+    std::vector<double> values;  // by interval, the mean over the runs
+    engine::Mser mser;
+    double settles_s = 0;  // the intervals MSER deletes, as a time from the start
+    // The series' mean over the intervals after the scenario's warm-up, and how much later a
+    // start at MSER's cut moves it: the cut's mean less the warm-up's, in each run, with its
+    // 95 % interval over the runs.
+    double mean_after_warmup = 0;
+    engine::ConfidenceInterval shift;
+    // What the shift must exceed to count: the larger of its interval's half-width over the
+    // runs and twice the standard error of the batch means MSER keeps. The runs' spread is
+    // the noise where runs differ; the batches' where they do not, as with an output periodic
+    // from the start in every run, which the intervals cut at different phases.
+    double noise() const;
+    // "enough" where the series settles within the warm-up, or later but the shift is within
+    // its noise (what the warm-up leaves of the start-up is lost in it); "short" where it is
+    // not; "not settled" where MSER finds no end in the first half of the run.
+    std::string verdict(double warmup_s) const;
+  };
+
+  std::string scenario;
+  std::string window;  // the scenario's, as RunSpec::window() gives it
+  std::uint64_t runs = 0;
+  std::uint32_t intervals = 0;
+  double interval_s = 0;
+  double warmup_s = 0;
+  std::vector<Series> series;
+
+  // At most this many interval values, over every run and both series, are held.
+  static constexpr std::uint64_t kMaxValues = 20'000'000;
+  // Throws InputError for a scenario that runs to an item count (the intervals need an end),
+  // of one run (the shift needs two), or of more runs than kMaxValues allows.
+  static WarmupStudy run(const scenarios::Scenario& s, std::uint32_t intervals = 1000,
+                         unsigned jobs = 0);
+  // The warm-up the series ask for, the latest of their ends; none where one has not settled.
+  std::optional<double> suggested_s() const;
+  // "enough" if every series' verdict is, else "not settled" if one's is, else "short".
+  std::string verdict() const;
+  std::string text() const;
+  nlohmann::json json() const;
+};
+
+}  // namespace cropline::experiments
