@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <charconv>
 #include <climits>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <fstream>
@@ -100,7 +101,32 @@ struct RunOptions {
   std::optional<std::string> trace;
   bool deterministic = false;
   unsigned jobs = 0;
+  std::optional<std::string> half_width;  // KPI=X: run to that precision
+  std::uint64_t max_replications = 1000;
 };
+
+// "--half-width good_per_h=5": the KPI and the half-width to run it to.
+scenarios::ScenarioRunner::Precision precision_option(const std::string& text,
+                                                      std::uint64_t max_replications) {
+  const auto eq = text.find('=');
+  double value = 0;
+  if (eq != std::string::npos) {
+    const char* begin = text.data() + eq + 1;
+    const char* end = text.data() + text.size();
+    const auto [stop, ec] = std::from_chars(begin, end, value);
+    if (ec == std::errc() && stop == end && eq > 0) {
+      if (!(value > 0) || !std::isfinite(value)) {
+        throw InputError(
+            fmt::format("--half-width: the half-width must be a positive number, found '{}'",
+                        text.substr(eq + 1)));
+      }
+      return {text.substr(0, eq), value, max_replications};
+    }
+  }
+  throw InputError(fmt::format(
+      "--half-width: expected KPI=HALF_WIDTH in the KPI's unit, such as good_per_h=5, found '{}'",
+      text));
+}
 
 // A time given on the command line, such as "90 s" or "2 min", checked as a scenario's times
 // are: a positive one (a horizon) or one that is not negative (a window's end).
@@ -184,8 +210,22 @@ void add_run(CLI::App& app, Context& context) {
   cmd->add_option("--jobs", o->jobs,
                   "threads for the replications (default: all cores; the numbers are the same "
                   "for any)");
+  CLI::Option* half_width = cmd->add_option(
+      "--half-width", o->half_width,
+      "add replications until this KPI's 95 % half-width is at most this, e.g. good_per_h=5 (in "
+      "the KPI's unit); --replications is the first round");
+  cmd->add_option("--max-replications", o->max_replications,
+                  "with --half-width: stop at this many replications (default 1000)")
+      ->check(whole_number(2, models::Limits::kReplications))
+      ->needs(half_width);
   cmd->callback([o, &context] {
     const scenarios::Scenario s = load(*o);
+    std::optional<scenarios::ScenarioRunner::Precision> precision;
+    if (o->half_width) precision = precision_option(*o->half_width, o->max_replications);
+    const auto run = [&](engine::Trace* trace, unsigned jobs, const auto& progress) {
+      return precision ? scenarios::ScenarioRunner::run(s, *precision, trace, jobs, progress)
+                       : scenarios::ScenarioRunner::run(s, trace, jobs, progress);
+    };
     const bool traced = o->trace || s.trace;
     const std::string trace_path = o->trace.value_or(o->file + ".trace.csv");
     if (traced && reports::OutputFile::same_file(trace_path, o->file)) {
@@ -205,11 +245,11 @@ void add_run(CLI::App& app, Context& context) {
             out.add(reports::Export::trace_csv_header());
             engine::Trace trace(
                 [&](const engine::TraceRecord& r) { out.add(reports::Export::trace_csv_row(r)); });
-            summary = scenarios::ScenarioRunner::run(s, &trace, o->jobs, progress);
+            summary = run(&trace, o->jobs, progress);
             out.flush();
           });
     } else {
-      summary = scenarios::ScenarioRunner::run(s, nullptr, o->jobs, progress);
+      summary = run(nullptr, o->jobs, progress);
     }
     if (o->json) {
       print_json(summary->to_json());

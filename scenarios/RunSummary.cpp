@@ -83,6 +83,12 @@ nlohmann::json RunSummary::to_json() const {
   j["warnings"] = warnings;
   for (const auto& [table, file] : trials)
     j["trials"].push_back({{"table", table}, {"file", file}});
+  if (target) {
+    j["target"] = {{"kpi", target->kpi},
+                   {"half_width", target->half_width},
+                   {"max_replications", target->max_replications},
+                   {"reached", target->reached}};
+  }
   j["machines"] = nlohmann::json::object();
   for (const Machine& m : machines) {
     nlohmann::json& mj = j["machines"][m.name];
@@ -103,6 +109,14 @@ std::string RunSummary::to_table() const {
         "  uncertainty interval of the long-run value given the calibration data (does not);\n"
         "  the share of a run's variance that comes from the parameters\n\n",
         scenario, replications, each(window), replications / outer_draws, outer_draws, seed);
+  }
+  if (target) {
+    out += target->reached ? fmt::format("  run to {} +- {:g}: reached with {} replications\n",
+                                         target->kpi, target->half_width, replications)
+                           : fmt::format(
+                                 "  run to {} +- {:g}: NOT reached within {} replications "
+                                 "(--max-replications)\n",
+                                 target->kpi, target->half_width, replications);
   }
   for (const std::string& w : warnings) out += "  WARNING: " + w + "\n";
   for (const auto& [table, file] : trials) {

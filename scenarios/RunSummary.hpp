@@ -36,14 +36,23 @@ struct RunSummary {
   std::vector<Kpi> kpis;
   std::vector<Machine> machines;
   std::vector<std::string> warnings;
+  // Where the replications were run to a precision: what was asked and what came of it.
+  struct Target {
+    std::string kpi;
+    double half_width = 0;
+    std::uint64_t max_replications = 0;
+    bool reached = false;
+  };
+  std::optional<Target> target;
   // The papers' tables the scenario replaced by the user's own trials: (table, file).
   std::vector<std::pair<std::string, std::string>> trials;
 
   const engine::ConfidenceInterval& kpi(const std::string& name) const;
   // {"scenario", "replications", "kpis": {name: {"mean", "ci95": [lo, hi], "half_width"}},
   //  "machines": {name: {state: {...}}}, "warnings": [...], and, where the scenario
-  //  calibrates from the user's trials, "trials": [{"table", "file"}]}; an undefined interval
-  //  is null.
+  //  calibrates from the user's trials, "trials": [{"table", "file"}], and, where run to a
+  //  precision, "target": {"kpi", "half_width", "max_replications", "reached"}}; an
+  //  undefined interval is null.
   // A KPI named "group.name" (failures.not_picked) nests as kpis.group.name. Under parameter
   // uncertainty, "outer_draws" and each KPI's "uncertainty": {"interval95", "half_width",
   // "parameter_share", "noise_share", "groups": {name: {"share", "half_width_if_repeated"}}}

@@ -1,17 +1,21 @@
 #include "scenarios/ScenarioRunner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include <fmt/format.h>
 
+#include "engine/InputError.hpp"
 #include "engine/InputUncertainty.hpp"
 #include "engine/Simulation.hpp"
 #include "models/calibration/CalibrationSet.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "models/line/KpiVocabulary.hpp"
+#include "models/line/Limits.hpp"
 #include "models/line/Line.hpp"
 #include "scenarios/ReplicationPool.hpp"
+#include "scenarios/Suggestion.hpp"
 
 namespace cropline::scenarios {
 namespace {
@@ -172,11 +176,84 @@ RunSummary ScenarioRunner::run(const Scenario& s, engine::Trace* trace0, unsigne
   auto results = run_designs(s, designs, trace0, jobs, progress);
   RunSummary summary = summarize(s, results[0]);
   if (groups.empty()) return summary;
-  const GroupVariances variances = group_variances(s, groups, std::span(results).subspan(1));
+  attribute(summary, group_variances(s, groups, std::span(results).subspan(1)));
+  return summary;
+}
+
+void ScenarioRunner::attribute(RunSummary& summary, const GroupVariances& variances) {
   for (RunSummary::Kpi& k : summary.kpis) {
     if (const auto it = variances.find(k.name); it != variances.end() && k.uncertainty) {
       k.uncertainty->attribute(it->second);
     }
+  }
+}
+
+RunSummary ScenarioRunner::run(const Scenario& s, const Precision& precision, engine::Trace* trace0,
+                               unsigned jobs, const Progress& progress) {
+  if (!models::KpiVocabulary::find(precision.kpi)) {
+    const auto guess = Suggestion::closest(precision.kpi, models::KpiVocabulary::names());
+    throw InputError(fmt::format("unknown KPI '{}' to run to a precision{}", precision.kpi,
+                                 guess ? fmt::format("; did you mean '{}'?", *guess) : ""));
+  }
+  if (!(precision.half_width > 0) || !std::isfinite(precision.half_width)) {
+    throw InputError(
+        fmt::format("the half-width to run '{}' to must be a positive number", precision.kpi));
+  }
+  if (s.run.parameter_uncertainty) {
+    throw InputError(fmt::format(
+        "'{}' runs under parameter uncertainty: its Monte Carlo interval is over the means of "
+        "its {} posterior draws, which more replications at each draw do not bring together; "
+        "raise [run] outer_draws instead",
+        s.name, s.run.outer_draws));
+  }
+  if (precision.max_replications > std::uint64_t(models::Limits::kReplications)) {
+    throw InputError(fmt::format("a scenario runs at most {} replications, not {}",
+                                 models::Limits::kReplications, precision.max_replications));
+  }
+  Scenario t = s;
+  // The first round as the scenario says, but at least two replications for an interval.
+  const std::uint64_t step = std::max<std::uint64_t>(2, s.run.replications);
+  std::uint64_t n = std::min(step, precision.max_replications);
+  std::vector<models::LineResult> results;
+  RunSummary summary;
+  for (;;) {
+    t.run.replications = n;
+    const std::uint64_t have = results.size(), runs = t.run.runs();
+    results.resize(runs);
+    ReplicationPool(jobs).run<models::LineResult>(
+        runs - have,
+        [&](std::size_t i) {
+          const std::uint64_t r = have + i;
+          return run_replication(t, r, r == 0 ? trace0 : nullptr);
+        },
+        [&](std::size_t i, models::LineResult&& result) {
+          results[have + i] = std::move(result);
+          if (progress) progress(have + i + 1, runs);
+        });
+    summary = summarize(t, results);
+    const auto kpi =
+        std::find_if(summary.kpis.begin(), summary.kpis.end(),
+                     [&](const RunSummary::Kpi& k) { return k.name == precision.kpi; });
+    if (kpi == summary.kpis.end()) {
+      throw InputError(
+          fmt::format("'{}' does not report '{}', which it was asked to run to a "
+                      "precision of",
+                      s.name, precision.kpi));
+    }
+    const double hw = kpi->ci.half_width;
+    const bool reached = hw <= precision.half_width;
+    if (reached || n >= precision.max_replications) {
+      summary.target = RunSummary::Target{precision.kpi, precision.half_width,
+                                          precision.max_replications, reached};
+      break;
+    }
+    // The half-width falls as one over the square root of the replications.
+    const double needed =
+        std::isfinite(hw)
+            ? std::ceil(double(n) * (hw / precision.half_width) * (hw / precision.half_width))
+            : 0.0;
+    const double next = std::max(double(n + step), std::min(needed, 1e18));
+    n = std::min(precision.max_replications, std::uint64_t(next));
   }
   return summary;
 }

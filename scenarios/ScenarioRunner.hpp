@@ -26,8 +26,7 @@ class ScenarioRunner {
   // `intervals`, when not 0, measures the run from its start in that many equal intervals.
   static models::LineResult run_replication(
       const Scenario& s, std::uint64_t run, engine::Trace* trace = nullptr,
-      models::ParameterGroups groups = models::ParameterGroups::all(),
-      std::uint32_t intervals = 0);
+      models::ParameterGroups groups = models::ParameterGroups::all(), std::uint32_t intervals = 0);
   // The KPIs of one run, by name, in a fixed order (those the scenario asks for).
   static std::vector<std::pair<std::string, double>> kpi_values(const Scenario& s,
                                                                 const models::LineResult& r);
@@ -50,6 +49,23 @@ class ScenarioRunner {
   // records run 0's activities. `progress`, when given, hears (runs done, runs) after each.
   static RunSummary run(const Scenario& s, engine::Trace* trace0 = nullptr, unsigned jobs = 0,
                         const std::function<void(std::uint64_t, std::uint64_t)>& progress = {});
+  // A precision to run to: `kpi`'s 95 % half-width, as `run` prints it, at most `half_width`.
+  struct Precision {
+    std::string kpi;
+    double half_width = 0;
+    std::uint64_t max_replications = 1000;
+  };
+  // Replications are added in rounds until the precision is reached or `max_replications`
+  // have run: each round asks for the replications the last half-width says are needed
+  // (it falls as one over their square root), and at least the scenario's replications more.
+  // Run r is the same run however many are run, so the summary is `run`'s with the final
+  // replications, to the bit; it says what was asked and whether it was reached. Throws
+  // InputError for a KPI the vocabulary does not have or the scenario does not report, and
+  // under parameter uncertainty, whose interval narrows with posterior draws, not with
+  // replications.
+  static RunSummary run(const Scenario& s, const Precision& precision,
+                        engine::Trace* trace0 = nullptr, unsigned jobs = 0,
+                        const std::function<void(std::uint64_t, std::uint64_t)>& progress = {});
 
  private:
   using Progress = std::function<void(std::uint64_t, std::uint64_t)>;
@@ -58,6 +74,8 @@ class ScenarioRunner {
       const Scenario& s, const std::vector<models::ParameterGroups>& designs, engine::Trace* trace0,
       unsigned jobs, const Progress& progress);
   static std::vector<models::ParameterGroup> groups_of(const Scenario& s);
+  // Each KPI's uncertainty attributed to the parameter groups, from their runs alone.
+  static void attribute(RunSummary& summary, const GroupVariances& variances);
 };
 
 }  // namespace cropline::scenarios

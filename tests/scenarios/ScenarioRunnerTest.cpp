@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/ConfidenceInterval.hpp"
+#include "engine/InputError.hpp"
 #include "engine/Quantiles.hpp"
 #include "engine/Trace.hpp"
 #include "models/calibration/BroccoliCalibration.hpp"
@@ -474,6 +475,75 @@ TEST(ScenarioRunner, ACellsOutcomeRoutesItsFailedItemsByHowTheyFailed) {
   EXPECT_GE(r.scrapped + 1, other);
   EXPECT_LE(*r.reworked, stuck);
   EXPECT_GE(*r.reworked + 36, stuck);
+}
+
+// Run to a precision: the rounds stop once the half-width `run` prints is within the target,
+// and the summary is that of a plain run of the final replications, to the bit, since run r
+// is the same run however many are run.
+TEST(ScenarioRunner, RunToAPrecisionIsAPlainRunOfItsFinalReplications) {
+  Scenario s = example("three_station_line.toml");
+  s.run.horizon = engine::Time::seconds(2000);
+  s.run.replications = 4;
+  const RunSummary plain4 = ScenarioRunner::run(s, nullptr, 1);
+  const double target = plain4.kpi("throughput_per_h").half_width / 2;
+  const RunSummary r = ScenarioRunner::run(s, {"throughput_per_h", target, 1000}, nullptr, 2);
+  ASSERT_TRUE(r.target);
+  EXPECT_TRUE(r.target->reached);
+  EXPECT_EQ(r.target->kpi, "throughput_per_h");
+  EXPECT_LE(r.kpi("throughput_per_h").half_width, target);
+  // The first round, the scenario's four, was not enough.
+  EXPECT_GT(r.replications, 4u);
+  s.run.replications = r.replications;
+  const RunSummary plain = ScenarioRunner::run(s, nullptr, 2);
+  ASSERT_EQ(r.kpis.size(), plain.kpis.size());
+  for (std::size_t k = 0; k < r.kpis.size(); ++k) {
+    EXPECT_EQ(r.kpis[k].ci.mean, plain.kpis[k].ci.mean) << r.kpis[k].name;
+    EXPECT_EQ(r.kpis[k].ci.half_width, plain.kpis[k].ci.half_width) << r.kpis[k].name;
+  }
+  EXPECT_EQ(r.to_json()["target"]["reached"], true);
+  EXPECT_NE(r.to_table().find(fmt::format("\n  run to throughput_per_h +- {:g}: reached with {} "
+                                          "replications\n",
+                                          target, r.replications)),
+            std::string::npos);
+}
+
+TEST(ScenarioRunner, APrecisionNotReachedStopsAtTheMaximum) {
+  Scenario s = example("three_station_line.toml");
+  s.run.horizon = engine::Time::seconds(2000);
+  s.run.replications = 2;
+  const RunSummary r = ScenarioRunner::run(s, {"throughput_per_h", 1e-6, 5}, nullptr, 1);
+  ASSERT_TRUE(r.target);
+  EXPECT_FALSE(r.target->reached);
+  EXPECT_EQ(r.replications, 5u);
+  EXPECT_NE(r.to_table().find("  run to throughput_per_h +- 1e-06: NOT reached within 5 "
+                              "replications (--max-replications)\n"),
+            std::string::npos);
+}
+
+TEST(ScenarioRunner, APrecisionIsRefusedWhereItCannotBeRunTo) {
+  Scenario s = example("three_station_line.toml");
+  s.run.horizon = engine::Time::seconds(200);
+  const auto message = [&](const Scenario& t, const char* kpi) {
+    try {
+      (void)ScenarioRunner::run(t, {kpi, 1, 10}, nullptr, 1);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message(s, "good_per_hour"),
+            "unknown KPI 'good_per_hour' to run to a precision; did you mean 'good_per_h'?");
+  EXPECT_EQ(message(s, "good_per_h"),
+            "'three-station line' does not report 'good_per_h', which it was asked to run to a "
+            "precision of");
+  Scenario u =
+      ScenarioLoader::load_file(fmt::format("{}/broccoli_row.toml", CROPLINE_SCENARIOS_DIR));
+  u.run.parameter_uncertainty = true;
+  u.run.outer_draws = 5;
+  EXPECT_EQ(message(u, "good_per_h"),
+            "'broccoli row' runs under parameter uncertainty: its Monte Carlo interval is over "
+            "the means of its 5 posterior draws, which more replications at each draw do not "
+            "bring together; raise [run] outer_draws instead");
 }
 
 }  // namespace
