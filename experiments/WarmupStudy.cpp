@@ -50,13 +50,20 @@ WarmupStudy WarmupStudy::run(const scenarios::Scenario& s, std::uint32_t interva
         "--replications or --intervals",
         runs, intervals, runs * intervals * 2, kMaxValues));
   }
+  const engine::Time length = s.run.warmup + *s.run.horizon;
+  if (length.ticks() < std::int64_t(intervals)) {
+    throw InputError(fmt::format(
+        "'{}' runs {} in all, less than {} intervals of the clock's 1 ns: fewer --intervals or a "
+        "longer --horizon",
+        s.name, scenarios::RunSpec::duration(length), intervals));
+  }
   WarmupStudy out;
   out.scenario = s.name;
   out.window = s.run.window();
   out.runs = runs;
   out.intervals = intervals;
   out.warmup_s = s.run.warmup.to_seconds();
-  out.interval_s = (s.run.warmup + *s.run.horizon).to_seconds() / intervals;
+  out.interval_s = length.to_seconds() / intervals;
   // By series, run and interval: each run's WIP and throughput per hour.
   std::vector<std::vector<std::vector<double>>> values(
       2, std::vector<std::vector<double>>(runs, std::vector<double>(intervals)));

@@ -103,6 +103,22 @@ TEST(WarmupStudy, AGrowingQueueHasNotSettled) {
   EXPECT_TRUE(w.json()["series"]["wip"]["settles_s"].is_null());
 }
 
+TEST(WarmupStudy, IntervalsShorterThanTheClocksTickAreRefused) {
+  scenarios::Scenario s =
+      scenarios::ScenarioLoader::load_string(filling_buffer("0 s"), "fill.toml");
+  s.run.horizon = engine::Time::from_ticks(999);
+  try {
+    (void)WarmupStudy::run(s, 1000);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "'filling buffer' runs 0.000000999 s in all, less than 1000 intervals of the "
+              "clock's 1 ns: fewer --intervals or a longer --horizon");
+  }
+  s.run.horizon = engine::Time::from_ticks(1000);
+  EXPECT_DOUBLE_EQ(WarmupStudy::run(s, 1000, 1).interval_s, 1e-9);
+}
+
 TEST(WarmupStudy, ARunToAnItemCountIsRefused) {
   std::string text = filling_buffer("0 s");
   text.replace(text.find("horizon = \"2000 s\""), 18, "items = 500");
