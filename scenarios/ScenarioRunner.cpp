@@ -219,6 +219,7 @@ RunSummary ScenarioRunner::run(const Scenario& s, const Precision& precision, en
   for (;;) {
     t.run.replications = n;
     const std::uint64_t have = results.size(), runs = t.run.runs();
+    std::uint64_t done = have;
     results.resize(runs);
     ReplicationPool(jobs).run<models::LineResult>(
         runs - have,
@@ -228,7 +229,7 @@ RunSummary ScenarioRunner::run(const Scenario& s, const Precision& precision, en
         },
         [&](std::size_t i, models::LineResult&& result) {
           results[have + i] = std::move(result);
-          if (progress) progress(have + i + 1, runs);
+          if (progress) progress(++done, runs);
         });
     summary = summarize(t, results);
     const auto kpi =
