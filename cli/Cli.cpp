@@ -48,6 +48,7 @@
 #include "reports/Report.hpp"
 #include "reports/ResultStore.hpp"
 #include "reports/TornadoSvg.hpp"
+#include "reports/WarmupSvg.hpp"
 #include "scenarios/QuantityParser.hpp"
 #include "scenarios/ScenarioDescription.hpp"
 #include "scenarios/ScenarioError.hpp"
@@ -300,6 +301,7 @@ void add_warmup(CLI::App& app, Context& context) {
   struct Options {
     RunOptions run;
     std::uint32_t intervals = 1000;
+    std::optional<std::string> svg;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = scenario_command(
@@ -315,10 +317,14 @@ void add_warmup(CLI::App& app, Context& context) {
   cmd->add_option("--intervals", o->intervals,
                   "intervals the run is measured in, warm-up included (default 1000)")
       ->check(whole_number(10, 100000));
+  cmd->add_option("--svg", o->svg,
+                  "write each series over the run, with the warm-up and the cut, to this SVG");
   cmd->add_option("--jobs", o->run.jobs, "threads (default: all cores; the numbers are the same)");
   cmd->callback([o, &context] {
     const scenarios::Scenario s = load(o->run);
+    if (o->svg) reports::OutputFile::check(*o->svg, {o->run.file});  // before the study
     const experiments::WarmupStudy w = experiments::WarmupStudy::run(s, o->intervals, o->run.jobs);
+    if (o->svg) reports::OutputFile::write(*o->svg, reports::WarmupSvg::render(w), {o->run.file});
     if (o->run.json) {
       print_json(w.json());
     } else {

@@ -49,6 +49,7 @@ add_library(cropline_reports
   GanttSvg.cpp
   LineLayout.cpp
   TornadoSvg.cpp
+  WarmupSvg.cpp
   Markup.cpp
   OutputFile.cpp
   Report.cpp

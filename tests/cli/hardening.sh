@@ -193,6 +193,9 @@ done
 # A warm-up study holds every run's intervals: past its limit it is refused before any run.
 expect 2 "1000 runs of 100000 intervals are 200000000 values; a warm-up study holds at most" -- \
   timeout 20 "$cropline" warmup "$kale" --replications 1000 --intervals 100000
+expect 2 "kale.toml is also an input of this command" -- \
+  "$cropline" warmup "$kale" --replications 2 --svg "$kale"
+cmp -s "$kale" "$root/scenarios/kale_pipeline.toml" || { echo "FAIL: warmup --svg overwrote the scenario"; failed=1; }
 # A sweep where a scenario belongs, and the other way round, is told what it is, once.
 expect 2 "sweep.toml:[0-9]+:[0-9]+: error: this file is a sweep \\(it has \\[sweep\\]\\), not a scenario" -- \
   "$cropline" warmup "$sweep"

@@ -1,4 +1,4 @@
-add_cropline_test(reports_tests SOURCES CsvWriterTest.cpp ExportTest.cpp GanttSvgTest.cpp LineLayoutTest.cpp OutputFileTest.cpp ReportTest.cpp TableTextTest.cpp
+add_cropline_test(reports_tests SOURCES CsvWriterTest.cpp ExportTest.cpp GanttSvgTest.cpp LineLayoutTest.cpp WarmupSvgTest.cpp OutputFileTest.cpp ReportTest.cpp TableTextTest.cpp
                                           ResultStoreTest.cpp
                   LIBRARIES cropline::reports)
 add_test(NAME reports.report_renders_in_chromium

@@ -9,17 +9,14 @@
 #include "models/presets/KaleHarvester.hpp"
 #include "reports/GanttSvg.hpp"
 #include "scheduling/ScheduleBuilder.hpp"
+#include "tests/reports/Occurrences.hpp"
 
 namespace cropline::reports {
 using scheduling::CellSchedule;
 using scheduling::ScheduleBuilder;
 namespace {
 
-std::size_t count(const std::string& text, const std::string& what) {
-  std::size_t n = 0;
-  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-  return n;
-}
+using testing::occurrences;
 
 TEST(GanttSvg, OneBarPerTimedOperationCriticalInRed) {
   models::KaleHarvester::Spec spec;
@@ -35,16 +32,16 @@ TEST(GanttSvg, OneBarPerTimedOperationCriticalInRed) {
   EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
   // Six arm operations (all critical), the index and the belt's headway. The return ends
   // exactly where the next cycle begins, so it needs no second bar.
-  EXPECT_EQ(count(svg, "<title>"), 8u);
-  EXPECT_EQ(count(svg, "fill=\"#b2182b\" stroke"), 6u);
-  EXPECT_EQ(count(svg, ", critical</title>"), 6u);
+  EXPECT_EQ(occurrences(svg, "<title>"), 8u);
+  EXPECT_EQ(occurrences(svg, "fill=\"#b2182b\" stroke"), 6u);
+  EXPECT_EQ(occurrences(svg, ", critical</title>"), 6u);
   EXPECT_NE(svg.find(">harvester/pipeline</text>"), std::string::npos);
   EXPECT_NE(svg.find(">belt</text>"), std::string::npos);
   // A legend names the colours.
   EXPECT_NE(svg.find(">critical operation (on the bottleneck circuit)</text>"), std::string::npos);
   EXPECT_NE(svg.find(">other operation</text>"), std::string::npos);
   // Bars wide enough carry their operation's name.
-  EXPECT_GE(count(svg, "fill=\"#ffffff\" font-size=\"11\""), 3u);
+  EXPECT_GE(occurrences(svg, "fill=\"#ffffff\" font-size=\"11\""), 3u);
   // Bars come in cycle order: their start times (wrapped into the cycle) never decrease.
   std::vector<double> starts;
   for (std::size_t at = svg.find(" s from "); at != std::string::npos;
