@@ -283,11 +283,24 @@ void add_compare(CLI::App& app, Context& context) {
   cmd->add_flag("--deterministic", o->run.deterministic,
                 "every crop cell succeeds at every attempt and nothing breaks down");
   cmd->add_option("--jobs", o->run.jobs, "threads (default: all cores; the numbers are the same)");
+  CLI::Option* half_width = cmd->add_option(
+      "--half-width", o->run.half_width,
+      "add replications to both until this KPI's paired difference has a 95 % half-width of at "
+      "most this, e.g. good_per_h=2 (in the KPI's unit)");
+  cmd->add_option("--max-replications", o->run.max_replications,
+                  "with --half-width: stop at this many replications (default 1000)")
+      ->check(whole_number(2, models::Limits::kReplications))
+      ->needs(half_width);
   cmd->callback([o, &context] {
     const scenarios::Scenario a = load(o->run);
     RunOptions of_b = o->run;
     of_b.file = o->b;
-    const experiments::Comparison c = experiments::Comparison::run(a, load(of_b), o->run.jobs);
+    const scenarios::Scenario b = load(of_b);
+    const experiments::Comparison c =
+        o->run.half_width
+            ? experiments::Comparison::run(
+                  a, b, precision_option(*o->run.half_width, o->run.max_replications), o->run.jobs)
+            : experiments::Comparison::run(a, b, o->run.jobs);
     if (o->run.json) {
       print_json(c.json());
     } else {

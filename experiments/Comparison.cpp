@@ -16,6 +16,7 @@
 #include "scenarios/ReplicationPool.hpp"
 #include "scenarios/RunSummary.hpp"
 #include "scenarios/ScenarioRunner.hpp"
+#include "scenarios/Suggestion.hpp"
 
 namespace cropline::experiments {
 namespace {
@@ -197,6 +198,50 @@ Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
   return out;
 }
 
+Comparison Comparison::run(const Scenario& a, const Scenario& b,
+                           const scenarios::ScenarioRunner::Precision& precision, unsigned jobs) {
+  if (!models::KpiVocabulary::find(precision.kpi)) {
+    const auto guess =
+        scenarios::Suggestion::closest(precision.kpi, models::KpiVocabulary::names());
+    throw InputError(fmt::format("unknown KPI '{}' to run the difference to a precision{}",
+                                 precision.kpi,
+                                 guess ? fmt::format("; did you mean '{}'?", *guess) : ""));
+  }
+  if (a.run.parameter_uncertainty || b.run.parameter_uncertainty) {
+    throw InputError(
+        "under parameter uncertainty the difference's Monte Carlo interval is over the "
+        "posterior draws' means, which more replications at each draw do not bring together; "
+        "raise [run] outer_draws instead");
+  }
+  // The first round as A says, but at least two replications for an interval.
+  const std::uint64_t step = std::max<std::uint64_t>(2, a.run.replications);
+  std::uint64_t n = std::min(step, precision.max_replications);
+  for (;;) {
+    Scenario ta = a, tb = b;
+    ta.run.replications = tb.run.replications = n;
+    Comparison c = run(ta, tb, jobs);
+    const auto row = std::find_if(c.rows.begin(), c.rows.end(),
+                                  [&](const Row& r) { return r.kpi == precision.kpi; });
+    if (row == c.rows.end()) {
+      throw InputError(fmt::format("'{}' is not a KPI that both '{}' and '{}' report",
+                                   precision.kpi, a.name, b.name));
+    }
+    const double hw = row->difference.half_width;
+    const bool reached = hw <= precision.half_width;
+    if (reached || n >= precision.max_replications) {
+      c.target = Target{precision.kpi, precision.half_width, precision.max_replications, reached};
+      return c;
+    }
+    // The half-width falls as one over the square root of the replications.
+    const double needed =
+        std::isfinite(hw)
+            ? std::ceil(double(n) * (hw / precision.half_width) * (hw / precision.half_width))
+            : 0.0;
+    n = std::min(precision.max_replications,
+                 std::uint64_t(std::max(double(n + step), std::min(needed, 1e18))));
+  }
+}
+
 nlohmann::json Comparison::json() const {
   nlohmann::json kpis = nlohmann::json::object();
   for (const Row& r : rows) {
@@ -221,6 +266,11 @@ nlohmann::json Comparison::json() const {
           {"replications", replications},
           {"runs", runs},
           {"notes", notes},
+          {"target", target ? nlohmann::json{{"kpi", target->kpi},
+                                             {"half_width", target->half_width},
+                                             {"max_replications", target->max_replications},
+                                             {"reached", target->reached}}
+                            : nlohmann::json(nullptr)},
           {"kpis", kpis},
           {"machines", machines},
           {"only_a", only_a},
@@ -233,6 +283,11 @@ std::string Comparison::text() const {
       "{} runs each, seed {}, paired by run (common random numbers); 95 % intervals, each "
       "KPI's on its own\n",
       runs, seed);
+  if (target) {
+    out += fmt::format("  run to the difference in {} +- {:g}: {} {} replications\n", target->kpi,
+                       target->half_width, target->reached ? "reached with" : "NOT reached within",
+                       replications);
+  }
   for (const std::string& n : notes) out += "  NOTE: " + n + "\n";
   std::size_t name_width = 3, a_width = 1, b_width = 1, d_width = 15;
   std::vector<std::string> cells_a, cells_b, cells_d;

@@ -10,6 +10,7 @@
 
 #include "engine/ConfidenceInterval.hpp"
 #include "scenarios/Scenario.hpp"
+#include "scenarios/ScenarioRunner.hpp"
 
 namespace cropline::experiments {
 
@@ -59,8 +60,25 @@ struct Comparison {
   // KPIs that only one side reports (a sink or a crop cell the other lacks).
   std::vector<std::string> only_a, only_b;
 
+  // Where the runs were added to a precision of one KPI's paired difference: what was asked
+  // and whether it was reached.
+  struct Target {
+    std::string kpi;
+    double half_width = 0;
+    std::uint64_t max_replications = 0;
+    bool reached = false;
+  };
+  std::optional<Target> target;
+
   // Throws InputError when the two cannot be paired.
   static Comparison run(const scenarios::Scenario& a, scenarios::Scenario b, unsigned jobs = 0);
+  // Both with more replications in rounds, as `run --half-width` adds them, until the paired
+  // difference of `precision.kpi` has a 95 % half-width of at most `precision.half_width`:
+  // is B better by more than the noise? Each round is a comparison of its own replications,
+  // so the result is `run`'s with the final replications, to the bit. Throws InputError for a
+  // KPI that A and B do not both report, and under parameter uncertainty.
+  static Comparison run(const scenarios::Scenario& a, const scenarios::Scenario& b,
+                        const scenarios::ScenarioRunner::Precision& precision, unsigned jobs = 0);
   nlohmann::json json() const;
   std::string text() const;
 };

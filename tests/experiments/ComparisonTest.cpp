@@ -195,5 +195,63 @@ TEST(Comparison, OnlyOneDesignIsPaired) {
   }
 }
 
+// Run to a precision of a paired difference: the rounds stop once its half-width is within
+// the target, and the comparison is a plain one of the final replications, to the bit.
+TEST(Comparison, RunToAPrecisionIsAPlainComparisonOfItsFinalReplications) {
+  const scenarios::Scenario a = reference("kale_pipeline.toml", 3);
+  const scenarios::Scenario b = reference("kale_pipeline_k2.toml", 3);
+  const double first = row(Comparison::run(a, b, 1), "good_per_h").difference.half_width;
+  const Comparison c = Comparison::run(a, b, {"good_per_h", first / 2, 1000}, 2);
+  ASSERT_TRUE(c.target);
+  EXPECT_TRUE(c.target->reached);
+  EXPECT_GT(c.replications, 3u);
+  EXPECT_LE(row(c, "good_per_h").difference.half_width, first / 2);
+  EXPECT_TRUE(c.notes.empty());  // B's replications are the rounds', as A's
+  scenarios::Scenario fa = a, fb = b;
+  fa.run.replications = fb.run.replications = c.replications;
+  const Comparison plain = Comparison::run(fa, fb, 2);
+  ASSERT_EQ(c.rows.size(), plain.rows.size());
+  for (std::size_t k = 0; k < c.rows.size(); ++k) {
+    EXPECT_EQ(c.rows[k].difference.mean, plain.rows[k].difference.mean) << c.rows[k].kpi;
+    EXPECT_EQ(c.rows[k].difference.half_width, plain.rows[k].difference.half_width)
+        << c.rows[k].kpi;
+  }
+  EXPECT_NE(c.text().find(fmt::format(
+                "\n  run to the difference in good_per_h +- {:g}: reached with {} replications\n",
+                first / 2, c.replications)),
+            std::string::npos);
+  EXPECT_EQ(c.json()["target"]["reached"], true);
+}
+
+TEST(Comparison, APrecisionIsRefusedWhereItCannotBeRunTo) {
+  const auto message = [](const scenarios::Scenario& a, const scenarios::Scenario& b,
+                          const char* kpi) {
+    try {
+      (void)Comparison::run(a, b, {kpi, 1, 4}, 1);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  scenarios::Scenario kale = reference("kale_pipeline.toml", 2);
+  kale.run.horizon = engine::Time::seconds(600);
+  scenarios::Scenario mm1 = scenarios::ScenarioLoader::load_file(
+      fmt::format("{}/examples/mm1.toml", CROPLINE_SCENARIOS_DIR));
+  mm1.run.horizon = engine::Time::seconds(600);
+  EXPECT_EQ(message(kale, mm1, "good_per_h"),
+            "'good_per_h' is not a KPI that both 'kale pipeline, K = 1' and 'M/M/1, rho 0.9' "
+            "report");
+  EXPECT_EQ(message(kale, kale, "good_per_hr"),
+            "unknown KPI 'good_per_hr' to run the difference to a precision; did you mean "
+            "'good_per_h'?");
+  scenarios::Scenario uncertain = kale;
+  uncertain.run.parameter_uncertainty = true;
+  uncertain.run.outer_draws = 2;
+  EXPECT_EQ(message(uncertain, uncertain, "good_per_h"),
+            "under parameter uncertainty the difference's Monte Carlo interval is over the "
+            "posterior draws' means, which more replications at each draw do not bring "
+            "together; raise [run] outer_draws instead");
+}
+
 }  // namespace
 }  // namespace cropline::experiments
