@@ -107,8 +107,7 @@ struct RunOptions {
 };
 
 // "--half-width good_per_h=5": the KPI and the half-width to run it to.
-scenarios::ScenarioRunner::Precision precision_option(const std::string& text,
-                                                      std::uint64_t max_replications) {
+scenarios::Precision precision_option(const std::string& text, std::uint64_t max_replications) {
   const auto eq = text.find('=');
   double value = 0;
   if (eq != std::string::npos) {
@@ -221,7 +220,7 @@ void add_run(CLI::App& app, Context& context) {
       ->needs(half_width);
   cmd->callback([o, &context] {
     const scenarios::Scenario s = load(*o);
-    std::optional<scenarios::ScenarioRunner::Precision> precision;
+    std::optional<scenarios::Precision> precision;
     if (o->half_width) precision = precision_option(*o->half_width, o->max_replications);
     const auto run = [&](engine::Trace* trace, unsigned jobs, const auto& progress) {
       return precision ? scenarios::ScenarioRunner::run(s, *precision, trace, jobs, progress)

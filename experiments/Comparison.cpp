@@ -16,7 +16,6 @@
 #include "scenarios/ReplicationPool.hpp"
 #include "scenarios/RunSummary.hpp"
 #include "scenarios/ScenarioRunner.hpp"
-#include "scenarios/Suggestion.hpp"
 
 namespace cropline::experiments {
 namespace {
@@ -199,24 +198,16 @@ Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
 }
 
 Comparison Comparison::run(const Scenario& a, const Scenario& b,
-                           const scenarios::ScenarioRunner::Precision& precision, unsigned jobs) {
-  if (!models::KpiVocabulary::find(precision.kpi)) {
-    const auto guess =
-        scenarios::Suggestion::closest(precision.kpi, models::KpiVocabulary::names());
-    throw InputError(fmt::format("unknown KPI '{}' to run the difference to a precision{}",
-                                 precision.kpi,
-                                 guess ? fmt::format("; did you mean '{}'?", *guess) : ""));
-  }
+                           const scenarios::Precision& precision, unsigned jobs) {
+  precision.check("the difference ");
   if (a.run.parameter_uncertainty || b.run.parameter_uncertainty) {
     throw InputError(
         "under parameter uncertainty the difference's Monte Carlo interval is over the "
         "posterior draws' means, which more replications at each draw do not bring together; "
         "raise [run] outer_draws instead");
   }
-  // The first round as A says, but at least two replications for an interval.
-  const std::uint64_t step = std::max<std::uint64_t>(2, a.run.replications);
-  std::uint64_t n = std::min(step, precision.max_replications);
-  for (;;) {
+  const std::uint64_t step = precision.first_round(a.run.replications);
+  for (std::uint64_t n = step;;) {
     Scenario ta = a, tb = b;
     ta.run.replications = tb.run.replications = n;
     Comparison c = run(ta, tb, jobs);
@@ -229,16 +220,10 @@ Comparison Comparison::run(const Scenario& a, const Scenario& b,
     const double hw = row->difference.half_width;
     const bool reached = hw <= precision.half_width;
     if (reached || n >= precision.max_replications) {
-      c.target = Target{precision.kpi, precision.half_width, precision.max_replications, reached};
+      c.target = precision.outcome(reached);
       return c;
     }
-    // The half-width falls as one over the square root of the replications.
-    const double needed =
-        std::isfinite(hw)
-            ? std::ceil(double(n) * (hw / precision.half_width) * (hw / precision.half_width))
-            : 0.0;
-    n = std::min(precision.max_replications,
-                 std::uint64_t(std::max(double(n + step), std::min(needed, 1e18))));
+    n = precision.next_round(n, step, hw);
   }
 }
 
@@ -266,11 +251,7 @@ nlohmann::json Comparison::json() const {
           {"replications", replications},
           {"runs", runs},
           {"notes", notes},
-          {"target", target ? nlohmann::json{{"kpi", target->kpi},
-                                             {"half_width", target->half_width},
-                                             {"max_replications", target->max_replications},
-                                             {"reached", target->reached}}
-                            : nlohmann::json(nullptr)},
+          {"target", target ? target->json() : nlohmann::json(nullptr)},
           {"kpis", kpis},
           {"machines", machines},
           {"only_a", only_a},

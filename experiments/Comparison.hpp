@@ -9,8 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/ConfidenceInterval.hpp"
+#include "scenarios/Precision.hpp"
 #include "scenarios/Scenario.hpp"
-#include "scenarios/ScenarioRunner.hpp"
 
 namespace cropline::experiments {
 
@@ -62,13 +62,7 @@ struct Comparison {
 
   // Where the runs were added to a precision of one KPI's paired difference: what was asked
   // and whether it was reached.
-  struct Target {
-    std::string kpi;
-    double half_width = 0;
-    std::uint64_t max_replications = 0;
-    bool reached = false;
-  };
-  std::optional<Target> target;
+  std::optional<scenarios::Precision::Outcome> target;
 
   // Throws InputError when the two cannot be paired.
   static Comparison run(const scenarios::Scenario& a, scenarios::Scenario b, unsigned jobs = 0);
@@ -78,7 +72,7 @@ struct Comparison {
   // so the result is `run`'s with the final replications, to the bit. Throws InputError for a
   // KPI that A and B do not both report, and under parameter uncertainty.
   static Comparison run(const scenarios::Scenario& a, const scenarios::Scenario& b,
-                        const scenarios::ScenarioRunner::Precision& precision, unsigned jobs = 0);
+                        const scenarios::Precision& precision, unsigned jobs = 0);
   nlohmann::json json() const;
   std::string text() const;
 };

@@ -1,6 +1,7 @@
 add_library(cropline_scenarios
   InputFile.cpp
   KpiUncertainty.cpp
+  Precision.cpp
   QuantityParser.cpp
   ScenarioDescription.cpp
   ScenarioLoader.cpp

@@ -83,12 +83,7 @@ nlohmann::json RunSummary::to_json() const {
   j["warnings"] = warnings;
   for (const auto& [table, file] : trials)
     j["trials"].push_back({{"table", table}, {"file", file}});
-  if (target) {
-    j["target"] = {{"kpi", target->kpi},
-                   {"half_width", target->half_width},
-                   {"max_replications", target->max_replications},
-                   {"reached", target->reached}};
-  }
+  if (target) j["target"] = target->json();
   j["machines"] = nlohmann::json::object();
   for (const Machine& m : machines) {
     nlohmann::json& mj = j["machines"][m.name];

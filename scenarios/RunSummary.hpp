@@ -10,6 +10,7 @@
 
 #include "engine/ConfidenceInterval.hpp"
 #include "scenarios/KpiUncertainty.hpp"
+#include "scenarios/Precision.hpp"
 
 namespace cropline::scenarios {
 
@@ -37,13 +38,7 @@ struct RunSummary {
   std::vector<Machine> machines;
   std::vector<std::string> warnings;
   // Where the replications were run to a precision: what was asked and what came of it.
-  struct Target {
-    std::string kpi;
-    double half_width = 0;
-    std::uint64_t max_replications = 0;
-    bool reached = false;
-  };
-  std::optional<Target> target;
+  std::optional<Precision::Outcome> target;
   // The papers' tables the scenario replaced by the user's own trials: (table, file).
   std::vector<std::pair<std::string, std::string>> trials;
 

@@ -12,10 +12,8 @@
 #include "models/calibration/CalibrationSet.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "models/line/KpiVocabulary.hpp"
-#include "models/line/Limits.hpp"
 #include "models/line/Line.hpp"
 #include "scenarios/ReplicationPool.hpp"
-#include "scenarios/Suggestion.hpp"
 
 namespace cropline::scenarios {
 namespace {
@@ -190,15 +188,7 @@ void ScenarioRunner::attribute(RunSummary& summary, const GroupVariances& varian
 
 RunSummary ScenarioRunner::run(const Scenario& s, const Precision& precision, engine::Trace* trace0,
                                unsigned jobs, const Progress& progress) {
-  if (!models::KpiVocabulary::find(precision.kpi)) {
-    const auto guess = Suggestion::closest(precision.kpi, models::KpiVocabulary::names());
-    throw InputError(fmt::format("unknown KPI '{}' to run to a precision{}", precision.kpi,
-                                 guess ? fmt::format("; did you mean '{}'?", *guess) : ""));
-  }
-  if (!(precision.half_width > 0) || !std::isfinite(precision.half_width)) {
-    throw InputError(
-        fmt::format("the half-width to run '{}' to must be a positive number", precision.kpi));
-  }
+  precision.check("");
   if (s.run.parameter_uncertainty) {
     throw InputError(fmt::format(
         "'{}' runs under parameter uncertainty: its Monte Carlo interval is over the means of "
@@ -206,14 +196,9 @@ RunSummary ScenarioRunner::run(const Scenario& s, const Precision& precision, en
         "raise [run] outer_draws instead",
         s.name, s.run.outer_draws));
   }
-  if (precision.max_replications > std::uint64_t(models::Limits::kReplications)) {
-    throw InputError(fmt::format("a scenario runs at most {} replications, not {}",
-                                 models::Limits::kReplications, precision.max_replications));
-  }
   Scenario t = s;
-  // The first round as the scenario says, but at least two replications for an interval.
-  const std::uint64_t step = std::max<std::uint64_t>(2, s.run.replications);
-  std::uint64_t n = std::min(step, precision.max_replications);
+  const std::uint64_t step = precision.first_round(s.run.replications);
+  std::uint64_t n = step;
   std::vector<models::LineResult> results;
   RunSummary summary;
   for (;;) {
@@ -244,17 +229,10 @@ RunSummary ScenarioRunner::run(const Scenario& s, const Precision& precision, en
     const double hw = kpi->ci.half_width;
     const bool reached = hw <= precision.half_width;
     if (reached || n >= precision.max_replications) {
-      summary.target = RunSummary::Target{precision.kpi, precision.half_width,
-                                          precision.max_replications, reached};
+      summary.target = precision.outcome(reached);
       break;
     }
-    // The half-width falls as one over the square root of the replications.
-    const double needed =
-        std::isfinite(hw)
-            ? std::ceil(double(n) * (hw / precision.half_width) * (hw / precision.half_width))
-            : 0.0;
-    const double next = std::max(double(n + step), std::min(needed, 1e18));
-    n = std::min(precision.max_replications, std::uint64_t(next));
+    n = precision.next_round(n, step, hw);
   }
   return summary;
 }

@@ -11,6 +11,7 @@
 #include "engine/Trace.hpp"
 #include "models/calibration/ParameterGroups.hpp"
 #include "models/line/LineResult.hpp"
+#include "scenarios/Precision.hpp"
 #include "scenarios/RunSummary.hpp"
 #include "scenarios/Scenario.hpp"
 
@@ -49,12 +50,6 @@ class ScenarioRunner {
   // records run 0's activities. `progress`, when given, hears (runs done, runs) after each.
   static RunSummary run(const Scenario& s, engine::Trace* trace0 = nullptr, unsigned jobs = 0,
                         const std::function<void(std::uint64_t, std::uint64_t)>& progress = {});
-  // A precision to run to: `kpi`'s 95 % half-width, as `run` prints it, at most `half_width`.
-  struct Precision {
-    std::string kpi;
-    double half_width = 0;
-    std::uint64_t max_replications = 1000;
-  };
   // Replications are added in rounds until the precision is reached or `max_replications`
   // have run: each round asks for the replications the last half-width says are needed
   // (it falls as one over their square root), and at least the scenario's replications more.

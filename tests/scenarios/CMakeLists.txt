@@ -1,5 +1,6 @@
 add_cropline_test(scenarios_tests
   SOURCES
+    PrecisionTest.cpp
     QuantityParserTest.cpp
     ReplayWindowTest.cpp
     ScenarioDescriptionTest.cpp

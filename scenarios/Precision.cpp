@@ -1,0 +1,48 @@
+#include "scenarios/Precision.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "engine/InputError.hpp"
+#include "models/line/KpiVocabulary.hpp"
+#include "models/line/Limits.hpp"
+#include "scenarios/Suggestion.hpp"
+
+namespace cropline::scenarios {
+
+nlohmann::json Precision::Outcome::json() const {
+  return {{"kpi", kpi},
+          {"half_width", half_width},
+          {"max_replications", max_replications},
+          {"reached", reached}};
+}
+
+void Precision::check(std::string_view what) const {
+  if (!models::KpiVocabulary::find(kpi)) {
+    const auto guess = Suggestion::closest(kpi, models::KpiVocabulary::names());
+    throw InputError(fmt::format("unknown KPI '{}' to run {}to a precision{}", kpi, what,
+                                 guess ? fmt::format("; did you mean '{}'?", *guess) : ""));
+  }
+  if (!(half_width > 0) || !std::isfinite(half_width)) {
+    throw InputError(fmt::format("the half-width to run '{}' to must be a positive number", kpi));
+  }
+  if (max_replications < 2 || max_replications > std::uint64_t(models::Limits::kReplications)) {
+    throw InputError(fmt::format("the most replications to run to a precision must be 2 to {}, not {}",
+                                 models::Limits::kReplications, max_replications));
+  }
+}
+
+std::uint64_t Precision::first_round(std::uint64_t replications) const {
+  return std::min(std::max<std::uint64_t>(2, replications), max_replications);
+}
+
+std::uint64_t Precision::next_round(std::uint64_t n, std::uint64_t step, double now) const {
+  const double ratio = now / half_width;
+  const double needed = std::isfinite(now) ? std::ceil(double(n) * ratio * ratio) : 0.0;
+  const double next = std::max(double(n + step), std::min(needed, 1e18));
+  return std::min(max_replications, std::uint64_t(next));
+}
+
+}  // namespace cropline::scenarios
