@@ -29,8 +29,9 @@ void Precision::check(std::string_view what) const {
     throw InputError(fmt::format("the half-width to run '{}' to must be a positive number", kpi));
   }
   if (max_replications < 2 || max_replications > std::uint64_t(models::Limits::kReplications)) {
-    throw InputError(fmt::format("the most replications to run to a precision must be 2 to {}, not {}",
-                                 models::Limits::kReplications, max_replications));
+    throw InputError(
+        fmt::format("the most replications to run to a precision must be 2 to {}, not {}",
+                    models::Limits::kReplications, max_replications));
   }
 }
 
