@@ -114,18 +114,41 @@ scenarios::Precision precision_option(const std::string& text, std::uint64_t max
     const char* begin = text.data() + eq + 1;
     const char* end = text.data() + text.size();
     const auto [stop, ec] = std::from_chars(begin, end, value);
-    if (ec == std::errc() && stop == end && eq > 0) {
-      if (!(value > 0) || !std::isfinite(value)) {
-        throw InputError(
-            fmt::format("--half-width: the half-width must be a positive number, found '{}'",
-                        text.substr(eq + 1)));
-      }
+    // Its KPI and sign are checked where it is run to (Precision::check).
+    if (ec == std::errc() && stop == end && eq > 0)
       return {text.substr(0, eq), value, max_replications};
-    }
   }
   throw InputError(fmt::format(
       "--half-width: expected KPI=HALF_WIDTH in the KPI's unit, such as good_per_h=5, found '{}'",
       text));
+}
+
+// --replications, --seed and --horizon, which override a scenario's [run] (`of`: " of both"
+// where two are run).
+void add_overrides(CLI::App* cmd, RunOptions& o, const std::string& of = "") {
+  cmd->add_option("--replications", o.replications, "override [run] replications" + of)
+      ->check(whole_number(1, models::Limits::kReplications));
+  cmd->add_option("--seed", o.seed, "override [run] seed" + of)->check(whole_number(0, INT64_MAX));
+  cmd->add_option("--horizon", o.horizon, "override [run]" + of + " with a horizon, e.g. \"8 h\"");
+}
+
+// --half-width KPI=X and the --max-replications it may run to.
+void add_precision(CLI::App* cmd, RunOptions& o, const std::string& help) {
+  CLI::Option* half_width = cmd->add_option("--half-width", o.half_width, help);
+  cmd->add_option("--max-replications", o.max_replications,
+                  "with --half-width: stop at this many replications (default 1000)")
+      ->check(whole_number(2, models::Limits::kReplications))
+      ->needs(half_width);
+}
+
+// The result as one JSON object (--json) or as text; only the one printed is made.
+template <class Json, class Text>
+void print_result(bool json, const Json& as_json, const Text& as_text) {
+  if (json) {
+    print_json(as_json());
+  } else {
+    fmt::print("{}", as_text());
+  }
 }
 
 // A time given on the command line, such as "90 s" or "2 min", checked as a scenario's times
@@ -200,24 +223,16 @@ void add_run(CLI::App& app, Context& context) {
   CLI::App* cmd =
       scenario_command(app, "run", "Run a scenario and print its KPIs with 95 % intervals", o);
   cmd->add_flag("--json", o->json, "print the results as one JSON object");
-  cmd->add_option("--replications", o->replications, "override [run] replications")
-      ->check(whole_number(1, models::Limits::kReplications));
-  cmd->add_option("--seed", o->seed, "override [run] seed")->check(whole_number(0, INT64_MAX));
-  cmd->add_option("--horizon", o->horizon, "override [run] with a horizon, e.g. \"8 h\"");
+  add_overrides(cmd, *o);
   cmd->add_option("--trace", o->trace, "write replication 0's activity trace to this CSV file");
   cmd->add_flag("--deterministic", o->deterministic,
                 "every crop cell succeeds at every attempt and nothing breaks down");
   cmd->add_option("--jobs", o->jobs,
                   "threads for the replications (default: all cores; the numbers are the same "
                   "for any)");
-  CLI::Option* half_width = cmd->add_option(
-      "--half-width", o->half_width,
-      "add replications until this KPI's 95 % half-width is at most this, e.g. good_per_h=5 (in "
-      "the KPI's unit); --replications is the first round");
-  cmd->add_option("--max-replications", o->max_replications,
-                  "with --half-width: stop at this many replications (default 1000)")
-      ->check(whole_number(2, models::Limits::kReplications))
-      ->needs(half_width);
+  add_precision(cmd, *o,
+                "add replications until this KPI's 95 % half-width is at most this, e.g. "
+                "good_per_h=5 (in the KPI's unit); --replications is the first round");
   cmd->callback([o, &context] {
     const scenarios::Scenario s = load(*o);
     std::optional<scenarios::Precision> precision;
@@ -251,11 +266,8 @@ void add_run(CLI::App& app, Context& context) {
     } else {
       summary = run(nullptr, o->jobs, progress);
     }
-    if (o->json) {
-      print_json(summary->to_json());
-    } else {
-      fmt::print("{}", summary->to_table());
-    }
+    print_result(
+        o->json, [&] { return summary->to_json(); }, [&] { return summary->to_table(); });
     context.status = 0;
   });
 }
@@ -273,23 +285,13 @@ void add_compare(CLI::App& app, Context& context) {
       ->required();
   cmd->add_option("b", o->b, "scenario B (TOML)")->required();
   cmd->add_flag("--json", o->run.json, "print the comparison as one JSON object");
-  cmd->add_option("--replications", o->run.replications, "override [run] replications of both")
-      ->check(whole_number(1, models::Limits::kReplications));
-  cmd->add_option("--seed", o->run.seed, "override [run] seed of both")
-      ->check(whole_number(0, INT64_MAX));
-  cmd->add_option("--horizon", o->run.horizon,
-                  "override [run] of both with a horizon, e.g. \"8 h\"");
+  add_overrides(cmd, o->run, " of both");
   cmd->add_flag("--deterministic", o->run.deterministic,
                 "every crop cell succeeds at every attempt and nothing breaks down");
   cmd->add_option("--jobs", o->run.jobs, "threads (default: all cores; the numbers are the same)");
-  CLI::Option* half_width = cmd->add_option(
-      "--half-width", o->run.half_width,
-      "add replications to both until this KPI's paired difference has a 95 % half-width of at "
-      "most this, e.g. good_per_h=2 (in the KPI's unit)");
-  cmd->add_option("--max-replications", o->run.max_replications,
-                  "with --half-width: stop at this many replications (default 1000)")
-      ->check(whole_number(2, models::Limits::kReplications))
-      ->needs(half_width);
+  add_precision(cmd, o->run,
+                "add replications to both until this KPI's paired difference has a 95 % "
+                "half-width of at most this, e.g. good_per_h=2 (in the KPI's unit)");
   cmd->callback([o, &context] {
     const scenarios::Scenario a = load(o->run);
     RunOptions of_b = o->run;
@@ -300,11 +302,8 @@ void add_compare(CLI::App& app, Context& context) {
             ? experiments::Comparison::run(
                   a, b, precision_option(*o->run.half_width, o->run.max_replications), o->run.jobs)
             : experiments::Comparison::run(a, b, o->run.jobs);
-    if (o->run.json) {
-      print_json(c.json());
-    } else {
-      fmt::print("{}", c.text());
-    }
+    print_result(
+        o->run.json, [&] { return c.json(); }, [&] { return c.text(); });
     context.status = 0;
   });
 }
@@ -322,10 +321,7 @@ void add_warmup(CLI::App& app, Context& context) {
       "(MSER-5)",
       std::shared_ptr<RunOptions>(o, &o->run));
   cmd->add_flag("--json", o->run.json, "print the study as one JSON object, with each series");
-  cmd->add_option("--replications", o->run.replications, "override [run] replications")
-      ->check(whole_number(1, models::Limits::kReplications));
-  cmd->add_option("--seed", o->run.seed, "override [run] seed")->check(whole_number(0, INT64_MAX));
-  cmd->add_option("--horizon", o->run.horizon, "override [run] with a horizon, e.g. \"8 h\"");
+  add_overrides(cmd, o->run);
   cmd->add_option("--intervals", o->intervals,
                   "intervals the run is measured in, warm-up included (default 1000)")
       ->check(whole_number(10, 100000));
@@ -337,11 +333,8 @@ void add_warmup(CLI::App& app, Context& context) {
     if (o->svg) reports::OutputFile::check(*o->svg, {o->run.file});  // before the study
     const experiments::WarmupStudy w = experiments::WarmupStudy::run(s, o->intervals, o->run.jobs);
     if (o->svg) reports::OutputFile::write(*o->svg, reports::WarmupSvg::render(w), {o->run.file});
-    if (o->run.json) {
-      print_json(w.json());
-    } else {
-      fmt::print("{}", w.text());
-    }
+    print_result(
+        o->run.json, [&] { return w.json(); }, [&] { return w.text(); });
     context.status = 0;
   });
 }
@@ -385,11 +378,8 @@ void add_analyze(CLI::App& app, Context& context) {
   cmd->callback([o, &context] {
     const scenarios::Scenario s = load(*o);
     const models::MarkovLine m = models::MarkovLine::of_line(s.line);
-    if (o->json) {
-      print_json(m.json(s.name));
-    } else {
-      fmt::print("{}", m.text(s.name));
-    }
+    print_result(
+        o->json, [&] { return m.json(s.name); }, [&] { return m.text(s.name); });
     context.status = 0;
   });
 }
@@ -414,11 +404,8 @@ void add_schedule(CLI::App& app, Context& context) {
     if (o->gantt) {
       reports::OutputFile::write(*o->gantt, reports::GanttSvg::render(schedule.cells()), {o->file});
     }
-    if (o->json) {
-      print_json(schedule.json(s.name));
-    } else {
-      fmt::print("{}", schedule.text(s.name));
-    }
+    print_result(
+        o->json, [&] { return schedule.json(s.name); }, [&] { return schedule.text(s.name); });
     context.status = 0;
   });
 }
@@ -502,11 +489,8 @@ void add_sensitivity(CLI::App& app, Context& context) {
     if (o->svg) reports::OutputFile::check(*o->svg, {o->file});  // before the study, not after
     const experiments::Sensitivity study = experiments::Sensitivity::run(s, o->kpi, o->jobs);
     if (o->svg) reports::OutputFile::write(*o->svg, reports::TornadoSvg::render(study), {o->file});
-    if (o->json) {
-      print_json(study.json());
-    } else {
-      fmt::print("{}", study.text());
-    }
+    print_result(
+        o->json, [&] { return study.json(); }, [&] { return study.text(); });
     context.status = 0;
   });
 }
@@ -592,11 +576,9 @@ void add_optimize(CLI::App& app, Context& context) {
       o->spec.costs.push_back(experiments::Optimizer::parse_cost(c));
     }
     const experiments::Optimizer::Result r = experiments::Optimizer::run(o->spec);
-    if (o->json) {
-      print_json(experiments::Optimizer::json(r));
-    } else {
-      fmt::print("{}", experiments::Optimizer::text(r));
-    }
+    print_result(
+        o->json, [&] { return experiments::Optimizer::json(r); },
+        [&] { return experiments::Optimizer::text(r); });
     context.status = 0;
   });
 }
