@@ -264,11 +264,8 @@ std::string Comparison::text() const {
       "{} runs each, seed {}, paired by run (common random numbers); 95 % intervals, each "
       "KPI's on its own\n",
       runs, seed);
-  if (target) {
-    out += fmt::format("  run to the difference in {} +- {:g}: {} {} replications\n", target->kpi,
-                       target->half_width, target->reached ? "reached with" : "NOT reached within",
-                       replications);
-  }
+  if (target) out += target->text("the difference in ", replications);
+
   for (const std::string& n : notes) out += "  NOTE: " + n + "\n";
   std::size_t name_width = 3, a_width = 1, b_width = 1, d_width = 15;
   std::vector<std::string> cells_a, cells_b, cells_d;

@@ -19,6 +19,12 @@ nlohmann::json Precision::Outcome::json() const {
           {"reached", reached}};
 }
 
+std::string Precision::Outcome::text(std::string_view what, std::uint64_t replications) const {
+  return fmt::format("  run to {}{} +- {:g}: {} {} replications{}\n", what, kpi, half_width,
+                     reached ? "reached with" : "NOT reached within", replications,
+                     reached ? "" : " (--max-replications)");
+}
+
 void Precision::check(std::string_view what) const {
   if (!models::KpiVocabulary::find(kpi)) {
     const auto guess = Suggestion::closest(kpi, models::KpiVocabulary::names());

@@ -23,6 +23,8 @@ struct Precision {
     std::uint64_t max_replications = 0;
     bool reached = false;
     nlohmann::json json() const;
+    // "  run to {what}good_per_h +- 0.5: reached with 36 replications\n", or not reached.
+    std::string text(std::string_view what, std::uint64_t replications) const;
   };
 
   // Throws InputError for a KPI the vocabulary does not have (with a suggestion), a

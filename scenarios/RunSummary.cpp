@@ -105,14 +105,8 @@ std::string RunSummary::to_table() const {
         "  the share of a run's variance that comes from the parameters\n\n",
         scenario, replications, each(window), replications / outer_draws, outer_draws, seed);
   }
-  if (target) {
-    out += target->reached ? fmt::format("  run to {} +- {:g}: reached with {} replications\n",
-                                         target->kpi, target->half_width, replications)
-                           : fmt::format(
-                                 "  run to {} +- {:g}: NOT reached within {} replications "
-                                 "(--max-replications)\n",
-                                 target->kpi, target->half_width, replications);
-  }
+  if (target) out += target->text("", replications);
+
   for (const std::string& w : warnings) out += "  WARNING: " + w + "\n";
   for (const auto& [table, file] : trials) {
     out += fmt::format("  calibrated from your trials: {} <- {}\n", table, file);

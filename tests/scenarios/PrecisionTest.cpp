@@ -24,6 +24,9 @@ TEST(Precision, EachRoundAsksForWhatTheHalfWidthSays) {
   EXPECT_EQ(p.next_round(2, 2, std::numeric_limits<double>::quiet_NaN()), 4u);
   EXPECT_EQ(p.outcome(true).json().dump(),
             R"({"half_width":1.0,"kpi":"good_per_h","max_replications":100,"reached":true})");
+  EXPECT_EQ(p.outcome(false).text("the difference in ", 100),
+            "  run to the difference in good_per_h +- 1: NOT reached within 100 replications "
+            "(--max-replications)\n");
 }
 
 TEST(Precision, WhatCannotBeRunToIsRefused) {
