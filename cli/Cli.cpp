@@ -275,35 +275,44 @@ void add_run(CLI::App& app, Context& context) {
 void add_compare(CLI::App& app, Context& context) {
   struct Options {
     RunOptions run;  // run.file is A
-    std::string b;
+    std::vector<std::string> alternatives;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand(
       "compare",
-      "Run two scenarios with common random numbers and give each KPI's paired difference");
-  cmd->add_option("a", o->run.file, "scenario A (TOML): its seed and replications are B's too")
+      "Run scenarios with common random numbers and give each KPI's paired difference from the "
+      "first");
+  cmd->add_option("a", o->run.file, "scenario A (TOML): its seed and replications are all's")
       ->required();
-  cmd->add_option("b", o->b, "scenario B (TOML)")->required();
+  cmd->add_option("alternatives", o->alternatives,
+                  "scenarios B, C, ... (TOML, up to 25); with more than one, each difference's "
+                  "interval is widened so that a KPI's differences from A hold together at 95 %")
+      ->required();
   cmd->add_flag("--json", o->run.json, "print the comparison as one JSON object");
-  add_overrides(cmd, o->run, " of both");
+  add_overrides(cmd, o->run, " of all");
   cmd->add_flag("--deterministic", o->run.deterministic,
                 "every crop cell succeeds at every attempt and nothing breaks down");
   cmd->add_option("--jobs", o->run.jobs, "threads (default: all cores; the numbers are the same)");
   add_precision(cmd, o->run,
-                "add replications to both until this KPI's paired difference has a 95 % "
+                "add replications to all until this KPI's paired differences have a "
                 "half-width of at most this, e.g. good_per_h=2 (in the KPI's unit)");
   cmd->callback([o, &context] {
     const scenarios::Scenario a = load(o->run);
-    RunOptions of_b = o->run;
-    of_b.file = o->b;
-    const scenarios::Scenario b = load(of_b);
-    const experiments::Comparison c =
+    std::vector<scenarios::Scenario> alternatives;
+    for (const std::string& file : o->alternatives) {
+      RunOptions of = o->run;
+      of.file = file;
+      alternatives.push_back(load(of));
+    }
+    const std::vector<experiments::Comparison> family =
         o->run.half_width
             ? experiments::Comparison::run(
-                  a, b, precision_option(*o->run.half_width, o->run.max_replications), o->run.jobs)
-            : experiments::Comparison::run(a, b, o->run.jobs);
+                  a, alternatives, precision_option(*o->run.half_width, o->run.max_replications),
+                  o->run.jobs)
+            : experiments::Comparison::run(a, std::move(alternatives), o->run.jobs);
     print_result(
-        o->run.json, [&] { return c.json(); }, [&] { return c.text(); });
+        o->run.json, [&] { return experiments::Comparison::json(family); },
+        [&] { return experiments::Comparison::text(family); });
     context.status = 0;
   });
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/Quantiles.hpp"
 
@@ -25,15 +26,20 @@ std::vector<std::vector<double>> InputUncertainty::by_draw(const ByRun& runs, st
   return out;
 }
 
-ConfidenceInterval InputUncertainty::mean_interval(const ByRun& runs, std::uint64_t draws) {
-  if (draws > 1) return of(runs, draws).mean;
+ConfidenceInterval InputUncertainty::mean_interval(const ByRun& runs, std::uint64_t draws,
+                                                   double level) {
+  if (draws > 1) {
+    return of(runs, draws, -std::numeric_limits<double>::infinity(),
+              std::numeric_limits<double>::infinity(), level)
+        .mean;
+  }
   std::vector<double> v;
   for (const auto& rv : runs) v.push_back(rv.second);
-  return ConfidenceInterval::student_t(v);
+  return ConfidenceInterval::student_t(v, level);
 }
 
 InputUncertainty InputUncertainty::of(const std::vector<std::vector<double>>& by_draw,
-                                      double lowest, double highest) {
+                                      double lowest, double highest, double level) {
   InputUncertainty u;
   std::vector<double> means;
   double within_ss = 0, within_df = 0, inverse_n = 0;
@@ -49,7 +55,7 @@ InputUncertainty InputUncertainty::of(const std::vector<std::vector<double>>& by
     u.runs += ys.size();
   }
   u.draws = means.size();
-  u.mean = ConfidenceInterval::student_t(means);
+  u.mean = ConfidenceInterval::student_t(means, level);
   if (u.draws == 0) return u;
   inverse_n /= static_cast<double>(u.draws);
   u.noise_variance = within_df > 0 ? within_ss / within_df : 0.0;
@@ -60,10 +66,12 @@ InputUncertainty InputUncertainty::of(const std::vector<std::vector<double>>& by
   std::vector<double> sorted = means;
   std::sort(sorted.begin(), sorted.end());
   const double g = u.mean.mean;
-  u.low = std::clamp(g + shrink * (quantile(sorted, 0.025) - g), lowest, highest);
-  u.high = std::clamp(g + shrink * (quantile(sorted, 0.975) - g), lowest, highest);
+  // Each tail; 0.025 as written for 95 %, which (1 - 0.95) / 2 misses in its last bits.
+  const double p = level == 0.95 ? 0.025 : (1 - level) / 2;
+  u.low = std::clamp(g + shrink * (quantile(sorted, p) - g), lowest, highest);
+  u.high = std::clamp(g + shrink * (quantile(sorted, 1 - p) - g), lowest, highest);
   if (u.parameter_variance > 0) {
-    const double p = 0.025, z = Quantiles::normal(1 - p);
+    const double z = Quantiles::normal(1 - p);
     const double density = Quantiles::normal_pdf(z) / std::sqrt(u.parameter_variance);
     u.low_se = u.high_se = std::sqrt(p * (1 - p) / static_cast<double>(u.draws)) / density;
   }

@@ -19,7 +19,8 @@ namespace cropline::engine {
 // sigma2_P = max(0, s2_M - sigma2_W * mean(1 / n_b)) is the spread of the long-run KPI
 // mu(theta) over the posterior, the simulation's own noise removed.
 //
-// - `mean`: the grand mean with its Monte Carlo 95 % interval, Student t over the B draw means
+// - `mean`: the grand mean with its Monte Carlo 95 % interval (or at the level asked for), Student
+// t over the B draw means
 //   (it shrinks as draws are added).
 // - `low`, `high`: the 95 % uncertainty interval of the long-run KPI given the calibration data,
 //   the 2.5 % and 97.5 % quantiles of the draw means with their deviations from the grand mean
@@ -49,17 +50,21 @@ struct InputUncertainty {
   static std::vector<std::vector<double>> by_draw(const ByRun& runs, std::uint64_t draws);
   // The mean's Monte Carlo interval: Student t over the runs (draws <= 1, no nested design)
   // or over the draw means.
-  static ConfidenceInterval mean_interval(const ByRun& runs, std::uint64_t draws);
+  static ConfidenceInterval mean_interval(const ByRun& runs, std::uint64_t draws,
+                                          double level = 0.95);
   static InputUncertainty of(const ByRun& runs, std::uint64_t draws,
                              double lowest = -std::numeric_limits<double>::infinity(),
-                             double highest = std::numeric_limits<double>::infinity()) {
-    return of(by_draw(runs, draws), lowest, highest);
+                             double highest = std::numeric_limits<double>::infinity(),
+                             double level = 0.95) {
+    return of(by_draw(runs, draws), lowest, highest, level);
   }
 
-  // `by_draw[b]` holds the inner replications of draw b; a draw with none is left out.
+  // `by_draw[b]` holds the inner replications of draw b; a draw with none is left out. Both
+  // intervals are at `level` (a family of comparisons asks for more than 95 % of each).
   static InputUncertainty of(const std::vector<std::vector<double>>& by_draw,
                              double lowest = -std::numeric_limits<double>::infinity(),
-                             double highest = std::numeric_limits<double>::infinity());
+                             double highest = std::numeric_limits<double>::infinity(),
+                             double level = 0.95);
 };
 
 }  // namespace cropline::engine

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -13,6 +14,7 @@
 #include "engine/InputUncertainty.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "models/line/KpiVocabulary.hpp"
+#include "models/line/Limits.hpp"
 #include "scenarios/ReplicationPool.hpp"
 #include "scenarios/RunSummary.hpp"
 #include "scenarios/ScenarioRunner.hpp"
@@ -65,25 +67,17 @@ std::string comparison_percent(const engine::ConfidenceInterval& ci, bool differ
 
 // A difference within rounding of the levels (a time-weighted mean summed in another order)
 // is none: an interval must clear zero by more than that.
-std::string verdict_of(const engine::ConfidenceInterval& difference, double a, double b) {
+std::string verdict_of(const engine::ConfidenceInterval& difference, double a, double b,
+                       char letter) {
   if (!std::isfinite(difference.half_width)) return "one run: no interval";
   const double rounding = 1e-9 * std::max(std::abs(a), std::abs(b));
-  if (difference.lower() > rounding) return "B higher";
-  if (difference.upper() < -rounding) return "B lower";
+  if (difference.lower() > rounding) return fmt::format("{} higher", letter);
+  if (difference.upper() < -rounding) return fmt::format("{} lower", letter);
   return "no difference found";
 }
 
-}  // namespace
-
-std::string Comparison::Row::verdict() const {
-  return verdict_of(difference, a.mean, b.mean);
-}
-
-std::string Comparison::StateRow::verdict() const {
-  return verdict_of(difference, a.mean, b.mean);
-}
-
-Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
+// B set to run as A runs, and what its file said otherwise noted; the rows come later.
+Comparison paired(const Scenario& a, Scenario& b, char letter, std::size_t family) {
   if (a.run.parameter_uncertainty != b.run.parameter_uncertainty ||
       (a.run.parameter_uncertainty && a.run.outer_draws != b.run.outer_draws)) {
     const auto design = [](const Scenario& s) {
@@ -93,15 +87,20 @@ Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
                  : std::string("keeps its calibrated parameters at their estimates");
     };
     throw InputError(fmt::format(
-        "compare pairs runs of one design: A ('{}') {}, B ('{}') {}; give both the same "
+        "compare pairs runs of one design: A ('{}') {}, {} ('{}') {}; give both the same "
         "[run] parameter_uncertainty and outer_draws",
-        a.name, design(a), b.name, design(b)));
+        a.name, design(a), letter, b.name, design(b)));
   }
   Comparison out;
   out.a = {a.name, a.path};
   out.b = {b.name, b.path};
+  out.letter = letter;
+  out.family = family;
+  out.level = 1 - 0.05 / static_cast<double>(family);
+  if (family == 1) out.level = 0.95;  // as written, not 1 - 0.05 in its last bits
   out.seed = a.run.seed;
   out.replications = a.run.replications;
+  out.runs = a.run.runs();
   // Only what differs is named.
   std::vector<std::string> given, taken;
   if (b.run.seed != a.run.seed) {
@@ -114,31 +113,31 @@ Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
   }
   if (!given.empty()) {
     out.notes.push_back(fmt::format(
-        "B's [run] gives {}; both run with A's, {}, so that run r of each draws the same random "
-        "numbers",
-        fmt::join(given, " and "), fmt::join(taken, " and ")));
+        "{}'s [run] gives {}; both run with A's, {}, so that run r of each draws the same "
+        "random numbers",
+        letter, fmt::join(given, " and "), fmt::join(taken, " and ")));
     b.run.seed = a.run.seed;
     b.run.replications = a.run.replications;
   }
   // Rates compare across windows; counts (completed, items.<sink>) do not.
   if (a.run.window() != b.run.window()) {
     out.notes.push_back(fmt::format(
-        "A observes {}, B {}: counts such as completed compare the windows as much as the lines",
-        a.run.window(), b.run.window()));
+        "A observes {}, {} {}: counts such as completed compare the windows as much as the "
+        "lines",
+        a.run.window(), letter, b.run.window()));
   }
-  const std::uint64_t runs = a.run.runs();
-  out.runs = runs;
-  // Both scenarios' runs on one pool: task i is run i / 2 of A (even) or of B (odd).
-  std::vector<models::LineResult> ra(runs), rb(runs);
-  scenarios::ReplicationPool(jobs).run<models::LineResult>(
-      2 * runs,
-      [&](std::size_t i) { return ScenarioRunner::run_replication(i % 2 ? b : a, i / 2); },
-      [&](std::size_t i, models::LineResult&& r) { (i % 2 ? rb : ra)[i / 2] = std::move(r); });
+  return out;
+}
 
+// The rows from both lines' runs, run r of each paired; each difference at `out.level`.
+void tabulate(Comparison& out, const Scenario& a, const Scenario& b,
+              const std::vector<models::LineResult>& ra,
+              const std::vector<models::LineResult>& rb) {
   const scenarios::RunSummary sa = ScenarioRunner::summarize(a, ra);
   const scenarios::RunSummary sb = ScenarioRunner::summarize(b, rb);
   const ByName va = kpis_by_run(a, ra), vb = kpis_by_run(b, rb);
   const std::uint64_t draws = a.run.parameter_uncertainty ? a.run.outer_draws : 0;
+  const double level = out.level;
   const std::string resolution = std::string(models::kpi::resolution) + ".";
   std::set<std::string> in_a;
   for (const auto& k : sa.kpis) {
@@ -156,12 +155,14 @@ Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
     for (const auto& [r, v] : vb.at(k.name)) {
       if (const auto it = of_a.find(r); it != of_a.end()) d.emplace_back(r, v - it->second);
     }
-    engine::ConfidenceInterval diff = engine::InputUncertainty::mean_interval(d, draws);
+    engine::ConfidenceInterval diff = engine::InputUncertainty::mean_interval(d, draws, level);
     diff = models::KpiVocabulary::resolved(diff, k.name, va);
     diff = models::KpiVocabulary::resolved(diff, k.name, vb);
     std::optional<std::pair<double, double>> given_data;
     if (draws > 0) {
-      const engine::InputUncertainty u = engine::InputUncertainty::of(d, draws);
+      const engine::InputUncertainty u =
+          engine::InputUncertainty::of(d, draws, -std::numeric_limits<double>::infinity(),
+                                       std::numeric_limits<double>::infinity(), level);
       given_data = std::pair{u.low, u.high};
     }
     out.rows.push_back({k.name, k.ci, other->ci, diff, given_data});
@@ -180,7 +181,7 @@ Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
     for (std::size_t k = 0; k < models::kMachineStateNames.size(); ++k) {
       ByRun xa, xb, d;
       bool ever = false;
-      for (std::uint64_t r = 0; r < runs; ++r) {
+      for (std::uint64_t r = 0; r < ra.size(); ++r) {
         const double sa_r = ra[r].machines[m].shares[k], sb_r = rb[r].machines[mb].shares[k];
         ever = ever || sa_r != 0 || sb_r != 0;
         xa.emplace_back(r, sa_r);
@@ -191,39 +192,141 @@ Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
       out.states.push_back({name, models::kMachineStateNames[k],
                             engine::InputUncertainty::mean_interval(xa, draws).within(0.0, 1.0),
                             engine::InputUncertainty::mean_interval(xb, draws).within(0.0, 1.0),
-                            engine::InputUncertainty::mean_interval(d, draws)});
+                            engine::InputUncertainty::mean_interval(d, draws, level)});
     }
+  }
+}
+
+// "each KPI's on its own", and for a family the level of its differences.
+std::string levels_line(const Comparison& c) {
+  if (c.family == 1) return "95 % intervals, each KPI's on its own";
+  return fmt::format(
+      "95 % intervals of the levels, each KPI's on its own; {:.4g} % of each difference, so "
+      "that a KPI's {} differences from A hold together at 95 % (Bonferroni)",
+      100 * c.level, c.family);
+}
+
+// A family holds every line's runs until it is tabulated: at most what two lines at the
+// replication limit hold, so that more alternatives never hold more than a pair may.
+void check_held(std::size_t alternatives, std::uint64_t runs) {
+  const std::uint64_t most = 2 * static_cast<std::uint64_t>(models::Limits::kReplications);
+  const std::uint64_t held = (alternatives + 1) * runs;
+  if (held > most) {
+    throw InputError(fmt::format(
+        "compare of {} lines at {} runs each would hold {} runs at once; at most {} (two lines "
+        "at the replication limit): fewer alternatives or replications",
+        alternatives + 1, runs, held, most));
+  }
+}
+
+// A against each alternative at A's replications. `results` holds each line's runs, A's
+// first, from an earlier round of fewer replications or from none: only the runs after those
+// are run, since run r is the same run however many are run.
+std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alternatives,
+                                  std::vector<std::vector<models::LineResult>>& results,
+                                  unsigned jobs) {
+  const std::size_t k = alternatives.size();
+  if (k == 0 || k > Comparison::kMaxAlternatives) {
+    throw InputError(fmt::format("compare takes 1 to {} alternatives to A (B to Z), got {}",
+                                 Comparison::kMaxAlternatives, k));
+  }
+  const std::uint64_t runs = a.run.runs();
+  check_held(k, runs);
+  std::vector<Comparison> out;
+  for (std::size_t j = 0; j < k; ++j) {
+    out.push_back(paired(a, alternatives[j], static_cast<char>('B' + j), k));
+  }
+  const std::size_t lines = k + 1;
+  results.resize(lines);
+  const std::uint64_t have = results[0].size();
+  for (auto& r : results) r.resize(runs);
+  // Every line's new runs on one pool: task i is run have + i / (k + 1) of A (i % (k + 1) =
+  // 0) or of alternative i % (k + 1) - 1.
+  scenarios::ReplicationPool(jobs).run<models::LineResult>(
+      lines * (runs - have),
+      [&](std::size_t i) {
+        const std::size_t line = i % lines;
+        return ScenarioRunner::run_replication(line == 0 ? a : alternatives[line - 1],
+                                               have + i / lines);
+      },
+      [&](std::size_t i, models::LineResult&& r) {
+        results[i % lines][have + i / lines] = std::move(r);
+      });
+  for (std::size_t j = 0; j < k; ++j) {
+    tabulate(out[j], a, alternatives[j], results[0], results[j + 1]);
   }
   return out;
 }
 
+}  // namespace
+
+std::string Comparison::Row::verdict(char letter) const {
+  return verdict_of(difference, a.mean, b.mean, letter);
+}
+
+std::string Comparison::StateRow::verdict(char letter) const {
+  return verdict_of(difference, a.mean, b.mean, letter);
+}
+
+Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
+  std::vector<Scenario> alternatives;
+  alternatives.push_back(std::move(b));
+  return std::move(run(a, std::move(alternatives), jobs).front());
+}
+
+std::vector<Comparison> Comparison::run(const Scenario& a, std::vector<Scenario> alternatives,
+                                        unsigned jobs) {
+  std::vector<std::vector<models::LineResult>> results;
+  return family_of(a, alternatives, results, jobs);
+}
+
 Comparison Comparison::run(const Scenario& a, const Scenario& b,
                            const scenarios::Precision& precision, unsigned jobs) {
+  return std::move(run(a, std::vector<Scenario>{b}, precision, jobs).front());
+}
+
+std::vector<Comparison> Comparison::run(const Scenario& a,
+                                        const std::vector<Scenario>& alternatives,
+                                        const scenarios::Precision& precision, unsigned jobs) {
   precision.check("the difference ");
-  if (a.run.parameter_uncertainty || b.run.parameter_uncertainty) {
+  const bool uncertain = std::any_of(alternatives.begin(), alternatives.end(),
+                                     [](const auto& s) { return s.run.parameter_uncertainty; });
+  if (a.run.parameter_uncertainty || uncertain) {
     throw InputError(
         "under parameter uncertainty the difference's Monte Carlo interval is over the "
         "posterior draws' means, which more replications at each draw do not bring together; "
         "raise [run] outer_draws instead");
   }
+  check_held(alternatives.size(), precision.max_replications);
   const std::uint64_t step = precision.first_round(a.run.replications);
+  std::vector<std::vector<models::LineResult>> results;  // kept from round to round
   for (std::uint64_t n = step;;) {
-    Scenario ta = a, tb = b;
-    ta.run.replications = tb.run.replications = n;
-    Comparison c = run(ta, tb, jobs);
-    const auto row = std::find_if(c.rows.begin(), c.rows.end(),
-                                  [&](const Row& r) { return r.kpi == precision.kpi; });
-    if (row == c.rows.end()) {
-      throw InputError(fmt::format("'{}' is not a KPI that both '{}' and '{}' report",
-                                   precision.kpi, a.name, b.name));
+    Scenario ta = a;
+    ta.run.replications = n;
+    std::vector<Scenario> tb = alternatives;
+    for (Scenario& s : tb) s.run.replications = n;
+    std::vector<Comparison> family = family_of(ta, tb, results, jobs);
+    double widest = 0;  // the half-width of the difference from A, the widest of the family
+    for (std::size_t j = 0; j < family.size(); ++j) {
+      const auto& rows = family[j].rows;
+      const auto row = std::find_if(rows.begin(), rows.end(),
+                                    [&](const Row& r) { return r.kpi == precision.kpi; });
+      if (row == rows.end()) {
+        throw InputError(fmt::format("'{}' is not a KPI that both '{}' and '{}' report",
+                                     precision.kpi, a.name, alternatives[j].name));
+      }
+      // NaN (one run) is never within a target.
+      widest = std::isnan(row->difference.half_width)
+                   ? row->difference.half_width
+                   : std::max(widest, row->difference.half_width);
+      if (std::isnan(widest)) break;
     }
-    const double hw = row->difference.half_width;
-    const bool reached = hw <= precision.half_width;
+    const bool reached = widest <= precision.half_width;
     if (reached || n >= precision.max_replications) {
-      c.target = precision.outcome(reached);
-      return c;
+      for (Comparison& c : family) c.target = precision.outcome(reached);
+      return family;
     }
-    n = precision.next_round(n, step, hw);
+    n = precision.next_round(n, step, widest, family.front().level);
   }
 }
 
@@ -233,7 +336,7 @@ nlohmann::json Comparison::json() const {
     kpis[r.kpi] = {{"a", comparison_ci_json(r.a)},
                    {"b", comparison_ci_json(r.b)},
                    {"difference", comparison_ci_json(r.difference)},
-                   {"verdict", r.verdict()}};
+                   {"verdict", r.verdict(letter)}};
     if (r.uncertainty) {
       kpis[r.kpi]["difference"]["uncertainty95"] = {r.uncertainty->first, r.uncertainty->second};
     }
@@ -243,13 +346,15 @@ nlohmann::json Comparison::json() const {
     machines[r.machine][r.state] = {{"a", comparison_ci_json(r.a)},
                                     {"b", comparison_ci_json(r.b)},
                                     {"difference", comparison_ci_json(r.difference)},
-                                    {"verdict", r.verdict()}};
+                                    {"verdict", r.verdict(letter)}};
   }
   return {{"a", {{"scenario", a.scenario}, {"file", a.file}}},
-          {"b", {{"scenario", b.scenario}, {"file", b.file}}},
+          {"b", {{"scenario", b.scenario}, {"file", b.file}, {"letter", std::string(1, letter)}}},
           {"seed", seed},
           {"replications", replications},
           {"runs", runs},
+          {"level", level},
+          {"family", family},
           {"notes", notes},
           {"target", target ? target->json() : nlohmann::json(nullptr)},
           {"kpis", kpis},
@@ -259,15 +364,19 @@ nlohmann::json Comparison::json() const {
 }
 
 std::string Comparison::text() const {
-  std::string out = fmt::format("A: {} ({})\nB: {} ({})\n", a.scenario, a.file, b.scenario, b.file);
-  out += fmt::format(
-      "{} runs each, seed {}, paired by run (common random numbers); 95 % intervals, each "
-      "KPI's on its own\n",
-      runs, seed);
+  std::string out =
+      fmt::format("A: {} ({})\n{}: {} ({})\n", a.scenario, a.file, letter, b.scenario, b.file);
+  out += fmt::format("{} runs each, seed {}, paired by run (common random numbers); {}\n", runs,
+                     seed, levels_line(*this));
   if (target) out += target->text("the difference in ", replications);
+  return out + tables();
+}
 
+std::string Comparison::tables() const {
+  std::string out;
+  const std::string b_title(1, letter), d_title = fmt::format("{} - A (paired)", letter);
   for (const std::string& n : notes) out += "  NOTE: " + n + "\n";
-  std::size_t name_width = 3, a_width = 1, b_width = 1, d_width = 15;
+  std::size_t name_width = 3, a_width = 1, b_width = 1, d_width = d_title.size();
   std::vector<std::string> cells_a, cells_b, cells_d;
   for (const Row& r : rows) {
     name_width = std::max(name_width, r.kpi.size());
@@ -292,18 +401,18 @@ std::string Comparison::text() const {
   }
   const std::string u_title = "given the data";
   if (u_width > 0) u_width = std::max(u_width, u_title.size());
-  out += fmt::format("\n  {:<{}}  {:>{}}  {:>{}}  {:>{}}", "KPI", name_width, "A", a_width, "B",
-                     b_width, "B - A (paired)", d_width);
+  out += fmt::format("\n  {:<{}}  {:>{}}  {:>{}}  {:>{}}", "KPI", name_width, "A", a_width, b_title,
+                     b_width, d_title, d_width);
   if (u_width > 0) out += fmt::format("  {:>{}}", u_title, u_width);
   out += '\n';
   for (std::size_t i = 0; i < rows.size(); ++i) {
     out += fmt::format("  {:<{}}  {:>{}}  {:>{}}  {:>{}}", rows[i].kpi, name_width, cells_a[i],
                        a_width, cells_b[i], b_width, cells_d[i], d_width);
     if (u_width > 0) out += fmt::format("  {:>{}}", cells_u[i], u_width);
-    out += fmt::format("  {}\n", rows[i].verdict());
+    out += fmt::format("  {}\n", rows[i].verdict(letter));
   }
   if (!states.empty()) {
-    std::size_t mw = 7, sa = 1, sb = 1, sd = 14;
+    std::size_t mw = 7, sa = 1, sb = 1, sd = d_title.size();
     std::vector<std::array<std::string, 3>> cells;
     for (const StateRow& r : states) {
       mw = std::max(mw, r.machine.size() + 1 + r.state.size());
@@ -313,18 +422,57 @@ std::string Comparison::text() const {
       sb = std::max(sb, cells.back()[1].size());
       sd = std::max(sd, cells.back()[2].size());
     }
-    out += fmt::format("\n  {:<{}}  {:>{}}  {:>{}}  {:>{}}\n", "machine", mw, "A", sa, "B", sb,
-                       "B - A (paired)", sd);
+    out += fmt::format("\n  {:<{}}  {:>{}}  {:>{}}  {:>{}}\n", "machine", mw, "A", sa, b_title, sb,
+                       d_title, sd);
     for (std::size_t i = 0; i < states.size(); ++i) {
       out += fmt::format("  {:<{}}  {:>{}}  {:>{}}  {:>{}}  {}\n",
                          states[i].machine + " " + states[i].state, mw, cells[i][0], sa,
-                         cells[i][1], sb, cells[i][2], sd, states[i].verdict());
+                         cells[i][1], sb, cells[i][2], sd, states[i].verdict(letter));
     }
   }
   if (!only_a.empty()) out += fmt::format("\n  only A reports: {}\n", fmt::join(only_a, ", "));
   if (!only_b.empty()) {
-    out += fmt::format("{}  only B reports: {}\n", only_a.empty() ? "\n" : "",
+    out += fmt::format("{}  only {} reports: {}\n", only_a.empty() ? "\n" : "", letter,
                        fmt::join(only_b, ", "));
+  }
+  return out;
+}
+
+nlohmann::json Comparison::json(const std::vector<Comparison>& family) {
+  if (family.size() == 1) return family.front().json();
+  const Comparison& first = family.front();
+  nlohmann::json alternatives = nlohmann::json::array(), comparisons = nlohmann::json::array();
+  for (const Comparison& c : family) {
+    alternatives.push_back(
+        {{"letter", std::string(1, c.letter)}, {"scenario", c.b.scenario}, {"file", c.b.file}});
+    comparisons.push_back(c.json());
+  }
+  return {{"a", {{"scenario", first.a.scenario}, {"file", first.a.file}}},
+          {"alternatives", alternatives},
+          {"seed", first.seed},
+          {"replications", first.replications},
+          {"runs", first.runs},
+          {"family_level", 0.95},
+          {"level", first.level},
+          {"target", first.target ? first.target->json() : nlohmann::json(nullptr)},
+          {"comparisons", comparisons}};
+}
+
+std::string Comparison::text(const std::vector<Comparison>& family) {
+  if (family.size() == 1) return family.front().text();
+  const Comparison& first = family.front();
+  std::string out = fmt::format("A: {} ({})\n", first.a.scenario, first.a.file);
+  for (const Comparison& c : family) {
+    out += fmt::format("{}: {} ({})\n", c.letter, c.b.scenario, c.b.file);
+  }
+  out += fmt::format(
+      "{} alternatives to A, {} runs each, seed {}, paired by run (common random numbers)\n"
+      "{}\n",
+      family.size(), first.runs, first.seed, levels_line(first));
+  if (first.target) out += first.target->text("every difference in ", first.replications);
+  for (const Comparison& c : family) {
+    out += fmt::format("\n{} against A\n", c.letter);
+    out += c.tables();
   }
   return out;
 }

@@ -24,6 +24,10 @@ namespace cropline::experiments {
 // B runs with A's seed and replications; where its file says otherwise, a note says so. Both
 // must forecast alike: with or without parameter uncertainty, and with the same posterior
 // draws.
+//
+// Several alternatives B, C, ... against one A are a family: A runs once, and each
+// difference's interval is at 1 - 0.05 / k for k alternatives (Bonferroni), so that the k
+// differences of one KPI hold together at 95 %. With one alternative that is 95 %.
 struct Comparison {
   struct Side {
     std::string scenario, file;
@@ -39,18 +43,26 @@ struct Comparison {
     // lines rest on alike cancels in it (docs/uncertainty.md).
     std::optional<std::pair<double, double>> uncertainty;
     // "B higher", "B lower" (the difference's interval excludes 0), "no difference found",
-    // or "one run: no interval".
-    std::string verdict() const;
+    // or "one run: no interval"; `letter` names the alternative.
+    std::string verdict(char letter = 'B') const;
   };
 
   // A machine that both lines have, by name: its share of the time in one state.
   struct StateRow {
     std::string machine, state;
     engine::ConfidenceInterval a, b, difference;  // shares in [0, 1]; difference paired
-    std::string verdict() const;
+    std::string verdict(char letter = 'B') const;
   };
 
+  // The most alternatives one A is compared with: B to Z.
+  static constexpr std::size_t kMaxAlternatives = 25;
+
   Side a, b;
+  char letter = 'B';  // B's name in its family: B, C, ...
+  // The alternatives A is compared with in this family, and the level of each difference's
+  // interval, 1 - 0.05 / family.
+  std::size_t family = 1;
+  double level = 0.95;
   std::uint64_t seed = 0, replications = 0, runs = 0;
   std::vector<std::string> notes;
   std::vector<Row> rows;  // in A's order of KPIs
@@ -66,15 +78,29 @@ struct Comparison {
 
   // Throws InputError when the two cannot be paired.
   static Comparison run(const scenarios::Scenario& a, scenarios::Scenario b, unsigned jobs = 0);
-  // Both with more replications in rounds, as `run --half-width` adds them, until the paired
-  // difference of `precision.kpi` has a 95 % half-width of at most `precision.half_width`:
-  // is B better by more than the noise? Each round is a comparison of its own replications,
-  // so the result is `run`'s with the final replications, to the bit. Throws InputError for a
-  // KPI that A and B do not both report, and under parameter uncertainty.
+  // A against each alternative, in their order, as a family; A runs once. Throws InputError
+  // for none or more than kMaxAlternatives, and when one cannot be paired with A.
+  static std::vector<Comparison> run(const scenarios::Scenario& a,
+                                     std::vector<scenarios::Scenario> alternatives,
+                                     unsigned jobs = 0);
+  // With more replications in rounds, as `run --half-width` adds them, until the paired
+  // difference of `precision.kpi` has a half-width of at most `precision.half_width` against
+  // every alternative, at the family's level: is B better by more than the noise? Each round
+  // is a family of its own replications, so the result is `run`'s with the final
+  // replications, to the bit. Throws InputError for a KPI that A and an alternative do not
+  // both report, and under parameter uncertainty.
+  static std::vector<Comparison> run(const scenarios::Scenario& a,
+                                     const std::vector<scenarios::Scenario>& alternatives,
+                                     const scenarios::Precision& precision, unsigned jobs = 0);
   static Comparison run(const scenarios::Scenario& a, const scenarios::Scenario& b,
                         const scenarios::Precision& precision, unsigned jobs = 0);
   nlohmann::json json() const;
   std::string text() const;
+  // The notes and tables without the header naming A and B: what a family prints of each.
+  std::string tables() const;
+  // A family: one comparison's own form, or for several, what they share and each in turn.
+  static nlohmann::json json(const std::vector<Comparison>& family);
+  static std::string text(const std::vector<Comparison>& family);
 };
 
 }  // namespace cropline::experiments

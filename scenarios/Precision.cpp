@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/ConfidenceInterval.hpp"
 #include "engine/InputError.hpp"
 #include "models/line/KpiVocabulary.hpp"
 #include "models/line/Limits.hpp"
@@ -45,11 +46,28 @@ std::uint64_t Precision::first_round(std::uint64_t replications) const {
   return std::min(std::max<std::uint64_t>(2, replications), max_replications);
 }
 
-std::uint64_t Precision::next_round(std::uint64_t n, std::uint64_t step, double now) const {
-  const double ratio = now / half_width;
-  const double needed = std::isfinite(now) ? std::ceil(double(n) * ratio * ratio) : 0.0;
-  const double next = std::max(double(n + step), std::min(needed, 1e18));
-  return std::min(max_replications, std::uint64_t(next));
+std::uint64_t Precision::next_round(std::uint64_t n, std::uint64_t step, double now,
+                                    double level) const {
+  const std::uint64_t least = std::min(max_replications, n + step);
+  if (!std::isfinite(now) || n < 2 || least >= max_replications) return least;
+  // The spread of one run that `now` implies, t(n - 1) s / sqrt(n) = now; then the fewest runs
+  // whose interval, t(m - 1) s / sqrt(m), is within the target. That falls with m, so the
+  // fewest is found by halving.
+  const auto width = [&](std::uint64_t m) {
+    return engine::ConfidenceInterval::t_quantile(level, m - 1) / std::sqrt(double(m));
+  };
+  const double spread = now / width(n);
+  std::uint64_t lo = least, hi = max_replications;
+  if (spread * width(hi) > half_width) return hi;
+  while (lo < hi) {
+    const std::uint64_t mid = lo + (hi - lo) / 2;
+    if (spread * width(mid) <= half_width) {
+      hi = mid;
+    } else {
+      lo = mid + 1;
+    }
+  }
+  return lo;
 }
 
 }  // namespace cropline::scenarios

@@ -33,10 +33,11 @@ struct Precision {
   void check(std::string_view what) const;
   // The first round: the scenario's replications, but at least two for an interval.
   std::uint64_t first_round(std::uint64_t replications) const;
-  // The round after `n` replications gave `now` for a first round of `step`: what the
-  // half-width says is needed (it falls as one over the square root of the replications), at
-  // least `step` more, at most `max_replications`.
-  std::uint64_t next_round(std::uint64_t n, std::uint64_t step, double now) const;
+  // The round after `n` replications gave a half-width of `now` at `level`, for a first round
+  // of `step`: the fewest replications whose Student t interval the spread that `now` implies
+  // would bring within the target, at least `step` more, at most `max_replications`.
+  std::uint64_t next_round(std::uint64_t n, std::uint64_t step, double now,
+                           double level = 0.95) const;
   Outcome outcome(bool reached) const { return {kpi, half_width, max_replications, reached}; }
 };
 

@@ -1,4 +1,6 @@
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -38,6 +40,40 @@ TEST(InputUncertainty, SeparatesTheParameterSpreadFromTheNoise) {
   // The Monte Carlo interval is Student t over the draw means: sqrt(5.8 / 400) = 0.12.
   EXPECT_NEAR(u.mean.mean, 10.0, 3 * 0.12);
   EXPECT_NEAR(u.mean.half_width, 1.966 * std::sqrt(5.8 / 400), 0.03);
+}
+
+// At 97.5 %, each difference's level in a family of two comparisons, both intervals widen:
+// the uncertainty interval to the 1.25 % and 98.75 % quantiles, 10 -+ 2.2414 * 2, and the
+// Monte Carlo interval by the ratio of the t quantiles over the same draw means.
+TEST(InputUncertainty, BothIntervalsAtTheLevelAskedFor) {
+  const double kInf = std::numeric_limits<double>::infinity();
+  const auto by_draw = nested(400, 5, 1);
+  const auto at95 = InputUncertainty::of(by_draw);
+  const auto at975 = InputUncertainty::of(by_draw, -kInf, kInf, 0.975);
+  EXPECT_EQ(at975.mean.mean, at95.mean.mean);
+  EXPECT_EQ(at975.mean.level, 0.975);
+  EXPECT_NEAR(
+      at975.mean.half_width / at95.mean.half_width,
+      ConfidenceInterval::t_quantile(0.975, 399) / ConfidenceInterval::t_quantile(0.95, 399),
+      1e-12);
+  EXPECT_EQ(at975.parameter_variance, at95.parameter_variance);
+  const double z = Quantiles::normal(1 - 0.0125);
+  EXPECT_NEAR(z, 2.241403, 1e-6);
+  EXPECT_NEAR(at975.low, 10 - z * 2, 3 * at975.low_se + 3 * at975.mean.half_width / 2.24);
+  EXPECT_NEAR(at975.high, 10 + z * 2, 3 * at975.high_se + 3 * at975.mean.half_width / 2.24);
+  EXPECT_LT(at975.low, at95.low);
+  EXPECT_GT(at975.high, at95.high);
+  // The quantile's standard error at p = 0.0125: sqrt(p (1 - p) / B) / f(z), f the density of
+  // the shrunk draw means.
+  EXPECT_NEAR(at975.low_se,
+              std::sqrt(0.0125 * 0.9875 / 400) /
+                  (Quantiles::normal_pdf(z) / std::sqrt(at975.parameter_variance)),
+              1e-12 * at975.low_se);
+  // The same through the runs' mean interval.
+  InputUncertainty::ByRun runs;
+  for (std::uint64_t r = 0; r < 2000; ++r) runs.emplace_back(r, by_draw[r % 400][r / 400]);
+  EXPECT_EQ(InputUncertainty::mean_interval(runs, 400, 0.975).half_width, at975.mean.half_width);
+  EXPECT_EQ(InputUncertainty::mean_interval(runs, 0, 0.975).level, 0.975);
 }
 
 TEST(InputUncertainty, TheIntervalDoesNotShrinkWithMoreWork) {

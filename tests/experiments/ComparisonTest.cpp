@@ -2,11 +2,13 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "experiments/Comparison.hpp"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "engine/ConfidenceInterval.hpp"
 #include "engine/InputError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
@@ -251,6 +253,139 @@ TEST(Comparison, APrecisionIsRefusedWhereItCannotBeRunTo) {
             "under parameter uncertainty the difference's Monte Carlo interval is over the "
             "posterior draws' means, which more replications at each draw do not bring "
             "together; raise [run] outer_draws instead");
+}
+
+// Two alternatives to one A: A runs once, each difference is the pair's to the bit, and its
+// interval is at 1 - 0.05 / 2 = 97.5 %, so that a KPI's two differences hold together at 95 %:
+// wider than the pair's by (t(0.9875, n - 1) - t(0.975, n - 1)) s / sqrt(n). The levels stay
+// at 95 %, as `run` gives them.
+TEST(Comparison, AFamilyComparesEachAlternativeWithAAtABonferroniLevel) {
+  const scenarios::Scenario a = reference("kale_pipeline.toml", 3);
+  const scenarios::Scenario b = reference("kale_pipeline_k2.toml", 3);
+  scenarios::Scenario c = reference("kale_pipeline_k4.toml", 3);
+  c.run.seed = 7;
+  const std::vector<Comparison> family =
+      Comparison::run(a, std::vector<scenarios::Scenario>{b, c}, 2);
+  ASSERT_EQ(family.size(), 2u);
+  const double widen = engine::ConfidenceInterval::t_quantile(0.975, 2) -
+                       engine::ConfidenceInterval::t_quantile(0.95, 2);
+  for (std::size_t j = 0; j < 2; ++j) {
+    const Comparison& f = family[j];
+    EXPECT_EQ(f.letter, "BC"[j]);
+    EXPECT_EQ(f.family, 2u);
+    EXPECT_EQ(f.level, 0.975);
+    const Comparison pair = Comparison::run(a, j == 0 ? b : c, 2);
+    ASSERT_EQ(f.rows.size(), pair.rows.size());
+    for (std::size_t k = 0; k < f.rows.size(); ++k) {
+      const auto &x = f.rows[k], &y = pair.rows[k];
+      EXPECT_EQ(x.kpi, y.kpi);
+      EXPECT_EQ(x.a.half_width, y.a.half_width) << x.kpi;
+      EXPECT_EQ(x.b.half_width, y.b.half_width) << x.kpi;
+      EXPECT_EQ(x.difference.mean, y.difference.mean) << x.kpi;
+      EXPECT_EQ(x.difference.level, 0.975) << x.kpi;
+      const double wider = widen * x.difference.stddev / std::sqrt(3.0);
+      EXPECT_NEAR(x.difference.half_width - y.difference.half_width, wider,
+                  1e-9 * std::max(1.0, std::abs(y.difference.half_width)))
+          << x.kpi;
+    }
+    ASSERT_EQ(f.states.size(), pair.states.size());
+    for (std::size_t k = 0; k < f.states.size(); ++k) {
+      EXPECT_EQ(f.states[k].difference.mean, pair.states[k].difference.mean);
+      EXPECT_GE(f.states[k].difference.half_width, pair.states[k].difference.half_width);
+    }
+  }
+  EXPECT_EQ(row(family[1], "good_per_h").verdict(family[1].letter), "C higher");
+  EXPECT_TRUE(family[0].notes.empty());
+  ASSERT_EQ(family[1].notes.size(), 1u);
+  EXPECT_EQ(family[1].notes[0],
+            "C's [run] gives seed 7; both run with A's, seed 2024, so that run r of each draws "
+            "the same random numbers");
+  const std::string text = Comparison::text(family);
+  const std::string head = fmt::format(
+      "A: kale pipeline, K = 1 ({})\nB: kale pipeline, K = 2 ({})\nC: kale pipeline, K = 4 "
+      "({})\n2 alternatives to A, 3 runs each, seed 2024, paired by run (common random "
+      "numbers)\n95 % intervals of the levels, each KPI's on its own; 97.5 % of each "
+      "difference, so that a KPI's 2 differences from A hold together at 95 % (Bonferroni)\n"
+      "\nB against A\n\n  KPI ",
+      a.path, b.path, c.path);
+  EXPECT_EQ(text.substr(0, head.size()), head) << text;
+  EXPECT_NE(text.find("\nC against A\n  NOTE: C's [run] gives seed 7"), std::string::npos);
+  EXPECT_NE(text.find(" C - A (paired)\n"), std::string::npos);
+  const nlohmann::json j = Comparison::json(family);
+  EXPECT_EQ(j["family_level"], 0.95);
+  EXPECT_EQ(j["level"], 0.975);
+  EXPECT_EQ(j["alternatives"][1]["letter"], "C");
+  EXPECT_EQ(j["alternatives"][1]["scenario"], "kale pipeline, K = 4");
+  EXPECT_EQ(j["comparisons"][1]["kpis"]["good_per_h"]["verdict"], "C higher");
+  // A family of one is the pair, in both forms.
+  const std::vector<Comparison> one = Comparison::run(a, std::vector<scenarios::Scenario>{b}, 2);
+  EXPECT_EQ(Comparison::text(one), Comparison::run(a, b, 2).text());
+  EXPECT_EQ(Comparison::json(one), one.front().json());
+  EXPECT_EQ(one.front().level, 0.95);
+}
+
+TEST(Comparison, AFamilyIsRefusedBeyondItsLimits) {
+  const auto message = [](const scenarios::Scenario& a, std::vector<scenarios::Scenario> others) {
+    try {
+      (void)Comparison::run(a, std::move(others), 1);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const scenarios::Scenario a = reference("kale_pipeline.toml", 2);
+  EXPECT_EQ(message(a, {}), "compare takes 1 to 25 alternatives to A (B to Z), got 0");
+  EXPECT_EQ(message(a, std::vector<scenarios::Scenario>(26, a)),
+            "compare takes 1 to 25 alternatives to A (B to Z), got 26");
+  scenarios::Scenario many = a;
+  many.run.replications = 100000;
+  EXPECT_EQ(message(many, {a, a}),
+            "compare of 3 lines at 100000 runs each would hold 300000 runs at once; at most "
+            "200000 (two lines at the replication limit): fewer alternatives or replications");
+  scenarios::Scenario uncertain = a;
+  uncertain.run.parameter_uncertainty = true;
+  EXPECT_EQ(message(a, {a, uncertain}),
+            "compare pairs runs of one design: A ('kale pipeline, K = 1') keeps its calibrated "
+            "parameters at their estimates, C ('kale pipeline, K = 1') draws its calibrated "
+            "parameters from their posterior (40 draws); give both the same [run] "
+            "parameter_uncertainty and outer_draws");
+}
+
+// Run to a precision of every difference in a family: the rounds stop once the widest is
+// within the target, at the family's level, and the family is a plain one of the final
+// replications, to the bit.
+TEST(Comparison, AFamilyRunsToAPrecisionOfEveryDifference) {
+  const scenarios::Scenario a = reference("kale_pipeline.toml", 3);
+  const std::vector<scenarios::Scenario> others = {reference("kale_pipeline_k2.toml", 3),
+                                                   reference("kale_pipeline_k4.toml", 3)};
+  double widest = 0;
+  for (const Comparison& c : Comparison::run(a, others, 2)) {
+    widest = std::max(widest, row(c, "good_per_h").difference.half_width);
+  }
+  const std::vector<Comparison> family =
+      Comparison::run(a, others, scenarios::Precision{"good_per_h", widest / 2, 1000}, 2);
+  const std::uint64_t n = family.front().replications;
+  EXPECT_GT(n, 3u);
+  scenarios::Scenario fa = a;
+  fa.run.replications = n;
+  std::vector<scenarios::Scenario> fo = others;
+  for (auto& s : fo) s.run.replications = n;
+  const std::vector<Comparison> plain = Comparison::run(fa, fo, 2);
+  for (std::size_t j = 0; j < 2; ++j) {
+    ASSERT_TRUE(family[j].target);
+    EXPECT_TRUE(family[j].target->reached);
+    EXPECT_LE(row(family[j], "good_per_h").difference.half_width, widest / 2);
+    ASSERT_EQ(family[j].rows.size(), plain[j].rows.size());
+    for (std::size_t k = 0; k < plain[j].rows.size(); ++k) {
+      EXPECT_EQ(family[j].rows[k].difference.mean, plain[j].rows[k].difference.mean);
+      EXPECT_EQ(family[j].rows[k].difference.half_width, plain[j].rows[k].difference.half_width);
+    }
+  }
+  EXPECT_NE(Comparison::text(family).find(
+                fmt::format("\n  run to every difference in good_per_h +- {:g}: reached with {} "
+                            "replications\n",
+                            widest / 2, n)),
+            std::string::npos);
 }
 
 }  // namespace
