@@ -282,7 +282,8 @@ void add_compare(CLI::App& app, Context& context) {
       "compare",
       "Run scenarios with common random numbers and give each KPI's paired difference from the "
       "first");
-  cmd->add_option("a", o->run.file, "scenario A (TOML): its seed and replications are all's")
+  cmd->add_option("a", o->run.file,
+                  "scenario A (TOML): its seed and replications are every scenario's")
       ->required();
   cmd->add_option("alternatives", o->alternatives,
                   "scenarios B, C, ... (TOML, up to 25); with more than one, each difference's "

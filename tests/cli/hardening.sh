@@ -196,6 +196,15 @@ expect 2 "1000 runs of 100000 intervals are 200000000 values; a warm-up study ho
 expect 2 "kale.toml is also an input of this command" -- \
   "$cropline" warmup "$kale" --replications 2 --svg "$kale"
 cmp -s "$kale" "$root/scenarios/kale_pipeline.toml" || { echo "FAIL: warmup --svg overwrote the scenario"; failed=1; }
+# A family of comparisons is refused before any run: too many alternatives, too many runs to
+# hold, or one file that does not load (named, with its place).
+many=(); for i in $(seq 26); do many+=("$kale"); done
+expect 2 "compare takes 1 to 25 alternatives to A \\(B to Z\\), got 26" -- \
+  timeout 20 "$cropline" compare "$kale" "${many[@]}"
+expect 2 "compare of 3 lines at 100000 runs each would hold 300000 runs at once" -- \
+  timeout 20 "$cropline" compare "$kale" "$kale" "$kale" --replications 100000
+expect 2 "sweep.toml:[0-9]+:[0-9]+: error: this file is a sweep" -- \
+  timeout 20 "$cropline" compare "$kale" "$kale" "$sweep"
 # A sweep where a scenario belongs, and the other way round, is told what it is, once.
 expect 2 "sweep.toml:[0-9]+:[0-9]+: error: this file is a sweep \\(it has \\[sweep\\]\\), not a scenario" -- \
   "$cropline" warmup "$sweep"
