@@ -397,8 +397,13 @@ std::string differences_section(ResultStore& store, const Batch& b, Charts& char
       other.erase(std::find(other.begin(), other.end(), param));
       const std::set<std::string> other_set(other.begin(), other.end());
       const std::string short_param = param.substr(param.rfind('.') + 1);
-      json rows = json::array();
-      std::vector<std::string> apart, alike;
+      // Each point's paired differences from its baseline point, first, so that the level of
+      // each interval can follow from how many the chart shows.
+      struct Pair {
+        const Point* point;
+        engine::InputUncertainty::ByRun d;
+      };
+      std::vector<Pair> pairs;
       for (const Point* p : points) {
         if (swept_value(*p, param) == baseline) continue;
         const auto base = std::find_if(points.begin(), points.end(), [&](const Point* q) {
@@ -414,11 +419,20 @@ std::string differences_section(ResultStore& store, const Batch& b, Charts& char
         for (const auto& [rep, x] : xs) {
           if (const auto it = bs.find(rep); it != bs.end()) d.emplace_back(rep, x - it->second);
         }
-        if (d.size() < 2) continue;
+        if (d.size() >= 2) pairs.push_back({p, std::move(d)});
+      }
+      // A chart of m differences reads m verdicts: each interval at 1 - 0.05 / m (Bonferroni)
+      // so that they hold together at 95 %, as `cropline compare` reads a family.
+      const double level = pairs.size() <= 1 ? 0.95 : 1 - 0.05 / static_cast<double>(pairs.size());
+      const std::string percent = fmt::format("{:.4g} %", 100 * level);
+      json rows = json::array();
+      std::vector<std::string> apart, alike;
+      for (const Pair& pair : pairs) {
+        const Point* p = pair.point;
         // Under parameter uncertainty pairs at one posterior draw share its parameters: the
         // interval is over the draws' mean differences.
-        const auto ci =
-            engine::InputUncertainty::mean_interval(d, static_cast<std::uint64_t>(p->outer_draws));
+        const auto ci = engine::InputUncertainty::mean_interval(
+            pair.d, static_cast<std::uint64_t>(p->outer_draws), level);
         const bool distinct = !ci.contains(0.0);
         const std::string where = label_of(*p, other_set);
         const std::string what =
@@ -430,7 +444,7 @@ std::string differences_section(ResultStore& store, const Batch& b, Charts& char
                         {"mean", ci.mean},
                         {"lo", ci.lower()},
                         {"hi", ci.upper()},
-                        {"pairs", d.size()},
+                        {"pairs", pair.d.size()},
                         {"verdict", distinct ? "distinguishable" : "not distinguishable"}});
       }
       if (rows.empty()) continue;
@@ -463,12 +477,17 @@ std::string differences_section(ResultStore& store, const Batch& b, Charts& char
                json::array({{{"field", "x"}, {"title", short_param}},
                             {{"field", "others"}, {"title", "other values"}},
                             {{"field", "mean"}, {"title", "difference"}, {"format", "+.2f"}},
-                            {{"field", "lo"}, {"title", "95 % low"}, {"format", "+.2f"}},
-                            {{"field", "hi"}, {"title", "95 % high"}, {"format", "+.2f"}},
+                            {{"field", "lo"}, {"title", percent + " low"}, {"format", "+.2f"}},
+                            {{"field", "hi"}, {"title", percent + " high"}, {"format", "+.2f"}},
                             {{"field", "pairs"}, {"title", "paired runs"}}})}}}}});
       const json spec =
           layered({{"text", fmt::format("{}: {} against {} {}", s, measure, short_param, baseline)},
-                   {"subtitle", "paired by replication, mean with its 95 % interval"}},
+                   {"subtitle",
+                    rows.size() == 1
+                        ? std::string("paired by replication, mean with its 95 % interval")
+                        : fmt::format("paired by replication, mean with its {} interval, so that "
+                                      "the {} hold together at 95 %",
+                                      percent, rows.size())}},
                   rows, layer, facets);
       out += fmt::format(
           "<p class=\"verdict\"><b>{}, {}</b> against {} {}, in {} per point paired by "
@@ -486,7 +505,9 @@ std::string differences_section(ResultStore& store, const Batch& b, Charts& char
          "parameters held. The points share their random numbers "
          "replication by replication (common random numbers), so the paired difference is much "
          "more precise than the two levels' intervals suggest; a value is distinguishable from "
-         "the baseline when the 95 % interval of the difference excludes zero.</p>\n" +
+         "the baseline when the interval of the difference excludes zero. A chart of m "
+         "differences gives each its interval at 1 - 0.05 / m (Bonferroni), so that the chart's "
+         "verdicts hold together at 95 %.</p>\n" +
          out;
 }
 

@@ -4,13 +4,16 @@
 #include <filesystem>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "experiments/BatchRunner.hpp"
 #include "experiments/Sweep.hpp"
 #include <SQLiteCpp/Database.h>
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/ConfidenceInterval.hpp"
 #include "reports/Report.hpp"
 #include "reports/ResultStore.hpp"
 
@@ -128,6 +131,63 @@ TEST(Report, ANestedBatchShowsWhatTheCalibrationLeavesUnknown) {
   // The sweep's baseline, not the first value.
   EXPECT_NE(html.find("against arm_speed 3.4 m/s"), std::string::npos);
   EXPECT_EQ(html.find("against arm_speed 2.8 m/s"), std::string::npos);
+}
+
+// Two finger speeds against the baseline's 40 deg/s: a chart of two differences, each at
+// 1 - 0.05 / 2 = 97.5 % so that both verdicts hold together at 95 %, computed here from the
+// stored runs as Student t over the paired differences.
+TEST(Report, AChartOfSeveralDifferencesReadsThemAsAFamily) {
+  const fs::path p = fs::temp_directory_path() / "cropline_report_family.db";
+  for (const char* ext : {"", "-wal", "-shm"}) fs::remove(p.string() + ext);
+  const experiments::Sweep sweep =
+      experiments::Sweep::load_string(R"(
+[sweep]
+name = "family"
+seed = 5
+replications = 3
+[[study]]
+name = "kale"
+base = "../../scenarios/kale_pipeline.toml"
+[[study.parameter]]
+path = "component.harvester.finger_speed"
+values = ["40 deg/s", "60 deg/s", "80 deg/s"]
+[[study.parameter]]
+path = "run.horizon"
+values = ["10 min"]
+)",
+                                      "family.toml", CROPLINE_SWEEPS_DIR);
+  {
+    ResultStore store(p.string());
+    store.begin_batch(sweep);
+    experiments::BatchRunner(sweep, store, {1, {}, {}, {}}).run();
+    store.finish_batch();
+  }
+  const std::string html = Report::html(p.string());
+  ResultStore store(p.string(), ResultStore::Access::read);
+  const auto points = store.points(store.batch({}).id);
+  ASSERT_EQ(points.size(), 3u);
+  const auto base = store.run_values(points[0].id, "good_per_h");
+  for (std::size_t i = 1; i < 3; ++i) {
+    std::vector<double> d;
+    for (const auto& [rep, v] : store.run_values(points[i].id, "good_per_h")) {
+      d.push_back(v - base.at(rep));
+    }
+    ASSERT_EQ(d.size(), 3u);
+    const auto family = engine::ConfidenceInterval::student_t(d, 0.975);
+    const auto alone = engine::ConfidenceInterval::student_t(d, 0.95);
+    const std::string speed = i == 1 ? "60 deg/s" : "80 deg/s";
+    const std::string shown =
+        fmt::format("{} ({:+.1f} &plusmn; {:.1f})", speed, family.mean, family.half_width);
+    EXPECT_NE(html.find(shown), std::string::npos) << shown;
+    const std::string at95 =
+        fmt::format("{} ({:+.1f} &plusmn; {:.1f})", speed, alone.mean, alone.half_width);
+    if (at95 != shown) {
+      EXPECT_EQ(html.find(at95), std::string::npos) << at95;
+    }
+  }
+  EXPECT_NE(html.find("mean with its 97.5 % interval, so that the 2 hold together at 95 %"),
+            std::string::npos);
+  EXPECT_NE(html.find("\"title\":\"97.5 % low\""), std::string::npos);
 }
 
 TEST(Report, AStoreOfTheFirstSchemaStillReports) {
