@@ -38,11 +38,17 @@ ByName kpis_by_run(const Scenario& s, const std::vector<models::LineResult>& res
   return out;
 }
 
+// A 95 % interval as `ci95`, as `run` writes it; one at a family's level as `ci` with its
+// `level`, so that no key names a level it is not at.
 nlohmann::json comparison_ci_json(const engine::ConfidenceInterval& ci) {
   const bool defined = std::isfinite(ci.half_width);
-  return {{"mean", ci.mean},
-          {"half_width", defined ? nlohmann::json(ci.half_width) : nlohmann::json()},
-          {"ci95", defined ? nlohmann::json::array({ci.lower(), ci.upper()}) : nlohmann::json()}};
+  nlohmann::json out = {
+      {"mean", ci.mean},
+      {"half_width", defined ? nlohmann::json(ci.half_width) : nlohmann::json()},
+      {ci.level == 0.95 ? "ci95" : "ci",
+       defined ? nlohmann::json::array({ci.lower(), ci.upper()}) : nlohmann::json()}};
+  if (ci.level != 0.95) out["level"] = ci.level;
+  return out;
 }
 
 // As `cropline run` writes a level: mean +- half-width, or the clipped ends where the KPI's
@@ -316,10 +322,9 @@ std::vector<Comparison> Comparison::run(const Scenario& a,
                                      precision.kpi, a.name, alternatives[j].name));
       }
       // NaN (one run) is never within a target.
-      widest = std::isnan(row->difference.half_width)
-                   ? row->difference.half_width
-                   : std::max(widest, row->difference.half_width);
-      if (std::isnan(widest)) break;
+      const double hw = row->difference.half_width;
+      widest = std::isnan(widest) || std::isnan(hw) ? std::numeric_limits<double>::quiet_NaN()
+                                                    : std::max(widest, hw);
     }
     const bool reached = widest <= precision.half_width;
     if (reached || n >= precision.max_replications) {
@@ -338,7 +343,8 @@ nlohmann::json Comparison::json() const {
                    {"difference", comparison_ci_json(r.difference)},
                    {"verdict", r.verdict(letter)}};
     if (r.uncertainty) {
-      kpis[r.kpi]["difference"]["uncertainty95"] = {r.uncertainty->first, r.uncertainty->second};
+      kpis[r.kpi]["difference"][level == 0.95 ? "uncertainty95" : "uncertainty"] = {
+          r.uncertainty->first, r.uncertainty->second};
     }
   }
   nlohmann::json machines = nlohmann::json::object();

@@ -317,6 +317,13 @@ TEST(Comparison, AFamilyComparesEachAlternativeWithAAtABonferroniLevel) {
   EXPECT_EQ(j["alternatives"][1]["letter"], "C");
   EXPECT_EQ(j["alternatives"][1]["scenario"], "kale pipeline, K = 4");
   EXPECT_EQ(j["comparisons"][1]["kpis"]["good_per_h"]["verdict"], "C higher");
+  // A difference at the family's level is written with its level; the levels stay 95 %.
+  const nlohmann::json& good = j["comparisons"][1]["kpis"]["good_per_h"];
+  EXPECT_EQ(good["difference"]["level"], 0.975);
+  EXPECT_TRUE(good["difference"].contains("ci") && !good["difference"].contains("ci95"));
+  EXPECT_EQ(good["difference"]["ci"][0].get<double>(),
+            row(family[1], "good_per_h").difference.lower());
+  EXPECT_TRUE(good["a"].contains("ci95") && !good["a"].contains("level"));
   // A family of one is the pair, in both forms.
   const std::vector<Comparison> one = Comparison::run(a, std::vector<scenarios::Scenario>{b}, 2);
   EXPECT_EQ(Comparison::text(one), Comparison::run(a, b, 2).text());
