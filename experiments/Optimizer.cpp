@@ -33,6 +33,18 @@ bool meets(const Optimizer::Constraint& c, double v) {
   return c.at_least ? v >= c.bound : v <= c.bound;
 }
 
+// Whether the whole interval meets the bound, or the whole misses it.
+bool settled(const Optimizer::Constraint& c, const engine::ConfidenceInterval& ci) {
+  return meets(c, ci.lower()) == meets(c, ci.upper());
+}
+
+// "ok" (met, and every interval says so), "violates" (a constraint missed, and its interval
+// says so), or "unsure": a mean within the noise of its bound decides nothing yet.
+std::string standing(const Optimizer::Candidate& c) {
+  if (!c.settled) return "unsure";
+  return c.feasible ? "ok" : "violates";
+}
+
 std::string values_of(const Optimizer::Candidate& c) {
   std::string out;
   for (const auto& [path, v] : c.values)
@@ -252,6 +264,15 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
       c.feasible =
           std::all_of(spec.constraints.begin(), spec.constraints.end(),
                       [&](const Constraint& con) { return meets(con, c.kpis[con.kpi].mean); });
+      // Settled: every interval meets its bound, or one misses its bound wholly.
+      const auto sure_miss = [&](const Constraint& con) {
+        return settled(con, c.kpis[con.kpi]) && !meets(con, c.kpis[con.kpi].mean);
+      };
+      c.settled =
+          std::any_of(spec.constraints.begin(), spec.constraints.end(), sure_miss) ||
+          std::all_of(spec.constraints.begin(), spec.constraints.end(), [&](const Constraint& con) {
+            return settled(con, c.kpis[con.kpi]) && meets(con, c.kpis[con.kpi].mean);
+          });
     }
   };
   std::vector<std::size_t> all;
@@ -280,7 +301,8 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
   std::vector<std::size_t> confirmed;
   for (const std::size_t i : order) {
     if (confirmed.size() == spec.keep) break;
-    if (!out.candidates[i].feasible) continue;
+    const Candidate& c = out.candidates[i];
+    if (!c.feasible && c.settled) continue;  // misses a bound beyond the screening's noise
     out.candidates[i].confirmed = true;
     confirmed.push_back(i);
   }
@@ -324,8 +346,9 @@ std::string Optimizer::text(const Result& r) {
     if (b.cost != 0) out += fmt::format("  of which its values cost {:.4g}\n", b.cost);
     for (const Constraint& c : r.constraints) {
       const auto& k = b.kpis.at(c.kpi);
-      out += fmt::format("  {} {:.4g} +- {:.3g} (needs {} {:g})\n", c.kpi, k.mean, k.half_width,
-                         c.at_least ? ">=" : "<=", c.bound);
+      out += fmt::format("  {} {:.4g} +- {:.3g} (needs {} {:g}{})\n", c.kpi, k.mean, k.half_width,
+                         c.at_least ? ">=" : "<=", c.bound,
+                         settled(c, k) ? "" : "; the interval reaches the bound: unsure");
     }
     if (r.best_minus_runner_up) {
       out += fmt::format("  ahead of {} by {:.4g} +- {:.3g} {} (paired, common random numbers)\n",
@@ -350,7 +373,7 @@ std::string Optimizer::text(const Result& r) {
       const auto& q = c.kpis.at(r.quality);
       quality = fmt::format("{:>{}.4g} {:>10.3g}", q.mean, qw, q.half_width);
     }
-    std::string status = c.feasible ? "ok" : "violates";
+    std::string status = standing(c);
     if (c.pareto) status += " front";
     out += fmt::format("  {:>{}.4g} {:>10.3g} {}  {:<14} {}{}\n", o.mean, ow, o.half_width, quality,
                        status, values_of(c),
@@ -369,6 +392,7 @@ nlohmann::json Optimizer::json(const Result& r) {
     cs.push_back({{"values", c.values},
                   {"replications", c.replications},
                   {"feasible", c.feasible},
+                  {"status", standing(c)},
                   {"confirmed", c.confirmed},
                   {"pareto", c.pareto},
                   {"cost", c.cost},

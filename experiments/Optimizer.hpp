@@ -19,9 +19,11 @@ namespace cropline::experiments {
 // numbers), and the objective (good items per hour by default) is maximised under
 // constraints on other KPIs, in two stages:
 // - screening: every candidate with a few replications;
-// - confirmation: the best `keep` candidates that meet the constraints with many more, and the
-//   winner compared with the runner-up replication by replication (a paired interval, narrow
-//   because both saw the same random numbers).
+// - confirmation: the best `keep` candidates that may meet the constraints with many more
+//   (those whose means meet them, and those whose intervals reach the bound: the screening's
+//   few replications cannot say that 0.946 +- 0.013 misses 0.95), and the winner compared with
+//   the runner-up replication by replication (a paired interval, narrow because both saw the
+//   same random numbers).
 class Optimizer {
  public:
   struct Constraint {
@@ -56,7 +58,10 @@ class Optimizer {
     std::uint64_t replications = 0;
     std::map<std::string, engine::ConfidenceInterval> kpis;
     std::map<std::string, std::vector<double>> samples;  // every KPI, one value a replication
-    bool feasible = false;
+    bool feasible = false;  // every constraint's KPI mean meets its bound
+    // Whether each constraint's 95 % interval lies wholly on one side of its bound, so that
+    // `feasible` is known and not a guess from a mean within the noise.
+    bool settled = false;
     bool confirmed = false;  // ran the confirmation stage
     bool pareto = false;     // no other candidate is better in the objective and the quality
     double cost = 0;         // of its values, in the objective's unit

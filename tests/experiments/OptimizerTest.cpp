@@ -197,10 +197,51 @@ TEST(Optimizer, ConstraintsDecide) {
   EXPECT_NE(text.find("\n    good_per_h         +- quality.integrity_pct         +-  status "),
             std::string::npos)
       << text;
+  // 15 /min meets 0.95 by its mean; whether by its interval too, its status says.
   const auto& q = r.candidates[0].kpis.at("quality.integrity_pct");
-  EXPECT_NE(text.find(fmt::format(" {:>21.4g} {:>10.3g}  ok front ", q.mean, q.half_width)),
+  const auto& success = r.candidates[0].kpis.at("success_rate");
+  const bool sure = success.lower() >= 0.95;
+  EXPECT_NE(text.find(fmt::format(" {:>21.4g} {:>10.3g}  {:<14} ", q.mean, q.half_width,
+                                  std::string(sure ? "ok" : "unsure") + " front")),
             std::string::npos)
       << text;
+  EXPECT_EQ(text.find("the interval reaches the bound: unsure") != std::string::npos, !sure)
+      << text;
+  EXPECT_EQ(Optimizer::json(r)["candidates"][0]["status"], sure ? "ok" : "unsure");
+}
+
+// A candidate whose screening mean misses a bound by less than its interval's half-width may
+// meet it: it is confirmed, where one that misses the bound beyond its interval is not.
+TEST(Optimizer, ACandidateWithinTheNoiseOfItsBoundIsConfirmed) {
+  Optimizer::Spec spec;
+  spec.scenario_path = scenario("seedling_transplanter.toml");
+  spec.variables = {{"component.workcell.frequency", "\"15 /min\", \"25 /min\""},
+                    {"component.workcell.penetration_depth", "\"35 mm\", \"40 mm\""}};
+  spec.constraints = {{"success_rate", true, 0.95}};
+  spec.screening_replications = 5;
+  spec.final_replications = 5;  // the screening alone: what it saw of each candidate
+  spec.keep = 3;
+  const Optimizer::Result screened = Optimizer::run(spec);
+  spec.final_replications = 20;
+  const Optimizer::Result r = Optimizer::run(spec);
+  ASSERT_EQ(r.candidates.size(), 4u);
+  std::size_t within = 0, beyond = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const auto& s = screened.candidates[i].kpis.at("success_rate");
+    if (s.mean < 0.95 && s.upper() >= 0.95) {
+      ++within;
+      EXPECT_TRUE(r.candidates[i].confirmed) << i;
+      EXPECT_EQ(r.candidates[i].replications, 20u) << i;
+    }
+    if (s.upper() < 0.95) {
+      ++beyond;
+      EXPECT_FALSE(r.candidates[i].confirmed) << i;
+      EXPECT_EQ(Optimizer::json(r)["candidates"][i]["status"], "violates");
+    }
+  }
+  // 15 /min at 40 mm screens at 0.946 +- 0.013; both 25 /min settings at 0.93 +- 0.005.
+  EXPECT_EQ(within, 1u);
+  EXPECT_EQ(beyond, 2u);
 }
 
 // Without a constraint there is no quality KPI, and its columns say so.
