@@ -264,6 +264,68 @@ std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alte
   return out;
 }
 
+// Every KPI's difference from A for each alternative side by side, each with its verdict in
+// a word, before each alternative's tables in full: which of several is best is read across.
+std::string family_summary(const std::vector<Comparison>& family) {
+  std::vector<std::string> kpis;  // A's order, as the alternatives report them
+  std::map<std::string, std::string> level;
+  for (const Comparison& c : family) {
+    for (const Comparison::Row& r : c.rows) {
+      if (!level.contains(r.kpi)) {
+        kpis.push_back(r.kpi);
+        level[r.kpi] = comparison_cell(r.a);
+      }
+    }
+  }
+  std::size_t name_width = 3, a_width = 1;
+  for (const std::string& k : kpis) {
+    name_width = std::max(name_width, k.size());
+    a_width = std::max(a_width, level[k].size());
+  }
+  // cells[j][k]: alternative j's difference in KPI k, blank where it does not report it.
+  std::vector<std::vector<std::string>> cells(family.size());
+  std::vector<std::size_t> widths(family.size());
+  for (std::size_t j = 0; j < family.size(); ++j) {
+    const Comparison& c = family[j];
+    for (const std::string& k : kpis) {
+      const auto r = std::find_if(c.rows.begin(), c.rows.end(),
+                                  [&](const Comparison::Row& x) { return x.kpi == k; });
+      std::string cell;
+      if (r != c.rows.end()) {
+        const std::string verdict = r->verdict(c.letter);
+        const std::string word = verdict.ends_with(" higher")  ? "higher"
+                                 : verdict.ends_with(" lower") ? "lower"
+                                 : verdict.starts_with("no ")  ? "-"
+                                                               : "?";
+        cell = std::isfinite(r->difference.half_width)
+                   ? fmt::format("{:+.6g} +- {:.3g} {}", r->difference.mean,
+                                 r->difference.half_width, word)
+                   : fmt::format("{:+.6g} {}", r->difference.mean, word);
+      }
+      cells[j].push_back(cell);
+    }
+    widths[j] = fmt::format("{} - A", c.letter).size();
+    for (const std::string& cell : cells[j]) widths[j] = std::max(widths[j], cell.size());
+  }
+  std::string out = fmt::format("\n  {:<{}}  {:>{}}", "KPI", name_width, "A", a_width);
+  for (std::size_t j = 0; j < family.size(); ++j) {
+    out += fmt::format("  {:>{}}", fmt::format("{} - A", family[j].letter), widths[j]);
+  }
+  out += '\n';
+  for (std::size_t k = 0; k < kpis.size(); ++k) {
+    std::string line =
+        fmt::format("  {:<{}}  {:>{}}", kpis[k], name_width, level[kpis[k]], a_width);
+    for (std::size_t j = 0; j < family.size(); ++j) {
+      line += fmt::format("  {:>{}}", cells[j][k], widths[j]);
+    }
+    line.erase(line.find_last_not_of(' ') + 1);  // no blank cells at the end
+    out += line + '\n';
+  }
+  return out +
+         "  (higher, lower: the difference's interval excludes 0; -: no difference found; "
+         "paired by run)\n";
+}
+
 }  // namespace
 
 std::string Comparison::Row::verdict(char letter) const {
@@ -476,6 +538,7 @@ std::string Comparison::text(const std::vector<Comparison>& family) {
       "{}\n",
       family.size(), first.runs, first.seed, levels_line(first));
   if (first.target) out += first.target->text("every difference in ", first.replications);
+  out += family_summary(family);
   for (const Comparison& c : family) {
     out += fmt::format("\n{} against A\n", c.letter);
     out += c.tables();

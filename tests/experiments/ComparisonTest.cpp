@@ -306,9 +306,25 @@ TEST(Comparison, AFamilyComparesEachAlternativeWithAAtABonferroniLevel) {
       "({})\n2 alternatives to A, 3 runs each, seed 2024, paired by run (common random "
       "numbers)\n95 % intervals of the levels, each KPI's on its own; 97.5 % of each "
       "difference, so that a KPI's 2 differences from A hold together at 95 % (Bonferroni)\n"
-      "\nB against A\n\n  KPI ",
+      "\n  KPI ",
       a.path, b.path, c.path);
   EXPECT_EQ(text.substr(0, head.size()), head) << text;
+  // The summary reads across: each alternative's difference in good kale an hour, with its
+  // verdict in a word, before the tables in full.
+  const std::size_t blocks = text.find("\nB against A\n\n  KPI ");
+  ASSERT_NE(blocks, std::string::npos) << text;
+  const std::size_t at = text.find("\n  good_per_h ");
+  ASSERT_LT(at, blocks);
+  const std::string line = text.substr(at + 1, text.find('\n', at + 1) - at - 1);
+  for (const Comparison& f : family) {
+    const auto& d = row(f, "good_per_h").difference;
+    EXPECT_NE(line.find(fmt::format("  {:+.6g} +- {:.3g} higher", d.mean, d.half_width)),
+              std::string::npos)
+        << line;
+  }
+  EXPECT_NE(text.find("\n  (higher, lower: the difference's interval excludes 0; -: no "
+                      "difference found; paired by run)\n\nB against A\n"),
+            std::string::npos);
   EXPECT_NE(text.find("\nC against A\n  NOTE: C's [run] gives seed 7"), std::string::npos);
   EXPECT_NE(text.find(" C - A (paired)\n"), std::string::npos);
   const nlohmann::json j = Comparison::json(family);
