@@ -22,11 +22,19 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string stored_batch(const std::string& name) {
+// The sweep run into a fresh store named after `name`; returns the store's path.
+std::string stored(const std::string& name, const experiments::Sweep& sweep) {
   const fs::path p = fs::temp_directory_path() / ("cropline_report_" + name + ".db");
   for (const char* ext : {"", "-wal", "-shm"}) fs::remove(p.string() + ext);
-  const experiments::Sweep sweep =
-      experiments::Sweep::load_string(R"(
+  ResultStore store(p.string());
+  store.begin_batch(sweep);
+  experiments::BatchRunner(sweep, store, {1, {}, {}, {}}).run();
+  store.finish_batch();
+  return p.string();
+}
+
+std::string stored_batch(const std::string& name) {
+  return stored(name, experiments::Sweep::load_string(R"(
 [sweep]
 name = "view"
 seed = 3
@@ -44,12 +52,7 @@ base = "../../scenarios/examples/three_station_line.toml"
 path = "run.horizon"
 values = ["500 s"]
 )",
-                                      "view.toml", CROPLINE_SWEEPS_DIR);
-  ResultStore store(p.string());
-  store.begin_batch(sweep);
-  experiments::BatchRunner(sweep, store, {1, {}, {}, {}}).run();
-  store.finish_batch();
-  return p.string();
+                                                      "view.toml", CROPLINE_SWEEPS_DIR));
 }
 
 TEST(Report, EveryPointCarriesWhatTheReportShows) {
@@ -113,17 +116,8 @@ TEST(Report, ShowsWhatTheStoreHoldsNotWhatItWouldCompute) {
 }
 
 TEST(Report, ANestedBatchShowsWhatTheCalibrationLeavesUnknown) {
-  const fs::path p = fs::temp_directory_path() / "cropline_report_nested.db";
-  for (const char* ext : {"", "-wal", "-shm"}) fs::remove(p.string() + ext);
-  const experiments::Sweep sweep =
-      experiments::Sweep::load_file(CROPLINE_SWEEPS_DIR "/uncertain_broccoli.toml");
-  {
-    ResultStore store(p.string());
-    store.begin_batch(sweep);
-    experiments::BatchRunner(sweep, store, {1, {}, {}, {}}).run();
-    store.finish_batch();
-  }
-  const std::string html = Report::html(p.string());
+  const std::string html = Report::html(stored(
+      "nested", experiments::Sweep::load_file(CROPLINE_SWEEPS_DIR "/uncertain_broccoli.toml")));
   EXPECT_NE(html.find("<h2>What the calibration data leave unknown</h2>"), std::string::npos);
   EXPECT_NE(html.find("broccoli.diameter 100 %"), std::string::npos);
   EXPECT_NE(html.find("<span class=\"uncertainty\">["), std::string::npos);
@@ -137,10 +131,8 @@ TEST(Report, ANestedBatchShowsWhatTheCalibrationLeavesUnknown) {
 // 1 - 0.05 / 2 = 97.5 % so that both verdicts hold together at 95 %, computed here from the
 // stored runs as Student t over the paired differences.
 TEST(Report, AChartOfSeveralDifferencesReadsThemAsAFamily) {
-  const fs::path p = fs::temp_directory_path() / "cropline_report_family.db";
-  for (const char* ext : {"", "-wal", "-shm"}) fs::remove(p.string() + ext);
-  const experiments::Sweep sweep =
-      experiments::Sweep::load_string(R"(
+  const std::string db =
+      stored("family", experiments::Sweep::load_string(R"(
 [sweep]
 name = "family"
 seed = 5
@@ -155,15 +147,9 @@ values = ["40 deg/s", "60 deg/s", "80 deg/s"]
 path = "run.horizon"
 values = ["10 min"]
 )",
-                                      "family.toml", CROPLINE_SWEEPS_DIR);
-  {
-    ResultStore store(p.string());
-    store.begin_batch(sweep);
-    experiments::BatchRunner(sweep, store, {1, {}, {}, {}}).run();
-    store.finish_batch();
-  }
-  const std::string html = Report::html(p.string());
-  ResultStore store(p.string(), ResultStore::Access::read);
+                                                       "family.toml", CROPLINE_SWEEPS_DIR));
+  const std::string html = Report::html(db);
+  ResultStore store(db, ResultStore::Access::read);
   const auto points = store.points(store.batch({}).id);
   ASSERT_EQ(points.size(), 3u);
   const auto base = store.run_values(points[0].id, "good_per_h");
