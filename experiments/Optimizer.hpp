@@ -60,7 +60,9 @@ class Optimizer {
     std::map<std::string, std::vector<double>> samples;  // every KPI, one value a replication
     bool feasible = false;  // every constraint's KPI mean meets its bound
     // Whether each constraint's 95 % interval lies wholly on one side of its bound, so that
-    // `feasible` is known and not a guess from a mean within the noise.
+    // `feasible` is known and not a guess from a mean within the noise. "Every constraint is
+    // met" holds at 95 % when each one's test does (an intersection-union test, Berger 1982),
+    // so the intervals are the ones shown, not widened for their number.
     bool settled = false;
     bool confirmed = false;  // ran the confirmation stage
     bool pareto = false;     // no other candidate is better in the objective and the quality
