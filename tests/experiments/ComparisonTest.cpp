@@ -340,6 +340,9 @@ TEST(Comparison, AFamilyComparesEachAlternativeWithAAtABonferroniLevel) {
   EXPECT_EQ(good["difference"]["ci"][0].get<double>(),
             row(family[1], "good_per_h").difference.lower());
   EXPECT_TRUE(good["a"].contains("ci95") && !good["a"].contains("level"));
+  // The same family on one thread, to the bit.
+  EXPECT_EQ(Comparison::json(Comparison::run(a, std::vector<scenarios::Scenario>{b, c}, 1)).dump(),
+            j.dump());
   // A family of one is the pair, in both forms.
   const std::vector<Comparison> one = Comparison::run(a, std::vector<scenarios::Scenario>{b}, 2);
   EXPECT_EQ(Comparison::text(one), Comparison::run(a, b, 2).text());
