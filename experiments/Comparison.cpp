@@ -267,14 +267,20 @@ std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alte
 // Every KPI's difference from A for each alternative side by side, each with its verdict in
 // a word, before each alternative's tables in full: which of several is best is read across.
 std::string family_summary(const std::vector<Comparison>& family) {
-  std::vector<std::string> kpis;  // A's order, as the alternatives report them
+  // A's order of KPIs: each alternative's rows are in it, so a KPI that an earlier one lacks
+  // goes in after the one before it in this alternative's rows.
+  std::vector<std::string> kpis;
   std::map<std::string, std::string> level;
   for (const Comparison& c : family) {
+    std::size_t next = 0;
     for (const Comparison::Row& r : c.rows) {
-      if (!level.contains(r.kpi)) {
-        kpis.push_back(r.kpi);
-        level[r.kpi] = comparison_cell(r.a);
+      const auto at = std::find(kpis.begin(), kpis.end(), r.kpi);
+      if (at != kpis.end()) {
+        next = std::size_t(at - kpis.begin()) + 1;
+        continue;
       }
+      kpis.insert(kpis.begin() + std::ptrdiff_t(next++), r.kpi);
+      level[r.kpi] = comparison_cell(r.a);
     }
   }
   std::size_t name_width = 3, a_width = 1;

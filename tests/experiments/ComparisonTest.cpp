@@ -350,6 +350,38 @@ TEST(Comparison, AFamilyComparesEachAlternativeWithAAtABonferroniLevel) {
   EXPECT_EQ(one.front().level, 0.95);
 }
 
+// The summary's rows are in A's order of KPIs even where the first alternative lacks some in
+// the middle of it: its belt has another name, so it shares items.collector, after the belt's
+// KPIs, but not buffer.belt.*. Those go in where A has them, not after the last shared one.
+TEST(Comparison, AFamilysSummaryKeepsAsOrderOfKpis) {
+  const scenarios::Scenario a = reference("kale_pipeline.toml", 2);
+  std::string text_b = a.text;
+  for (std::size_t at; (at = text_b.find("\"belt\"")) != std::string::npos;) {
+    text_b.replace(at, 6, "\"band\"");
+  }
+  scenarios::Scenario b = scenarios::ScenarioLoader::load_string(text_b, "band.toml");
+  b.run.replications = 2;
+  const std::vector<Comparison> family = Comparison::run(
+      a, std::vector<scenarios::Scenario>{b, reference("kale_pipeline_k2.toml", 2)}, 2);
+  const std::string text = Comparison::text(family);
+  std::vector<std::string> shown;
+  std::size_t at = text.find("\n  KPI ");
+  ASSERT_NE(at, std::string::npos);
+  for (at = text.find('\n', at + 1) + 1; text.compare(at, 3, "  (") != 0;
+       at = text.find('\n', at) + 1) {
+    const std::size_t start = at + 2;
+    shown.push_back(text.substr(start, text.find(' ', start) - start));
+  }
+  std::vector<std::string> of_a;
+  for (const auto& r : family[1].rows) of_a.push_back(r.kpi);  // K = 2 reports all of A's
+  EXPECT_EQ(shown, of_a);
+  const auto& shared = family[0].rows;
+  EXPECT_TRUE(std::none_of(shared.begin(), shared.end(),
+                           [](const auto& r) { return r.kpi.starts_with("buffer.belt."); }));
+  EXPECT_TRUE(std::any_of(shared.begin(), shared.end(),
+                          [](const auto& r) { return r.kpi == "items.collector"; }));
+}
+
 TEST(Comparison, AFamilyIsRefusedBeyondItsLimits) {
   const auto message = [](const scenarios::Scenario& a, std::vector<scenarios::Scenario> others) {
     try {
