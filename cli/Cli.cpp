@@ -192,28 +192,45 @@ CLI::App* scenario_command(CLI::App& app, const char* name, const char* help,
 }
 
 void add_validate(CLI::App& app, Context& context) {
-  auto o = std::make_shared<RunOptions>();
-  CLI::App* cmd = scenario_command(app, "validate",
-                                   "Check a scenario file, or a sweep file and every point of "
-                                   "it, and report every problem",
-                                   o);
+  struct Options {
+    std::vector<std::string> files;
+    bool json = false;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "validate",
+      "Check scenario files, or sweep files and every point of each, and report every problem");
+  cmd->add_option("files", o->files, "scenario or sweep files (TOML)")->required();
   cmd->add_flag("--json", o->json,
                 "print the outcome as one JSON object, every problem with its file, line and "
                 "column (the exit status is the same)");
   cmd->callback([o, &context] {
-    const experiments::Validation v = experiments::Validation::of_file(o->file);
-    if (o->json) {
-      print_json(v.json());
+    std::vector<experiments::Validation> all;
+    std::vector<scenarios::Diagnostic> problems;
+    std::size_t invalid = 0;
+    for (const std::string& file : o->files) {
+      all.push_back(experiments::Validation::of_file(file));
+      const experiments::Validation& v = all.back();
       if (!v.valid()) {
-        Console::error(fmt::format("cropline: {}: {} problem{}, in the JSON on standard output\n",
-                                   scenarios::Diagnostic::printable(o->file), v.diagnostics.size(),
-                                   v.diagnostics.size() == 1 ? "" : "s"));
+        ++invalid;
+        problems.insert(problems.end(), v.diagnostics.begin(), v.diagnostics.end());
+      } else if (!o->json) {
+        fmt::print("{}", v.text());  // each valid file as it is found so
       }
-      context.status = v.valid() ? 0 : kBadInput;
+    }
+    if (o->json) {
+      print_json(experiments::Validation::json(all));
+      if (invalid > 0) {
+        const std::string where = all.size() == 1
+                                      ? scenarios::Diagnostic::printable(o->files.front())
+                                      : fmt::format("{} of {} files", invalid, all.size());
+        Console::error(fmt::format("cropline: {}: {} problem{}, in the JSON on standard output\n",
+                                   where, problems.size(), problems.size() == 1 ? "" : "s"));
+      }
+      context.status = invalid == 0 ? 0 : kBadInput;
       return;
     }
-    if (!v.valid()) throw scenarios::ScenarioError(v.diagnostics);
-    fmt::print("{}", v.text());
+    if (invalid > 0) throw scenarios::ScenarioError(problems);
     context.status = 0;
   });
 }

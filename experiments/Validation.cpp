@@ -81,4 +81,15 @@ nlohmann::json Validation::json() const {
   return out;
 }
 
+nlohmann::json Validation::json(const std::vector<Validation>& all) {
+  if (all.size() == 1) return all.front().json();
+  nlohmann::json files = nlohmann::json::array();
+  bool valid = true;
+  for (const Validation& v : all) {
+    files.push_back(v.json());
+    valid = valid && v.valid();
+  }
+  return {{"valid", valid}, {"files", files}};
+}
+
 }  // namespace cropline::experiments

@@ -33,6 +33,9 @@ struct Validation {
   // {"file", "kind", "valid", and when valid "name" and the counts, else "diagnostics":
   // [{"file", "line", "column", "message"}]}.
   nlohmann::json json() const;
+  // Several files' outcomes: one file's object as above, or for several {"valid": whether
+  // every one is, "files": [each one's object]}.
+  static nlohmann::json json(const std::vector<Validation>& all);
 };
 
 }  // namespace cropline::experiments

@@ -20,6 +20,9 @@ add_test(NAME cli.validate_bad_sweep_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CR
 add_test(NAME cli.version COMMAND ${CROPLINE_BIN} --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "^cropline [0-9]+\\.[0-9]+\\.[0-9]+\n$")
 
+add_test(NAME cli.validate_several COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=validate|${EXAMPLES}/mm1.toml|${MALFORMED}/15_wrong_dimension_horizon.toml|${EXAMPLES}/three_station_line.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.validate_several_valid COMMAND ${CROPLINE_BIN} validate ${EXAMPLES}/mm1.toml ${EXAMPLES}/three_station_line.toml)
+set_tests_properties(cli.validate_several_valid PROPERTIES PASS_REGULAR_EXPRESSION "mm1.toml: valid: scenario 'M/M/1, rho 0.9', 4 components, 3 transfers\n[^\n]*three_station_line.toml: valid: scenario 'three-station line'")
 add_test(NAME cli.validate_bad_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=validate|${MALFORMED}/15_wrong_dimension_horizon.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.missing_file_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=run|/nonexistent.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.bad_option_exits_2 COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=run|${EXAMPLES}/mm1.toml|--replications|0 -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

@@ -205,6 +205,11 @@ expect 2 "compare of 3 lines at 100000 runs each would hold 300000 runs at once"
   timeout 20 "$cropline" compare "$kale" "$kale" "$kale" --replications 100000
 expect 2 "sweep.toml:[0-9]+:[0-9]+: error: this file is a sweep" -- \
   timeout 20 "$cropline" compare "$kale" "$kale" "$sweep"
+# validate of several files checks every one: a folder and a missing file are both located,
+# and the valid one is still reported.
+expect 2 ":1:1: error: this is a folder, not a file" -- "$cropline" validate "$kale" "$work" "$work/none.toml"
+grep -q "kale.toml: valid: scenario" "$work/out" || { echo "FAIL: validate of several left out the valid one"; failed=1; }
+grep -q "none.toml:1:1: error: cannot open the file" "$work/err" || { echo "FAIL: validate of several left out the missing one: $(head -c 300 "$work/err")"; failed=1; }
 # A sweep where a scenario belongs, and the other way round, is told what it is, once.
 expect 2 "sweep.toml:[0-9]+:[0-9]+: error: this file is a sweep \\(it has \\[sweep\\]\\), not a scenario" -- \
   "$cropline" warmup "$sweep"

@@ -1,4 +1,5 @@
 #include <string>
+#include <vector>
 
 #include "experiments/Validation.hpp"
 #include <fmt/format.h>
@@ -53,6 +54,21 @@ TEST(Validation, EveryProblemIsLocated) {
   EXPECT_EQ(j["diagnostics"][0]["column"], 8);
   EXPECT_EQ(j["diagnostics"][0]["message"], "component 'm1' is declared twice (first at line 15)");
   EXPECT_FALSE(j.contains("name"));
+}
+
+// Several files: one object that is valid only if every file is, with each file's own.
+TEST(Validation, SeveralFilesAreOneObject) {
+  const std::vector<Validation> all = {
+      Validation::of_file(fmt::format("{}/kale_pipeline.toml", CROPLINE_SCENARIOS_DIR)),
+      Validation::of_file("no/such/file.toml")};
+  const nlohmann::json j = Validation::json(all);
+  EXPECT_EQ(j["valid"], false);
+  ASSERT_EQ(j["files"].size(), 2u);
+  EXPECT_EQ(j["files"][0], all[0].json());
+  EXPECT_EQ(j["files"][1]["diagnostics"][0]["message"], "cannot open the file");
+  EXPECT_EQ(Validation::json({all[0], all[0]})["valid"], true);
+  // One file is its own object, as before.
+  EXPECT_EQ(Validation::json({all[1]}), all[1].json());
 }
 
 TEST(Validation, AMissingFileIsADiagnosticToo) {
