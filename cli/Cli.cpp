@@ -322,12 +322,14 @@ void add_compare(CLI::App& app, Context& context) {
       of.file = file;
       alternatives.push_back(load(of));
     }
+    const auto progress = Console::stderr_is_terminal() ? progress_printer("compare")
+                                                        : experiments::Comparison::Progress{};
     const std::vector<experiments::Comparison> family =
         o->run.half_width
             ? experiments::Comparison::run(
                   a, alternatives, precision_option(*o->run.half_width, o->run.max_replications),
-                  o->run.jobs)
-            : experiments::Comparison::run(a, std::move(alternatives), o->run.jobs);
+                  o->run.jobs, progress)
+            : experiments::Comparison::run(a, std::move(alternatives), o->run.jobs, progress);
     print_result(
         o->run.json, [&] { return experiments::Comparison::json(family); },
         [&] { return experiments::Comparison::text(family); });

@@ -230,7 +230,7 @@ void check_held(std::size_t alternatives, std::uint64_t runs) {
 // are run, since run r is the same run however many are run.
 std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alternatives,
                                   std::vector<std::vector<models::LineResult>>& results,
-                                  unsigned jobs) {
+                                  unsigned jobs, const Comparison::Progress& progress) {
   const std::size_t k = alternatives.size();
   if (k == 0 || k > Comparison::kMaxAlternatives) {
     throw InputError(fmt::format("compare takes 1 to {} alternatives to A (B to Z), got {}",
@@ -255,8 +255,9 @@ std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alte
         return ScenarioRunner::run_replication(line == 0 ? a : alternatives[line - 1],
                                                have + i / lines);
       },
-      [&](std::size_t i, models::LineResult&& r) {
+      [&, done = lines * have](std::size_t i, models::LineResult&& r) mutable {
         results[i % lines][have + i / lines] = std::move(r);
+        if (progress) progress(++done, lines * runs);
       });
   for (std::size_t j = 0; j < k; ++j) {
     tabulate(out[j], a, alternatives[j], results[0], results[j + 1]);
@@ -349,9 +350,9 @@ Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
 }
 
 std::vector<Comparison> Comparison::run(const Scenario& a, std::vector<Scenario> alternatives,
-                                        unsigned jobs) {
+                                        unsigned jobs, const Progress& progress) {
   std::vector<std::vector<models::LineResult>> results;
-  return family_of(a, alternatives, results, jobs);
+  return family_of(a, alternatives, results, jobs, progress);
 }
 
 Comparison Comparison::run(const Scenario& a, const Scenario& b,
@@ -361,7 +362,8 @@ Comparison Comparison::run(const Scenario& a, const Scenario& b,
 
 std::vector<Comparison> Comparison::run(const Scenario& a,
                                         const std::vector<Scenario>& alternatives,
-                                        const scenarios::Precision& precision, unsigned jobs) {
+                                        const scenarios::Precision& precision, unsigned jobs,
+                                        const Progress& progress) {
   precision.check("the difference ");
   const bool uncertain = std::any_of(alternatives.begin(), alternatives.end(),
                                      [](const auto& s) { return s.run.parameter_uncertainty; });
@@ -379,7 +381,7 @@ std::vector<Comparison> Comparison::run(const Scenario& a,
     ta.run.replications = n;
     std::vector<Scenario> tb = alternatives;
     for (Scenario& s : tb) s.run.replications = n;
-    std::vector<Comparison> family = family_of(ta, tb, results, jobs);
+    std::vector<Comparison> family = family_of(ta, tb, results, jobs, progress);
     double widest = 0;  // the half-width of the difference from A, the widest of the family
     for (std::size_t j = 0; j < family.size(); ++j) {
       const auto& rows = family[j].rows;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -80,9 +81,11 @@ struct Comparison {
   static Comparison run(const scenarios::Scenario& a, scenarios::Scenario b, unsigned jobs = 0);
   // A against each alternative, in their order, as a family; A runs once. Throws InputError
   // for none or more than kMaxAlternatives, and when one cannot be paired with A.
+  // `progress`, when given, hears (runs done, runs) of all the lines together after each.
+  using Progress = std::function<void(std::uint64_t, std::uint64_t)>;
   static std::vector<Comparison> run(const scenarios::Scenario& a,
                                      std::vector<scenarios::Scenario> alternatives,
-                                     unsigned jobs = 0);
+                                     unsigned jobs = 0, const Progress& progress = {});
   // With more replications in rounds, as `run --half-width` adds them, until the paired
   // difference of `precision.kpi` has a half-width of at most `precision.half_width` against
   // every alternative, at the family's level: is B better by more than the noise? Each round
@@ -91,7 +94,8 @@ struct Comparison {
   // both report, and under parameter uncertainty.
   static std::vector<Comparison> run(const scenarios::Scenario& a,
                                      const std::vector<scenarios::Scenario>& alternatives,
-                                     const scenarios::Precision& precision, unsigned jobs = 0);
+                                     const scenarios::Precision& precision, unsigned jobs = 0,
+                                     const Progress& progress = {});
   static Comparison run(const scenarios::Scenario& a, const scenarios::Scenario& b,
                         const scenarios::Precision& precision, unsigned jobs = 0);
   nlohmann::json json() const;

@@ -340,9 +340,14 @@ TEST(Comparison, AFamilyComparesEachAlternativeWithAAtABonferroniLevel) {
   EXPECT_EQ(good["difference"]["ci"][0].get<double>(),
             row(family[1], "good_per_h").difference.lower());
   EXPECT_TRUE(good["a"].contains("ci95") && !good["a"].contains("level"));
-  // The same family on one thread, to the bit.
-  EXPECT_EQ(Comparison::json(Comparison::run(a, std::vector<scenarios::Scenario>{b, c}, 1)).dump(),
-            j.dump());
+  // The same family on one thread, to the bit; it tells of each of its 3 lines' 3 runs.
+  std::vector<std::pair<std::uint64_t, std::uint64_t>> heard;
+  const auto one_thread = Comparison::run(
+      a, std::vector<scenarios::Scenario>{b, c}, 1,
+      [&](std::uint64_t done, std::uint64_t total) { heard.emplace_back(done, total); });
+  EXPECT_EQ(Comparison::json(one_thread).dump(), j.dump());
+  ASSERT_EQ(heard.size(), 9u);
+  for (std::uint64_t i = 0; i < 9; ++i) EXPECT_EQ(heard[i], std::pair(i + 1, std::uint64_t(9)));
   // A family of one is the pair, in both forms.
   const std::vector<Comparison> one = Comparison::run(a, std::vector<scenarios::Scenario>{b}, 2);
   EXPECT_EQ(Comparison::text(one), Comparison::run(a, b, 2).text());
@@ -420,9 +425,19 @@ TEST(Comparison, AFamilyRunsToAPrecisionOfEveryDifference) {
   for (const Comparison& c : Comparison::run(a, others, 2)) {
     widest = std::max(widest, row(c, "good_per_h").difference.half_width);
   }
+  std::uint64_t heard = 0, last_total = 0, calls = 0;
   const std::vector<Comparison> family =
-      Comparison::run(a, others, scenarios::Precision{"good_per_h", widest / 2, 1000}, 2);
+      Comparison::run(a, others, scenarios::Precision{"good_per_h", widest / 2, 1000}, 2,
+                      [&](std::uint64_t done, std::uint64_t total) {
+                        heard = done;
+                        last_total = total;
+                        ++calls;
+                      });
   const std::uint64_t n = family.front().replications;
+  // The runs of every round are kept: each line's n runs were run once.
+  EXPECT_EQ(calls, 3 * n);
+  EXPECT_EQ(heard, 3 * n);
+  EXPECT_EQ(last_total, 3 * n);
   EXPECT_GT(n, 3u);
   scenarios::Scenario fa = a;
   fa.run.replications = n;
