@@ -225,6 +225,13 @@ void check_held(std::size_t alternatives, std::uint64_t runs) {
   }
 }
 
+// The components of every line of a family together: each run of each is held.
+std::uint64_t components_of(const Scenario& a, const std::vector<Scenario>& alternatives) {
+  std::uint64_t n = a.line.components.size();
+  for (const Scenario& s : alternatives) n += s.line.components.size();
+  return n;
+}
+
 // A against each alternative at A's replications. `results` holds each line's runs, A's
 // first, from an earlier round of fewer replications or from none: only the runs after those
 // are run, since run r is the same run however many are run.
@@ -238,6 +245,7 @@ std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alte
   }
   const std::uint64_t runs = a.run.runs();
   check_held(k, runs);
+  ScenarioRunner::check_held(components_of(a, alternatives), runs);
   std::vector<Comparison> out;
   for (std::size_t j = 0; j < k; ++j) {
     out.push_back(paired(a, alternatives[j], static_cast<char>('B' + j), k));
@@ -374,6 +382,7 @@ std::vector<Comparison> Comparison::run(const Scenario& a,
         "raise [run] outer_draws instead");
   }
   check_held(alternatives.size(), precision.max_replications);
+  ScenarioRunner::check_held(components_of(a, alternatives), precision.max_replications);
   const std::uint64_t step = precision.first_round(a.run.replications);
   std::vector<std::vector<models::LineResult>> results;  // kept from round to round
   for (std::uint64_t n = step;;) {

@@ -12,6 +12,7 @@
 #include "models/calibration/CalibrationSet.hpp"
 #include "models/equipment/MachineState.hpp"
 #include "models/line/KpiVocabulary.hpp"
+#include "models/line/Limits.hpp"
 #include "models/line/Line.hpp"
 #include "scenarios/ReplicationPool.hpp"
 
@@ -136,10 +137,21 @@ std::vector<models::ParameterGroup> ScenarioRunner::groups_of(const Scenario& s)
   return out;
 }
 
+void ScenarioRunner::check_held(std::uint64_t components, std::uint64_t runs) {
+  const std::uint64_t held = components * runs;
+  if (held > models::Limits::kComponentRunsHeld) {
+    throw InputError(fmt::format(
+        "the runs' results are held until they are summarised: {} components x {} runs are {} "
+        "component-runs, more than the {} (about 3 GB) held at most: fewer replications",
+        components, runs, held, models::Limits::kComponentRunsHeld));
+  }
+}
+
 std::vector<std::vector<models::LineResult>> ScenarioRunner::run_designs(
     const Scenario& s, const std::vector<models::ParameterGroups>& designs, engine::Trace* trace0,
     unsigned jobs, const Progress& progress) {
   const std::uint64_t runs = s.run.runs();
+  check_held(s.line.components.size(), runs * designs.size());
   std::vector<std::vector<models::LineResult>> results(designs.size(),
                                                        std::vector<models::LineResult>(runs));
   std::uint64_t done = 0;
@@ -196,6 +208,7 @@ RunSummary ScenarioRunner::run(const Scenario& s, const Precision& precision, en
         "raise [run] outer_draws instead",
         s.name, s.run.outer_draws));
   }
+  check_held(s.line.components.size(), precision.max_replications);
   Scenario t = s;
   const std::uint64_t step = precision.first_round(s.run.replications);
   std::uint64_t n = step;

@@ -62,6 +62,10 @@ class ScenarioRunner {
                         engine::Trace* trace0 = nullptr, unsigned jobs = 0,
                         const std::function<void(std::uint64_t, std::uint64_t)>& progress = {});
 
+  // Throws InputError when `runs` results of lines of `components` components together would
+  // be more than Limits::kComponentRunsHeld, before any of them runs.
+  static void check_held(std::uint64_t components, std::uint64_t runs);
+
  private:
   using Progress = std::function<void(std::uint64_t, std::uint64_t)>;
   // Every run of each design (the parameter groups drawn), on one pool; results[d][r].

@@ -28,6 +28,10 @@ struct Limits {
   // Items in the line before a run stops as a flood (the kernel's own limits on pending events
   // and on events at one instant are engine::Simulation::kMaxPending and kMaxAtOneInstant).
   static constexpr std::uint64_t kWorkInProcess = 1'000'000;
+  // Runs' results held at once until they are summarised (`run`, `compare`), counted as
+  // components x runs: a result takes about 140 bytes a component (measured on a line of 999),
+  // so this is about 3 GB, where 1000 components at the replication limit would be 14 GB.
+  static constexpr std::uint64_t kComponentRunsHeld = 20'000'000;
 };
 
 }  // namespace cropline::models

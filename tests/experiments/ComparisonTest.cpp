@@ -12,6 +12,7 @@
 #include "engine/InputError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
+#include "tests/scenarios/LongLine.hpp"
 
 namespace cropline::experiments {
 namespace {
@@ -405,6 +406,14 @@ TEST(Comparison, AFamilyIsRefusedBeyondItsLimits) {
   EXPECT_EQ(message(many, {a, a}),
             "compare of 3 lines at 100000 runs each would hold 300000 runs at once; at most "
             "200000 (two lines at the replication limit): fewer alternatives or replications");
+  // Every line's results are held: two lines of 999 components at 12,000 runs each are more
+  // than the results a run may hold.
+  scenarios::Scenario long_line = scenarios::ScenarioLoader::load_string(
+      scenarios::testing::long_line(499, 12000), "long.toml");
+  EXPECT_EQ(message(long_line, {long_line}),
+            "the runs' results are held until they are summarised: 1998 components x 12000 runs "
+            "are 23976000 component-runs, more than the 20000000 (about 3 GB) held at most: "
+            "fewer replications");
   scenarios::Scenario uncertain = a;
   uncertain.run.parameter_uncertainty = true;
   EXPECT_EQ(message(a, {a, uncertain}),

@@ -19,6 +19,7 @@
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
+#include "tests/scenarios/LongLine.hpp"
 
 namespace cropline::scenarios {
 namespace {
@@ -82,6 +83,26 @@ TEST(ScenarioRunner, AnOperationThatWouldEndPastTheClocksRangeNeverEnds) {
   const RunSummary r = ScenarioRunner::run(ScenarioLoader::load_string(text, "long.toml"));
   EXPECT_EQ(r.kpi("completed").mean, 4.0);
   EXPECT_EQ(r.kpi("completed").n, 3u);
+}
+
+// Every run's result is held until the summary: a line of 999 components at the replication
+// limit would hold 14 GB, so it is refused before any run; 20,000 runs of it are the most.
+TEST(ScenarioRunner, ResultsHeldPastTheirLimitAreRefused) {
+  const Scenario s = ScenarioLoader::load_string(testing::long_line(499, 100000), "long.toml");
+  ASSERT_EQ(s.line.components.size(), 999u);
+  try {
+    (void)ScenarioRunner::run(s, nullptr, 1);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "the runs' results are held until they are summarised: 999 components x 100000 "
+                 "runs are 99900000 component-runs, more than the 20000000 (about 3 GB) held at "
+                 "most: fewer replications");
+  }
+  EXPECT_NO_THROW(ScenarioRunner::check_held(999, 20020));
+  EXPECT_THROW(ScenarioRunner::check_held(999, 20021), InputError);
+  // Run to a precision, the most it may run is held.
+  EXPECT_THROW((void)ScenarioRunner::run(s, Precision{"throughput_per_h", 1, 100000}), InputError);
 }
 
 TEST(ScenarioRunner, AnyNumberOfThreadsGivesTheSameNumbers) {
