@@ -215,7 +215,7 @@ void add_validate(CLI::App& app, Context& context) {
         ++invalid;
         problems.insert(problems.end(), v.diagnostics.begin(), v.diagnostics.end());
       } else if (!o->json) {
-        fmt::print("{}", v.text());  // each valid file as it is found so
+        fmt::print("{}", v.text());  // as each is found, before the problems of all
       }
     }
     if (o->json) {
