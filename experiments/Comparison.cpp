@@ -232,6 +232,59 @@ std::uint64_t components_of(const Scenario& a, const std::vector<Scenario>& alte
   return n;
 }
 
+// Which line of a family is highest in each KPI that every line reports, and whether clearly:
+// its paired difference from each other line, at the family's level and widened as a row's
+// difference is, clears 0. The same in every member's row of the KPI.
+void rank(std::vector<Comparison>& family, const Scenario& a,
+          const std::vector<Scenario>& alternatives,
+          const std::vector<std::vector<models::LineResult>>& results) {
+  std::vector<ByName> values = {kpis_by_run(a, results[0])};
+  for (std::size_t j = 0; j < alternatives.size(); ++j) {
+    values.push_back(kpis_by_run(alternatives[j], results[j + 1]));
+  }
+  const std::uint64_t draws = a.run.parameter_uncertainty ? a.run.outer_draws : 0;
+  const double level = family.front().level;
+  for (std::size_t i = 0; i < family.front().rows.size(); ++i) {
+    const std::string& kpi = family.front().rows[i].kpi;
+    if (!std::all_of(values.begin(), values.end(),
+                     [&](const ByName& v) { return v.contains(kpi); })) {
+      continue;
+    }
+    std::vector<std::map<std::uint64_t, double>> by_run;
+    std::vector<double> means;
+    for (const ByName& v : values) {
+      by_run.emplace_back(v.at(kpi).begin(), v.at(kpi).end());
+      double sum = 0;
+      for (const auto& [r, x] : v.at(kpi)) sum += x;
+      means.push_back(v.at(kpi).empty() ? -std::numeric_limits<double>::infinity()
+                                        : sum / double(v.at(kpi).size()));
+    }
+    const std::size_t best =
+        std::size_t(std::max_element(means.begin(), means.end()) - means.begin());
+    bool clearly = true;
+    for (std::size_t j = 0; j < values.size() && clearly; ++j) {
+      if (j == best) continue;
+      ByRun d;
+      for (const auto& [r, x] : by_run[best]) {
+        if (const auto it = by_run[j].find(r); it != by_run[j].end())
+          d.emplace_back(r, x - it->second);
+      }
+      engine::ConfidenceInterval diff = engine::InputUncertainty::mean_interval(d, draws, level);
+      diff = models::KpiVocabulary::resolved(diff, kpi, values[best]);
+      diff = models::KpiVocabulary::resolved(diff, kpi, values[j]);
+      const double rounding = 1e-9 * std::max(std::abs(means[best]), std::abs(means[j]));
+      clearly = std::isfinite(diff.half_width) && diff.lower() > rounding;
+    }
+    for (Comparison& c : family) {
+      for (Comparison::Row& r : c.rows) {
+        if (r.kpi != kpi) continue;
+        r.highest = best == 0 ? 'A' : family[best - 1].letter;
+        r.clearly = clearly;
+      }
+    }
+  }
+}
+
 // A against each alternative at A's replications. `results` holds each line's runs, A's
 // first, from an earlier round of fewer replications or from none: only the runs after those
 // are run, since run r is the same run however many are run.
@@ -270,6 +323,7 @@ std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alte
   for (std::size_t j = 0; j < k; ++j) {
     tabulate(out[j], a, alternatives[j], results[0], results[j + 1]);
   }
+  if (k > 1) rank(out, a, alternatives, results);
   return out;
 }
 
@@ -322,23 +376,34 @@ std::string family_summary(const std::vector<Comparison>& family) {
     widths[j] = fmt::format("{} - A", c.letter).size();
     for (const std::string& cell : cells[j]) widths[j] = std::max(widths[j], cell.size());
   }
+  // The line highest in each KPI, with '?' where another is within the noise of it.
+  std::map<std::string, std::string> highest;
+  for (const Comparison& c : family) {
+    for (const Comparison::Row& r : c.rows) {
+      if (r.highest != 0) highest[r.kpi] = fmt::format("{}{}", r.highest, r.clearly ? "" : "?");
+    }
+  }
   std::string out = fmt::format("\n  {:<{}}  {:>{}}", "KPI", name_width, "A", a_width);
   for (std::size_t j = 0; j < family.size(); ++j) {
     out += fmt::format("  {:>{}}", fmt::format("{} - A", family[j].letter), widths[j]);
   }
-  out += '\n';
+  out += "  highest\n";
   for (std::size_t k = 0; k < kpis.size(); ++k) {
     std::string line =
         fmt::format("  {:<{}}  {:>{}}", kpis[k], name_width, level[kpis[k]], a_width);
     for (std::size_t j = 0; j < family.size(); ++j) {
       line += fmt::format("  {:>{}}", cells[j][k], widths[j]);
     }
+    if (const auto it = highest.find(kpis[k]); it != highest.end()) {
+      line += fmt::format("  {:>7}", it->second);
+    }
     line.erase(line.find_last_not_of(' ') + 1);  // no blank cells at the end
     out += line + '\n';
   }
   return out +
          "  (higher, lower: the difference's interval excludes 0; -: no difference found; "
-         "paired by run)\n";
+         "highest: the line with the highest mean, ? where another line is within the noise "
+         "of it; paired by run)\n";
 }
 
 }  // namespace
@@ -421,6 +486,9 @@ nlohmann::json Comparison::json() const {
                    {"b", comparison_ci_json(r.b)},
                    {"difference", comparison_ci_json(r.difference)},
                    {"verdict", r.verdict(letter)}};
+    if (r.highest != 0) {
+      kpis[r.kpi]["highest"] = {{"line", std::string(1, r.highest)}, {"clearly", r.clearly}};
+    }
     if (r.uncertainty) {
       kpis[r.kpi]["difference"][level == 0.95 ? "uncertainty95" : "uncertainty"] = {
           r.uncertainty->first, r.uncertainty->second};

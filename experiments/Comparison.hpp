@@ -46,6 +46,11 @@ struct Comparison {
     // "B higher", "B lower" (the difference's interval excludes 0), "no difference found",
     // or "one run: no interval"; `letter` names the alternative.
     std::string verdict(char letter = 'B') const;
+    // In a family: the line (A, B, ...) with the highest mean of the KPI, and whether its
+    // paired difference from every other line clears 0 at the family's level; 0 for a pair,
+    // and where not every line reports the KPI.
+    char highest = 0;
+    bool clearly = false;
   };
 
   // A machine that both lines have, by name: its share of the time in one state.

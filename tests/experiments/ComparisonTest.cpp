@@ -324,8 +324,32 @@ TEST(Comparison, AFamilyComparesEachAlternativeWithAAtABonferroniLevel) {
         << line;
   }
   EXPECT_NE(text.find("\n  (higher, lower: the difference's interval excludes 0; -: no "
-                      "difference found; paired by run)\n\nB against A\n"),
+                      "difference found; highest: the line with the highest mean, ? where "
+                      "another line is within the noise of it; paired by run)\n\nB against A\n"),
             std::string::npos);
+  // Highest: C clearly where both C - A and C - B clear 0 at 97.5 %. C - A is C's row; the
+  // pair B against C gives C - B (the same runs) at 95 %, widened here by the t quantiles as
+  // above.
+  EXPECT_TRUE(line.ends_with("  C")) << line;
+  const Comparison b_against_c = Comparison::run(b, c, 2);
+  for (const char* kpi : {"good_per_h", "success_rate", "cycle_time_s"}) {
+    const auto& r = row(family[1], kpi);
+    const auto& bc = row(b_against_c, kpi).difference;
+    const double mean_a = r.a.mean, mean_b = row(family[0], kpi).b.mean, mean_c = r.b.mean;
+    if (r.highest == 'C') {
+      const double lower = bc.mean - bc.half_width - widen * bc.stddev / std::sqrt(3.0);
+      const bool over_b = lower > 1e-9 * std::max(std::abs(mean_b), std::abs(mean_c));
+      const bool over_a =
+          r.difference.lower() > 1e-9 * std::max(std::abs(mean_a), std::abs(mean_c));
+      EXPECT_EQ(r.clearly, over_a && over_b) << kpi;
+    }
+    EXPECT_EQ(row(family[0], kpi).highest, r.highest) << kpi;
+    EXPECT_EQ(row(family[0], kpi).clearly, r.clearly) << kpi;
+  }
+  EXPECT_EQ(row(family[1], "good_per_h").highest, 'C');
+  EXPECT_TRUE(row(family[1], "good_per_h").clearly);
+  EXPECT_EQ(row(family[1], "cycle_time_s").highest, 'A');  // one gripper, the longest cycle
+  EXPECT_TRUE(row(family[1], "cycle_time_s").clearly);
   EXPECT_NE(text.find("\nC against A\n  NOTE: C's [run] gives seed 7"), std::string::npos);
   EXPECT_NE(text.find(" C - A (paired)\n"), std::string::npos);
   const nlohmann::json j = Comparison::json(family);
@@ -334,6 +358,8 @@ TEST(Comparison, AFamilyComparesEachAlternativeWithAAtABonferroniLevel) {
   EXPECT_EQ(j["alternatives"][1]["letter"], "C");
   EXPECT_EQ(j["alternatives"][1]["scenario"], "kale pipeline, K = 4");
   EXPECT_EQ(j["comparisons"][1]["kpis"]["good_per_h"]["verdict"], "C higher");
+  EXPECT_EQ(j["comparisons"][1]["kpis"]["good_per_h"]["highest"],
+            nlohmann::json({{"line", "C"}, {"clearly", true}}));
   // A difference at the family's level is written with its level; the levels stay 95 %.
   const nlohmann::json& good = j["comparisons"][1]["kpis"]["good_per_h"];
   EXPECT_EQ(good["difference"]["level"], 0.975);
