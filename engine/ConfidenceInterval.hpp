@@ -40,6 +40,11 @@ struct ConfidenceInterval {
   static ConfidenceInterval student_t(std::span<const double> values, double level = 0.95);
   // t quantile t(level, dof) for a two-sided interval, e.g. 2.262 for (0.95, 9).
   static double t_quantile(double level, std::size_t dof);
+  // The level of each of m intervals read together, so that all m hold at 95 % (Bonferroni):
+  // 1 - 0.05 / m, and 0.95 to the bit for one (and none).
+  static double bonferroni_level(std::size_t comparisons) {
+    return 1 - 0.05 / static_cast<double>(std::max<std::size_t>(comparisons, 1));
+  }
 };
 
 }  // namespace cropline::engine

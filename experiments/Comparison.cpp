@@ -71,14 +71,22 @@ std::string comparison_percent(const engine::ConfidenceInterval& ci, bool differ
   return fmt::format("{:.1f} +- {:.1f} %", m, h);
 }
 
+// Whether a difference's interval lies wholly above 0 (+1) or below it (-1), or holds it (0).
 // A difference within rounding of the levels (a time-weighted mean summed in another order)
 // is none: an interval must clear zero by more than that.
+int side_of(const engine::ConfidenceInterval& difference, double a, double b) {
+  const double rounding = 1e-9 * std::max(std::abs(a), std::abs(b));
+  if (difference.lower() > rounding) return 1;
+  if (difference.upper() < -rounding) return -1;
+  return 0;
+}
+
 std::string verdict_of(const engine::ConfidenceInterval& difference, double a, double b,
                        char letter) {
   if (!std::isfinite(difference.half_width)) return "one run: no interval";
-  const double rounding = 1e-9 * std::max(std::abs(a), std::abs(b));
-  if (difference.lower() > rounding) return fmt::format("{} higher", letter);
-  if (difference.upper() < -rounding) return fmt::format("{} lower", letter);
+  const int side = side_of(difference, a, b);
+  if (side > 0) return fmt::format("{} higher", letter);
+  if (side < 0) return fmt::format("{} lower", letter);
   return "no difference found";
 }
 
@@ -102,8 +110,7 @@ Comparison paired(const Scenario& a, Scenario& b, char letter, std::size_t famil
   out.b = {b.name, b.path};
   out.letter = letter;
   out.family = family;
-  out.level = 1 - 0.05 / static_cast<double>(family);
-  if (family == 1) out.level = 0.95;  // as written, not 1 - 0.05 in its last bits
+  out.level = engine::ConfidenceInterval::bonferroni_level(family);
   out.seed = a.run.seed;
   out.replications = a.run.replications;
   out.runs = a.run.runs();
@@ -135,14 +142,19 @@ Comparison paired(const Scenario& a, Scenario& b, char letter, std::size_t famil
   return out;
 }
 
+// One line's runs as a family reads them: its summary and its KPIs by run, made once however
+// many alternatives it is paired with.
+struct LineRuns {
+  const std::vector<models::LineResult>& results;
+  scenarios::RunSummary summary;
+  ByName values;
+};
+
 // The rows from both lines' runs, run r of each paired; each difference at `out.level`.
-void tabulate(Comparison& out, const Scenario& a, const Scenario& b,
-              const std::vector<models::LineResult>& ra,
-              const std::vector<models::LineResult>& rb) {
-  const scenarios::RunSummary sa = ScenarioRunner::summarize(a, ra);
-  const scenarios::RunSummary sb = ScenarioRunner::summarize(b, rb);
-  const ByName va = kpis_by_run(a, ra), vb = kpis_by_run(b, rb);
-  const std::uint64_t draws = a.run.parameter_uncertainty ? a.run.outer_draws : 0;
+void tabulate(Comparison& out, const LineRuns& la, const LineRuns& lb, std::uint64_t draws) {
+  const std::vector<models::LineResult>&ra = la.results, &rb = lb.results;
+  const scenarios::RunSummary &sa = la.summary, &sb = lb.summary;
+  const ByName &va = la.values, &vb = lb.values;
   const double level = out.level;
   const std::string resolution = std::string(models::kpi::resolution) + ".";
   std::set<std::string> in_a;
@@ -235,45 +247,40 @@ std::uint64_t components_of(const Scenario& a, const std::vector<Scenario>& alte
 // Which line of a family is highest in each KPI that every line reports, and whether clearly:
 // its paired difference from each other line, at the family's level and widened as a row's
 // difference is, clears 0. The same in every member's row of the KPI.
-void rank(std::vector<Comparison>& family, const Scenario& a,
-          const std::vector<Scenario>& alternatives,
-          const std::vector<std::vector<models::LineResult>>& results) {
-  std::vector<ByName> values = {kpis_by_run(a, results[0])};
-  for (std::size_t j = 0; j < alternatives.size(); ++j) {
-    values.push_back(kpis_by_run(alternatives[j], results[j + 1]));
-  }
-  const std::uint64_t draws = a.run.parameter_uncertainty ? a.run.outer_draws : 0;
+void rank(std::vector<Comparison>& family, const std::vector<LineRuns>& lines,
+          std::uint64_t draws) {
   const double level = family.front().level;
-  for (std::size_t i = 0; i < family.front().rows.size(); ++i) {
-    const std::string& kpi = family.front().rows[i].kpi;
-    if (!std::all_of(values.begin(), values.end(),
-                     [&](const ByName& v) { return v.contains(kpi); })) {
+  for (const Comparison::Row& row : family.front().rows) {
+    const std::string& kpi = row.kpi;
+    if (!std::all_of(lines.begin(), lines.end(),
+                     [&](const LineRuns& l) { return l.values.contains(kpi); })) {
       continue;
     }
     std::vector<std::map<std::uint64_t, double>> by_run;
     std::vector<double> means;
-    for (const ByName& v : values) {
-      by_run.emplace_back(v.at(kpi).begin(), v.at(kpi).end());
+    for (const LineRuns& l : lines) {
+      const ByRun& v = l.values.at(kpi);
+      by_run.emplace_back(v.begin(), v.end());
       double sum = 0;
-      for (const auto& [r, x] : v.at(kpi)) sum += x;
-      means.push_back(v.at(kpi).empty() ? -std::numeric_limits<double>::infinity()
-                                        : sum / double(v.at(kpi).size()));
+      for (const auto& [r, x] : v) sum += x;
+      means.push_back(v.empty() ? -std::numeric_limits<double>::infinity()
+                                : sum / double(v.size()));
     }
     const std::size_t best =
         std::size_t(std::max_element(means.begin(), means.end()) - means.begin());
     bool clearly = true;
-    for (std::size_t j = 0; j < values.size() && clearly; ++j) {
+    for (std::size_t j = 0; j < lines.size() && clearly; ++j) {
       if (j == best) continue;
       ByRun d;
       for (const auto& [r, x] : by_run[best]) {
-        if (const auto it = by_run[j].find(r); it != by_run[j].end())
+        if (const auto it = by_run[j].find(r); it != by_run[j].end()) {
           d.emplace_back(r, x - it->second);
+        }
       }
       engine::ConfidenceInterval diff = engine::InputUncertainty::mean_interval(d, draws, level);
-      diff = models::KpiVocabulary::resolved(diff, kpi, values[best]);
-      diff = models::KpiVocabulary::resolved(diff, kpi, values[j]);
-      const double rounding = 1e-9 * std::max(std::abs(means[best]), std::abs(means[j]));
-      clearly = std::isfinite(diff.half_width) && diff.lower() > rounding;
+      diff = models::KpiVocabulary::resolved(diff, kpi, lines[best].values);
+      diff = models::KpiVocabulary::resolved(diff, kpi, lines[j].values);
+      clearly = std::isfinite(diff.half_width) && side_of(diff, means[best], means[j]) > 0;
     }
     for (Comparison& c : family) {
       for (Comparison::Row& r : c.rows) {
@@ -320,10 +327,15 @@ std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alte
         results[i % lines][have + i / lines] = std::move(r);
         if (progress) progress(++done, lines * runs);
       });
-  for (std::size_t j = 0; j < k; ++j) {
-    tabulate(out[j], a, alternatives[j], results[0], results[j + 1]);
+  std::vector<LineRuns> read;
+  for (std::size_t l = 0; l < lines; ++l) {
+    const Scenario& s = l == 0 ? a : alternatives[l - 1];
+    read.push_back(
+        {results[l], ScenarioRunner::summarize(s, results[l]), kpis_by_run(s, results[l])});
   }
-  if (k > 1) rank(out, a, alternatives, results);
+  const std::uint64_t draws = a.run.parameter_uncertainty ? a.run.outer_draws : 0;
+  for (std::size_t j = 0; j < k; ++j) tabulate(out[j], read[0], read[j + 1], draws);
+  if (k > 1) rank(out, read, draws);
   return out;
 }
 

@@ -423,7 +423,7 @@ std::string differences_section(ResultStore& store, const Batch& b, Charts& char
       }
       // A chart of m differences reads m verdicts: each interval at 1 - 0.05 / m (Bonferroni)
       // so that they hold together at 95 %, as `cropline compare` reads a family.
-      const double level = pairs.size() <= 1 ? 0.95 : 1 - 0.05 / static_cast<double>(pairs.size());
+      const double level = engine::ConfidenceInterval::bonferroni_level(pairs.size());
       const std::string percent = fmt::format("{:.4g} %", 100 * level);
       json rows = json::array();
       std::vector<std::string> apart, alike;

@@ -16,6 +16,16 @@ TEST(ConfidenceInterval, TQuantilesMatchTables) {
   EXPECT_THROW(ConfidenceInterval::t_quantile(1.5, 3), std::invalid_argument);
 }
 
+// Bonferroni: m intervals each at 1 - 0.05 / m miss together at most 5 % of the time. One is
+// the plain 95 %, to the bit, so that a pair's intervals are a run's.
+TEST(ConfidenceInterval, BonferroniLevels) {
+  EXPECT_EQ(ConfidenceInterval::bonferroni_level(1), 0.95);
+  EXPECT_EQ(ConfidenceInterval::bonferroni_level(0), 0.95);
+  EXPECT_DOUBLE_EQ(ConfidenceInterval::bonferroni_level(2), 0.975);
+  EXPECT_DOUBLE_EQ(ConfidenceInterval::bonferroni_level(12), 1 - 0.05 / 12);
+  EXPECT_NEAR(ConfidenceInterval::bonferroni_level(12), 0.995833, 1e-6);
+}
+
 TEST(ConfidenceInterval, HalfWidthOfASmallSample) {
   const std::vector<double> v = {15.11, 13.91, 12.90, 11.51, 11.37};
   const auto ci = ConfidenceInterval::student_t(v);
