@@ -22,6 +22,7 @@
 #include "experiments/BatchRunner.hpp"
 #include "experiments/Comparison.hpp"
 #include "experiments/Optimizer.hpp"
+#include "experiments/Selection.hpp"
 #include "experiments/Sensitivity.hpp"
 #include "experiments/Sweep.hpp"
 #include "experiments/Validation.hpp"
@@ -333,6 +334,56 @@ void add_compare(CLI::App& app, Context& context) {
     print_result(
         o->run.json, [&] { return experiments::Comparison::json(family); },
         [&] { return experiments::Comparison::text(family); });
+    context.status = 0;
+  });
+}
+
+void add_select(CLI::App& app, Context& context) {
+  struct Options {
+    RunOptions run;  // run.file is A
+    std::vector<std::string> others;
+    experiments::Selection::Request request;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "select",
+      "Choose the best of several scenarios in one KPI, with a 95 % guarantee whenever the best "
+      "leads the rest by --delta (Kim and Nelson's procedure, common random numbers)");
+  cmd->add_option("a", o->run.file, "scenario A (TOML): its seed is every scenario's")->required();
+  cmd->add_option("others", o->others, "scenarios B, C, ... (TOML, up to 25)")->required();
+  cmd->add_option("--kpi", o->request.kpi, "the KPI to choose by (default good_per_h)");
+  cmd->add_option("--delta", o->request.delta,
+                  "the indifference zone: the smallest difference in the KPI worth telling "
+                  "apart, in its unit")
+      ->required();
+  cmd->add_flag("--lowest", o->request.lowest,
+                "choose the lowest (a cycle time, scrap) instead of the highest");
+  cmd->add_option("--first-stage", o->request.first_stage,
+                  "runs of each line before any leaves (default: A's [run] replications)")
+      ->check(whole_number(2, models::Limits::kReplications));
+  cmd->add_option("--max-replications", o->request.max_replications,
+                  "stop at this many runs of a line, not separated (default 1000)")
+      ->check(whole_number(2, models::Limits::kReplications));
+  cmd->add_option("--seed", o->run.seed, "override [run] seed of all")
+      ->check(whole_number(0, INT64_MAX));
+  cmd->add_option("--horizon", o->run.horizon,
+                  "override [run] of all with a horizon, e.g. \"8 h\"");
+  cmd->add_option("--jobs", o->run.jobs, "threads (default: all cores; the numbers are the same)");
+  cmd->add_flag("--json", o->run.json, "print the selection as one JSON object");
+  cmd->callback([o, &context] {
+    std::vector<scenarios::Scenario> lines;
+    lines.push_back(load(o->run));
+    for (const std::string& file : o->others) {
+      RunOptions of = o->run;
+      of.file = file;
+      lines.push_back(load(of));
+    }
+    const auto progress = Console::stderr_is_terminal() ? progress_printer("select")
+                                                        : experiments::Selection::Progress{};
+    const experiments::Selection s =
+        experiments::Selection::run(std::move(lines), o->request, o->run.jobs, progress);
+    print_result(
+        o->run.json, [&] { return s.json(); }, [&] { return s.text(); });
     context.status = 0;
   });
 }
@@ -780,6 +831,7 @@ int run(int argc, char** argv, const ClusterFactory& cluster) {
   add_validate(app, context);
   add_run(app, context);
   add_compare(app, context);
+  add_select(app, context);
   add_warmup(app, context);
   add_analyze(app, context);
   add_schedule(app, context);

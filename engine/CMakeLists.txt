@@ -2,6 +2,7 @@ add_library(cropline_engine
   Condition.cpp
   ConfidenceInterval.cpp
   InputUncertainty.cpp
+  KimNelson.cpp
   Mser.cpp
   Container.cpp
   Distribution.cpp

@@ -3,6 +3,7 @@ add_library(cropline_experiments
   Comparison.cpp
   PointArtifacts.cpp
   Optimizer.cpp
+  Selection.cpp
   Sensitivity.cpp
   Sweep.cpp
   Validation.cpp

@@ -7,6 +7,7 @@ add_cropline_test(engine_tests
     DistributionTest.cpp
     EventListTest.cpp
     InputUncertaintyTest.cpp
+    KimNelsonTest.cpp
     MserTest.cpp
     OnlineRegressionTest.cpp
     ProcessTest.cpp

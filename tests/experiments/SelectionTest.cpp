@@ -1,0 +1,231 @@
+#include <string>
+#include <vector>
+
+#include "experiments/Selection.hpp"
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "engine/InputError.hpp"
+#include "engine/KimNelson.hpp"
+#include "scenarios/ScenarioLoader.hpp"
+#include "scenarios/ScenarioRunner.hpp"
+
+namespace cropline::experiments {
+namespace {
+
+scenarios::Scenario scenario_file(const char* name) {
+  return scenarios::ScenarioLoader::load_file(fmt::format("{}/{}", CROPLINE_SCENARIOS_DIR, name));
+}
+
+// The broccoli row with its arm at `speed` m/s, observed for five minutes: short runs, whose
+// differences common random numbers leave noisy enough for the screening to take its time.
+scenarios::Scenario broccoli_at(const char* speed) {
+  scenarios::Scenario s = scenario_file("broccoli_row.toml");
+  s.text.replace(s.text.find("arm_speed = \"3.4 m/s\""), 21,
+                 fmt::format("arm_speed = \"{} m/s\"", speed));
+  s.text.replace(s.text.find("horizon = \"2 h\""), 15, "horizon = \"5 min\"");
+  s.text.replace(s.text.find("name = \"broccoli row\""), 21,
+                 fmt::format("name = \"broccoli, arm at {} m/s\"", speed));
+  return scenarios::ScenarioLoader::load_string(s.text, fmt::format("arm_{}.toml", speed));
+}
+
+double good_per_h_in(const scenarios::Scenario& s, std::uint64_t r) {
+  for (const auto& [name, v] :
+       scenarios::ScenarioRunner::kpi_values(s, scenarios::ScenarioRunner::run_replication(s, r))) {
+    if (name == "good_per_h") return v;
+  }
+  throw std::out_of_range("good_per_h");
+}
+
+// One, two and four grippers: each doubling nearly doubles the good kale an hour, hundreds
+// of items/h against a zone of 50 and a noise of about 1, so the first stage (A's 10
+// replications) settles it. Each line's level is `cropline run`'s with those runs.
+TEST(Selection, FourGrippersLeadFromTheFirstStage) {
+  Selection::Request q;
+  q.delta = 50;
+  const std::vector<scenarios::Scenario> lines = {scenario_file("kale_pipeline.toml"),
+                                                  scenario_file("kale_pipeline_k2.toml"),
+                                                  scenario_file("kale_pipeline_k4.toml")};
+  const Selection s = Selection::run(lines, q, 2);
+  EXPECT_EQ(s.selected, 'C');
+  EXPECT_TRUE(s.reached);
+  EXPECT_FALSE(s.tied);
+  EXPECT_EQ(s.request.first_stage, 10u);
+  EXPECT_DOUBLE_EQ(s.h2, engine::KimNelson(3, 10, 50).h2());
+  EXPECT_EQ(s.runs, 30u);
+  EXPECT_EQ(s.runs_made, 30u);
+  EXPECT_TRUE(s.notes.empty());
+  EXPECT_EQ(s.lines[0].by, 'B');
+  EXPECT_EQ(s.lines[1].by, 'C');
+  EXPECT_FALSE(s.lines[2].out);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(s.lines[i].runs, 10u);
+    const auto alone = scenarios::ScenarioRunner::run(lines[i], nullptr, 1).kpi("good_per_h");
+    EXPECT_EQ(s.lines[i].level.mean, alone.mean) << i;
+    EXPECT_EQ(s.lines[i].level.half_width, alone.half_width) << i;
+  }
+  EXPECT_NE(s.text().find("selected: C ('kale pipeline, K = 4'), after 30 runs in all.\nIf one "
+                          "line is better than every other by 50 items/h or more, this is it "
+                          "with probability at least 95 %.\n"),
+            std::string::npos);
+  EXPECT_EQ(s.json()["selected"], "C");
+  EXPECT_EQ(s.json()["lines"][0]["out_by"], "B");
+}
+
+// Arms at 2.9, 2.92 and 2.94 m/s over five minutes. The rounds after the first stage make
+// four runs of each line still in, and the screening reads them one run at a time: the fates
+// are those of the procedure fed run by run, which this test works out from the lines' runs
+// themselves, and the same on one thread as on two.
+TEST(Selection, ScreensRunByRunWhateverTheRoundsAndThreads) {
+  const std::vector<scenarios::Scenario> lines = {broccoli_at("2.9"), broccoli_at("2.92"),
+                                                  broccoli_at("2.94")};
+  Selection::Request q;
+  q.delta = 0.5;
+  const Selection s = Selection::run(lines, q, 1);
+  EXPECT_EQ(Selection::run(lines, q, 2).json(), s.json());
+  ASSERT_TRUE(s.reached);
+
+  engine::KimNelson kn(3, 10, 0.5);
+  std::vector<std::vector<double>> values(3);
+  while (!kn.done()) {
+    std::vector<double> x(3);
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (!kn.in(i)) continue;
+      x[i] = good_per_h_in(lines[i], kn.observations());
+      values[i].push_back(x[i]);
+    }
+    kn.add(x);
+  }
+  EXPECT_EQ(s.selected, 'A' + static_cast<char>(kn.leader()));
+  std::uint64_t runs = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(s.lines[i].runs, kn.fate(i).observations) << i;
+    EXPECT_EQ(s.lines[i].out, kn.fate(i).out) << i;
+    EXPECT_DOUBLE_EQ(s.lines[i].level.mean, kn.mean(i)) << i;
+    runs += kn.fate(i).observations;
+  }
+  EXPECT_EQ(s.runs, runs);
+  // What the rounds made: 10, then 4 at a time (an eighth of 14, 18 and 22 is under 4) to
+  // the round in which the last line left.
+  const std::uint64_t last = std::max({s.lines[0].runs, s.lines[1].runs, s.lines[2].runs});
+  EXPECT_GT(last, 10u) << "the screening must take more than the first stage here";
+  std::uint64_t made = 30;
+  for (std::uint64_t r = 10; r < last; r += 4) {
+    for (const auto& l : s.lines) made += l.runs > r ? 4 : 0;
+  }
+  EXPECT_EQ(s.runs_made, made);
+}
+
+// A line against itself: every paired difference is 0, so every allowance is 0 at once and
+// the procedure ends at its first stage, the two tied; A, the first named, is chosen.
+TEST(Selection, ALineAgainstItselfIsTied) {
+  const scenarios::Scenario a = scenario_file("seedling_transplanter.toml");
+  Selection::Request q;
+  q.delta = 1;
+  q.first_stage = 3;
+  const Selection s = Selection::run({a, a}, q, 2);
+  EXPECT_TRUE(s.tied);
+  EXPECT_TRUE(s.reached);
+  EXPECT_EQ(s.selected, 'A');
+  EXPECT_EQ(s.bound, 0.0);
+  EXPECT_EQ(s.runs, 6u);
+  EXPECT_NE(s.text().find("A, B give the same mean of good_per_h: A ('"), std::string::npos)
+      << s.text();
+}
+
+// The lowest cycle: the fastest arm's, 11.94 s at 3.0 m/s against 12.40 s and 12.90 s.
+TEST(Selection, TheLowestIsChosenWhereLowerIsBetter) {
+  Selection::Request q;
+  q.kpi = "cycle_time_s";
+  q.lowest = true;
+  q.delta = 0.05;
+  scenarios::Scenario a = broccoli_at("2.8"), b = broccoli_at("3.0"), c = broccoli_at("2.9");
+  const Selection s = Selection::run({a, b, c}, q, 2);
+  EXPECT_EQ(s.selected, 'B');
+  EXPECT_EQ(s.lines[0].by, 'B');  // 2.8 m/s behind both: the first named
+  EXPECT_LT(s.lines[1].level.mean, s.lines[2].level.mean);
+  EXPECT_NE(s.text().find("select the line with the lowest cycle_time_s"), std::string::npos);
+  EXPECT_EQ(s.json()["goal"], "lowest");
+}
+
+// A zone far inside the noise would need about a million runs of each; at a cap of 12 the
+// lines still in are named and the leader is chosen without the guarantee.
+TEST(Selection, StopsAtItsCapNotSeparated) {
+  Selection::Request q;
+  q.delta = 0.01;
+  q.max_replications = 12;
+  const Selection s =
+      Selection::run({broccoli_at("2.9"), broccoli_at("2.92"), broccoli_at("2.94")}, q, 2);
+  EXPECT_FALSE(s.reached);
+  EXPECT_GT(s.bound, 1e6);
+  std::size_t still_in = 0;
+  for (const auto& l : s.lines) still_in += l.out ? 0 : 1;
+  EXPECT_GE(still_in, 2u);
+  for (const auto& l : s.lines) {
+    if (!l.out) {
+      EXPECT_EQ(l.runs, 12u);
+    }
+  }
+  EXPECT_NE(s.text().find("not separated within 12 runs of each line: "), std::string::npos);
+  EXPECT_NE(s.text().find(", past --max-replications 12\n"), std::string::npos);
+}
+
+void expect_selection_refused(const std::vector<scenarios::Scenario>& lines,
+                              const Selection::Request& q, const std::string& message) {
+  try {
+    Selection::run(lines, q, 1);
+    ADD_FAILURE() << "not refused: " << message;
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), message);
+  }
+}
+
+TEST(Selection, RefusesWhatItCannotTake) {
+  const scenarios::Scenario kale = scenario_file("kale_pipeline.toml");
+  Selection::Request q;
+  q.delta = 1;
+  expect_selection_refused({kale}, q, "select chooses among 2 to 26 lines (A to Z), got 1");
+  expect_selection_refused(std::vector<scenarios::Scenario>(27, kale), q,
+                           "select chooses among 2 to 26 lines (A to Z), got 27");
+  Selection::Request typo = q;
+  typo.kpi = "good_per_hr";
+  expect_selection_refused({kale, kale}, typo,
+                           "unknown KPI 'good_per_hr' to select by; did you mean 'good_per_h'?");
+  Selection::Request flat = q;
+  flat.delta = 0;
+  expect_selection_refused(
+      {kale, kale}, flat,
+      "--delta, the smallest difference in 'good_per_h' worth telling apart, must be "
+      "a positive number");
+  Selection::Request long_first = q;
+  long_first.first_stage = 50;
+  long_first.max_replications = 20;
+  expect_selection_refused(
+      {kale, kale}, long_first,
+      "the first stage must be 2 to 20 runs of each line (--max-replications), not 50");
+  scenarios::Scenario one = kale;
+  one.run.replications = 1;
+  expect_selection_refused(
+      {one, kale}, q,
+      "the first stage must be 2 to 1000 runs of each line (--max-replications), not "
+      "1 (A's [run] replications; give --first-stage)");
+  scenarios::Scenario drawn = kale;
+  drawn.run.parameter_uncertainty = true;
+  expect_selection_refused(
+      {kale, drawn}, q,
+      "select compares the lines' means over replications at their calibrated "
+      "estimates; B ('kale pipeline, K = 1') draws its parameters from their "
+      "posterior, whose uncertainty more replications do not narrow: set its [run] "
+      "parameter_uncertainty = false");
+  Selection::Request rate = q;
+  rate.kpi = "success_rate";
+  rate.first_stage = 2;
+  expect_selection_refused(
+      {kale, scenario_file("examples/mm1.toml")}, rate,
+      "B ('M/M/1, rho 0.9') does not report 'success_rate' in run 0: select needs it "
+      "from every line in every run (is it among the line's KPIs, and in its [output] "
+      "kpis?)");
+}
+
+}  // namespace
+}  // namespace cropline::experiments
