@@ -286,7 +286,8 @@ std::string Selection::text() const {
     } else {
       outcome = reached ? "tied" : "not separated";
     }
-    if (l.letter != selected && std::abs(l.level.mean - best.level.mean) < request.delta) {
+    const bool same = !l.out && reached && l.letter != selected;  // tied
+    if (l.letter != selected && !same && std::abs(l.level.mean - best.level.mean) < request.delta) {
       outcome += fmt::format("; within the zone of {}", selected);
       near += near.empty() ? std::string(1, l.letter) : fmt::format(", {}", l.letter);
     }

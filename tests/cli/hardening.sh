@@ -205,6 +205,24 @@ expect 2 "compare of 3 lines at 100000 runs each would hold 300000 runs at once"
   timeout 20 "$cropline" compare "$kale" "$kale" "$kale" --replications 100000
 expect 2 "sweep.toml:[0-9]+:[0-9]+: error: this file is a sweep" -- \
   timeout 20 "$cropline" compare "$kale" "$kale" "$sweep"
+# A selection is refused before any run: too many lines, a zone that is no positive number, or
+# a file that does not load; a line without the KPI is named with the run that lacks it.
+many=(); for i in $(seq 27); do many+=("$kale"); done
+expect 2 "select chooses among 2 to 26 lines \\(A to Z\\), got 27" -- \
+  timeout 20 "$cropline" select "${many[@]}" --delta 1
+expect 2 "--delta, the smallest difference in 'good_per_h' worth telling apart, must be a positive number" -- \
+  timeout 20 "$cropline" select "$kale" "$kale" --delta inf
+expect 2 "sweep.toml:[0-9]+:[0-9]+: error: this file is a sweep" -- \
+  timeout 20 "$cropline" select "$kale" "$sweep" --delta 1
+expect 2 "B \\('M/M/1, rho 0.9'\\) does not report 'success_rate' in run 0" -- \
+  timeout 20 "$cropline" select "$kale" "$root/scenarios/examples/mm1.toml" --kpi success_rate --delta 0.01
+if ! "$cropline" select "$odd/kale_own_trials.toml" "$odd/kale_own_trials.toml" --delta 1 \
+  --first-stage 2 --jobs 1 --json >"$work/out" 2>"$work/err"; then
+  echo "FAIL: select --json in a folder named with a byte that is no UTF-8: $(head -c 300 "$work/err")"
+  failed=1
+fi
+iconv -f UTF-8 -t UTF-8 "$work/out" >/dev/null 2>&1 ||
+  { echo "FAIL: select --json wrote bytes that are no UTF-8"; failed=1; }
 # validate of several files checks every one: a folder and a missing file are both located,
 # and the valid one is still reported.
 expect 2 ":1:1: error: this is a folder, not a file" -- "$cropline" validate "$kale" "$work" "$work/none.toml"
