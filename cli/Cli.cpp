@@ -167,8 +167,8 @@ engine::Time time_option(const char* option, const std::string& text, bool posit
   return engine::Time::seconds(*t);
 }
 
-scenarios::Scenario load(const RunOptions& o) {
-  scenarios::Scenario s = scenarios::ScenarioLoader::load_file(o.file);
+// --replications, --seed, --horizon and --deterministic over what a scenario's [run] says.
+void apply_overrides(scenarios::Scenario& s, const RunOptions& o) {
   if (o.replications) s.run.replications = *o.replications;
   if (o.seed) s.run.seed = *o.seed;
   if (o.horizon) {
@@ -182,6 +182,11 @@ scenarios::Scenario load(const RunOptions& o) {
     }
   }
   if (o.deterministic) s.make_deterministic();
+}
+
+scenarios::Scenario load(const RunOptions& o) {
+  scenarios::Scenario s = scenarios::ScenarioLoader::load_file(o.file);
+  apply_overrides(s, o);
   return s;
 }
 
@@ -340,8 +345,9 @@ void add_compare(CLI::App& app, Context& context) {
 
 void add_select(CLI::App& app, Context& context) {
   struct Options {
-    RunOptions run;  // run.file is A
-    std::vector<std::string> others;
+    RunOptions run;
+    std::vector<std::string> others;  // A, B, ...: scenario files, or one sweep
+    std::optional<std::string> study;
     experiments::Selection::Request request;
   };
   auto o = std::make_shared<Options>();
@@ -349,8 +355,11 @@ void add_select(CLI::App& app, Context& context) {
       "select",
       "Choose the best of several scenarios in one KPI, with a 95 % guarantee whenever the best "
       "leads the rest by --delta (Kim and Nelson's procedure, common random numbers)");
-  cmd->add_option("a", o->run.file, "scenario A (TOML): its seed is every scenario's")->required();
-  cmd->add_option("others", o->others, "scenarios B, C, ... (TOML, up to 25)")->required();
+  cmd->add_option("files", o->others,
+                  "scenarios A, B, ... (TOML, 2 to 26; A's seed is every one's), or one sweep "
+                  "whose study's points are the lines")
+      ->required();
+  cmd->add_option("--study", o->study, "with a sweep of several studies: the one to select from");
   cmd->add_option("--kpi", o->request.kpi, "the KPI to choose by (default good_per_h)");
   cmd->add_option("--delta", o->request.delta,
                   "the indifference zone: the smallest difference in the KPI worth telling "
@@ -372,11 +381,17 @@ void add_select(CLI::App& app, Context& context) {
   cmd->add_flag("--json", o->run.json, "print the selection as one JSON object");
   cmd->callback([o, &context] {
     std::vector<scenarios::Scenario> lines;
-    lines.push_back(load(o->run));
-    for (const std::string& file : o->others) {
-      RunOptions of = o->run;
-      of.file = file;
-      lines.push_back(load(of));
+    if (o->others.size() == 1 && experiments::Validation::is_sweep_file(o->others.front())) {
+      lines = experiments::Selection::points_of(experiments::Sweep::load_file(o->others.front()),
+                                                o->study);
+      for (scenarios::Scenario& s : lines) apply_overrides(s, o->run);
+    } else {
+      if (o->study) throw InputError("--study names a study of a sweep: give one sweep file");
+      for (const std::string& file : o->others) {
+        RunOptions of = o->run;
+        of.file = file;
+        lines.push_back(load(of));
+      }
     }
     const auto progress = Console::stderr_is_terminal() ? progress_printer("select")
                                                         : experiments::Selection::Progress{};

@@ -215,6 +215,63 @@ Selection Selection::run(std::vector<Scenario> lines, const Request& request, un
   return out;
 }
 
+std::vector<Scenario> Selection::points_of(const Sweep& sweep,
+                                           const std::optional<std::string>& study) {
+  std::vector<std::string> studies;
+  for (const SweepPoint& p : sweep.points) {
+    if (studies.empty() || studies.back() != p.study_name) studies.push_back(p.study_name);
+  }
+  std::string name;
+  if (study) {
+    if (std::find(studies.begin(), studies.end(), *study) == studies.end()) {
+      const auto guess = scenarios::Suggestion::closest(*study, studies);
+      throw InputError(fmt::format(
+          "sweep '{}' has no study '{}'{}; its studies: {}", sweep.name, *study,
+          guess ? fmt::format(" (did you mean '{}'?)", *guess) : "", fmt::join(studies, ", ")));
+    }
+    name = *study;
+  } else if (studies.size() == 1) {
+    name = studies.front();
+  } else {
+    throw InputError(
+        fmt::format("sweep '{}' has {} studies ({}): name the one to select from "
+                    "with --study",
+                    sweep.name, studies.size(), fmt::join(studies, ", ")));
+  }
+  std::vector<const SweepPoint*> in;
+  for (const SweepPoint& p : sweep.points) {
+    if (p.study_name == name) in.push_back(&p);
+  }
+  if (in.size() > kMaxLines) {
+    throw InputError(
+        fmt::format("study '{}' of sweep '{}' has {} points; select chooses among "
+                    "at most {} (A to Z)",
+                    name, sweep.name, in.size(), kMaxLines));
+  }
+  // A point is named by what varies within the study; what all share says nothing.
+  std::vector<std::string> varying;
+  for (const auto& [path, value] : in.front()->values) {
+    if (std::any_of(in.begin(), in.end(),
+                    [&](const SweepPoint* p) { return p->values.at(path) != value; })) {
+      varying.push_back(path);
+    }
+  }
+  std::vector<Scenario> out;
+  for (const SweepPoint* p : in) {
+    Scenario s = p->scenario;
+    std::vector<std::string> parts;
+    for (const std::string& path : varying) {
+      const std::string shown =
+          path.starts_with("component.") ? path.substr(std::string("component.").size()) : path;
+      parts.push_back(fmt::format("{}={}", shown, p->values.at(path)));
+    }
+    if (!parts.empty()) s.name = fmt::format("{} ({})", s.name, fmt::join(parts, ", "));
+    s.path = sweep.path;
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 nlohmann::json Selection::json() const {
   nlohmann::json ls = nlohmann::json::array();
   for (const Line& l : lines) {

@@ -2,9 +2,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "experiments/Sweep.hpp"
 #include <nlohmann/json.hpp>
 
 #include "engine/ConfidenceInterval.hpp"
@@ -66,6 +68,14 @@ struct Selection {
   // made, runs planned so far) after each run.
   static Selection run(std::vector<scenarios::Scenario> lines, const Request& request,
                        unsigned jobs = 0, const Progress& progress = {});
+
+  // The points of one study of a sweep as the lines to choose among, in the sweep's order,
+  // each named by its scenario and the values that vary within the study
+  // ("kale pipeline, K = 1 (harvester.finger_speed=60 deg/s)"). `study` may be left out when
+  // the sweep has one. Throws InputError for a study it does not have (or none named among
+  // several), and for more than kMaxLines points.
+  static std::vector<scenarios::Scenario> points_of(const Sweep& sweep,
+                                                    const std::optional<std::string>& study);
 
   nlohmann::json json() const;
   std::string text() const;

@@ -216,6 +216,10 @@ expect 2 "sweep.toml:[0-9]+:[0-9]+: error: this file is a sweep" -- \
   timeout 20 "$cropline" select "$kale" "$sweep" --delta 1
 expect 2 "B \\('M/M/1, rho 0.9'\\) does not report 'success_rate' in run 0" -- \
   timeout 20 "$cropline" select "$kale" "$root/scenarios/examples/mm1.toml" --kpi success_rate --delta 0.01
+expect 2 "--study names a study of a sweep: give one sweep file" -- \
+  timeout 20 "$cropline" select "$kale" "$kale" --delta 1 --study kale
+expect 2 "sweep 'example sweep' has 2 studies \\(.*\\): name the one to select from with --study" -- \
+  timeout 20 "$cropline" select "$sweep" --delta 1
 if ! "$cropline" select "$odd/kale_own_trials.toml" "$odd/kale_own_trials.toml" --delta 1 \
   --first-stage 2 --jobs 1 --json >"$work/out" 2>"$work/err"; then
   echo "FAIL: select --json in a folder named with a byte that is no UTF-8: $(head -c 300 "$work/err")"

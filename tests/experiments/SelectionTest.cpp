@@ -2,6 +2,7 @@
 #include <vector>
 
 #include "experiments/Selection.hpp"
+#include "experiments/Sweep.hpp"
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
@@ -168,6 +169,66 @@ TEST(Selection, StopsAtItsCapNotSeparated) {
   }
   EXPECT_NE(s.text().find("not separated within 12 runs of each line: "), std::string::npos);
   EXPECT_NE(s.text().find(", past --max-replications 12\n"), std::string::npos);
+}
+
+// The nightly sweep's kale study, five finger speeds by three gripper counts: fifteen lines,
+// each named by the two values that vary (the horizon, the same in all, is left out), on the
+// sweep's seed and replications.
+TEST(Selection, ASweepsStudyGivesTheLines) {
+  const Sweep sweep = Sweep::load_file(fmt::format("{}/nightly.toml", CROPLINE_SWEEPS_DIR));
+  const std::vector<scenarios::Scenario> lines = Selection::points_of(sweep, "kale");
+  ASSERT_EQ(lines.size(), 15u);
+  EXPECT_EQ(lines.front().name,
+            "kale pipeline, K = 1 (harvester.finger_speed=20 deg/s, harvester.grippers=1)");
+  EXPECT_EQ(lines.back().name,
+            "kale pipeline, K = 1 (harvester.finger_speed=100 deg/s, harvester.grippers=4)");
+  for (const auto& s : lines) {
+    EXPECT_EQ(s.run.seed, 20261214u);
+    EXPECT_EQ(s.run.replications, 20u);
+    EXPECT_EQ(s.path, sweep.path);
+  }
+  try {
+    Selection::points_of(sweep, std::nullopt);
+    ADD_FAILURE() << "a study of three chosen by no name";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "sweep 'nightly' has 3 studies (kale, broccoli, seedlings): name the one to select "
+              "from with --study");
+  }
+  try {
+    Selection::points_of(sweep, "kael");
+    ADD_FAILURE() << "an unknown study";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "sweep 'nightly' has no study 'kael' (did you mean 'kale'?); its studies: kale, "
+              "broccoli, seedlings");
+  }
+  // One study needs no name.
+  const Sweep buffers = Sweep::load_file(fmt::format("{}/buffer_size.toml", CROPLINE_SWEEPS_DIR));
+  EXPECT_EQ(Selection::points_of(buffers, std::nullopt).size(), 12u);
+}
+
+TEST(Selection, AStudyOfMoreThanTwentySixPointsIsRefused) {
+  const std::string text = fmt::format(R"([sweep]
+name = "many"
+[[study]]
+name = "heads"
+base = "{}/kale_pipeline.toml"
+[[study.parameter]]
+path = "component.harvester.grippers"
+range = {{ from = 1, to = 27, step = 1 }}
+)",
+                                       CROPLINE_SCENARIOS_DIR);
+  const Sweep sweep = Sweep::load_string(text, "many.toml", ".");
+  ASSERT_EQ(sweep.points.size(), 27u);
+  try {
+    Selection::points_of(sweep, "heads");
+    ADD_FAILURE() << "27 points";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "study 'heads' of sweep 'many' has 27 points; select chooses among at most 26 "
+              "(A to Z)");
+  }
 }
 
 void expect_selection_refused(const std::vector<scenarios::Scenario>& lines,
