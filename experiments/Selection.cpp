@@ -313,14 +313,18 @@ std::string Selection::text() const {
       "select the line with the {} {} (Kim and Nelson's procedure KN, common random numbers)\n",
       goal, request.kpi);
   for (const Line& l : lines) out += fmt::format("  {}  '{}'  {}\n", l.letter, l.scenario, l.file);
-  const double most = std::max(std::ceil(bound), double(request.first_stage));
+  // The first stage's bound: once every line has that many runs, every allowance is 0.
+  std::string ends = "it ends with the first stage";
+  if (std::ceil(bound) > double(request.first_stage)) {
+    ends = fmt::format("at most {:.0f} runs of each{}", std::ceil(bound),
+                       std::ceil(bound) > double(request.max_replications)
+                           ? fmt::format(", past --max-replications {}", request.max_replications)
+                           : "");
+  }
   out += fmt::format(
       "seed {}; a first stage of {} runs of each line; indifference zone {:.6g} {}, so h^2 = "
-      "{:.4g}: it ends by {:.0f} runs of each{}\n",
-      seed, request.first_stage, request.delta, unit, h2, most,
-      most > double(request.max_replications)
-          ? fmt::format(", past --max-replications {}", request.max_replications)
-          : "");
+      "{:.4g}: {}\n",
+      seed, request.first_stage, request.delta, unit, h2, ends);
   for (const std::string& n : notes) out += fmt::format("note: {}\n", n);
   std::vector<std::string> cells;
   std::size_t width = request.kpi.size();
