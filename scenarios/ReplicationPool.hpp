@@ -19,8 +19,10 @@ namespace cropline::scenarios {
 // handed to `deliver` on the calling thread, so that whoever collects them needs no locking.
 // Every task depends only on its index, so what is delivered is the same whatever the number
 // of threads; only the order of delivery varies, and callers key results by index.
-// A task that throws stops the handing out of further tasks; the first error is rethrown once
-// the running ones have ended.
+// A task that throws stops the handing out of further tasks; once the running ones have ended,
+// the error of the lowest-numbered task that threw is rethrown. Tasks are handed out in order,
+// so every task before it has run: the error is the one a single thread would meet first,
+// whatever the threads' timing.
 class ReplicationPool {
  public:
   explicit ReplicationPool(unsigned jobs = 0)
@@ -41,6 +43,7 @@ class ReplicationPool {
     std::condition_variable ready;
     std::deque<std::pair<std::size_t, Result>> finished;
     std::exception_ptr failure;
+    std::size_t failed_at = tasks;  // the lowest task that threw
     std::size_t outstanding = tasks;
     auto worker = [&] {
       for (;;) {
@@ -52,7 +55,10 @@ class ReplicationPool {
           finished.emplace_back(i, std::move(r));
         } catch (...) {
           std::lock_guard lock(mutex);
-          if (!failure) failure = std::current_exception();
+          if (i < failed_at) {
+            failure = std::current_exception();
+            failed_at = i;
+          }
           next.store(tasks);
         }
         ready.notify_one();

@@ -3,6 +3,7 @@ add_cropline_test(scenarios_tests
     PrecisionTest.cpp
     QuantityParserTest.cpp
     ReplayWindowTest.cpp
+    ReplicationPoolTest.cpp
     ScenarioDescriptionTest.cpp
     ScenarioLoaderTest.cpp
     RunSpecTest.cpp

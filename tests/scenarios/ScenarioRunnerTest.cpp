@@ -16,6 +16,7 @@
 #include "engine/Trace.hpp"
 #include "models/calibration/BroccoliCalibration.hpp"
 #include "models/calibration/Fitted.hpp"
+#include "models/equipment/MachineState.hpp"
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
