@@ -171,6 +171,17 @@ TEST(Selection, StopsAtItsCapNotSeparated) {
   EXPECT_NE(s.text().find(", past --max-replications 12\n"), std::string::npos);
 }
 
+// That `points_of(sweep, study)` is refused with `message`.
+void expect_points_refused(const Sweep& sweep, const std::optional<std::string>& study,
+                           const std::string& message) {
+  try {
+    Selection::points_of(sweep, study);
+    ADD_FAILURE() << "not refused: " << message;
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), message);
+  }
+}
+
 // The nightly sweep's kale study, five finger speeds by three gripper counts: fifteen lines,
 // each named by the two values that vary (the horizon, the same in all, is left out), on the
 // sweep's seed and replications.
@@ -187,22 +198,12 @@ TEST(Selection, ASweepsStudyGivesTheLines) {
     EXPECT_EQ(s.run.replications, 20u);
     EXPECT_EQ(s.path, sweep.path);
   }
-  try {
-    Selection::points_of(sweep, std::nullopt);
-    ADD_FAILURE() << "a study of three chosen by no name";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "sweep 'nightly' has 3 studies (kale, broccoli, seedlings): name the one to select "
-              "from with --study");
-  }
-  try {
-    Selection::points_of(sweep, "kael");
-    ADD_FAILURE() << "an unknown study";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "sweep 'nightly' has no study 'kael' (did you mean 'kale'?); its studies: kale, "
-              "broccoli, seedlings");
-  }
+  expect_points_refused(sweep, std::nullopt,
+                        "sweep 'nightly' has 3 studies (kale, broccoli, seedlings): name the one "
+                        "to select from with --study");
+  expect_points_refused(sweep, "kael",
+                        "sweep 'nightly' has no study 'kael' (did you mean 'kale'?); its "
+                        "studies: kale, broccoli, seedlings");
   // One study needs no name.
   const Sweep buffers = Sweep::load_file(fmt::format("{}/buffer_size.toml", CROPLINE_SWEEPS_DIR));
   EXPECT_EQ(Selection::points_of(buffers, std::nullopt).size(), 12u);
@@ -221,14 +222,9 @@ range = {{ from = 1, to = 27, step = 1 }}
                                        CROPLINE_SCENARIOS_DIR);
   const Sweep sweep = Sweep::load_string(text, "many.toml", ".");
   ASSERT_EQ(sweep.points.size(), 27u);
-  try {
-    Selection::points_of(sweep, "heads");
-    ADD_FAILURE() << "27 points";
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              "study 'heads' of sweep 'many' has 27 points; select chooses among at most 26 "
-              "(A to Z)");
-  }
+  expect_points_refused(sweep, "heads",
+                        "study 'heads' of sweep 'many' has 27 points; select chooses among at "
+                        "most 26 (A to Z)");
 }
 
 void expect_selection_refused(const std::vector<scenarios::Scenario>& lines,
