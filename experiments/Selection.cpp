@@ -106,6 +106,10 @@ Reading reading_of(const Scenario& s, std::size_t line, std::uint64_t r, const s
         "run (is it among the line's KPIs, and in its [output] kpis?)",
         letter_of(line), s.name, kpi, r));
   }
+  if (!std::isfinite(*value)) {
+    throw InputError(fmt::format("{} ('{}') gives '{}' = {} in run {}: select needs a finite value",
+                                 letter_of(line), s.name, kpi, *value, r));
+  }
   out.value = *value;
   return out;
 }

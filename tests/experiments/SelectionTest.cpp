@@ -82,7 +82,16 @@ TEST(Selection, ScreensRunByRunWhateverTheRoundsAndThreads) {
                                                   broccoli_at("2.94")};
   Selection::Request q;
   q.delta = 0.5;
-  const Selection s = Selection::run(lines, q, 1);
+  // The progress heard: every run made once, in order, each round's total announced with it.
+  std::uint64_t heard = 0, last_total = 0;
+  const Selection s = Selection::run(lines, q, 1, [&](std::uint64_t done, std::uint64_t total) {
+    EXPECT_EQ(done, ++heard);
+    EXPECT_LE(done, total);
+    EXPECT_GE(total, last_total);
+    last_total = total;
+  });
+  EXPECT_EQ(heard, s.runs_made);
+  EXPECT_EQ(last_total, s.runs_made);
   EXPECT_EQ(Selection::run(lines, q, 2).json(), s.json());
   ASSERT_TRUE(s.reached);
 
