@@ -348,6 +348,7 @@ void add_select(CLI::App& app, Context& context) {
     RunOptions run;
     std::vector<std::string> others;  // A, B, ...: scenario files, or one sweep
     std::optional<std::string> study;
+    std::vector<std::string> vary;
     experiments::Selection::Request request;
   };
   auto o = std::make_shared<Options>();
@@ -360,6 +361,9 @@ void add_select(CLI::App& app, Context& context) {
                   "whose study's points are the lines")
       ->required();
   cmd->add_option("--study", o->study, "with a sweep of several studies: the one to select from");
+  cmd->add_option("--vary", o->vary,
+                  "PATH=VALUES, with one scenario: the lines are its points over these values, "
+                  "as optimize's --vary makes them (component.harvester.grippers=1,2,4)");
   cmd->add_option("--kpi", o->request.kpi, "the KPI to choose by (default good_per_h)");
   cmd->add_option("--delta", o->request.delta,
                   "the indifference zone: the smallest difference in the KPI worth telling "
@@ -381,7 +385,25 @@ void add_select(CLI::App& app, Context& context) {
   cmd->add_flag("--json", o->run.json, "print the selection as one JSON object");
   cmd->callback([o, &context] {
     std::vector<scenarios::Scenario> lines;
-    if (o->others.size() == 1 && experiments::Validation::is_sweep_file(o->others.front())) {
+    if (!o->vary.empty()) {
+      if (o->others.size() != 1 || o->study) {
+        throw InputError("--vary makes the lines from one scenario file, without --study");
+      }
+      std::vector<experiments::Optimizer::Variable> variables;
+      for (const std::string& v : o->vary) {
+        variables.push_back(experiments::Optimizer::parse_variable(v));
+      }
+      // The first stage's default, as for scenario files: the scenario's replications.
+      const std::uint64_t replications =
+          scenarios::ScenarioLoader::load_file(o->others.front()).run.replications;
+      lines = experiments::Selection::points_of(
+          experiments::Optimizer::candidates(o->others.front(), variables, replications),
+          std::nullopt);
+      for (scenarios::Scenario& s : lines) {
+        apply_overrides(s, o->run);
+        s.path = o->others.front();
+      }
+    } else if (o->others.size() == 1 && experiments::Validation::is_sweep_file(o->others.front())) {
       lines = experiments::Selection::points_of(experiments::Sweep::load_file(o->others.front()),
                                                 o->study);
       for (scenarios::Scenario& s : lines) apply_overrides(s, o->run);

@@ -153,6 +153,48 @@ std::string Optimizer::toml_values(const std::string& values) {
   return out;
 }
 
+Sweep Optimizer::candidates(const std::string& scenario_path,
+                            const std::vector<Variable>& variables, std::uint64_t replications) {
+  const Scenario base = ScenarioLoader::load_file(scenario_path);
+  std::string text = fmt::format(
+      "[sweep]\nname = \"--vary\"\nseed = {}\nreplications = {}\n\n[[study]]\nname = "
+      "\"candidates\"\nbase = {}\n",
+      base.run.seed, replications,
+      nlohmann::json(fs::path(scenario_path).filename().string()).dump());
+  // Where each variable's lines start, so that a problem in them is told at its --vary.
+  std::vector<std::size_t> first_line;
+  for (const Variable& v : variables) {
+    first_line.push_back(std::size_t(std::count(text.begin(), text.end(), '\n')) + 1);
+    text += fmt::format("[[study.parameter]]\npath = {}\n", nlohmann::json(v.path).dump());
+    text += !v.values.empty() && v.values.front() == '{'
+                ? fmt::format("range = {}\n", v.values)
+                : fmt::format("values = [{}]\n", toml_values(v.values));
+  }
+  const std::string dir = fs::path(scenario_path).parent_path().string();
+  try {
+    return Sweep::load_string(text, "--vary", dir.empty() ? "." : dir);
+  } catch (const scenarios::ScenarioError& e) {
+    std::string what;
+    for (const scenarios::Diagnostic& d : e.diagnostics()) {
+      if (!what.empty()) what += "\n";
+      if (d.file != "--vary") {  // in the scenario itself
+        what += d.to_string();
+        continue;
+      }
+      const auto after = std::upper_bound(first_line.begin(), first_line.end(), d.line);
+      if (after == first_line.begin()) {
+        what += fmt::format("--vary: {}", scenarios::Diagnostic::printable(d.message));
+        continue;
+      }
+      const Variable& v = variables[std::size_t(after - first_line.begin()) - 1];
+      what += fmt::format("--vary '{}={}': {}", scenarios::Diagnostic::printable(v.path),
+                          scenarios::Diagnostic::printable(v.values),
+                          scenarios::Diagnostic::printable(d.message));
+    }
+    throw InputError(what);
+  }
+}
+
 Optimizer::Result Optimizer::run(const Spec& spec) {
   if (spec.variables.empty()) {
     throw InputError("optimize needs at least one decision variable (--vary)");
@@ -168,48 +210,7 @@ Optimizer::Result Optimizer::run(const Spec& spec) {
     throw InputError(
         "optimize needs at least 2 screening replications and no fewer confirming ones");
   }
-  // The candidates are a sweep of the scenario over the variables, written out and loaded as
-  // one, so that paths, values and every point are checked like a sweep's.
-  const Scenario base = ScenarioLoader::load_file(spec.scenario_path);
-  std::string text = fmt::format(
-      "[sweep]\nname = \"optimize\"\nseed = {}\nreplications = {}\n\n[[study]]\nname = "
-      "\"candidates\"\nbase = {}\n",
-      base.run.seed, spec.screening_replications,
-      nlohmann::json(fs::path(spec.scenario_path).filename().string()).dump());
-  // Where each variable's lines start, so that a problem in them is told at its --vary.
-  std::vector<std::size_t> first_line;
-  for (const Variable& v : spec.variables) {
-    first_line.push_back(std::size_t(std::count(text.begin(), text.end(), '\n')) + 1);
-    text += fmt::format("[[study.parameter]]\npath = {}\n", nlohmann::json(v.path).dump());
-    text += !v.values.empty() && v.values.front() == '{'
-                ? fmt::format("range = {}\n", v.values)
-                : fmt::format("values = [{}]\n", toml_values(v.values));
-  }
-  const std::string dir = fs::path(spec.scenario_path).parent_path().string();
-  const Sweep sweep = [&] {
-    try {
-      return Sweep::load_string(text, "--vary", dir.empty() ? "." : dir);
-    } catch (const scenarios::ScenarioError& e) {
-      std::string what;
-      for (const scenarios::Diagnostic& d : e.diagnostics()) {
-        if (!what.empty()) what += "\n";
-        if (d.file != "--vary") {  // in the scenario itself
-          what += d.to_string();
-          continue;
-        }
-        const auto after = std::upper_bound(first_line.begin(), first_line.end(), d.line);
-        if (after == first_line.begin()) {
-          what += fmt::format("--vary: {}", scenarios::Diagnostic::printable(d.message));
-          continue;
-        }
-        const Variable& v = spec.variables[std::size_t(after - first_line.begin()) - 1];
-        what += fmt::format("--vary '{}={}': {}", scenarios::Diagnostic::printable(v.path),
-                            scenarios::Diagnostic::printable(v.values),
-                            scenarios::Diagnostic::printable(d.message));
-      }
-      throw InputError(what);
-    }
-  }();
+  const Sweep sweep = candidates(spec.scenario_path, spec.variables, spec.screening_replications);
 
   Result out;
   const std::string goal = spec.costs.empty() ? spec.objective : "net_" + spec.objective;

@@ -90,6 +90,13 @@ class Optimizer {
   // deg/s\"". Quoted values, arrays and numbers are kept as they are.
   static std::string toml_values(const std::string& values);
 
+  // The candidates: a sweep of one study, "candidates", of the scenario over the variables,
+  // written out and loaded as one so that paths, values and every point are checked as a
+  // sweep's, each problem told at its --vary; on the scenario's seed. `select --vary` chooses
+  // among them too.
+  static Sweep candidates(const std::string& scenario_path, const std::vector<Variable>& variables,
+                          std::uint64_t replications);
+
   static Result run(const Spec& spec);
   static std::string text(const Result& r);
   static nlohmann::json json(const Result& r);

@@ -45,6 +45,8 @@ set_tests_properties(cli.select_json PROPERTIES PASS_REGULAR_EXPRESSION "\"proce
 add_test(NAME cli.select_sweep COMMAND ${CROPLINE_BIN} select ${PROJECT_SOURCE_DIR}/experiments/sweeps/nightly.toml --study kale --delta 50 --first-stage 2 --horizon "30 min" --jobs 1)
 set_tests_properties(cli.select_sweep PROPERTIES PASS_REGULAR_EXPRESSION "\n  O  'kale pipeline, K = 1 \\(harvester.finger_speed=100 deg/s, harvester.grippers=4\\)'  [^\n]*nightly.toml\n.*\nselected: O ")
 add_test(NAME cli.select_sweep_needs_a_study COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=select|${PROJECT_SOURCE_DIR}/experiments/sweeps/nightly.toml|--delta|1 -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli.select_vary COMMAND ${CROPLINE_BIN} select ${PROJECT_SOURCE_DIR}/scenarios/seedling_transplanter.toml --vary "component.workcell.frequency=15 /min, 25 /min" --kpi success_rate --delta 0.01 --first-stage 3 --horizon "20 min" --jobs 1)
+set_tests_properties(cli.select_vary PROPERTIES PASS_REGULAR_EXPRESSION "\n  B  'seedling transplanter \\(workcell.frequency=25 /min\\)'  [^\n]*seedling_transplanter.toml\n.*\nselected: A ")
 add_test(NAME cli.select_needs_a_delta COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=select|${EXAMPLES}/mm1.toml|${EXAMPLES}/mm1.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.select_needs_two_lines COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=select|${EXAMPLES}/mm1.toml|--delta|1 -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.compare_needs_an_alternative COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=compare|${EXAMPLES}/mm1.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)

@@ -216,6 +216,10 @@ expect 2 "sweep.toml:[0-9]+:[0-9]+: error: this file is a sweep" -- \
   timeout 20 "$cropline" select "$kale" "$sweep" --delta 1
 expect 2 "B \\('M/M/1, rho 0.9'\\) does not report 'success_rate' in run 0" -- \
   timeout 20 "$cropline" select "$kale" "$root/scenarios/examples/mm1.toml" --kpi success_rate --delta 0.01
+expect 2 "--vary makes the lines from one scenario file, without --study" -- \
+  timeout 20 "$cropline" select "$kale" "$kale" --delta 1 --vary "component.harvester.grippers=1,2"
+expect 2 "--vary 'component.harvester.gripers=1,2': point 'candidates [^']*': unknown key 'gripers'" -- \
+  timeout 20 "$cropline" select "$kale" --delta 1 --vary "component.harvester.gripers=1,2"
 expect 2 "--study names a study of a sweep: give one sweep file" -- \
   timeout 20 "$cropline" select "$kale" "$kale" --delta 1 --study kale
 expect 2 "sweep 'example sweep' has 2 studies \\(.*\\): name the one to select from with --study" -- \

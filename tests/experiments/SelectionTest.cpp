@@ -1,6 +1,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/Optimizer.hpp"
 #include "experiments/Selection.hpp"
 #include "experiments/Sweep.hpp"
 #include <fmt/format.h>
@@ -216,6 +217,26 @@ TEST(Selection, ASweepsStudyGivesTheLines) {
   // One study needs no name.
   const Sweep buffers = Sweep::load_file(fmt::format("{}/buffer_size.toml", CROPLINE_SWEEPS_DIR));
   EXPECT_EQ(Selection::points_of(buffers, std::nullopt).size(), 12u);
+}
+
+// One scenario over --vary values, as optimize makes its candidates: the lines are named by
+// the values, and the point with four grippers is the K = 4 file's line, run for run.
+TEST(Selection, AScenarioOverVaryValuesGivesTheLines) {
+  const std::string kale = fmt::format("{}/kale_pipeline.toml", CROPLINE_SCENARIOS_DIR);
+  const std::vector<scenarios::Scenario> lines = Selection::points_of(
+      Optimizer::candidates(kale, {Optimizer::parse_variable("component.harvester.grippers=1,2,4")},
+                            10),
+      std::nullopt);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[2].name, "kale pipeline, K = 1 (harvester.grippers=4)");
+  Selection::Request q;
+  q.delta = 50;
+  const Selection s = Selection::run(lines, q, 2);
+  EXPECT_EQ(s.selected, 'C');
+  const auto k4 = scenarios::ScenarioRunner::run(scenario_file("kale_pipeline_k4.toml"), nullptr, 2)
+                      .kpi("good_per_h");
+  EXPECT_EQ(s.lines[2].level.mean, k4.mean);
+  EXPECT_EQ(s.lines[2].level.half_width, k4.half_width);
 }
 
 TEST(Selection, AStudyOfMoreThanTwentySixPointsIsRefused) {
