@@ -13,6 +13,7 @@
 #include "engine/InputUncertainty.hpp"
 #include "engine/RandomStream.hpp"
 #include "models/equipment/MachineState.hpp"
+#include "scenarios/Precision.hpp"
 #include "scenarios/ReplicationPool.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 
@@ -151,7 +152,15 @@ BatchRunner::Stats BatchRunner::run() {
                               .dump()}});
       } else {
         from[p] = reps[p];
-        reps[p] = std::min(reps[p] + sweep_.replications, sweep_.stop->max_replications);
+        // As `run --half-width` sizes its rounds: the replications the half-width and the t
+        // quantile say are needed, at least `replications` more. Under parameter uncertainty
+        // the half-width is over the draws' means, which more replications at each draw do
+        // not narrow as one over their root, so the rounds keep their fixed step.
+        reps[p] = run.parameter_uncertainty
+                      ? std::min(reps[p] + sweep_.replications, sweep_.stop->max_replications)
+                      : scenarios::Precision{sweep_.stop->kpi, sweep_.stop->half_width,
+                                             sweep_.stop->max_replications}
+                            .next_round(reps[p], sweep_.replications, hw);
         extended = true;
       }
     }

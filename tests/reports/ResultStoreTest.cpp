@@ -13,6 +13,7 @@
 #include "engine/ConfidenceInterval.hpp"
 #include "reports/ResultStore.hpp"
 #include "reports/StoreError.hpp"
+#include "scenarios/Precision.hpp"
 
 namespace cropline::reports {
 namespace {
@@ -327,8 +328,9 @@ TEST(ResultStore, AStoppingRuleThatEndsAtItsMaximumSaysSo) {
 }
 
 TEST(ResultStore, SequentialStoppingReplicatesUntilTheIntervalIsNarrowEnough) {
-  // Rounds of 4 replications, up to 16, until the 95 % half-width of throughput is under
-  // 40 parts/h. The expected count for each point follows from its own first 16 values.
+  // A first round of 4 replications, then rounds sized by the half-width and the t quantile
+  // (at least 4 more), up to 16, until the 95 % half-width of throughput is under 40 parts/h.
+  // The expected count for each point follows from its own first 16 values.
   const auto sw = stopping_sweep(40, 16, "5000 s");
   auto stored = [&](unsigned jobs) {
     const std::string db = fresh("stopping" + std::to_string(jobs));
@@ -347,15 +349,45 @@ TEST(ResultStore, SequentialStoppingReplicatesUntilTheIntervalIsNarrowEnough) {
       const auto o = experiments::BatchRunner::execute(sw.points[i], r);
       all.push_back(o.kpis.front().second);
     }
-    std::size_t expected = 16;
-    for (std::size_t k = 4; k < 16; k += 4) {
-      const std::vector<double> head(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(k));
-      if (engine::ConfidenceInterval::student_t(head).half_width <= 40) {
-        expected = k;
-        break;
-      }
+    const scenarios::Precision rule{"throughput_per_h", 40, 16};
+    std::uint64_t expected = 4;
+    for (;;) {
+      const std::vector<double> head(all.begin(),
+                                     all.begin() + static_cast<std::ptrdiff_t>(expected));
+      const double hw = engine::ConfidenceInterval::student_t(head).half_width;
+      if (hw <= 40 || expected >= 16) break;
+      expected = rule.next_round(expected, 4, hw);
     }
     EXPECT_EQ(counts[i], expected) << "point " << i;
+  }
+  // A target of 12 parts/h, which a point reaches at about 24 runs: the first round's
+  // half-width asks for 27 at once, where rounds of 4 take six rounds to reach 24. The rule
+  // is told apart from rounds of 4 by the counts it stores.
+  const auto fine = stopping_sweep(12, 96, "5000 s");
+  const std::string fine_db = fresh("stopping_fine");
+  {
+    ResultStore store(fine_db);
+    store.begin_batch(fine);
+    experiments::BatchRunner(fine, store, {2, {}, {}, {}}).run();
+    bool differs = false;  // from rounds of 4, for some point
+    for (std::size_t i = 0; i < fine.points.size(); ++i) {
+      std::vector<double> all;
+      for (std::uint64_t r = 0; r < 96; ++r) {
+        all.push_back(experiments::BatchRunner::execute(fine.points[i], r).kpis.front().second);
+      }
+      const auto hw_of = [&](std::uint64_t n) {
+        return engine::ConfidenceInterval::student_t(
+                   std::vector<double>(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(n)))
+            .half_width;
+      };
+      const scenarios::Precision rule{"throughput_per_h", 12, 96};
+      std::uint64_t sized = 4, stepped = 4;
+      while (hw_of(sized) > 12 && sized < 96) sized = rule.next_round(sized, 4, hw_of(sized));
+      while (hw_of(stepped) > 12 && stepped < 96) stepped += 4;
+      EXPECT_EQ(store.values(fine.points[i], "throughput_per_h").size(), sized) << "point " << i;
+      differs = differs || sized != stepped;
+    }
+    EXPECT_TRUE(differs) << "the target must tell the two rules apart";
   }
   // A batch killed after it had stored more than its first round decides, when resumed, as
   // the uninterrupted batch did: decisions look at the replications of their round only.
