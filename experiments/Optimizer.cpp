@@ -355,6 +355,13 @@ std::string Optimizer::text(const Result& r) {
       out += fmt::format("  ahead of {} by {:.4g} +- {:.3g} {} (paired, common random numbers)\n",
                          values_of(r.candidates[*r.runner_up]), r.best_minus_runner_up->mean,
                          r.best_minus_runner_up->half_width, r.objective);
+      // A lead whose interval holds 0 (or a pair that cannot be judged) does not say which is
+      // better; select runs the candidates until it can.
+      if (!(r.best_minus_runner_up->lower() > 0)) {
+        out +=
+            "  the lead's interval holds 0, so the two are not told apart: `cropline select` "
+            "with the same --vary and a --delta runs the candidates until the best is known\n";
+      }
     }
   } else {
     out += "no candidate meets the constraints\n";

@@ -111,6 +111,27 @@ Optimizer::Spec one_or_two_grippers() {
   return spec;
 }
 
+// A belt speed after the harvester changes no good kale an hour: the best and the runner-up
+// tie in every replication, their lead's interval is [0, 0], and the text says that the two
+// are not told apart and which command runs until they are. Two grippers lead one clearly,
+// and the text says nothing of it.
+TEST(Optimizer, ALeadWithinTheNoisePointsToSelect) {
+  Optimizer::Spec spec;
+  spec.scenario_path = scenario("kale_pipeline.toml");
+  spec.variables = {{"component.belt.speed", "0.5 m/s, 0.6 m/s"}};
+  spec.screening_replications = 3;
+  spec.final_replications = 4;
+  const Optimizer::Result tie = Optimizer::run(spec);
+  ASSERT_TRUE(tie.best_minus_runner_up);
+  EXPECT_EQ(tie.best_minus_runner_up->mean, 0.0);
+  const std::string hint =
+      "  the lead's interval holds 0, so the two are not told apart: `cropline select` with the "
+      "same --vary and a --delta runs the candidates until the best is known\n";
+  EXPECT_NE(Optimizer::text(tie).find(hint), std::string::npos) << Optimizer::text(tie);
+  EXPECT_EQ(Optimizer::text(Optimizer::run(one_or_two_grippers())).find("not told apart"),
+            std::string::npos);
+}
+
 TEST(Optimizer, AnyNumberOfThreadsGivesTheSameResult) {
   Optimizer::Spec spec = one_or_two_grippers();
   spec.jobs = 1;
