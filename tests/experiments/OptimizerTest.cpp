@@ -116,11 +116,8 @@ Optimizer::Spec one_or_two_grippers() {
 // are not told apart and which command runs until they are. Two grippers lead one clearly,
 // and the text says nothing of it.
 TEST(Optimizer, ALeadWithinTheNoisePointsToSelect) {
-  Optimizer::Spec spec;
-  spec.scenario_path = scenario("kale_pipeline.toml");
+  Optimizer::Spec spec = one_or_two_grippers();
   spec.variables = {{"component.belt.speed", "0.5 m/s, 0.6 m/s"}};
-  spec.screening_replications = 3;
-  spec.final_replications = 4;
   const Optimizer::Result tie = Optimizer::run(spec);
   ASSERT_TRUE(tie.best_minus_runner_up);
   EXPECT_EQ(tie.best_minus_runner_up->mean, 0.0);
