@@ -11,6 +11,12 @@
 
 namespace cropline::engine {
 
+std::string ConfidenceInterval::text() const {
+  if (!std::isfinite(half_width)) return fmt::format("{:.6g}", mean);
+  if (clipped()) return fmt::format("{:.6g} [{:.3g}, {:.3g}]", mean, lower(), upper());
+  return fmt::format("{:.6g} +- {:.3g}", mean, half_width);
+}
+
 double ConfidenceInterval::t_quantile(double level, std::size_t dof) {
   if (!(level > 0 && level < 1)) {
     throw std::invalid_argument(fmt::format("confidence level must lie in (0, 1), got {}", level));

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <limits>
 #include <span>
+#include <string>
 
 namespace cropline::engine {
 
@@ -36,6 +37,9 @@ struct ConfidenceInterval {
     return c;
   }
   bool contains(double x) const { return lower() <= x && x <= upper(); }
+  // "mean +- half-width" (6 and 3 significant digits), "mean [low, high]" where a bound cuts
+  // the interval, the mean alone without one: a level as `compare` and `select` print it.
+  std::string text() const;
 
   static ConfidenceInterval student_t(std::span<const double> values, double level = 0.95);
   // t quantile t(level, dof) for a two-sided interval, e.g. 2.262 for (0.95, 9).

@@ -51,14 +51,6 @@ nlohmann::json comparison_ci_json(const engine::ConfidenceInterval& ci) {
   return out;
 }
 
-// As `cropline run` writes a level: mean +- half-width, or the clipped ends where the KPI's
-// range cuts the interval.
-std::string comparison_cell(const engine::ConfidenceInterval& ci) {
-  if (!std::isfinite(ci.half_width)) return fmt::format("{:.6g}", ci.mean);
-  if (ci.clipped()) return fmt::format("{:.6g} [{:.3g}, {:.3g}]", ci.mean, ci.lower(), ci.upper());
-  return fmt::format("{:.6g} +- {:.3g}", ci.mean, ci.half_width);
-}
-
 // A share as a percentage: mean +- half-width, or its clipped ends; a difference signed.
 std::string comparison_percent(const engine::ConfidenceInterval& ci, bool difference) {
   const double m = 100 * ci.mean, h = 100 * ci.half_width;
@@ -355,7 +347,7 @@ std::string family_summary(const std::vector<Comparison>& family) {
         continue;
       }
       kpis.insert(kpis.begin() + std::ptrdiff_t(next++), r.kpi);
-      level[r.kpi] = comparison_cell(r.a);
+      level[r.kpi] = r.a.text();
     }
   }
   std::size_t name_width = 3, a_width = 1;
@@ -545,8 +537,8 @@ std::string Comparison::tables() const {
   std::vector<std::string> cells_a, cells_b, cells_d;
   for (const Row& r : rows) {
     name_width = std::max(name_width, r.kpi.size());
-    cells_a.push_back(comparison_cell(r.a));
-    cells_b.push_back(comparison_cell(r.b));
+    cells_a.push_back(r.a.text());
+    cells_b.push_back(r.b.text());
     cells_d.push_back(
         std::isfinite(r.difference.half_width)
             ? fmt::format("{:+.6g} +- {:.3g}", r.difference.mean, r.difference.half_width)

@@ -114,12 +114,6 @@ Reading reading_of(const Scenario& s, std::size_t line, std::uint64_t r, const s
   return out;
 }
 
-std::string cell(const engine::ConfidenceInterval& ci) {
-  if (!std::isfinite(ci.half_width)) return fmt::format("{:.6g}", ci.mean);
-  if (ci.clipped()) return fmt::format("{:.6g} [{:.3g}, {:.3g}]", ci.mean, ci.lower(), ci.upper());
-  return fmt::format("{:.6g} +- {:.3g}", ci.mean, ci.half_width);
-}
-
 // "A, C": the letters of the lines still in (in) or out.
 std::string letters(const std::vector<Selection::Line>& lines, bool in) {
   std::string out;
@@ -333,7 +327,7 @@ std::string Selection::text() const {
   std::vector<std::string> cells;
   std::size_t width = request.kpi.size();
   for (const Line& l : lines) {
-    cells.push_back(cell(l.level));
+    cells.push_back(l.level.text());
     width = std::max(width, cells.back().size());
   }
   const Line& best = lines[std::size_t(selected - 'A')];

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -24,6 +25,23 @@ TEST(ConfidenceInterval, BonferroniLevels) {
   EXPECT_DOUBLE_EQ(ConfidenceInterval::bonferroni_level(2), 0.975);
   EXPECT_DOUBLE_EQ(ConfidenceInterval::bonferroni_level(12), 1 - 0.05 / 12);
   EXPECT_NEAR(ConfidenceInterval::bonferroni_level(12), 0.995833, 1e-6);
+}
+
+// A level as compare and select print it: six significant digits of the mean and three of the
+// half-width, the ends where a bound cuts the interval, the mean alone without one.
+TEST(ConfidenceInterval, TextOfALevel) {
+  ConfidenceInterval ci;
+  ci.mean = 1781.436675;
+  ci.half_width = 1.5771;
+  EXPECT_EQ(ci.text(), "1781.44 +- 1.58");
+  ConfidenceInterval share;
+  share.mean = 0.9912;
+  share.half_width = 0.02;
+  EXPECT_EQ(share.within(0.0, 1.0).text(), "0.9912 [0.971, 1]");
+  ConfidenceInterval one;
+  one.mean = 480.9354;
+  one.half_width = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(one.text(), "480.935");
 }
 
 TEST(ConfidenceInterval, HalfWidthOfASmallSample) {
