@@ -35,6 +35,7 @@ add_library(cropline_models
   equipment/Buffer.cpp
   equipment/Conveyor.cpp
   equipment/EmpiricalArm.cpp
+  equipment/IntervalMeter.cpp
   equipment/Gantry.cpp
   equipment/GripperHead.cpp
   equipment/JointArm.cpp

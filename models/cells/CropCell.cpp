@@ -32,7 +32,7 @@ void CropCell::count_failure(std::size_t index, bool goes_on) {
   if (goes_on) return;
   // Left in place (in its hole, for a later pass), it leaves the line but is not scrapped.
   if (failed_sent_ == nullptr) flow_.scrapped.add();
-  flow_.wip.add(sim_.now(), -1);
+  flow_.add_wip(sim_.now(), -1);
 }
 
 // The flow's maps hold their entries where they are: the pointers stay valid for the run.

@@ -10,6 +10,7 @@
 #include "engine/Tally.hpp"
 #include "engine/Time.hpp"
 #include "engine/TimeWeighted.hpp"
+#include "models/equipment/IntervalMeter.hpp"
 
 namespace cropline::models {
 
@@ -17,7 +18,15 @@ namespace cropline::models {
 // system, items out and items scrapped. Reset at the end of the warm-up.
 struct FlowStats {
   std::uint64_t next_id = 0;
+  // Changed only through add_wip, so that a meter hears each change.
   engine::TimeWeighted wip;
+  // Where the run is read in intervals (Line::RunControl::intervals); else none.
+  IntervalMeter* meter = nullptr;
+  void add_wip(engine::Time now, double delta) {
+    if (meter != nullptr) [[unlikely]]
+      meter->before_change(now);
+    wip.add(now, delta);
+  }
   engine::Tally time_in_system;
   engine::Counter completed;
   engine::Counter scrapped;
@@ -49,6 +58,7 @@ struct FlowStats {
   std::map<std::string, engine::Tally> quality;
 
   void reset(engine::Time now) {
+    if (meter != nullptr) meter->before_reset(now);
     wip.reset(now);
     time_in_system.reset();
     completed.reset();

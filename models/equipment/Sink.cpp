@@ -38,7 +38,7 @@ void Sink::start() {
 engine::Process Sink::run() {
   for (;;) {
     const Item item = co_await in_.get();
-    flow_.wip.add(sim_.now(), -1);
+    flow_.add_wip(sim_.now(), -1);
     if (spec_.scrap) {
       flow_.scrapped.add();
     } else {

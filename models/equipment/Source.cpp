@@ -110,7 +110,7 @@ engine::Process Source::run() {
     }
     // Capturing `this` alone keeps the function small enough not to allocate per item.
     co_await out_->put_made(next_, [this](Item& item) {
-      flow_.wip.add(sim_.now(), 1);
+      flow_.add_wip(sim_.now(), 1);
       made_.add();
       item.id = flow_.next_id++;
       item.created = sim_.now();

@@ -318,7 +318,7 @@ engine::Process Station::serve(Server& s) {
       if (n == 0) continue;
       item->units += got->units;
       item->created = std::min(item->created, got->created);
-      flow_.wip.add(sim_.now(), -1);
+      flow_.add_wip(sim_.now(), -1);
     }
 
     // Outside working hours the part waits on the machine until the next shift starts.
@@ -448,7 +448,7 @@ engine::Process Station::serve(Server& s) {
     if (scrapped) {
       if (failed_out_ == nullptr) {
         flow_.scrapped.add();
-        flow_.wip.add(sim_.now(), -1);
+        flow_.add_wip(sim_.now(), -1);
         continue;
       }
       failed_sent_->add();
@@ -467,7 +467,7 @@ engine::Process Station::serve(Server& s) {
     const bool unpacks = spec_.unpack && !scrapped;
     const std::uint32_t pieces = unpacks ? item->units : 1;
     if (unpacks) [[unlikely]] {
-      flow_.wip.add(sim_.now(), double(item->units) - 1);
+      flow_.add_wip(sim_.now(), double(item->units) - 1);
       item->units = 1;
     }
     for (std::uint32_t n = 0; n < pieces; ++n) {

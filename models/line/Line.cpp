@@ -11,70 +11,6 @@
 
 namespace cropline::models {
 
-namespace {
-
-// The run from its start in equal intervals: the line's WIP area and completions so far at
-// each interval's end, carried across the warm-up's reset of the flow statistics.
-class IntervalMeter {
- public:
-  IntervalMeter(engine::Simulation& sim, const FlowStats& flow, engine::Time end, std::uint32_t n)
-      : sim_(sim), flow_(flow), start_(sim.now()), span_(end - sim.now()), n_(n) {
-    marks_.reserve(n + 1);
-    mark();
-    if (n_ > 1) schedule(1);
-  }
-
-  void before_reset() {
-    area_ += area_since_reset();
-    completed_ += flow_.completed.value();
-  }
-
-  // The intervals, once the run has reached its end.
-  std::vector<LineResult::Interval> finish() {
-    mark();
-    std::vector<LineResult::Interval> out(n_);
-    for (std::uint32_t k = 0; k < n_; ++k) {
-      const double length = (at(k + 1) - at(k)).to_seconds();
-      out[k].wip = length > 0 ? (marks_[k + 1].first - marks_[k].first) / length : 0;
-      out[k].completed = marks_[k + 1].second - marks_[k].second;
-    }
-    return out;
-  }
-
- private:
-  // Interval ends to the nanosecond, the remainder of the division spread over them.
-  engine::Time at(std::uint32_t k) const {
-    const engine::Time::rep q = span_.ticks() / n_, r = span_.ticks() % n_;
-    return start_ + engine::Time::from_ticks(q * k + r * k / n_);
-  }
-  void schedule(std::uint32_t k) {
-    sim_.schedule(
-        at(k),
-        [this, k] {
-          mark();
-          if (k + 1 < n_) schedule(k + 1);
-        },
-        engine::priority::late);
-  }
-  double area_since_reset() const {
-    const engine::Time now = sim_.now();
-    return flow_.wip.mean(now) * (now - flow_.wip.start()).to_seconds();
-  }
-  void mark() {
-    marks_.emplace_back(area_ + area_since_reset(), completed_ + flow_.completed.value());
-  }
-
-  engine::Simulation& sim_;
-  const FlowStats& flow_;
-  engine::Time start_, span_;
-  std::uint32_t n_;
-  double area_ = 0;              // before the last reset
-  std::uint64_t completed_ = 0;  // before the last reset
-  std::vector<std::pair<double, std::uint64_t>> marks_;
-};
-
-}  // namespace
-
 Line::Line(engine::Simulation& sim, const LineSpec& spec, RunOptions options)
     : sim_(sim), graph_(spec), options_(options), parameters_(sim, options) {
   const std::size_t n = spec.components.size();
@@ -212,12 +148,18 @@ LineResult Line::run(const RunControl& control) {
   const engine::Time warmup_end = sim_.now() + control.warmup;
   std::optional<IntervalMeter> meter;
   if (control.intervals > 0) {
-    meter.emplace(sim_, flow_, warmup_end + *control.horizon, control.intervals);
+    meter.emplace(flow_.wip, flow_.completed, sim_.now(), warmup_end + *control.horizon,
+                  control.intervals);
+    flow_.meter = &*meter;
   }
+  // The meter lives in this call: the flow statistics forget it however the run ends.
+  struct Forget {
+    FlowStats& flow;
+    ~Forget() { flow.meter = nullptr; }
+  } forget{flow_};
   bool warm = control.warmup == engine::Time::zero();
-  auto reset = [this, &warm, &meter] {
+  auto reset = [this, &warm] {
     const engine::Time now = sim_.now();
-    if (meter) meter->before_reset();
     flow_.reset(now);
     for (auto& c : components_) c->reset(now);
     for (auto& [name, in_use] : crew_in_use_) in_use.reset(now);
@@ -262,7 +204,7 @@ LineResult Line::run(const RunControl& control) {
   r.events = sim_.events_processed();
   r.parameter_groups = parameters_.used().bits();
   if (meter) {
-    r.intervals = meter->finish();
+    r.intervals = meter->finish(now);
     r.interval_s = (now - warmup_end + control.warmup).to_seconds() / control.intervals;
   }
   for (auto& c : components_) {

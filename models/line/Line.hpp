@@ -33,7 +33,7 @@ class Line {
     std::optional<std::uint64_t> items;   // or: items out after the warm-up
     // With a horizon: the whole run, warm-up included, in this many equal intervals, each
     // measured (LineResult::intervals) to see where the line settles. Reading the line
-    // changes nothing in it; it adds an event per interval.
+    // changes nothing in it, not even its events (IntervalMeter).
     std::uint32_t intervals = 0;
   };
 

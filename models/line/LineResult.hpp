@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "models/equipment/IntervalMeter.hpp"
+
 namespace cropline::models {
 
 // What one run of a line measured over its observation window (after the warm-up).
@@ -54,10 +56,7 @@ struct LineResult {
   // When asked for (Line::RunControl::intervals): the run from its start, warm-up included,
   // in equal intervals of `interval_s`, with the time-average WIP and the items completed in
   // each.
-  struct Interval {
-    double wip = 0;
-    std::uint64_t completed = 0;
-  };
+  using Interval = IntervalMeter::Interval;
   double interval_s = 0;
   std::vector<Interval> intervals;
 };

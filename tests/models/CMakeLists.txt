@@ -14,6 +14,7 @@ add_cropline_test(models_tests
     equipment/ArmModelTest.cpp
     equipment/ConveyorTest.cpp
     equipment/GripperHeadTest.cpp
+    equipment/IntervalMeterTest.cpp
     equipment/MotionProfileTest.cpp
     equipment/ShiftCalendarTest.cpp
     line/KpiVocabularyTest.cpp

@@ -108,7 +108,12 @@ TEST(Line, MeasuringARunInIntervalsChangesNothingInIt) {
   EXPECT_EQ(measured.throughput_per_h, plain.throughput_per_h);
   EXPECT_EQ(measured.wip, plain.wip);
   EXPECT_EQ(measured.time_in_system_s, plain.time_in_system_s);
-  EXPECT_EQ(measured.events, plain.events + 109);
+  // The meter takes no event of its own.
+  EXPECT_EQ(measured.events, plain.events);
+  ASSERT_EQ(measured.machines.size(), plain.machines.size());
+  for (std::size_t m = 0; m < plain.machines.size(); ++m) {
+    EXPECT_EQ(measured.machines[m].shares, plain.machines[m].shares) << plain.machines[m].name;
+  }
   EXPECT_TRUE(plain.intervals.empty());
   ASSERT_EQ(measured.intervals.size(), 110u);
   EXPECT_DOUBLE_EQ(measured.interval_s, 10.0);
