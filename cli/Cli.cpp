@@ -26,7 +26,6 @@
 #include "experiments/Sensitivity.hpp"
 #include "experiments/Sweep.hpp"
 #include "experiments/Validation.hpp"
-#include "experiments/WarmupStudy.hpp"
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -55,6 +54,7 @@
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
+#include "scenarios/WarmupStudy.hpp"
 #include "scheduling/LineSchedule.hpp"
 
 namespace cropline::cli {
@@ -428,7 +428,7 @@ void add_select(CLI::App& app, Context& context) {
 void add_warmup(CLI::App& app, Context& context) {
   struct Options {
     RunOptions run;
-    std::uint32_t intervals = 1000;
+    std::uint32_t intervals = scenarios::WarmupStudy::kIntervals;
     std::optional<std::string> svg;
   };
   auto o = std::make_shared<Options>();
@@ -448,7 +448,7 @@ void add_warmup(CLI::App& app, Context& context) {
   cmd->callback([o, &context] {
     const scenarios::Scenario s = load(o->run);
     if (o->svg) reports::OutputFile::check(*o->svg, {o->run.file});  // before the study
-    const experiments::WarmupStudy w = experiments::WarmupStudy::run(s, o->intervals, o->run.jobs);
+    const scenarios::WarmupStudy w = scenarios::WarmupStudy::run(s, o->intervals, o->run.jobs);
     if (o->svg) reports::OutputFile::write(*o->svg, reports::WarmupSvg::render(w), {o->run.file});
     print_result(
         o->run.json, [&] { return w.json(); }, [&] { return w.text(); });

@@ -7,7 +7,6 @@ add_library(cropline_experiments
   Sensitivity.cpp
   Sweep.cpp
   Validation.cpp
-  WarmupStudy.cpp
 )
 add_library(cropline::experiments ALIAS cropline_experiments)
 target_link_libraries(cropline_experiments

@@ -9,7 +9,7 @@
 
 namespace cropline::reports {
 
-std::string WarmupSvg::render(const experiments::WarmupStudy& w) {
+std::string WarmupSvg::render(const scenarios::WarmupStudy& w) {
   const double pad = 16, left = 70, plot_w = 640, panel_h = 150, gap = 56, top = 56;
   const double width = left + plot_w + 2 * pad;
   const double height = top + double(w.series.size()) * (panel_h + gap) + 10;

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "experiments/WarmupStudy.hpp"
+#include "scenarios/WarmupStudy.hpp"
 
 namespace cropline::reports {
 
@@ -11,7 +11,7 @@ namespace cropline::reports {
 // whole run, the scenario's warm-up as a dashed line and MSER's cut as a solid red one.
 class WarmupSvg {
  public:
-  static std::string render(const experiments::WarmupStudy& w);
+  static std::string render(const scenarios::WarmupStudy& w);
 };
 
 }  // namespace cropline::reports

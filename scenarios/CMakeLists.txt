@@ -14,6 +14,7 @@ add_library(cropline_scenarios
   TomlLibrary.cpp
   TomlParameters.cpp
   TomlText.cpp
+  WarmupStudy.cpp
   WorkcellToml.cpp
 )
 add_library(cropline::scenarios ALIAS cropline_scenarios)

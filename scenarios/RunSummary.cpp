@@ -84,6 +84,7 @@ nlohmann::json RunSummary::to_json() const {
   for (const auto& [table, file] : trials)
     j["trials"].push_back({{"table", table}, {"file", file}});
   if (target) j["target"] = target->json();
+  j["warmup"] = warmup ? warmup->check_json() : nlohmann::json(nullptr);
   j["machines"] = nlohmann::json::object();
   for (const Machine& m : machines) {
     nlohmann::json& mj = j["machines"][m.name];

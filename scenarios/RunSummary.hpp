@@ -11,6 +11,7 @@
 #include "engine/ConfidenceInterval.hpp"
 #include "scenarios/KpiUncertainty.hpp"
 #include "scenarios/Precision.hpp"
+#include "scenarios/WarmupStudy.hpp"
 
 namespace cropline::scenarios {
 
@@ -41,13 +42,16 @@ struct RunSummary {
   std::optional<Precision::Outcome> target;
   // The papers' tables the scenario replaced by the user's own trials: (table, file).
   std::vector<std::pair<std::string, std::string>> trials;
+  // The warm-up judged from these runs, each measured in intervals from its start; none where
+  // they cannot be (WarmupStudy::check_intervals: an item count, one run, past 10,000 runs).
+  std::optional<WarmupStudy> warmup;
 
   const engine::ConfidenceInterval& kpi(const std::string& name) const;
   // {"scenario", "replications", "kpis": {name: {"mean", "ci95": [lo, hi], "half_width"}},
   //  "machines": {name: {state: {...}}}, "warnings": [...], and, where the scenario
   //  calibrates from the user's trials, "trials": [{"table", "file"}], and, where run to a
-  //  precision, "target": {"kpi", "half_width", "max_replications", "reached"}}; an
-  //  undefined interval is null.
+  //  precision, "target": {"kpi", "half_width", "max_replications", "reached"}, and "warmup"
+  //  (WarmupStudy::check_json, or null)}; an undefined interval is null.
   // A KPI named "group.name" (failures.not_picked) nests as kpis.group.name. Under parameter
   // uncertainty, "outer_draws" and each KPI's "uncertainty": {"interval95", "half_width",
   // "parameter_share", "noise_share", "groups": {name: {"share", "half_width_if_repeated"}}}

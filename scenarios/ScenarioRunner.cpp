@@ -15,6 +15,7 @@
 #include "models/line/Limits.hpp"
 #include "models/line/Line.hpp"
 #include "scenarios/ReplicationPool.hpp"
+#include "scenarios/WarmupStudy.hpp"
 
 namespace cropline::scenarios {
 namespace {
@@ -63,6 +64,12 @@ RunSummary ScenarioRunner::summarize(const Scenario& s,
       out.trials.emplace_back(t.name, t.source);
   }
   if (results.empty()) return out;
+  // Runs measured in intervals (run's own) judge their warm-up.
+  if (const std::size_t n = results.front().intervals.size();
+      n > 0 && !WarmupStudy::unfit(s, results.size(), static_cast<std::uint32_t>(n))) {
+    out.warmup = WarmupStudy::of(s, results);
+    if (auto w = out.warmup->warning()) out.warnings.push_back(std::move(*w));
+  }
   // Each KPI over the runs in which it is defined, in the order the KPIs first appear (the
   // vocabulary's).
   std::vector<std::string> names;
@@ -149,7 +156,7 @@ void ScenarioRunner::check_held(std::uint64_t components, std::uint64_t runs) {
 
 std::vector<std::vector<models::LineResult>> ScenarioRunner::run_designs(
     const Scenario& s, const std::vector<models::ParameterGroups>& designs, engine::Trace* trace0,
-    unsigned jobs, const Progress& progress) {
+    unsigned jobs, const Progress& progress, std::uint32_t intervals) {
   const std::uint64_t runs = s.run.runs();
   check_held(s.line.components.size(), runs * designs.size());
   std::vector<std::vector<models::LineResult>> results(designs.size(),
@@ -160,7 +167,8 @@ std::vector<std::vector<models::LineResult>> ScenarioRunner::run_designs(
       total,
       [&](std::size_t i) {
         const std::size_t d = i / runs, r = i % runs;
-        return run_replication(s, r, d == 0 && r == 0 ? trace0 : nullptr, designs[d]);
+        return run_replication(s, r, d == 0 && r == 0 ? trace0 : nullptr, designs[d],
+                               d == 0 ? intervals : 0);
       },
       [&](std::size_t i, models::LineResult&& result) {
         results[i / runs][i % runs] = std::move(result);
@@ -183,7 +191,8 @@ RunSummary ScenarioRunner::run(const Scenario& s, engine::Trace* trace0, unsigne
   const std::vector<models::ParameterGroup> groups = groups_of(s);
   std::vector<models::ParameterGroups> designs = {models::ParameterGroups::all()};
   for (const models::ParameterGroup g : groups) designs.push_back(models::ParameterGroups::only(g));
-  auto results = run_designs(s, designs, trace0, jobs, progress);
+  auto results = run_designs(s, designs, trace0, jobs, progress,
+                             WarmupStudy::check_intervals(s, s.run.runs()));
   RunSummary summary = summarize(s, results[0]);
   if (groups.empty()) return summary;
   attribute(summary, group_variances(s, groups, std::span(results).subspan(1)));
@@ -214,6 +223,8 @@ RunSummary ScenarioRunner::run(const Scenario& s, const Precision& precision, en
   std::uint64_t n = step;
   std::vector<models::LineResult> results;
   RunSummary summary;
+  // Every round in the same intervals, so that the last judges the warm-up from all of them.
+  const std::uint32_t intervals = WarmupStudy::check_intervals(s, precision.max_replications);
   for (;;) {
     t.run.replications = n;
     const std::uint64_t have = results.size(), runs = t.run.runs();
@@ -223,7 +234,8 @@ RunSummary ScenarioRunner::run(const Scenario& s, const Precision& precision, en
         runs - have,
         [&](std::size_t i) {
           const std::uint64_t r = have + i;
-          return run_replication(t, r, r == 0 ? trace0 : nullptr);
+          return run_replication(t, r, r == 0 ? trace0 : nullptr, models::ParameterGroups::all(),
+                                 intervals);
         },
         [&](std::size_t i, models::LineResult&& result) {
           results[have + i] = std::move(result);

@@ -32,7 +32,9 @@ class ScenarioRunner {
   static std::vector<std::pair<std::string, double>> kpi_values(const Scenario& s,
                                                                 const models::LineResult& r);
   // `results[r]` is run r. Under parameter uncertainty each KPI is summarised by the nested
-  // decomposition; every interval is clipped to what its KPI can be.
+  // decomposition; every interval is clipped to what its KPI can be. Runs measured in
+  // intervals (run's own) also judge their warm-up (RunSummary::warmup), with a warning where
+  // it is short or the line has not settled.
   static RunSummary summarize(const Scenario& s, const std::vector<models::LineResult>& results);
   // Each parameter group's variance of each KPI's long-run value: `results_by_group[g]` are
   // the scenario's runs with `groups[g]` alone drawn.
@@ -68,10 +70,11 @@ class ScenarioRunner {
 
  private:
   using Progress = std::function<void(std::uint64_t, std::uint64_t)>;
-  // Every run of each design (the parameter groups drawn), on one pool; results[d][r].
+  // Every run of each design (the parameter groups drawn), on one pool; results[d][r]. The
+  // full design's runs (d = 0) are measured in `intervals` when not 0.
   static std::vector<std::vector<models::LineResult>> run_designs(
       const Scenario& s, const std::vector<models::ParameterGroups>& designs, engine::Trace* trace0,
-      unsigned jobs, const Progress& progress);
+      unsigned jobs, const Progress& progress, std::uint32_t intervals = 0);
   static std::vector<models::ParameterGroup> groups_of(const Scenario& s);
   // Each KPI's uncertainty attributed to the parameter groups, from their runs alone.
   static void attribute(RunSummary& summary, const GroupVariances& variances);

@@ -54,6 +54,11 @@ add_test(NAME cli.run_half_width_needs_kpi_and_value COMMAND ${CMAKE_COMMAND} -D
 add_test(NAME cli.compare_needs_two_scenarios COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=compare|${EXAMPLES}/mm1.toml|${EXAMPLES}/no_such.toml -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.warmup COMMAND ${CROPLINE_BIN} warmup ${EXAMPLES}/three_station_line.toml --replications 3 --jobs 1)
 set_tests_properties(cli.warmup PROPERTIES PASS_REGULAR_EXPRESSION "three-station line: 3 runs, each 20000 s after a warm-up of 1000 s, seen from the start in 1000 intervals of 21 s\n.*\n  wip  [^\n]*  enough\n  throughput_per_h  [^\n]*  enough\n\n  The warm-up of 1000 s is enough")
+# run judges its own warm-up, as warmup would from the same runs.
+add_test(NAME cli.run_warns_of_a_short_warmup COMMAND ${CROPLINE_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/data/mm1_from_empty.toml --jobs 2)
+set_tests_properties(cli.run_warns_of_a_short_warmup PROPERTIES PASS_REGULAR_EXPRESSION "\n\n  WARNING: the warm-up of 0 s is short: the runs settle after 400 s \\(MSER-5\\), and starting there moves wip by \\+0.188 against the runs' noise of \\+- 0.12; the means carry part of the start-up. Make \\[run\\] warmup at least 400 s \\(`cropline warmup` shows the series\\)\n  throughput_per_h ")
+add_test(NAME cli.run_json_gives_the_warmup_check COMMAND ${CROPLINE_BIN} run ${CMAKE_CURRENT_SOURCE_DIR}/data/mm1_from_empty.toml --jobs 2 --json)
+set_tests_properties(cli.run_json_gives_the_warmup_check PROPERTIES PASS_REGULAR_EXPRESSION "\"warmup\": {\n    \"intervals\": 1000,.*\"suggested_warmup_s\": 400.0,\n    \"verdict\": \"short\",\n    \"warmup_s\": 0.0\n  }")
 add_test(NAME cli.warmup_needs_two_runs COMMAND ${CMAKE_COMMAND} -DCMD=${CROPLINE_BIN} -DARGS=warmup|${EXAMPLES}/three_station_line.toml|--replications|1 -DEXPECT=2 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli.analyze COMMAND ${CROPLINE_BIN} analyze ${EXAMPLES}/three_station_line.toml)
 set_tests_properties(cli.analyze PROPERTIES PASS_REGULAR_EXPRESSION "throughput_per_h 2611.28")

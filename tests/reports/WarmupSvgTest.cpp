@@ -17,8 +17,8 @@ using testing::occurrences;
 
 // 100 intervals of 2 s: a series climbing for its first 40 intervals, then level; the other
 // level throughout.
-experiments::WarmupStudy study() {
-  experiments::WarmupStudy w;
+scenarios::WarmupStudy study() {
+  scenarios::WarmupStudy w;
   w.scenario = "a <line> & co";
   w.runs = 2;
   w.intervals = 100;
@@ -27,7 +27,7 @@ experiments::WarmupStudy study() {
   std::vector<double> climbing, level(100, 3.0);
   for (int i = 0; i < 100; ++i) climbing.push_back(i < 40 ? i * 0.25 : 10.0);
   for (auto& [name, values] : {std::pair{"wip", climbing}, std::pair{"throughput_per_h", level}}) {
-    experiments::WarmupStudy::Series s;
+    scenarios::WarmupStudy::Series s;
     s.name = name;
     s.values = values;
     s.mser = engine::Mser::of(values);
@@ -41,7 +41,7 @@ experiments::WarmupStudy study() {
 }
 
 TEST(WarmupSvg, APanelASeriesWithTheWarmupAndTheCut) {
-  const experiments::WarmupStudy w = study();
+  const scenarios::WarmupStudy w = study();
   ASSERT_EQ(w.series[0].settles_s, 80.0);  // the climb's 40 intervals
   const std::string svg = WarmupSvg::render(w);
   EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u);
@@ -65,7 +65,7 @@ TEST(WarmupSvg, APanelASeriesWithTheWarmupAndTheCut) {
 
 // A series that has not settled has no cut to draw.
 TEST(WarmupSvg, NoCutWhereASeriesHasNotSettled) {
-  experiments::WarmupStudy w = study();
+  scenarios::WarmupStudy w = study();
   for (int i = 0; i < 100; ++i) w.series[1].values[std::size_t(i)] = i;
   w.series[1].mser = engine::Mser::of(w.series[1].values);
   ASSERT_FALSE(w.series[1].mser.settled);

@@ -11,6 +11,7 @@ add_cropline_test(scenarios_tests
     ScenarioRunnerTest.cpp
     SuggestionTest.cpp
     TomlTextTest.cpp
+    WarmupStudyTest.cpp
   LIBRARIES cropline::scenarios)
 target_compile_definitions(scenarios_tests PRIVATE
   CROPLINE_MALFORMED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/malformed")

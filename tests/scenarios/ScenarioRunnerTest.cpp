@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -20,6 +21,7 @@
 #include "scenarios/ScenarioError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
+#include "scenarios/WarmupStudy.hpp"
 #include "tests/scenarios/LongLine.hpp"
 
 namespace cropline::scenarios {
@@ -523,10 +525,51 @@ TEST(ScenarioRunner, RunToAPrecisionIsAPlainRunOfItsFinalReplications) {
     EXPECT_EQ(r.kpis[k].ci.half_width, plain.kpis[k].ci.half_width) << r.kpis[k].name;
   }
   EXPECT_EQ(r.to_json()["target"]["reached"], true);
+  // Every round was measured in the same intervals, so the warm-up is judged from all the runs.
+  ASSERT_TRUE(r.warmup);
+  EXPECT_EQ(r.warmup->runs, r.replications);
+  EXPECT_EQ(r.to_json()["warmup"], plain.to_json()["warmup"]);
   EXPECT_NE(r.to_table().find(fmt::format("\n  run to throughput_per_h +- {:g}: reached with {} "
                                           "replications\n",
                                           target, r.replications)),
             std::string::npos);
+}
+
+// `cropline run` judges its warm-up from its own runs, as `cropline warmup` would from the same
+// runs, and says so where it is short. An M/M/1 queue at rho 0.9 that starts empty fills for
+// a few relaxation times (1 / (mu (1 - sqrt(rho))^2) = 380 s), which 100 runs of 5000 s tell
+// from their noise.
+TEST(ScenarioRunner, ARunJudgesItsWarmupFromItsOwnRuns) {
+  Scenario s = example("mm1.toml");
+  s.run.warmup = engine::Time::zero();
+  s.run.horizon = engine::Time::seconds(5000);
+  s.run.replications = 100;
+  const RunSummary r = ScenarioRunner::run(s, nullptr, 2);
+  ASSERT_TRUE(r.warmup);
+  const WarmupStudy study = WarmupStudy::run(s, 1000, 1);
+  EXPECT_EQ(r.warmup->json().dump(), study.json().dump());
+  EXPECT_EQ(study.verdict(), "short");
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_EQ(r.warnings.back(), study.warning().value_or(""));
+  EXPECT_EQ(r.to_json()["warmup"], study.check_json());
+  EXPECT_NE(r.to_table().find("  WARNING: the warm-up of 0 s is short: the runs settle after "),
+            std::string::npos);
+  // The meter's marks are not the line's events.
+  s.run.replications = 2;
+  s.run.warmup = engine::Time::seconds(5000);
+  std::uint64_t events = 0;
+  for (std::uint64_t run = 0; run < 2; ++run)
+    events += ScenarioRunner::run_replication(s, run).events;
+  EXPECT_EQ(ScenarioRunner::run(s).events, events);
+
+  // Nothing to judge it by: one run, or a run to an item count.
+  s.run.replications = 1;
+  EXPECT_FALSE(ScenarioRunner::run(s).warmup);
+  EXPECT_TRUE(ScenarioRunner::run(s).to_json()["warmup"].is_null());
+  s.run.replications = 2;
+  s.run.horizon.reset();
+  s.run.items = 1000;
+  EXPECT_FALSE(ScenarioRunner::run(s).warmup);
 }
 
 TEST(ScenarioRunner, APrecisionNotReachedStopsAtTheMaximum) {

@@ -1,23 +1,25 @@
-#include "experiments/WarmupStudy.hpp"
+#include "scenarios/WarmupStudy.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "engine/InputError.hpp"
 #include "scenarios/ReplicationPool.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 
-namespace cropline::experiments {
+namespace cropline::scenarios {
 namespace {
 
 // A time as a reader would write it: a whole number of seconds in its largest whole unit
 // ("200 s", "5 min"), any other to three significant digits in s, min or h.
 std::string duration(double s) {
   const engine::Time t = engine::Time::seconds(s);
-  if (t.ticks() % engine::Time::kTicksPerSecond == 0) return scenarios::RunSpec::duration(t);
+  if (t.ticks() % engine::Time::kTicksPerSecond == 0) return RunSpec::duration(t);
   if (s < 120) return fmt::format("{:.3g} s", s);
   if (s < 7200) return fmt::format("{:.3g} min", s / 60);
   return fmt::format("{:.3g} h", s / 3600);
@@ -28,58 +30,19 @@ double shown(double difference, double mean) {
   return std::abs(difference) <= 1e-9 * std::abs(mean) ? 0 : difference;
 }
 
-}  // namespace
+// values[series][run][interval]: each run's WIP and throughput per hour.
+using RunValues = std::vector<std::vector<std::vector<double>>>;
 
-WarmupStudy WarmupStudy::run(const scenarios::Scenario& s, std::uint32_t intervals, unsigned jobs) {
-  if (!s.run.horizon) {
-    throw InputError(fmt::format(
-        "'{}' runs to {} items: a warm-up study measures the run in intervals of a known "
-        "length, so give it a horizon (--horizon)",
-        s.name, s.run.items.value_or(0)));
-  }
-  const std::uint64_t runs = s.run.runs();
-  if (runs < 2) {
-    throw InputError(fmt::format(
-        "'{}' has one run: a warm-up study tells the start-up from the noise across runs, so "
-        "it needs at least 2 (--replications)",
-        s.name));
-  }
-  if (runs * intervals * 2 > kMaxValues) {
-    throw InputError(fmt::format(
-        "{} runs of {} intervals are {} values; a warm-up study holds at most {}: fewer "
-        "--replications or --intervals",
-        runs, intervals, runs * intervals * 2, kMaxValues));
-  }
-  const engine::Time length = s.run.warmup + *s.run.horizon;
-  if (length.ticks() < std::int64_t(intervals)) {
-    throw InputError(fmt::format(
-        "'{}' runs {} in all, less than {} intervals of the clock's 1 ns: fewer --intervals or a "
-        "longer --horizon",
-        s.name, scenarios::RunSpec::duration(length), intervals));
-  }
+// The study of `s`'s runs from their values in `intervals` intervals.
+WarmupStudy analyse(const Scenario& s, std::uint32_t intervals, const RunValues& values) {
+  const std::uint64_t runs = values[0].size();
   WarmupStudy out;
   out.scenario = s.name;
   out.window = s.run.window();
   out.runs = runs;
   out.intervals = intervals;
   out.warmup_s = s.run.warmup.to_seconds();
-  out.interval_s = length.to_seconds() / intervals;
-  // By series, run and interval: each run's WIP and throughput per hour.
-  std::vector<std::vector<std::vector<double>>> values(
-      2, std::vector<std::vector<double>>(runs, std::vector<double>(intervals)));
-  const double per_h = 3600.0 / out.interval_s;
-  scenarios::ReplicationPool(jobs).run<models::LineResult>(
-      runs,
-      [&](std::size_t r) {
-        return scenarios::ScenarioRunner::run_replication(
-            s, r, nullptr, models::ParameterGroups::all(), intervals);
-      },
-      [&](std::size_t r, models::LineResult&& result) {
-        for (std::uint32_t k = 0; k < intervals; ++k) {
-          values[0][r][k] = result.intervals[k].wip;
-          values[1][r][k] = double(result.intervals[k].completed) * per_h;
-        }
-      });
+  out.interval_s = (s.run.warmup + *s.run.horizon).to_seconds() / intervals;
   // The intervals that start at or after the warm-up's end.
   const auto first = std::min<std::size_t>(
       intervals - 1, std::size_t(std::ceil(out.warmup_s / out.interval_s - 1e-9)));
@@ -93,7 +56,7 @@ WarmupStudy WarmupStudy::run(const scenarios::Scenario& s, std::uint32_t interva
     for (const auto& run : values[n]) {
       for (std::uint32_t k = 0; k < intervals; ++k) mean[k] += run[k] / double(runs);
     }
-    Series series;
+    WarmupStudy::Series series;
     series.name = names[n];
     series.mser = engine::Mser::of(mean);
     series.settles_s = double(series.mser.truncated_observations()) * out.interval_s;
@@ -107,6 +70,91 @@ WarmupStudy WarmupStudy::run(const scenarios::Scenario& s, std::uint32_t interva
     out.series.push_back(std::move(series));
   }
   return out;
+}
+
+// Where run r's values go: its WIP and its completions per hour in each interval.
+void place(RunValues& values, std::size_t r, const models::LineResult& result, double per_h) {
+  for (std::size_t k = 0; k < result.intervals.size(); ++k) {
+    values[0][r][k] = result.intervals[k].wip;
+    values[1][r][k] = double(result.intervals[k].completed) * per_h;
+  }
+}
+
+double per_hour(const Scenario& s, std::uint32_t intervals) {
+  return 3600.0 / ((s.run.warmup + *s.run.horizon).to_seconds() / intervals);
+}
+
+}  // namespace
+
+std::optional<std::string> WarmupStudy::unfit(const Scenario& s, std::uint64_t runs,
+                                              std::uint32_t intervals) {
+  if (!s.run.horizon) {
+    return fmt::format(
+        "'{}' runs to {} items: a warm-up study measures the run in intervals of a known "
+        "length, so give it a horizon (--horizon)",
+        s.name, s.run.items.value_or(0));
+  }
+  if (runs < 2) {
+    return fmt::format(
+        "'{}' has one run: a warm-up study tells the start-up from the noise across runs, so "
+        "it needs at least 2 (--replications)",
+        s.name);
+  }
+  if (runs * intervals * 2 > kMaxValues) {
+    return fmt::format(
+        "{} runs of {} intervals are {} values; a warm-up study holds at most {}: fewer "
+        "--replications or --intervals",
+        runs, intervals, runs * intervals * 2, kMaxValues);
+  }
+  const engine::Time length = s.run.warmup + *s.run.horizon;
+  if (length.ticks() < std::int64_t(intervals)) {
+    return fmt::format(
+        "'{}' runs {} in all, less than {} intervals of the clock's 1 ns: fewer --intervals or a "
+        "longer --horizon",
+        s.name, RunSpec::duration(length), intervals);
+  }
+  return std::nullopt;
+}
+
+WarmupStudy WarmupStudy::run(const Scenario& s, std::uint32_t intervals, unsigned jobs) {
+  const std::uint64_t runs = s.run.runs();
+  if (const auto why = unfit(s, runs, intervals)) throw InputError(*why);
+  // By series, run and interval: each run's WIP and throughput per hour.
+  RunValues values(2, std::vector<std::vector<double>>(runs, std::vector<double>(intervals)));
+  const double per_h = per_hour(s, intervals);
+  ReplicationPool(jobs).run<models::LineResult>(
+      runs,
+      [&](std::size_t r) {
+        return ScenarioRunner::run_replication(s, r, nullptr, models::ParameterGroups::all(),
+                                               intervals);
+      },
+      [&](std::size_t r, models::LineResult&& result) { place(values, r, result, per_h); });
+  return analyse(s, intervals, values);
+}
+
+WarmupStudy WarmupStudy::of(const Scenario& s, const std::vector<models::LineResult>& results) {
+  const auto intervals =
+      static_cast<std::uint32_t>(results.empty() ? 0 : results[0].intervals.size());
+  if (const auto why = unfit(s, results.size(), intervals)) throw InputError(*why);
+  if (intervals == 0)
+    throw std::invalid_argument("a warm-up study of runs not measured in intervals");
+  RunValues values(
+      2, std::vector<std::vector<double>>(results.size(), std::vector<double>(intervals)));
+  const double per_h = per_hour(s, intervals);
+  for (std::size_t r = 0; r < results.size(); ++r) {
+    if (results[r].intervals.size() != intervals) {
+      throw std::invalid_argument("a warm-up study of runs measured in different intervals");
+    }
+    place(values, r, results[r], per_h);
+  }
+  return analyse(s, intervals, values);
+}
+
+std::uint32_t WarmupStudy::check_intervals(const Scenario& s, std::uint64_t runs) {
+  if (runs == 0) return 0;
+  const auto n =
+      static_cast<std::uint32_t>(std::min<std::uint64_t>(kIntervals, kCheckValues / runs));
+  return n >= kFewestIntervals && !unfit(s, runs, n) ? n : 0;
 }
 
 std::string WarmupStudy::Series::verdict(double warmup_s) const {
@@ -206,4 +254,48 @@ nlohmann::json WarmupStudy::json() const {
   return j;
 }
 
-}  // namespace cropline::experiments
+std::optional<std::string> WarmupStudy::warning() const {
+  const std::string v = verdict();
+  if (v == "enough") return std::nullopt;
+  // The series that give the verdict, each with what starting at its cut moves it by.
+  std::vector<std::string> named, shifts;
+  for (const Series& s : series) {
+    if (s.verdict(warmup_s) != v) continue;
+    named.push_back(s.name);
+    shifts.push_back(fmt::format("{} by {:+.3g} against the runs' noise of +- {:.2g}", s.name,
+                                 shown(s.shift.mean, s.mser.mean), shown(s.noise(), s.mser.mean)));
+  }
+  if (v == "not settled") {
+    return fmt::format(
+        "{} {} still changing halfway through the runs (MSER-5): a line with no steady state, "
+        "such as a queue that grows without bound, or runs too short to tell; every mean "
+        "depends on the horizon (`cropline warmup` shows the series)",
+        fmt::join(named, " and "), named.size() == 1 ? "is" : "are");
+  }
+  return fmt::format(
+      "the warm-up of {} is short: the runs settle after {} (MSER-5), and starting there moves "
+      "{}; the means carry part of the start-up. Make [run] warmup at least {} (`cropline "
+      "warmup` shows the series)",
+      duration(warmup_s), duration(*suggested_s()), fmt::join(shifts, ", "),
+      duration(*suggested_s()));
+}
+
+nlohmann::json WarmupStudy::check_json() const {
+  const auto suggested = suggested_s();
+  nlohmann::json j = {
+      {"verdict", verdict()},
+      {"intervals", intervals},
+      {"warmup_s", warmup_s},
+      {"suggested_warmup_s", suggested ? nlohmann::json(*suggested) : nlohmann::json(nullptr)}};
+  for (const Series& s : series) {
+    j["series"][s.name] = {
+        {"settles_s", s.mser.settled ? nlohmann::json(s.settles_s) : nlohmann::json(nullptr)},
+        // Rounded as the text shows them: sums of a thousand intervals leave a last bit.
+        {"shift", shown(s.shift.mean, s.mser.mean)},
+        {"noise", shown(s.noise(), s.mser.mean)},
+        {"verdict", s.verdict(warmup_s)}};
+  }
+  return j;
+}
+
+}  // namespace cropline::scenarios

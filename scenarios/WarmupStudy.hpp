@@ -9,9 +9,10 @@
 
 #include "engine/ConfidenceInterval.hpp"
 #include "engine/Mser.hpp"
+#include "models/line/LineResult.hpp"
 #include "scenarios/Scenario.hpp"
 
-namespace cropline::experiments {
+namespace cropline::scenarios {
 
 // Whether a scenario's warm-up is long enough. Every run of the scenario is measured from its
 // start, warm-up included, in equal intervals; each interval's WIP (time-average) and
@@ -53,10 +54,31 @@ struct WarmupStudy {
 
   // At most this many interval values, over every run and both series, are held.
   static constexpr std::uint64_t kMaxValues = 20'000'000;
+  // The intervals a study takes unless told otherwise.
+  static constexpr std::uint32_t kIntervals = 1000;
   // Throws InputError for a scenario that runs to an item count (the intervals need an end),
   // of one run (the shift needs two), or of more runs than kMaxValues allows.
-  static WarmupStudy run(const scenarios::Scenario& s, std::uint32_t intervals = 1000,
+  static WarmupStudy run(const Scenario& s, std::uint32_t intervals = kIntervals,
                          unsigned jobs = 0);
+  // Why `runs` runs of `s` cannot be studied in `intervals` intervals (the message run
+  // throws); none where they can.
+  static std::optional<std::string> unfit(const Scenario& s, std::uint64_t runs,
+                                          std::uint32_t intervals);
+  // The study of runs already made, each measured in the same intervals (LineResult::intervals,
+  // from ScenarioRunner::run_replication): results[r] is run r of `s`.
+  static WarmupStudy of(const Scenario& s, const std::vector<models::LineResult>& results);
+
+  // The check `cropline run` makes of every scenario it can: the study of its own runs in
+  // kIntervals intervals, or fewer where there are more than a thousand runs, so that it holds
+  // at most kCheckValues interval values; none below kFewestIntervals (past 10,000 runs), where
+  // MSER-5's batches would be too coarse to place a cut. 0 where the runs cannot be checked.
+  static constexpr std::uint64_t kCheckValues = 1'000'000;
+  static constexpr std::uint32_t kFewestIntervals = 100;
+  static std::uint32_t check_intervals(const Scenario& s, std::uint64_t runs);
+  // What `cropline run` says of a warm-up that is not enough; none where it is.
+  std::optional<std::string> warning() const;
+  // The verdict and each series' cut, shift and noise, without the series' values.
+  nlohmann::json check_json() const;
   // The warm-up the series ask for, the latest of their ends; none where one has not settled.
   std::optional<double> suggested_s() const;
   // "enough" if every series' verdict is, else "not settled" if one's is, else "short".
@@ -65,4 +87,4 @@ struct WarmupStudy {
   nlohmann::json json() const;
 };
 
-}  // namespace cropline::experiments
+}  // namespace cropline::scenarios
