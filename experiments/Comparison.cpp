@@ -18,6 +18,7 @@
 #include "scenarios/ReplicationPool.hpp"
 #include "scenarios/RunSummary.hpp"
 #include "scenarios/ScenarioRunner.hpp"
+#include "scenarios/WarmupStudy.hpp"
 
 namespace cropline::experiments {
 namespace {
@@ -286,10 +287,13 @@ void rank(std::vector<Comparison>& family, const std::vector<LineRuns>& lines,
 
 // A against each alternative at A's replications. `results` holds each line's runs, A's
 // first, from an earlier round of fewer replications or from none: only the runs after those
-// are run, since run r is the same run however many are run.
+// are run, since run r is the same run however many are run. Each line's runs are measured
+// in the intervals its warm-up is checked in at `most_runs` runs (none where it cannot be), so
+// that every round's are alike.
 std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alternatives,
                                   std::vector<std::vector<models::LineResult>>& results,
-                                  unsigned jobs, const Comparison::Progress& progress) {
+                                  unsigned jobs, const Comparison::Progress& progress,
+                                  std::uint64_t most_runs) {
   const std::size_t k = alternatives.size();
   if (k == 0 || k > Comparison::kMaxAlternatives) {
     throw InputError(fmt::format("compare takes 1 to {} alternatives to A (B to Z), got {}",
@@ -303,6 +307,11 @@ std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alte
     out.push_back(paired(a, alternatives[j], static_cast<char>('B' + j), k));
   }
   const std::size_t lines = k + 1;
+  std::vector<std::uint32_t> intervals;
+  for (std::size_t l = 0; l < lines; ++l) {
+    intervals.push_back(
+        scenarios::WarmupStudy::check_intervals(l == 0 ? a : alternatives[l - 1], most_runs));
+  }
   results.resize(lines);
   const std::uint64_t have = results[0].size();
   for (auto& r : results) r.resize(runs);
@@ -313,7 +322,8 @@ std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alte
       [&](std::size_t i) {
         const std::size_t line = i % lines;
         return ScenarioRunner::run_replication(line == 0 ? a : alternatives[line - 1],
-                                               have + i / lines);
+                                               have + i / lines, nullptr,
+                                               models::ParameterGroups::all(), intervals[line]);
       },
       [&, done = lines * have](std::size_t i, models::LineResult&& r) mutable {
         results[i % lines][have + i / lines] = std::move(r);
@@ -324,6 +334,17 @@ std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alte
     const Scenario& s = l == 0 ? a : alternatives[l - 1];
     read.push_back(
         {results[l], ScenarioRunner::summarize(s, results[l]), kpis_by_run(s, results[l])});
+  }
+  // A warm-up that leaves part of the start-up in a line's window biases its side of every
+  // difference; common random numbers cancel it only as far as both lines start alike.
+  for (std::size_t l = 0; l < lines; ++l) {
+    const auto& warmup = read[l].summary.warmup;
+    const auto warning = warmup ? warmup->warning() : std::nullopt;
+    if (!warning) continue;
+    const char letter = l == 0 ? 'A' : static_cast<char>('A' + l);
+    for (std::size_t j = 0; j < k; ++j) {
+      if (l == 0 || l == j + 1) out[j].notes.push_back(fmt::format("{}: {}", letter, *warning));
+    }
   }
   const std::uint64_t draws = a.run.parameter_uncertainty ? a.run.outer_draws : 0;
   for (std::size_t j = 0; j < k; ++j) tabulate(out[j], read[0], read[j + 1], draws);
@@ -429,7 +450,7 @@ Comparison Comparison::run(const Scenario& a, Scenario b, unsigned jobs) {
 std::vector<Comparison> Comparison::run(const Scenario& a, std::vector<Scenario> alternatives,
                                         unsigned jobs, const Progress& progress) {
   std::vector<std::vector<models::LineResult>> results;
-  return family_of(a, alternatives, results, jobs, progress);
+  return family_of(a, alternatives, results, jobs, progress, a.run.runs());
 }
 
 Comparison Comparison::run(const Scenario& a, const Scenario& b,
@@ -459,7 +480,8 @@ std::vector<Comparison> Comparison::run(const Scenario& a,
     ta.run.replications = n;
     std::vector<Scenario> tb = alternatives;
     for (Scenario& s : tb) s.run.replications = n;
-    std::vector<Comparison> family = family_of(ta, tb, results, jobs, progress);
+    std::vector<Comparison> family =
+        family_of(ta, tb, results, jobs, progress, precision.max_replications);
     double widest = 0;  // the half-width of the difference from A, the widest of the family
     for (std::size_t j = 0; j < family.size(); ++j) {
       const auto& rows = family[j].rows;

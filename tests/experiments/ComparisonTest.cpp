@@ -12,6 +12,7 @@
 #include "engine/InputError.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
+#include "scenarios/WarmupStudy.hpp"
 #include "tests/scenarios/LongLine.hpp"
 
 namespace cropline::experiments {
@@ -112,6 +113,30 @@ TEST(Comparison, DifferentWindowsAreNamed) {
             "A observes 2 h after a warm-up of 2 min, B 1 h after a warm-up of 2 min: "
             "counts such as completed compare the windows as much as the lines");
   EXPECT_EQ(row(c, "completed").verdict(), "B lower");
+}
+
+// A line whose warm-up leaves part of its start-up in the window carries it into every
+// difference; each comparison it is in says so, as `cropline run` of it would. M/M/1 at rho
+// 0.9 from empty, 100 runs of 5000 s, against the same after a warm-up of 5000 s.
+TEST(Comparison, AShortWarmupIsNotedForTheLineItBiases) {
+  scenarios::Scenario a = reference("examples/mm1.toml", 100);
+  a.run.warmup = engine::Time::zero();
+  a.run.horizon = engine::Time::seconds(5000);
+  scenarios::Scenario b = a;
+  b.run.warmup = engine::Time::seconds(5000);
+  const std::vector<Comparison> family = Comparison::run(a, {b, b}, 2);
+  const auto warning = scenarios::WarmupStudy::run(a, 1000, 1).warning();
+  ASSERT_TRUE(warning);
+  for (const Comparison& c : family) {
+    ASSERT_EQ(c.notes.size(), 2u);  // the windows' note, then A's warm-up
+    EXPECT_EQ(c.notes[1], "A: " + *warning);
+  }
+  EXPECT_FALSE(scenarios::WarmupStudy::run(b, 1000, 1).warning());
+  // The other way round, the line that warns is each alternative: its own comparison says so.
+  const std::vector<Comparison> reversed = Comparison::run(b, {a, b}, 2);
+  ASSERT_EQ(reversed[0].notes.size(), 2u);
+  EXPECT_EQ(reversed[0].notes[1], "B: " + *warning);
+  EXPECT_TRUE(reversed[1].notes.empty());
 }
 
 // Two grabbing mechanisms against one: the paired difference is B's mean less A's, and far
