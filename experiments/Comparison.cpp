@@ -288,8 +288,8 @@ void rank(std::vector<Comparison>& family, const std::vector<LineRuns>& lines,
 // A against each alternative at A's replications. `results` holds each line's runs, A's
 // first, from an earlier round of fewer replications or from none: only the runs after those
 // are run, since run r is the same run however many are run. Each line's runs are measured
-// in the intervals its warm-up is checked in at `most_runs` runs (none where it cannot be), so
-// that every round's are alike.
+// in the intervals its warm-up is checked in at `most_runs` runs of every line (none where it
+// cannot be), so that every round's are alike.
 std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alternatives,
                                   std::vector<std::vector<models::LineResult>>& results,
                                   unsigned jobs, const Comparison::Progress& progress,
@@ -309,8 +309,9 @@ std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alte
   const std::size_t lines = k + 1;
   std::vector<std::uint32_t> intervals;
   for (std::size_t l = 0; l < lines; ++l) {
-    intervals.push_back(
-        scenarios::WarmupStudy::check_intervals(l == 0 ? a : alternatives[l - 1], most_runs));
+    // Counted over every line, so that the family holds no more intervals than one run does.
+    intervals.push_back(scenarios::WarmupStudy::check_intervals(l == 0 ? a : alternatives[l - 1],
+                                                                most_runs * lines));
   }
   results.resize(lines);
   const std::uint64_t have = results[0].size();
