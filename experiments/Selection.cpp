@@ -5,6 +5,9 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -15,6 +18,7 @@
 #include "scenarios/ReplicationPool.hpp"
 #include "scenarios/ScenarioRunner.hpp"
 #include "scenarios/Suggestion.hpp"
+#include "scenarios/WarmupStudy.hpp"
 
 namespace cropline::experiments {
 namespace {
@@ -85,18 +89,24 @@ std::vector<std::string> pair_runs(std::vector<Scenario>& lines) {
 
 // One run's value of the KPI, and how finely the run resolves it where it is fitted (NaN where
 // it is not).
+// A first-stage run also keeps its intervals, from which the line's warm-up is judged.
 struct Reading {
   double value = 0;
   double resolution = std::numeric_limits<double>::quiet_NaN();
+  std::vector<models::LineResult::Interval> intervals;
 };
 
-// The KPI in run r of `s`, or an error naming the line and the run.
-Reading reading_of(const Scenario& s, std::size_t line, std::uint64_t r, const std::string& kpi) {
+// The KPI in run r of `s`, measured in `intervals` (none for 0), or an error naming the line
+// and the run.
+Reading reading_of(const Scenario& s, std::size_t line, std::uint64_t r, const std::string& kpi,
+                   std::uint32_t intervals) {
   const std::string resolution = fmt::format("{}.{}", models::kpi::resolution, kpi);
   std::optional<double> value;
   Reading out;
-  for (const auto& [name, v] :
-       ScenarioRunner::kpi_values(s, ScenarioRunner::run_replication(s, r))) {
+  models::LineResult result =
+      ScenarioRunner::run_replication(s, r, nullptr, models::ParameterGroups::all(), intervals);
+  out.intervals = std::move(result.intervals);
+  for (const auto& [name, v] : ScenarioRunner::kpi_values(s, result)) {
     if (name == kpi) value = v;
     if (name == resolution) out.resolution = v;
   }
@@ -112,6 +122,23 @@ Reading reading_of(const Scenario& s, std::size_t line, std::uint64_t r, const s
   }
   out.value = *value;
   return out;
+}
+
+// A line whose warm-up leaves part of the start-up in its window biases its level, and so the
+// choice, as far as the lines start unlike each other: its warning as a note. The first
+// stage's intervals are let go once read.
+void warmup_notes(const std::vector<Scenario>& lines, std::vector<std::vector<Reading>>& values,
+                  const std::vector<std::uint32_t>& intervals, std::vector<std::string>& notes) {
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (intervals[i] == 0) continue;
+    std::vector<models::LineResult> runs(values[i].size());
+    for (std::size_t r = 0; r < runs.size(); ++r) {
+      runs[r].intervals = std::move(values[i][r].intervals);
+    }
+    if (const auto w = scenarios::WarmupStudy::of(lines[i], runs).warning()) {
+      notes.push_back(fmt::format("{}: {}", letter_of(i), *w));
+    }
+  }
 }
 
 // "A, C": the letters of the lines still in (in) or out.
@@ -148,6 +175,12 @@ Selection Selection::run(std::vector<Scenario> lines, const Request& request, un
   out.h2 = kn.h2();
   const double sign = request.lowest ? -1 : 1;
   std::vector<std::vector<Reading>> values(k);  // values[line][r]
+  // The first stage's runs judge each line's warm-up, as `run` would judge them; counted over
+  // every line, so that all of them hold no more intervals than one run's check.
+  std::vector<std::uint32_t> intervals(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    intervals[i] = scenarios::WarmupStudy::check_intervals(lines[i], n0 * k);
+  }
   const scenarios::ReplicationPool pool(jobs);
   std::uint64_t made = 0;
   while (!kn.done() && kn.observations() < request.max_replications) {
@@ -170,13 +203,15 @@ Selection Selection::run(std::vector<Scenario> lines, const Request& request, un
         m * round,
         [&](std::size_t t) {
           const std::size_t line = in[t % m];
-          return reading_of(lines[line], line, r + t / m, request.kpi);
+          return reading_of(lines[line], line, r + t / m, request.kpi,
+                            r == 0 ? intervals[line] : 0);
         },
         [&](std::size_t t, Reading&& v) {
           values[in[t % m]][r + t / m] = v;
           if (progress) progress(++made, planned);
         });
     made = planned;
+    if (r == 0) warmup_notes(lines, values, intervals, out.notes);
     std::vector<double> x(k);
     for (std::uint64_t j = r; j < r + round && !kn.done(); ++j) {
       for (const std::size_t i : in) x[i] = sign * values[i][j].value;
@@ -341,7 +376,9 @@ std::string Selection::text() const {
     if (l.out) {
       outcome = fmt::format("out after {} runs, behind {}", l.runs, l.by);
     } else if (l.letter == selected) {
-      outcome = reached ? "selected" : "highest mean, not separated";
+      outcome = reached          ? "selected"
+                : request.lowest ? "lowest mean, not separated"
+                                 : "highest mean, not separated";
     } else {
       outcome = reached ? "tied" : "not separated";
     }

@@ -11,6 +11,7 @@
 #include "engine/KimNelson.hpp"
 #include "scenarios/ScenarioLoader.hpp"
 #include "scenarios/ScenarioRunner.hpp"
+#include "scenarios/WarmupStudy.hpp"
 
 namespace cropline::experiments {
 namespace {
@@ -179,6 +180,34 @@ TEST(Selection, StopsAtItsCapNotSeparated) {
   }
   EXPECT_NE(s.text().find("not separated within 12 runs of each line: "), std::string::npos);
   EXPECT_NE(s.text().find(", past --max-replications 12\n"), std::string::npos);
+}
+
+// A line whose warm-up is short carries part of its start-up into its level: the first stage's
+// runs judge it as `cropline run` would. M/M/1 at rho 0.9 from empty against the same after a
+// warm-up of 5000 s, 100 runs of 5000 s each, choosing the lower WIP; at a cap of the first
+// stage the leader is named as the lowest, without the guarantee.
+TEST(Selection, AShortWarmupIsNotedAndTheLeaderIsTheLowestWhereLowerIsBetter) {
+  scenarios::Scenario empty = scenario_file("examples/mm1.toml");
+  empty.run.warmup = engine::Time::zero();
+  empty.run.horizon = engine::Time::seconds(5000);
+  empty.run.replications = 100;
+  scenarios::Scenario warm = empty;
+  warm.run.warmup = engine::Time::seconds(5000);
+  Selection::Request q;
+  q.kpi = "wip";
+  q.lowest = true;
+  q.delta = 0.5;
+  q.max_replications = 100;
+  const Selection s = Selection::run({empty, warm}, q, 2);
+  const auto warning = scenarios::WarmupStudy::run(empty, 1000, 1).warning();
+  ASSERT_TRUE(warning);
+  ASSERT_EQ(s.notes.size(), 2u);  // the windows' note, then A's warm-up
+  EXPECT_EQ(s.notes[1], "A: " + *warning);
+  EXPECT_FALSE(s.reached);
+  EXPECT_EQ(s.selected, 'B');
+  EXPECT_NE(s.text().find("  B        100  8.6864 +- 0.471   lowest mean, not separated\n"),
+            std::string::npos)
+      << s.text();
 }
 
 // That `points_of(sweep, study)` is refused with `message`.
