@@ -88,8 +88,8 @@ std::vector<std::string> pair_runs(std::vector<Scenario>& lines) {
 }
 
 // One run's value of the KPI, and how finely the run resolves it where it is fitted (NaN where
-// it is not).
-// A first-stage run also keeps its intervals, from which the line's warm-up is judged.
+// it is not); a first-stage run also keeps its intervals, from which the line's warm-up is
+// judged.
 struct Reading {
   double value = 0;
   double resolution = std::numeric_limits<double>::quiet_NaN();
@@ -207,7 +207,7 @@ Selection Selection::run(std::vector<Scenario> lines, const Request& request, un
                             r == 0 ? intervals[line] : 0);
         },
         [&](std::size_t t, Reading&& v) {
-          values[in[t % m]][r + t / m] = v;
+          values[in[t % m]][r + t / m] = std::move(v);
           if (progress) progress(++made, planned);
         });
     made = planned;
