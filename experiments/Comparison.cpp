@@ -342,9 +342,10 @@ std::vector<Comparison> family_of(const Scenario& a, std::vector<Scenario>& alte
     const auto& warmup = read[l].summary.warmup;
     const auto warning = warmup ? warmup->warning() : std::nullopt;
     if (!warning) continue;
-    const char letter = l == 0 ? 'A' : static_cast<char>('A' + l);
     for (std::size_t j = 0; j < k; ++j) {
-      if (l == 0 || l == j + 1) out[j].notes.push_back(fmt::format("{}: {}", letter, *warning));
+      if (l == 0 || l == j + 1) {
+        out[j].notes.push_back(fmt::format("{}: {}", static_cast<char>('A' + l), *warning));
+      }
     }
   }
   const std::uint64_t draws = a.run.parameter_uncertainty ? a.run.outer_draws : 0;
